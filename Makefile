@@ -1,0 +1,103 @@
+# Makefile - builds syncplan into build/, runs every test, installs what a fresh machine lacks.
+
+CC       ?= cc
+CSTD      = -std=c11
+WARN      = -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wstrict-prototypes \
+            -Wmissing-prototypes -Wformat=2 -Wdouble-promotion -Werror
+CPPFLAGS += -D_POSIX_C_SOURCE=200809L
+CFLAGS   ?= -O2 -g
+SAN       = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+LIBS      = -lcjson -lm
+B         = build
+
+CORE_SRC    = $(wildcard core/*.c)
+API_SRC     = $(wildcard api/*.c)
+SVC_SRC     = $(wildcard service/*.c)
+UNIT_SRC    = $(wildcard tests/unit/test_*.c)
+UNIT_HELPER = tests/unit/helpers.c
+
+CORE_OBJ = $(CORE_SRC:%.c=$(B)/%.o)
+API_OBJ  = $(API_SRC:%.c=$(B)/%.o)
+SVC_OBJ  = $(SVC_SRC:%.c=$(B)/%.o)
+UNIT_BIN = $(UNIT_SRC:tests/unit/%.c=$(B)/tests/%)
+
+SAN_CORE_OBJ = $(CORE_SRC:%.c=$(B)/san/%.o)
+SAN_API_OBJ  = $(API_SRC:%.c=$(B)/san/%.o)
+SAN_SVC_OBJ  = $(SVC_SRC:%.c=$(B)/san/%.o)
+SAN_UNIT_BIN = $(UNIT_SRC:tests/unit/%.c=$(B)/san/tests/%)
+
+PY = /usr/bin/python3
+
+.PHONY: all deps run test unit unit-san cli cli-san scipy openapi format format-check bench clean
+.DEFAULT_GOAL := all
+
+all: $(B)/syncplan
+
+deps:
+	@tests/deps.sh
+
+$(B)/%.o: %.c $(wildcard core/*.h api/*.h service/*.h) | deps
+	@mkdir -p $(dir $@)
+	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) $(CFLAGS) -c $< -o $@
+
+$(B)/san/%.o: %.c $(wildcard core/*.h api/*.h service/*.h) | deps
+	@mkdir -p $(dir $@)
+	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) -O1 -g $(SAN) -c $< -o $@
+
+$(B)/libsynccore.a: $(CORE_OBJ)
+	ar rcs $@ $^
+$(B)/libsyncapi.a: $(API_OBJ)
+	ar rcs $@ $^
+$(B)/san/libsynccore.a: $(SAN_CORE_OBJ)
+	ar rcs $@ $^
+$(B)/san/libsyncapi.a: $(SAN_API_OBJ)
+	ar rcs $@ $^
+
+$(B)/syncplan: $(SVC_OBJ) $(B)/libsyncapi.a $(B)/libsynccore.a
+	$(CC) $(CFLAGS) -o $@ $(SVC_OBJ) $(B)/libsyncapi.a $(B)/libsynccore.a $(LIBS)
+$(B)/san/syncplan: $(SAN_SVC_OBJ) $(B)/san/libsyncapi.a $(B)/san/libsynccore.a
+	$(CC) -g $(SAN) -o $@ $(SAN_SVC_OBJ) $(B)/san/libsyncapi.a $(B)/san/libsynccore.a $(LIBS)
+
+$(B)/tests/%: tests/unit/%.c $(UNIT_HELPER) tests/unit/helpers.h $(B)/libsyncapi.a $(B)/libsynccore.a
+	@mkdir -p $(dir $@)
+	$(CC) $(CSTD) $(WARN) -Wno-missing-prototypes $(CPPFLAGS) $(CFLAGS) -o $@ $< $(UNIT_HELPER) \
+	    $(B)/libsyncapi.a $(B)/libsynccore.a -lcmocka $(LIBS)
+$(B)/san/tests/%: tests/unit/%.c $(UNIT_HELPER) tests/unit/helpers.h $(B)/san/libsyncapi.a $(B)/san/libsynccore.a
+	@mkdir -p $(dir $@)
+	$(CC) $(CSTD) $(WARN) -Wno-missing-prototypes $(CPPFLAGS) -O1 -g $(SAN) -o $@ $< $(UNIT_HELPER) \
+	    $(B)/san/libsyncapi.a $(B)/san/libsynccore.a -lcmocka $(LIBS)
+
+# For now `make run` solves the example plan; the HTTP server comes with `syncplan serve`.
+run: $(B)/syncplan
+	$(B)/syncplan solve plan api/examples/plan.json
+
+unit: $(UNIT_BIN)
+	@tests/run-unit.sh $(UNIT_BIN)
+unit-san: $(SAN_UNIT_BIN)
+	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	    tests/run-unit.sh $(SAN_UNIT_BIN)
+cli: $(B)/syncplan
+	@tests/cli/run.sh $(B)/syncplan
+cli-san: $(B)/san/syncplan
+	@ASAN_OPTIONS=detect_leaks=1 tests/cli/run.sh $(B)/san/syncplan
+scipy: $(B)/syncplan
+	@$(PY) tests/scipy/cross_check.py --syncplan $(B)/syncplan --count 60
+openapi: $(B)/syncplan
+	@tests/openapi/lint.sh $(B)/syncplan
+format-check:
+	@clang-format --dry-run --Werror $$(git ls-files '*.c' '*.h' 2>/dev/null || ls core/*.[ch] api/*.[ch] service/*.[ch] tests/unit/*.[ch])
+format:
+	clang-format -i core/*.[ch] api/*.[ch] service/*.[ch] tests/unit/*.[ch] tests/bench/*.c
+
+# Every test: unit tests, the same under ASan+UBSan, the CLI suite plain and sanitized,
+# the SciPy cross-check and the OpenAPI lint. The summary line counts the suites.
+test: deps
+	@tests/run-all.sh
+
+bench: $(B)/syncplan $(B)/bench_core
+	@tests/bench/run.sh
+$(B)/bench_core: tests/bench/bench_core.c $(B)/libsyncapi.a $(B)/libsynccore.a
+	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) -O2 -g -o $@ $< $(B)/libsyncapi.a $(B)/libsynccore.a $(LIBS)
+
+clean:
+	rm -rf $(B)

@@ -1,0 +1,121 @@
+/* api.h - syncplan's JSON face: strict decoding, exact encoding, RFC 9457 problem documents. */
+#ifndef API_H
+#define API_H
+
+/*
+ * Contract of every function here: no I/O and no globals; reentrant (any thread may call any
+ * function); memory is malloc'd and owned as each function says; nothing aborts. When memory
+ * runs out, responses become a 503 problem document from static storage.
+ */
+
+#include <stdbool.h>
+#include <stddef.h>
+
+/* ---- Buffers --------------------------------------------------------------------------------- */
+
+/* A growable byte buffer. `failed` is set (and further writes are dropped) when malloc fails. */
+typedef struct {
+    char *data;
+    size_t len, cap;
+    bool failed;
+} api_buf;
+
+void api_buf_init(api_buf *b);
+/* Frees the buffer's memory; the buffer is empty and usable again afterwards. NULL is allowed. */
+void api_buf_free(api_buf *b);
+/* Ensures room for `extra` more bytes; false (and failed set) when memory runs out. */
+bool api_buf_reserve(api_buf *b, size_t extra);
+void api_buf_put(api_buf *b, const char *s, size_t n);
+void api_buf_puts(api_buf *b, const char *s);
+void api_buf_putc(api_buf *b, char c);
+/* A JSON string literal (quotes and escapes added) of the n bytes at s, which are UTF-8. */
+void api_buf_string(api_buf *b, const char *s, size_t n);
+/* A JSON number that reads back as exactly v (null for a non-finite v). */
+void api_buf_number(api_buf *b, double v);
+/* printf-style text, for human-readable details. */
+void api_buf_printf(api_buf *b, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+/* ---- Numbers --------------------------------------------------------------------------------- */
+
+#define API_DOUBLE_MAX 32
+
+/*
+ * Writes v as the shortest (or next to shortest) decimal that strtod reads back as exactly v,
+ * in JavaScript's Number-to-String layout (150, 0.046851851851851853, 1e-7, 1.7976931348623157e308);
+ * "null" for NaN and infinities. Not NUL-terminated; returns the length (< API_DOUBLE_MAX).
+ */
+size_t api_format_double(double v, char out[API_DOUBLE_MAX]);
+
+/* ---- Strict JSON syntax ---------------------------------------------------------------------- */
+
+#define API_MAX_DEPTH 64         /* nesting of arrays and objects */
+#define API_MAX_NUMBER_LENGTH 63 /* characters of one number literal */
+
+typedef struct {
+    size_t offset;       /* byte where the problem is */
+    const char *message; /* static English text */
+    bool too_deep;       /* nesting beyond API_MAX_DEPTH (valid JSON, refused as 422) */
+} api_syntax_error;
+
+/*
+ * Checks that s[0..len) is exactly one JSON value (RFC 8259) with optional white space around
+ * it: valid UTF-8, no byte order mark, no control characters or \u0000 in strings, no lone
+ * surrogates, numbers in the JSON grammar and at most API_MAX_NUMBER_LENGTH long, nesting at
+ * most API_MAX_DEPTH. Returns true if so; otherwise fills *err.
+ */
+bool api_json_check(const char *s, size_t len, api_syntax_error *err);
+
+/* ---- Requests and responses ------------------------------------------------------------------ */
+
+typedef enum { API_PLAN, API_PARETO, API_SWEEP, API_BATCH } api_endpoint;
+
+/* "plan", "pareto", "sweep", "batch" to an endpoint; false for anything else. */
+bool api_endpoint_parse(const char *name, api_endpoint *out);
+const char *api_endpoint_name(api_endpoint ep);
+
+/* What one request may ask for. Every request's work and memory are bounded by these. */
+typedef struct {
+    size_t max_samples;      /* trajectory samples of one plan */
+    size_t max_batch;        /* plans in one batch */
+    size_t max_sweep_points; /* points of one sweep (product over its axes) */
+    size_t max_table_points; /* points of one table term */
+    size_t max_problems;     /* problems listed in one problem document */
+    size_t max_batch_samples; /* trajectory samples of all plans of one batch together */
+} api_limits;
+
+#define API_DEFAULT_MAX_SAMPLES 100000
+#define API_DEFAULT_MAX_BATCH 1000
+#define API_DEFAULT_MAX_SWEEP_POINTS 10000
+#define API_DEFAULT_MAX_TABLE_POINTS 100000
+#define API_DEFAULT_MAX_PROBLEMS 100
+#define API_DEFAULT_MAX_BATCH_SAMPLES 1000000
+
+api_limits api_limits_default(void);
+
+/* A response: HTTP status, media type (static) and body (owned; free with api_response_free). */
+typedef struct {
+    int status;
+    const char *content_type;
+    api_buf body;
+} api_response;
+
+/*
+ * Decodes the body as a request to `ep`, solves it and encodes the answer into *resp: 200 with
+ * the result, 400 for a body that is not one JSON value, 422 for JSON that breaks the contract
+ * (every problem, each with its JSON Pointer) or a plan without synchronization, 503 when
+ * memory ran out. The body need not be NUL-terminated. Bodies end with a newline.
+ */
+void api_handle(api_endpoint ep, const char *body, size_t len, const api_limits *lim,
+                api_response *resp);
+
+/*
+ * A problem document with no `errors` member: status, a stable type ("/problems/not-found"),
+ * its title and a detail (may be NULL). For the service's own refusals (404, 405, 413, 415).
+ */
+void api_problem_response(api_response *resp, int status, const char *type, const char *title,
+                          const char *detail);
+
+/* Frees the body. The response may be reused afterwards. NULL is allowed. */
+void api_response_free(api_response *resp);
+
+#endif

@@ -1,0 +1,105 @@
+/* api_internal.h - what the api layer's translation units share; not part of the API. */
+#ifndef API_INTERNAL_H
+#define API_INTERNAL_H
+
+#include "api.h"
+#include "../core/sync.h"
+
+#include <cjson/cJSON.h>
+#include <stddef.h>
+
+/* ---- Arena: many small allocations freed together ------------------------------------------- */
+
+typedef struct api_arena_chunk api_arena_chunk;
+
+typedef struct {
+    api_arena_chunk *head;
+    bool failed;
+} api_arena;
+
+void api_arena_init(api_arena *a);
+/* Zeroed memory that lives until api_arena_free; NULL (and failed set) when memory runs out. */
+void *api_arena_alloc(api_arena *a, size_t bytes);
+char *api_arena_strdup(api_arena *a, const char *s, size_t n);
+void api_arena_free(api_arena *a);
+
+/* ---- Problems -------------------------------------------------------------------------------- */
+
+typedef struct {
+    const char *pointer;
+    const char *detail;
+} api_problem_item;
+
+typedef struct {
+    api_problem_item *items; /* the first `cap` problems */
+    size_t count, cap;       /* count: all found, listed or not */
+    api_arena *arena;
+} api_problems;
+
+void api_problems_init(api_problems *p, api_arena *arena, size_t cap);
+void api_problem_add(api_problems *p, const char *pointer, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+bool api_problems_has(const api_problems *p, const char *pointer);
+
+/* Writes an RFC 9457 document; `errors` may be NULL; `extra` (may be NULL) is raw JSON members
+ * ("\"horizon\":60") added at the end. */
+void api_write_problem(api_buf *out, int status, const char *type, const char *title,
+                       const char *detail, const api_problems *errors, const char *extra);
+
+/* ---- Decoded requests ------------------------------------------------------------------------ */
+
+typedef enum { API_KIND_PLAN, API_KIND_PARETO } api_kind;
+
+typedef struct {
+    sync_system sys;
+    sync_options opt;
+    size_t samples;
+    bool gradient;
+    bool profile_was_number[3]; /* by sync_load */
+    double control_max;         /* pareto */
+    double time_weight;
+    size_t points;
+} api_request;
+
+/* Where a sweep writes: the cJSON node it names and the double it decodes into. */
+typedef struct {
+    const cJSON *node;
+    double *slot;
+} api_watch;
+
+typedef struct {
+    api_arena *arena;
+    api_problems *problems;
+    const api_limits *limits;
+    api_buf path; /* the JSON Pointer of the node being decoded */
+    api_watch *watch;
+    size_t n_watch;
+    bool allow_sweep; /* the request may have a "sweep" member */
+} api_decoder;
+
+/*
+ * Decodes a plan or pareto request object at the decoder's current path into *req (terms and
+ * tables in the arena), adds a problem for everything wrong with it, types and ranges alike,
+ * and prepares its tables when it is valid. Returns true when no problem was found.
+ */
+bool api_decode_request(api_decoder *d, const cJSON *node, api_kind kind, api_request *req);
+
+/* Validates a decoded request again (after a sweep changed it); adds problems to d; prepares the
+ * tables again when `prepare` and it is valid. */
+bool api_revalidate(api_decoder *d, api_request *req, api_kind kind, bool prepare);
+
+/* Pointer tokens. */
+void api_path_push_key(api_buf *path, const char *key);
+void api_path_push_index(api_buf *path, size_t index);
+void api_path_pop(api_buf *path, size_t len);
+
+/* Resolves a JSON Pointer in a document; NULL with *why set when it does not resolve. */
+const cJSON *api_pointer_resolve(const cJSON *root, const char *pointer, const char **why);
+
+/* The pointer of a term parameter for gradients: "/loads/vehicle/1/phase" and the like. */
+void api_term_param_pointer(api_buf *out, const api_request *req, sync_load load, size_t term,
+                            size_t param);
+
+const char *api_load_name(sync_load load);
+
+#endif

@@ -1,0 +1,67 @@
+/* sync_internal.h - helpers shared by the core's translation units; not part of the API. */
+#ifndef SYNC_INTERNAL_H
+#define SYNC_INTERNAL_H
+
+#include "sync.h"
+
+/* Sum of a profile's terms at level 0 (value), 1 (first integral) or 2 (second integral). */
+double sync_profile_level(const sync_profile *p, int level, double t, bool static_only);
+
+/* Value and first integral of a profile at t in one pass; *magnitude += sum of |integrals|. */
+void sync_profile_value_integral(const sync_profile *p, double t, bool static_only, double *value,
+                                 double *integral1, double *magnitude);
+
+/*
+ * Bound on |d^order/dt^order p(t)| over [a, b] for order 0, 1 or 2; +HUGE_VAL where the profile
+ * is not that smooth on (a, b) (a table knot inside, for order 2).
+ */
+double sync_profile_bound(const sync_profile *p, int order, double a, double b, bool static_only);
+
+/* The smallest table knot of the profile strictly after t, or +HUGE_VAL when there is none. */
+double sync_profile_next_knot(const sync_profile *p, double t);
+
+/* Number of table knots of the profile in the open interval (a, b). */
+size_t sync_profile_knots_between(const sync_profile *p, double a, double b);
+
+/* Whether any term of the profile is harmonic / not constant. */
+bool sync_profile_has_harmonic(const sync_profile *p);
+bool sync_profile_is_constant(const sync_profile *p, double *sum);
+
+/* Bound on |d^order/dt^order combo| over [a, b] (order 0..2); +HUGE_VAL where unknown. */
+double sync_combo_bound(const sync_system *sys, const sync_combo *c, int order, double a, double b);
+
+/* The smallest knot of any of the system's profiles strictly after t (+HUGE_VAL if none). */
+double sync_system_next_knot(const sync_system *sys, double t);
+size_t sync_system_knots_between(const sync_system *sys, double a, double b);
+
+/* impulse = omega [J_v (r-1) + J_r (r-r1)], the right side of eq. (17). */
+double sync_impulse(const sync_system *sys);
+
+/* A function to search or integrate: f, or the product f*g when has_g. */
+typedef struct {
+    const sync_system *sys;
+    sync_combo f, g;
+    bool has_g;
+} sync_target;
+
+double sync_target_eval(const sync_target *tg, double t);
+
+/*
+ * Largest value of sign * target over [a, b] (sign +1 or -1), by branch and bound with the
+ * derivative bounds; *arg gets where. Sets *approx when the work limit stopped it early.
+ * Returns sign * (that largest value), i.e. the max (sign +1) or the min (sign -1) itself.
+ */
+double sync_extremum(const sync_target *tg, double a, double b, double sign, double *arg,
+                     bool *approx);
+
+/* Integral of the target over [a, b] by adaptive Gauss-Kronrod (7, 15); *approx as above. */
+double sync_integrate(const sync_target *tg, double a, double b, bool *approx);
+
+/*
+ * The independent check: integrates eqs. (1)-(3) with the plan's internal torques from 0 to t_s
+ * by Dormand-Prince 5(4) with error control, stepping onto table knots. Writes the three speeds
+ * at t_s; returns false when SYNC_ODE_MAX_STEPS was not enough.
+ */
+bool sync_ode_check(const sync_plan *plan, double speeds[3]);
+
+#endif

@@ -1,0 +1,429 @@
+/* sync_numeric.c - combinations of profiles, global extrema, adaptive quadrature, the ODE check. */
+#include "sync_internal.h"
+
+#include <float.h>
+#include <math.h>
+
+/* ---- Combinations ---------------------------------------------------------------------------- */
+
+double sync_combo_eval(const sync_system *sys, const sync_combo *c, double t) {
+    double v = c->c0 + t * (c->c1 + t * c->c2);
+    if (c->k_control != 0.0) {
+        v += c->k_control * sync_profile_level(&sys->control, c->level, t, false);
+    }
+    if (c->k_vehicle != 0.0) {
+        v += c->k_vehicle * sync_profile_level(&sys->vehicle, c->level, t, false);
+    }
+    if (c->k_drag != 0.0) {
+        v += c->k_drag * sync_profile_level(&sys->drag, c->level, t, false);
+    }
+    return v;
+}
+
+/* Bound on |d^order/dt^order| of a profile's level-th integral over [a, b]. */
+static double level_bound(const sync_profile *p, int level, int order, double a, double b) {
+    int d = order - level;
+    if (d >= 0) {
+        return d <= 2 ? sync_profile_bound(p, d, a, b, false) : HUGE_VAL;
+    }
+    double h = b - a, b0 = sync_profile_bound(p, 0, a, b, false);
+    if (d == -1) {
+        return fabs(sync_profile_level(p, level - order, a, false)) + h * b0;
+    }
+    return fabs(sync_profile_level(p, 2, a, false)) + h * fabs(sync_profile_level(p, 1, a, false)) +
+           0.5 * h * h * b0;
+}
+
+double sync_combo_bound(const sync_system *sys, const sync_combo *c, int order, double a,
+                        double b) {
+    double poly;
+    if (order == 0) {
+        double pa = c->c0 + a * (c->c1 + a * c->c2), pb = c->c0 + b * (c->c1 + b * c->c2);
+        poly = fmax(fabs(pa), fabs(pb));
+        if (c->c2 != 0.0) {
+            double v = -c->c1 / (2.0 * c->c2);
+            if (v > a && v < b) {
+                poly = fmax(poly, fabs(c->c0 + v * (c->c1 + v * c->c2)));
+            }
+        }
+    } else if (order == 1) {
+        poly = fmax(fabs(c->c1 + 2.0 * c->c2 * a), fabs(c->c1 + 2.0 * c->c2 * b));
+    } else {
+        poly = order == 2 ? fabs(2.0 * c->c2) : 0.0;
+    }
+    double sum = poly;
+    if (c->k_control != 0.0) {
+        sum += fabs(c->k_control) * level_bound(&sys->control, c->level, order, a, b);
+    }
+    if (c->k_vehicle != 0.0) {
+        sum += fabs(c->k_vehicle) * level_bound(&sys->vehicle, c->level, order, a, b);
+    }
+    if (c->k_drag != 0.0) {
+        sum += fabs(c->k_drag) * level_bound(&sys->drag, c->level, order, a, b);
+    }
+    return isnan(sum) ? HUGE_VAL : sum;
+}
+
+double sync_target_eval(const sync_target *tg, double t) {
+    double f = sync_combo_eval(tg->sys, &tg->f, t);
+    return tg->has_g ? f * sync_combo_eval(tg->sys, &tg->g, t) : f;
+}
+
+static double safe_mul(double x, double y) {
+    double p = x * y;
+    return isnan(p) ? HUGE_VAL : p;
+}
+
+static double target_bound(const sync_target *tg, int order, double a, double b) {
+    double f0 = sync_combo_bound(tg->sys, &tg->f, 0, a, b);
+    if (!tg->has_g) {
+        return order == 0 ? f0 : sync_combo_bound(tg->sys, &tg->f, order, a, b);
+    }
+    double g0 = sync_combo_bound(tg->sys, &tg->g, 0, a, b);
+    if (order == 0) {
+        return safe_mul(f0, g0);
+    }
+    double f1 = sync_combo_bound(tg->sys, &tg->f, 1, a, b);
+    double g1 = sync_combo_bound(tg->sys, &tg->g, 1, a, b);
+    if (order == 1) {
+        return safe_mul(f1, g0) + safe_mul(f0, g1);
+    }
+    double f2 = sync_combo_bound(tg->sys, &tg->f, 2, a, b);
+    double g2 = sync_combo_bound(tg->sys, &tg->g, 2, a, b);
+    return safe_mul(f2, g0) + 2.0 * safe_mul(f1, g1) + safe_mul(f0, g2);
+}
+
+/* ---- Global extremum by branch and bound ----------------------------------------------------- */
+
+#define EXT_HEAP_CAP 1024
+#define EXT_SEED_KNOTS 256
+#define EXT_SEED_UNIFORM 8
+
+typedef struct {
+    double a, b, fa, fb, ub;
+} ext_interval;
+
+typedef struct {
+    ext_interval items[EXT_HEAP_CAP];
+    size_t n;
+} ext_heap;
+
+static bool heap_push(ext_heap *h, ext_interval iv) {
+    if (h->n >= EXT_HEAP_CAP) {
+        return false;
+    }
+    size_t i = h->n++;
+    while (i > 0) {
+        size_t parent = (i - 1) / 2;
+        if (h->items[parent].ub >= iv.ub) {
+            break;
+        }
+        h->items[i] = h->items[parent];
+        i = parent;
+    }
+    h->items[i] = iv;
+    return true;
+}
+
+static ext_interval heap_pop(ext_heap *h) {
+    ext_interval top = h->items[0], last = h->items[--h->n];
+    size_t i = 0;
+    for (;;) {
+        size_t l = 2 * i + 1, r = l + 1, m = i;
+        double mub = last.ub;
+        if (l < h->n && h->items[l].ub > mub) {
+            m = l;
+            mub = h->items[l].ub;
+        }
+        if (r < h->n && h->items[r].ub > mub) {
+            m = r;
+        }
+        if (m == i) {
+            break;
+        }
+        h->items[i] = h->items[m];
+        i = m;
+    }
+    if (h->n > 0) {
+        h->items[i] = last;
+    }
+    return top;
+}
+
+/* Upper bound of sign*f over [a, b] from its ends and derivative bounds. */
+static double interval_ub(const sync_target *tg, double a, double b, double fa, double fb) {
+    double h = b - a;
+    double l1 = target_bound(tg, 1, a, b);
+    double ub = 0.5 * (fa + fb) + 0.5 * l1 * h;
+    if (sync_system_knots_between(tg->sys, a, b) == 0) {
+        double l2 = target_bound(tg, 2, a, b);
+        ub = fmin(ub, fmax(fa, fb) + 0.125 * l2 * h * h);
+    }
+    return isnan(ub) ? HUGE_VAL : ub;
+}
+
+double sync_extremum(const sync_target *tg, double a, double b, double sign, double *arg,
+                     bool *approx) {
+    ext_heap heap;
+    heap.n = 0;
+    double best = -HUGE_VAL, best_t = a, scale = 0.0;
+    int evals = 0;
+    /* Seed: the ends, table knots inside (when few), and a uniform split. */
+    double points[EXT_SEED_KNOTS + EXT_SEED_UNIFORM + 2];
+    size_t np = 0;
+    size_t knots = sync_system_knots_between(tg->sys, a, b);
+    points[np++] = a;
+    if (knots > 0 && knots <= EXT_SEED_KNOTS) {
+        for (double k = sync_system_next_knot(tg->sys, a); k < b && np < EXT_SEED_KNOTS + 1;
+             k = sync_system_next_knot(tg->sys, k)) {
+            points[np++] = k;
+        }
+    } else {
+        for (int i = 1; i < EXT_SEED_UNIFORM; i++) {
+            points[np++] = a + (b - a) * (double)i / EXT_SEED_UNIFORM;
+        }
+    }
+    points[np++] = b;
+    double prev_t = points[0], prev_f = sign * sync_target_eval(tg, prev_t);
+    evals++;
+    best = prev_f;
+    best_t = prev_t;
+    scale = fabs(prev_f);
+    for (size_t i = 1; i < np; i++) {
+        double t = points[i], f = sign * sync_target_eval(tg, t);
+        evals++;
+        scale = fmax(scale, fabs(f));
+        if (f > best) {
+            best = f;
+            best_t = t;
+        }
+        if (t > prev_t) {
+            ext_interval iv = {prev_t, t, prev_f, f, interval_ub(tg, prev_t, t, prev_f, f)};
+            if (!heap_push(&heap, iv)) {
+                *approx = true;
+            }
+        }
+        prev_t = t;
+        prev_f = f;
+    }
+    while (heap.n > 0) {
+        ext_interval iv = heap_pop(&heap);
+        double tol = SYNC_EXTREMUM_RTOL * fmax(scale, DBL_MIN);
+        if (iv.ub <= best + tol) {
+            break;
+        }
+        double m = 0.5 * (iv.a + iv.b);
+        if (!(m > iv.a && m < iv.b)) {
+            continue; /* cannot split further: its ends are known */
+        }
+        if (evals >= SYNC_EXTREMUM_MAX_EVALS || heap.n + 2 > EXT_HEAP_CAP) {
+            *approx = true;
+            break;
+        }
+        double fm = sign * sync_target_eval(tg, m);
+        evals++;
+        scale = fmax(scale, fabs(fm));
+        if (fm > best) {
+            best = fm;
+            best_t = m;
+        }
+        heap_push(&heap, (ext_interval){iv.a, m, iv.fa, fm, interval_ub(tg, iv.a, m, iv.fa, fm)});
+        heap_push(&heap, (ext_interval){m, iv.b, fm, iv.fb, interval_ub(tg, m, iv.b, fm, iv.fb)});
+    }
+    if (arg != NULL) {
+        *arg = best_t;
+    }
+    return sign * best;
+}
+
+/* ---- Adaptive Gauss-Kronrod (7, 15) quadrature ----------------------------------------------- */
+
+static const double gk_x[8] = {0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
+                               0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
+                               0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
+                               0.207784955007898467600689403773245, 0.0};
+static const double gk_wk[8] = {0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
+                                0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
+                                0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
+                                0.204432940075298892414161999234649, 0.209482141084727828012999174891714};
+static const double gk_wg[4] = {0.129484966168869693270611432679082, 0.279705391489276667901467771423780,
+                                0.381830050505118944950369775488975, 0.417959183673469387755102040816327};
+
+typedef struct {
+    double a, b, value, err, abs_value;
+} quad_interval;
+
+static quad_interval gk15(const sync_target *tg, double a, double b) {
+    double c = 0.5 * (a + b), h = 0.5 * (b - a);
+    double fc = sync_target_eval(tg, c);
+    double k = gk_wk[7] * fc, g = gk_wg[3] * fc, ak = gk_wk[7] * fabs(fc);
+    for (int j = 0; j < 7; j++) {
+        double dx = h * gk_x[j];
+        double f1 = sync_target_eval(tg, c - dx), f2 = sync_target_eval(tg, c + dx);
+        k += gk_wk[j] * (f1 + f2);
+        ak += gk_wk[j] * (fabs(f1) + fabs(f2));
+        if (j % 2 == 1) {
+            g += gk_wg[j / 2] * (f1 + f2);
+        }
+    }
+    return (quad_interval){a, b, k * h, fabs((k - g) * h), ak * fabs(h)};
+}
+
+#define QUAD_SEED_KNOTS 64
+#define QUAD_SEED_UNIFORM 4
+
+double sync_integrate(const sync_target *tg, double a, double b, bool *approx) {
+    quad_interval ivs[SYNC_QUADRATURE_MAX_INTERVALS];
+    size_t n = 0;
+    if (!(b > a)) {
+        return 0.0;
+    }
+    size_t knots = sync_system_knots_between(tg->sys, a, b);
+    double prev = a;
+    if (knots > 0 && knots <= QUAD_SEED_KNOTS) {
+        for (double k = sync_system_next_knot(tg->sys, a); k < b;
+             k = sync_system_next_knot(tg->sys, k)) {
+            ivs[n++] = gk15(tg, prev, k);
+            prev = k;
+        }
+    } else {
+        for (int i = 1; i < QUAD_SEED_UNIFORM; i++) {
+            double t = a + (b - a) * (double)i / QUAD_SEED_UNIFORM;
+            ivs[n++] = gk15(tg, prev, t);
+            prev = t;
+        }
+    }
+    ivs[n++] = gk15(tg, prev, b);
+    for (;;) {
+        double total = 0.0, err = 0.0, abs_total = 0.0;
+        size_t worst = 0;
+        for (size_t i = 0; i < n; i++) {
+            total += ivs[i].value;
+            err += ivs[i].err;
+            abs_total += ivs[i].abs_value;
+            if (ivs[i].err > ivs[worst].err) {
+                worst = i;
+            }
+        }
+        if (err <= SYNC_QUADRATURE_RTOL * abs_total || err <= DBL_MIN) {
+            return total;
+        }
+        double m = 0.5 * (ivs[worst].a + ivs[worst].b);
+        if (n >= SYNC_QUADRATURE_MAX_INTERVALS || !(m > ivs[worst].a && m < ivs[worst].b)) {
+            *approx = true;
+            return total;
+        }
+        double hi = ivs[worst].b;
+        ivs[worst] = gk15(tg, ivs[worst].a, m);
+        ivs[n++] = gk15(tg, m, hi);
+    }
+}
+
+/* ---- The independent check: Dormand-Prince 5(4) on eqs. (1)-(3) ----------------------------- */
+
+typedef struct {
+    const sync_plan *plan;
+    double jv, jr, jd;
+} ode_ctx;
+
+/* y = (theta_s, theta_r, theta_g, omega_s, omega_r, omega_g); dy/dt by eqs. (1)-(3). */
+static void ode_rhs(const ode_ctx *c, double t, const double *y, double *dy) {
+    const sync_system *sys = c->plan->sys;
+    double mf = sync_profile_level(&sys->control, 0, t, false);
+    double mv = sync_profile_level(&sys->vehicle, 0, t, false);
+    double md = sync_profile_level(&sys->drag, 0, t, false);
+    const sync_combo *s = &c->plan->m_s, *r = &c->plan->m_r;
+    double ms = s->c0 + s->k_control * mf + s->k_vehicle * mv + s->k_drag * md;
+    double mr = r->c0 + r->k_control * mf + r->k_vehicle * mv + r->k_drag * md;
+    dy[0] = y[3];
+    dy[1] = y[4];
+    dy[2] = y[5];
+    dy[3] = (ms - mv + mf) / c->jv;
+    dy[4] = (mr - ms) / c->jr;
+    dy[5] = (-md - mr) / c->jd;
+}
+
+bool sync_ode_check(const sync_plan *plan, double speeds[3]) {
+    static const double a21 = 1.0 / 5.0;
+    static const double a31 = 3.0 / 40.0, a32 = 9.0 / 40.0;
+    static const double a41 = 44.0 / 45.0, a42 = -56.0 / 15.0, a43 = 32.0 / 9.0;
+    static const double a51 = 19372.0 / 6561.0, a52 = -25360.0 / 2187.0, a53 = 64448.0 / 6561.0,
+                        a54 = -212.0 / 729.0;
+    static const double a61 = 9017.0 / 3168.0, a62 = -355.0 / 33.0, a63 = 46732.0 / 5247.0,
+                        a64 = 49.0 / 176.0, a65 = -5103.0 / 18656.0;
+    static const double b1 = 35.0 / 384.0, b3 = 500.0 / 1113.0, b4 = 125.0 / 192.0,
+                        b5 = -2187.0 / 6784.0, b6 = 11.0 / 84.0;
+    static const double e1 = 71.0 / 57600.0, e3 = -71.0 / 16695.0, e4 = 71.0 / 1920.0,
+                        e5 = -17253.0 / 339200.0, e6 = 22.0 / 525.0, e7 = -1.0 / 40.0;
+    static const double c2 = 0.2, c3 = 0.3, c4 = 0.8, c5 = 8.0 / 9.0;
+    const sync_system *sys = plan->sys;
+    ode_ctx c = {plan, sys->inertia_sleeve, sys->inertia_ring, sys->inertia_gear};
+    double y[6] = {sys->angle0_sleeve, sys->angle0_ring,       sys->angle0_gear,
+                   sys->omega,         sys->ring_ratio * sys->omega, sys->gear_step * sys->omega};
+    double t = 0.0, t_end = plan->t_s, h = plan->t_s;
+    double speed_scale = plan->speed_final, angle_scale = fmax(1.0, speed_scale * t_end);
+    double k1[6], k2[6], k3[6], k4[6], k5[6], k6[6], k7[6], yt[6], y5[6];
+    ode_rhs(&c, t, y, k1);
+    for (int step = 0; step < SYNC_ODE_MAX_STEPS && t < t_end; step++) {
+        double knot = fmin(t_end, sync_system_next_knot(sys, t));
+        double hs = fmin(h, knot - t);
+        bool to_knot = hs >= knot - t;
+        if (to_knot) {
+            hs = knot - t;
+        }
+        for (int i = 0; i < 6; i++) {
+            yt[i] = y[i] + hs * a21 * k1[i];
+        }
+        ode_rhs(&c, t + c2 * hs, yt, k2);
+        for (int i = 0; i < 6; i++) {
+            yt[i] = y[i] + hs * (a31 * k1[i] + a32 * k2[i]);
+        }
+        ode_rhs(&c, t + c3 * hs, yt, k3);
+        for (int i = 0; i < 6; i++) {
+            yt[i] = y[i] + hs * (a41 * k1[i] + a42 * k2[i] + a43 * k3[i]);
+        }
+        ode_rhs(&c, t + c4 * hs, yt, k4);
+        for (int i = 0; i < 6; i++) {
+            yt[i] = y[i] + hs * (a51 * k1[i] + a52 * k2[i] + a53 * k3[i] + a54 * k4[i]);
+        }
+        ode_rhs(&c, t + c5 * hs, yt, k5);
+        for (int i = 0; i < 6; i++) {
+            yt[i] = y[i] + hs * (a61 * k1[i] + a62 * k2[i] + a63 * k3[i] + a64 * k4[i] +
+                                 a65 * k5[i]);
+        }
+        ode_rhs(&c, t + hs, yt, k6);
+        for (int i = 0; i < 6; i++) {
+            y5[i] = y[i] + hs * (b1 * k1[i] + b3 * k3[i] + b4 * k4[i] + b5 * k5[i] + b6 * k6[i]);
+        }
+        /* the right side is taken just before a knot, so the last stage stays on this side */
+        ode_rhs(&c, to_knot ? nextafter(t + hs, t) : t + hs, y5, k7);
+        double err = 0.0;
+        for (int i = 0; i < 6; i++) {
+            double e = hs * (e1 * k1[i] + e3 * k3[i] + e4 * k4[i] + e5 * k5[i] + e6 * k6[i] +
+                             e7 * k7[i]);
+            double sc = SYNC_ODE_RTOL * ((i < 3 ? angle_scale : speed_scale) +
+                                         fmax(fabs(y[i]), fabs(y5[i])));
+            err = fmax(err, fabs(e) / sc);
+        }
+        if (err <= 1.0) {
+            t = to_knot ? knot : t + hs;
+            for (int i = 0; i < 6; i++) {
+                y[i] = y5[i];
+            }
+            if (to_knot) {
+                ode_rhs(&c, t, y, k1); /* the right side jumps at a knot */
+            } else {
+                for (int i = 0; i < 6; i++) {
+                    k1[i] = k7[i];
+                }
+            }
+        }
+        double factor = err > 0.0 ? 0.9 * pow(err, -0.2) : 5.0;
+        double grown = hs * fmin(5.0, fmax(0.2, factor));
+        h = (err <= 1.0 && to_knot) ? fmax(h, grown) : grown;
+    }
+    speeds[0] = y[3];
+    speeds[1] = y[4];
+    speeds[2] = y[5];
+    return t >= t_end;
+}

@@ -1,0 +1,393 @@
+/* sync_profile.c - torque terms: values, closed-form integrals, partials and derivative bounds. */
+#include "sync_internal.h"
+
+#include <math.h>
+#include <stdint.h>
+
+/* Index of the last knot <= t of a table (t >= t[0]), by binary search. */
+static size_t table_segment(const double *ts, size_t n, double t) {
+    size_t lo = 0, hi = n - 1;
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo + 1) / 2;
+        if (ts[mid] <= t) {
+            lo = mid;
+        } else {
+            hi = mid - 1;
+        }
+    }
+    return lo;
+}
+
+sync_status sync_term_prepare(sync_term *term) {
+    if (term == NULL) {
+        return SYNC_ERR_ARGUMENT;
+    }
+    if (term->kind != SYNC_TERM_TABLE) {
+        return SYNC_OK;
+    }
+    const double *ts = term->u.table.t, *vs = term->u.table.value;
+    double *c1 = term->u.table.cum1, *c2 = term->u.table.cum2;
+    size_t n = term->u.table.n;
+    if (ts == NULL || vs == NULL || c1 == NULL || c2 == NULL || n == 0) {
+        return SYNC_ERR_ARGUMENT;
+    }
+    double max_v = fabs(vs[0]), max_s = 0.0;
+    c1[0] = vs[0] * ts[0];
+    c2[0] = 0.5 * vs[0] * ts[0] * ts[0];
+    for (size_t i = 0; i + 1 < n; i++) {
+        double h = ts[i + 1] - ts[i];
+        double slope = (vs[i + 1] - vs[i]) / h;
+        c1[i + 1] = c1[i] + h * (vs[i] + 0.5 * slope * h);
+        c2[i + 1] = c2[i] + h * (c1[i] + h * (0.5 * vs[i] + slope * h / 6.0));
+        max_v = fmax(max_v, fabs(vs[i + 1]));
+        max_s = fmax(max_s, fabs(slope));
+    }
+    term->u.table.max_abs_value = max_v;
+    term->u.table.max_abs_slope = max_s;
+    return SYNC_OK;
+}
+
+/* x - sin x, accurate also for small |x|. */
+static double x_minus_sin(double x) {
+    if (fabs(x) >= 1.0) {
+        return x - sin(x);
+    }
+    double x2 = x * x, term = x * x2 / 6.0, sum = 0.0;
+    for (int k = 0; k < 9; k++) { /* x^3/3! - x^5/5! + ... through x^19/19! */
+        sum += term;
+        term *= -x2 / ((double)(2 * k + 4) * (double)(2 * k + 5));
+    }
+    return sum;
+}
+
+static void harmonic_eval(double a, double w, double phi, double t, double *value, double *i1,
+                          double *i2) {
+    double x = w * t;
+    double sp = sin(phi), cp = cos(phi);
+    double sx = sin(x), half = sin(0.5 * x);
+    double one_minus_cos = 2.0 * half * half;
+    if (value != NULL) {
+        *value = a * sin(x + phi);
+    }
+    if (i1 != NULL) { /* A/w (cos phi - cos(x + phi)) */
+        *i1 = a / w * (cp * one_minus_cos + sp * sx);
+    }
+    if (i2 != NULL) { /* A/w^2 (x cos phi - sin(x + phi) + sin phi) */
+        *i2 = a / (w * w) * (cp * x_minus_sin(x) + sp * one_minus_cos);
+    }
+}
+
+static void polynomial_eval(const double *c, size_t count, double t, double *value, double *i1,
+                            double *i2) {
+    double v = 0.0, s1 = 0.0, s2 = 0.0;
+    for (size_t k = count; k-- > 0;) {
+        double kk = (double)k;
+        v = v * t + c[k];
+        s1 = s1 * t + c[k] / (kk + 1.0);
+        s2 = s2 * t + c[k] / ((kk + 1.0) * (kk + 2.0));
+    }
+    if (value != NULL) {
+        *value = v;
+    }
+    if (i1 != NULL) {
+        *i1 = s1 * t;
+    }
+    if (i2 != NULL) {
+        *i2 = s2 * t * t;
+    }
+}
+
+static void table_eval(const sync_term *term, double t, double *value, double *i1, double *i2) {
+    const double *ts = term->u.table.t, *vs = term->u.table.value;
+    const double *c1 = term->u.table.cum1, *c2 = term->u.table.cum2;
+    size_t n = term->u.table.n;
+    double v, a1, a2;
+    if (t < ts[0]) {
+        v = vs[0];
+        a1 = vs[0] * t;
+        a2 = 0.5 * vs[0] * t * t;
+    } else {
+        size_t i = table_segment(ts, n, t);
+        double x = t - ts[i];
+        double slope = (i + 1 < n) ? (vs[i + 1] - vs[i]) / (ts[i + 1] - ts[i]) : 0.0;
+        v = vs[i] + slope * x;
+        a1 = c1[i] + x * (vs[i] + 0.5 * slope * x);
+        a2 = c2[i] + x * (c1[i] + x * (0.5 * vs[i] + slope * x / 6.0));
+    }
+    if (value != NULL) {
+        *value = v;
+    }
+    if (i1 != NULL) {
+        *i1 = a1;
+    }
+    if (i2 != NULL) {
+        *i2 = a2;
+    }
+}
+
+void sync_term_eval(const sync_term *term, double t, double *value, double *integral1,
+                    double *integral2) {
+    switch (term->kind) {
+        case SYNC_TERM_CONSTANT: {
+            double c = term->u.constant.value;
+            if (value != NULL) {
+                *value = c;
+            }
+            if (integral1 != NULL) {
+                *integral1 = c * t;
+            }
+            if (integral2 != NULL) {
+                *integral2 = 0.5 * c * t * t;
+            }
+            return;
+        }
+        case SYNC_TERM_HARMONIC:
+            harmonic_eval(term->u.harmonic.amplitude, term->u.harmonic.angular_frequency,
+                          term->u.harmonic.phase, t, value, integral1, integral2);
+            return;
+        case SYNC_TERM_POLYNOMIAL:
+            polynomial_eval(term->u.polynomial.coef, term->u.polynomial.count, t, value,
+                            integral1, integral2);
+            return;
+        case SYNC_TERM_TABLE:
+            table_eval(term, t, value, integral1, integral2);
+            return;
+    }
+}
+
+size_t sync_term_param_count(const sync_term *term) {
+    switch (term->kind) {
+        case SYNC_TERM_CONSTANT:
+            return 1;
+        case SYNC_TERM_HARMONIC:
+            return 3;
+        case SYNC_TERM_POLYNOMIAL:
+            return term->u.polynomial.count;
+        case SYNC_TERM_TABLE:
+            return term->u.table.n;
+    }
+    return 0;
+}
+
+void sync_term_integral_partials(const sync_term *term, double t, double *out) {
+    switch (term->kind) {
+        case SYNC_TERM_CONSTANT:
+            out[0] = t;
+            return;
+        case SYNC_TERM_HARMONIC: {
+            double a = term->u.harmonic.amplitude, w = term->u.harmonic.angular_frequency;
+            double phi = term->u.harmonic.phase, x = w * t;
+            double sp = sin(phi), cp = cos(phi), sx = sin(x), half = sin(0.5 * x);
+            double omc = 2.0 * half * half;
+            double g = cp * omc + sp * sx; /* cos phi - cos(x + phi) */
+            out[0] = g / w;
+            out[1] = a / w * (t * sin(x + phi) - g / w);
+            out[2] = a / w * (cp * sx - sp * omc);
+            return;
+        }
+        case SYNC_TERM_POLYNOMIAL: {
+            double p = t;
+            for (size_t k = 0; k < term->u.polynomial.count; k++) {
+                out[k] = p / (double)(k + 1);
+                p *= t;
+            }
+            return;
+        }
+        case SYNC_TERM_TABLE: {
+            const double *ts = term->u.table.t;
+            size_t n = term->u.table.n;
+            for (size_t j = 0; j < n; j++) {
+                out[j] = 0.0;
+            }
+            out[0] += fmin(t, ts[0]);
+            for (size_t i = 0; i + 1 < n && t > ts[i]; i++) {
+                double h = ts[i + 1] - ts[i];
+                double x = fmin(t, ts[i + 1]) - ts[i];
+                double tail = 0.5 * x * x / h;
+                out[i] += x - tail;
+                out[i + 1] += tail;
+            }
+            if (t > ts[n - 1]) {
+                out[n - 1] += t - ts[n - 1];
+            }
+            return;
+        }
+    }
+}
+
+double sync_profile_level(const sync_profile *p, int level, double t, bool static_only) {
+    double sum = 0.0;
+    for (size_t i = 0; i < p->count; i++) {
+        const sync_term *term = &p->terms[i];
+        if (static_only && term->kind == SYNC_TERM_HARMONIC) {
+            continue;
+        }
+        double x = 0.0;
+        sync_term_eval(term, t, level == 0 ? &x : NULL, level == 1 ? &x : NULL,
+                       level == 2 ? &x : NULL);
+        sum += x;
+    }
+    return sum;
+}
+
+void sync_profile_value_integral(const sync_profile *p, double t, bool static_only, double *value,
+                                 double *integral1, double *magnitude) {
+    double v = 0.0, s = 0.0, m = 0.0;
+    for (size_t i = 0; i < p->count; i++) {
+        const sync_term *term = &p->terms[i];
+        if (static_only && term->kind == SYNC_TERM_HARMONIC) {
+            continue;
+        }
+        double a, b;
+        sync_term_eval(term, t, &a, &b, NULL);
+        v += a;
+        s += b;
+        m += fabs(b);
+    }
+    *value = v;
+    *integral1 = s;
+    *magnitude += m;
+}
+
+/* Bound on |p^(order)(a + s)| for s in [0, h] from the Taylor coefficients of p at a. */
+static double polynomial_bound(const double *c, size_t count, int order, double a, double h) {
+    double q[SYNC_POLY_MAX_DEGREE + 1];
+    for (size_t k = 0; k < count; k++) {
+        q[k] = c[k];
+    }
+    /* Taylor shift: q becomes the coefficients of p(a + s) in s (repeated synthetic division). */
+    for (size_t i = 0; i + 1 < count; i++) {
+        for (size_t k = count - 1; k > i; k--) {
+            q[k - 1] += a * q[k];
+        }
+    }
+    double bound = 0.0;
+    for (size_t j = (size_t)order; j < count; j++) {
+        double factor = 1.0;
+        for (size_t m = 0; m < (size_t)order; m++) {
+            factor *= (double)(j - m);
+        }
+        bound += fabs(q[j]) * factor * pow(h, (double)(j - (size_t)order));
+    }
+    return bound;
+}
+
+double sync_profile_bound(const sync_profile *p, int order, double a, double b, bool static_only) {
+    double bound = 0.0, h = b - a;
+    for (size_t i = 0; i < p->count; i++) {
+        const sync_term *term = &p->terms[i];
+        switch (term->kind) {
+            case SYNC_TERM_CONSTANT:
+                if (order == 0) {
+                    bound += fabs(term->u.constant.value);
+                }
+                break;
+            case SYNC_TERM_HARMONIC:
+                if (!static_only) {
+                    bound += fabs(term->u.harmonic.amplitude) *
+                             pow(term->u.harmonic.angular_frequency, (double)order);
+                }
+                break;
+            case SYNC_TERM_POLYNOMIAL:
+                bound += polynomial_bound(term->u.polynomial.coef, term->u.polynomial.count, order,
+                                          a, h);
+                break;
+            case SYNC_TERM_TABLE: {
+                const double *ts = term->u.table.t, *vs = term->u.table.value;
+                size_t n = term->u.table.n;
+                bool inside = a < ts[n - 1] && b > ts[0]; /* (a, b) may hold a knot */
+                size_t knots = inside ? sync_profile_knots_between(
+                                            &(sync_profile){.terms = term, .count = 1}, a, b)
+                                      : 0;
+                if (order == 0) {
+                    if (knots == 0) { /* linear on [a, b]: the larger end */
+                        double va, vb;
+                        table_eval(term, a, &va, NULL, NULL);
+                        table_eval(term, b, &vb, NULL, NULL);
+                        bound += fmax(fabs(va), fabs(vb));
+                    } else {
+                        bound += term->u.table.max_abs_value;
+                    }
+                } else if (order == 1) {
+                    if (knots == 0) {
+                        size_t s = a < ts[0] ? n : table_segment(ts, n, a);
+                        bound += (s + 1 < n) ? fabs((vs[s + 1] - vs[s]) / (ts[s + 1] - ts[s]))
+                                             : 0.0;
+                    } else {
+                        bound += term->u.table.max_abs_slope;
+                    }
+                } else if (knots > 0) {
+                    return HUGE_VAL;
+                }
+                break;
+            }
+        }
+    }
+    return bound;
+}
+
+size_t sync_profile_knots_between(const sync_profile *p, double a, double b) {
+    size_t count = 0;
+    for (size_t i = 0; i < p->count; i++) {
+        const sync_term *term = &p->terms[i];
+        if (term->kind != SYNC_TERM_TABLE) {
+            continue;
+        }
+        const double *ts = term->u.table.t;
+        size_t n = term->u.table.n;
+        if (b <= ts[0] || a >= ts[n - 1]) {
+            continue;
+        }
+        /* first index with ts > a, and first index with ts >= b */
+        size_t lo = (a < ts[0]) ? 0 : table_segment(ts, n, a) + 1;
+        size_t hi = (b > ts[n - 1]) ? n : table_segment(ts, n, b);
+        if (hi < n && ts[hi] < b) {
+            hi++;
+        }
+        if (hi > lo) {
+            count += hi - lo;
+        }
+    }
+    return count;
+}
+
+double sync_profile_next_knot(const sync_profile *p, double t) {
+    double next = HUGE_VAL;
+    for (size_t i = 0; i < p->count; i++) {
+        const sync_term *term = &p->terms[i];
+        if (term->kind != SYNC_TERM_TABLE) {
+            continue;
+        }
+        const double *ts = term->u.table.t;
+        size_t n = term->u.table.n;
+        if (t >= ts[n - 1]) {
+            continue;
+        }
+        size_t k = (t < ts[0]) ? 0 : table_segment(ts, n, t) + 1;
+        next = fmin(next, ts[k]);
+    }
+    return next;
+}
+
+bool sync_profile_has_harmonic(const sync_profile *p) {
+    for (size_t i = 0; i < p->count; i++) {
+        if (p->terms[i].kind == SYNC_TERM_HARMONIC) {
+            return true;
+        }
+    }
+    return false;
+}
+
+bool sync_profile_is_constant(const sync_profile *p, double *sum) {
+    double s = 0.0;
+    for (size_t i = 0; i < p->count; i++) {
+        if (p->terms[i].kind != SYNC_TERM_CONSTANT) {
+            return false;
+        }
+        s += p->terms[i].u.constant.value;
+    }
+    if (sum != NULL) {
+        *sum = s;
+    }
+    return true;
+}

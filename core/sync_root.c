@@ -1,0 +1,175 @@
+/* sync_root.c - t_s: the smallest root of eq. (17) in (0, horizon], never a later one. */
+#include "sync_internal.h"
+
+#include <float.h>
+#include <math.h>
+
+double sync_impulse(const sync_system *sys) {
+    return sys->omega * (sys->inertia_sleeve * (sys->gear_step - 1.0) +
+                         sys->inertia_ring * (sys->gear_step - sys->ring_ratio));
+}
+
+typedef struct {
+    const sync_system *sys;
+    bool static_only;
+    double impulse;
+} net_ctx;
+
+/*
+ * Q_c(t) = M_F - M_v - M_d and G(t) = integral of Q_c over [0, t] - impulse (eq. 17); *scale
+ * gets the magnitude of the sum behind G, which bounds its rounding error over DBL_EPSILON.
+ */
+static void net_eval(const net_ctx *c, double t, double *q, double *g, double *scale) {
+    double fv, fi, vv, vi, dv, di, m = c->impulse;
+    sync_profile_value_integral(&c->sys->control, t, c->static_only, &fv, &fi, &m);
+    sync_profile_value_integral(&c->sys->vehicle, t, c->static_only, &vv, &vi, &m);
+    sync_profile_value_integral(&c->sys->drag, t, c->static_only, &dv, &di, &m);
+    *q = fv - vv - dv;
+    *g = (fi - vi - di) - c->impulse;
+    if (scale != NULL) {
+        *scale = m;
+    }
+}
+
+/* Bound on |Q_c^(order)| over [a, b]. */
+static double net_bound(const net_ctx *c, int order, double a, double b) {
+    return sync_profile_bound(&c->sys->control, order, a, b, c->static_only) +
+           sync_profile_bound(&c->sys->vehicle, order, a, b, c->static_only) +
+           sync_profile_bound(&c->sys->drag, order, a, b, c->static_only);
+}
+
+static bool all_constant(const sync_system *sys, bool static_only, double *q) {
+    double f = 0.0, v = 0.0, d = 0.0;
+    if (static_only) {
+        /* harmonics are left out: constant if nothing else varies */
+        const sync_profile *ps[3] = {&sys->control, &sys->vehicle, &sys->drag};
+        double *sums[3] = {&f, &v, &d};
+        for (int k = 0; k < 3; k++) {
+            for (size_t i = 0; i < ps[k]->count; i++) {
+                const sync_term *term = &ps[k]->terms[i];
+                if (term->kind == SYNC_TERM_CONSTANT) {
+                    *sums[k] += term->u.constant.value;
+                } else if (term->kind != SYNC_TERM_HARMONIC) {
+                    return false;
+                }
+            }
+        }
+    } else if (!sync_profile_is_constant(&sys->control, &f) ||
+               !sync_profile_is_constant(&sys->vehicle, &v) ||
+               !sync_profile_is_constant(&sys->drag, &d)) {
+        return false;
+    }
+    *q = f - v - d;
+    return true;
+}
+
+/* Polishes a root bracketed by G(a) < 0 <= G(b) to full precision (Illinois). */
+static double polish(const net_ctx *c, double a, double ga, double b, double gb) {
+    int side = 0;
+    for (int i = 0; i < 200 && b - a > 2.0 * DBL_EPSILON * b; i++) {
+        double m = (a * gb - b * ga) / (gb - ga);
+        if (!(m > a && m < b)) {
+            m = 0.5 * (a + b);
+        }
+        double q, gm;
+        net_eval(c, m, &q, &gm, NULL);
+        if (gm >= 0.0) {
+            b = m;
+            gb = gm;
+            if (side == 1) {
+                ga *= 0.5;
+            }
+            side = 1;
+        } else {
+            a = m;
+            ga = gm;
+            if (side == -1) {
+                gb *= 0.5;
+            }
+            side = -1;
+        }
+    }
+    return b;
+}
+
+sync_status sync_solve_time(const sync_system *sys, double horizon, bool static_only, double *t_s,
+                            double *mean_net_torque) {
+    if (sys == NULL || t_s == NULL || !(horizon > 0.0)) {
+        return SYNC_ERR_ARGUMENT;
+    }
+    net_ctx c = {.sys = sys, .static_only = static_only, .impulse = sync_impulse(sys)};
+    double qconst;
+    if (all_constant(sys, static_only, &qconst)) { /* eq. (20) exactly */
+        double t = c.impulse / qconst;
+        if (qconst > 0.0 && t <= horizon) {
+            *t_s = t;
+            return SYNC_OK;
+        }
+        if (mean_net_torque != NULL) {
+            *mean_net_torque = qconst;
+        }
+        return SYNC_ERR_NO_ROOT;
+    }
+    /*
+     * Safe stepping: while G(t) < 0, no root lies in [t, t + h) when h is below the smallest
+     * root of either bound G(t) + L1 h (|Q_c| <= L1) or G(t) + Q_c(t) h + L2 h^2 / 2
+     * (|Q_c'| <= L2), each bound taken over the window it is used on. The second window stops at
+     * the next table knot, where Q_c' jumps.
+     */
+    double t = 0.0, q, g, scale;
+    net_eval(&c, t, &q, &g, &scale);
+    double window = horizon;
+    for (int step = 0; step < SYNC_ROOT_MAX_STEPS; step++) {
+        double b = fmin(t + window, horizon);
+        double l1 = net_bound(&c, 0, t, b);
+        double h1 = l1 > 0.0 ? -g / l1 : HUGE_VAL;
+        h1 = fmin(h1, b - t);
+        double knot = fmin(b, sync_system_next_knot(sys, t));
+        double l2 = net_bound(&c, 1, t, knot);
+        double h2 = 0.0;
+        if (isfinite(l2)) {
+            if (l2 > 0.0) {
+                h2 = -2.0 * g / (q + sqrt(q * q - 2.0 * l2 * g));
+            } else {
+                h2 = q > 0.0 ? -g / q : HUGE_VAL;
+            }
+            h2 = fmin(h2, knot - t);
+        }
+        double h = fmax(h1, h2);
+        if (!(h > 0.0) || t + h <= t || -g <= 8.0 * DBL_EPSILON * scale) {
+            *t_s = t; /* G(t) is zero within its rounding: a touching (or reached) root */
+            return SYNC_OK;
+        }
+        double t_new = fmin(t + h, horizon);
+        window = (h >= b - t) ? 2.0 * window : 2.0 * h;
+        double q_new, g_new, scale_new;
+        net_eval(&c, t_new, &q_new, &g_new, &scale_new);
+        if (g_new >= 0.0) {
+            *t_s = polish(&c, t, g, t_new, g_new);
+            return SYNC_OK;
+        }
+        if (t_new >= horizon) {
+            if (mean_net_torque != NULL) {
+                *mean_net_torque = (g_new + c.impulse) / horizon;
+            }
+            return SYNC_ERR_NO_ROOT;
+        }
+        t = t_new;
+        q = q_new;
+        g = g_new;
+        scale = scale_new;
+    }
+    return SYNC_ERR_WORK_LIMIT;
+}
+
+double sync_system_next_knot(const sync_system *sys, double t) {
+    return fmin(sync_profile_next_knot(&sys->control, t),
+                fmin(sync_profile_next_knot(&sys->vehicle, t),
+                     sync_profile_next_knot(&sys->drag, t)));
+}
+
+size_t sync_system_knots_between(const sync_system *sys, double a, double b) {
+    return sync_profile_knots_between(&sys->control, a, b) +
+           sync_profile_knots_between(&sys->vehicle, a, b) +
+           sync_profile_knots_between(&sys->drag, a, b);
+}

@@ -1,0 +1,251 @@
+/* sync_validate.c - checks a system against eqs. (4)-(6) and the term rules; names every issue. */
+#include "sync_internal.h"
+
+#include <math.h>
+#include <stdint.h>
+
+typedef struct {
+    sync_issue *out;
+    size_t cap, count;
+} issue_list;
+
+static void add(issue_list *list, sync_issue issue) {
+    if (list->count < list->cap) {
+        list->out[list->count] = issue;
+    }
+    list->count++;
+}
+
+static void add_field(issue_list *list, sync_field field, sync_status reason, double bound) {
+    add(list, (sync_issue){.field = field, .reason = reason, .index = SIZE_MAX, .bound = bound});
+}
+
+static void add_term(issue_list *list, sync_load load, size_t term, sync_member member,
+                     size_t index, sync_status reason) {
+    add(list, (sync_issue){.field = SYNC_FIELD_TERM,
+                           .reason = reason,
+                           .load = load,
+                           .term = term,
+                           .member = member,
+                           .index = index});
+}
+
+/* A number that must be finite and > 0. */
+static void check_positive(issue_list *list, sync_field field, double x) {
+    if (!isfinite(x)) {
+        add_field(list, field, SYNC_ERR_NOT_FINITE, 0.0);
+    } else if (!(x > 0.0)) {
+        add_field(list, field, SYNC_ERR_NOT_POSITIVE, 0.0);
+    }
+}
+
+static void check_finite(issue_list *list, sync_field field, double x) {
+    if (!isfinite(x)) {
+        add_field(list, field, SYNC_ERR_NOT_FINITE, 0.0);
+    }
+}
+
+static void check_term_number(issue_list *list, sync_load load, size_t i, sync_member member,
+                              size_t index, double x) {
+    if (!isfinite(x)) {
+        add_term(list, load, i, member, index, SYNC_ERR_NOT_FINITE);
+    }
+}
+
+static void check_profile(issue_list *list, const sync_profile *p, sync_load load) {
+    if (p->count > SYNC_MAX_TERMS) {
+        add(list, (sync_issue){.field = SYNC_FIELD_PROFILE,
+                               .reason = SYNC_ERR_TOO_MANY_TERMS,
+                               .load = load,
+                               .index = SIZE_MAX,
+                               .bound = SYNC_MAX_TERMS});
+        return;
+    }
+    for (size_t i = 0; i < p->count; i++) {
+        const sync_term *term = &p->terms[i];
+        switch (term->kind) {
+            case SYNC_TERM_CONSTANT:
+                check_term_number(list, load, i, SYNC_MEMBER_VALUE, SIZE_MAX,
+                                  term->u.constant.value);
+                break;
+            case SYNC_TERM_HARMONIC: {
+                double w = term->u.harmonic.angular_frequency;
+                check_term_number(list, load, i, SYNC_MEMBER_AMPLITUDE, SIZE_MAX,
+                                  term->u.harmonic.amplitude);
+                if (!isfinite(w)) {
+                    add_term(list, load, i, SYNC_MEMBER_ANGULAR_FREQUENCY, SIZE_MAX,
+                             SYNC_ERR_NOT_FINITE);
+                } else if (!(w > 0.0)) {
+                    add_term(list, load, i, SYNC_MEMBER_ANGULAR_FREQUENCY, SIZE_MAX,
+                             SYNC_ERR_NOT_POSITIVE);
+                }
+                check_term_number(list, load, i, SYNC_MEMBER_PHASE, SIZE_MAX,
+                                  term->u.harmonic.phase);
+                break;
+            }
+            case SYNC_TERM_POLYNOMIAL: {
+                size_t count = term->u.polynomial.count;
+                if (count == 0 || count > SYNC_POLY_MAX_DEGREE + 1) {
+                    add_term(list, load, i, SYNC_MEMBER_COEFFICIENTS, SIZE_MAX,
+                             SYNC_ERR_POLY_DEGREE);
+                    break;
+                }
+                for (size_t k = 0; k < count; k++) {
+                    check_term_number(list, load, i, SYNC_MEMBER_COEFFICIENTS, k,
+                                      term->u.polynomial.coef[k]);
+                }
+                break;
+            }
+            case SYNC_TERM_TABLE: {
+                size_t n = term->u.table.n;
+                const double *ts = term->u.table.t, *vs = term->u.table.value;
+                if (n == 0) {
+                    add_term(list, load, i, SYNC_MEMBER_TABLE_T, SIZE_MAX, SYNC_ERR_TABLE_EMPTY);
+                }
+                if (term->u.table.n_value != n) {
+                    add_term(list, load, i, SYNC_MEMBER_TABLE_VALUE_ARRAY, SIZE_MAX,
+                             SYNC_ERR_TABLE_LENGTH);
+                }
+                for (size_t k = 0; k < n; k++) {
+                    if (!isfinite(ts[k])) {
+                        add_term(list, load, i, SYNC_MEMBER_TABLE_T, k, SYNC_ERR_NOT_FINITE);
+                    } else if (k == 0 && ts[0] < 0.0) {
+                        add_term(list, load, i, SYNC_MEMBER_TABLE_T, 0,
+                                 SYNC_ERR_TABLE_NEGATIVE_TIME);
+                    } else if (k > 0 && isfinite(ts[k - 1]) && !(ts[k] > ts[k - 1])) {
+                        add_term(list, load, i, SYNC_MEMBER_TABLE_T, k,
+                                 SYNC_ERR_TABLE_NOT_INCREASING);
+                    }
+                }
+                for (size_t k = 0; k < term->u.table.n_value; k++) {
+                    check_term_number(list, load, i, SYNC_MEMBER_VALUE, k, vs[k]);
+                }
+                break;
+            }
+        }
+    }
+}
+
+static void check_synchronizer(issue_list *list, const sync_system *sys) {
+    check_positive(list, SYNC_FIELD_INERTIA_SLEEVE, sys->inertia_sleeve);
+    check_positive(list, SYNC_FIELD_INERTIA_RING, sys->inertia_ring);
+    check_positive(list, SYNC_FIELD_INERTIA_GEAR, sys->inertia_gear);
+    check_positive(list, SYNC_FIELD_OMEGA, sys->omega);
+    check_positive(list, SYNC_FIELD_RING_RATIO, sys->ring_ratio);
+    double r = sys->gear_step, r1 = sys->ring_ratio;
+    if (!isfinite(r)) {
+        add_field(list, SYNC_FIELD_GEAR_STEP, SYNC_ERR_NOT_FINITE, 0.0);
+    } else {
+        if (!(r > 1.0)) {
+            add_field(list, SYNC_FIELD_GEAR_STEP, SYNC_ERR_GEAR_STEP_LE_ONE, 1.0);
+        }
+        if (isfinite(r1) && r1 > 0.0 && !(r > r1)) {
+            add_field(list, SYNC_FIELD_GEAR_STEP, SYNC_ERR_GEAR_STEP_LE_RATIO, r1);
+        }
+    }
+    check_finite(list, SYNC_FIELD_ANGLE0_SLEEVE, sys->angle0_sleeve);
+    check_finite(list, SYNC_FIELD_ANGLE0_RING, sys->angle0_ring);
+    check_finite(list, SYNC_FIELD_ANGLE0_GEAR, sys->angle0_gear);
+    check_profile(list, &sys->vehicle, SYNC_LOAD_VEHICLE);
+    check_profile(list, &sys->drag, SYNC_LOAD_DRAG);
+}
+
+size_t sync_validate(const sync_system *sys, const sync_options *opt, sync_issue *out, size_t cap) {
+    issue_list list = {.out = out, .cap = out == NULL ? 0 : cap, .count = 0};
+    if (sys == NULL) {
+        return 1;
+    }
+    check_synchronizer(&list, sys);
+    check_profile(&list, &sys->control, SYNC_LOAD_CONTROL);
+    if (opt != NULL) {
+        if (opt->split != SYNC_SPLIT_CONSTANT && opt->split != SYNC_SPLIT_UNIFORM &&
+            opt->split != SYNC_SPLIT_GEAR_STEADY) {
+            add_field(&list, SYNC_FIELD_SPLIT, SYNC_ERR_BAD_SPLIT, 0.0);
+        }
+        check_positive(&list, SYNC_FIELD_HORIZON, opt->horizon);
+        if (opt->has_control_max) {
+            check_finite(&list, SYNC_FIELD_CONTROL_MAX, opt->control_max);
+        }
+    }
+    return list.count;
+}
+
+static void check_constant_profile(issue_list *list, const sync_profile *p, sync_load load) {
+    for (size_t i = 0; i < p->count && i < SYNC_MAX_TERMS; i++) {
+        if (p->terms[i].kind != SYNC_TERM_CONSTANT) {
+            add_term(list, load, i, SYNC_MEMBER_NONE, SIZE_MAX, SYNC_ERR_NOT_CONSTANT);
+        }
+    }
+}
+
+size_t sync_validate_pareto(const sync_system *sys, double control_max, double time_weight,
+                            sync_issue *out, size_t cap) {
+    issue_list list = {.out = out, .cap = out == NULL ? 0 : cap, .count = 0};
+    if (sys == NULL) {
+        return 1;
+    }
+    check_synchronizer(&list, sys);
+    check_constant_profile(&list, &sys->vehicle, SYNC_LOAD_VEHICLE);
+    check_constant_profile(&list, &sys->drag, SYNC_LOAD_DRAG);
+    double load = 0.0, v = 0.0, d = 0.0;
+    bool constant = sync_profile_is_constant(&sys->vehicle, &v) &&
+                    sync_profile_is_constant(&sys->drag, &d) && list.count == 0;
+    load = v + d;
+    if (!isfinite(control_max)) {
+        add_field(&list, SYNC_FIELD_CONTROL_MAX, SYNC_ERR_NOT_FINITE, 0.0);
+    } else if (!(control_max > 0.0)) {
+        add_field(&list, SYNC_FIELD_CONTROL_MAX, SYNC_ERR_NOT_POSITIVE, 0.0);
+    } else if (constant && isfinite(load) && !(control_max > load)) {
+        add_field(&list, SYNC_FIELD_CONTROL_MAX, SYNC_ERR_CONTROL_MAX_LE_LOAD, load);
+    }
+    if (!isfinite(time_weight) || !(time_weight > 0.0 && time_weight < 1.0)) {
+        add_field(&list, SYNC_FIELD_TIME_WEIGHT, SYNC_ERR_WEIGHT_RANGE, 0.0);
+    }
+    return list.count;
+}
+
+const char *sync_status_name(sync_status status) {
+    switch (status) {
+        case SYNC_OK:
+            return "ok";
+        case SYNC_ERR_NOT_FINITE:
+            return "not a finite number";
+        case SYNC_ERR_NOT_POSITIVE:
+            return "not greater than 0";
+        case SYNC_ERR_GEAR_STEP_LE_ONE:
+            return "gear step not greater than 1";
+        case SYNC_ERR_GEAR_STEP_LE_RATIO:
+            return "gear step not greater than the ring ratio";
+        case SYNC_ERR_POLY_DEGREE:
+            return "polynomial degree out of range";
+        case SYNC_ERR_TABLE_EMPTY:
+            return "empty table";
+        case SYNC_ERR_TABLE_LENGTH:
+            return "table lengths differ";
+        case SYNC_ERR_TABLE_NEGATIVE_TIME:
+            return "table starts before 0";
+        case SYNC_ERR_TABLE_NOT_INCREASING:
+            return "table times not strictly increasing";
+        case SYNC_ERR_NOT_CONSTANT:
+            return "term not constant";
+        case SYNC_ERR_CONTROL_MAX_LE_LOAD:
+            return "control_max not above vehicle + drag";
+        case SYNC_ERR_WEIGHT_RANGE:
+            return "time weight outside (0, 1)";
+        case SYNC_ERR_BAD_SPLIT:
+            return "unknown split";
+        case SYNC_ERR_TOO_MANY_TERMS:
+            return "too many terms";
+        case SYNC_ERR_NO_ROOT:
+            return "no root in horizon";
+        case SYNC_ERR_WORK_LIMIT:
+            return "work limit reached";
+        case SYNC_ERR_CONTROL_ABOVE_MAX:
+            return "control above control_max";
+        case SYNC_ERR_INVALID:
+            return "invalid input";
+        case SYNC_ERR_ARGUMENT:
+            return "bad argument";
+    }
+    return "unknown status";
+}

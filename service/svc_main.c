@@ -1,0 +1,45 @@
+/* svc_main.c - the syncplan program: dispatches to its subcommands. */
+#include "svc.h"
+#include "svc_version.h"
+
+#include <stdio.h>
+#include <string.h>
+
+svc_config svc_config_default(void) {
+    return (svc_config){.limits = api_limits_default(), .max_body = SVC_DEFAULT_MAX_BODY};
+}
+
+static void help(FILE *out) {
+    fprintf(out,
+            "syncplan %s - synchronization plans for gearbox synchronizers\n"
+            "\n"
+            "usage:\n"
+            "  syncplan solve plan|pareto|sweep|batch [FILE]\n"
+            "      Reads one request (FILE, or standard input when FILE is absent or -) and\n"
+            "      prints the response JSON, exactly as the HTTP API answers it. Exit status:\n"
+            "      0 answered, 1 refused (the problem document is printed), 2 usage or I/O.\n"
+            "  syncplan --help | --version\n"
+            "\n"
+            "The request and response formats: api/openapi.yaml and api/README.md.\n",
+            SVC_VERSION);
+}
+
+int main(int argc, char **argv) {
+    if (argc >= 2 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 ||
+                      strcmp(argv[1], "help") == 0)) {
+        help(stdout);
+        return 0;
+    }
+    if (argc >= 2 && strcmp(argv[1], "--version") == 0) {
+        printf("syncplan %s\n", SVC_VERSION);
+        return 0;
+    }
+    if (argc >= 2 && strcmp(argv[1], "solve") == 0) {
+        return svc_solve_main(argc - 1, argv + 1);
+    }
+    if (argc >= 2) {
+        fprintf(stderr, "syncplan: unknown command '%s'\n", argv[1]);
+    }
+    fprintf(stderr, "usage: syncplan solve plan|pareto|sweep|batch [FILE]  (see syncplan --help)\n");
+    return 2;
+}

@@ -1,0 +1,99 @@
+/* svc_solve.c - `syncplan solve`: the HTTP API's JSON, from a file or standard input. */
+#include "svc.h"
+
+#include "../api/api.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Reads all of f into a malloc'd buffer of at most max bytes; NULL with *too_big or errno set. */
+static char *read_all(FILE *f, size_t max, size_t *len, bool *too_big) {
+    size_t cap = 65536, n = 0;
+    char *buf = malloc(cap);
+    *too_big = false;
+    if (buf == NULL) {
+        return NULL;
+    }
+    for (;;) {
+        if (n == cap) {
+            if (cap >= max + 1) {
+                *too_big = true;
+                free(buf);
+                return NULL;
+            }
+            size_t next = cap * 2 > max + 1 ? max + 1 : cap * 2;
+            char *p = realloc(buf, next);
+            if (p == NULL) {
+                free(buf);
+                return NULL;
+            }
+            buf = p;
+            cap = next;
+        }
+        size_t got = fread(buf + n, 1, cap - n, f);
+        n += got;
+        if (got == 0) {
+            break;
+        }
+    }
+    if (ferror(f) || n > max) {
+        *too_big = n > max;
+        free(buf);
+        return NULL;
+    }
+    *len = n;
+    return buf;
+}
+
+int svc_solve_main(int argc, char **argv) {
+    const char *usage = "usage: syncplan solve plan|pareto|sweep|batch [FILE]";
+    if (argc < 2 || argc > 3) {
+        fprintf(stderr, "%s\n", usage);
+        return 2;
+    }
+    api_endpoint ep;
+    if (!api_endpoint_parse(argv[1], &ep)) {
+        fprintf(stderr, "syncplan solve: unknown endpoint '%s'\n%s\n", argv[1], usage);
+        return 2;
+    }
+    FILE *f = stdin;
+    const char *name = "standard input";
+    if (argc == 3 && strcmp(argv[2], "-") != 0) {
+        name = argv[2];
+        f = fopen(name, "rb");
+        if (f == NULL) {
+            fprintf(stderr, "syncplan solve: cannot open %s: %s\n", name, strerror(errno));
+            return 2;
+        }
+    }
+    size_t len = 0;
+    bool too_big = false;
+    svc_config cfg = svc_config_default();
+    char *body = read_all(f, cfg.max_body, &len, &too_big);
+    if (f != stdin) {
+        fclose(f);
+    }
+    api_response resp;
+    if (body == NULL) {
+        if (!too_big) {
+            fprintf(stderr, "syncplan solve: cannot read %s\n", name);
+            return 2;
+        }
+        char detail[96];
+        snprintf(detail, sizeof detail, "the request is larger than %zu bytes", cfg.max_body);
+        api_problem_response(&resp, 413, "/problems/payload-too-large", "Payload too large",
+                             detail);
+    } else {
+        api_handle(ep, body, len, &cfg.limits, &resp);
+        free(body);
+    }
+    fwrite(resp.body.data, 1, resp.body.len, stdout);
+    int rc = resp.status == 200 ? 0 : 1;
+    api_response_free(&resp);
+    if (fflush(stdout) != 0) {
+        return 2;
+    }
+    return rc;
+}

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# deps.sh - installs the Debian packages syncplan builds and tests with, when any is missing.
+set -euo pipefail
+pkgs=(gcc make libmicrohttpd-dev libcjson-dev libcmocka-dev python3 python3-scipy python3-numpy
+      jq curl clang-format)
+missing=()
+for p in "${pkgs[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+# Node.js (for the OpenAPI lint) may come from elsewhere on the machine; Debian's otherwise.
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+    missing+=(nodejs npm)
+fi
+[ ${#missing[@]} -eq 0 ] && exit 0
+echo "deps: installing ${missing[*]}" >&2
+if [ "$(id -u)" -ne 0 ]; then
+    echo "deps: not root: run 'sudo apt-get install -y ${missing[*]}'" >&2
+    exit 1
+fi
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -q >/dev/null
+apt-get install -y -q --no-install-recommends "${missing[@]}" >/dev/null
