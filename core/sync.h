@@ -35,7 +35,12 @@
 #define SYNC_EXTREMUM_RTOL 1e-10 /* min/max searches: relative to the function's scale */
 #define SYNC_QUADRATURE_RTOL 1e-12
 #define SYNC_ODE_RTOL 1e-12
-#define SYNC_TANGENT_RTOL 1e-9 /* |Q_c(t_s)| below this times max|Q_c|: a touching root */
+/*
+ * A root is taken as touching (SYNC_WARN_TANGENT_ROOT, no gradient) when |Q_c(t_s)| is below
+ * SYNC_TANGENT_FACTOR * sqrt(e * max|Q_c'|), e being the rounding error of G near t_s: there a
+ * touch and a crossing cannot be told apart in double precision.
+ */
+#define SYNC_TANGENT_FACTOR 4.0
 
 /* ---- Status ---------------------------------------------------------------------------------- */
 

@@ -218,7 +218,9 @@ sync_status sync_plan_solve(const sync_system *sys, const sync_options *opt, syn
     double qmin = sync_extremum(&qc, 0.0, t_s, -1.0, NULL, &approx);
     plan->comfort_max = fmax(fabs(qmax), fabs(qmin));
     plan->comfort_at_ts = sync_target_eval(&qc, t_s);
-    if (fabs(plan->comfort_at_ts) <= SYNC_TANGENT_RTOL * plan->comfort_max) {
+    double g_error = 8.0 * DBL_EPSILON * (plan->impulse + plan->comfort_max * t_s);
+    double slope_bound = sync_combo_bound(sys, &qc.f, 1, 0.0, t_s);
+    if (fabs(plan->comfort_at_ts) <= SYNC_TANGENT_FACTOR * sqrt(g_error * slope_bound)) {
         plan->warnings |= SYNC_WARN_TANGENT_ROOT;
     }
 

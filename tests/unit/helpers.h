@@ -1,0 +1,45 @@
+/* helpers.h - small builders and independent references (quadrature, finite differences) for tests. */
+#ifndef TEST_HELPERS_H
+#define TEST_HELPERS_H
+
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <setjmp.h>
+#include <cmocka.h>
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+#include "../../core/sync.h"
+
+/* Fails the test unless |actual - expected| <= rtol * max(|expected|, scale_floor). */
+#define assert_close(actual, expected, rtol)                                                       \
+    test_assert_close((actual), (expected), (rtol), 0.0, #actual, __FILE__, __LINE__)
+#define assert_close_abs(actual, expected, rtol, floor)                                            \
+    test_assert_close((actual), (expected), (rtol), (floor), #actual, __FILE__, __LINE__)
+void test_assert_close(double actual, double expected, double rtol, double floor, const char *what,
+                       const char *file, int line);
+
+/* The contract's example synchronizer with the given profiles (which it points to). */
+sync_system test_system(sync_profile vehicle, sync_profile drag, sync_profile control);
+sync_term test_constant(double c);
+sync_term test_harmonic(double amplitude, double w, double phase);
+sync_term test_polynomial(size_t count, const double *coef);
+/* A table over caller-owned arrays; cum must hold 2n doubles. Prepared. */
+sync_term test_table(size_t n, const double *t, const double *v, double *cum);
+sync_options test_options(sync_split split);
+
+/* Adaptive Simpson quadrature of f over [a, b] to tol relative to the integral of |f|
+ * (independent of the core's Gauss-Kronrod). */
+double test_integrate(double (*f)(void *, double), void *ctx, double a, double b, double tol);
+
+/* A deterministic pseudo-random generator (xorshift64*) for reproducible random cases. */
+typedef struct {
+    uint64_t s;
+} test_rng;
+uint64_t test_rng_next(test_rng *r);
+double test_rng_uniform(test_rng *r, double lo, double hi);
+
+#endif
