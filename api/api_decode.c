@@ -338,9 +338,11 @@ static void profile(api_decoder *d, const cJSON *node, const char *key, sync_loa
         return;
     }
     sync_term *terms = api_arena_alloc(d->arena, (n ? n : 1) * sizeof *terms);
-    if (terms == NULL) {
+    unsigned char *plain = api_arena_alloc(d->arena, n ? n : 1);
+    if (terms == NULL || plain == NULL) {
         return;
     }
+    req->term_was_number[load] = plain;
     size_t saved = d->path.len;
     api_path_push_key(&d->path, key);
     size_t i = 0;
@@ -349,6 +351,7 @@ static void profile(api_decoder *d, const cJSON *node, const char *key, sync_loa
         size_t inner = d->path.len;
         api_path_push_index(&d->path, i);
         if (cJSON_IsNumber(child)) {
+            plain[i] = 1;
             terms[i].kind = SYNC_TERM_CONSTANT;
             number(d, child, NULL, &terms[i].u.constant.value, true, 0.0);
         } else {
@@ -455,7 +458,10 @@ static void issue_pointer(api_buf *out, const sync_issue *is, const api_request 
             api_buf_printf(out, "/loads/%s", api_load_name(is->load));
             if (!req->profile_was_number[is->load]) {
                 api_buf_printf(out, "/%zu", is->term);
-                api_buf_puts(out, member_suffix(is, &p->terms[is->term], buf, sizeof buf));
+                const unsigned char *plain = req->term_was_number[is->load];
+                if (plain == NULL || !plain[is->term]) {
+                    api_buf_puts(out, member_suffix(is, &p->terms[is->term], buf, sizeof buf));
+                }
             }
             return;
         }
@@ -494,11 +500,11 @@ bool api_revalidate(api_decoder *d, api_request *req, api_kind kind, bool prepar
     size_t n = kind == API_KIND_PLAN
                    ? sync_validate(&req->sys, &req->opt, issues, 64)
                    : sync_validate_pareto(&req->sys, req->control_max, req->time_weight, issues, 64);
-    size_t base = d->path.len;
+    size_t base = d->path.len, decoded = d->problems->count;
     for (size_t i = 0; i < n && i < 64; i++) {
         issue_pointer(&d->path, &issues[i], req);
         const char *p = d->path.data ? d->path.data : "";
-        if (!api_problems_has(d->problems, p)) { /* already named by the decoding */
+        if (!api_problems_has(d->problems, p, decoded)) { /* already named by the decoding */
             char buf[160];
             api_problem_add(d->problems, p, "%s", reason_text(&issues[i], req, buf, sizeof buf));
         }

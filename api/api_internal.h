@@ -39,7 +39,8 @@ typedef struct {
 void api_problems_init(api_problems *p, api_arena *arena, size_t cap);
 void api_problem_add(api_problems *p, const char *pointer, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
-bool api_problems_has(const api_problems *p, const char *pointer);
+/* Whether one of the first `first` problems names pointer. */
+bool api_problems_has(const api_problems *p, const char *pointer, size_t first);
 
 /* Writes an RFC 9457 document; `errors` may be NULL; `extra` (may be NULL) is raw JSON members
  * ("\"horizon\":60") added at the end. */
@@ -55,7 +56,8 @@ typedef struct {
     sync_options opt;
     size_t samples;
     bool gradient;
-    bool profile_was_number[3]; /* by sync_load */
+    bool profile_was_number[3];      /* by sync_load: the profile was one number */
+    unsigned char *term_was_number[3]; /* by sync_load, per term: a number in the terms array */
     double control_max;         /* pareto */
     double time_weight;
     size_t points;

@@ -100,8 +100,8 @@ void api_problem_add(api_problems *p, const char *pointer, const char *fmt, ...)
     }
 }
 
-bool api_problems_has(const api_problems *p, const char *pointer) {
-    size_t n = p->count < p->cap ? p->count : p->cap;
+bool api_problems_has(const api_problems *p, const char *pointer, size_t first) {
+    size_t n = first < p->cap ? first : p->cap;
     for (size_t i = 0; i < n; i++) {
         if (strcmp(p->items[i].pointer, pointer) == 0) {
             return true;
@@ -256,6 +256,9 @@ void api_term_param_pointer(api_buf *out, const api_request *req, sync_load load
                                                       : &req->sys.control;
     const sync_term *t = &p->terms[term];
     api_buf_printf(out, "/%zu", term);
+    if (req->term_was_number[load] != NULL && req->term_was_number[load][term]) {
+        return;
+    }
     switch (t->kind) {
         case SYNC_TERM_CONSTANT:
             api_buf_puts(out, "/value");

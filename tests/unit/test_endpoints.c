@@ -1,0 +1,260 @@
+/* test_endpoints.c - the shapes of plan, pareto, sweep and batch answers, and what they contain. */
+#include "helpers.h"
+
+#include "../../api/api.h"
+
+#include <cjson/cJSON.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define SYNC_JSON                                                                                  \
+    "\"inertia\":{\"sleeve\":0.05,\"ring\":0.001,\"gear\":0.01},"                                  \
+    "\"speed\":{\"omega\":100,\"ring_ratio\":1.2,\"gear_step\":1.5}"
+#define IMPULSE (100.0 * (0.05 * 0.5 + 0.001 * 0.3))
+
+static cJSON *ask(api_endpoint ep, const char *body, int *status) {
+    api_response r;
+    api_handle(ep, body, strlen(body), NULL, &r);
+    *status = r.status;
+    cJSON *doc = cJSON_ParseWithLength(r.body.data, r.body.len);
+    if (r.status != 200) {
+        print_message("%s", r.body.data);
+    }
+    api_response_free(&r);
+    assert_non_null(doc);
+    return doc;
+}
+
+static double num(const cJSON *doc, const char *path) {
+    const cJSON *n = doc;
+    char buf[128];
+    snprintf(buf, sizeof buf, "%s", path);
+    for (char *tok = strtok(buf, "."); tok; tok = strtok(NULL, ".")) {
+        n = cJSON_IsArray(n) ? cJSON_GetArrayItem(n, atoi(tok))
+                             : cJSON_GetObjectItemCaseSensitive(n, tok);
+        assert_non_null(n);
+    }
+    assert_true(cJSON_IsNumber(n));
+    return n->valuedouble;
+}
+
+static void plan_has_every_member_of_the_contract(void **state) {
+    (void)state;
+    int st;
+    cJSON *d = ask(API_PLAN,
+                   "{" SYNC_JSON ",\"loads\":{\"vehicle\":[5,{\"type\":\"harmonic\",\"amplitude\":3,"
+                   "\"angular_frequency\":200}],\"drag\":1,\"control\":60},\"samples\":11,"
+                   "\"gradient\":true}",
+                   &st);
+    assert_int_equal(st, 200);
+    const char *members[] = {"t_s", "t_s_static", "impulse", "speed_final", "split", "torques",
+                             "comfort", "friction_work", "peak_friction_power", "trajectory",
+                             "gradient", "check", "warnings"};
+    for (size_t i = 0; i < sizeof members / sizeof members[0]; i++) {
+        assert_non_null(cJSON_GetObjectItemCaseSensitive(d, members[i]));
+    }
+    double ts = num(d, "t_s");
+    assert_close(num(d, "t_s_static"), IMPULSE / 54.0, 1e-15);
+    assert_close(num(d, "impulse"), IMPULSE, 1e-15);
+    assert_close(num(d, "speed_final"), 150.0, 0);
+    assert_close(num(d, "comfort.mean"), IMPULSE / ts, 1e-15);
+    const cJSON *traj = cJSON_GetObjectItemCaseSensitive(d, "trajectory");
+    const char *cols[] = {"t", "angle.sleeve", "angle.ring", "angle.gear", "speed.sleeve",
+                          "speed.ring", "speed.gear", "torque.sleeve_ring", "torque.ring_gear"};
+    for (size_t i = 0; i < 9; i++) {
+        char path[64];
+        snprintf(path, sizeof path, "%s.10", cols[i]);
+        num(traj, path); /* 11 samples: index 10 exists */
+        snprintf(path, sizeof path, "%s", cols[i]);
+        const cJSON *arr = traj;
+        for (char *tok = strtok(path, "."); tok; tok = strtok(NULL, ".")) {
+            arr = cJSON_GetObjectItemCaseSensitive(arr, tok);
+        }
+        assert_int_equal(cJSON_GetArraySize(arr), 11);
+    }
+    assert_true(num(traj, "t.0") == 0.0 && num(traj, "t.10") == ts);
+    assert_close(num(traj, "speed.sleeve.10"), 150.0, 1e-12);
+    assert_close(num(traj, "speed.ring.10"), 150.0, 1e-12);
+    assert_close(num(traj, "speed.gear.10"), 150.0, 1e-12);
+    assert_close(num(traj, "speed.sleeve.0"), 100.0, 0);
+    assert_close(num(traj, "speed.ring.0"), 120.0, 0);
+    const cJSON *g = cJSON_GetObjectItemCaseSensitive(d, "gradient");
+    const char *keys[] = {"/inertia/sleeve", "/inertia/ring", "/speed/omega", "/speed/ring_ratio",
+                          "/speed/gear_step", "/loads/vehicle/0", "/loads/vehicle/1/amplitude",
+                          "/loads/vehicle/1/angular_frequency", "/loads/vehicle/1/phase",
+                          "/loads/drag", "/loads/control"};
+    for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
+        if (cJSON_GetObjectItemCaseSensitive(g, keys[i]) == NULL) {
+            print_error("gradient lacks %s\n", keys[i]);
+            fail();
+        }
+    }
+    assert_null(cJSON_GetObjectItemCaseSensitive(g, "/inertia/gear")); /* t_s ignores J_d */
+    assert_true(num(d, "check.speed_residual") < 1e-10);
+    cJSON_Delete(d);
+}
+
+static void samples_zero_leaves_the_trajectory_out(void **state) {
+    (void)state;
+    int st;
+    cJSON *d = ask(API_PLAN, "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},\"samples\":0}", &st);
+    assert_int_equal(st, 200);
+    assert_null(cJSON_GetObjectItemCaseSensitive(d, "trajectory"));
+    assert_null(cJSON_GetObjectItemCaseSensitive(d, "gradient"));
+    cJSON_Delete(d);
+}
+
+static void pareto_reports_the_paper_optimum_honestly(void **state) {
+    (void)state;
+    int st;
+    cJSON *d = ask(API_PARETO,
+                   "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1},\"control_max\":100,\"points\":5}",
+                   &st);
+    assert_int_equal(st, 200);
+    assert_close(num(d, "admissible.min_exclusive"), 6.0, 0);
+    assert_close(num(d, "admissible.max"), 100.0, 0);
+    assert_close(num(d, "t_s_min"), IMPULSE / 94.0, 1e-15);
+    assert_close(num(d, "paper_optimum.control"), 6.0 + sqrt(9400.0), 1e-15);
+    assert_true(cJSON_IsFalse(cJSON_GetObjectItemCaseSensitive(
+        cJSON_GetObjectItemCaseSensitive(d, "paper_optimum"), "admissible")));
+    assert_close(num(d, "optimum.control"), 100.0, 0);
+    assert_true(cJSON_IsTrue(
+        cJSON_GetObjectItemCaseSensitive(cJSON_GetObjectItemCaseSensitive(d, "optimum"), "on_bound")));
+    assert_int_equal(cJSON_GetArraySize(cJSON_GetObjectItemCaseSensitive(
+                         cJSON_GetObjectItemCaseSensitive(d, "front"), "control")),
+                     5);
+    assert_close(num(d, "front.control.4"), 100.0, 0);
+    assert_close(num(d, "front.t_s.0"), IMPULSE / (94.0 / 5.0), 1e-14);
+    cJSON_Delete(d);
+    /* non-constant loads and an empty U_F are refused with pointers */
+    d = ask(API_PARETO,
+            "{" SYNC_JSON ",\"loads\":{\"vehicle\":[{\"type\":\"harmonic\",\"amplitude\":1,"
+            "\"angular_frequency\":3}],\"drag\":1},\"control_max\":100}",
+            &st);
+    assert_int_equal(st, 422);
+    assert_non_null(strstr(cJSON_PrintUnformatted(d), "/loads/vehicle/0"));
+    cJSON_Delete(d);
+    d = ask(API_PARETO, "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1},\"control_max\":6}", &st);
+    assert_int_equal(st, 422);
+    cJSON_Delete(d);
+}
+
+static void plan_ts(const char *phase_json, double *ts) {
+    char body[512];
+    snprintf(body, sizeof body,
+             "{" SYNC_JSON ",\"loads\":{\"vehicle\":[5,{\"type\":\"harmonic\",\"amplitude\":10,"
+             "\"angular_frequency\":150,\"phase\":%s}],\"drag\":1,\"control\":60},\"samples\":0}",
+             phase_json);
+    int st;
+    cJSON *d = ask(API_PLAN, body, &st);
+    assert_int_equal(st, 200);
+    *ts = num(d, "t_s");
+    cJSON_Delete(d);
+}
+
+static void sweep_solves_each_point_like_a_plan(void **state) {
+    (void)state;
+    int st;
+    cJSON *d = ask(API_SWEEP,
+                   "{" SYNC_JSON ",\"loads\":{\"vehicle\":[5,{\"type\":\"harmonic\",\"amplitude\":10,"
+                   "\"angular_frequency\":150,\"phase\":0}],\"drag\":1,\"control\":60},"
+                   "\"sweep\":{\"parameter\":\"/loads/vehicle/1/phase\",\"from\":0,\"to\":6,\"count\":7}}",
+                   &st);
+    assert_int_equal(st, 200);
+    for (int i = 0; i < 7; i++) {
+        char phase[32], path[32];
+        snprintf(phase, sizeof phase, "%d", i);
+        snprintf(path, sizeof path, "t_s.%d", i);
+        double ts;
+        plan_ts(phase, &ts);
+        assert_true(num(d, path) == ts);
+    }
+    assert_int_equal((int)num(d, "no_root"), 0);
+    cJSON_Delete(d);
+    /* two axes: rows by the first axis; points without a root are null and counted */
+    d = ask(API_SWEEP,
+            "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},"
+            "\"sweep\":[{\"parameter\":\"/loads/control\",\"values\":[3,60,100]},"
+            "{\"parameter\":\"/inertia/sleeve\",\"values\":[0.05,0.1]}]}",
+            &st);
+    assert_int_equal(st, 200);
+    const cJSON *rows = cJSON_GetObjectItemCaseSensitive(d, "t_s");
+    assert_int_equal(cJSON_GetArraySize(rows), 3);
+    assert_true(cJSON_IsNull(cJSON_GetArrayItem(cJSON_GetArrayItem(rows, 0), 1)));
+    assert_close(num(d, "t_s.1.1"), 100.0 * (0.1 * 0.5 + 0.001 * 0.3) / 54.0, 1e-15);
+    assert_close(num(d, "t_s.2.0"), IMPULSE / 94.0, 1e-15);
+    assert_int_equal((int)num(d, "no_root"), 2);
+    cJSON_Delete(d);
+}
+
+static void sweep_refuses_bad_axes_with_pointers(void **state) {
+    (void)state;
+    const struct {
+        const char *sweep, *pointer;
+    } cases[] = {{"{\"parameter\":\"/loads/brake\",\"values\":[1]}", "/sweep/parameter"},
+                 {"{\"parameter\":\"/samples\",\"values\":[1]}", "/sweep/parameter"},
+                 {"{\"parameter\":\"/speed/gear_step\",\"values\":[1.5,0.5]}", "/sweep/values/1"},
+                 {"{\"parameter\":\"/speed/omega\",\"from\":1,\"to\":2}", "/sweep/count"},
+                 {"{\"parameter\":\"/speed/omega\",\"from\":1,\"to\":2,\"count\":100000}", "/sweep/count"},
+                 {"[{\"parameter\":\"/speed/omega\",\"values\":[1]},{\"parameter\":\"/speed/omega\",\"values\":[2]}]",
+                  "/sweep/1/parameter"},
+                 {"{\"parameter\":\"/sweep/values/0\",\"values\":[1]}", "/sweep/parameter"}};
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        char body[512];
+        snprintf(body, sizeof body,
+                 "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},\"sweep\":%s}",
+                 cases[i].sweep);
+        int st;
+        cJSON *d = ask(API_SWEEP, body, &st);
+        assert_int_equal(st, 422);
+        char *text = cJSON_PrintUnformatted(d);
+        if (strstr(text, cases[i].pointer) == NULL) {
+            print_error("wanted %s in %s\n", cases[i].pointer, text);
+            fail();
+        }
+        free(text);
+        cJSON_Delete(d);
+    }
+}
+
+static void batch_keeps_going_past_a_bad_plan(void **state) {
+    (void)state;
+    int st;
+    cJSON *d = ask(API_BATCH,
+                   "{\"plans\":[{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},\"samples\":0},"
+                   "{\"inertia\":{\"sleeve\":0.05,\"ring\":0,\"gear\":0.01},\"speed\":{\"omega\":100,"
+                   "\"ring_ratio\":1.2,\"gear_step\":1.5},\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60}},"
+                   "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":3}},"
+                   "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":100},\"samples\":0}]}",
+                   &st);
+    assert_int_equal(st, 200);
+    const cJSON *results = cJSON_GetObjectItemCaseSensitive(d, "results");
+    assert_int_equal(cJSON_GetArraySize(results), 4);
+    assert_int_equal((int)num(d, "results.0.status"), 200);
+    assert_close(num(d, "results.0.plan.t_s"), IMPULSE / 54.0, 0);
+    assert_int_equal((int)num(d, "results.1.status"), 422);
+    char *text = cJSON_PrintUnformatted(cJSON_GetArrayItem(results, 1));
+    assert_non_null(strstr(text, "\"/plans/1/inertia/ring\""));
+    free(text);
+    assert_int_equal((int)num(d, "results.2.status"), 422);
+    assert_close(num(d, "results.2.error.mean_net_torque"), -3.0, 0);
+    assert_close(num(d, "results.3.plan.t_s"), IMPULSE / 94.0, 0);
+    cJSON_Delete(d);
+    d = ask(API_BATCH, "{\"plans\":{}}", &st);
+    assert_int_equal(st, 422);
+    cJSON_Delete(d);
+}
+
+int main(void) {
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(plan_has_every_member_of_the_contract),
+        cmocka_unit_test(samples_zero_leaves_the_trajectory_out),
+        cmocka_unit_test(pareto_reports_the_paper_optimum_honestly),
+        cmocka_unit_test(sweep_solves_each_point_like_a_plan),
+        cmocka_unit_test(sweep_refuses_bad_axes_with_pointers),
+        cmocka_unit_test(batch_keeps_going_past_a_bad_plan),
+    };
+    return cmocka_run_group_tests_name("endpoints", tests, NULL, NULL);
+}
