@@ -1,0 +1,123 @@
+#!/usr/bin/env bash
+# run.sh - the syncplan CLI as users call it: every example, bad requests, bad usage, limits.
+set -u
+bin=${1:?usage: run.sh path/to/syncplan}
+here=$(cd "$(dirname "$0")" && pwd)
+examples="$here/../../api/examples"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+pass=0
+fail=0
+
+check() { # name, then a command that must succeed
+    local name=$1
+    shift
+    if "$@" >"$tmp/out" 2>"$tmp/err"; then
+        pass=$((pass + 1))
+    else
+        fail=$((fail + 1))
+        echo "FAIL: $name" >&2
+        sed 's/^/    /' "$tmp/err" | head -20 >&2
+    fi
+}
+
+endpoint_of() {
+    case $(basename "$1" .json) in
+        pareto*) echo pareto ;;
+        sweep*) echo sweep ;;
+        batch*) echo batch ;;
+        *) echo plan ;;
+    esac
+}
+
+# Every example is answered with exit 0, one JSON value ending in a newline, in the contract's shape.
+shape_plan='has("t_s") and has("t_s_static") and has("impulse") and has("speed_final") and has("split")
+  and (.torques.sleeve_ring|has("mean") and has("min") and has("max") and has("rms"))
+  and (.torques.ring_gear|has("rms")) and (.comfort|has("mean") and has("max"))
+  and (.friction_work|has("sleeve_ring") and has("ring_gear"))
+  and (.peak_friction_power|has("sleeve_ring") and has("ring_gear"))
+  and (.check|has("speed_residual")) and (.warnings|type == "array")'
+solve_example() {
+    local f=$1 ep
+    ep=$(endpoint_of "$f")
+    "$bin" solve "$ep" "$f" >"$tmp/ans" || { echo "exit $? for $f"; return 1; }
+    [ "$(tail -c1 "$tmp/ans" | od -An -c | tr -d ' ')" = '\n' ] || { echo "no final newline"; return 1; }
+    jq -e . "$tmp/ans" >/dev/null || return 1
+    case $ep in
+        plan) jq -e "$shape_plan" "$tmp/ans" >/dev/null ;;
+        pareto) jq -e 'has("admissible") and has("t_s_min") and (.paper_optimum|has("admissible"))
+                       and (.optimum|has("on_bound")) and (.front.control|length) == (.front.t_s|length)' "$tmp/ans" >/dev/null ;;
+        sweep) jq -e '(.axes|length) >= 1 and (.t_s|type == "array") and (.no_root|type == "number")' "$tmp/ans" >/dev/null ;;
+        batch) jq -e --arg s "$shape_plan" '.results|length > 0 and all(.[]; (.status == 200 and (.plan|has("t_s")))
+                       or (.status == 422 and (.error|has("type"))))' "$tmp/ans" >/dev/null ;;
+    esac
+}
+for f in "$examples"/*.json; do
+    check "example $(basename "$f")" solve_example "$f"
+done
+
+# Standard input gives the same bytes as the file.
+same_stdin() { cmp <("$bin" solve plan "$examples/plan.json") <("$bin" solve plan <"$examples/plan.json"); }
+check "stdin equals file" same_stdin
+same_dash() { cmp <("$bin" solve plan "$examples/plan.json") <("$bin" solve plan - <"$examples/plan.json"); }
+check "- reads stdin" same_dash
+
+# The example plan: eq. (20) and the final speeds, computed here independently with jq.
+eq20() {
+    "$bin" solve plan "$examples/plan.json" | jq -e '
+      (100 * (0.05 * 0.5 + 0.001 * 0.3) / (60 - 5 - 1)) as $ts
+      | (.t_s - $ts | fabs) < 1e-16 and .speed_final == 150
+      and (.trajectory.speed.sleeve[-1] - 150 | fabs) < 1e-12
+      and (.trajectory.speed.ring[-1] - 150 | fabs) < 1e-12
+      and .trajectory.t[-1] == .t_s and (.trajectory.t | length) == 5' >/dev/null
+}
+check "example plan follows eq. (20)" eq20
+
+# A bad request prints its problem document and exits 1, naming every problem.
+bad_request() {
+    local out rc
+    out=$(echo '{"inertia":{"sleeve":-1,"ring":0.001,"gear":0.01},"speed":{"omega":100,"ring_ratio":2,"gear_step":1.5},"loads":{"vehicle":5,"drag":1,"control":60},"colour":"red"}' | "$bin" solve plan)
+    rc=$?
+    [ $rc -eq 1 ] || { echo "exit $rc"; return 1; }
+    echo "$out" | jq -e '.status == 422 and .type == "/problems/invalid-request"
+        and ([.errors[].pointer] | sort) == ["/colour", "/inertia/sleeve", "/speed/gear_step"]' >/dev/null
+}
+check "bad request: 422 with every pointer, exit 1" bad_request
+malformed() {
+    local out rc
+    out=$(printf '{"inertia": }' | "$bin" solve plan)
+    rc=$?
+    [ $rc -eq 1 ] && echo "$out" | jq -e '.status == 400 and (.detail | test("byte 12"))' >/dev/null
+}
+check "malformed JSON: 400 naming the byte, exit 1" malformed
+too_big() {
+    local out rc
+    out=$(head -c 1100000 /dev/zero | tr '\0' ' ' | "$bin" solve plan)
+    rc=$?
+    [ $rc -eq 1 ] && echo "$out" | jq -e '.status == 413' >/dev/null
+}
+check "body over 1 MiB: 413, exit 1" too_big
+
+# Bad usage exits 2 with a usage line on stderr; help and version exit 0.
+usage_exit() {
+    local rc
+    "$bin" "$@" >/dev/null 2>"$tmp/usage"
+    rc=$?
+    [ $rc -eq 2 ] && grep -q "usage: syncplan solve" "$tmp/usage"
+}
+check "no arguments: usage, exit 2" usage_exit
+check "unknown command: usage, exit 2" usage_exit frobnicate
+check "unknown endpoint: usage, exit 2" usage_exit solve planets
+check "too many arguments: usage, exit 2" usage_exit solve plan a b
+missing_file() {
+    local rc
+    "$bin" solve plan /nonexistent/request.json >/dev/null 2>"$tmp/e"
+    rc=$?
+    [ $rc -eq 2 ] && grep -q "cannot open" "$tmp/e"
+}
+check "missing file: exit 2" missing_file
+check "--help exits 0" bash -c "'$bin' --help | grep -q 'syncplan solve'"
+check "--version exits 0" bash -c "'$bin' --version | grep -Eq '^syncplan [0-9]+\.[0-9]+\.[0-9]+$'"
+
+echo "cli: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]
