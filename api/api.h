@@ -41,14 +41,15 @@ void api_buf_printf(api_buf *b, const char *fmt, ...) __attribute__((format(prin
 
 /*
  * Writes v as the shortest (or next to shortest) decimal that strtod reads back as exactly v,
- * in JavaScript's Number-to-String layout (150, 0.046851851851851853, 1e-7, 1.7976931348623157e308);
- * "null" for NaN and infinities. Not NUL-terminated; returns the length (< API_DOUBLE_MAX).
+ * in JavaScript's Number-to-String layout (150, 0.046851851851851853,
+ * 1e-7, 1.7976931348623157e308); "null" for NaN and infinities. Not NUL-terminated; returns the
+ * length (< API_DOUBLE_MAX).
  */
 size_t api_format_double(double v, char out[API_DOUBLE_MAX]);
 
 /* ---- Strict JSON syntax ---------------------------------------------------------------------- */
 
-#define API_MAX_DEPTH 64         /* nesting of arrays and objects */
+#define API_MAX_DEPTH         64 /* nesting of arrays and objects */
 #define API_MAX_NUMBER_LENGTH 63 /* characters of one number literal */
 
 typedef struct {
@@ -75,19 +76,19 @@ const char *api_endpoint_name(api_endpoint ep);
 
 /* What one request may ask for. Every request's work and memory are bounded by these. */
 typedef struct {
-    size_t max_samples;      /* trajectory samples of one plan */
-    size_t max_batch;        /* plans in one batch */
-    size_t max_sweep_points; /* points of one sweep (product over its axes) */
-    size_t max_table_points; /* points of one table term */
-    size_t max_problems;     /* problems listed in one problem document */
+    size_t max_samples;       /* trajectory samples of one plan */
+    size_t max_batch;         /* plans in one batch */
+    size_t max_sweep_points;  /* points of one sweep (product over its axes) */
+    size_t max_table_points;  /* points of one table term */
+    size_t max_problems;      /* problems listed in one problem document */
     size_t max_batch_samples; /* trajectory samples of all plans of one batch together */
 } api_limits;
 
-#define API_DEFAULT_MAX_SAMPLES 100000
-#define API_DEFAULT_MAX_BATCH 1000
-#define API_DEFAULT_MAX_SWEEP_POINTS 10000
-#define API_DEFAULT_MAX_TABLE_POINTS 100000
-#define API_DEFAULT_MAX_PROBLEMS 100
+#define API_DEFAULT_MAX_SAMPLES       100000
+#define API_DEFAULT_MAX_BATCH         1000
+#define API_DEFAULT_MAX_SWEEP_POINTS  10000
+#define API_DEFAULT_MAX_TABLE_POINTS  100000
+#define API_DEFAULT_MAX_PROBLEMS      100
 #define API_DEFAULT_MAX_BATCH_SAMPLES 1000000
 
 api_limits api_limits_default(void);

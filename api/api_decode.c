@@ -238,9 +238,8 @@ static bool term(api_decoder *d, const cJSON *node, sync_term *t) {
         t->kind = SYNC_TERM_POLYNOMIAL;
         if (f[1] == NULL) {
             problem_at(d, "coefficients", "is required");
-        } else if (cJSON_IsArray(f[1]) &&
-                   (cJSON_GetArraySize(f[1]) < 1 ||
-                    cJSON_GetArraySize(f[1]) > SYNC_POLY_MAX_DEGREE + 1)) {
+        } else if (cJSON_IsArray(f[1]) && (cJSON_GetArraySize(f[1]) < 1 ||
+                                           cJSON_GetArraySize(f[1]) > SYNC_POLY_MAX_DEGREE + 1)) {
             problem_at(d, "coefficients", "must have 1 to 9 coefficients (degree at most 8)");
         } else {
             size_t n;
@@ -446,9 +445,9 @@ static const char *reason_text(const sync_issue *is, const api_request *req, cha
 }
 
 static void issue_pointer(api_buf *out, const sync_issue *is, const api_request *req) {
-    static const char *const fields[] = {"/inertia/sleeve", "/inertia/ring",  "/inertia/gear",
+    static const char *const fields[] = {"/inertia/sleeve", "/inertia/ring",     "/inertia/gear",
                                          "/speed/omega",    "/speed/ring_ratio", "/speed/gear_step",
-                                         "/angle0/sleeve",  "/angle0/ring",   "/angle0/gear"};
+                                         "/angle0/sleeve",  "/angle0/ring",      "/angle0/gear"};
     char buf[64];
     switch (is->field) {
         case SYNC_FIELD_TERM: {
@@ -497,9 +496,9 @@ static bool prepare_tables(sync_profile *p) {
 
 bool api_revalidate(api_decoder *d, api_request *req, api_kind kind, bool prepare) {
     sync_issue issues[64];
-    size_t n = kind == API_KIND_PLAN
-                   ? sync_validate(&req->sys, &req->opt, issues, 64)
-                   : sync_validate_pareto(&req->sys, req->control_max, req->time_weight, issues, 64);
+    size_t n = kind == API_KIND_PLAN ? sync_validate(&req->sys, &req->opt, issues, 64)
+                                     : sync_validate_pareto(&req->sys, req->control_max,
+                                                            req->time_weight, issues, 64);
     size_t base = d->path.len, decoded = d->problems->count;
     for (size_t i = 0; i < n && i < 64; i++) {
         issue_pointer(&d->path, &issues[i], req);
@@ -523,10 +522,10 @@ bool api_revalidate(api_decoder *d, api_request *req, api_kind kind, bool prepar
 }
 
 bool api_decode_request(api_decoder *d, const cJSON *node, api_kind kind, api_request *req) {
-    static const char *const plan_names[] = {"inertia", "speed",   "angle0",      "loads",
-                                             "split",   "samples", "horizon",     "control_max",
+    static const char *const plan_names[] = {"inertia",  "speed",   "angle0",  "loads",
+                                             "split",    "samples", "horizon", "control_max",
                                              "gradient", "sweep"};
-    static const char *const pareto_names[] = {"inertia", "speed",  "angle0",     "loads",
+    static const char *const pareto_names[] = {"inertia",     "speed",  "angle0",     "loads",
                                                "control_max", "points", "time_weight"};
     static const char *const inertia_names[] = {"sleeve", "ring", "gear"};
     static const char *const speed_names[] = {"omega", "ring_ratio", "gear_step"};

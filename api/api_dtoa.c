@@ -1,4 +1,5 @@
-/* api_dtoa.c - doubles to the shortest-or-near decimal that reads back as the same double (Grisu2). */
+/* api_dtoa.c - doubles to the shortest-or-near decimal that reads back as the same double (Grisu2).
+ */
 #include "api.h"
 #include "api_pow10.h"
 
@@ -17,7 +18,7 @@ typedef struct {
     int e;
 } diyfp;
 
-#define DP_HIDDEN (UINT64_C(1) << 52)
+#define DP_HIDDEN   (UINT64_C(1) << 52)
 #define DP_SIG_MASK (DP_HIDDEN - 1)
 
 static diyfp diy_mul(diyfp x, diyfp y) {
@@ -53,7 +54,8 @@ static void boundaries(diyfp v, diyfp *minus, diyfp *plus) {
     }
     pl.f <<= 10;
     pl.e -= 10;
-    diyfp mi = (v.f == DP_HIDDEN) ? (diyfp){(v.f << 2) - 1, v.e - 2} : (diyfp){(v.f << 1) - 1, v.e - 1};
+    diyfp mi =
+        (v.f == DP_HIDDEN) ? (diyfp){(v.f << 2) - 1, v.e - 2} : (diyfp){(v.f << 1) - 1, v.e - 1};
     mi.f <<= mi.e - pl.e;
     mi.e = pl.e;
     *minus = mi;

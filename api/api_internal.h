@@ -56,9 +56,9 @@ typedef struct {
     sync_options opt;
     size_t samples;
     bool gradient;
-    bool profile_was_number[3];      /* by sync_load: the profile was one number */
+    bool profile_was_number[3];        /* by sync_load: the profile was one number */
     unsigned char *term_was_number[3]; /* by sync_load, per term: a number in the terms array */
-    double control_max;         /* pareto */
+    double control_max;                /* pareto */
     double time_weight;
     size_t points;
 } api_request;

@@ -6,6 +6,7 @@
 
 #define API_POW10_COUNT 87
 
+/* clang-format off */
 static const uint64_t api_pow10_f[API_POW10_COUNT] = {
     UINT64_C(0xfa8fd5a0081c0288),
     UINT64_C(0xbaaee17fa23ebf76),
@@ -185,5 +186,7 @@ static const int16_t api_pow10_e[API_POW10_COUNT] = {
     1039,
     1066,
 };
+
+/* clang-format on */
 
 #endif

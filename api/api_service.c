@@ -172,10 +172,9 @@ static void warnings(api_buf *b, const sync_plan *p) {
         unsigned bit;
         const char *name;
         double work, pmin, pmax;
-    } ifs[2] = {{SYNC_WARN_SR_NOT_DISSIPATIVE, "sleeve_ring", p->work_sr, p->power_min_sr,
-                 p->power_max_sr},
-                {SYNC_WARN_RG_NOT_DISSIPATIVE, "ring_gear", p->work_rg, p->power_min_rg,
-                 p->power_max_rg}};
+    } ifs[2] = {
+        {SYNC_WARN_SR_NOT_DISSIPATIVE, "sleeve_ring", p->work_sr, p->power_min_sr, p->power_max_sr},
+        {SYNC_WARN_RG_NOT_DISSIPATIVE, "ring_gear", p->work_rg, p->power_min_rg, p->power_max_rg}};
     for (int i = 0; i < 2; i++) {
         if (p->warnings & ifs[i].bit) {
             snprintf(msg, sizeof msg,
@@ -211,7 +210,9 @@ static void warnings(api_buf *b, const sync_plan *p) {
 }
 
 static const char *split_name(sync_split s) {
-    return s == SYNC_SPLIT_CONSTANT ? "constant" : s == SYNC_SPLIT_UNIFORM ? "uniform" : "gear_steady";
+    return s == SYNC_SPLIT_CONSTANT  ? "constant"
+           : s == SYNC_SPLIT_UNIFORM ? "uniform"
+                                     : "gear_steady";
 }
 
 static void encode_plan(api_buf *b, const api_request *req, const sync_plan *p) {
@@ -587,7 +588,8 @@ static bool sweep_axes(request_ctx *c, const cJSON *root, const cJSON *sweep, sw
         }
         double a0 = from->valuedouble, a1 = to->valuedouble;
         for (size_t i = 0; i < n; i++) {
-            ax->values[i] = n == 1 ? a0 : (i + 1 == n ? a1 : a0 + (a1 - a0) * (double)i / (double)(n - 1));
+            ax->values[i] =
+                n == 1 ? a0 : (i + 1 == n ? a1 : a0 + (a1 - a0) * (double)i / (double)(n - 1));
         }
         ax->count = n;
     }
@@ -749,7 +751,8 @@ static int sweep(const cJSON *root, const api_limits *lim, api_buf *out) {
 /* ---- Batch ----------------------------------------------------------------------------------- */
 
 static size_t plan_samples(const cJSON *plan) {
-    const cJSON *s = cJSON_IsObject(plan) ? cJSON_GetObjectItemCaseSensitive(plan, "samples") : NULL;
+    const cJSON *s =
+        cJSON_IsObject(plan) ? cJSON_GetObjectItemCaseSensitive(plan, "samples") : NULL;
     if (s == NULL) {
         return 101;
     }

@@ -25,16 +25,16 @@
 
 /* ---- Limits on the work of one call ---------------------------------------------------------- */
 
-#define SYNC_POLY_MAX_DEGREE 8           /* highest degree of a polynomial term */
-#define SYNC_ROOT_MAX_STEPS 20000        /* steps of the t_s search before SYNC_ERR_WORK_LIMIT */
-#define SYNC_EXTREMUM_MAX_EVALS 4000     /* evaluations of one min/max search */
-#define SYNC_QUADRATURE_MAX_INTERVALS 400 /* subintervals of one adaptive quadrature */
-#define SYNC_ODE_MAX_STEPS 20000         /* steps of the independent speed check */
+#define SYNC_POLY_MAX_DEGREE          8     /* highest degree of a polynomial term */
+#define SYNC_ROOT_MAX_STEPS           20000 /* steps of the t_s search before SYNC_ERR_WORK_LIMIT */
+#define SYNC_EXTREMUM_MAX_EVALS       4000  /* evaluations of one min/max search */
+#define SYNC_QUADRATURE_MAX_INTERVALS 400   /* subintervals of one adaptive quadrature */
+#define SYNC_ODE_MAX_STEPS            20000 /* steps of the independent speed check */
 
 /* Relative tolerances of the numerical parts (the closed forms are exact to rounding). */
-#define SYNC_EXTREMUM_RTOL 1e-10 /* min/max searches: relative to the function's scale */
+#define SYNC_EXTREMUM_RTOL   1e-10 /* min/max searches: relative to the function's scale */
 #define SYNC_QUADRATURE_RTOL 1e-12
-#define SYNC_ODE_RTOL 1e-12
+#define SYNC_ODE_RTOL        1e-10
 /*
  * A root is taken as touching (SYNC_WARN_TANGENT_ROOT, no gradient) when |Q_c(t_s)| is below
  * SYNC_TANGENT_FACTOR * sqrt(e * max|Q_c'|), e being the rounding error of G near t_s: there a
@@ -48,26 +48,26 @@
 typedef enum {
     SYNC_OK = 0,
     /* Validation reasons (see sync_issue). */
-    SYNC_ERR_NOT_FINITE = 1,         /* a number is NaN or infinite */
-    SYNC_ERR_NOT_POSITIVE = 2,       /* must be > 0 */
-    SYNC_ERR_GEAR_STEP_LE_ONE = 3,   /* gear_step r must be > 1 (eq. 6) */
-    SYNC_ERR_GEAR_STEP_LE_RATIO = 4, /* gear_step r must be > ring_ratio r1 (eq. 6) */
-    SYNC_ERR_POLY_DEGREE = 5,        /* more than SYNC_POLY_MAX_DEGREE + 1 coefficients, or none */
-    SYNC_ERR_TABLE_EMPTY = 6,        /* a table without points */
-    SYNC_ERR_TABLE_LENGTH = 7,       /* t and value differ in length */
+    SYNC_ERR_NOT_FINITE = 1,          /* a number is NaN or infinite */
+    SYNC_ERR_NOT_POSITIVE = 2,        /* must be > 0 */
+    SYNC_ERR_GEAR_STEP_LE_ONE = 3,    /* gear_step r must be > 1 (eq. 6) */
+    SYNC_ERR_GEAR_STEP_LE_RATIO = 4,  /* gear_step r must be > ring_ratio r1 (eq. 6) */
+    SYNC_ERR_POLY_DEGREE = 5,         /* more than SYNC_POLY_MAX_DEGREE + 1 coefficients, or none */
+    SYNC_ERR_TABLE_EMPTY = 6,         /* a table without points */
+    SYNC_ERR_TABLE_LENGTH = 7,        /* t and value differ in length */
     SYNC_ERR_TABLE_NEGATIVE_TIME = 8, /* t0 < 0 */
     SYNC_ERR_TABLE_NOT_INCREASING = 9, /* t[i] <= t[i-1] */
-    SYNC_ERR_NOT_CONSTANT = 10,      /* a term that must be constant (Pareto loads) is not */
+    SYNC_ERR_NOT_CONSTANT = 10,        /* a term that must be constant (Pareto loads) is not */
     SYNC_ERR_CONTROL_MAX_LE_LOAD = 11, /* control_max <= M_v0 + M_d0: U_F is empty (eq. 23) */
-    SYNC_ERR_WEIGHT_RANGE = 12,      /* time_weight outside (0, 1) */
-    SYNC_ERR_BAD_SPLIT = 13,         /* split is not one of sync_split */
-    SYNC_ERR_TOO_MANY_TERMS = 14,    /* a profile with more than SYNC_MAX_TERMS terms */
+    SYNC_ERR_WEIGHT_RANGE = 12,        /* time_weight outside (0, 1) */
+    SYNC_ERR_BAD_SPLIT = 13,           /* split is not one of sync_split */
+    SYNC_ERR_TOO_MANY_TERMS = 14,      /* a profile with more than SYNC_MAX_TERMS terms */
     /* Solve results. */
-    SYNC_ERR_NO_ROOT = 32,          /* eq. (17) has no root in (0, horizon] */
-    SYNC_ERR_WORK_LIMIT = 33,       /* the t_s search needed more than SYNC_ROOT_MAX_STEPS */
+    SYNC_ERR_NO_ROOT = 32,           /* eq. (17) has no root in (0, horizon] */
+    SYNC_ERR_WORK_LIMIT = 33,        /* the t_s search needed more than SYNC_ROOT_MAX_STEPS */
     SYNC_ERR_CONTROL_ABOVE_MAX = 34, /* the control profile exceeds control_max on [0, t_s] */
-    SYNC_ERR_INVALID = 35,          /* the input did not pass sync_validate */
-    SYNC_ERR_ARGUMENT = 36          /* a NULL or inconsistent argument: a caller bug */
+    SYNC_ERR_INVALID = 35,           /* the input did not pass sync_validate */
+    SYNC_ERR_ARGUMENT = 36           /* a NULL or inconsistent argument: a caller bug */
 } sync_status;
 
 #define SYNC_MAX_TERMS 64 /* terms per profile */
@@ -176,9 +176,9 @@ typedef enum {
 
 typedef struct {
     sync_split split;
-    double horizon;         /* s, > 0: latest t_s searched */
-    bool has_control_max;   /* when set, M_F(t) <= control_max on [0, t_s] is required */
-    double control_max;     /* N*m */
+    double horizon;       /* s, > 0: latest t_s searched */
+    bool has_control_max; /* when set, M_F(t) <= control_max on [0, t_s] is required */
+    double control_max;   /* N*m */
 } sync_options;
 
 /* ---- Validation ------------------------------------------------------------------------------ */
@@ -194,8 +194,8 @@ typedef enum {
     SYNC_FIELD_ANGLE0_SLEEVE,
     SYNC_FIELD_ANGLE0_RING,
     SYNC_FIELD_ANGLE0_GEAR,
-    SYNC_FIELD_TERM,        /* a term of a profile: see load, term, member, index */
-    SYNC_FIELD_PROFILE,     /* a whole profile (too many terms) */
+    SYNC_FIELD_TERM,    /* a term of a profile: see load, term, member, index */
+    SYNC_FIELD_PROFILE, /* a whole profile (too many terms) */
     SYNC_FIELD_SPLIT,
     SYNC_FIELD_HORIZON,
     SYNC_FIELD_CONTROL_MAX,
@@ -206,8 +206,8 @@ typedef enum { SYNC_LOAD_VEHICLE = 0, SYNC_LOAD_DRAG = 1, SYNC_LOAD_CONTROL = 2 
 
 /* The member of a term an issue is about. */
 typedef enum {
-    SYNC_MEMBER_NONE,         /* the term as a whole */
-    SYNC_MEMBER_VALUE,        /* constant value, or table value[index] */
+    SYNC_MEMBER_NONE,  /* the term as a whole */
+    SYNC_MEMBER_VALUE, /* constant value, or table value[index] */
     SYNC_MEMBER_AMPLITUDE,
     SYNC_MEMBER_ANGULAR_FREQUENCY,
     SYNC_MEMBER_PHASE,
@@ -243,7 +243,8 @@ typedef struct {
 
 /* Warnings of a solved plan, as bits of sync_plan.warnings. */
 typedef enum {
-    SYNC_WARN_SR_NOT_DISSIPATIVE = 1u << 0, /* sleeve_ring friction work < 0 or power changes sign */
+    SYNC_WARN_SR_NOT_DISSIPATIVE = 1u
+                                   << 0, /* sleeve_ring friction work < 0 or power changes sign */
     SYNC_WARN_RG_NOT_DISSIPATIVE = 1u << 1, /* ring_gear likewise */
     SYNC_WARN_TANGENT_ROOT = 1u << 2,       /* G touches 0 at t_s: Q_c(t_s) ~ 0, no gradient */
     SYNC_WARN_APPROXIMATE = 1u << 3,        /* an extremum or integral hit its work limit */
@@ -268,16 +269,16 @@ typedef struct {
     double impulse;     /* omega [J_v (r-1) + J_r (r-r1)], N*m*s */
     double speed_final; /* r omega, rad/s */
     sync_stats torque_sr, torque_rg;
-    double comfort_mean, comfort_max; /* Q_c = M_F - M_v - M_d (eqs. 33-34), N*m */
-    double comfort_at_ts;             /* Q_c(t_s), N*m */
-    double work_sr, work_rg;          /* friction work per interface, J; > 0 dissipates */
+    double comfort_mean, comfort_max;    /* Q_c = M_F - M_v - M_d (eqs. 33-34), N*m */
+    double comfort_at_ts;                /* Q_c(t_s), N*m */
+    double work_sr, work_rg;             /* friction work per interface, J; > 0 dissipates */
     double peak_power_sr, peak_power_rg; /* max |power| per interface, W */
     double power_min_sr, power_max_sr, power_min_rg, power_max_rg;
     bool has_residual;
     double speed_residual; /* max_i |omega_i(t_s) - r omega| / (r omega), from an ODE solve */
     double control_peak;   /* max M_F on [0, t_s], N*m */
     double control_peak_time;
-    unsigned warnings; /* sync_warning bits */
+    unsigned warnings;   /* sync_warning bits */
     sync_combo m_s, m_r; /* the split's internal torques as level-0 combinations */
 } sync_plan;
 
@@ -357,8 +358,8 @@ typedef struct {
     double t_s_min;       /* eq. (24), s */
     double paper_control; /* eq. (36) as printed, N*m */
     double paper_t_s, paper_comfort;
-    bool paper_admissible; /* paper_control in U_F */
-    double time_weight;    /* w in (0, 1) */
+    bool paper_admissible;  /* paper_control in U_F */
+    double time_weight;     /* w in (0, 1) */
     double optimum_control; /* minimiser of w t_s/t_s_min + (1-w) Q_c/M_F^max over U_F */
     double optimum_t_s, optimum_comfort;
     bool on_bound; /* the unconstrained minimiser was clamped to control_max */

@@ -17,6 +17,12 @@ void sync_profile_value_integral(const sync_profile *p, double t, bool static_on
  */
 double sync_profile_bound(const sync_profile *p, int order, double a, double b, bool static_only);
 
+/*
+ * The same bound, valid on every subinterval of [a, b] that holds no table knot: tables count
+ * with their largest value, largest slope and no curvature. One call serves a whole search.
+ */
+double sync_profile_bound_between_knots(const sync_profile *p, int order, double a, double b);
+
 /* The smallest table knot of the profile strictly after t, or +HUGE_VAL when there is none. */
 double sync_profile_next_knot(const sync_profile *p, double t);
 
@@ -42,6 +48,7 @@ typedef struct {
     const sync_system *sys;
     sync_combo f, g;
     bool has_g;
+    bool linear; /* known to be linear in t (constant loads, levels <= 1): ends suffice */
 } sync_target;
 
 double sync_target_eval(const sync_target *tg, double t);

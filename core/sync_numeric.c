@@ -20,13 +20,21 @@ double sync_combo_eval(const sync_system *sys, const sync_combo *c, double t) {
     return v;
 }
 
-/* Bound on |d^order/dt^order| of a profile's level-th integral over [a, b]. */
-static double level_bound(const sync_profile *p, int level, int order, double a, double b) {
+/* Bound on |d^order/dt^order| of a profile's level-th integral over [a, b]; with between_knots,
+ * valid on the knot-free subintervals of [a, b] (see sync_profile_bound_between_knots). */
+static double level_bound(const sync_profile *p, int level, int order, double a, double b,
+                          bool between_knots) {
     int d = order - level;
     if (d >= 0) {
-        return d <= 2 ? sync_profile_bound(p, d, a, b, false) : HUGE_VAL;
+        if (d > 2) {
+            return HUGE_VAL;
+        }
+        return between_knots ? sync_profile_bound_between_knots(p, d, a, b)
+                             : sync_profile_bound(p, d, a, b, false);
     }
-    double h = b - a, b0 = sync_profile_bound(p, 0, a, b, false);
+    double h = b - a;
+    double b0 = between_knots ? sync_profile_bound_between_knots(p, 0, a, b)
+                              : sync_profile_bound(p, 0, a, b, false);
     if (d == -1) {
         return fabs(sync_profile_level(p, level - order, a, false)) + h * b0;
     }
@@ -34,8 +42,8 @@ static double level_bound(const sync_profile *p, int level, int order, double a,
            0.5 * h * h * b0;
 }
 
-double sync_combo_bound(const sync_system *sys, const sync_combo *c, int order, double a,
-                        double b) {
+static double combo_bound(const sync_system *sys, const sync_combo *c, int order, double a,
+                          double b, bool between_knots) {
     double poly;
     if (order == 0) {
         double pa = c->c0 + a * (c->c1 + a * c->c2), pb = c->c0 + b * (c->c1 + b * c->c2);
@@ -53,15 +61,22 @@ double sync_combo_bound(const sync_system *sys, const sync_combo *c, int order, 
     }
     double sum = poly;
     if (c->k_control != 0.0) {
-        sum += fabs(c->k_control) * level_bound(&sys->control, c->level, order, a, b);
+        sum +=
+            fabs(c->k_control) * level_bound(&sys->control, c->level, order, a, b, between_knots);
     }
     if (c->k_vehicle != 0.0) {
-        sum += fabs(c->k_vehicle) * level_bound(&sys->vehicle, c->level, order, a, b);
+        sum +=
+            fabs(c->k_vehicle) * level_bound(&sys->vehicle, c->level, order, a, b, between_knots);
     }
     if (c->k_drag != 0.0) {
-        sum += fabs(c->k_drag) * level_bound(&sys->drag, c->level, order, a, b);
+        sum += fabs(c->k_drag) * level_bound(&sys->drag, c->level, order, a, b, between_knots);
     }
     return isnan(sum) ? HUGE_VAL : sum;
+}
+
+double sync_combo_bound(const sync_system *sys, const sync_combo *c, int order, double a,
+                        double b) {
+    return combo_bound(sys, c, order, a, b, false);
 }
 
 double sync_target_eval(const sync_target *tg, double t) {
@@ -74,29 +89,31 @@ static double safe_mul(double x, double y) {
     return isnan(p) ? HUGE_VAL : p;
 }
 
+/* Bound on the order-th derivative of the target on the knot-free subintervals of [a, b]. */
 static double target_bound(const sync_target *tg, int order, double a, double b) {
-    double f0 = sync_combo_bound(tg->sys, &tg->f, 0, a, b);
+    const sync_system *s = tg->sys;
+    double f0 = combo_bound(s, &tg->f, 0, a, b, true);
     if (!tg->has_g) {
-        return order == 0 ? f0 : sync_combo_bound(tg->sys, &tg->f, order, a, b);
+        return order == 0 ? f0 : combo_bound(s, &tg->f, order, a, b, true);
     }
-    double g0 = sync_combo_bound(tg->sys, &tg->g, 0, a, b);
+    double g0 = combo_bound(s, &tg->g, 0, a, b, true);
     if (order == 0) {
         return safe_mul(f0, g0);
     }
-    double f1 = sync_combo_bound(tg->sys, &tg->f, 1, a, b);
-    double g1 = sync_combo_bound(tg->sys, &tg->g, 1, a, b);
+    double f1 = combo_bound(s, &tg->f, 1, a, b, true);
+    double g1 = combo_bound(s, &tg->g, 1, a, b, true);
     if (order == 1) {
         return safe_mul(f1, g0) + safe_mul(f0, g1);
     }
-    double f2 = sync_combo_bound(tg->sys, &tg->f, 2, a, b);
-    double g2 = sync_combo_bound(tg->sys, &tg->g, 2, a, b);
+    double f2 = combo_bound(s, &tg->f, 2, a, b, true);
+    double g2 = combo_bound(s, &tg->g, 2, a, b, true);
     return safe_mul(f2, g0) + 2.0 * safe_mul(f1, g1) + safe_mul(f0, g2);
 }
 
 /* ---- Global extremum by branch and bound ----------------------------------------------------- */
 
-#define EXT_HEAP_CAP 1024
-#define EXT_SEED_KNOTS 256
+#define EXT_HEAP_CAP     1024
+#define EXT_SEED_KNOTS   256
 #define EXT_SEED_UNIFORM 8
 
 typedef struct {
@@ -150,14 +167,19 @@ static ext_interval heap_pop(ext_heap *h) {
     return top;
 }
 
-/* Upper bound of sign*f over [a, b] from its ends and derivative bounds. */
-static double interval_ub(const sync_target *tg, double a, double b, double fa, double fb) {
+/* Derivative bounds of one search, taken once over its whole interval. */
+typedef struct {
+    const sync_target *tg;
+    double l1, l2;    /* |f'| and, between knots, |f''| */
+    bool knot_checks; /* intervals may hold knots (too many to seed): check each */
+} ext_bounds;
+
+/* Upper bound of sign*f over [a, b] from its ends and the derivative bounds. */
+static double interval_ub(const ext_bounds *eb, double a, double b, double fa, double fb) {
     double h = b - a;
-    double l1 = target_bound(tg, 1, a, b);
-    double ub = 0.5 * (fa + fb) + 0.5 * l1 * h;
-    if (sync_system_knots_between(tg->sys, a, b) == 0) {
-        double l2 = target_bound(tg, 2, a, b);
-        ub = fmin(ub, fmax(fa, fb) + 0.125 * l2 * h * h);
+    double ub = 0.5 * (fa + fb) + 0.5 * eb->l1 * h;
+    if (!eb->knot_checks || sync_system_knots_between(eb->tg->sys, a, b) == 0) {
+        ub = fmin(ub, fmax(fa, fb) + 0.125 * eb->l2 * h * h);
     }
     return isnan(ub) ? HUGE_VAL : ub;
 }
@@ -168,10 +190,26 @@ double sync_extremum(const sync_target *tg, double a, double b, double sign, dou
     heap.n = 0;
     double best = -HUGE_VAL, best_t = a, scale = 0.0;
     int evals = 0;
+    if (tg->linear) {
+        double fa = sign * sync_target_eval(tg, a), fb = sign * sync_target_eval(tg, b);
+        if (arg != NULL) {
+            *arg = fb > fa ? b : a;
+        }
+        return sign * fmax(fa, fb);
+    }
+    size_t knots = sync_system_knots_between(tg->sys, a, b);
+    ext_bounds eb = {tg, target_bound(tg, 1, a, b), target_bound(tg, 2, a, b),
+                     knots > EXT_SEED_KNOTS};
+    if (knots == 0 && eb.l2 == 0.0) { /* linear: the larger end */
+        double fa = sign * sync_target_eval(tg, a), fb = sign * sync_target_eval(tg, b);
+        if (arg != NULL) {
+            *arg = fb > fa ? b : a;
+        }
+        return sign * fmax(fa, fb);
+    }
     /* Seed: the ends, table knots inside (when few), and a uniform split. */
     double points[EXT_SEED_KNOTS + EXT_SEED_UNIFORM + 2];
     size_t np = 0;
-    size_t knots = sync_system_knots_between(tg->sys, a, b);
     points[np++] = a;
     if (knots > 0 && knots <= EXT_SEED_KNOTS) {
         for (double k = sync_system_next_knot(tg->sys, a); k < b && np < EXT_SEED_KNOTS + 1;
@@ -198,7 +236,7 @@ double sync_extremum(const sync_target *tg, double a, double b, double sign, dou
             best_t = t;
         }
         if (t > prev_t) {
-            ext_interval iv = {prev_t, t, prev_f, f, interval_ub(tg, prev_t, t, prev_f, f)};
+            ext_interval iv = {prev_t, t, prev_f, f, interval_ub(&eb, prev_t, t, prev_f, f)};
             if (!heap_push(&heap, iv)) {
                 *approx = true;
             }
@@ -227,8 +265,8 @@ double sync_extremum(const sync_target *tg, double a, double b, double sign, dou
             best = fm;
             best_t = m;
         }
-        heap_push(&heap, (ext_interval){iv.a, m, iv.fa, fm, interval_ub(tg, iv.a, m, iv.fa, fm)});
-        heap_push(&heap, (ext_interval){m, iv.b, fm, iv.fb, interval_ub(tg, m, iv.b, fm, iv.fb)});
+        heap_push(&heap, (ext_interval){iv.a, m, iv.fa, fm, interval_ub(&eb, iv.a, m, iv.fa, fm)});
+        heap_push(&heap, (ext_interval){m, iv.b, fm, iv.fb, interval_ub(&eb, m, iv.b, fm, iv.fb)});
     }
     if (arg != NULL) {
         *arg = best_t;
@@ -238,16 +276,19 @@ double sync_extremum(const sync_target *tg, double a, double b, double sign, dou
 
 /* ---- Adaptive Gauss-Kronrod (7, 15) quadrature ----------------------------------------------- */
 
-static const double gk_x[8] = {0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
-                               0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
-                               0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
-                               0.207784955007898467600689403773245, 0.0};
-static const double gk_wk[8] = {0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
-                                0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
-                                0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
-                                0.204432940075298892414161999234649, 0.209482141084727828012999174891714};
-static const double gk_wg[4] = {0.129484966168869693270611432679082, 0.279705391489276667901467771423780,
-                                0.381830050505118944950369775488975, 0.417959183673469387755102040816327};
+static const double gk_x[8] = {
+    0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
+    0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
+    0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
+    0.207784955007898467600689403773245, 0.0};
+static const double gk_wk[8] = {
+    0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
+    0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
+    0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
+    0.204432940075298892414161999234649, 0.209482141084727828012999174891714};
+static const double gk_wg[4] = {
+    0.129484966168869693270611432679082, 0.279705391489276667901467771423780,
+    0.381830050505118944950369775488975, 0.417959183673469387755102040816327};
 
 typedef struct {
     double a, b, value, err, abs_value;
@@ -269,7 +310,7 @@ static quad_interval gk15(const sync_target *tg, double a, double b) {
     return (quad_interval){a, b, k * h, fabs((k - g) * h), ak * fabs(h)};
 }
 
-#define QUAD_SEED_KNOTS 64
+#define QUAD_SEED_KNOTS   64
 #define QUAD_SEED_UNIFORM 4
 
 double sync_integrate(const sync_target *tg, double a, double b, bool *approx) {
@@ -358,8 +399,9 @@ bool sync_ode_check(const sync_plan *plan, double speeds[3]) {
     static const double c2 = 0.2, c3 = 0.3, c4 = 0.8, c5 = 8.0 / 9.0;
     const sync_system *sys = plan->sys;
     ode_ctx c = {plan, sys->inertia_sleeve, sys->inertia_ring, sys->inertia_gear};
-    double y[6] = {sys->angle0_sleeve, sys->angle0_ring,       sys->angle0_gear,
-                   sys->omega,         sys->ring_ratio * sys->omega, sys->gear_step * sys->omega};
+    double y[6] = {
+        sys->angle0_sleeve,           sys->angle0_ring,           sys->angle0_gear, sys->omega,
+        sys->ring_ratio * sys->omega, sys->gear_step * sys->omega};
     double t = 0.0, t_end = plan->t_s, h = plan->t_s;
     double speed_scale = plan->speed_final, angle_scale = fmax(1.0, speed_scale * t_end);
     double k1[6], k2[6], k3[6], k4[6], k5[6], k6[6], k7[6], yt[6], y5[6];
@@ -388,8 +430,8 @@ bool sync_ode_check(const sync_plan *plan, double speeds[3]) {
         }
         ode_rhs(&c, t + c5 * hs, yt, k5);
         for (int i = 0; i < 6; i++) {
-            yt[i] = y[i] + hs * (a61 * k1[i] + a62 * k2[i] + a63 * k3[i] + a64 * k4[i] +
-                                 a65 * k5[i]);
+            yt[i] =
+                y[i] + hs * (a61 * k1[i] + a62 * k2[i] + a63 * k3[i] + a64 * k4[i] + a65 * k5[i]);
         }
         ode_rhs(&c, t + hs, yt, k6);
         for (int i = 0; i < 6; i++) {
@@ -399,10 +441,10 @@ bool sync_ode_check(const sync_plan *plan, double speeds[3]) {
         ode_rhs(&c, to_knot ? nextafter(t + hs, t) : t + hs, y5, k7);
         double err = 0.0;
         for (int i = 0; i < 6; i++) {
-            double e = hs * (e1 * k1[i] + e3 * k3[i] + e4 * k4[i] + e5 * k5[i] + e6 * k6[i] +
-                             e7 * k7[i]);
-            double sc = SYNC_ODE_RTOL * ((i < 3 ? angle_scale : speed_scale) +
-                                         fmax(fabs(y[i]), fabs(y5[i])));
+            double e =
+                hs * (e1 * k1[i] + e3 * k3[i] + e4 * k4[i] + e5 * k5[i] + e6 * k6[i] + e7 * k7[i]);
+            double sc = SYNC_ODE_RTOL *
+                        ((i < 3 ? angle_scale : speed_scale) + fmax(fabs(y[i]), fabs(y5[i])));
             err = fmax(err, fabs(e) / sc);
         }
         if (err <= 1.0) {

@@ -149,6 +149,12 @@ static sync_stats torque_stats(const sync_plan *plan, const sync_combo *m, bool 
     return st;
 }
 
+static bool loads_constant(const sync_system *sys) {
+    return sync_profile_is_constant(&sys->control, NULL) &&
+           sync_profile_is_constant(&sys->vehicle, NULL) &&
+           sync_profile_is_constant(&sys->drag, NULL);
+}
+
 /* Friction work and the extremes of the power M * slip of one interface. */
 static void interface_energy(const sync_plan *plan, const sync_combo *m, sync_quantity slip_q,
                              double *work, double *pmin, double *pmax, bool *approx) {
@@ -157,7 +163,9 @@ static void interface_energy(const sync_plan *plan, const sync_combo *m, sync_qu
     if (combo_is_constant(m)) {
         sync_combo angle = combo_integrate(slip, 0.0);
         *work = m->c0 * sync_combo_eval(plan->sys, &angle, T);
-        sync_target tg = {.sys = plan->sys, .f = slip, .has_g = false};
+        /* with constant loads a level-1 combination is linear in t */
+        sync_target tg = {
+            .sys = plan->sys, .f = slip, .has_g = false, .linear = loads_constant(plan->sys)};
         double smax = sync_extremum(&tg, 0.0, T, 1.0, NULL, approx);
         double smin = sync_extremum(&tg, 0.0, T, -1.0, NULL, approx);
         *pmax = fmax(m->c0 * smax, m->c0 * smin);
@@ -212,7 +220,8 @@ sync_status sync_plan_solve(const sync_system *sys, const sync_options *opt, syn
     plan->torque_sr = torque_stats(plan, &plan->m_s, &approx);
     plan->torque_rg = torque_stats(plan, &plan->m_r, &approx);
 
-    sync_target qc = {.sys = sys, .f = sync_plan_combo(plan, SYNC_Q_COMFORT)};
+    sync_target qc = {
+        .sys = sys, .f = sync_plan_combo(plan, SYNC_Q_COMFORT), .linear = loads_constant(sys)};
     plan->comfort_mean = plan->impulse / t_s;
     double qmax = sync_extremum(&qc, 0.0, t_s, 1.0, NULL, &approx);
     double qmin = sync_extremum(&qc, 0.0, t_s, -1.0, NULL, &approx);

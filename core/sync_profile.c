@@ -63,11 +63,15 @@ static double x_minus_sin(double x) {
 static void harmonic_eval(double a, double w, double phi, double t, double *value, double *i1,
                           double *i2) {
     double x = w * t;
+    if (i1 == NULL && i2 == NULL) { /* the common case of the ODE check and the extrema */
+        *value = a * sin(x + phi);
+        return;
+    }
     double sp = sin(phi), cp = cos(phi);
     double sx = sin(x), half = sin(0.5 * x);
-    double one_minus_cos = 2.0 * half * half;
+    double one_minus_cos = 2.0 * half * half; /* 1 - cos x without cancellation */
     if (value != NULL) {
-        *value = a * sin(x + phi);
+        *value = a * (sx * cp + (1.0 - one_minus_cos) * sp); /* sin(x + phi) */
     }
     if (i1 != NULL) { /* A/w (cos phi - cos(x + phi)) */
         *i1 = a / w * (cp * one_minus_cos + sp * sx);
@@ -146,8 +150,8 @@ void sync_term_eval(const sync_term *term, double t, double *value, double *inte
                           term->u.harmonic.phase, t, value, integral1, integral2);
             return;
         case SYNC_TERM_POLYNOMIAL:
-            polynomial_eval(term->u.polynomial.coef, term->u.polynomial.count, t, value,
-                            integral1, integral2);
+            polynomial_eval(term->u.polynomial.coef, term->u.polynomial.count, t, value, integral1,
+                            integral2);
             return;
         case SYNC_TERM_TABLE:
             table_eval(term, t, value, integral1, integral2);
@@ -284,8 +288,9 @@ double sync_profile_bound(const sync_profile *p, int order, double a, double b, 
                 break;
             case SYNC_TERM_HARMONIC:
                 if (!static_only) {
-                    bound += fabs(term->u.harmonic.amplitude) *
-                             pow(term->u.harmonic.angular_frequency, (double)order);
+                    double w = term->u.harmonic.angular_frequency;
+                    double scale = order == 0 ? 1.0 : order == 1 ? w : w * w;
+                    bound += fabs(term->u.harmonic.amplitude) * scale;
                 }
                 break;
             case SYNC_TERM_POLYNOMIAL:
@@ -311,8 +316,8 @@ double sync_profile_bound(const sync_profile *p, int order, double a, double b, 
                 } else if (order == 1) {
                     if (knots == 0) {
                         size_t s = a < ts[0] ? n : table_segment(ts, n, a);
-                        bound += (s + 1 < n) ? fabs((vs[s + 1] - vs[s]) / (ts[s + 1] - ts[s]))
-                                             : 0.0;
+                        bound +=
+                            (s + 1 < n) ? fabs((vs[s + 1] - vs[s]) / (ts[s + 1] - ts[s])) : 0.0;
                     } else {
                         bound += term->u.table.max_abs_slope;
                     }
@@ -321,6 +326,22 @@ double sync_profile_bound(const sync_profile *p, int order, double a, double b, 
                 }
                 break;
             }
+        }
+    }
+    return bound;
+}
+
+double sync_profile_bound_between_knots(const sync_profile *p, int order, double a, double b) {
+    double bound = 0.0;
+    for (size_t i = 0; i < p->count; i++) {
+        const sync_term *term = &p->terms[i];
+        if (term->kind == SYNC_TERM_TABLE) {
+            bound += order == 0   ? term->u.table.max_abs_value
+                     : order == 1 ? term->u.table.max_abs_slope
+                                  : 0.0;
+        } else {
+            bound +=
+                sync_profile_bound(&(sync_profile){.terms = term, .count = 1}, order, a, b, false);
         }
     }
     return bound;

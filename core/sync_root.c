@@ -163,9 +163,9 @@ sync_status sync_solve_time(const sync_system *sys, double horizon, bool static_
 }
 
 double sync_system_next_knot(const sync_system *sys, double t) {
-    return fmin(sync_profile_next_knot(&sys->control, t),
-                fmin(sync_profile_next_knot(&sys->vehicle, t),
-                     sync_profile_next_knot(&sys->drag, t)));
+    return fmin(
+        sync_profile_next_knot(&sys->control, t),
+        fmin(sync_profile_next_knot(&sys->vehicle, t), sync_profile_next_knot(&sys->drag, t)));
 }
 
 size_t sync_system_knots_between(const sync_system *sys, double a, double b) {

@@ -40,6 +40,7 @@ int main(int argc, char **argv) {
     if (argc >= 2) {
         fprintf(stderr, "syncplan: unknown command '%s'\n", argv[1]);
     }
-    fprintf(stderr, "usage: syncplan solve plan|pareto|sweep|batch [FILE]  (see syncplan --help)\n");
+    fprintf(stderr,
+            "usage: syncplan solve plan|pareto|sweep|batch [FILE]  (see syncplan --help)\n");
     return 2;
 }

@@ -92,7 +92,8 @@ double test_integrate(double (*f)(void *, double), void *ctx, double a, double b
     double sum = 0.0;
     for (int i = 0; i < panels; i++) {
         double whole = (x[i + 1] - x[i]) / 6.0 * (fx[i] + 4.0 * fm[i] + fx[i + 1]);
-        sum += simpson(f, ctx, x[i], x[i + 1], fx[i], fm[i], fx[i + 1], whole, abs_tol / panels, 30);
+        sum +=
+            simpson(f, ctx, x[i], x[i + 1], fx[i], fm[i], fx[i + 1], whole, abs_tol / panels, 30);
     }
     return sum;
 }

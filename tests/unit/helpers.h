@@ -1,4 +1,5 @@
-/* helpers.h - small builders and independent references (quadrature, finite differences) for tests. */
+/* helpers.h - small builders and independent references (quadrature, finite differences) for tests.
+ */
 #ifndef TEST_HELPERS_H
 #define TEST_HELPERS_H
 

@@ -1,4 +1,5 @@
-/* test_closed_forms.c - the paper's closed forms: eqs. (20)-(22), (24), (27)-(29), (31), (32), (34), (36). */
+/* test_closed_forms.c - the paper's closed forms: eqs. (20)-(22), (24), (27)-(29), (31), (32),
+ * (34), (36). */
 #include "helpers.h"
 
 #include <math.h>
@@ -11,13 +12,14 @@ static void constant_loads_give_eq20_exactly(void **state) {
     const double mf[] = {60.0, 10.0, 0.001, 33.25};
     for (int i = 0; i < 4; i++) {
         sync_term v = test_constant(mv[i]), d = test_constant(md[i]), f = test_constant(mf[i]);
-        sync_system s = test_system((sync_profile){&v, 1}, (sync_profile){&d, 1},
-                                    (sync_profile){&f, 1});
+        sync_system s =
+            test_system((sync_profile){&v, 1}, (sync_profile){&d, 1}, (sync_profile){&f, 1});
         sync_options o = test_options(SYNC_SPLIT_CONSTANT);
         o.horizon = 1e9;
         sync_plan p;
         assert_int_equal(sync_plan_solve(&s, &o, &p, NULL), SYNC_OK);
-        double expected = 100.0 * (0.05 * (1.5 - 1.0) + 0.001 * (1.5 - 1.2)) / (mf[i] - mv[i] - md[i]);
+        double expected =
+            100.0 * (0.05 * (1.5 - 1.0) + 0.001 * (1.5 - 1.2)) / (mf[i] - mv[i] - md[i]);
         assert_true(p.t_s == expected); /* eq. (20), bit for bit */
         assert_true(p.t_s_static == expected);
     }
@@ -36,7 +38,8 @@ static void constant_split_torques_and_angles_follow_eqs21_22(void **state) {
     sync_options o = test_options(SYNC_SPLIT_CONSTANT);
     sync_plan p;
     assert_int_equal(sync_plan_solve(&s, &o, &p, NULL), SYNC_OK);
-    double ms0 = (jv * (1 - r) * md0 + jr * (r1 - r) * (mf0 - mv0)) / (jv * (r - 1) + jr * (r - r1));
+    double ms0 =
+        (jv * (1 - r) * md0 + jr * (r1 - r) * (mf0 - mv0)) / (jv * (r - 1) + jr * (r - r1));
     assert_close(p.torque_rg.mean, -md0, 1e-14); /* eq. (21) */
     assert_close(p.torque_rg.rms, md0, 1e-14);
     assert_close(p.torque_sr.mean, ms0, 1e-14); /* eq. (22) */
@@ -93,7 +96,7 @@ static void zero_phase_vibration_lengthens_ts_eq29(void **state) {
             sync_plan p;
             double a = amps[i], w = freqs[j];
             double ts = harmonic_ts(a, w, 0.0, &p);
-            assert_close(p.t_s_static, ts0, 1e-15); /* eq. (27) */
+            assert_close(p.t_s_static, ts0, 1e-15);             /* eq. (27) */
             double rhs = ts0 + a * (1 - cos(w * ts)) / (w * q); /* eq. (29) */
             assert_close(ts, rhs, 1e-13);
             assert_true(ts > ts0);
@@ -138,7 +141,7 @@ static void pareto_matches_eqs23_24_36(void **state) {
     double load = 6.0, root = sqrt(100.0 * (100.0 - load));
     assert_close(p.load, load, 0);
     assert_close(p.t_s_min, P_IMPULSE / (100.0 - load), 1e-15); /* eq. (24) */
-    assert_close(p.paper_control, load + root, 1e-15);         /* eq. (36) */
+    assert_close(p.paper_control, load + root, 1e-15);          /* eq. (36) */
     assert_close(p.paper_t_s, P_IMPULSE / root, 1e-15);
     assert_close(p.paper_comfort, root, 1e-15);
     assert_false(p.paper_admissible); /* above M_F^max since M_v0 + M_d0 > 0 */

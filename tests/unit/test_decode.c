@@ -9,9 +9,9 @@
 #include <string.h>
 
 #define BASE_INERTIA "\"inertia\":{\"sleeve\":0.05,\"ring\":0.001,\"gear\":0.01}"
-#define BASE_SPEED "\"speed\":{\"omega\":100,\"ring_ratio\":1.2,\"gear_step\":1.5}"
-#define BASE_LOADS "\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60}"
-#define BASE BASE_INERTIA "," BASE_SPEED "," BASE_LOADS
+#define BASE_SPEED   "\"speed\":{\"omega\":100,\"ring_ratio\":1.2,\"gear_step\":1.5}"
+#define BASE_LOADS   "\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60}"
+#define BASE         BASE_INERTIA "," BASE_SPEED "," BASE_LOADS
 
 typedef struct {
     int status;
@@ -75,12 +75,29 @@ static void expect_problem(const char *body, int status, const char *pointer, co
 
 static void syntax_errors_are_400_malformed_json(void **state) {
     (void)state;
-    const char *bodies[] = {"{" BASE "} x",   "{" BASE ",}",        "[1,2]",       "\"plan\"",
-                            "{\"a\":01}",     "{\"a\":.5}",         "{\"a\":1.}",  "{\"a\":+1}",
-                            "{\"a\":\"\x01\"}", "{\"a\":\"\\ud800\"}", "{\"a\":\"\\udc00x\"}",
-                            "{\"a\":\"\xc3\x28\"}", "\xef\xbb\xbf{}", "{\"a\":tru}", "",
-                            "{\"a\":1e}",     "{\"a\":\"\\x\"}",    "{\"a\" 1}",   "{'a':1}",
-                            "{\"a\":NaN}",    "{\"a\":\"\\u0000\"}", "{\"a\":[1,2}", "{\"a\":1}}"};
+    const char *bodies[] = {"{" BASE "} x",
+                            "{" BASE ",}",
+                            "[1,2]",
+                            "\"plan\"",
+                            "{\"a\":01}",
+                            "{\"a\":.5}",
+                            "{\"a\":1.}",
+                            "{\"a\":+1}",
+                            "{\"a\":\"\x01\"}",
+                            "{\"a\":\"\\ud800\"}",
+                            "{\"a\":\"\\udc00x\"}",
+                            "{\"a\":\"\xc3\x28\"}",
+                            "\xef\xbb\xbf{}",
+                            "{\"a\":tru}",
+                            "",
+                            "{\"a\":1e}",
+                            "{\"a\":\"\\x\"}",
+                            "{\"a\" 1}",
+                            "{'a':1}",
+                            "{\"a\":NaN}",
+                            "{\"a\":\"\\u0000\"}",
+                            "{\"a\":[1,2}",
+                            "{\"a\":1}}"};
     for (size_t i = 0; i < sizeof bodies / sizeof bodies[0]; i++) {
         answer a = ask(API_PLAN, bodies[i]);
         assert_int_equal(a.status, 400);
@@ -116,21 +133,27 @@ static void contract_breaks_name_their_pointers(void **state) {
     expect_problem("{\"inertia\":{\"Sleeve\":0.05,\"ring\":0.001,\"gear\":0.01}," BASE_SPEED
                    "," BASE_LOADS "}",
                    422, "/inertia/Sleeve", "unknown member");
-    expect_problem("{\"inertia\":{\"sleeve\":0.05,\"ring\":0.001,\"gear\":0.01,\"ring\":2}," BASE_SPEED
+    expect_problem(
+        "{\"inertia\":{\"sleeve\":0.05,\"ring\":0.001,\"gear\":0.01,\"ring\":2}," BASE_SPEED
+        "," BASE_LOADS "}",
+        422, "/inertia/ring", "duplicate");
+    expect_problem(
+        "{" BASE_INERTIA
+        ",\"speed\":{\"omega\":\"fast\",\"ring_ratio\":1.2,\"gear_step\":1.5}," BASE_LOADS "}",
+        422, "/speed/omega", "must be a number, not a string");
+    expect_problem("{\"inertia\":{\"sleeve\":1e400,\"ring\":0.001,\"gear\":0.01}," BASE_SPEED
                    "," BASE_LOADS "}",
-                   422, "/inertia/ring", "duplicate");
-    expect_problem("{" BASE_INERTIA ",\"speed\":{\"omega\":\"fast\",\"ring_ratio\":1.2,\"gear_step\":1.5},"
-                   BASE_LOADS "}",
-                   422, "/speed/omega", "must be a number, not a string");
-    expect_problem("{\"inertia\":{\"sleeve\":1e400,\"ring\":0.001,\"gear\":0.01}," BASE_SPEED "," BASE_LOADS "}",
                    422, "/inertia/sleeve", "finite");
-    expect_problem("{\"inertia\":{\"sleeve\":-0,\"ring\":0.001,\"gear\":0.01}," BASE_SPEED "," BASE_LOADS "}",
+    expect_problem("{\"inertia\":{\"sleeve\":-0,\"ring\":0.001,\"gear\":0.01}," BASE_SPEED
+                   "," BASE_LOADS "}",
                    422, "/inertia/sleeve", "greater than 0");
-    expect_problem("{" BASE_INERTIA ",\"speed\":{\"omega\":100,\"ring_ratio\":1.2,\"gear_step\":0.9},"
-                   BASE_LOADS "}",
+    expect_problem("{" BASE_INERTIA
+                   ",\"speed\":{\"omega\":100,\"ring_ratio\":1.2,\"gear_step\":0.9}," BASE_LOADS
+                   "}",
                    422, "/speed/gear_step", "greater than 1");
-    expect_problem("{" BASE_INERTIA ",\"speed\":{\"omega\":100,\"ring_ratio\":1.6,\"gear_step\":1.5},"
-                   BASE_LOADS "}",
+    expect_problem("{" BASE_INERTIA
+                   ",\"speed\":{\"omega\":100,\"ring_ratio\":1.6,\"gear_step\":1.5}," BASE_LOADS
+                   "}",
                    422, "/speed/gear_step", "ring_ratio");
     expect_problem("{" BASE ",\"samples\":1}", 422, "/samples", "at least 2");
     expect_problem("{" BASE ",\"samples\":2.5}", 422, "/samples", "integer");
@@ -143,31 +166,40 @@ static void contract_breaks_name_their_pointers(void **state) {
 
 static void term_problems_point_into_the_term(void **state) {
     (void)state;
-    expect_problem("{" BASE_INERTIA "," BASE_SPEED ",\"loads\":{\"vehicle\":[5,{\"type\":\"harmonic\","
+    expect_problem("{" BASE_INERTIA "," BASE_SPEED
+                   ",\"loads\":{\"vehicle\":[5,{\"type\":\"harmonic\","
                    "\"amplitude\":2,\"angular_frequency\":0}],\"drag\":1,\"control\":60}}",
                    422, "/loads/vehicle/1/angular_frequency", "greater than 0");
-    expect_problem("{" BASE_INERTIA "," BASE_SPEED ",\"loads\":{\"vehicle\":5,\"drag\":[{\"type\":\"table\","
+    expect_problem("{" BASE_INERTIA "," BASE_SPEED
+                   ",\"loads\":{\"vehicle\":5,\"drag\":[{\"type\":\"table\","
                    "\"t\":[0,1,1],\"value\":[1,2,3]}],\"control\":60}}",
                    422, "/loads/drag/0/t/2", "strictly increase");
-    expect_problem("{" BASE_INERTIA "," BASE_SPEED ",\"loads\":{\"vehicle\":5,\"drag\":[{\"type\":\"table\","
+    expect_problem("{" BASE_INERTIA "," BASE_SPEED
+                   ",\"loads\":{\"vehicle\":5,\"drag\":[{\"type\":\"table\","
                    "\"t\":[0,1,2],\"value\":[1,2]}],\"control\":60}}",
                    422, "/loads/drag/0/value", "as many values");
-    expect_problem("{" BASE_INERTIA "," BASE_SPEED ",\"loads\":{\"vehicle\":5,\"drag\":[{\"type\":\"table\","
+    expect_problem("{" BASE_INERTIA "," BASE_SPEED
+                   ",\"loads\":{\"vehicle\":5,\"drag\":[{\"type\":\"table\","
                    "\"t\":[-1,1],\"value\":[1,2]}],\"control\":60}}",
                    422, "/loads/drag/0/t/0", "at least 0");
-    expect_problem("{" BASE_INERTIA "," BASE_SPEED ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":"
+    expect_problem("{" BASE_INERTIA "," BASE_SPEED
+                   ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":"
                    "[{\"type\":\"polynomial\",\"coefficients\":[1,2,3,4,5,6,7,8,9,10]}]}}",
                    422, "/loads/control/0/coefficients", "degree at most 8");
-    expect_problem("{" BASE_INERTIA "," BASE_SPEED ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":"
+    expect_problem("{" BASE_INERTIA "," BASE_SPEED
+                   ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":"
                    "[{\"type\":\"ramp\"}]}}",
                    422, "/loads/control/0/type", "one of");
-    expect_problem("{" BASE_INERTIA "," BASE_SPEED ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":"
+    expect_problem("{" BASE_INERTIA "," BASE_SPEED
+                   ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":"
                    "[{\"type\":\"constant\",\"value\":60,\"phase\":1}]}}",
                    422, "/loads/control/0/phase", "unknown member");
-    expect_problem("{" BASE_INERTIA "," BASE_SPEED ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":"
+    expect_problem("{" BASE_INERTIA "," BASE_SPEED
+                   ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":"
                    "[{\"value\":60}]}}",
                    422, "/loads/control/0/type", "is required");
-    expect_problem("{" BASE_INERTIA "," BASE_SPEED ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":"
+    expect_problem("{" BASE_INERTIA "," BASE_SPEED
+                   ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":"
                    "{\"type\":\"constant\",\"value\":60}}}",
                    422, "/loads/control", "a number or an array");
 }
@@ -181,14 +213,20 @@ static void a_number_among_terms_is_pointed_to_itself(void **state) {
 
 static void every_problem_is_listed_at_once(void **state) {
     (void)state;
-    answer a = ask(API_PLAN, "{\"inertia\":{\"sleeve\":0,\"ring\":-1,\"gear\":\"x\"},"
-                             "\"speed\":{\"omega\":100,\"ring_ratio\":1.2,\"gear_step\":1},"
-                             "\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":[{\"type\":\"harmonic\","
-                             "\"amplitude\":1e999,\"angular_frequency\":-2}]},\"samples\":-3,\"extra\":1}");
+    answer a = ask(API_PLAN,
+                   "{\"inertia\":{\"sleeve\":0,\"ring\":-1,\"gear\":\"x\"},"
+                   "\"speed\":{\"omega\":100,\"ring_ratio\":1.2,\"gear_step\":1},"
+                   "\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":[{\"type\":\"harmonic\","
+                   "\"amplitude\":1e999,\"angular_frequency\":-2}]},\"samples\":-3,\"extra\":1}");
     assert_int_equal(a.status, 422);
-    const char *pointers[] = {"/inertia/sleeve", "/inertia/ring", "/inertia/gear", "/speed/gear_step",
-                              "/loads/control/0/amplitude", "/loads/control/0/angular_frequency",
-                              "/samples", "/extra"};
+    const char *pointers[] = {"/inertia/sleeve",
+                              "/inertia/ring",
+                              "/inertia/gear",
+                              "/speed/gear_step",
+                              "/loads/control/0/amplitude",
+                              "/loads/control/0/angular_frequency",
+                              "/samples",
+                              "/extra"};
     for (size_t i = 0; i < sizeof pointers / sizeof pointers[0]; i++) {
         if (detail_for(&a, pointers[i]) == NULL) {
             print_error("missing %s in %s\n", pointers[i], a.text);

@@ -43,15 +43,17 @@ static double num(const cJSON *doc, const char *path) {
 static void plan_has_every_member_of_the_contract(void **state) {
     (void)state;
     int st;
-    cJSON *d = ask(API_PLAN,
-                   "{" SYNC_JSON ",\"loads\":{\"vehicle\":[5,{\"type\":\"harmonic\",\"amplitude\":3,"
-                   "\"angular_frequency\":200}],\"drag\":1,\"control\":60},\"samples\":11,"
-                   "\"gradient\":true}",
-                   &st);
+    cJSON *d =
+        ask(API_PLAN,
+            "{" SYNC_JSON ",\"loads\":{\"vehicle\":[5,{\"type\":\"harmonic\",\"amplitude\":3,"
+            "\"angular_frequency\":200}],\"drag\":1,\"control\":60},\"samples\":11,"
+            "\"gradient\":true}",
+            &st);
     assert_int_equal(st, 200);
-    const char *members[] = {"t_s", "t_s_static", "impulse", "speed_final", "split", "torques",
-                             "comfort", "friction_work", "peak_friction_power", "trajectory",
-                             "gradient", "check", "warnings"};
+    const char *members[] = {
+        "t_s",      "t_s_static", "impulse",       "speed_final",         "split",
+        "torques",  "comfort",    "friction_work", "peak_friction_power", "trajectory",
+        "gradient", "check",      "warnings"};
     for (size_t i = 0; i < sizeof members / sizeof members[0]; i++) {
         assert_non_null(cJSON_GetObjectItemCaseSensitive(d, members[i]));
     }
@@ -61,8 +63,9 @@ static void plan_has_every_member_of_the_contract(void **state) {
     assert_close(num(d, "speed_final"), 150.0, 0);
     assert_close(num(d, "comfort.mean"), IMPULSE / ts, 1e-15);
     const cJSON *traj = cJSON_GetObjectItemCaseSensitive(d, "trajectory");
-    const char *cols[] = {"t", "angle.sleeve", "angle.ring", "angle.gear", "speed.sleeve",
-                          "speed.ring", "speed.gear", "torque.sleeve_ring", "torque.ring_gear"};
+    const char *cols[] = {"t",          "angle.sleeve",       "angle.ring",
+                          "angle.gear", "speed.sleeve",       "speed.ring",
+                          "speed.gear", "torque.sleeve_ring", "torque.ring_gear"};
     for (size_t i = 0; i < 9; i++) {
         char path[64];
         snprintf(path, sizeof path, "%s.10", cols[i]);
@@ -81,10 +84,17 @@ static void plan_has_every_member_of_the_contract(void **state) {
     assert_close(num(traj, "speed.sleeve.0"), 100.0, 0);
     assert_close(num(traj, "speed.ring.0"), 120.0, 0);
     const cJSON *g = cJSON_GetObjectItemCaseSensitive(d, "gradient");
-    const char *keys[] = {"/inertia/sleeve", "/inertia/ring", "/speed/omega", "/speed/ring_ratio",
-                          "/speed/gear_step", "/loads/vehicle/0", "/loads/vehicle/1/amplitude",
-                          "/loads/vehicle/1/angular_frequency", "/loads/vehicle/1/phase",
-                          "/loads/drag", "/loads/control"};
+    const char *keys[] = {"/inertia/sleeve",
+                          "/inertia/ring",
+                          "/speed/omega",
+                          "/speed/ring_ratio",
+                          "/speed/gear_step",
+                          "/loads/vehicle/0",
+                          "/loads/vehicle/1/amplitude",
+                          "/loads/vehicle/1/angular_frequency",
+                          "/loads/vehicle/1/phase",
+                          "/loads/drag",
+                          "/loads/control"};
     for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
         if (cJSON_GetObjectItemCaseSensitive(g, keys[i]) == NULL) {
             print_error("gradient lacks %s\n", keys[i]);
@@ -99,7 +109,9 @@ static void plan_has_every_member_of_the_contract(void **state) {
 static void samples_zero_leaves_the_trajectory_out(void **state) {
     (void)state;
     int st;
-    cJSON *d = ask(API_PLAN, "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},\"samples\":0}", &st);
+    cJSON *d = ask(
+        API_PLAN,
+        "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},\"samples\":0}", &st);
     assert_int_equal(st, 200);
     assert_null(cJSON_GetObjectItemCaseSensitive(d, "trajectory"));
     assert_null(cJSON_GetObjectItemCaseSensitive(d, "gradient"));
@@ -109,9 +121,10 @@ static void samples_zero_leaves_the_trajectory_out(void **state) {
 static void pareto_reports_the_paper_optimum_honestly(void **state) {
     (void)state;
     int st;
-    cJSON *d = ask(API_PARETO,
-                   "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1},\"control_max\":100,\"points\":5}",
-                   &st);
+    cJSON *d =
+        ask(API_PARETO,
+            "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1},\"control_max\":100,\"points\":5}",
+            &st);
     assert_int_equal(st, 200);
     assert_close(num(d, "admissible.min_exclusive"), 6.0, 0);
     assert_close(num(d, "admissible.max"), 100.0, 0);
@@ -120,8 +133,8 @@ static void pareto_reports_the_paper_optimum_honestly(void **state) {
     assert_true(cJSON_IsFalse(cJSON_GetObjectItemCaseSensitive(
         cJSON_GetObjectItemCaseSensitive(d, "paper_optimum"), "admissible")));
     assert_close(num(d, "optimum.control"), 100.0, 0);
-    assert_true(cJSON_IsTrue(
-        cJSON_GetObjectItemCaseSensitive(cJSON_GetObjectItemCaseSensitive(d, "optimum"), "on_bound")));
+    assert_true(cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(
+        cJSON_GetObjectItemCaseSensitive(d, "optimum"), "on_bound")));
     assert_int_equal(cJSON_GetArraySize(cJSON_GetObjectItemCaseSensitive(
                          cJSON_GetObjectItemCaseSensitive(d, "front"), "control")),
                      5);
@@ -134,9 +147,12 @@ static void pareto_reports_the_paper_optimum_honestly(void **state) {
             "\"angular_frequency\":3}],\"drag\":1},\"control_max\":100}",
             &st);
     assert_int_equal(st, 422);
-    assert_non_null(strstr(cJSON_PrintUnformatted(d), "/loads/vehicle/0"));
+    char *text = cJSON_PrintUnformatted(d);
+    assert_non_null(strstr(text, "/loads/vehicle/0"));
+    free(text);
     cJSON_Delete(d);
-    d = ask(API_PARETO, "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1},\"control_max\":6}", &st);
+    d = ask(API_PARETO, "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1},\"control_max\":6}",
+            &st);
     assert_int_equal(st, 422);
     cJSON_Delete(d);
 }
@@ -157,11 +173,12 @@ static void plan_ts(const char *phase_json, double *ts) {
 static void sweep_solves_each_point_like_a_plan(void **state) {
     (void)state;
     int st;
-    cJSON *d = ask(API_SWEEP,
-                   "{" SYNC_JSON ",\"loads\":{\"vehicle\":[5,{\"type\":\"harmonic\",\"amplitude\":10,"
-                   "\"angular_frequency\":150,\"phase\":0}],\"drag\":1,\"control\":60},"
-                   "\"sweep\":{\"parameter\":\"/loads/vehicle/1/phase\",\"from\":0,\"to\":6,\"count\":7}}",
-                   &st);
+    cJSON *d =
+        ask(API_SWEEP,
+            "{" SYNC_JSON ",\"loads\":{\"vehicle\":[5,{\"type\":\"harmonic\",\"amplitude\":10,"
+            "\"angular_frequency\":150,\"phase\":0}],\"drag\":1,\"control\":60},"
+            "\"sweep\":{\"parameter\":\"/loads/vehicle/1/phase\",\"from\":0,\"to\":6,\"count\":7}}",
+            &st);
     assert_int_equal(st, 200);
     for (int i = 0; i < 7; i++) {
         char phase[32], path[32];
@@ -193,14 +210,16 @@ static void sweep_refuses_bad_axes_with_pointers(void **state) {
     (void)state;
     const struct {
         const char *sweep, *pointer;
-    } cases[] = {{"{\"parameter\":\"/loads/brake\",\"values\":[1]}", "/sweep/parameter"},
-                 {"{\"parameter\":\"/samples\",\"values\":[1]}", "/sweep/parameter"},
-                 {"{\"parameter\":\"/speed/gear_step\",\"values\":[1.5,0.5]}", "/sweep/values/1"},
-                 {"{\"parameter\":\"/speed/omega\",\"from\":1,\"to\":2}", "/sweep/count"},
-                 {"{\"parameter\":\"/speed/omega\",\"from\":1,\"to\":2,\"count\":100000}", "/sweep/count"},
-                 {"[{\"parameter\":\"/speed/omega\",\"values\":[1]},{\"parameter\":\"/speed/omega\",\"values\":[2]}]",
-                  "/sweep/1/parameter"},
-                 {"{\"parameter\":\"/sweep/values/0\",\"values\":[1]}", "/sweep/parameter"}};
+    } cases[] = {
+        {"{\"parameter\":\"/loads/brake\",\"values\":[1]}", "/sweep/parameter"},
+        {"{\"parameter\":\"/samples\",\"values\":[1]}", "/sweep/parameter"},
+        {"{\"parameter\":\"/speed/gear_step\",\"values\":[1.5,0.5]}", "/sweep/values/1"},
+        {"{\"parameter\":\"/speed/omega\",\"from\":1,\"to\":2}", "/sweep/count"},
+        {"{\"parameter\":\"/speed/omega\",\"from\":1,\"to\":2,\"count\":100000}", "/sweep/count"},
+        {"[{\"parameter\":\"/speed/omega\",\"values\":[1]},{\"parameter\":\"/speed/"
+         "omega\",\"values\":[2]}]",
+         "/sweep/1/parameter"},
+        {"{\"parameter\":\"/sweep/values/0\",\"values\":[1]}", "/sweep/parameter"}};
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         char body[512];
         snprintf(body, sizeof body,
@@ -222,13 +241,16 @@ static void sweep_refuses_bad_axes_with_pointers(void **state) {
 static void batch_keeps_going_past_a_bad_plan(void **state) {
     (void)state;
     int st;
-    cJSON *d = ask(API_BATCH,
-                   "{\"plans\":[{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},\"samples\":0},"
-                   "{\"inertia\":{\"sleeve\":0.05,\"ring\":0,\"gear\":0.01},\"speed\":{\"omega\":100,"
-                   "\"ring_ratio\":1.2,\"gear_step\":1.5},\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60}},"
-                   "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":3}},"
-                   "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":100},\"samples\":0}]}",
-                   &st);
+    cJSON *d =
+        ask(API_BATCH,
+            "{\"plans\":[{" SYNC_JSON
+            ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},\"samples\":0},"
+            "{\"inertia\":{\"sleeve\":0.05,\"ring\":0,\"gear\":0.01},\"speed\":{\"omega\":100,"
+            "\"ring_ratio\":1.2,\"gear_step\":1.5},\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":"
+            "60}},"
+            "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":3}},"
+            "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":100},\"samples\":0}]}",
+            &st);
     assert_int_equal(st, 200);
     const cJSON *results = cJSON_GetObjectItemCaseSensitive(d, "results");
     assert_int_equal(cJSON_GetArraySize(results), 4);

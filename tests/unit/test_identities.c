@@ -1,4 +1,5 @@
-/* test_identities.c - eqs. (14)-(16), final speeds r*omega and eq. (33) for every split and load kind. */
+/* test_identities.c - eqs. (14)-(16), final speeds r*omega and eq. (33) for every split and load
+ * kind. */
 #include "helpers.h"
 
 #include <math.h>
@@ -169,7 +170,8 @@ static void comfort_load_does_not_depend_on_the_split(void **state) {
             double t = plans[0].t_s * (k + 0.37) / 41.0, h = 1e-6 * plans[0].t_s;
             double q = load(&fx.sys.control, t) - load(&fx.sys.vehicle, t) - load(&fx.sys.drag, t);
             for (int split = 0; split < 3; split++) {
-                double dq = (momentum(&plans[split], t + h) - momentum(&plans[split], t - h)) / (2 * h);
+                double dq =
+                    (momentum(&plans[split], t + h) - momentum(&plans[split], t - h)) / (2 * h);
                 assert_close_abs(dq, q, 1e-6, 10.0);
             }
         }

@@ -1,4 +1,5 @@
-/* test_integrals.c - closed-form integrals against quadrature; partials and gradient against finite differences. */
+/* test_integrals.c - closed-form integrals against quadrature; partials and gradient against finite
+ * differences. */
 #include "helpers.h"
 
 #include <math.h>
@@ -36,8 +37,9 @@ static void every_term_kind_integrates_in_closed_form(void **state) {
     for (int i = 0; i < 20; i++) {
         sync_term c = test_constant(test_rng_uniform(&rng, -100, 100));
         check_integrals(&c, 2.0);
-        sync_term h = test_harmonic(test_rng_uniform(&rng, -50, 50), test_rng_uniform(&rng, 0.5, 500),
-                                    test_rng_uniform(&rng, -7, 7));
+        sync_term h =
+            test_harmonic(test_rng_uniform(&rng, -50, 50), test_rng_uniform(&rng, 0.5, 500),
+                          test_rng_uniform(&rng, -7, 7));
         check_integrals(&h, 0.3);
         double coef[9];
         size_t n = 1 + (size_t)(test_rng_next(&rng) % 9);
@@ -65,8 +67,10 @@ static void slow_harmonics_keep_full_precision(void **state) {
     double t = 0.5, i1, i2;
     sync_term_eval(&h, t, NULL, &i1, &i2);
     long double x = 1e-7L * 0.5L, a = 3.0L, w = 1e-7L, phi = 0.7L;
-    long double e1 = a / w * (cosl(phi) * (x * x / 2 - x * x * x * x / 24) + sinl(phi) * (x - x * x * x / 6));
-    long double e2 = a / (w * w) * (cosl(phi) * (x * x * x / 6) + sinl(phi) * (x * x / 2 - x * x * x * x / 24));
+    long double e1 =
+        a / w * (cosl(phi) * (x * x / 2 - x * x * x * x / 24) + sinl(phi) * (x - x * x * x / 6));
+    long double e2 =
+        a / (w * w) * (cosl(phi) * (x * x * x / 6) + sinl(phi) * (x * x / 2 - x * x * x * x / 24));
     assert_close(i1, (double)e1, 1e-13);
     assert_close(i2, (double)e2, 1e-12);
 }
@@ -114,7 +118,8 @@ static void large_tables_evaluate_like_a_linear_scan(void **state) {
         while (k + 1 < N && ts[k + 1] <= x) {
             k++;
         }
-        double ref = k + 1 < N ? vs[k] + (vs[k + 1] - vs[k]) * (x - ts[k]) / (ts[k + 1] - ts[k]) : vs[k];
+        double ref =
+            k + 1 < N ? vs[k] + (vs[k + 1] - vs[k]) * (x - ts[k]) / (ts[k + 1] - ts[k]) : vs[k];
         double v;
         sync_term_eval(&tb, x, &v, NULL, NULL);
         assert_close_abs(v, ref, 1e-12, 1.0);
@@ -151,8 +156,9 @@ static double get_param(const sync_term *t, size_t k) {
         case SYNC_TERM_CONSTANT:
             return t->u.constant.value;
         case SYNC_TERM_HARMONIC:
-            return k == 0 ? t->u.harmonic.amplitude
-                          : k == 1 ? t->u.harmonic.angular_frequency : t->u.harmonic.phase;
+            return k == 0   ? t->u.harmonic.amplitude
+                   : k == 1 ? t->u.harmonic.angular_frequency
+                            : t->u.harmonic.phase;
         case SYNC_TERM_POLYNOMIAL:
             return t->u.polynomial.coef[k];
         case SYNC_TERM_TABLE:
@@ -262,9 +268,9 @@ static void ts_gradient_matches_central_differences(void **state) {
                         slot = &term->u.constant.value;
                         break;
                     case SYNC_TERM_HARMONIC:
-                        slot = k == 0 ? &term->u.harmonic.amplitude
-                                      : k == 1 ? &term->u.harmonic.angular_frequency
-                                               : &term->u.harmonic.phase;
+                        slot = k == 0   ? &term->u.harmonic.amplitude
+                               : k == 1 ? &term->u.harmonic.angular_frequency
+                                        : &term->u.harmonic.phase;
                         break;
                     case SYNC_TERM_POLYNOMIAL:
                         slot = &term->u.polynomial.coef[k];

@@ -1,4 +1,5 @@
-/* test_root.c - t_s is the first root of eq. (17): early excursions, touches, no root, work limits. */
+/* test_root.c - t_s is the first root of eq. (17): early excursions, touches, no root, work limits.
+ */
 #include "helpers.h"
 
 #include <math.h>
@@ -180,8 +181,7 @@ static void invalid_systems_are_refused_with_every_issue(void **state) {
     (void)state;
     sync_term v = test_constant(5.0), d = test_constant(1.0);
     sync_term f[2] = {test_constant(NAN), test_harmonic(1.0, -3.0, 0.0)};
-    sync_system s =
-        test_system((sync_profile){&v, 1}, (sync_profile){&d, 1}, (sync_profile){f, 2});
+    sync_system s = test_system((sync_profile){&v, 1}, (sync_profile){&d, 1}, (sync_profile){f, 2});
     s.inertia_ring = 0.0;
     s.gear_step = 1.1; /* below ring_ratio 1.2 */
     sync_issue issues[8];
@@ -204,8 +204,7 @@ static void control_above_its_maximum_is_refused(void **state) {
     (void)state;
     sync_term v = test_constant(5.0), d = test_constant(1.0);
     sync_term f[2] = {test_constant(60.0), test_harmonic(10.0, 100.0, 0.0)};
-    sync_system s =
-        test_system((sync_profile){&v, 1}, (sync_profile){&d, 1}, (sync_profile){f, 2});
+    sync_system s = test_system((sync_profile){&v, 1}, (sync_profile){&d, 1}, (sync_profile){f, 2});
     sync_options o = test_options(SYNC_SPLIT_CONSTANT);
     o.has_control_max = true;
     o.control_max = 65.0;

@@ -1,0 +1,672 @@
+openapi: 3.1.0
+info:
+  title: syncplan
+  version: 0.1.0
+  summary: Synchronization plans for gearbox synchronizers (contacting triple-body systems).
+  description: |
+    The machine-readable form of the syncplan API contract (api/README.md). A synchronizer is a
+    sleeve (B1, J_v), a blocker ring (B2, J_r) and a gearwheel (B3, J_d); the vehicle resistance
+    M_v and the control torque M_F act on the sleeve, the drag M_d on the gear. syncplan solves
+    eq. (17) of the paper for the synchronization time t_s and returns the internal torques at
+    the sleeve_ring and ring_gear interfaces, trajectories, sensitivities, Pareto-optimal
+    controls and sweeps. SI units throughout: kg*m^2, rad/s, rad, N*m, s, J, W.
+
+    Every request's work is bounded: samples, batch size, sweep points and table points have
+    server limits (defaults below), and the t_s search gives up after 20000 steps with a 422
+    work-limit problem. Numbers in responses read back as exactly the doubles computed.
+  license:
+    name: MIT
+    identifier: MIT
+# v1 has no authentication of its own: deploy it behind a proxy that adds what you need.
+security: []
+servers:
+  - url: http://127.0.0.1:8080
+    description: A local `syncplan serve` (`make run`)
+tags:
+  - name: plans
+    description: Synchronization plans and what is derived from them
+  - name: operations
+    description: Health, readiness, metrics and this document
+paths:
+  /v1/plan:
+    post:
+      tags: [plans]
+      operationId: plan
+      summary: Solve one synchronization plan
+      description: |
+        t_s is the smallest root of eq. (17) in (0, horizon], never a later one. The internal
+        torques follow the chosen split; `check.speed_residual` comes from an independent
+        Dormand-Prince integration of eqs. (1)-(3).
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/PlanRequest'}
+            examples:
+              constant:
+                summary: Constant loads (eq. 20)
+                value:
+                  inertia: {sleeve: 0.05, ring: 0.001, gear: 0.01}
+                  speed: {omega: 100.0, ring_ratio: 1.2, gear_step: 1.5}
+                  loads: {vehicle: 5.0, drag: 1.0, control: 60.0}
+                  samples: 5
+                  gradient: true
+              vibration:
+                summary: Driveline vibration (section 4.1, eq. 25)
+                value:
+                  inertia: {sleeve: 0.05, ring: 0.001, gear: 0.01}
+                  speed: {omega: 100.0, ring_ratio: 1.2, gear_step: 1.5}
+                  loads:
+                    vehicle:
+                      - {type: constant, value: 5.0}
+                      - {type: harmonic, amplitude: 20.0, angular_frequency: 150.0, phase: 0.0}
+                    drag: 1.0
+                    control: 60.0
+      responses:
+        '200':
+          description: The plan
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Plan'}
+              example:
+                t_s: 0.04685185185185186
+                t_s_static: 0.04685185185185186
+                impulse: 2.5300000000000002
+                speed_final: 150
+                split: constant
+                torques:
+                  sleeve_ring: {mean: -1.6403162055335967, min: -1.6403162055335967, max: -1.6403162055335967, rms: 1.6403162055335967}
+                  ring_gear: {mean: -1, min: -1, max: -1, rms: 1}
+                comfort: {mean: 53.99999999999999, max: 54}
+                friction_work: {sleeve_ring: -0.7685185185185183, ring_gear: -0.702777777777778}
+                peak_friction_power: {sleeve_ring: 32.80632411067194, ring_gear: 30}
+                check: {speed_residual: 0}
+                warnings: []
+        '400': {$ref: '#/components/responses/MalformedJson'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+  /v1/pareto:
+    post:
+      tags: [plans]
+      operationId: pareto
+      summary: Time-comfort Pareto-optimal control torque (section 4.2)
+      description: |
+        Needs constant vehicle and drag torques. `paper_optimum` is eq. (36) as printed, which
+        lies above control_max whenever M_v0 + M_d0 > 0: it is reported with
+        `admissible: false`, never hidden. `optimum` minimises
+        w t_s/t_s_min + (1-w) Q_c/M_F^max over U_F = (M_v0 + M_d0, control_max].
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/ParetoRequest'}
+            example:
+              inertia: {sleeve: 0.05, ring: 0.001, gear: 0.01}
+              speed: {omega: 100.0, ring_ratio: 1.2, gear_step: 1.5}
+              loads: {vehicle: 5.0, drag: 1.0}
+              control_max: 100.0
+              points: 11
+      responses:
+        '200':
+          description: The Pareto analysis
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Pareto'}
+        '400': {$ref: '#/components/responses/MalformedJson'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+  /v1/sweep:
+    post:
+      tags: [plans]
+      operationId: sweep
+      summary: t_s over one or two swept parameters
+      description: |
+        Sets the number the axis's JSON Pointer names and solves t_s again for each value. A
+        value that makes the request invalid refuses the whole sweep, naming that value.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/SweepRequest'}
+            example:
+              inertia: {sleeve: 0.05, ring: 0.001, gear: 0.01}
+              speed: {omega: 100.0, ring_ratio: 1.2, gear_step: 1.5}
+              loads:
+                vehicle:
+                  - 5.0
+                  - {type: harmonic, amplitude: 20.0, angular_frequency: 150.0, phase: 0.0}
+                drag: 1.0
+                control: 60.0
+              sweep: {parameter: /loads/vehicle/1/phase, from: 0, to: 6.283185307179586, count: 9}
+      responses:
+        '200':
+          description: t_s at each point
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Sweep'}
+        '400': {$ref: '#/components/responses/MalformedJson'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+  /v1/batch:
+    post:
+      tags: [plans]
+      operationId: batch
+      summary: Many plans in one request, in order, past any bad one
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/BatchRequest'}
+      responses:
+        '200':
+          description: One result per plan, in request order
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Batch'}
+        '400': {$ref: '#/components/responses/MalformedJson'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+  /healthz:
+    get:
+      tags: [operations]
+      operationId: health
+      summary: Liveness
+      responses:
+        '200':
+          description: The process is alive
+          content:
+            application/json:
+              schema:
+                type: object
+                additionalProperties: false
+                required: [status, version]
+                properties:
+                  status: {const: ok}
+                  version: {type: string}
+  /readyz:
+    get:
+      tags: [operations]
+      operationId: ready
+      summary: Readiness (503 while draining)
+      responses:
+        '200':
+          description: Serving
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Status'}
+        '503':
+          description: Draining after SIGTERM or SIGINT
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Status'}
+  /metrics:
+    get:
+      tags: [operations]
+      operationId: metrics
+      summary: Prometheus text format
+      responses:
+        '200':
+          description: Requests by route and status, latency histograms, requests in flight
+          content:
+            text/plain:
+              schema: {type: string}
+  /openapi.yaml:
+    get:
+      tags: [operations]
+      operationId: openapi
+      summary: This document
+      responses:
+        '200':
+          description: The OpenAPI document built into the server
+          content:
+            application/yaml:
+              schema: {type: string}
+components:
+  responses:
+    MalformedJson:
+      description: The body is not one JSON object (trailing bytes, invalid UTF-8 and the like)
+      content:
+        application/problem+json:
+          schema: {$ref: '#/components/schemas/Problem'}
+          example:
+            type: /problems/malformed-json
+            title: Malformed JSON
+            status: 400
+            detail: trailing bytes after the JSON value at byte 212
+    PayloadTooLarge:
+      description: The body is over the limit (1 MiB by default), counted on the bytes received
+      content:
+        application/problem+json:
+          schema: {$ref: '#/components/schemas/Problem'}
+    UnsupportedMediaType:
+      description: The body is not application/json
+      content:
+        application/problem+json:
+          schema: {$ref: '#/components/schemas/Problem'}
+    Unprocessable:
+      description: |
+        Valid JSON that breaks the contract (every problem, each with its JSON Pointer), a plan
+        with no synchronization within the horizon, a control torque above control_max, or a t_s
+        search over its work limit.
+      content:
+        application/problem+json:
+          schema: {$ref: '#/components/schemas/Problem'}
+          examples:
+            invalid:
+              value:
+                type: /problems/invalid-request
+                title: Invalid request
+                status: 422
+                detail: 2 problems in the request
+                errors:
+                  - {pointer: /inertia/ring, detail: must be greater than 0}
+                  - {pointer: /speed/gear_step, detail: must be greater than 1}
+            no-synchronization:
+              value:
+                type: /problems/no-synchronization
+                title: No synchronization within the horizon
+                status: 422
+                detail: 'eq. (17) has no root in (0, 60] s: the mean net torque M_F - M_v - M_d over the horizon is -2 N*m; the control torque must exceed vehicle + drag on average'
+                horizon: 60
+                mean_net_torque: -2
+  schemas:
+    Inertia:
+      type: object
+      additionalProperties: false
+      required: [sleeve, ring, gear]
+      properties:
+        sleeve: {type: number, exclusiveMinimum: 0, description: 'J_v, kg*m^2'}
+        ring: {type: number, exclusiveMinimum: 0, description: 'J_r, kg*m^2'}
+        gear: {type: number, exclusiveMinimum: 0, description: 'J_d, kg*m^2'}
+    Speed:
+      type: object
+      additionalProperties: false
+      required: [omega, ring_ratio, gear_step]
+      description: Initial speeds omega, r1*omega, r*omega (eqs. 4-6), with r > 1 and r > r1.
+      properties:
+        omega: {type: number, exclusiveMinimum: 0, description: 'initial sleeve speed, rad/s'}
+        ring_ratio: {type: number, exclusiveMinimum: 0, description: 'r1'}
+        gear_step: {type: number, exclusiveMinimum: 1, description: 'r (also > ring_ratio)'}
+    Angles:
+      type: object
+      additionalProperties: false
+      description: Initial angles in rad (each defaults to 0)
+      properties:
+        sleeve: {type: number}
+        ring: {type: number}
+        gear: {type: number}
+    ConstantTerm:
+      type: object
+      additionalProperties: false
+      required: [type, value]
+      properties:
+        type: {const: constant}
+        value: {type: number, description: 'N*m'}
+    HarmonicTerm:
+      type: object
+      additionalProperties: false
+      required: [type, amplitude, angular_frequency]
+      description: A sin(w t + phi)
+      properties:
+        type: {const: harmonic}
+        amplitude: {type: number, description: 'A, N*m'}
+        angular_frequency: {type: number, exclusiveMinimum: 0, description: 'w, rad/s'}
+        phase: {type: number, default: 0, description: 'phi, rad'}
+    PolynomialTerm:
+      type: object
+      additionalProperties: false
+      required: [type, coefficients]
+      description: sum of c_k t^k, degree at most 8
+      properties:
+        type: {const: polynomial}
+        coefficients:
+          type: array
+          minItems: 1
+          maxItems: 9
+          items: {type: number}
+    TableTerm:
+      type: object
+      additionalProperties: false
+      required: [type, t, value]
+      description: |
+        Piecewise-linear through the points, held at the first value before t0 and at the last
+        after the last time; times strictly increasing, t0 >= 0; at most 100000 points.
+      properties:
+        type: {const: table}
+        t:
+          type: array
+          minItems: 1
+          maxItems: 100000
+          items: {type: number}
+        value:
+          type: array
+          minItems: 1
+          maxItems: 100000
+          items: {type: number}
+    Term:
+      oneOf:
+        - {type: number, description: 'a constant'}
+        - {$ref: '#/components/schemas/ConstantTerm'}
+        - {$ref: '#/components/schemas/HarmonicTerm'}
+        - {$ref: '#/components/schemas/PolynomialTerm'}
+        - {$ref: '#/components/schemas/TableTerm'}
+    Profile:
+      description: A torque in N*m as a function of t in s, the sum of its terms.
+      oneOf:
+        - {type: number}
+        - type: array
+          maxItems: 64
+          items: {$ref: '#/components/schemas/Term'}
+    Loads:
+      type: object
+      additionalProperties: false
+      required: [vehicle, drag, control]
+      properties:
+        vehicle: {$ref: '#/components/schemas/Profile'}
+        drag: {$ref: '#/components/schemas/Profile'}
+        control: {$ref: '#/components/schemas/Profile'}
+    Split:
+      type: string
+      enum: [constant, uniform, gear_steady]
+      default: constant
+      description: |
+        constant: constant M_s, M_r over [0, t_s] (least RMS and peak); uniform: sleeve and ring
+        speeds ramp linearly; gear_steady: the gear speed stays r*omega (M_r = -M_d).
+    PlanFields:
+      type: object
+      properties:
+        inertia: {$ref: '#/components/schemas/Inertia'}
+        speed: {$ref: '#/components/schemas/Speed'}
+        angle0: {$ref: '#/components/schemas/Angles'}
+        loads: {$ref: '#/components/schemas/Loads'}
+        split: {$ref: '#/components/schemas/Split'}
+        samples:
+          type: integer
+          minimum: 0
+          maximum: 100000
+          default: 101
+          description: Trajectory instants over [0, t_s], both ends included; 0 for none, else at least 2.
+        horizon: {type: number, exclusiveMinimum: 0, default: 60, description: 'latest t_s searched, s'}
+        control_max: {type: number, description: 'M_F^max, N*m: the control must stay at or below it on [0, t_s]'}
+        gradient: {type: boolean, default: false, description: 'add dt_s/dp'}
+    PlanRequest:
+      allOf:
+        - {$ref: '#/components/schemas/PlanFields'}
+      required: [inertia, speed, loads]
+      unevaluatedProperties: false
+    ParetoRequest:
+      type: object
+      additionalProperties: false
+      required: [inertia, speed, loads, control_max]
+      properties:
+        inertia: {$ref: '#/components/schemas/Inertia'}
+        speed: {$ref: '#/components/schemas/Speed'}
+        angle0: {$ref: '#/components/schemas/Angles'}
+        loads:
+          type: object
+          additionalProperties: false
+          required: [vehicle, drag]
+          description: Constant vehicle and drag torques (numbers or constant terms); control is ignored.
+          properties:
+            vehicle: {$ref: '#/components/schemas/Profile'}
+            drag: {$ref: '#/components/schemas/Profile'}
+            control: {$ref: '#/components/schemas/Profile'}
+        control_max: {type: number, exclusiveMinimum: 0, description: 'M_F^max > M_v0 + M_d0, N*m'}
+        points: {type: integer, minimum: 1, maximum: 10000, default: 51}
+        time_weight: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.5}
+    SweepAxis:
+      description: One axis, by its values or by from, to and count (evenly spaced, both ends included)
+      oneOf:
+        - type: object
+          additionalProperties: false
+          required: [parameter, values]
+          properties:
+            parameter: {$ref: '#/components/schemas/SweepParameter'}
+            values:
+              type: array
+              minItems: 1
+              maxItems: 10000
+              items: {type: number}
+        - type: object
+          additionalProperties: false
+          required: [parameter, from, to, count]
+          properties:
+            parameter: {$ref: '#/components/schemas/SweepParameter'}
+            from: {type: number}
+            to: {type: number}
+            count: {type: integer, minimum: 1, maximum: 10000}
+    SweepParameter:
+      type: string
+      description: A JSON Pointer to a number of this request that t_s depends on, e.g. /loads/vehicle/1/phase
+    SweepRequest:
+      allOf:
+        - {$ref: '#/components/schemas/PlanFields'}
+      required: [inertia, speed, loads, sweep]
+      properties:
+        sweep:
+          description: One axis, or two (at most 10000 points in all)
+          oneOf:
+            - {$ref: '#/components/schemas/SweepAxis'}
+            - type: array
+              minItems: 1
+              maxItems: 2
+              items: {$ref: '#/components/schemas/SweepAxis'}
+      unevaluatedProperties: false
+    BatchRequest:
+      type: object
+      additionalProperties: false
+      required: [plans]
+      properties:
+        plans:
+          type: array
+          maxItems: 1000
+          description: At most 1000 plans, asking for at most 1000000 trajectory samples together.
+          items: {$ref: '#/components/schemas/PlanRequest'}
+    Stats:
+      type: object
+      additionalProperties: false
+      required: [mean, min, max, rms]
+      properties:
+        mean: {type: number}
+        min: {type: number}
+        max: {type: number}
+        rms: {type: number}
+    Interfaces:
+      type: object
+      additionalProperties: false
+      required: [sleeve_ring, ring_gear]
+      properties:
+        sleeve_ring: {type: number}
+        ring_gear: {type: number}
+    Bodies:
+      type: object
+      additionalProperties: false
+      required: [sleeve, ring, gear]
+      properties:
+        sleeve: {type: array, items: {type: number}}
+        ring: {type: array, items: {type: number}}
+        gear: {type: array, items: {type: number}}
+    Warning:
+      type: object
+      additionalProperties: false
+      required: [code, message]
+      properties:
+        code:
+          type: string
+          enum: [interface_not_dissipative, tangent_root, no_static_root, approximate, check_incomplete]
+        message: {type: string}
+    Plan:
+      type: object
+      additionalProperties: false
+      required: [t_s, t_s_static, impulse, speed_final, split, torques, comfort, friction_work,
+                 peak_friction_power, check, warnings]
+      properties:
+        t_s: {type: number, description: 'smallest root of eq. (17) in (0, horizon], s'}
+        t_s_static: {type: [number, 'null'], description: 't_s without harmonic terms (eq. 27); null when that has no root'}
+        impulse: {type: number, description: 'omega [J_v (r-1) + J_r (r-r1)], N*m*s'}
+        speed_final: {type: number, description: 'r omega, rad/s'}
+        split: {$ref: '#/components/schemas/Split'}
+        torques:
+          type: object
+          additionalProperties: false
+          required: [sleeve_ring, ring_gear]
+          properties:
+            sleeve_ring: {$ref: '#/components/schemas/Stats'}
+            ring_gear: {$ref: '#/components/schemas/Stats'}
+        comfort:
+          type: object
+          additionalProperties: false
+          required: [mean, max]
+          description: Q_c = M_F - M_v - M_d (eqs. 33-34); mean = impulse / t_s, max of |Q_c|
+          properties:
+            mean: {type: number}
+            max: {type: number}
+        friction_work: {$ref: '#/components/schemas/Interfaces'}
+        peak_friction_power: {$ref: '#/components/schemas/Interfaces'}
+        trajectory:
+          type: object
+          additionalProperties: false
+          required: [t, angle, speed, torque]
+          description: Columnar, one value per instant (absent when samples is 0)
+          properties:
+            t: {type: array, items: {type: number}}
+            angle: {$ref: '#/components/schemas/Bodies'}
+            speed: {$ref: '#/components/schemas/Bodies'}
+            torque:
+              type: object
+              additionalProperties: false
+              required: [sleeve_ring, ring_gear]
+              properties:
+                sleeve_ring: {type: array, items: {type: number}}
+                ring_gear: {type: array, items: {type: number}}
+        gradient:
+          type: [object, 'null']
+          description: dt_s/dp keyed by JSON Pointer (table times left out); null at a touching root
+          additionalProperties: {type: number}
+        check:
+          type: object
+          additionalProperties: false
+          required: [speed_residual]
+          properties:
+            speed_residual: {type: [number, 'null']}
+        warnings:
+          type: array
+          items: {$ref: '#/components/schemas/Warning'}
+    Pareto:
+      type: object
+      additionalProperties: false
+      required: [admissible, t_s_min, paper_optimum, optimum, front]
+      properties:
+        admissible:
+          type: object
+          additionalProperties: false
+          required: [min_exclusive, max]
+          properties:
+            min_exclusive: {type: number}
+            max: {type: number}
+        t_s_min: {type: number, description: 'eq. (24)'}
+        paper_optimum:
+          type: object
+          additionalProperties: false
+          required: [control, t_s, comfort, admissible]
+          properties:
+            control: {type: number}
+            t_s: {type: number}
+            comfort: {type: number}
+            admissible: {type: boolean}
+        optimum:
+          type: object
+          additionalProperties: false
+          required: [control, t_s, comfort, on_bound, time_weight]
+          properties:
+            control: {type: number}
+            t_s: {type: number}
+            comfort: {type: number}
+            on_bound: {type: boolean}
+            time_weight: {type: number}
+        front:
+          type: object
+          additionalProperties: false
+          required: [control, t_s, comfort]
+          properties:
+            control: {type: array, items: {type: number}}
+            t_s: {type: array, items: {type: number}}
+            comfort: {type: array, items: {type: number}}
+    Sweep:
+      type: object
+      additionalProperties: false
+      required: [axes, t_s, no_root]
+      properties:
+        axes:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [parameter, values]
+            properties:
+              parameter: {type: string}
+              values: {type: array, items: {type: number}}
+        t_s:
+          type: array
+          description: One t_s per value (null without a root); with two axes, one row per value of the first
+          items:
+            oneOf:
+              - {type: [number, 'null']}
+              - type: array
+                items: {type: [number, 'null']}
+        no_root: {type: integer, minimum: 0, description: 'how many points have no root'}
+    Batch:
+      type: object
+      additionalProperties: false
+      required: [results]
+      properties:
+        results:
+          type: array
+          items:
+            oneOf:
+              - type: object
+                additionalProperties: false
+                required: [status, plan]
+                properties:
+                  status: {const: 200}
+                  plan: {$ref: '#/components/schemas/Plan'}
+              - type: object
+                additionalProperties: false
+                required: [status, error]
+                properties:
+                  status: {const: 422}
+                  error: {$ref: '#/components/schemas/Problem'}
+    Status:
+      type: object
+      properties:
+        status: {type: string, enum: [ready, draining]}
+    Problem:
+      type: object
+      description: RFC 9457 problem details; `type` is stable per kind of problem.
+      required: [type, title, status]
+      properties:
+        type:
+          type: string
+          enum: [/problems/malformed-json, /problems/invalid-request, /problems/no-synchronization,
+                 /problems/control-above-max, /problems/work-limit, /problems/not-found,
+                 /problems/method-not-allowed, /problems/payload-too-large,
+                 /problems/unsupported-media-type, /problems/out-of-memory]
+        title: {type: string}
+        status: {type: integer}
+        detail: {type: string}
+        errors:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [pointer, detail]
+            properties:
+              pointer: {type: string, description: 'RFC 6901 JSON Pointer into the request'}
+              detail: {type: string}
+        errors_omitted: {type: integer, description: 'problems found beyond the first 100 listed'}
+        horizon: {type: number}
+        mean_net_torque: {type: number, description: 'mean of M_F - M_v - M_d over the horizon, N*m'}

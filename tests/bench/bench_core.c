@@ -1,0 +1,160 @@
+/* bench_core.c - ns per solve, per trajectory sample and per encoded number; prints, asserts nothing. */
+#include "../../api/api.h"
+#include "../../core/sync.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+static double now_ns(void) {
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec * 1e9 + (double)ts.tv_nsec;
+}
+
+/* The best of 7 rounds of `reps` calls: ns per call. */
+#define MEASURE(result, reps, ...)                                                               \
+    do {                                                                                           \
+        double best_ = INFINITY;                                                                   \
+        for (int round_ = 0; round_ < 7; round_++) {                                               \
+            double t0_ = now_ns();                                                                 \
+            for (long rep_ = 0; rep_ < (reps); rep_++) {                                           \
+                __VA_ARGS__;                                                                       \
+            }                                                                                      \
+            double dt_ = (now_ns() - t0_) / (double)(reps);                                        \
+            best_ = dt_ < best_ ? dt_ : best_;                                                     \
+        }                                                                                          \
+        (result) = best_;                                                                          \
+    } while (0)
+
+static volatile double sink;
+
+typedef struct {
+    const char *name;
+    sync_term v[4], d[1], f[1];
+    size_t nv;
+    double *tt, *tv, *cum;
+    sync_system sys;
+} scenario;
+
+static void build(scenario *s, int kind) {
+    memset(s, 0, sizeof *s);
+    s->v[0] = (sync_term){.kind = SYNC_TERM_CONSTANT, .u.constant.value = 5.0};
+    s->d[0] = (sync_term){.kind = SYNC_TERM_CONSTANT, .u.constant.value = 1.0};
+    s->f[0] = (sync_term){.kind = SYNC_TERM_CONSTANT, .u.constant.value = 60.0};
+    s->nv = 1;
+    s->name = "constant";
+    if (kind == 1) {
+        s->name = "3-harmonic";
+        s->v[1] = (sync_term){.kind = SYNC_TERM_HARMONIC, .u.harmonic = {8.0, 150.0, 0.3}};
+        s->v[2] = (sync_term){.kind = SYNC_TERM_HARMONIC, .u.harmonic = {4.0, 420.0, -1.0}};
+        s->v[3] = (sync_term){.kind = SYNC_TERM_HARMONIC, .u.harmonic = {2.0, 1100.0, 2.0}};
+        s->nv = 4;
+    } else if (kind == 2) {
+        s->name = "1000-point table";
+        size_t n = 1000;
+        s->tt = malloc(n * sizeof(double));
+        s->tv = malloc(n * sizeof(double));
+        s->cum = malloc(2 * n * sizeof(double));
+        for (size_t i = 0; i < n; i++) {
+            s->tt[i] = 1e-4 * (double)i;
+            s->tv[i] = 1.0 + 0.3 * sin(0.05 * (double)i);
+        }
+        s->d[0] = (sync_term){.kind = SYNC_TERM_TABLE};
+        s->d[0].u.table.t = s->tt;
+        s->d[0].u.table.value = s->tv;
+        s->d[0].u.table.n = s->d[0].u.table.n_value = n;
+        s->d[0].u.table.cum1 = s->cum;
+        s->d[0].u.table.cum2 = s->cum + n;
+        sync_term_prepare(&s->d[0]);
+    }
+    s->sys = (sync_system){.inertia_sleeve = 0.05, .inertia_ring = 0.001, .inertia_gear = 0.01,
+                           .omega = 100.0, .ring_ratio = 1.2, .gear_step = 1.5,
+                           .vehicle = {s->v, s->nv}, .drag = {s->d, 1}, .control = {s->f, 1}};
+}
+
+static char *plan_json(int samples, int kind) {
+    char *b = malloc(4096);
+    const char *vehicle = kind == 1 ? "[5,{\"type\":\"harmonic\",\"amplitude\":8,\"angular_frequency\":150,\"phase\":0.3},"
+                                      "{\"type\":\"harmonic\",\"amplitude\":4,\"angular_frequency\":420,\"phase\":-1},"
+                                      "{\"type\":\"harmonic\",\"amplitude\":2,\"angular_frequency\":1100,\"phase\":2}]"
+                                    : "5";
+    snprintf(b, 4096,
+             "{\"inertia\":{\"sleeve\":0.05,\"ring\":0.001,\"gear\":0.01},\"speed\":{\"omega\":100,"
+             "\"ring_ratio\":1.2,\"gear_step\":1.5},\"loads\":{\"vehicle\":%s,\"drag\":1,\"control\":60},"
+             "\"samples\":%d}",
+             vehicle, samples);
+    return b;
+}
+
+int main(void) {
+    printf("solve\tscenario\tns_per_plan\tns_per_ts_only\n");
+    sync_options opt = {.split = SYNC_SPLIT_CONSTANT, .horizon = 60.0};
+    for (int kind = 0; kind < 3; kind++) {
+        scenario s;
+        build(&s, kind);
+        sync_plan p;
+        double full, ts_only, t;
+        long reps = kind == 0 ? 200000 : kind == 1 ? 2000 : 200;
+        MEASURE(full, reps, {
+            sync_plan_solve(&s.sys, &opt, &p, NULL);
+            sink = p.t_s;
+        });
+        MEASURE(ts_only, reps * 5, {
+            sync_solve_time(&s.sys, 60.0, false, &t, NULL);
+            sink = t;
+        });
+        printf("solve\t%s\t%.0f\t%.0f\n", s.name, full, ts_only);
+        if (kind == 1) { /* a trajectory sample: the eight columns at one instant */
+            double per;
+            sync_combo c[8];
+            for (int q = 0; q < 8; q++) {
+                c[q] = sync_plan_combo(&p, (sync_quantity)q);
+            }
+            MEASURE(per, 20000, {
+                double x = p.t_s * (double)(rep_ % 101) / 100.0, acc = 0.0;
+                for (int q = 0; q < 8; q++) {
+                    acc += sync_combo_eval(&s.sys, &c[q], x);
+                }
+                sink = acc;
+            });
+            printf("sample\t3-harmonic\t%.0f\n", per);
+        }
+        free(s.tt);
+        free(s.tv);
+        free(s.cum);
+    }
+    printf("encode\tsamples\tus_per_plan\tns_per_number\tbytes\n");
+    int sizes[2] = {101, 10000};
+    for (int i = 0; i < 2; i++) {
+        char *body = plan_json(sizes[i], 0);
+        api_response r;
+        size_t bytes = 0;
+        double us;
+        long reps = sizes[i] == 101 ? 2000 : 40;
+        MEASURE(us, reps, {
+            api_handle(API_PLAN, body, strlen(body), NULL, &r);
+            bytes = r.body.len;
+            api_response_free(&r);
+        });
+        /* numbers in a plan: 9 trajectory columns plus the scalars (about 30) */
+        double numbers = 9.0 * sizes[i] + 30.0;
+        printf("encode\t%d\t%.1f\t%.1f\t%zu\n", sizes[i], us / 1000.0, us / numbers, bytes);
+        free(body);
+    }
+    char buf[API_DOUBLE_MAX];
+    double per, x = 0.1234567890123;
+    MEASURE(per, 1000000, {
+        x = x * 1.0000001 + 1e-9;
+        sink = (double)api_format_double(x, buf);
+    });
+    printf("number\tformat\t%.1f\n", per);
+    MEASURE(per, 1000000, {
+        x = x * 1.0000001 + 1e-9;
+        sink = (double)snprintf(buf, sizeof buf, "%.17g", x);
+    });
+    printf("number\tsnprintf %%.17g\t%.1f\n", per);
+    return 0;
+}

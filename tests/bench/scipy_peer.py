@@ -1,0 +1,61 @@
+#!/usr/bin/python3
+"""scipy_peer.py - the same plans solved the way a user would without syncplan: SciPy's quad and
+brentq for t_s (eq. 17), the constant split's torques, and solve_ivp for the speeds. Prints
+microseconds per plan for each scenario as tab-separated lines."""
+import math
+import time
+
+import numpy as np
+from scipy.integrate import quad, solve_ivp
+from scipy.optimize import brentq
+
+JV, JR, JD, W, R1, R = 0.05, 0.001, 0.01, 100.0, 1.2, 1.5
+IMPULSE = W * (JV * (R - 1) + JR * (R - R1))
+TT = np.arange(1000) * 1e-4
+TV = 1.0 + 0.3 * np.sin(0.05 * np.arange(1000))
+
+
+def loads(kind):
+    if kind == "constant":
+        return (lambda t: 5.0), (lambda t: 1.0), (lambda t: 60.0)
+    if kind == "3-harmonic":
+        return ((lambda t: 5.0 + 8 * math.sin(150 * t + 0.3) + 4 * math.sin(420 * t - 1)
+                 + 2 * math.sin(1100 * t + 2)), (lambda t: 1.0), (lambda t: 60.0))
+    return (lambda t: 5.0), (lambda t: float(np.interp(t, TT, TV))), (lambda t: 60.0)
+
+
+def solve(kind):
+    mv, md, mf = loads(kind)
+    q = lambda t: mf(t) - mv(t) - md(t)
+    g = lambda t: quad(q, 0, t, limit=200)[0] - IMPULSE
+    # bracket the first root by stepping, then Brent
+    h, t = 1e-3, 0.0
+    while g(t + h) < 0:
+        t += h
+    ts = brentq(g, t, t + h, xtol=1e-15)
+    mr = -quad(md, 0, ts, limit=200)[0] / ts
+    ms = mr - JR * W * (R - R1) / ts
+
+    def rhs(t, y):
+        return [(ms - mv(t) + mf(t)) / JV, (mr - ms) / JR, (-md(t) - mr) / JD]
+
+    sol = solve_ivp(rhs, (0, ts), [W, R1 * W, R * W], method="DOP853", rtol=1e-12, atol=1e-9,
+                    t_eval=np.linspace(0, ts, 101))
+    return ts, sol.y[:, -1]
+
+
+def main():
+    for kind in ("constant", "3-harmonic", "1000-point table"):
+        solve(kind)
+        reps = 5 if kind != "constant" else 20
+        best = math.inf
+        for _ in range(3):
+            t0 = time.perf_counter()
+            for _ in range(reps):
+                solve(kind)
+            best = min(best, (time.perf_counter() - t0) / reps)
+        print("scipy\t%s\t%.0f" % (kind, best * 1e6))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# run-all.sh - `make test`: builds, then runs every suite; prints one summary line and fails if any failed.
+set -u
+cd "$(dirname "$0")/.."
+jobs=$(nproc 2>/dev/null || echo 2)
+passed=0
+failed=0
+failures=()
+suite() { # name, command...
+    local name=$1 start end
+    shift
+    start=$(date +%s)
+    echo "=== $name"
+    if "$@"; then
+        passed=$((passed + 1))
+        end=$(date +%s)
+        echo "=== $name: ok ($((end - start)) s)"
+    else
+        failed=$((failed + 1))
+        failures+=("$name")
+        echo "=== $name: FAILED"
+    fi
+}
+suite "build (warnings are errors)" make -s -j"$jobs" all
+suite "format (.clang-format)" make -s format-check
+suite "generated power table is current" bash -c 'python3 api/gen_pow10.py | cmp - api/api_pow10.h'
+suite "unit tests" make -s -j"$jobs" unit
+suite "unit tests under ASan+UBSan" make -s -j"$jobs" unit-san
+suite "CLI suite" make -s cli
+suite "CLI suite under ASan+UBSan" make -s -j"$jobs" cli-san
+suite "SciPy cross-check" make -s scipy
+suite "OpenAPI lint and answer validation" make -s openapi
+echo
+if [ "$failed" -gt 0 ]; then
+    printf 'failed suites: %s\n' "${failures[*]}"
+fi
+echo "suites: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]
