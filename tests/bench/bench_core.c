@@ -1,4 +1,5 @@
-/* bench_core.c - ns per solve, per trajectory sample and per encoded number; prints, asserts nothing. */
+/* bench_core.c - ns per solve, per trajectory sample and per encoded number; prints, asserts
+ * nothing. */
 #include "../../api/api.h"
 #include "../../core/sync.h"
 
@@ -15,7 +16,7 @@ static double now_ns(void) {
 }
 
 /* The best of 7 rounds of `reps` calls: ns per call. */
-#define MEASURE(result, reps, ...)                                                               \
+#define MEASURE(result, reps, ...)                                                                 \
     do {                                                                                           \
         double best_ = INFINITY;                                                                   \
         for (int round_ = 0; round_ < 7; round_++) {                                               \
@@ -70,20 +71,29 @@ static void build(scenario *s, int kind) {
         s->d[0].u.table.cum2 = s->cum + n;
         sync_term_prepare(&s->d[0]);
     }
-    s->sys = (sync_system){.inertia_sleeve = 0.05, .inertia_ring = 0.001, .inertia_gear = 0.01,
-                           .omega = 100.0, .ring_ratio = 1.2, .gear_step = 1.5,
-                           .vehicle = {s->v, s->nv}, .drag = {s->d, 1}, .control = {s->f, 1}};
+    s->sys = (sync_system){.inertia_sleeve = 0.05,
+                           .inertia_ring = 0.001,
+                           .inertia_gear = 0.01,
+                           .omega = 100.0,
+                           .ring_ratio = 1.2,
+                           .gear_step = 1.5,
+                           .vehicle = {s->v, s->nv},
+                           .drag = {s->d, 1},
+                           .control = {s->f, 1}};
 }
 
 static char *plan_json(int samples, int kind) {
     char *b = malloc(4096);
-    const char *vehicle = kind == 1 ? "[5,{\"type\":\"harmonic\",\"amplitude\":8,\"angular_frequency\":150,\"phase\":0.3},"
-                                      "{\"type\":\"harmonic\",\"amplitude\":4,\"angular_frequency\":420,\"phase\":-1},"
-                                      "{\"type\":\"harmonic\",\"amplitude\":2,\"angular_frequency\":1100,\"phase\":2}]"
-                                    : "5";
+    const char *vehicle =
+        kind == 1
+            ? "[5,{\"type\":\"harmonic\",\"amplitude\":8,\"angular_frequency\":150,\"phase\":0.3},"
+              "{\"type\":\"harmonic\",\"amplitude\":4,\"angular_frequency\":420,\"phase\":-1},"
+              "{\"type\":\"harmonic\",\"amplitude\":2,\"angular_frequency\":1100,\"phase\":2}]"
+            : "5";
     snprintf(b, 4096,
              "{\"inertia\":{\"sleeve\":0.05,\"ring\":0.001,\"gear\":0.01},\"speed\":{\"omega\":100,"
-             "\"ring_ratio\":1.2,\"gear_step\":1.5},\"loads\":{\"vehicle\":%s,\"drag\":1,\"control\":60},"
+             "\"ring_ratio\":1.2,\"gear_step\":1.5},\"loads\":{\"vehicle\":%s,\"drag\":1,"
+             "\"control\":60},"
              "\"samples\":%d}",
              vehicle, samples);
     return b;
