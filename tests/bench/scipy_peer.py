@@ -4,10 +4,13 @@ brentq for t_s (eq. 17), the constant split's torques, and solve_ivp for the spe
 microseconds per plan for each scenario as tab-separated lines."""
 import math
 import time
+import warnings
 
 import numpy as np
 from scipy.integrate import quad, solve_ivp
 from scipy.optimize import brentq
+
+warnings.simplefilter("ignore")  # quad's round-off notices near table kinks
 
 JV, JR, JD, W, R1, R = 0.05, 0.001, 0.01, 100.0, 1.2, 1.5
 IMPULSE = W * (JV * (R - 1) + JR * (R - R1))
