@@ -8,6 +8,7 @@ CPPFLAGS += -D_POSIX_C_SOURCE=200809L
 CFLAGS   ?= -O2 -g
 SAN       = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 LIBS      = -lcjson -lm
+SVC_LIBS  = -lmicrohttpd -lpthread
 B         = build
 
 CORE_SRC    = $(wildcard core/*.c)
@@ -18,12 +19,12 @@ UNIT_HELPER = tests/unit/helpers.c
 
 CORE_OBJ = $(CORE_SRC:%.c=$(B)/%.o)
 API_OBJ  = $(API_SRC:%.c=$(B)/%.o)
-SVC_OBJ  = $(SVC_SRC:%.c=$(B)/%.o)
+SVC_OBJ  = $(SVC_SRC:%.c=$(B)/%.o) $(B)/gen/svc_openapi.o
 UNIT_BIN = $(UNIT_SRC:tests/unit/%.c=$(B)/tests/%)
 
 SAN_CORE_OBJ = $(CORE_SRC:%.c=$(B)/san/%.o)
 SAN_API_OBJ  = $(API_SRC:%.c=$(B)/san/%.o)
-SAN_SVC_OBJ  = $(SVC_SRC:%.c=$(B)/san/%.o)
+SAN_SVC_OBJ  = $(SVC_SRC:%.c=$(B)/san/%.o) $(B)/gen/svc_openapi.o
 SAN_UNIT_BIN = $(UNIT_SRC:tests/unit/%.c=$(B)/san/tests/%)
 
 PY = /usr/bin/python3
@@ -44,6 +45,13 @@ $(B)/san/%.o: %.c $(wildcard core/*.h api/*.h service/*.h) | deps
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) -O1 -g $(SAN) -c $< -o $@
 
+# /openapi.yaml is served from the binary: the document as a C array.
+$(B)/gen/svc_openapi.c: api/openapi.yaml service/gen_embed.py | deps
+	@mkdir -p $(dir $@)
+	python3 service/gen_embed.py api/openapi.yaml > $@
+$(B)/gen/svc_openapi.o: $(B)/gen/svc_openapi.c service/svc.h
+	$(CC) $(CSTD) $(CPPFLAGS) -O2 -c $< -o $@
+
 $(B)/libsynccore.a: $(CORE_OBJ)
 	ar rcs $@ $^
 $(B)/libsyncapi.a: $(API_OBJ)
@@ -54,9 +62,9 @@ $(B)/san/libsyncapi.a: $(SAN_API_OBJ)
 	ar rcs $@ $^
 
 $(B)/syncplan: $(SVC_OBJ) $(B)/libsyncapi.a $(B)/libsynccore.a
-	$(CC) $(CFLAGS) -o $@ $(SVC_OBJ) $(B)/libsyncapi.a $(B)/libsynccore.a $(LIBS)
+	$(CC) $(CFLAGS) -o $@ $(SVC_OBJ) $(B)/libsyncapi.a $(B)/libsynccore.a $(LIBS) $(SVC_LIBS)
 $(B)/san/syncplan: $(SAN_SVC_OBJ) $(B)/san/libsyncapi.a $(B)/san/libsynccore.a
-	$(CC) -g $(SAN) -o $@ $(SAN_SVC_OBJ) $(B)/san/libsyncapi.a $(B)/san/libsynccore.a $(LIBS)
+	$(CC) -g $(SAN) -o $@ $(SAN_SVC_OBJ) $(B)/san/libsyncapi.a $(B)/san/libsynccore.a $(LIBS) $(SVC_LIBS)
 
 $(B)/tests/%: tests/unit/%.c $(UNIT_HELPER) tests/unit/helpers.h $(B)/libsyncapi.a $(B)/libsynccore.a
 	@mkdir -p $(dir $@)
@@ -67,9 +75,9 @@ $(B)/san/tests/%: tests/unit/%.c $(UNIT_HELPER) tests/unit/helpers.h $(B)/san/li
 	$(CC) $(CSTD) $(WARN) -Wno-missing-prototypes $(CPPFLAGS) -O1 -g $(SAN) -o $@ $< $(UNIT_HELPER) \
 	    $(B)/san/libsyncapi.a $(B)/san/libsynccore.a -lcmocka $(LIBS)
 
-# For now `make run` solves the example plan; the HTTP server comes with `syncplan serve`.
+# Serves on 127.0.0.1:8080 (SYNCPLAN_* variables and `make run ARGS="--port 9000"` change it).
 run: $(B)/syncplan
-	$(B)/syncplan solve plan api/examples/plan.json
+	$(B)/syncplan serve $(ARGS)
 
 unit: $(UNIT_BIN)
 	@tests/run-unit.sh $(UNIT_BIN)

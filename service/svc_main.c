@@ -5,15 +5,14 @@
 #include <stdio.h>
 #include <string.h>
 
-svc_config svc_config_default(void) {
-    return (svc_config){.limits = api_limits_default(), .max_body = SVC_DEFAULT_MAX_BODY};
-}
-
 static void help(FILE *out) {
     fprintf(out,
             "syncplan %s - synchronization plans for gearbox synchronizers\n"
             "\n"
             "usage:\n"
+            "  syncplan serve [FLAGS]\n"
+            "      Serves the HTTP API on 127.0.0.1:8080 until SIGTERM or SIGINT\n"
+            "      (syncplan serve --help lists the flags and their SYNCPLAN_* variables).\n"
             "  syncplan solve plan|pareto|sweep|batch [FILE]\n"
             "      Reads one request (FILE, or standard input when FILE is absent or -) and\n"
             "      prints the response JSON, exactly as the HTTP API answers it. Exit status:\n"
@@ -33,6 +32,9 @@ int main(int argc, char **argv) {
     if (argc >= 2 && strcmp(argv[1], "--version") == 0) {
         printf("syncplan %s\n", SVC_VERSION);
         return 0;
+    }
+    if (argc >= 2 && strcmp(argv[1], "serve") == 0) {
+        return svc_serve_main(argc - 1, argv + 1);
     }
     if (argc >= 2 && strcmp(argv[1], "solve") == 0) {
         return svc_solve_main(argc - 1, argv + 1);

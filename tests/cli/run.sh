@@ -103,7 +103,7 @@ usage_exit() {
     local rc
     "$bin" "$@" >/dev/null 2>"$tmp/usage"
     rc=$?
-    [ $rc -eq 2 ] && grep -q "usage: syncplan solve" "$tmp/usage"
+    [ $rc -eq 2 ] && grep -q "usage: syncplan" "$tmp/usage"
 }
 check "no arguments: usage, exit 2" usage_exit
 check "unknown command: usage, exit 2" usage_exit frobnicate
