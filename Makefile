@@ -29,7 +29,8 @@ SAN_UNIT_BIN = $(UNIT_SRC:tests/unit/%.c=$(B)/san/tests/%)
 
 PY = /usr/bin/python3
 
-.PHONY: all deps run test unit unit-san cli cli-san scipy openapi format format-check bench clean
+.PHONY: all deps run test unit unit-san cli cli-san http http-san scipy openapi format format-check \
+        bench bench-http clean
 .DEFAULT_GOAL := all
 
 all: $(B)/syncplan
@@ -88,6 +89,10 @@ cli: $(B)/syncplan
 	@tests/cli/run.sh $(B)/syncplan
 cli-san: $(B)/san/syncplan
 	@ASAN_OPTIONS=detect_leaks=1 tests/cli/run.sh $(B)/san/syncplan
+http: $(B)/syncplan
+	@tests/http/run.sh $(B)/syncplan
+http-san: $(B)/san/syncplan
+	@ASAN_OPTIONS=detect_leaks=1 tests/http/run.sh $(B)/san/syncplan
 scipy: $(B)/syncplan
 	@$(PY) tests/scipy/cross_check.py --syncplan $(B)/syncplan --count 60
 openapi: $(B)/syncplan

@@ -220,8 +220,8 @@ static enum MHD_Result preflight(svc_server *srv, struct MHD_Connection *conn, s
 
 /*
  * The first call of a request, before any body: route, method, media type and declared length.
- * Only a declared length over the limit is answered at once (the body is then never read and
- * the connection closes); everything else is answered on the last call.
+ * Only a declared length over the limit may be answered at once (the body is then never read
+ * and the connection closes); everything else is answered on the last call.
  */
 static enum MHD_Result first_call(svc_server *srv, struct MHD_Connection *conn, svc_request *rq,
                                   const char *method) {
@@ -258,11 +258,21 @@ static enum MHD_Result first_call(svc_server *srv, struct MHD_Connection *conn, 
         errno = 0;
         unsigned long long n = strtoull(cl, &end, 10);
         if (errno == 0 && *end == '\0' && n > srv->cfg.max_body) {
-            char detail[96];
-            snprintf(detail, sizeof detail, "the body is over the limit of %zu bytes",
-                     srv->cfg.max_body);
-            return send_problem(srv, conn, rq, 413, "/problems/payload-too-large",
-                                "Payload too large", detail, NULL);
+            /* At once when the client waits for 100 Continue (it has sent nothing yet) or the
+             * body is beyond what is worth dropping; otherwise the body is read and dropped, so
+             * that closing on unread bytes cannot reset the connection under the answer. */
+            const char *expect =
+                MHD_lookup_connection_value(conn, MHD_HEADER_KIND, MHD_HTTP_HEADER_EXPECT);
+            if ((expect != NULL && strcasecmp(expect, "100-continue") == 0) ||
+                n > SVC_DISCARD_LIMIT) {
+                char detail[96];
+                snprintf(detail, sizeof detail, "the body is over the limit of %zu bytes",
+                         srv->cfg.max_body);
+                return send_problem(srv, conn, rq, 413, "/problems/payload-too-large",
+                                    "Payload too large", detail, NULL);
+            }
+            rq->too_large = true;
+            return MHD_YES;
         }
         if (errno == 0 && *end == '\0' && n > 0) {
             api_buf_reserve(&rq->body, (size_t)n);
@@ -497,6 +507,11 @@ int svc_serve_main(int argc, char **argv) {
              sig == SIGTERM ? "SIGTERM" : "SIGINT", (long long)atomic_load(&srv.metrics.in_flight));
     svc_log_line(&srv.log, SVC_LOG_INFO, "draining", f);
     MHD_socket listen_fd = MHD_quiesce_daemon(d);
+    if (listen_fd != MHD_INVALID_SOCKET) {
+        /* The descriptor must stay open until MHD_stop_daemon, but the kernel would go on
+         * completing handshakes into its backlog: on Linux, shutdown() stops the listening. */
+        shutdown(listen_fd, SHUT_RDWR);
+    }
     double deadline = now_s() + srv.cfg.drain_timeout;
     while (atomic_load(&srv.metrics.in_flight) > 0 && now_s() < deadline) {
         struct timespec ts = {0, 10 * 1000 * 1000};

@@ -28,6 +28,8 @@ suite "unit tests" make -s -j"$jobs" unit
 suite "unit tests under ASan+UBSan" make -s -j"$jobs" unit-san
 suite "CLI suite" make -s cli
 suite "CLI suite under ASan+UBSan" make -s -j"$jobs" cli-san
+suite "HTTP suites (curl)" make -s http
+suite "HTTP suites against the ASan+UBSan server" make -s -j"$jobs" http-san
 suite "SciPy cross-check" make -s scipy
 suite "OpenAPI lint and answer validation" make -s openapi
 echo

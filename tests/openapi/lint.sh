@@ -4,14 +4,8 @@ set -euo pipefail
 bin=${1:?usage: lint.sh path/to/syncplan}
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
-modules="$top/build/node"
 # npm packages live under build/ (never committed); installed once, pinned in package.json.
-if [ ! -x "$modules/node_modules/.bin/redocly" ] || [ ! -d "$modules/node_modules/ajv" ] ||
-   [ "$here/package.json" -nt "$modules/package.json" ]; then
-    mkdir -p "$modules"
-    cp "$here/package.json" "$modules/package.json"
-    (cd "$modules" && npm install --no-audit --no-fund --loglevel=error >/dev/null)
-fi
+modules=$("$here/install.sh")
 export REDOCLY_TELEMETRY=off REDOCLY_SUPPRESS_UPDATE_NOTICE=true
 "$modules/node_modules/.bin/redocly" lint --config "$here/redocly.yaml" "$top/api/openapi.yaml" \
     >"$top/build/redocly.log" 2>&1 || { cat "$top/build/redocly.log"; echo "openapi: lint failed"; exit 1; }

@@ -9,7 +9,7 @@ const Ajv2020 = require("ajv/dist/2020").default;
 const addFormats = require("ajv-formats");
 const YAML = require("yaml");
 
-const [bin, top] = process.argv.slice(2);
+const [bin, top, base] = process.argv.slice(2); // with base: validate HTTP answers from base
 const doc = YAML.parse(readFileSync(path.join(top, "api/openapi.yaml"), "utf8"));
 const ajv = new Ajv2020({ strict: false, allErrors: true });
 addFormats(ajv);
@@ -24,12 +24,48 @@ function check(label, name, value) {
   console.error(`FAIL ${label}: not a ${name}: ${ajv.errorsText(v.errors)}`);
 }
 
+async function fetchAnswer(endpoint, body) {
+  const r = await fetch(`${base}/v1/${endpoint}`, {
+    method: "POST", headers: { "Content-Type": "application/json" }, body });
+  return { status: r.status, type: r.headers.get("content-type"), body: await r.text() };
+}
+
 function solve(endpoint, input, file) {
   try {
     return { status: 0, body: execFileSync(bin, ["solve", endpoint, ...(file ? [file] : [])], { input }) };
   } catch (e) {
     return { status: e.status, body: e.stdout };
   }
+}
+
+if (base) {
+  const dir = path.join(top, "api/examples");
+  const responses = { plan: "Plan", pareto: "Pareto", sweep: "Sweep", batch: "Batch" };
+  for (const f of readdirSync(dir).filter((n) => n.endsWith(".json")).sort()) {
+    const b = f.replace(/\.json$/, "");
+    const ep = b.startsWith("pareto") ? "pareto" : b.startsWith("sweep") ? "sweep" : b.startsWith("batch") ? "batch" : "plan";
+    const r = await fetchAnswer(ep, readFileSync(path.join(dir, f)));
+    if (r.status !== 200 || r.type !== "application/json") { failed++; console.error(`FAIL ${f}: ${r.status} ${r.type}`); continue; }
+    check(`HTTP ${f}`, responses[ep], JSON.parse(r.body));
+  }
+  const refusals = [
+    ["plan", "{\"inertia\": }", 400], ["plan", "{\"inertia\":{}}", 422], ["sweep", "{\"sweep\":1}", 422],
+    ["batch", "{\"plans\":[{}]}", 200], ["plan", " ".repeat(1100000), 413]];
+  for (const [ep, body, want] of refusals) {
+    const r = await fetchAnswer(ep, body);
+    if (r.status !== want) { failed++; console.error(`FAIL ${ep} ${body.slice(0, 20)}: status ${r.status}`); continue; }
+    check(`HTTP ${want} for ${body.slice(0, 20)}`, want === 200 ? "Batch" : "Problem", JSON.parse(r.body));
+  }
+  for (const [p, name] of [["/healthz", null], ["/readyz", "Status"], ["/nope", "Problem"]]) {
+    const r = await fetch(base + p);
+    const doc = await r.json();
+    if (name) check(`HTTP ${p}`, name, doc);
+    else if (!(doc.status === "ok" && typeof doc.version === "string")) { failed++; console.error("FAIL /healthz"); } else passed++;
+  }
+  const spec = await (await fetch(base + "/openapi.yaml")).text();
+  if (YAML.parse(spec).openapi === "3.1.0") passed++; else { failed++; console.error("FAIL /openapi.yaml"); }
+  console.log(`openapi-http: ${passed} passed, ${failed} failed`);
+  process.exit(failed ? 1 : 0);
 }
 
 const responseSchema = { plan: "Plan", pareto: "Pareto", sweep: "Sweep", batch: "Batch" };

@@ -1,0 +1,84 @@
+#!/usr/bin/env bash
+# lib.sh - shared by the HTTP suites: start and stop `syncplan serve --port 0`, count checks.
+# Sourced with BIN set to the syncplan binary; defines start_server, stop_server, check, finish.
+set -u
+HTTP_DIR=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+TOP=$(cd "$HTTP_DIR/../.." && pwd)
+EXAMPLES="$TOP/api/examples"
+TMP=$(mktemp -d)
+PASS=0
+FAIL=0
+SERVER_PID=
+trap 'stop_server >/dev/null 2>&1; [ -n "${KEEP_TMP:-}" ] || rm -rf "$TMP"' EXIT
+
+# start_server [FLAGS...]: starts the server on a free loopback port; sets PORT and BASE.
+start_server() {
+    "$BIN" serve --port 0 "$@" >"$TMP/server.out" 2>"$TMP/server.log" &
+    SERVER_PID=$!
+    local i
+    for i in $(seq 1 100); do
+        PORT=$(sed -n 's|^syncplan listening on http://.*:\([0-9]*\)$|\1|p' "$TMP/server.out")
+        [ -n "$PORT" ] && break
+        kill -0 "$SERVER_PID" 2>/dev/null || { cat "$TMP/server.log" >&2; return 1; }
+        sleep 0.05
+    done
+    BASE="http://127.0.0.1:$PORT"
+    for i in $(seq 1 100); do
+        [ "$(curl -s -o /dev/null -w '%{http_code}' "$BASE/readyz")" = 200 ] && return 0
+        sleep 0.05
+    done
+    echo "server did not become ready" >&2
+    return 1
+}
+
+# stop_server: SIGTERM, then waits; sets SERVER_RC. Bounded: SIGKILL after 30 s.
+stop_server() {
+    [ -n "$SERVER_PID" ] || return 0
+    kill -TERM "$SERVER_PID" 2>/dev/null
+    local i
+    for i in $(seq 1 300); do
+        kill -0 "$SERVER_PID" 2>/dev/null || break
+        sleep 0.1
+    done
+    kill -KILL "$SERVER_PID" 2>/dev/null
+    wait "$SERVER_PID"
+    SERVER_RC=$?
+    SERVER_PID=
+}
+
+check() { # name, then a command that must succeed
+    local t0=$(date +%s%N)
+    local name=$1
+    shift
+    if "$@" >"$TMP/out" 2>"$TMP/err"; then
+        PASS=$((PASS + 1))
+        [ -z "${TIME_CHECKS:-}" ] || echo "  $(( ($(date +%s%N) - t0) / 1000000 )) ms  $1" >&2
+    else
+        FAIL=$((FAIL + 1))
+        echo "FAIL: $name" >&2
+        sed 's/^/    /' "$TMP/err" "$TMP/out" | head -20 >&2
+    fi
+}
+
+finish() { # suite name
+    echo "$1: $PASS passed, $FAIL failed"
+    [ "$FAIL" -eq 0 ]
+}
+
+endpoint_of() {
+    case $(basename "$1" .json) in
+        pareto*) echo pareto ;;
+        sweep*) echo sweep ;;
+        batch*) echo batch ;;
+        *) echo plan ;;
+    esac
+}
+
+# post PATH FILE [curl args...]: the body to stdout, "status content-type" to $TMP/meta
+post() {
+    local path=$1 file=$2
+    shift 2
+    curl -s -o "$TMP/body" -w '%{http_code} %{content_type}' -H 'Content-Type: application/json' \
+        --data-binary @"$file" "$@" "$BASE$path" >"$TMP/meta"
+    cat "$TMP/body"
+}

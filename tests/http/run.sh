@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# run.sh - every HTTP suite against one syncplan binary; fails when any fails.
+set -u
+bin=${1:?usage: run.sh path/to/syncplan}
+here=$(cd "$(dirname "$0")" && pwd)
+rc=0
+for suite in routes cors shutdown openapi; do
+    "$here/$suite.sh" "$bin" || rc=1
+done
+exit $rc

@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# shutdown.sh - SIGTERM while a slow request is in flight: it finishes with 200, /readyz turns
+# 503 on open connections, new connections are refused, and the server exits 0 in bounded time.
+BIN=${1:?usage: shutdown.sh path/to/syncplan}
+. "$(dirname "$0")/lib.sh"
+
+# A batch that takes about a second: fast vibration makes each plan's ODE check long.
+/usr/bin/python3 - >"$TMP/slow.json" <<'PY'
+import json
+plan = {"inertia": {"sleeve": 0.05, "ring": 0.001, "gear": 0.01},
+        "speed": {"omega": 100, "ring_ratio": 1.2, "gear_step": 1.5},
+        "loads": {"vehicle": [5, {"type": "harmonic", "amplitude": 3, "angular_frequency": 20000}],
+                  "drag": 1, "control": 60}, "samples": 0}
+print(json.dumps({"plans": [plan] * 1000}))
+PY
+start_server --drain-timeout 30 || exit 1
+curl -s -o "$TMP/slow.out" -w '%{http_code}' -H 'Content-Type: application/json' \
+    --data-binary @"$TMP/slow.json" "$BASE/v1/batch" >"$TMP/slow.code" &
+CURL=$!
+# a keep-alive connection opened before the signal, to watch /readyz through the drain
+/usr/bin/python3 - "$PORT" "$SERVER_PID" >"$TMP/drain.txt" 2>&1 <<'PY' &
+import http.client, os, signal, sys, time, socket
+port, pid = int(sys.argv[1]), int(sys.argv[2])
+c = http.client.HTTPConnection("127.0.0.1", port, timeout=10)
+c.request("GET", "/readyz"); r = c.getresponse(); r.read(); print("before", r.status)
+time.sleep(0.3)                      # the batch is in flight by now
+os.kill(pid, signal.SIGTERM)
+time.sleep(0.1)
+c.request("GET", "/readyz"); r = c.getresponse(); r.read(); print("during", r.status)
+try:
+    socket.create_connection(("127.0.0.1", port), timeout=2).close(); print("new", "accepted")
+except OSError:
+    print("new", "refused")
+PY
+WATCH=$!
+wait "$WATCH"
+start=$(date +%s)
+wait "$CURL"
+stop_server
+elapsed=$(( $(date +%s) - start ))
+check "readyz is 200 before the signal" grep -qx "before 200" "$TMP/drain.txt"
+check "readyz is 503 while draining" grep -qx "during 503" "$TMP/drain.txt"
+check "no new connections while draining" grep -qx "new refused" "$TMP/drain.txt"
+check "the request in flight finishes with 200" grep -qx 200 "$TMP/slow.code"
+check "its answer is complete" jq -e '.results | length == 1000 and all(.[]; .status == 200)' "$TMP/slow.out"
+check "exit status 0" test "$SERVER_RC" -eq 0
+check "exit within the drain bound" test "$elapsed" -le 30
+check "draining and stopped are logged" bash -c "grep -q '\"msg\":\"draining\"' '$TMP/server.log' && grep -q '\"unfinished\":0' '$TMP/server.log'"
+finish shutdown
