@@ -109,6 +109,10 @@ test: deps
 
 bench: $(B)/syncplan $(B)/bench_core
 	@tests/bench/run.sh
+bench-http: $(B)/syncplan $(B)/ceiling
+	@tests/bench/http.sh
+$(B)/ceiling: tests/bench/ceiling.c | deps
+	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) -O2 -o $@ $< -lmicrohttpd -lpthread
 $(B)/bench_core: tests/bench/bench_core.c $(B)/libsyncapi.a $(B)/libsynccore.a
 	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) -O2 -g -o $@ $< $(B)/libsyncapi.a $(B)/libsynccore.a $(LIBS)
 

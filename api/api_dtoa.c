@@ -22,12 +22,20 @@ typedef struct {
 #define DP_SIG_MASK (DP_HIDDEN - 1)
 
 static diyfp diy_mul(diyfp x, diyfp y) {
+#if defined(__SIZEOF_INT128__)
+    __extension__ typedef unsigned __int128 u128;
+    u128 p = (u128)x.f * y.f;
+    uint64_t hi = (uint64_t)(p >> 64), lo = (uint64_t)p;
+    hi += lo >> 63; /* round */
+    return (diyfp){hi, x.e + y.e + 64};
+#else
     const uint64_t m32 = UINT64_C(0xffffffff);
     uint64_t a = x.f >> 32, b = x.f & m32, c = y.f >> 32, d = y.f & m32;
     uint64_t ac = a * c, bc = b * c, ad = a * d, bd = b * d;
     uint64_t tmp = (bd >> 32) + (ad & m32) + (bc & m32);
     tmp += UINT64_C(1) << 31; /* round */
     return (diyfp){ac + (ad >> 32) + (bc >> 32) + (tmp >> 32), x.e + y.e + 64};
+#endif
 }
 
 static diyfp diy_normalize(diyfp x) {
@@ -104,11 +112,16 @@ static void grisu_round(char *buf, int len, uint64_t delta, uint64_t rest, uint6
 }
 
 static int count_digits32(uint32_t n) {
-    int d = 1;
-    while (d < 10 && n >= pow10_u64[d]) {
-        d++;
-    }
-    return d;
+    return n < 10u           ? 1
+           : n < 100u        ? 2
+           : n < 1000u       ? 3
+           : n < 10000u      ? 4
+           : n < 100000u     ? 5
+           : n < 1000000u    ? 6
+           : n < 10000000u   ? 7
+           : n < 100000000u  ? 8
+           : n < 1000000000u ? 9
+                             : 10;
 }
 
 static void digit_gen(diyfp w, diyfp mp, uint64_t delta, char *buf, int *len, int *k10) {
@@ -119,9 +132,49 @@ static void digit_gen(diyfp w, diyfp mp, uint64_t delta, char *buf, int *len, in
     int kappa = count_digits32(p1);
     *len = 0;
     while (kappa > 0) {
-        uint32_t div = (uint32_t)pow10_u64[kappa - 1];
-        uint32_t d = p1 / div;
-        p1 %= div;
+        uint32_t d;
+        switch (kappa) { /* constant divisors: the compiler turns them into multiplications */
+            case 10:
+                d = p1 / 1000000000u;
+                p1 %= 1000000000u;
+                break;
+            case 9:
+                d = p1 / 100000000u;
+                p1 %= 100000000u;
+                break;
+            case 8:
+                d = p1 / 10000000u;
+                p1 %= 10000000u;
+                break;
+            case 7:
+                d = p1 / 1000000u;
+                p1 %= 1000000u;
+                break;
+            case 6:
+                d = p1 / 100000u;
+                p1 %= 100000u;
+                break;
+            case 5:
+                d = p1 / 10000u;
+                p1 %= 10000u;
+                break;
+            case 4:
+                d = p1 / 1000u;
+                p1 %= 1000u;
+                break;
+            case 3:
+                d = p1 / 100u;
+                p1 %= 100u;
+                break;
+            case 2:
+                d = p1 / 10u;
+                p1 %= 10u;
+                break;
+            default:
+                d = p1;
+                p1 = 0;
+                break;
+        }
         if (d != 0 || *len != 0) {
             buf[(*len)++] = (char)('0' + d);
         }

@@ -164,9 +164,16 @@ static void warning(api_buf *b, bool *first, const char *code, const char *messa
     api_buf_putc(b, '}');
 }
 
+/* A number for a human-readable message: exact, and far cheaper than printf's %g. */
+static void message_number(api_buf *m, double v) {
+    char t[API_DOUBLE_MAX];
+    api_buf_put(m, t, api_format_double(v, t));
+}
+
 static void warnings(api_buf *b, const sync_plan *p) {
-    char msg[320];
     bool first = true;
+    api_buf msg;
+    api_buf_init(&msg);
     api_buf_puts(b, ",\"warnings\":[");
     const struct {
         unsigned bit;
@@ -177,19 +184,26 @@ static void warnings(api_buf *b, const sync_plan *p) {
         {SYNC_WARN_RG_NOT_DISSIPATIVE, "ring_gear", p->work_rg, p->power_min_rg, p->power_max_rg}};
     for (int i = 0; i < 2; i++) {
         if (p->warnings & ifs[i].bit) {
-            snprintf(msg, sizeof msg,
-                     "%s: friction work %.6g J, power between %.6g and %.6g W; a friction "
-                     "interface cannot deliver energy, so this split is not physical there",
-                     ifs[i].name, ifs[i].work, ifs[i].pmin, ifs[i].pmax);
-            warning(b, &first, "interface_not_dissipative", msg);
+            msg.len = 0;
+            api_buf_puts(&msg, ifs[i].name);
+            api_buf_puts(&msg, ": friction work ");
+            message_number(&msg, ifs[i].work);
+            api_buf_puts(&msg, " J, power between ");
+            message_number(&msg, ifs[i].pmin);
+            api_buf_puts(&msg, " and ");
+            message_number(&msg, ifs[i].pmax);
+            api_buf_puts(&msg, " W; a friction interface cannot deliver energy, so this split is "
+                               "not physical there");
+            warning(b, &first, "interface_not_dissipative", msg.data ? msg.data : "");
         }
     }
     if (p->warnings & SYNC_WARN_TANGENT_ROOT) {
-        snprintf(msg, sizeof msg,
-                 "eq. (17) only touches its root at t_s (Q_c(t_s) = %.3g N*m): a small change in "
-                 "the loads can move t_s far, and its gradient is undefined",
-                 p->comfort_at_ts);
-        warning(b, &first, "tangent_root", msg);
+        msg.len = 0;
+        api_buf_puts(&msg, "eq. (17) only touches its root at t_s (Q_c(t_s) = ");
+        message_number(&msg, p->comfort_at_ts);
+        api_buf_puts(&msg, " N*m): a small change in the loads can move t_s far, and its gradient "
+                           "is undefined");
+        warning(b, &first, "tangent_root", msg.data ? msg.data : "");
     }
     if (p->warnings & SYNC_WARN_NO_STATIC_ROOT) {
         warning(b, &first, "no_static_root",
@@ -206,6 +220,10 @@ static void warnings(api_buf *b, const sync_plan *p) {
                 "the independent ODE check reached its step limit before t_s; "
                 "check.speed_residual is null");
     }
+    if (msg.failed) {
+        b->failed = true;
+    }
+    api_buf_free(&msg);
     api_buf_putc(b, ']');
 }
 
@@ -226,7 +244,9 @@ static void encode_plan(api_buf *b, const api_request *req, const sync_plan *p) 
     }
     num_member(b, "impulse", p->impulse, true);
     num_member(b, "speed_final", p->speed_final, true);
-    api_buf_printf(b, ",\"split\":\"%s\",\"torques\":{", split_name(p->split));
+    api_buf_puts(b, ",\"split\":\"");
+    api_buf_puts(b, split_name(p->split));
+    api_buf_puts(b, "\",\"torques\":{");
     stats(b, "sleeve_ring", &p->torque_sr);
     api_buf_putc(b, ',');
     stats(b, "ring_gear", &p->torque_rg);
