@@ -39,7 +39,7 @@ typedef struct {
 void api_problems_init(api_problems *p, api_arena *arena, size_t cap);
 void api_problem_add(api_problems *p, const char *pointer, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
-/* Whether one of the first `first` problems names pointer. */
+/* Whether one of the first `first` problems names pointer or a member above it. */
 bool api_problems_has(const api_problems *p, const char *pointer, size_t first);
 
 /* Writes an RFC 9457 document; `errors` may be NULL; `extra` (may be NULL) is raw JSON members

@@ -103,7 +103,10 @@ void api_problem_add(api_problems *p, const char *pointer, const char *fmt, ...)
 bool api_problems_has(const api_problems *p, const char *pointer, size_t first) {
     size_t n = first < p->cap ? first : p->cap;
     for (size_t i = 0; i < n; i++) {
-        if (strcmp(p->items[i].pointer, pointer) == 0) {
+        const char *q = p->items[i].pointer;
+        size_t len = strlen(q);
+        /* the same pointer, or one above it ("/speed" is required covers "/speed/omega") */
+        if (strncmp(q, pointer, len) == 0 && (pointer[len] == '\0' || pointer[len] == '/')) {
             return true;
         }
     }

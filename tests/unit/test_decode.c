@@ -211,6 +211,19 @@ static void a_number_among_terms_is_pointed_to_itself(void **state) {
                    422, "/loads/vehicle/1", "finite");
 }
 
+static void a_missing_object_is_one_problem_not_one_per_member(void **state) {
+    (void)state;
+    answer a = ask(API_PLAN, "{\"inertia\": {\"sleeve\": 0}}");
+    assert_int_equal(a.status, 422);
+    assert_non_null(detail_for(&a, "/speed"));
+    assert_null(detail_for(&a, "/speed/omega"));
+    assert_null(detail_for(&a, "/speed/gear_step"));
+    assert_non_null(detail_for(&a, "/inertia/ring"));
+    assert_non_null(detail_for(&a, "/inertia/sleeve"));
+    assert_int_equal(cJSON_GetArraySize(cJSON_GetObjectItemCaseSensitive(a.doc, "errors")), 5);
+    done(&a);
+}
+
 static void every_problem_is_listed_at_once(void **state) {
     (void)state;
     answer a = ask(API_PLAN,
@@ -276,6 +289,7 @@ int main(void) {
         cmocka_unit_test(contract_breaks_name_their_pointers),
         cmocka_unit_test(term_problems_point_into_the_term),
         cmocka_unit_test(a_number_among_terms_is_pointed_to_itself),
+        cmocka_unit_test(a_missing_object_is_one_problem_not_one_per_member),
         cmocka_unit_test(every_problem_is_listed_at_once),
         cmocka_unit_test(no_synchronization_is_422_with_the_mean_net_torque),
         cmocka_unit_test(problem_lists_are_bounded),
