@@ -1,4 +1,5 @@
-/* ceiling.c - the throughput ceiling: libmicrohttpd answering fixed bytes, parsing and computing nothing. */
+/* ceiling.c - the throughput ceiling: libmicrohttpd answering fixed bytes, parsing and computing
+ * nothing. */
 #include <microhttpd.h>
 #include <signal.h>
 #include <stdio.h>
@@ -50,10 +51,10 @@ int main(int argc, char **argv) {
     sigaddset(&stop, SIGTERM);
     sigaddset(&stop, SIGINT);
     pthread_sigmask(SIG_BLOCK, &stop, NULL);
-    struct MHD_Daemon *d = MHD_start_daemon(
-        MHD_USE_EPOLL_INTERNAL_THREAD | MHD_USE_ITC, (uint16_t)atoi(argv[1]), NULL, NULL, handle,
-        NULL, MHD_OPTION_THREAD_POOL_SIZE, (unsigned)atoi(argv[2]), MHD_OPTION_CONNECTION_TIMEOUT,
-        15u, MHD_OPTION_END);
+    struct MHD_Daemon *d =
+        MHD_start_daemon(MHD_USE_EPOLL_INTERNAL_THREAD | MHD_USE_ITC, (uint16_t)atoi(argv[1]), NULL,
+                         NULL, handle, NULL, MHD_OPTION_THREAD_POOL_SIZE, (unsigned)atoi(argv[2]),
+                         MHD_OPTION_CONNECTION_TIMEOUT, 15u, MHD_OPTION_END);
     if (d == NULL) {
         return 1;
     }
