@@ -100,7 +100,7 @@ openapi: $(B)/syncplan
 format-check:
 	@clang-format --dry-run --Werror $$(git ls-files '*.c' '*.h' 2>/dev/null || ls core/*.[ch] api/*.[ch] service/*.[ch] tests/unit/*.[ch])
 format:
-	clang-format -i core/*.[ch] api/*.[ch] service/*.[ch] tests/unit/*.[ch] tests/bench/*.c
+	clang-format -i $$(git ls-files "*.c" "*.h")
 
 # Every test: unit tests, the same under ASan+UBSan, the CLI suite plain and sanitized,
 # the SciPy cross-check and the OpenAPI lint. The summary line counts the suites.
