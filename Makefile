@@ -35,8 +35,9 @@ PY = /usr/bin/python3
 
 all: $(B)/syncplan
 
+# NO_DEPS=1 skips the package check (the container build installs its own).
 deps:
-	@tests/deps.sh
+	@[ -n "$(NO_DEPS)" ] || tests/deps.sh
 
 $(B)/%.o: %.c $(wildcard core/*.h api/*.h service/*.h) | deps
 	@mkdir -p $(dir $@)

@@ -97,6 +97,10 @@ int svc_solve_main(int argc, char **argv);
  * returns 0; returns 2 for bad flags and 1 when the server cannot start. */
 int svc_serve_main(int argc, char **argv);
 
+/* `syncplan health [--port PORT]`: 0 when GET /healthz on 127.0.0.1 (port from SYNCPLAN_PORT,
+ * default 8080) answers 200 within 2 s, 1 otherwise, 2 for bad usage. For HEALTHCHECK. */
+int svc_health_main(int argc, char **argv);
+
 /* The OpenAPI document built into the program (api/openapi.yaml). */
 extern const char svc_openapi_yaml[];
 extern const size_t svc_openapi_yaml_len;

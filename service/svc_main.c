@@ -17,6 +17,9 @@ static void help(FILE *out) {
             "      Reads one request (FILE, or standard input when FILE is absent or -) and\n"
             "      prints the response JSON, exactly as the HTTP API answers it. Exit status:\n"
             "      0 answered, 1 refused (the problem document is printed), 2 usage or I/O.\n"
+            "  syncplan health [--port PORT]\n"
+            "      Exits 0 when GET /healthz on 127.0.0.1 answers 200 (for container health\n"
+            "      checks; the port defaults to SYNCPLAN_PORT, else 8080).\n"
             "  syncplan --help | --version\n"
             "\n"
             "The request and response formats: api/openapi.yaml and api/README.md.\n",
@@ -35,6 +38,9 @@ int main(int argc, char **argv) {
     }
     if (argc >= 2 && strcmp(argv[1], "serve") == 0) {
         return svc_serve_main(argc - 1, argv + 1);
+    }
+    if (argc >= 2 && strcmp(argv[1], "health") == 0) {
+        return svc_health_main(argc - 1, argv + 1);
     }
     if (argc >= 2 && strcmp(argv[1], "solve") == 0) {
         return svc_solve_main(argc - 1, argv + 1);

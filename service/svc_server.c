@@ -5,6 +5,7 @@
 
 #include <arpa/inet.h>
 #include <errno.h>
+#include <fcntl.h>
 #include <microhttpd.h>
 #include <netinet/in.h>
 #include <pthread.h>
@@ -17,6 +18,9 @@
 #include <sys/socket.h>
 #include <time.h>
 #include <unistd.h>
+
+/* Seconds with nothing in flight after which a drain takes the open connections as idle. */
+#define SVC_DRAIN_QUIET 0.25
 
 /* Bytes of an over-limit body read and dropped before the connection is closed instead. */
 #define SVC_DISCARD_LIMIT (64u * 1024u * 1024u)
@@ -415,6 +419,32 @@ static void mhd_logger(void *cls, const char *fmt, va_list ap) {
 }
 #pragma GCC diagnostic pop
 
+/* Accepts every connection waiting on the (quiesced) listening socket and hands it to the
+ * daemon; returns how many. */
+static size_t adopt_backlog(struct MHD_Daemon *d, MHD_socket listen_fd) {
+    int fl = fcntl(listen_fd, F_GETFL);
+    if (fl < 0 || fcntl(listen_fd, F_SETFL, fl | O_NONBLOCK) < 0) {
+        return 0;
+    }
+    size_t n = 0;
+    for (;;) {
+        struct sockaddr_storage ss;
+        socklen_t len = sizeof ss;
+        int fd = accept(listen_fd, (struct sockaddr *)&ss, &len);
+        if (fd < 0) {
+            if (errno == EINTR) {
+                continue;
+            }
+            return n; /* EAGAIN: the backlog is empty */
+        }
+        if (MHD_add_connection(d, fd, (struct sockaddr *)&ss, len) == MHD_YES) {
+            n++;
+        } else {
+            close(fd);
+        }
+    }
+}
+
 static void log_config(svc_server *srv, unsigned port, unsigned threads) {
     const svc_config *c = &srv->cfg;
     api_buf f;
@@ -508,12 +538,37 @@ int svc_serve_main(int argc, char **argv) {
     svc_log_line(&srv.log, SVC_LOG_INFO, "draining", f);
     MHD_socket listen_fd = MHD_quiesce_daemon(d);
     if (listen_fd != MHD_INVALID_SOCKET) {
-        /* The descriptor must stay open until MHD_stop_daemon, but the kernel would go on
-         * completing handshakes into its backlog: on Linux, shutdown() stops the listening. */
+        /* Connections that came before the signal but wait in the backlog (every worker was
+         * busy) are clients already talking to us: serve them. Then stop the listening: the
+         * descriptor must stay open until MHD_stop_daemon, but on Linux shutdown() ends it. */
+        size_t adopted = adopt_backlog(d, listen_fd);
         shutdown(listen_fd, SHUT_RDWR);
+        if (adopted > 0) {
+            snprintf(f, sizeof f, ",\"adopted\":%zu", adopted);
+            svc_log_line(&srv.log, SVC_LOG_DEBUG, "backlog served", f);
+        }
     }
-    double deadline = now_s() + srv.cfg.drain_timeout;
-    while (atomic_load(&srv.metrics.in_flight) > 0 && now_s() < deadline) {
+    /*
+     * Requests in flight finish. A connection accepted while every worker was busy has not
+     * started its request yet, so in_flight alone can read 0 too early: stop when no connection
+     * is open, or when nothing has been in flight for SVC_DRAIN_QUIET s (idle workers would have
+     * started any waiting request by then), and at the latest after --drain-timeout.
+     */
+    double deadline = now_s() + srv.cfg.drain_timeout, quiet_since = -1.0;
+    for (;;) {
+        double t = now_s();
+        const union MHD_DaemonInfo *ci =
+            MHD_get_daemon_info(d, MHD_DAEMON_INFO_CURRENT_CONNECTIONS);
+        bool busy = atomic_load(&srv.metrics.in_flight) > 0;
+        if (busy) {
+            quiet_since = -1.0;
+        } else if (quiet_since < 0.0) {
+            quiet_since = t;
+        }
+        if ((ci != NULL && ci->num_connections == 0) || t >= deadline ||
+            (!busy && t - quiet_since >= SVC_DRAIN_QUIET)) {
+            break;
+        }
         struct timespec ts = {0, 10 * 1000 * 1000};
         nanosleep(&ts, NULL);
     }

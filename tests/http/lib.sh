@@ -11,8 +11,18 @@ FAIL=0
 SERVER_PID=
 trap 'stop_server >/dev/null 2>&1; [ -n "${KEEP_TMP:-}" ] || rm -rf "$TMP"' EXIT
 
+# With SYNCPLAN_URL set (a container, or nginx in front of replicas) the suites test that server
+# instead of starting one; SYNCPLAN_PROXIED=1 says a proxy answers in front of it.
+EXTERNAL=${SYNCPLAN_URL:+1}
+PROXIED=${SYNCPLAN_PROXIED:-}
+
 # start_server [FLAGS...]: starts the server on a free loopback port; sets PORT and BASE.
 start_server() {
+    if [ -n "$EXTERNAL" ]; then
+        BASE=$SYNCPLAN_URL
+        PORT=${BASE##*:}
+        return 0
+    fi
     "$BIN" serve --port 0 "$@" >"$TMP/server.out" 2>"$TMP/server.log" &
     SERVER_PID=$!
     local i
@@ -33,6 +43,7 @@ start_server() {
 
 # stop_server: SIGTERM, then waits; sets SERVER_RC. Bounded: SIGKILL after 30 s.
 stop_server() {
+    SERVER_RC=0
     [ -n "$SERVER_PID" ] || return 0
     kill -TERM "$SERVER_PID" 2>/dev/null
     local i

@@ -6,5 +6,5 @@ modules=$("$TOP/tests/openapi/install.sh")
 start_server || exit 1
 NODE_PATH="$modules/node_modules" node "$TOP/tests/openapi/validate.mjs" "$BIN" "$TOP" "$BASE"
 rc=$?
-stop_server
+[ -n "$EXTERNAL" ] || stop_server
 exit $rc

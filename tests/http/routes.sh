@@ -59,7 +59,8 @@ over_limit_expect() {
     status_is 413 $P /problems/payload-too-large $J -H 'Expect: 100-continue' --data-binary @"$TMP/big" "$BASE/v1/plan" -v 2>"$TMP/v"
     ! grep -q "100 Continue" "$TMP/v" # refused before the body was sent
 }
-check "413 with Expect: 100-continue, before the body is sent" over_limit_expect
+# a proxy answers 100 Continue itself and forwards the body
+[ -n "$PROXIED" ] || check "413 with Expect: 100-continue, before the body is sent" over_limit_expect
 over_limit_chunked() {
     big_body >"$TMP/big"
     status_is 413 $P /problems/payload-too-large $J -H 'Transfer-Encoding: chunked' --data-binary @"$TMP/big" "$BASE/v1/plan"
@@ -117,8 +118,10 @@ metrics_count() {
         curl -s "$BASE/metrics" | grep -q '^syncplan_request_duration_seconds_count{route="/v1/pareto"} [1-9]' &&
         curl -s "$BASE/metrics" | grep -q '^syncplan_requests_in_flight 1$' # this request itself
 }
-check "/metrics counts requests by route and status" metrics_count
+# behind a load balancer each /metrics is one replica's
+[ -n "$PROXIED" ] || check "/metrics counts requests by route and status" metrics_count
 
+[ -n "$EXTERNAL" ] && finish routes && exit 0
 stop_server
 check "SIGTERM exits 0" test "$SERVER_RC" -eq 0
 logs_are_json() {

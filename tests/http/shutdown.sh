@@ -46,4 +46,22 @@ check "its answer is complete" jq -e '.results | length == 1000 and all(.[]; .st
 check "exit status 0" test "$SERVER_RC" -eq 0
 check "exit within the drain bound" test "$elapsed" -le 30
 check "draining and stopped are logged" bash -c "grep -q '\"msg\":\"draining\"' '$TMP/server.log' && grep -q '\"unfinished\":0' '$TMP/server.log'"
+
+# One worker and three slow requests: two of them wait, accepted but not yet started, when the
+# signal comes; they must be answered too.
+start_server --threads 1 --drain-timeout 30 || exit 1
+for i in 1 2 3; do
+    curl -s -o "$TMP/q$i.out" -w '%{http_code}' -H 'Content-Type: application/json' \
+        --data-binary @"$TMP/slow.json" "$BASE/v1/batch" >"$TMP/q$i.code" &
+done
+sleep 0.3
+stop_server
+wait
+queued_ok() {
+    for i in 1 2 3; do
+        grep -qx 200 "$TMP/q$i.code" || { echo "request $i: $(cat "$TMP/q$i.code")"; return 1; }
+    done
+}
+check "requests waiting behind a busy worker are answered too" queued_ok
+check "exit status 0 after the queued requests" test "$SERVER_RC" -eq 0
 finish shutdown

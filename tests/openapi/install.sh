@@ -3,7 +3,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 modules="$(cd "$here/../.." && pwd)/build/node"
-if [ ! -x "$modules/node_modules/.bin/redocly" ] || [ ! -d "$modules/node_modules/ajv" ] ||
+if [ ! -x "$modules/node_modules/.bin/redocly" ] || [ ! -d "$modules/node_modules/kubernetes-models" ] ||
    [ "$here/package.json" -nt "$modules/package.json" ]; then
     mkdir -p "$modules"
     cp "$here/package.json" "$modules/package.json"
