@@ -29,8 +29,8 @@ SAN_UNIT_BIN = $(UNIT_SRC:tests/unit/%.c=$(B)/san/tests/%)
 
 PY = /usr/bin/python3
 
-.PHONY: all deps run test unit unit-san cli cli-san http http-san scipy openapi format format-check \
-        bench bench-http clean
+.PHONY: all deps run test unit unit-san cli cli-san http http-san scale k8s scipy openapi format \
+        format-check container-test bench bench-http clean
 .DEFAULT_GOAL := all
 
 all: $(B)/syncplan
@@ -94,6 +94,13 @@ http: $(B)/syncplan
 	@tests/http/run.sh $(B)/syncplan
 http-san: $(B)/san/syncplan
 	@ASAN_OPTIONS=detect_leaks=1 tests/http/run.sh $(B)/san/syncplan
+scale: $(B)/syncplan
+	@tests/scale/run.sh $(B)/syncplan
+k8s:
+	@tests/k8s/run.sh
+# The image for real with podman (root): build, run, SIGTERM, compose. .ci/run calls it.
+container-test: $(B)/syncplan
+	@tests/container/run.sh
 scipy: $(B)/syncplan
 	@$(PY) tests/scipy/cross_check.py --syncplan $(B)/syncplan --count 60
 openapi: $(B)/syncplan

@@ -15,7 +15,7 @@ FROM debian:bookworm-slim
 ARG VERSION=0.1.0
 RUN apt-get update \
  && apt-get install -y --no-install-recommends libmicrohttpd12 libcjson1 \
- && rm -rf /var/lib/apt/lists/* \
+ && apt-get clean && rm -rf /var/lib/apt/lists/* /var/cache/apt/*.bin \
  && useradd --uid 10001 --user-group --no-create-home --home-dir /nonexistent --shell /usr/sbin/nologin syncplan
 COPY --from=build /src/build/syncplan /usr/local/bin/syncplan
 LABEL org.opencontainers.image.title="syncplan" \

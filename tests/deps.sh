@@ -2,7 +2,7 @@
 # deps.sh - installs the Debian packages syncplan builds and tests with, when any is missing.
 set -euo pipefail
 pkgs=(gcc make libmicrohttpd-dev libcjson-dev libcmocka-dev python3 python3-scipy python3-numpy
-      jq curl clang-format prometheus wrk)
+      jq curl clang-format prometheus wrk nginx-light gettext-base)
 missing=()
 for p in "${pkgs[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -23,13 +23,25 @@ check() {
 }
 step() { echo "--- $* ($(date +%T))"; }
 
+step "tools"
+missing=()
+for p in podman runc debootstrap podman-compose; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+    echo "installing ${missing[*]}"
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -q "${missing[@]}" >/dev/null ||
+        { apt-get update -q >/dev/null && DEBIAN_FRONTEND=noninteractive apt-get install -y -q "${missing[@]}" >/dev/null; }
+fi
 step "base image"
 tests/container/base-image.sh
 step "build localhost/syncplan"
 start=$(date +%s)
 podman build -q --format docker --pull=never --network host -f docker/Dockerfile -t localhost/syncplan:latest -t localhost/syncplan:0.1.0 . >/dev/null
 podman build -q --format docker --pull=never --network host -t localhost/syncplan-nginx:latest docker/nginx >/dev/null
-echo "built in $(( $(date +%s) - start )) s; image size: $(podman image inspect localhost/syncplan:latest --format '{{.Size}}' | awk '{printf "%.1f MB", $1/1e6}')"
+size=$(podman image inspect localhost/syncplan:latest --format '{{.Size}}')
+base=$(podman image inspect docker.io/library/debian:bookworm-slim --format '{{.Size}}')
+echo "built in $(( $(date +%s) - start )) s; image size: $(awk -v s="$size" -v b="$base" 'BEGIN {printf "%.1f MB, of which %.1f MB above the base image", s/1e6, (s-b)/1e6}')"
 
 wait_ready() { # url
     local i

@@ -121,7 +121,10 @@ metrics_count() {
 # behind a load balancer each /metrics is one replica's
 [ -n "$PROXIED" ] || check "/metrics counts requests by route and status" metrics_count
 
-[ -n "$EXTERNAL" ] && finish routes && exit 0
+if [ -n "$EXTERNAL" ]; then
+    finish routes
+    exit $?
+fi
 stop_server
 check "SIGTERM exits 0" test "$SERVER_RC" -eq 0
 logs_are_json() {
