@@ -28,7 +28,9 @@ SAN_SVC_OBJ  = $(SVC_SRC:%.c=$(B)/san/%.o) $(B)/gen/svc_openapi.o
 SAN_UNIT_BIN = $(UNIT_SRC:tests/unit/%.c=$(B)/san/tests/%)
 
 PY = /usr/bin/python3
+FUZZ_SECONDS ?= 60
 
+.PHONY: fuzz fuzz-build fuzz-replay valgrind
 .PHONY: all deps run test unit unit-san cli cli-san http http-san scale k8s scipy openapi format \
         format-check container-test bench bench-http clean
 .DEFAULT_GOAL := all
@@ -101,6 +103,28 @@ k8s:
 # The image for real with podman (root): build, run, SIGTERM, compose. .ci/run calls it.
 container-test: $(B)/syncplan
 	@tests/container/run.sh
+# libFuzzer harnesses (clang), one per endpoint, over decode -> solve -> encode.
+FUZZ_CC    = clang
+FUZZ_FLAGS = $(CSTD) $(CPPFLAGS) -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
+FUZZ_EPS   = plan pareto sweep batch
+FUZZ_SRC   = $(CORE_SRC) $(API_SRC)
+ep_enum    = $(if $(filter plan,$1),API_PLAN,$(if $(filter pareto,$1),API_PARETO,$(if $(filter sweep,$1),API_SWEEP,API_BATCH)))
+$(B)/fuzz/fuzz_%: tests/fuzz/fuzz_api.c $(FUZZ_SRC) $(wildcard core/*.h api/*.h) | deps
+	@mkdir -p $(dir $@)
+	$(FUZZ_CC) $(FUZZ_FLAGS) -DFUZZ_ENDPOINT=$(call ep_enum,$*) -o $@ $< $(FUZZ_SRC) -lcjson -lm
+# the same harness without libFuzzer, to replay files under ASan+UBSan in make test
+$(B)/fuzz/replay_%: tests/fuzz/fuzz_api.c tests/fuzz/replay.c $(FUZZ_SRC) $(wildcard core/*.h api/*.h) | deps
+	@mkdir -p $(dir $@)
+	$(CC) $(CSTD) $(CPPFLAGS) -g -O1 $(SAN) -DFUZZ_ENDPOINT=$(call ep_enum,$*) -o $@ tests/fuzz/fuzz_api.c \
+	    tests/fuzz/replay.c $(FUZZ_SRC) -lcjson -lm
+fuzz-build: $(FUZZ_EPS:%=$(B)/fuzz/fuzz_%)
+fuzz: fuzz-build
+	@FUZZ_SECONDS=$(FUZZ_SECONDS) tests/fuzz/run.sh
+fuzz-replay: $(FUZZ_EPS:%=$(B)/fuzz/replay_%)
+	@set -e; for ep in $(FUZZ_EPS); do \
+	    ASAN_OPTIONS=detect_leaks=1 $(B)/fuzz/replay_$$ep tests/fuzz/regressions/* api/examples/*.json; done
+valgrind: $(B)/syncplan
+	@tests/valgrind.sh $(B)/syncplan
 scipy: $(B)/syncplan
 	@$(PY) tests/scipy/cross_check.py --syncplan $(B)/syncplan --count 60
 openapi: $(B)/syncplan

@@ -32,6 +32,8 @@ suite "HTTP suites (curl)" make -s http
 suite "HTTP suites against the ASan+UBSan server" make -s -j"$jobs" http-san
 suite "scale-out: three replicas behind nginx, one killed under load" make -s scale
 suite "Kubernetes manifests against the Kubernetes schemas" make -s k8s
+suite "fuzz regressions replayed under ASan+UBSan" make -s -j"$jobs" fuzz-replay
+suite "valgrind memcheck over every example and regression" make -s valgrind
 suite "SciPy cross-check" make -s scipy
 suite "OpenAPI lint and answer validation" make -s openapi
 echo

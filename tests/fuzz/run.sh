@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# run.sh - `make fuzz`: runs each endpoint's libFuzzer harness for FUZZ_SECONDS, seeded from
+# api/examples and the regressions; a crash or leak fails, and its input is left in build/fuzz.
+set -u
+top=$(cd "$(dirname "$0")/../.." && pwd)
+secs=${FUZZ_SECONDS:-60}
+rc=0
+total=0
+for ep in plan pareto sweep batch; do
+    corpus="$top/build/fuzz/corpus-$ep"
+    mkdir -p "$corpus" "$top/build/fuzz/artifacts"
+    cp "$top"/api/examples/*.json "$corpus"/ 2>/dev/null
+    cp "$top"/tests/fuzz/regressions/* "$corpus"/ 2>/dev/null
+    log="$top/build/fuzz/$ep.log"
+    "$top/build/fuzz/fuzz_$ep" -max_total_time="$secs" -dict="$top/tests/fuzz/syncplan.dict" \
+        -max_len=16384 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+        -artifact_prefix="$top/build/fuzz/artifacts/$ep-" "$corpus" >"$log" 2>&1
+    status=$?
+    runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
+    total=$((total + ${runs:-0}))
+    if [ $status -ne 0 ]; then
+        rc=1
+        echo "fuzz $ep: FAILED after ${runs:-?} executions; see $log and build/fuzz/artifacts/"
+        grep -E "ERROR|SUMMARY|runtime error" "$log" | head -5
+    else
+        echo "fuzz $ep: ${runs:-0} executions in ${secs} s, clean ($(ls "$corpus" | wc -l) corpus inputs)"
+    fi
+done
+echo "fuzz: $total executions in all"
+exit $rc
