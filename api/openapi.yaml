@@ -17,8 +17,11 @@ info:
   license:
     name: MIT
     identifier: MIT
-# v1 has no authentication of its own: deploy it behind a proxy that adds what you need.
-security: []
+# Authentication is optional: a server started with --token-file requires a bearer token on
+# /v1/*; the probes, /metrics and /openapi.yaml stay open.
+security:
+  - {}
+  - bearer: []
 servers:
   - url: http://127.0.0.1:8080
     description: A local `syncplan serve` (`make run`)
@@ -83,6 +86,7 @@ paths:
                 check: {speed_residual: 0}
                 warnings: []
         '400': {$ref: '#/components/responses/MalformedJson'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
         '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
@@ -114,6 +118,7 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/Pareto'}
         '400': {$ref: '#/components/responses/MalformedJson'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
         '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
@@ -147,6 +152,7 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/Sweep'}
         '400': {$ref: '#/components/responses/MalformedJson'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
         '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
@@ -167,11 +173,13 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/Batch'}
         '400': {$ref: '#/components/responses/MalformedJson'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
         '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
   /healthz:
     get:
+      security: []
       tags: [operations]
       operationId: health
       summary: Liveness
@@ -189,6 +197,7 @@ paths:
                   version: {type: string}
   /readyz:
     get:
+      security: []
       tags: [operations]
       operationId: ready
       summary: Readiness (503 while draining)
@@ -205,6 +214,7 @@ paths:
               schema: {$ref: '#/components/schemas/Status'}
   /metrics:
     get:
+      security: []
       tags: [operations]
       operationId: metrics
       summary: Prometheus text format
@@ -216,6 +226,7 @@ paths:
               schema: {type: string}
   /openapi.yaml:
     get:
+      security: []
       tags: [operations]
       operationId: openapi
       summary: This document
@@ -226,7 +237,21 @@ paths:
             application/yaml:
               schema: {type: string}
 components:
+  securitySchemes:
+    bearer:
+      type: http
+      scheme: bearer
+      description: The token of the server's --token-file, when it was started with one.
   responses:
+    Unauthorized:
+      description: The server requires a bearer token and the request had none or a wrong one.
+      headers:
+        WWW-Authenticate:
+          description: Bearer realm="syncplan", with error="invalid_token" for a wrong token
+          schema: {type: string}
+      content:
+        application/problem+json:
+          schema: {$ref: '#/components/schemas/Problem'}
     MalformedJson:
       description: The body is not one JSON object (trailing bytes, invalid UTF-8 and the like)
       content:
@@ -652,6 +677,7 @@ components:
         type:
           type: string
           enum: [/problems/malformed-json, /problems/invalid-request, /problems/no-synchronization,
+                 /problems/unauthorized,
                  /problems/control-above-max, /problems/work-limit, /problems/not-found,
                  /problems/method-not-allowed, /problems/payload-too-large,
                  /problems/unsupported-media-type, /problems/out-of-memory]

@@ -27,6 +27,9 @@ typedef struct {
     unsigned drain_timeout;   /* s to let requests in flight finish after SIGTERM */
     char cors_origin[256];    /* empty: CORS off */
     svc_log_level log_level;
+    char token_file[512]; /* empty: no authentication */
+    char tls_cert[512];   /* PEM files; both or neither */
+    char tls_key[512];
 } svc_config;
 
 #define SVC_DEFAULT_MAX_BODY (1024u * 1024u)

@@ -48,6 +48,10 @@ static const opt_spec specs[] = {
     {"cors-origin", "SYNCPLAN_CORS_ORIGIN", "allowed browser origin (off when empty)", OPT_STRING,
      0, 0},
     {"log-level", "SYNCPLAN_LOG_LEVEL", "debug, info, warn or error", OPT_LEVEL, 0, 0},
+    {"token-file", "SYNCPLAN_TOKEN_FILE", "file with the bearer token /v1/* requires", OPT_STRING,
+     0, 0},
+    {"tls-cert", "SYNCPLAN_TLS_CERT", "PEM certificate (chain): serve HTTPS", OPT_STRING, 0, 0},
+    {"tls-key", "SYNCPLAN_TLS_KEY", "PEM private key of --tls-cert", OPT_STRING, 0, 0},
 };
 
 #define N_SPECS (sizeof specs / sizeof specs[0])
@@ -87,8 +91,10 @@ static const char *default_text(const svc_config *d, size_t i, char *buf, size_t
             return buf;
         case 11:
             return "off";
-        default:
+        case 12:
             return "info";
+        default:
+            return "none";
     }
 }
 
@@ -183,6 +189,17 @@ static bool apply(svc_config *c, size_t i, const char *value, const char *source
             }
             snprintf(c->cors_origin, sizeof c->cors_origin, "%s", value);
             return true;
+        case 13:
+        case 14:
+        case 15: {
+            char *dst = i == 13 ? c->token_file : i == 14 ? c->tls_cert : c->tls_key;
+            if (strlen(value) >= sizeof c->token_file) {
+                fprintf(stderr, "syncplan serve: %s: the path is too long\n", source);
+                return false;
+            }
+            snprintf(dst, sizeof c->token_file, "%s", value);
+            return true;
+        }
         default: {
             static const char *const names[] = {"debug", "info", "warn", "error"};
             for (int k = 0; k < 4; k++) {
@@ -239,6 +256,10 @@ int svc_config_parse(svc_config *cfg, int argc, char **argv) {
         if (!apply(cfg, i, value, source)) {
             return 2;
         }
+    }
+    if ((cfg->tls_cert[0] != '\0') != (cfg->tls_key[0] != '\0')) {
+        fprintf(stderr, "syncplan serve: --tls-cert and --tls-key go together\n");
+        return 2;
     }
     return 0;
 }

@@ -31,6 +31,8 @@ typedef struct {
     svc_metrics metrics;
     atomic_bool draining;
     api_limits limits;
+    char *token; /* the bearer token that the API routes require, or NULL */
+    size_t token_len;
 } svc_server;
 
 /* The state of one request, from its first call to its completion callback. */
@@ -41,8 +43,9 @@ typedef struct {
     api_buf body;
     size_t received;
     bool too_large;
-    bool discard; /* refused before its body: the body is read and dropped */
-    int refusal;  /* status of a refusal decided on the first call, answered on the last */
+    bool discard;   /* refused before its body: the body is read and dropped */
+    bool bad_token; /* a 401 for a wrong token rather than a missing one */
+    int refusal;    /* status of a refusal decided on the first call, answered on the last */
     const char *refusal_type, *refusal_title, *refusal_detail, *refusal_allow;
     int status;
     size_t bytes;
@@ -106,6 +109,11 @@ static enum MHD_Result send_body(svc_server *srv, struct MHD_Connection *conn, s
     }
     if (allow != NULL) {
         MHD_add_response_header(resp, MHD_HTTP_HEADER_ALLOW, allow);
+    }
+    if (status == 401) {
+        MHD_add_response_header(resp, MHD_HTTP_HEADER_WWW_AUTHENTICATE,
+                                rq->bad_token ? "Bearer realm=\"syncplan\", error=\"invalid_token\""
+                                              : "Bearer realm=\"syncplan\"");
     }
     if (is_post_route(rq->route)) {
         cors_headers(srv, resp);
@@ -193,6 +201,35 @@ static enum MHD_Result answer_get(svc_server *srv, struct MHD_Connection *conn, 
     }
 }
 
+/* Whether a and b hold the same n and m bytes, in time that depends only on m (the given one). */
+static bool same_secret(const char *secret, size_t n, const char *given, size_t m) {
+    volatile unsigned char diff = (unsigned char)(n != m);
+    for (size_t i = 0; i < m; i++) {
+        diff |= (unsigned char)(given[i] ^ secret[n ? i % n : 0]);
+    }
+    return diff == 0 && n > 0;
+}
+
+/* Whether the request carries "Authorization: Bearer <token>" with the right token. */
+static bool authorized(const svc_server *srv, struct MHD_Connection *conn, bool *had_token) {
+    const char *h =
+        MHD_lookup_connection_value(conn, MHD_HEADER_KIND, MHD_HTTP_HEADER_AUTHORIZATION);
+    *had_token = false;
+    if (h == NULL || strncasecmp(h, "Bearer ", 7) != 0) {
+        return false;
+    }
+    const char *tok = h + 7;
+    while (*tok == ' ') {
+        tok++;
+    }
+    size_t m = strlen(tok);
+    while (m > 0 && (tok[m - 1] == ' ' || tok[m - 1] == '\t')) {
+        m--;
+    }
+    *had_token = m > 0;
+    return same_secret(srv->token, srv->token_len, tok, m);
+}
+
 /* Records a refusal; it is answered on the request's last call, so that the connection stays
  * open (libmicrohttpd closes a connection answered before its request was complete). */
 static enum MHD_Result refuse(svc_request *rq, int status, const char *type, const char *title,
@@ -246,6 +283,16 @@ static enum MHD_Result first_call(svc_server *srv, struct MHD_Connection *conn, 
         rq->refusal = 204;
         rq->discard = true;
         return MHD_YES;
+    }
+    if (srv->token != NULL) {
+        bool had_token;
+        if (!authorized(srv, conn, &had_token)) {
+            rq->bad_token = had_token;
+            return refuse(rq, 401, "/problems/unauthorized", "Unauthorized",
+                          had_token ? "the bearer token is not valid"
+                                    : "send Authorization: Bearer <token>",
+                          NULL);
+        }
     }
     if (strcmp(method, "POST") != 0) {
         return refuse(rq, 405, "/problems/method-not-allowed", "Method not allowed", "use POST",
@@ -329,8 +376,9 @@ static enum MHD_Result handle(void *cls, struct MHD_Connection *conn, const char
             if (rq->body.failed) {
                 return MHD_NO;
             }
-        } else if (rq->received > SVC_DISCARD_LIMIT) {
-            return MHD_NO; /* not worth reading on: close */
+        } else if (rq->received > SVC_DISCARD_LIMIT ||
+                   (rq->refusal != 0 && rq->received > srv->cfg.max_body)) {
+            return MHD_NO; /* not worth reading on (a refused body: at most max-body): close */
         }
         *upload_data_size = 0;
         return MHD_YES;
@@ -465,9 +513,41 @@ static void log_config(svc_server *srv, unsigned port, unsigned threads) {
         api_buf_puts(&f, "null");
     }
     static const char *const levels[] = {"debug", "info", "warn", "error"};
-    api_buf_printf(&f, ",\"log_level\":\"%s\"", levels[c->log_level]);
+    api_buf_printf(&f, ",\"log_level\":\"%s\",\"auth\":%s,\"tls\":%s", levels[c->log_level],
+                   c->token_file[0] ? "\"bearer\"" : "null", c->tls_cert[0] ? "true" : "false");
     svc_log_line(&srv->log, SVC_LOG_INFO, "start", f.data ? f.data : "");
     api_buf_free(&f);
+}
+
+/* Reads a whole small file (at most 1 MiB) into a NUL-terminated malloc'd buffer; NULL on error. */
+static char *read_small_file(const char *path, size_t *len) {
+    FILE *f = fopen(path, "rb");
+    if (f == NULL) {
+        return NULL;
+    }
+    char *buf = malloc(1024 * 1024 + 1);
+    size_t n = buf ? fread(buf, 1, 1024 * 1024 + 1, f) : 0;
+    fclose(f);
+    if (buf == NULL || n > 1024 * 1024) {
+        free(buf);
+        return NULL;
+    }
+    buf[n] = '\0';
+    *len = n;
+    return buf;
+}
+
+static int fail_start(svc_server *srv, const char *what, const char *path) {
+    api_buf f;
+    api_buf_init(&f);
+    api_buf_puts(&f, ",\"file\":");
+    api_buf_string(&f, path, strlen(path));
+    api_buf_puts(&f, ",\"error\":");
+    api_buf_string(&f, what, strlen(what));
+    svc_log_line(&srv->log, SVC_LOG_ERROR, "cannot start the server", f.data ? f.data : "");
+    api_buf_free(&f);
+    fprintf(stderr, "syncplan serve: %s: %s\n", path, what);
+    return 1;
 }
 
 int svc_serve_main(int argc, char **argv) {
@@ -481,12 +561,46 @@ int svc_serve_main(int argc, char **argv) {
     srv.limits = srv.cfg.limits;
     svc_metrics_init(&srv.metrics);
     atomic_init(&srv.draining, false);
+    if (srv.cfg.token_file[0] != '\0') {
+        size_t n;
+        srv.token = read_small_file(srv.cfg.token_file, &n);
+        if (srv.token == NULL) {
+            return fail_start(&srv, "cannot read the token file", srv.cfg.token_file);
+        }
+        while (n > 0 && (srv.token[n - 1] == '\n' || srv.token[n - 1] == '\r' ||
+                         srv.token[n - 1] == ' ' || srv.token[n - 1] == '\t')) {
+            srv.token[--n] = '\0';
+        }
+        if (n < 16 || strpbrk(srv.token, " \t\r\n") != NULL) {
+            return fail_start(&srv, "the token must be one word of at least 16 characters",
+                              srv.cfg.token_file);
+        }
+        srv.token_len = n;
+    }
+    char *tls_cert = NULL, *tls_key = NULL;
+    if (srv.cfg.tls_cert[0] != '\0') {
+        size_t n;
+        if (MHD_is_feature_supported(MHD_FEATURE_TLS) != MHD_YES) {
+            return fail_start(&srv, "this libmicrohttpd has no TLS support", srv.cfg.tls_cert);
+        }
+        tls_cert = read_small_file(srv.cfg.tls_cert, &n);
+        if (tls_cert == NULL) {
+            return fail_start(&srv, "cannot read the certificate", srv.cfg.tls_cert);
+        }
+        tls_key = read_small_file(srv.cfg.tls_key, &n);
+        if (tls_key == NULL) {
+            return fail_start(&srv, "cannot read the private key", srv.cfg.tls_key);
+        }
+    }
 
     struct sockaddr_storage addr;
     memset(&addr, 0, sizeof addr);
     struct sockaddr_in *a4 = (struct sockaddr_in *)(void *)&addr;
     struct sockaddr_in6 *a6 = (struct sockaddr_in6 *)(void *)&addr;
     unsigned flags = MHD_USE_EPOLL_INTERNAL_THREAD | MHD_USE_ITC | MHD_USE_ERROR_LOG;
+    if (tls_cert != NULL) {
+        flags |= MHD_USE_TLS;
+    }
     if (inet_pton(AF_INET, srv.cfg.bind, &a4->sin_addr) == 1) {
         a4->sin_family = AF_INET;
         a4->sin_port = htons((uint16_t)srv.cfg.port);
@@ -512,7 +626,10 @@ int svc_serve_main(int argc, char **argv) {
         mhd_logger, &srv, MHD_OPTION_SOCK_ADDR, (struct sockaddr *)&addr,
         MHD_OPTION_THREAD_POOL_SIZE, threads, MHD_OPTION_CONNECTION_TIMEOUT, srv.cfg.timeout,
         MHD_OPTION_CONNECTION_LIMIT, srv.cfg.max_connections, MHD_OPTION_PER_IP_CONNECTION_LIMIT,
-        srv.cfg.max_per_ip, MHD_OPTION_NOTIFY_COMPLETED, completed, &srv, MHD_OPTION_END);
+        srv.cfg.max_per_ip, MHD_OPTION_NOTIFY_COMPLETED, completed, &srv,
+        /* the TLS files; without TLS the list ends here instead */
+        tls_cert != NULL ? MHD_OPTION_HTTPS_MEM_CERT : MHD_OPTION_END, tls_cert,
+        MHD_OPTION_HTTPS_MEM_KEY, tls_key, MHD_OPTION_END);
     if (d == NULL) {
         char f[160];
         snprintf(f, sizeof f, ",\"bind\":\"%s\",\"port\":%u,\"error\":\"%s\"", srv.cfg.bind,
@@ -523,8 +640,9 @@ int svc_serve_main(int argc, char **argv) {
     const union MHD_DaemonInfo *info = MHD_get_daemon_info(d, MHD_DAEMON_INFO_BIND_PORT);
     unsigned port = info != NULL ? info->port : srv.cfg.port;
     log_config(&srv, port, threads);
-    printf("syncplan listening on http://%s%s%s:%u\n", strchr(srv.cfg.bind, ':') ? "[" : "",
-           srv.cfg.bind, strchr(srv.cfg.bind, ':') ? "]" : "", port);
+    printf("syncplan listening on %s://%s%s%s:%u\n", tls_cert ? "https" : "http",
+           strchr(srv.cfg.bind, ':') ? "[" : "", srv.cfg.bind, strchr(srv.cfg.bind, ':') ? "]" : "",
+           port);
     fflush(stdout);
 
     int sig = 0;
@@ -579,5 +697,8 @@ int svc_serve_main(int argc, char **argv) {
     }
     snprintf(f, sizeof f, ",\"unfinished\":%lld", left);
     svc_log_line(&srv.log, SVC_LOG_INFO, "stopped", f);
+    free(tls_cert);
+    free(tls_key);
+    free(srv.token);
     return 0;
 }

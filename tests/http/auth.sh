@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# auth.sh - the optional bearer token: /v1/* answers 401 with WWW-Authenticate unless the token
+# matches; the probes and /metrics stay open. And TLS with a certificate made here.
+BIN=${1:?usage: auth.sh path/to/syncplan}
+. "$(dirname "$0")/lib.sh"
+[ -n "$EXTERNAL" ] && { echo "auth: skipped for an external server"; exit 0; }
+
+token=$(head -c 24 /dev/urandom | od -An -tx1 | tr -d ' \n')
+printf '%s\n' "$token" >"$TMP/token"
+start_server --token-file "$TMP/token" || exit 1
+code() { curl -s -o "$TMP/b" -D "$TMP/h" -w '%{http_code}' "$@"; }
+J=(-H 'Content-Type: application/json' --data-binary @"$EXAMPLES/plan.json")
+missing() {
+    [ "$(code "${J[@]}" "$BASE/v1/plan")" = 401 ] &&
+        grep -qi '^www-authenticate: Bearer realm="syncplan"' "$TMP/h" &&
+        jq -e '.type == "/problems/unauthorized" and .status == 401' "$TMP/b" >/dev/null
+}
+check "no token: 401 with WWW-Authenticate: Bearer" missing
+wrong() {
+    [ "$(code "${J[@]}" -H "Authorization: Bearer ${token}x" "$BASE/v1/plan")" = 401 ] &&
+        grep -qi 'error="invalid_token"' "$TMP/h" &&
+        [ "$(code "${J[@]}" -H "Authorization: Bearer ${token:0:20}" "$BASE/v1/plan")" = 401 ] &&
+        [ "$(code "${J[@]}" -H "Authorization: Basic $token" "$BASE/v1/plan")" = 401 ] &&
+        [ "$(code "${J[@]}" -H "Authorization: Bearer" "$BASE/v1/plan")" = 401 ]
+}
+check "a wrong, short, other-scheme or empty token: 401" wrong
+right() {
+    [ "$(code "${J[@]}" -H "Authorization: Bearer $token" "$BASE/v1/plan")" = 200 ] &&
+        "$BIN" solve plan "$EXAMPLES/plan.json" | cmp - "$TMP/b" &&
+        [ "$(code "${J[@]}" -H "authorization: bearer $token" "$BASE/v1/plan")" = 200 ]
+}
+check "the right token: 200 (scheme in any case)" right
+open_probes() {
+    for p in /healthz /readyz /metrics /openapi.yaml; do
+        [ "$(code "$BASE$p")" = 200 ] || return 1
+    done
+}
+check "probes, /metrics and /openapi.yaml stay open" open_probes
+keepalive_after_401() {
+    curl -sv -o /dev/null "${J[@]}" "$BASE/v1/plan" --next -o /dev/null "$BASE/healthz" 2>"$TMP/v"
+    grep -q 'Re-using existing connection' "$TMP/v"
+}
+check "a 401 keeps the connection" keepalive_after_401
+stop_server
+short_token() {
+    printf 'short\n' >"$TMP/short"
+    ! "$BIN" serve --port 0 --token-file "$TMP/short" >/dev/null 2>"$TMP/e" && grep -q "at least 16" "$TMP/e"
+}
+check "a token under 16 characters is refused at start" short_token
+
+# TLS: a self-signed certificate for 127.0.0.1 made here
+openssl req -x509 -newkey rsa:2048 -nodes -days 2 -subj "/CN=127.0.0.1" \
+    -addext "subjectAltName=IP:127.0.0.1" -keyout "$TMP/key.pem" -out "$TMP/cert.pem" >/dev/null 2>&1
+"$BIN" serve --port 0 --tls-cert "$TMP/cert.pem" --tls-key "$TMP/key.pem" >"$TMP/server.out" 2>"$TMP/server.log" &
+SERVER_PID=$!
+for _ in $(seq 1 100); do
+    PORT=$(sed -n 's|^syncplan listening on https://.*:\([0-9]*\)$|\1|p' "$TMP/server.out")
+    [ -n "$PORT" ] && break
+    sleep 0.05
+done
+tls_ok() {
+    [ "$(curl -s --cacert "$TMP/cert.pem" -o "$TMP/b" -w '%{http_code}' "${J[@]}" "https://127.0.0.1:$PORT/v1/plan")" = 200 ] &&
+        "$BIN" solve plan "$EXAMPLES/plan.json" | cmp - "$TMP/b"
+}
+check "TLS: curl --cacert gets the plan" tls_ok
+check "TLS: an unknown certificate is refused by the client" bash -c "! curl -s -o /dev/null https://127.0.0.1:$PORT/healthz"
+check "TLS: plain HTTP on the TLS port gets no answer" bash -c "[ \"\$(curl -s -m 3 -o /dev/null -w '%{http_code}' http://127.0.0.1:$PORT/healthz)\" = 000 ]"
+stop_server
+check "TLS server stops cleanly" test "$SERVER_RC" -eq 0
+finish auth
