@@ -95,7 +95,7 @@ cli-san: $(B)/san/syncplan
 http: $(B)/syncplan
 	@tests/http/run.sh $(B)/syncplan
 http-san: $(B)/san/syncplan
-	@ASAN_OPTIONS=detect_leaks=1 tests/http/run.sh $(B)/san/syncplan
+	@ASAN_OPTIONS=detect_leaks=1 SYNCPLAN_UNDER_ASAN=1 tests/http/run.sh $(B)/san/syncplan
 scale: $(B)/syncplan
 	@tests/scale/run.sh $(B)/syncplan
 k8s:

@@ -6,6 +6,7 @@
 #include <arpa/inet.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <malloc.h>
 #include <microhttpd.h>
 #include <netinet/in.h>
 #include <pthread.h>
@@ -18,6 +19,9 @@
 #include <sys/socket.h>
 #include <time.h>
 #include <unistd.h>
+
+/* Bytes received (or four times as many sent) after which freed memory is returned to the OS. */
+#define SVC_TRIM_AFTER (256u * 1024u)
 
 /* Seconds with nothing in flight after which a drain takes the open connections as idle. */
 #define SVC_DRAIN_QUIET 0.25
@@ -442,8 +446,14 @@ static void completed(void *cls, struct MHD_Connection *conn, void **con_cls,
                      "request", f.data);
     }
     api_buf_free(&f);
+    bool large = rq->received > SVC_TRIM_AFTER || rq->bytes > 4 * SVC_TRIM_AFTER;
     api_buf_free(&rq->body);
     free(rq);
+    if (large) {
+        /* A large request leaves large free blocks that glibc keeps; give them back, so that
+         * resident memory stays flat between requests (and under a container's limit). */
+        malloc_trim(0);
+    }
 }
 
 #pragma GCC diagnostic push
@@ -627,6 +637,7 @@ int svc_serve_main(int argc, char **argv) {
         MHD_OPTION_THREAD_POOL_SIZE, threads, MHD_OPTION_CONNECTION_TIMEOUT, srv.cfg.timeout,
         MHD_OPTION_CONNECTION_LIMIT, srv.cfg.max_connections, MHD_OPTION_PER_IP_CONNECTION_LIMIT,
         srv.cfg.max_per_ip, MHD_OPTION_NOTIFY_COMPLETED, completed, &srv,
+        MHD_OPTION_STRICT_FOR_CLIENT, 1, /* e.g. HTTP/1.1 without Host is a 400 */
         /* the TLS files; without TLS the list ends here instead */
         tls_cert != NULL ? MHD_OPTION_HTTPS_MEM_CERT : MHD_OPTION_END, tls_cert,
         MHD_OPTION_HTTPS_MEM_KEY, tls_key, MHD_OPTION_END);
@@ -645,8 +656,16 @@ int svc_serve_main(int argc, char **argv) {
            port);
     fflush(stdout);
 
+    /* Wait for SIGTERM or SIGINT; once a second, hand memory that connections and requests
+     * freed back to the OS, so that resident memory follows the load down again. */
     int sig = 0;
-    while (sigwait(&stop, &sig) != 0) {
+    for (;;) {
+        struct timespec tick = {1, 0};
+        sig = sigtimedwait(&stop, NULL, &tick);
+        if (sig == SIGTERM || sig == SIGINT) {
+            break;
+        }
+        malloc_trim(0);
     }
     /* Drain: /readyz turns 503, no new connections, requests in flight finish. */
     atomic_store(&srv.draining, true);

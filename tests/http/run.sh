@@ -7,4 +7,5 @@ rc=0
 for suite in routes cors shutdown auth openapi; do
     "$here/$suite.sh" "$bin" || rc=1
 done
+/usr/bin/python3 "$here/hostile.py" "$bin" || rc=1
 exit $rc
