@@ -32,7 +32,7 @@ FUZZ_SECONDS ?= 60
 
 .PHONY: fuzz fuzz-build fuzz-replay valgrind
 .PHONY: all deps run test unit unit-san cli cli-san http http-san scale k8s scipy openapi format \
-        format-check container-test bench bench-http clean
+        format-check container-test bench bench-http load clean
 .DEFAULT_GOAL := all
 
 all: $(B)/syncplan
@@ -96,6 +96,8 @@ http: $(B)/syncplan
 	@tests/http/run.sh $(B)/syncplan
 http-san: $(B)/san/syncplan
 	@ASAN_OPTIONS=detect_leaks=1 SYNCPLAN_UNDER_ASAN=1 tests/http/run.sh $(B)/san/syncplan
+load: $(B)/syncplan
+	@tests/http/load.sh $(B)/syncplan
 scale: $(B)/syncplan
 	@tests/scale/run.sh $(B)/syncplan
 k8s:

@@ -30,6 +30,7 @@ suite "CLI suite" make -s cli
 suite "CLI suite under ASan+UBSan" make -s -j"$jobs" cli-san
 suite "HTTP suites (curl)" make -s http
 suite "HTTP suites against the ASan+UBSan server" make -s -j"$jobs" http-san
+suite "load: 30 s of wrk, 256 connections, valid and invalid mixed" make -s load
 suite "scale-out: three replicas behind nginx, one killed under load" make -s scale
 suite "Kubernetes manifests against the Kubernetes schemas" make -s k8s
 suite "fuzz regressions replayed under ASan+UBSan" make -s -j"$jobs" fuzz-replay
