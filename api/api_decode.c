@@ -521,6 +521,33 @@ bool api_revalidate(api_decoder *d, api_request *req, api_kind kind, bool prepar
     return d->problems->count == 0;
 }
 
+/*
+ * An object of three numbers (inertia, speed, angle0) at member key. Required: the object and
+ * its members must be there, and are NaN (reported) when not; otherwise both default to 0.
+ */
+static void number_triple(api_decoder *d, const cJSON *node, const char *key,
+                          const char *const names[3], double *dst[3], bool required) {
+    const cJSON *g[3];
+    if (node == NULL) {
+        for (int i = 0; i < 3; i++) {
+            *dst[i] = required ? (double)NAN : 0.0;
+        }
+        if (required) {
+            problem_at(d, key, "is required");
+        }
+        return;
+    }
+    if (!members(d, node, key, names, 3, g)) {
+        return;
+    }
+    size_t saved = d->path.len;
+    api_path_push_key(&d->path, key);
+    for (int i = 0; i < 3; i++) {
+        number(d, g[i], names[i], dst[i], required, 0.0);
+    }
+    api_path_pop(&d->path, saved);
+}
+
 bool api_decode_request(api_decoder *d, const cJSON *node, api_kind kind, api_request *req) {
     static const char *const plan_names[] = {"inertia",  "speed",   "angle0",  "loads",
                                              "split",    "samples", "horizon", "control_max",
@@ -544,37 +571,13 @@ bool api_decode_request(api_decoder *d, const cJSON *node, api_kind kind, api_re
     } else if (!members(d, node, NULL, pareto_names, 7, f)) {
         return false;
     }
+    double *inertia[3] = {&req->sys.inertia_sleeve, &req->sys.inertia_ring, &req->sys.inertia_gear};
+    double *speed[3] = {&req->sys.omega, &req->sys.ring_ratio, &req->sys.gear_step};
+    double *angle[3] = {&req->sys.angle0_sleeve, &req->sys.angle0_ring, &req->sys.angle0_gear};
+    number_triple(d, f[0], "inertia", inertia_names, inertia, true);
+    number_triple(d, f[1], "speed", speed_names, speed, true);
+    number_triple(d, f[2], "angle0", inertia_names, angle, false);
     const cJSON *g[3];
-    if (f[0] == NULL) {
-        problem_at(d, "inertia", "is required");
-        req->sys.inertia_sleeve = req->sys.inertia_ring = req->sys.inertia_gear = NAN;
-    } else if (members(d, f[0], "inertia", inertia_names, 3, g)) {
-        size_t saved = d->path.len;
-        api_path_push_key(&d->path, "inertia");
-        number(d, g[0], "sleeve", &req->sys.inertia_sleeve, true, 0.0);
-        number(d, g[1], "ring", &req->sys.inertia_ring, true, 0.0);
-        number(d, g[2], "gear", &req->sys.inertia_gear, true, 0.0);
-        api_path_pop(&d->path, saved);
-    }
-    if (f[1] == NULL) {
-        problem_at(d, "speed", "is required");
-        req->sys.omega = req->sys.ring_ratio = req->sys.gear_step = NAN;
-    } else if (members(d, f[1], "speed", speed_names, 3, g)) {
-        size_t saved = d->path.len;
-        api_path_push_key(&d->path, "speed");
-        number(d, g[0], "omega", &req->sys.omega, true, 0.0);
-        number(d, g[1], "ring_ratio", &req->sys.ring_ratio, true, 0.0);
-        number(d, g[2], "gear_step", &req->sys.gear_step, true, 0.0);
-        api_path_pop(&d->path, saved);
-    }
-    if (f[2] != NULL && members(d, f[2], "angle0", inertia_names, 3, g)) {
-        size_t saved = d->path.len;
-        api_path_push_key(&d->path, "angle0");
-        number(d, g[0], "sleeve", &req->sys.angle0_sleeve, false, 0.0);
-        number(d, g[1], "ring", &req->sys.angle0_ring, false, 0.0);
-        number(d, g[2], "gear", &req->sys.angle0_gear, false, 0.0);
-        api_path_pop(&d->path, saved);
-    }
     if (f[3] == NULL) {
         problem_at(d, "loads", "is required");
     } else if (members(d, f[3], "loads", load_names, 3, g)) {
