@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 static const char *const json_type = "application/json";
 static const char *const problem_type = "application/problem+json";
@@ -15,7 +16,8 @@ api_limits api_limits_default(void) {
                         .max_sweep_points = API_DEFAULT_MAX_SWEEP_POINTS,
                         .max_table_points = API_DEFAULT_MAX_TABLE_POINTS,
                         .max_problems = API_DEFAULT_MAX_PROBLEMS,
-                        .max_batch_samples = API_DEFAULT_MAX_BATCH_SAMPLES};
+                        .max_batch_samples = API_DEFAULT_MAX_BATCH_SAMPLES,
+                        .max_request_seconds = API_DEFAULT_MAX_REQUEST_SECONDS};
 }
 
 bool api_endpoint_parse(const char *name, api_endpoint *out) {
@@ -325,6 +327,30 @@ static void control_above(api_buf *out, api_arena *arena, const char *prefix, do
     api_write_problem(out, 422, "/problems/control-above-max", "Control torque above control_max",
                       "the control torque exceeds control_max before synchronization", &probs,
                       NULL);
+}
+
+/* ---- Time budget of sweeps and batches --------------------------------------------------------
+ */
+
+static double monotonic_s(void) {
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+/* Whether a request that started at `start` has used up the time its limits allow. */
+static bool over_budget(const api_limits *lim, double start) {
+    return lim->max_request_seconds > 0.0 && monotonic_s() - start > lim->max_request_seconds;
+}
+
+static void budget_problem(api_buf *out, const api_limits *lim, size_t done, size_t total,
+                           const char *what) {
+    char detail[256];
+    snprintf(detail, sizeof detail,
+             "the request took more than its %g s (max-request-seconds) after %zu of %zu %s; "
+             "split it into smaller requests",
+             lim->max_request_seconds, done, total, what);
+    api_write_problem(out, 422, "/problems/work-limit", "Work limit reached", detail, NULL, NULL);
 }
 
 /* ---- Endpoints ------------------------------------------------------------------------------- */
@@ -679,6 +705,7 @@ static int sweep(const cJSON *root, const api_limits *lim, api_buf *out) {
     }
     bool prepare = in_table(&req, watch[0].slot) || (n_axes == 2 && in_table(&req, watch[1].slot));
     size_t n0 = axes[0].count, n1 = n_axes == 2 ? axes[1].count : 1;
+    double started = monotonic_s();
     api_buf ts;
     api_buf_init(&ts);
     size_t nulls = 0;
@@ -691,6 +718,11 @@ static int sweep(const cJSON *root, const api_limits *lim, api_buf *out) {
             api_buf_putc(&ts, ',');
         }
         for (size_t j = 0; j < n1; j++) {
+            if (over_budget(lim, started)) {
+                budget_problem(out, lim, i * n1 + j, n0 * n1, "points");
+                status = 422;
+                break;
+            }
             if (n_axes == 2) {
                 *watch[1].slot = axes[1].values[j];
             }
@@ -826,12 +858,20 @@ static int batch(const cJSON *root, const api_limits *lim, api_buf *out) {
         return 422;
     }
     api_buf_puts(out, "{\"results\":[");
-    size_t i = 0;
+    size_t i = 0, total = (size_t)cJSON_GetArraySize(plans);
     char prefix[32];
     int status = 200;
+    double started = monotonic_s();
     cJSON_ArrayForEach(m, plans) {
         snprintf(prefix, sizeof prefix, "/plans/%zu", i);
         api_buf_puts(out, i ? ",{\"status\":" : "{\"status\":");
+        if (over_budget(lim, started)) { /* the plans solved so far are kept */
+            api_buf_puts(out, "422,\"error\":");
+            budget_problem(out, lim, i, total, "plans");
+            api_buf_putc(out, '}');
+            i++;
+            continue;
+        }
         size_t at = out->len;
         api_buf_puts(out, "200,\"plan\":");
         int st = plan_node(m, prefix, lim, out);

@@ -52,6 +52,8 @@ static const opt_spec specs[] = {
      0, 0},
     {"tls-cert", "SYNCPLAN_TLS_CERT", "PEM certificate (chain): serve HTTPS", OPT_STRING, 0, 0},
     {"tls-key", "SYNCPLAN_TLS_KEY", "PEM private key of --tls-cert", OPT_STRING, 0, 0},
+    {"max-request-seconds", "SYNCPLAN_MAX_REQUEST_SECONDS", "time one sweep or batch may take, s",
+     OPT_UINT, 1, 3600},
 };
 
 #define N_SPECS (sizeof specs / sizeof specs[0])
@@ -93,6 +95,9 @@ static const char *default_text(const svc_config *d, size_t i, char *buf, size_t
             return "off";
         case 12:
             return "info";
+        case 16:
+            snprintf(buf, n, "%g", d->limits.max_request_seconds);
+            return buf;
         default:
             return "none";
     }
@@ -109,7 +114,7 @@ void svc_config_help(void) {
     for (size_t i = 0; i < N_SPECS; i++) {
         char buf[32], flag[40];
         snprintf(flag, sizeof flag, "--%s", specs[i].flag);
-        printf("  %-20s %-27s %s (default %s)\n", flag, specs[i].env, specs[i].help,
+        printf("  %-22s %-30s %s (default %s)\n", flag, specs[i].env, specs[i].help,
                default_text(&d, i, buf, sizeof buf));
     }
 }
@@ -200,6 +205,9 @@ static bool apply(svc_config *c, size_t i, const char *value, const char *source
             snprintf(dst, sizeof c->token_file, "%s", value);
             return true;
         }
+        case 16:
+            c->limits.max_request_seconds = (double)v;
+            return true;
         default: {
             static const char *const names[] = {"debug", "info", "warn", "error"};
             for (int k = 0; k < 4; k++) {

@@ -28,7 +28,8 @@ results = []
 
 def start():
     log = tempfile.TemporaryFile()
-    p = subprocess.Popen([BIN, "serve", "--port", "0", "--log-level", "warn", "--timeout", "5"],
+    p = subprocess.Popen([BIN, "serve", "--port", "0", "--log-level", "warn", "--timeout", "5",
+                          "--max-request-seconds", "2"],
                          stdout=subprocess.PIPE, stderr=log, env=dict(os.environ, MALLOC_ARENA_MAX="2"))
     line = p.stdout.readline().decode()
     port = int(re.search(r":(\d+)$", line.strip()).group(1))
@@ -302,6 +303,22 @@ case("a sweep of 10 000 points", sweep_full)
 case("a degree-8 polynomial with huge coefficients", lambda: closed_or(post("/v1/plan", json.dumps(dict(BASE, loads={"vehicle": 5, "drag": 1, "control": [60, {"type": "polynomial", "coefficients": [1e300] * 9}]}))), 200, 422))
 case("the largest trajectory allowed", lambda: expect(post("/v1/plan", json.dumps(dict(BASE, samples=100000))), 200))
 case("a batch of 1000 plans with fast vibration", lambda: expect(post("/v1/batch", json.dumps({"plans": [dict(BASE, samples=0, loads={"vehicle": [5, {"type": "harmonic", "amplitude": 3, "angular_frequency": 5000}], "drag": 1, "control": 60})] * 1000})), 200))
+
+def worst_batch():
+    # plans of 64 fast harmonics in every load: each solve within its caps, but together far
+    # past the request's 2 s budget; the batch must come back about then, its tail unsolved
+    def terms(base):
+        return [base] + [{"type": "harmonic", "amplitude": 0.05, "angular_frequency": 20000 + 7 * k} for k in range(63)]
+    plan = dict(BASE, samples=0, loads={"vehicle": terms(5), "drag": terms(1), "control": terms(60)})
+    body = json.dumps({"plans": [plan] * 80}, separators=(",", ":"))
+    t0 = time.monotonic()
+    r = post("/v1/batch", body)
+    took = time.monotonic() - t0
+    answer = r.partition(b"\r\n\r\n")[2]
+    if status(r) != 200 or b"max-request-seconds" not in answer:
+        return "status %s after %.1f s: %r (body %d bytes)" % (status(r), took, answer[:160], len(body))
+    return True if took < 2 + 3 * SLOW else "took %.1f s" % took
+case("a batch of worst-case plans stops at the request budget", worst_batch)
 
 PROC.terminate()
 rc = PROC.wait(timeout=30)

@@ -269,6 +269,40 @@ static void batch_keeps_going_past_a_bad_plan(void **state) {
     cJSON_Delete(d);
 }
 
+static void sweeps_and_batches_stop_at_their_time_budget(void **state) {
+    (void)state;
+    api_limits lim = api_limits_default();
+    lim.max_request_seconds = 1e-9; /* spent before the first point */
+    const char *sweep =
+        "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},"
+        "\"sweep\":{\"parameter\":\"/loads/control\",\"from\":20,\"to\":90,\"count\":50}}";
+    api_response r;
+    api_handle(API_SWEEP, sweep, strlen(sweep), &lim, &r);
+    assert_int_equal(r.status, 422);
+    assert_non_null(strstr(r.body.data, "/problems/work-limit"));
+    assert_non_null(strstr(r.body.data, "after 0 of 50 points"));
+    api_response_free(&r);
+    const char *batch =
+        "{\"plans\":[{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},"
+        "\"samples\":0},{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":70}}]}";
+    api_handle(API_BATCH, batch, strlen(batch), &lim, &r);
+    assert_int_equal(r.status, 200); /* the batch answers; its unsolved plans say why */
+    cJSON *d = cJSON_ParseWithLength(r.body.data, r.body.len);
+    int first = (int)num(d, "results.0.status"); /* 422 unless the clock did not move */
+    assert_true(first == 422 || first == 200);
+    assert_int_equal((int)num(d, "results.1.status"), 422);
+    assert_non_null(strstr(r.body.data, "after 1 of 2 plans"));
+    cJSON_Delete(d);
+    api_response_free(&r);
+    /* without a budget both are solved */
+    lim.max_request_seconds = 0.0;
+    api_handle(API_BATCH, batch, strlen(batch), &lim, &r);
+    d = cJSON_ParseWithLength(r.body.data, r.body.len);
+    assert_int_equal((int)num(d, "results.1.status"), 200);
+    cJSON_Delete(d);
+    api_response_free(&r);
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(plan_has_every_member_of_the_contract),
@@ -277,6 +311,7 @@ int main(void) {
         cmocka_unit_test(sweep_solves_each_point_like_a_plan),
         cmocka_unit_test(sweep_refuses_bad_axes_with_pointers),
         cmocka_unit_test(batch_keeps_going_past_a_bad_plan),
+        cmocka_unit_test(sweeps_and_batches_stop_at_their_time_budget),
     };
     return cmocka_run_group_tests_name("endpoints", tests, NULL, NULL);
 }
