@@ -305,11 +305,13 @@ case("the largest trajectory allowed", lambda: expect(post("/v1/plan", json.dump
 case("a batch of 1000 plans with fast vibration", lambda: expect(post("/v1/batch", json.dumps({"plans": [dict(BASE, samples=0, loads={"vehicle": [5, {"type": "harmonic", "amplitude": 3, "angular_frequency": 5000}], "drag": 1, "control": 60})] * 1000})), 200))
 
 def worst_batch():
-    # plans of 64 fast harmonics in every load: each solve within its caps, but together far
-    # past the request's 2 s budget; the batch must come back about then, its tail unsolved
+    # every plan runs the t_s search to its 20 000-step cap over 64 fast harmonics per load
+    # (about 0.1 s each, far past the request's 2 s budget together); each is within its caps,
+    # and the batch must come back at about the budget, its tail unsolved
     def terms(base):
-        return [base] + [{"type": "harmonic", "amplitude": 0.05, "angular_frequency": 20000 + 7 * k} for k in range(63)]
-    plan = dict(BASE, samples=0, loads={"vehicle": terms(5), "drag": terms(1), "control": terms(60)})
+        return [base] + [{"type": "harmonic", "amplitude": 1, "angular_frequency": 20000 + 7 * k} for k in range(63)]
+    plan = dict(BASE, samples=0, horizon=1e6,
+                loads={"vehicle": terms(5), "drag": terms(1), "control": terms(6.001)})
     body = json.dumps({"plans": [plan] * 80}, separators=(",", ":"))
     t0 = time.monotonic()
     r = post("/v1/batch", body)
