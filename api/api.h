@@ -114,7 +114,7 @@ void api_handle(api_endpoint ep, const char *body, size_t len, const api_limits 
 
 /*
  * A problem document with no `errors` member: status, a stable type ("/problems/not-found"),
- * its title and a detail (may be NULL). For the service's own refusals (404, 405, 413, 415).
+ * its title and a detail (may be NULL). For the service's own refusals (401, 404, 405, 413, 415).
  */
 void api_problem_response(api_response *resp, int status, const char *type, const char *title,
                           const char *detail);
