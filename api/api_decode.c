@@ -562,7 +562,6 @@ bool api_decode_request(api_decoder *d, const cJSON *node, api_kind kind, api_re
     req->samples = 101;
     req->points = 51;
     req->time_weight = 0.5;
-    size_t before = d->problems->count;
     const cJSON *f[10];
     if (kind == API_KIND_PLAN) {
         if (!members(d, node, NULL, plan_names, d->allow_sweep ? 10 : 9, f)) {
@@ -634,6 +633,5 @@ bool api_decode_request(api_decoder *d, const cJSON *node, api_kind kind, api_re
     if (d->arena->failed) {
         return false;
     }
-    (void)before;
     return api_revalidate(d, req, kind, true);
 }

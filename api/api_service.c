@@ -737,9 +737,6 @@ static int sweep(const cJSON *root, const api_limits *lim, api_buf *out) {
                 const api_problem_item *first = &c.probs.items[before < c.probs.cap ? before : 0];
                 api_problem_add(&probs, p, "sets %s to %.17g, and then %s %s", axes[a].parameter,
                                 axes[a].values[k], first->pointer, first->detail);
-                if (n_axes == 2) {
-                    snprintf(p, sizeof p, "%s/values/%zu", axes[0].pointer, i);
-                }
                 invalid(out, &probs);
                 status = 422;
                 break;
@@ -817,8 +814,6 @@ static size_t plan_samples(const cJSON *plan) {
 static int batch(const cJSON *root, const api_limits *lim, api_buf *out) {
     request_ctx c;
     ctx_init(&c, lim, "");
-    static const char *const names[] = {"plans"};
-    (void)names;
     const cJSON *plans = NULL, *m;
     cJSON_ArrayForEach(m, root) {
         if (strcmp(m->string, "plans") != 0) {

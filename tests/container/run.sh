@@ -61,14 +61,7 @@ check "the curl suite against the container" env SYNCPLAN_URL=http://127.0.0.1:1
 check "its answers validate against the OpenAPI document" env SYNCPLAN_URL=http://127.0.0.1:18090 tests/http/openapi.sh build/syncplan
 
 step "SIGTERM with requests in flight"
-/usr/bin/python3 - >"$tmp/slow.json" <<'PY'
-import json
-plan = {"inertia": {"sleeve": 0.05, "ring": 0.001, "gear": 0.01},
-        "speed": {"omega": 100, "ring_ratio": 1.2, "gear_step": 1.5},
-        "loads": {"vehicle": [5, {"type": "harmonic", "amplitude": 3, "angular_frequency": 20000}],
-                  "drag": 1, "control": 60}, "samples": 0}
-print(json.dumps({"plans": [plan] * 1000}))
-PY
+/usr/bin/python3 tests/http/slow_batch.py >"$tmp/slow.json"
 for i in 1 2 3; do
     curl -s -o "$tmp/slow$i.out" -w '%{http_code}' -H 'Content-Type: application/json' \
         --data-binary @"$tmp/slow.json" http://127.0.0.1:18090/v1/batch >"$tmp/slow$i.code" &

@@ -5,14 +5,7 @@ BIN=${1:?usage: shutdown.sh path/to/syncplan}
 . "$(dirname "$0")/lib.sh"
 
 # A batch that takes about a second: fast vibration makes each plan's ODE check long.
-/usr/bin/python3 - >"$TMP/slow.json" <<'PY'
-import json
-plan = {"inertia": {"sleeve": 0.05, "ring": 0.001, "gear": 0.01},
-        "speed": {"omega": 100, "ring_ratio": 1.2, "gear_step": 1.5},
-        "loads": {"vehicle": [5, {"type": "harmonic", "amplitude": 3, "angular_frequency": 20000}],
-                  "drag": 1, "control": 60}, "samples": 0}
-print(json.dumps({"plans": [plan] * 1000}))
-PY
+/usr/bin/python3 "$HTTP_DIR/slow_batch.py" >"$TMP/slow.json"
 start_server --drain-timeout 30 || exit 1
 curl -s -o "$TMP/slow.out" -w '%{http_code}' -H 'Content-Type: application/json' \
     --data-binary @"$TMP/slow.json" "$BASE/v1/batch" >"$TMP/slow.code" &
