@@ -13,11 +13,16 @@
 
 /* ---- Buffers --------------------------------------------------------------------------------- */
 
-/* A growable byte buffer. `failed` is set (and further writes are dropped) when malloc fails. */
+/*
+ * A growable byte buffer. `failed` is set (and further writes are dropped) when malloc fails.
+ * `nonfinite` counts the non-finite numbers api_buf_number was given (written as null): an
+ * encoder that promises numbers checks it, so that no 200 carries a null where a number belongs.
+ */
 typedef struct {
     char *data;
     size_t len, cap;
     bool failed;
+    size_t nonfinite;
 } api_buf;
 
 void api_buf_init(api_buf *b);
@@ -30,7 +35,7 @@ void api_buf_puts(api_buf *b, const char *s);
 void api_buf_putc(api_buf *b, char c);
 /* A JSON string literal (quotes and escapes added) of the n bytes at s, which are UTF-8. */
 void api_buf_string(api_buf *b, const char *s, size_t n);
-/* A JSON number that reads back as exactly v (null for a non-finite v). */
+/* A JSON number that reads back as exactly v (null for a non-finite v, counted in nonfinite). */
 void api_buf_number(api_buf *b, double v);
 /* printf-style text, for human-readable details. */
 void api_buf_printf(api_buf *b, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
@@ -83,7 +88,8 @@ typedef struct {
     size_t max_problems;        /* problems listed in one problem document */
     size_t max_batch_samples;   /* trajectory samples of all plans of one batch together */
     double max_request_seconds; /* time a sweep or batch may take, checked between points and
-                                   plans (each solve is bounded by the core's own caps); 0: none */
+                                   plans, so the first always runs (each solve is bounded by the
+                                   core's own caps); 0: none */
 } api_limits;
 
 #define API_DEFAULT_MAX_SAMPLES         100000
@@ -118,6 +124,16 @@ void api_handle(api_endpoint ep, const char *body, size_t len, const api_limits 
  */
 void api_problem_response(api_response *resp, int status, const char *type, const char *title,
                           const char *detail);
+
+/*
+ * The HTML page of a problem type ("invalid-request" for /problems/invalid-request): what it
+ * means and how to fix the request, appended to out. Returns false (nothing written) for a name
+ * that is not a problem type syncplan answers with.
+ */
+bool api_problem_page(const char *name, api_buf *out);
+/* The problem types with a page: count, and name i (NULL past the end); static storage. */
+size_t api_problem_type_count(void);
+const char *api_problem_type_name(size_t i);
 
 /* Frees the body. The response may be reused afterwards. NULL is allowed. */
 void api_response_free(api_response *resp);

@@ -1,6 +1,7 @@
 /* api_buf.c - growable output buffers and the JSON string and number writers. */
-#include "api.h"
+#include "api_internal.h"
 
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -10,6 +11,7 @@ void api_buf_init(api_buf *b) {
     b->data = NULL;
     b->len = b->cap = 0;
     b->failed = false;
+    b->nonfinite = 0;
 }
 
 void api_buf_free(api_buf *b) {
@@ -107,6 +109,9 @@ void api_buf_string(api_buf *b, const char *s, size_t n) {
 }
 
 void api_buf_number(api_buf *b, double v) {
+    if (!isfinite(v)) {
+        b->nonfinite++;
+    }
     if (!api_buf_reserve(b, API_DOUBLE_MAX)) {
         return;
     }
@@ -134,4 +139,18 @@ void api_buf_printf(api_buf *b, const char *fmt, ...) {
     vsnprintf(b->data + b->len, (size_t)n + 1, fmt, ap);
     va_end(ap);
     b->len += (size_t)n;
+}
+
+void api_buf_key(api_buf *b, const char *k) {
+    api_buf_putc(b, '"');
+    api_buf_puts(b, k);
+    api_buf_put(b, "\":", 2);
+}
+
+void api_buf_member_number(api_buf *b, const char *k, double v, bool comma) {
+    if (comma) {
+        api_buf_putc(b, ',');
+    }
+    api_buf_key(b, k);
+    api_buf_number(b, v);
 }

@@ -439,6 +439,24 @@ static const char *reason_text(const sync_issue *is, const api_request *req, cha
             return "must have at most 64 terms";
         case SYNC_ERR_BAD_SPLIT:
             return "must be one of: constant, uniform, gear_steady";
+        case SYNC_ERR_ABOVE_LIMIT:
+            snprintf(buf, n,
+                     "must be at most %g s, the longest horizon searched (it keeps the search's "
+                     "derivative bounds finite; a synchronization takes well under a second)",
+                     is->bound);
+            return buf;
+        case SYNC_ERR_IMPULSE_RANGE: {
+            char v[API_DOUBLE_MAX + 1];
+            v[api_format_double(is->bound, v)] = '\0';
+            snprintf(buf, n,
+                     "enters the impulse omega*[J_v*(r-1) + J_r*(r-r1)], which comes to %s N*m*s: "
+                     "not a finite normal number (it under- or overflows); state the inertias "
+                     "and speeds in units closer together",
+                     v);
+            return buf;
+        }
+        case SYNC_ERR_SPEED_RANGE:
+            return "makes the final speed gear_step*omega overflow double precision";
         default:
             return sync_status_name(is->reason);
     }
@@ -504,7 +522,7 @@ bool api_revalidate(api_decoder *d, api_request *req, api_kind kind, bool prepar
         issue_pointer(&d->path, &issues[i], req);
         const char *p = d->path.data ? d->path.data : "";
         if (!api_problems_has(d->problems, p, decoded)) { /* already named by the decoding */
-            char buf[160];
+            char buf[320];
             api_problem_add(d->problems, p, "%s", reason_text(&issues[i], req, buf, sizeof buf));
         }
         api_path_pop(&d->path, base);

@@ -37,6 +37,8 @@ typedef struct {
 } api_problems;
 
 void api_problems_init(api_problems *p, api_arena *arena, size_t cap);
+/* Adds a problem (copied into the arena). A NULL pointer (a path whose buffer ran out of memory)
+ * marks the arena failed, so that the request is answered 503. */
 void api_problem_add(api_problems *p, const char *pointer, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 /* Whether one of the first `first` problems names pointer or a member above it. */
@@ -103,5 +105,61 @@ void api_term_param_pointer(api_buf *out, const api_request *req, sync_load load
                             size_t param);
 
 const char *api_load_name(sync_load load);
+
+/* ---- JSON members (api_buf.c) ---------------------------------------------------------------- */
+
+/* "k": (the key is written as it is: it must need no escaping). */
+void api_buf_key(api_buf *b, const char *k);
+/* ,"k":v (no comma when !comma), v written by api_buf_number. */
+void api_buf_member_number(api_buf *b, const char *k, double v, bool comma);
+
+/* ---- One request's working state (api_endpoint.c) -------------------------------------------- */
+
+typedef struct {
+    const api_limits *lim;
+    api_arena arena;
+    api_problems probs;
+    api_decoder dec;
+} api_request_ctx;
+
+/* Sets up a context whose JSON Pointers start with prefix ("" or "/plans/3"); free with
+ * api_ctx_free. */
+void api_ctx_init(api_request_ctx *c, const api_limits *lim, const char *prefix);
+void api_ctx_free(api_request_ctx *c);
+
+/* Seconds on the monotonic clock. */
+double api_monotonic_s(void);
+/* Whether a request that started at `start` (api_monotonic_s) has used up its time budget. */
+bool api_over_budget(const api_limits *lim, double start);
+
+/* ---- Problem documents of solving (api_problems.c) ------------------------------------------- */
+
+/* 422 invalid-request listing every problem. */
+void api_problem_invalid(api_buf *out, const api_problems *probs);
+/* 422 no-synchronization with the horizon (s) and the mean net torque (N*m) over it. */
+void api_problem_no_root(api_buf *out, double horizon, double mean_net);
+/* 422 work-limit: the t_s search ran out of steps. */
+void api_problem_work_limit(api_buf *out);
+/* 422 control-above-max: the control reaches peak (N*m) at `at` (s), above max. */
+void api_problem_control_above(api_buf *out, api_arena *arena, const char *prefix, double peak,
+                               double at, double max);
+/* 422 work-limit: the request's time budget ran out after `done` of `total` `what`. */
+void api_problem_budget(api_buf *out, const api_limits *lim, size_t done, size_t total,
+                        const char *what);
+/* 422 out-of-range: a result over- or underflows double precision; names the members under
+ * prefix that set the scales (inertia, speed, loads). */
+void api_problem_range(api_buf *out, api_arena *arena, const char *prefix, const char *what);
+
+/* ---- Endpoints ------------------------------------------------------------------------------- */
+
+/*
+ * Each solves one request object and writes its answer (or problem document) to out; returns the
+ * HTTP status (200, 422, or 503 when memory ran out). api_plan_node also serves each plan of a
+ * batch, its pointers under prefix.
+ */
+int api_plan_node(const cJSON *node, const char *prefix, const api_limits *lim, api_buf *out);
+int api_pareto_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
+int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
+int api_batch_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
 
 #endif

@@ -79,6 +79,10 @@ void api_problems_init(api_problems *p, api_arena *arena, size_t cap) {
 }
 
 void api_problem_add(api_problems *p, const char *pointer, const char *fmt, ...) {
+    if (pointer == NULL) { /* a path buffer whose growth failed: out of memory */
+        p->arena->failed = true;
+        pointer = "";
+    }
     size_t i = p->count++;
     if (i >= p->cap) {
         return;

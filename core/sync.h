@@ -30,6 +30,14 @@
 #define SYNC_EXTREMUM_MAX_EVALS       4000  /* evaluations of one min/max search */
 #define SYNC_QUADRATURE_MAX_INTERVALS 400   /* subintervals of one adaptive quadrature */
 #define SYNC_ODE_MAX_STEPS            20000 /* steps of the independent speed check */
+/*
+ * The latest horizon accepted, s (about 11.6 days; a synchronization takes well under a second).
+ * With it t^8 <= 1e48 over the horizon, so the derivative bounds of the t_s search stay finite
+ * for polynomial coefficients up to about 1e260 N*m/s^k; beyond that, or wherever a bound is not
+ * finite, the search shrinks its step instead of skipping ahead (first root still guaranteed,
+ * SYNC_ERR_WORK_LIMIT at worst).
+ */
+#define SYNC_HORIZON_MAX 1e6
 
 /* Relative tolerances of the numerical parts (the closed forms are exact to rounding). */
 #define SYNC_EXTREMUM_RTOL   1e-10 /* min/max searches: relative to the function's scale */
@@ -62,12 +70,20 @@ typedef enum {
     SYNC_ERR_WEIGHT_RANGE = 12,        /* time_weight outside (0, 1) */
     SYNC_ERR_BAD_SPLIT = 13,           /* split is not one of sync_split */
     SYNC_ERR_TOO_MANY_TERMS = 14,      /* a profile with more than SYNC_MAX_TERMS terms */
+    SYNC_ERR_ABOVE_LIMIT = 15,         /* above a documented limit (bound: the limit) */
+    SYNC_ERR_IMPULSE_RANGE = 16,       /* the impulse is not a finite normal double (bound: it):
+                                          reported on every member it is made of */
+    SYNC_ERR_SPEED_RANGE = 17,         /* r*omega overflows (reported on omega and gear_step) */
     /* Solve results. */
     SYNC_ERR_NO_ROOT = 32,           /* eq. (17) has no root in (0, horizon] */
     SYNC_ERR_WORK_LIMIT = 33,        /* the t_s search needed more than SYNC_ROOT_MAX_STEPS */
     SYNC_ERR_CONTROL_ABOVE_MAX = 34, /* the control profile exceeds control_max on [0, t_s] */
     SYNC_ERR_INVALID = 35,           /* the input did not pass sync_validate */
-    SYNC_ERR_ARGUMENT = 36           /* a NULL or inconsistent argument: a caller bug */
+    SYNC_ERR_ARGUMENT = 36,          /* a NULL or inconsistent argument: a caller bug */
+    SYNC_ERR_TANGENT_ROOT = 37,      /* G only touches 0 at t_s: t_s has no derivative */
+    SYNC_ERR_RANGE = 38              /* a result over- or underflows double precision (t_s below
+                                        DBL_MIN, a statistic infinite): the input's scales are
+                                        too far apart for this plan */
 } sync_status;
 
 #define SYNC_MAX_TERMS 64 /* terms per profile */
@@ -242,14 +258,16 @@ typedef struct {
 } sync_stats;
 
 /* Warnings of a solved plan, as bits of sync_plan.warnings. */
+/*
+ * Bits 0 and 1 are retired (they flagged negative interface friction work, which the paper's
+ * model gives by construction whenever drag > 0: the gear ends at the speed it started with, so
+ * the ring must on average drive it; the warning told nobody anything). They are never set.
+ */
 typedef enum {
-    SYNC_WARN_SR_NOT_DISSIPATIVE = 1u
-                                   << 0, /* sleeve_ring friction work < 0 or power changes sign */
-    SYNC_WARN_RG_NOT_DISSIPATIVE = 1u << 1, /* ring_gear likewise */
-    SYNC_WARN_TANGENT_ROOT = 1u << 2,       /* G touches 0 at t_s: Q_c(t_s) ~ 0, no gradient */
-    SYNC_WARN_APPROXIMATE = 1u << 3,        /* an extremum or integral hit its work limit */
-    SYNC_WARN_CHECK_INCOMPLETE = 1u << 4,   /* the ODE check hit SYNC_ODE_MAX_STEPS */
-    SYNC_WARN_NO_STATIC_ROOT = 1u << 5      /* without harmonics eq. (17) has no root */
+    SYNC_WARN_TANGENT_ROOT = 1u << 2,     /* G touches 0 at t_s: Q_c(t_s) ~ 0, no gradient */
+    SYNC_WARN_APPROXIMATE = 1u << 3,      /* an extremum or integral hit its work limit */
+    SYNC_WARN_CHECK_INCOMPLETE = 1u << 4, /* the ODE check hit SYNC_ODE_MAX_STEPS */
+    SYNC_WARN_NO_STATIC_ROOT = 1u << 5    /* without harmonics eq. (17) has no root */
 } sync_warning;
 
 /* A linear combination c0 + c1 t + c2 t^2 + kF F_k + kV V_k + kD D_k at integration level k. */
@@ -269,9 +287,12 @@ typedef struct {
     double impulse;     /* omega [J_v (r-1) + J_r (r-r1)], N*m*s */
     double speed_final; /* r omega, rad/s */
     sync_stats torque_sr, torque_rg;
-    double comfort_mean, comfort_max;    /* Q_c = M_F - M_v - M_d (eqs. 33-34), N*m */
-    double comfort_at_ts;                /* Q_c(t_s), N*m */
-    double work_sr, work_rg;             /* friction work per interface, J; > 0 dissipates */
+    double comfort_mean, comfort_max; /* Q_c = M_F - M_v - M_d (eqs. 33-34), N*m */
+    double comfort_at_ts;             /* Q_c(t_s), N*m */
+    /* Work of each internal torque on its interface's slip, J: integral of M_s (w_r - w_s) and
+     * M_r (w_g - w_r) over [0, t_s]; > 0 dissipates. The model gives < 0 whenever the interface
+     * must on average drive the body beyond it (drag > 0): reported with its sign, as it is. */
+    double work_sr, work_rg;
     double peak_power_sr, peak_power_rg; /* max |power| per interface, W */
     double power_min_sr, power_max_sr, power_min_rg, power_max_rg;
     bool has_residual;
@@ -284,16 +305,19 @@ typedef struct {
 
 /*
  * Solves eq. (17) for t_s and everything of a plan for a validated system. On SYNC_OK fills
- * *plan. On SYNC_ERR_NO_ROOT writes the mean net torque (1/horizon) * integral of Q_c over
- * [0, horizon] to *mean_net_torque (when not NULL). On SYNC_ERR_CONTROL_ABOVE_MAX the plan holds
- * t_s and control_peak/control_peak_time. Other errors: SYNC_ERR_WORK_LIMIT, SYNC_ERR_INVALID.
+ * *plan, every number of it finite and t_s in [DBL_MIN, horizon]. On SYNC_ERR_NO_ROOT writes the
+ * mean net torque (1/horizon) * integral of Q_c over [0, horizon] to *mean_net_torque (when not
+ * NULL). On SYNC_ERR_CONTROL_ABOVE_MAX the plan holds t_s and control_peak/control_peak_time.
+ * Other errors: SYNC_ERR_WORK_LIMIT, SYNC_ERR_INVALID, SYNC_ERR_RANGE (a result is not finite
+ * or t_s underflows; the plan is then not usable).
  */
 sync_status sync_plan_solve(const sync_system *sys, const sync_options *opt, sync_plan *plan,
                             double *mean_net_torque);
 
 /*
  * Only t_s (s) of a validated system, the fast path sweeps use; with static_only, harmonic terms
- * are left out (t_s_static). Errors as sync_plan_solve, without the plan.
+ * are left out (t_s_static). On SYNC_OK t_s is in [DBL_MIN, horizon]. Errors: SYNC_ERR_NO_ROOT,
+ * SYNC_ERR_WORK_LIMIT, SYNC_ERR_RANGE (the root underflows), SYNC_ERR_ARGUMENT.
  */
 sync_status sync_solve_time(const sync_system *sys, double horizon, bool static_only, double *t_s,
                             double *mean_net_torque);
@@ -337,14 +361,16 @@ typedef struct {
 
 /*
  * The gradient of t_s by implicit differentiation of eq. (17): dt_s/dp = -(dG/dp) / Q_c(t_s).
- * Returns SYNC_ERR_ARGUMENT when the plan has a touching root (Q_c(t_s) ~ 0: no derivative).
- * t_s does not depend on J_d, the initial angles or the split.
+ * Returns SYNC_ERR_TANGENT_ROOT when the plan has a touching root (Q_c(t_s) ~ 0: no derivative),
+ * SYNC_ERR_RANGE when a derivative overflows, SYNC_ERR_ARGUMENT for NULL. t_s does not depend on
+ * J_d, the initial angles or the split.
  */
 sync_status sync_plan_gradient_base(const sync_plan *plan, sync_gradient_base *out);
 
 /*
  * dt_s/dp for each parameter of term index `term` of profile `load`, written to
- * out[0 .. sync_term_param_count - 1]. Same errors as sync_plan_gradient_base.
+ * out[0 .. sync_term_param_count - 1]. Same errors as sync_plan_gradient_base (SYNC_ERR_ARGUMENT
+ * also for a term index out of range).
  */
 sync_status sync_plan_gradient_term(const sync_plan *plan, sync_load load, size_t term,
                                     double *out);
@@ -368,7 +394,8 @@ typedef struct {
 /*
  * Solves the Pareto problem for a system whose vehicle and drag profiles are constant (sums of
  * constant terms); the control profile is ignored. control_max must be > 0 and > M_v0 + M_d0.
- * Returns SYNC_ERR_INVALID for a system or weight that does not pass sync_validate_pareto.
+ * Returns SYNC_ERR_INVALID for a system or weight that does not pass sync_validate_pareto, and
+ * SYNC_ERR_RANGE when a result is not finite or a time underflows.
  */
 sync_status sync_pareto_solve(const sync_system *sys, double control_max, double time_weight,
                               sync_pareto *out);

@@ -1,6 +1,7 @@
 /* sync_pareto.c - the time-comfort Pareto problem of section 4.2 (eqs. 23, 24, 34, 36). */
 #include "sync_internal.h"
 
+#include <float.h>
 #include <math.h>
 
 sync_status sync_pareto_solve(const sync_system *sys, double control_max, double time_weight,
@@ -34,6 +35,21 @@ sync_status sync_pareto_solve(const sync_system *sys, double control_max, double
     out->optimum_control = out->on_bound ? control_max : load + x;
     out->optimum_t_s = impulse / x;
     out->optimum_comfort = x;
+    const double results[] = {load,
+                              span,
+                              out->t_s_min,
+                              out->paper_control,
+                              out->paper_t_s,
+                              out->optimum_t_s,
+                              out->optimum_control};
+    for (size_t i = 0; i < sizeof results / sizeof results[0]; i++) {
+        if (!isfinite(results[i])) {
+            return SYNC_ERR_RANGE;
+        }
+    }
+    if (!(out->t_s_min >= DBL_MIN && out->paper_t_s >= DBL_MIN)) {
+        return SYNC_ERR_RANGE; /* a time that underflows is no answer */
+    }
     return SYNC_OK;
 }
 

@@ -178,13 +178,45 @@ static void interface_energy(const sync_plan *plan, const sync_combo *m, sync_qu
     *pmin = sync_extremum(&tg, 0.0, T, -1.0, NULL, approx);
 }
 
-static bool dissipative(double work, double pmin, double peak) {
-    return work >= 0.0 && pmin >= -1e-9 * peak;
-}
-
 void sync_control_peak(const sync_system *sys, double t_s, double *peak, double *at, bool *approx) {
     sync_target tf = {.sys = sys, .f = {.level = 0, .k_control = 1.0}};
     *peak = sync_extremum(&tf, 0.0, t_s, 1.0, at, approx);
+}
+
+/* Whether every number of a solved plan is finite (the contract of SYNC_OK). */
+static bool plan_in_range(const sync_plan *p) {
+    const double v[] = {p->t_s,
+                        p->has_static ? p->t_s_static : 0.0,
+                        p->impulse,
+                        p->speed_final,
+                        p->torque_sr.mean,
+                        p->torque_sr.min,
+                        p->torque_sr.max,
+                        p->torque_sr.rms,
+                        p->torque_rg.mean,
+                        p->torque_rg.min,
+                        p->torque_rg.max,
+                        p->torque_rg.rms,
+                        p->comfort_mean,
+                        p->comfort_max,
+                        p->comfort_at_ts,
+                        p->work_sr,
+                        p->work_rg,
+                        p->peak_power_sr,
+                        p->peak_power_rg,
+                        p->power_min_sr,
+                        p->power_max_sr,
+                        p->power_min_rg,
+                        p->power_max_rg,
+                        p->control_peak,
+                        p->control_peak_time,
+                        p->has_residual ? p->speed_residual : 0.0};
+    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) {
+        if (!isfinite(v[i])) {
+            return false;
+        }
+    }
+    return p->t_s >= DBL_MIN;
 }
 
 static bool system_has_harmonic(const sync_system *sys) {
@@ -239,12 +271,6 @@ sync_status sync_plan_solve(const sync_system *sys, const sync_options *opt, syn
                      &plan->power_max_rg, &approx);
     plan->peak_power_sr = fmax(fabs(plan->power_min_sr), fabs(plan->power_max_sr));
     plan->peak_power_rg = fmax(fabs(plan->power_min_rg), fabs(plan->power_max_rg));
-    if (!dissipative(plan->work_sr, plan->power_min_sr, plan->peak_power_sr)) {
-        plan->warnings |= SYNC_WARN_SR_NOT_DISSIPATIVE;
-    }
-    if (!dissipative(plan->work_rg, plan->power_min_rg, plan->peak_power_rg)) {
-        plan->warnings |= SYNC_WARN_RG_NOT_DISSIPATIVE;
-    }
 
     if (system_has_harmonic(sys)) {
         double ts0;
@@ -273,19 +299,35 @@ sync_status sync_plan_solve(const sync_system *sys, const sync_options *opt, syn
     if (approx) {
         plan->warnings |= SYNC_WARN_APPROXIMATE;
     }
-    return SYNC_OK;
+    return plan_in_range(plan) ? SYNC_OK : SYNC_ERR_RANGE;
 }
 
 /* ---- Gradient -------------------------------------------------------------------------------- */
 
-static bool gradient_defined(const sync_plan *plan) {
-    return plan != NULL && plan->sys != NULL && (plan->warnings & SYNC_WARN_TANGENT_ROOT) == 0 &&
-           plan->comfort_at_ts != 0.0;
+/* Whether the gradient can be asked of a plan: SYNC_OK, or why not. */
+static sync_status gradient_defined(const sync_plan *plan, const void *out) {
+    if (plan == NULL || plan->sys == NULL || out == NULL) {
+        return SYNC_ERR_ARGUMENT;
+    }
+    if ((plan->warnings & SYNC_WARN_TANGENT_ROOT) != 0 || plan->comfort_at_ts == 0.0) {
+        return SYNC_ERR_TANGENT_ROOT;
+    }
+    return SYNC_OK;
+}
+
+static sync_status all_finite(const double *v, size_t n) {
+    for (size_t i = 0; i < n; i++) {
+        if (!isfinite(v[i])) {
+            return SYNC_ERR_RANGE;
+        }
+    }
+    return SYNC_OK;
 }
 
 sync_status sync_plan_gradient_base(const sync_plan *plan, sync_gradient_base *out) {
-    if (!gradient_defined(plan) || out == NULL) {
-        return SYNC_ERR_ARGUMENT;
+    sync_status st = gradient_defined(plan, out);
+    if (st != SYNC_OK) {
+        return st;
     }
     const sync_system *s = plan->sys;
     double q = plan->comfort_at_ts, r = s->gear_step, r1 = s->ring_ratio, w = s->omega;
@@ -295,13 +337,16 @@ sync_status sync_plan_gradient_base(const sync_plan *plan, sync_gradient_base *o
     out->omega = (s->inertia_sleeve * (r - 1.0) + s->inertia_ring * (r - r1)) / q;
     out->ring_ratio = -w * s->inertia_ring / q;
     out->gear_step = w * (s->inertia_sleeve + s->inertia_ring) / q;
-    return SYNC_OK;
+    const double v[] = {out->inertia_sleeve, out->inertia_ring, out->omega, out->ring_ratio,
+                        out->gear_step};
+    return all_finite(v, sizeof v / sizeof v[0]);
 }
 
 sync_status sync_plan_gradient_term(const sync_plan *plan, sync_load load, size_t term,
                                     double *out) {
-    if (!gradient_defined(plan) || out == NULL) {
-        return SYNC_ERR_ARGUMENT;
+    sync_status st = gradient_defined(plan, out);
+    if (st != SYNC_OK) {
+        return st;
     }
     const sync_system *s = plan->sys;
     const sync_profile *p = load == SYNC_LOAD_CONTROL   ? &s->control
@@ -317,5 +362,5 @@ sync_status sync_plan_gradient_term(const sync_plan *plan, sync_load load, size_
     for (size_t i = 0; i < n; i++) {
         out[i] = -sign * out[i] / plan->comfort_at_ts;
     }
-    return SYNC_OK;
+    return all_finite(out, n);
 }

@@ -64,7 +64,9 @@ static void harmonic_eval(double a, double w, double phi, double t, double *valu
                           double *i2) {
     double x = w * t;
     if (i1 == NULL && i2 == NULL) { /* the common case of the ODE check and the extrema */
-        *value = a * sin(x + phi);
+        if (value != NULL) {
+            *value = a * sin(x + phi);
+        }
         return;
     }
     double sp = sin(phi), cp = cos(phi);
@@ -267,6 +269,9 @@ static double polynomial_bound(const double *c, size_t count, int order, double 
     }
     double bound = 0.0;
     for (size_t j = (size_t)order; j < count; j++) {
+        if (q[j] == 0.0) {
+            continue; /* 0 * h^k is 0 even where h^k overflows */
+        }
         double factor = 1.0;
         for (size_t m = 0; m < (size_t)order; m++) {
             factor *= (double)(j - m);

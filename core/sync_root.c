@@ -100,8 +100,14 @@ sync_status sync_solve_time(const sync_system *sys, double horizon, bool static_
     net_ctx c = {.sys = sys, .static_only = static_only, .impulse = sync_impulse(sys)};
     double qconst;
     if (all_constant(sys, static_only, &qconst)) { /* eq. (20) exactly */
+        if (!isfinite(qconst)) {
+            return SYNC_ERR_RANGE; /* the constant loads' sum overflows */
+        }
         double t = c.impulse / qconst;
         if (qconst > 0.0 && t <= horizon) {
+            if (!(t >= DBL_MIN)) {
+                return SYNC_ERR_RANGE;
+            }
             *t_s = t;
             return SYNC_OK;
         }
@@ -114,14 +120,23 @@ sync_status sync_solve_time(const sync_system *sys, double horizon, bool static_
      * Safe stepping: while G(t) < 0, no root lies in [t, t + h) when h is below the smallest
      * root of either bound G(t) + L1 h (|Q_c| <= L1) or G(t) + Q_c(t) h + L2 h^2 / 2
      * (|Q_c'| <= L2), each bound taken over the window it is used on. The second window stops at
-     * the next table knot, where Q_c' jumps.
+     * the next table knot, where Q_c' jumps. A bound that is not finite (it overflowed over a
+     * long window) and a trial point where G or its rounding scale is not finite both halve the
+     * window: the search never steps past a stretch it could not bound.
      */
     double t = 0.0, q, g, scale;
     net_eval(&c, t, &q, &g, &scale);
     double window = horizon;
     for (int step = 0; step < SYNC_ROOT_MAX_STEPS; step++) {
         double b = fmin(t + window, horizon);
+        if (!(b > t)) {
+            return SYNC_ERR_RANGE; /* not even the smallest step can be bounded */
+        }
         double l1 = net_bound(&c, 0, t, b);
+        if (!isfinite(l1) || !isfinite(q)) {
+            window = 0.5 * (b - t);
+            continue;
+        }
         double h1 = l1 > 0.0 ? -g / l1 : HUGE_VAL;
         h1 = fmin(h1, b - t);
         double knot = fmin(b, sync_system_next_knot(sys, t));
@@ -137,15 +152,26 @@ sync_status sync_solve_time(const sync_system *sys, double horizon, bool static_
         }
         double h = fmax(h1, h2);
         if (!(h > 0.0) || t + h <= t || -g <= 8.0 * DBL_EPSILON * scale) {
+            if (!(t >= DBL_MIN)) {
+                return SYNC_ERR_RANGE;
+            }
             *t_s = t; /* G(t) is zero within its rounding: a touching (or reached) root */
             return SYNC_OK;
         }
         double t_new = fmin(t + h, horizon);
-        window = (h >= b - t) ? 2.0 * window : 2.0 * h;
         double q_new, g_new, scale_new;
         net_eval(&c, t_new, &q_new, &g_new, &scale_new);
+        if (!isfinite(g_new) || !isfinite(scale_new)) {
+            window = 0.5 * h; /* G cannot be told there: look closer first */
+            continue;
+        }
+        window = (h >= b - t) ? 2.0 * window : 2.0 * h;
         if (g_new >= 0.0) {
-            *t_s = polish(&c, t, g, t_new, g_new);
+            double root = polish(&c, t, g, t_new, g_new);
+            if (!(root >= DBL_MIN)) {
+                return SYNC_ERR_RANGE;
+            }
+            *t_s = root;
             return SYNC_OK;
         }
         if (t_new >= horizon) {

@@ -1,6 +1,7 @@
 /* sync_validate.c - checks a system against eqs. (4)-(6) and the term rules; names every issue. */
 #include "sync_internal.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 
@@ -126,6 +127,39 @@ static void check_profile(issue_list *list, const sync_profile *p, sync_load loa
     }
 }
 
+/*
+ * Quantities made of several members, once each member is valid: the impulse must be a finite
+ * normal double (a denormal or zero impulse would give t_s = 0, an infinite one no answer), and
+ * so must the final speed r*omega. Each issue is reported on every member the quantity is made of.
+ */
+static void check_derived(issue_list *list, const sync_system *sys) {
+    double jv = sys->inertia_sleeve, jr = sys->inertia_ring, w = sys->omega;
+    double r1 = sys->ring_ratio, r = sys->gear_step;
+    const double members[] = {jv, jr, w, r1, r};
+    for (size_t i = 0; i < sizeof members / sizeof members[0]; i++) {
+        if (!isfinite(members[i]) || !(members[i] > 0.0)) {
+            return; /* already named as it is */
+        }
+    }
+    if (!(r > 1.0 && r > r1)) {
+        return;
+    }
+    double impulse = sync_impulse(sys);
+    if (!(isfinite(impulse) && impulse >= DBL_MIN)) {
+        static const sync_field fields[] = {SYNC_FIELD_INERTIA_SLEEVE, SYNC_FIELD_INERTIA_RING,
+                                            SYNC_FIELD_OMEGA, SYNC_FIELD_RING_RATIO,
+                                            SYNC_FIELD_GEAR_STEP};
+        for (size_t i = 0; i < sizeof fields / sizeof fields[0]; i++) {
+            add_field(list, fields[i], SYNC_ERR_IMPULSE_RANGE, impulse);
+        }
+    }
+    double final_speed = r * w;
+    if (!isfinite(final_speed)) {
+        add_field(list, SYNC_FIELD_OMEGA, SYNC_ERR_SPEED_RANGE, final_speed);
+        add_field(list, SYNC_FIELD_GEAR_STEP, SYNC_ERR_SPEED_RANGE, final_speed);
+    }
+}
+
 static void check_synchronizer(issue_list *list, const sync_system *sys) {
     check_positive(list, SYNC_FIELD_INERTIA_SLEEVE, sys->inertia_sleeve);
     check_positive(list, SYNC_FIELD_INERTIA_RING, sys->inertia_ring);
@@ -143,6 +177,7 @@ static void check_synchronizer(issue_list *list, const sync_system *sys) {
             add_field(list, SYNC_FIELD_GEAR_STEP, SYNC_ERR_GEAR_STEP_LE_RATIO, r1);
         }
     }
+    check_derived(list, sys);
     check_finite(list, SYNC_FIELD_ANGLE0_SLEEVE, sys->angle0_sleeve);
     check_finite(list, SYNC_FIELD_ANGLE0_RING, sys->angle0_ring);
     check_finite(list, SYNC_FIELD_ANGLE0_GEAR, sys->angle0_gear);
@@ -163,6 +198,9 @@ size_t sync_validate(const sync_system *sys, const sync_options *opt, sync_issue
             add_field(&list, SYNC_FIELD_SPLIT, SYNC_ERR_BAD_SPLIT, 0.0);
         }
         check_positive(&list, SYNC_FIELD_HORIZON, opt->horizon);
+        if (isfinite(opt->horizon) && opt->horizon > SYNC_HORIZON_MAX) {
+            add_field(&list, SYNC_FIELD_HORIZON, SYNC_ERR_ABOVE_LIMIT, SYNC_HORIZON_MAX);
+        }
         if (opt->has_control_max) {
             check_finite(&list, SYNC_FIELD_CONTROL_MAX, opt->control_max);
         }
@@ -236,6 +274,12 @@ const char *sync_status_name(sync_status status) {
             return "unknown split";
         case SYNC_ERR_TOO_MANY_TERMS:
             return "too many terms";
+        case SYNC_ERR_ABOVE_LIMIT:
+            return "above its limit";
+        case SYNC_ERR_IMPULSE_RANGE:
+            return "impulse out of range";
+        case SYNC_ERR_SPEED_RANGE:
+            return "final speed out of range";
         case SYNC_ERR_NO_ROOT:
             return "no root in horizon";
         case SYNC_ERR_WORK_LIMIT:
@@ -246,6 +290,10 @@ const char *sync_status_name(sync_status status) {
             return "invalid input";
         case SYNC_ERR_ARGUMENT:
             return "bad argument";
+        case SYNC_ERR_TANGENT_ROOT:
+            return "touching root: no derivative";
+        case SYNC_ERR_RANGE:
+            return "result out of the range of double precision";
     }
     return "unknown status";
 }

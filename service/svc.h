@@ -67,6 +67,7 @@ typedef enum {
     SVC_ROUTE_READYZ,
     SVC_ROUTE_METRICS,
     SVC_ROUTE_OPENAPI,
+    SVC_ROUTE_PROBLEM, /* GET /problems/<type>: the page of a problem type */
     SVC_ROUTE_UNMATCHED,
     SVC_ROUTE_COUNT
 } svc_route;

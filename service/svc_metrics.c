@@ -28,9 +28,9 @@ void svc_metrics_init(svc_metrics *m) {
 }
 
 const char *svc_route_name(svc_route r) {
-    static const char *const names[SVC_ROUTE_COUNT] = {"/v1/plan",  "/v1/pareto",    "/v1/sweep",
-                                                       "/v1/batch", "/healthz",      "/readyz",
-                                                       "/metrics",  "/openapi.yaml", "unmatched"};
+    static const char *const names[SVC_ROUTE_COUNT] = {
+        "/v1/plan", "/v1/pareto", "/v1/sweep",     "/v1/batch",   "/healthz",
+        "/readyz",  "/metrics",   "/openapi.yaml", "/problems/*", "unmatched"};
     return names[r];
 }
 

@@ -80,6 +80,14 @@ static svc_route route_of(const char *url, api_endpoint *ep) {
             return routes[i].route;
         }
     }
+    *ep = API_PLAN;
+    if (strncmp(url, "/problems/", 10) == 0) {
+        for (size_t i = 0; i < api_problem_type_count(); i++) {
+            if (strcmp(url + 10, api_problem_type_name(i)) == 0) {
+                return SVC_ROUTE_PROBLEM;
+            }
+        }
+    }
     return SVC_ROUTE_UNMATCHED;
 }
 
@@ -198,6 +206,16 @@ static enum MHD_Result answer_get(svc_server *srv, struct MHD_Connection *conn, 
             }
             return send_body(srv, conn, rq, 200, "text/plain; version=0.0.4; charset=utf-8", &b,
                              NULL);
+        }
+        case SVC_ROUTE_PROBLEM: {
+            api_buf b;
+            api_buf_init(&b);
+            api_problem_page(rq->path + strlen("/problems/"), &b);
+            if (b.failed) {
+                api_buf_free(&b);
+                return MHD_NO;
+            }
+            return send_body(srv, conn, rq, 200, "text/html; charset=utf-8", &b, NULL);
         }
         default:
             return send_text(srv, conn, rq, 200, "application/yaml", svc_openapi_yaml,

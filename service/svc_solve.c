@@ -70,7 +70,15 @@ int svc_solve_main(int argc, char **argv) {
     }
     size_t len = 0;
     bool too_big = false;
+    /* the server's limits, from the same SYNCPLAN_* variables: the same bytes as `serve` */
     svc_config cfg = svc_config_default();
+    char *no_flags[] = {argv[0], NULL};
+    if (svc_config_parse(&cfg, 1, no_flags) != 0) {
+        if (f != stdin) {
+            fclose(f);
+        }
+        return 2;
+    }
     char *body = read_all(f, cfg.max_body, &len, &too_big);
     if (f != stdin) {
         fclose(f);

@@ -15,7 +15,7 @@ static void constant_loads_give_eq20_exactly(void **state) {
         sync_system s =
             test_system((sync_profile){&v, 1}, (sync_profile){&d, 1}, (sync_profile){&f, 1});
         sync_options o = test_options(SYNC_SPLIT_CONSTANT);
-        o.horizon = 1e9;
+        o.horizon = SYNC_HORIZON_MAX;
         sync_plan p;
         assert_int_equal(sync_plan_solve(&s, &o, &p, NULL), SYNC_OK);
         double expected =

@@ -213,7 +213,6 @@ static void sweep_refuses_bad_axes_with_pointers(void **state) {
     } cases[] = {
         {"{\"parameter\":\"/loads/brake\",\"values\":[1]}", "/sweep/parameter"},
         {"{\"parameter\":\"/samples\",\"values\":[1]}", "/sweep/parameter"},
-        {"{\"parameter\":\"/speed/gear_step\",\"values\":[1.5,0.5]}", "/sweep/values/1"},
         {"{\"parameter\":\"/speed/omega\",\"from\":1,\"to\":2}", "/sweep/count"},
         {"{\"parameter\":\"/speed/omega\",\"from\":1,\"to\":2,\"count\":100000}", "/sweep/count"},
         {"[{\"parameter\":\"/speed/omega\",\"values\":[1]},{\"parameter\":\"/speed/"
@@ -272,24 +271,29 @@ static void batch_keeps_going_past_a_bad_plan(void **state) {
 static void sweeps_and_batches_stop_at_their_time_budget(void **state) {
     (void)state;
     api_limits lim = api_limits_default();
-    lim.max_request_seconds = 1e-9; /* spent before the first point */
-    const char *sweep =
-        "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},"
-        "\"sweep\":{\"parameter\":\"/loads/control\",\"from\":20,\"to\":90,\"count\":50}}";
+    lim.max_request_seconds = 1e-9; /* spent by the first point or plan, which always runs */
+    const char *sweep = "{" SYNC_JSON ",\"loads\":{\"vehicle\":[5,{\"type\":\"harmonic\","
+                        "\"amplitude\":3,\"angular_frequency\":400}],\"drag\":1,\"control\":60},"
+                        "\"sweep\":{\"parameter\":\"/loads/control\",\"from\":20,\"to\":90,"
+                        "\"count\":50}}";
     api_response r;
     api_handle(API_SWEEP, sweep, strlen(sweep), &lim, &r);
-    assert_int_equal(r.status, 422);
-    assert_non_null(strstr(r.body.data, "/problems/work-limit"));
-    assert_non_null(strstr(r.body.data, "after 0 of 50 points"));
+    assert_int_equal(r.status, 200); /* every point is kept: solved, or why not */
+    cJSON *d = cJSON_ParseWithLength(r.body.data, r.body.len);
+    assert_true(cJSON_IsNumber(cJSON_GetArrayItem(cJSON_GetObjectItem(d, "t_s"), 0)));
+    assert_int_equal((int)num(d, "counts.ok"), 1);
+    assert_int_equal((int)num(d, "counts.time_budget"), 49);
+    assert_string_equal(cJSON_GetArrayItem(cJSON_GetObjectItem(d, "reasons"), 49)->valuestring,
+                        "time_budget");
+    cJSON_Delete(d);
     api_response_free(&r);
     const char *batch =
         "{\"plans\":[{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},"
         "\"samples\":0},{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":70}}]}";
     api_handle(API_BATCH, batch, strlen(batch), &lim, &r);
     assert_int_equal(r.status, 200); /* the batch answers; its unsolved plans say why */
-    cJSON *d = cJSON_ParseWithLength(r.body.data, r.body.len);
-    int first = (int)num(d, "results.0.status"); /* 422 unless the clock did not move */
-    assert_true(first == 422 || first == 200);
+    d = cJSON_ParseWithLength(r.body.data, r.body.len);
+    assert_int_equal((int)num(d, "results.0.status"), 200);
     assert_int_equal((int)num(d, "results.1.status"), 422);
     assert_non_null(strstr(r.body.data, "after 1 of 2 plans"));
     cJSON_Delete(d);
@@ -303,6 +307,83 @@ static void sweeps_and_batches_stop_at_their_time_budget(void **state) {
     api_response_free(&r);
 }
 
+/* Item 6 of issue 8: no point of a sweep is thrown away; each says why it has no t_s. */
+static void sweep_keeps_every_point_with_its_reason(void **state) {
+    (void)state;
+    int st;
+    cJSON *d = ask(API_SWEEP,
+                   "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},"
+                   "\"control_max\":80,\"sweep\":{\"parameter\":\"/loads/control\","
+                   "\"values\":[60,3,90,1e308,70]}}",
+                   &st);
+    assert_int_equal(st, 200);
+    const char *want[] = {NULL, "no_root", "control_above_max", "control_above_max", NULL};
+    const cJSON *reasons = cJSON_GetObjectItem(d, "reasons"), *ts = cJSON_GetObjectItem(d, "t_s");
+    for (int i = 0; i < 5; i++) {
+        const cJSON *r = cJSON_GetArrayItem(reasons, i), *t = cJSON_GetArrayItem(ts, i);
+        if (want[i] == NULL) {
+            assert_true(cJSON_IsNull(r));
+            assert_true(cJSON_IsNumber(t));
+        } else {
+            assert_string_equal(r->valuestring, want[i]);
+            assert_true(cJSON_IsNull(t));
+        }
+    }
+    assert_close(num(d, "t_s.0"), IMPULSE / 54.0, 0);
+    assert_close(num(d, "t_s.4"), IMPULSE / 64.0, 0);
+    assert_int_equal((int)num(d, "counts.ok"), 2);
+    assert_int_equal((int)num(d, "counts.no_root"), 1);
+    assert_int_equal((int)num(d, "counts.control_above_max"), 2);
+    cJSON_Delete(d);
+    /* an invalid value of a values axis is named by its own pointer */
+    d = ask(API_SWEEP,
+            "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},"
+            "\"sweep\":{\"parameter\":\"/speed/gear_step\",\"values\":[1.5,0.5]}}",
+            &st);
+    assert_int_equal(st, 200);
+    assert_string_equal(cJSON_GetArrayItem(cJSON_GetObjectItem(d, "reasons"), 1)->valuestring,
+                        "invalid");
+    const cJSON *pp = cJSON_GetArrayItem(cJSON_GetObjectItem(d, "point_problems"), 0);
+    assert_string_equal(cJSON_GetObjectItem(pp, "pointer")->valuestring, "/sweep/values/1");
+    assert_int_equal((int)num(d, "point_problems.0.index"), 1);
+    cJSON_Delete(d);
+}
+
+/* Item 5 of issue 8: a two-axis sweep blames the axis whose value broke the request, and a
+ * from/to/count axis is named by the axis (its values are not members of the request). */
+static void two_axis_sweep_blames_the_right_axis(void **state) {
+    (void)state;
+    int st;
+    cJSON *d = ask(API_SWEEP,
+                   "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},"
+                   "\"sweep\":[{\"parameter\":\"/loads/control\",\"values\":[60,70]},"
+                   "{\"parameter\":\"/inertia/sleeve\",\"from\":0.05,\"to\":-0.05,"
+                   "\"count\":2}]}",
+                   &st);
+    assert_int_equal(st, 200);
+    assert_int_equal((int)num(d, "counts.invalid"), 2); /* sleeve -0.05, for each control */
+    const cJSON *pp = cJSON_GetObjectItem(d, "point_problems");
+    assert_int_equal(cJSON_GetArraySize(pp), 2);
+    for (int k = 0; k < 2; k++) {
+        const cJSON *q = cJSON_GetArrayItem(pp, k);
+        assert_string_equal(cJSON_GetObjectItem(q, "pointer")->valuestring, "/sweep/1");
+        assert_int_equal(cJSON_GetArrayItem(cJSON_GetObjectItem(q, "index"), 1)->valueint, 1);
+        assert_non_null(strstr(cJSON_GetObjectItem(q, "detail")->valuestring, "/inertia/sleeve"));
+        assert_null(strstr(cJSON_GetObjectItem(q, "detail")->valuestring, "/loads/control"));
+    }
+    cJSON_Delete(d);
+    /* a bad value of the first axis is blamed on the first axis */
+    d = ask(API_SWEEP,
+            "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},"
+            "\"sweep\":[{\"parameter\":\"/speed/omega\",\"values\":[100,-1]},"
+            "{\"parameter\":\"/loads/control\",\"values\":[60,70]}]}",
+            &st);
+    assert_int_equal(st, 200);
+    const cJSON *q = cJSON_GetArrayItem(cJSON_GetObjectItem(d, "point_problems"), 0);
+    assert_string_equal(cJSON_GetObjectItem(q, "pointer")->valuestring, "/sweep/0/values/1");
+    cJSON_Delete(d);
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(plan_has_every_member_of_the_contract),
@@ -312,6 +393,8 @@ int main(void) {
         cmocka_unit_test(sweep_refuses_bad_axes_with_pointers),
         cmocka_unit_test(batch_keeps_going_past_a_bad_plan),
         cmocka_unit_test(sweeps_and_batches_stop_at_their_time_budget),
+        cmocka_unit_test(sweep_keeps_every_point_with_its_reason),
+        cmocka_unit_test(two_axis_sweep_blames_the_right_axis),
     };
     return cmocka_run_group_tests_name("endpoints", tests, NULL, NULL);
 }

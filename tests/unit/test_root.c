@@ -99,7 +99,7 @@ static void near_tangent_touch_is_not_skipped(void **state) {
     assert_close(plan.t_s, t_touch, 1e-6);
     assert_true(plan.warnings & SYNC_WARN_TANGENT_ROOT);
     sync_gradient_base g;
-    assert_int_equal(sync_plan_gradient_base(&plan, &g), SYNC_ERR_ARGUMENT);
+    assert_int_equal(sync_plan_gradient_base(&plan, &g), SYNC_ERR_TANGENT_ROOT);
     /* a little below: no touch, so the root is a later crossing (the next period's peak) */
     cosine(&fx, m, a * (1 - 1e-6), w);
     assert_int_equal(sync_solve_time(&fx.sys, 60.0, false, &t_s, NULL), SYNC_OK);

@@ -1,0 +1,262 @@
+/* api_plan.c - POST /v1/plan: a decoded request solved and encoded, every number exact. */
+#include "api_internal.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+static void stats(api_buf *b, const char *k, const sync_stats *s) {
+    api_buf_key(b, k);
+    api_buf_putc(b, '{');
+    api_buf_member_number(b, "mean", s->mean, false);
+    api_buf_member_number(b, "min", s->min, true);
+    api_buf_member_number(b, "max", s->max, true);
+    api_buf_member_number(b, "rms", s->rms, true);
+    api_buf_putc(b, '}');
+}
+
+/* One column of the trajectory: a quantity at each of n evenly spaced instants of [0, t_s]. */
+static void column(api_buf *b, const sync_plan *plan, const sync_combo *c, size_t n) {
+    api_buf_reserve(b, n * 25 + 2);
+    api_buf_putc(b, '[');
+    for (size_t i = 0; i < n; i++) {
+        double t = (i + 1 == n) ? plan->t_s : plan->t_s * (double)i / (double)(n - 1);
+        if (i) {
+            api_buf_putc(b, ',');
+        }
+        api_buf_number(b, c == NULL ? t : sync_combo_eval(plan->sys, c, t));
+    }
+    api_buf_putc(b, ']');
+}
+
+static void trajectory(api_buf *b, const sync_plan *plan, size_t n) {
+    static const char *const bodies[] = {"sleeve", "ring", "gear"};
+    api_buf_puts(b, ",\"trajectory\":{\"t\":");
+    column(b, plan, NULL, n);
+    api_buf_puts(b, ",\"angle\":{");
+    for (int i = 0; i < 3; i++) {
+        sync_combo c = sync_plan_combo(plan, (sync_quantity)(SYNC_Q_ANGLE_SLEEVE + i));
+        api_buf_printf(b, "%s\"%s\":", i ? "," : "", bodies[i]);
+        column(b, plan, &c, n);
+    }
+    api_buf_puts(b, "},\"speed\":{");
+    for (int i = 0; i < 3; i++) {
+        sync_combo c = sync_plan_combo(plan, (sync_quantity)(SYNC_Q_SPEED_SLEEVE + i));
+        api_buf_printf(b, "%s\"%s\":", i ? "," : "", bodies[i]);
+        column(b, plan, &c, n);
+    }
+    api_buf_puts(b, "},\"torque\":{\"sleeve_ring\":");
+    column(b, plan, &plan->m_s, n);
+    api_buf_puts(b, ",\"ring_gear\":");
+    column(b, plan, &plan->m_r, n);
+    api_buf_puts(b, "}}");
+}
+
+/*
+ * The gradient's members, or null when t_s has no derivative (a touching root) or one overflows;
+ * returns the core's status for the warnings.
+ */
+static sync_status gradient(api_buf *b, const api_request *req, const sync_plan *plan) {
+    sync_gradient_base g;
+    api_buf_puts(b, ",\"gradient\":");
+    sync_status st = sync_plan_gradient_base(plan, &g);
+    size_t start = b->len;
+    if (st == SYNC_OK) {
+        api_buf_putc(b, '{');
+        api_buf_member_number(b, "/inertia/sleeve", g.inertia_sleeve, false);
+        api_buf_member_number(b, "/inertia/ring", g.inertia_ring, true);
+        api_buf_member_number(b, "/speed/omega", g.omega, true);
+        api_buf_member_number(b, "/speed/ring_ratio", g.ring_ratio, true);
+        api_buf_member_number(b, "/speed/gear_step", g.gear_step, true);
+    }
+    const sync_profile *ps[3] = {&req->sys.vehicle, &req->sys.drag, &req->sys.control};
+    api_buf ptr;
+    api_buf_init(&ptr);
+    for (int l = 0; l < 3 && st == SYNC_OK; l++) {
+        for (size_t t = 0; t < ps[l]->count && st == SYNC_OK; t++) {
+            size_t n = sync_term_param_count(&ps[l]->terms[t]);
+            double small[SYNC_POLY_MAX_DEGREE + 1];
+            double *d = n <= SYNC_POLY_MAX_DEGREE + 1 ? small : malloc(n * sizeof *d);
+            if (d == NULL) {
+                b->failed = true;
+                break;
+            }
+            st = sync_plan_gradient_term(plan, (sync_load)l, t, d);
+            for (size_t k = 0; k < n && st == SYNC_OK; k++) {
+                ptr.len = 0;
+                api_term_param_pointer(&ptr, req, (sync_load)l, t, k);
+                api_buf_putc(b, ',');
+                api_buf_string(b, ptr.data ? ptr.data : "", ptr.len);
+                api_buf_putc(b, ':');
+                api_buf_number(b, d[k]);
+            }
+            if (d != small) {
+                free(d);
+            }
+        }
+    }
+    api_buf_free(&ptr);
+    if (st == SYNC_OK) {
+        api_buf_putc(b, '}');
+    } else {
+        b->len = start;
+        api_buf_puts(b, "null");
+    }
+    return st;
+}
+
+static void warning(api_buf *b, bool *first, const char *code, const char *message) {
+    api_buf_puts(b, *first ? "{\"code\":" : ",{\"code\":");
+    *first = false;
+    api_buf_string(b, code, strlen(code));
+    api_buf_puts(b, ",\"message\":");
+    api_buf_string(b, message, strlen(message));
+    api_buf_putc(b, '}');
+}
+
+/* A number for a human-readable message: exact, and far cheaper than printf's %g. */
+static void message_number(api_buf *m, double v) {
+    char t[API_DOUBLE_MAX];
+    api_buf_put(m, t, api_format_double(v, t));
+}
+
+static void warnings(api_buf *b, const sync_plan *p, sync_status gradient_status) {
+    bool first = true;
+    api_buf msg;
+    api_buf_init(&msg);
+    api_buf_puts(b, ",\"warnings\":[");
+    if (p->warnings & SYNC_WARN_TANGENT_ROOT) {
+        msg.len = 0;
+        api_buf_puts(&msg, "eq. (17) only touches its root at t_s (Q_c(t_s) = ");
+        message_number(&msg, p->comfort_at_ts);
+        api_buf_puts(&msg, " N*m): a small change in the loads can move t_s far, and its gradient "
+                           "is undefined");
+        warning(b, &first, "tangent_root", msg.data ? msg.data : "");
+    }
+    if (gradient_status == SYNC_ERR_RANGE) {
+        warning(b, &first, "gradient_out_of_range",
+                "a derivative of t_s overflows double precision (Q_c(t_s) is tiny against the "
+                "parameters), so gradient is null");
+    }
+    if (p->warnings & SYNC_WARN_NO_STATIC_ROOT) {
+        warning(b, &first, "no_static_root",
+                "without its harmonic terms the load never synchronizes within the horizon, "
+                "so t_s_static is null");
+    }
+    if (p->warnings & SYNC_WARN_APPROXIMATE) {
+        warning(b, &first, "approximate",
+                "a min/max search or integral reached its work limit; statistics may be "
+                "slightly inexact");
+    }
+    if (p->warnings & SYNC_WARN_CHECK_INCOMPLETE) {
+        warning(b, &first, "check_incomplete",
+                "the independent ODE check reached its step limit before t_s; "
+                "check.speed_residual is null");
+    }
+    if (msg.failed) {
+        b->failed = true;
+    }
+    api_buf_free(&msg);
+    api_buf_putc(b, ']');
+}
+
+static const char *split_name(sync_split s) {
+    return s == SYNC_SPLIT_CONSTANT  ? "constant"
+           : s == SYNC_SPLIT_UNIFORM ? "uniform"
+                                     : "gear_steady";
+}
+
+static void encode_plan(api_buf *b, const api_request *req, const sync_plan *p) {
+    api_buf_putc(b, '{');
+    api_buf_member_number(b, "t_s", p->t_s, false);
+    api_buf_puts(b, ",\"t_s_static\":");
+    if (p->has_static) {
+        api_buf_number(b, p->t_s_static);
+    } else {
+        api_buf_puts(b, "null");
+    }
+    api_buf_member_number(b, "impulse", p->impulse, true);
+    api_buf_member_number(b, "speed_final", p->speed_final, true);
+    api_buf_puts(b, ",\"split\":\"");
+    api_buf_puts(b, split_name(p->split));
+    api_buf_puts(b, "\",\"torques\":{");
+    stats(b, "sleeve_ring", &p->torque_sr);
+    api_buf_putc(b, ',');
+    stats(b, "ring_gear", &p->torque_rg);
+    api_buf_puts(b, "},\"comfort\":{");
+    api_buf_member_number(b, "mean", p->comfort_mean, false);
+    api_buf_member_number(b, "max", p->comfort_max, true);
+    api_buf_puts(b, "},\"friction_work\":{");
+    api_buf_member_number(b, "sleeve_ring", p->work_sr, false);
+    api_buf_member_number(b, "ring_gear", p->work_rg, true);
+    api_buf_puts(b, "},\"peak_friction_power\":{");
+    api_buf_member_number(b, "sleeve_ring", p->peak_power_sr, false);
+    api_buf_member_number(b, "ring_gear", p->peak_power_rg, true);
+    api_buf_putc(b, '}');
+    if (req->samples > 0) {
+        trajectory(b, p, req->samples);
+    }
+    sync_status gst = SYNC_OK;
+    if (req->gradient) {
+        gst = gradient(b, req, p);
+    }
+    api_buf_puts(b, ",\"check\":{\"speed_residual\":");
+    if (p->has_residual) {
+        api_buf_number(b, p->speed_residual);
+    } else {
+        api_buf_puts(b, "null");
+    }
+    api_buf_putc(b, '}');
+    warnings(b, p, gst);
+    api_buf_putc(b, '}');
+}
+
+int api_plan_node(const cJSON *node, const char *prefix, const api_limits *lim, api_buf *out) {
+    api_request_ctx c;
+    api_ctx_init(&c, lim, prefix);
+    api_request req;
+    int status = 422;
+    if (!api_decode_request(&c.dec, node, API_KIND_PLAN, &req)) {
+        if (c.arena.failed) {
+            status = 503;
+        } else {
+            api_problem_invalid(out, &c.probs);
+        }
+        api_ctx_free(&c);
+        return status;
+    }
+    sync_plan plan;
+    double mean_net = 0.0;
+    sync_status st = sync_plan_solve(&req.sys, &req.opt, &plan, &mean_net);
+    size_t start = out->len, nonfinite = out->nonfinite;
+    switch (st) {
+        case SYNC_OK:
+            encode_plan(out, &req, &plan);
+            status = 200;
+            if (out->nonfinite != nonfinite) { /* a trajectory value overflowed */
+                out->len = start;
+                out->nonfinite = nonfinite;
+                api_problem_range(out, &c.arena, prefix, "a value of the trajectory");
+                status = 422;
+            }
+            break;
+        case SYNC_ERR_NO_ROOT:
+            api_problem_no_root(out, req.opt.horizon, mean_net);
+            break;
+        case SYNC_ERR_WORK_LIMIT:
+            api_problem_work_limit(out);
+            break;
+        case SYNC_ERR_CONTROL_ABOVE_MAX:
+            api_problem_control_above(out, &c.arena, prefix, plan.control_peak,
+                                      plan.control_peak_time, req.opt.control_max);
+            break;
+        case SYNC_ERR_RANGE:
+            api_problem_range(out, &c.arena, prefix, "t_s or a statistic of the plan");
+            break;
+        default: /* validated above: cannot happen, but never 500 */
+            api_write_problem(out, 422, "/problems/invalid-request", "Invalid request",
+                              sync_status_name(st), NULL, NULL);
+            break;
+    }
+    api_ctx_free(&c);
+    return status;
+}

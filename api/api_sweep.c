@@ -1,0 +1,509 @@
+/* api_sweep.c - POST /v1/sweep: t_s over one or two axes, every point kept with its reason. */
+#include "api_internal.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+typedef struct {
+    const char *parameter;
+    double *values; /* arena */
+    size_t count;
+    char pointer[16]; /* of the axis in the request: "/sweep" or "/sweep/1" */
+    bool has_values;  /* given as values (else from, to and count) */
+} sweep_axis;
+
+static bool sweep_axes(api_request_ctx *c, const cJSON *root, const cJSON *sweep, sweep_axis *axes,
+                       size_t *n_axes) {
+    api_decoder *d = &c->dec;
+    *n_axes = 0;
+    const cJSON *items[2] = {NULL, NULL};
+    bool array = cJSON_IsArray(sweep);
+    if (array) {
+        int n = cJSON_GetArraySize(sweep);
+        if (n < 1 || n > 2) {
+            api_problem_add(d->problems, "/sweep", "must have one or two axes");
+            return false;
+        }
+        items[0] = cJSON_GetArrayItem(sweep, 0);
+        items[1] = n == 2 ? cJSON_GetArrayItem(sweep, 1) : NULL;
+        *n_axes = (size_t)n;
+    } else if (cJSON_IsObject(sweep)) {
+        items[0] = sweep;
+        *n_axes = 1;
+    } else {
+        api_problem_add(d->problems, "/sweep", "must be an axis object or an array of one or two");
+        return false;
+    }
+    bool ok = true;
+    for (size_t a = 0; a < *n_axes; a++) {
+        sweep_axis *ax = &axes[a];
+        snprintf(ax->pointer, sizeof ax->pointer, array ? "/sweep/%zu" : "/sweep", a);
+        const cJSON *it = items[a];
+        if (!cJSON_IsObject(it)) {
+            api_problem_add(d->problems, ax->pointer, "must be an axis object");
+            ok = false;
+            continue;
+        }
+        char p[64];
+        const cJSON *param = NULL, *values = NULL, *from = NULL, *to = NULL, *count = NULL;
+        const cJSON *m;
+        cJSON_ArrayForEach(m, it) {
+            const char *name = m->string;
+            const cJSON **slot = strcmp(name, "parameter") == 0 ? &param
+                                 : strcmp(name, "values") == 0  ? &values
+                                 : strcmp(name, "from") == 0    ? &from
+                                 : strcmp(name, "to") == 0      ? &to
+                                 : strcmp(name, "count") == 0   ? &count
+                                                                : NULL;
+            api_buf path;
+            api_buf_init(&path);
+            api_buf_puts(&path, ax->pointer);
+            api_path_push_key(&path, name);
+            if (slot == NULL) {
+                api_problem_add(d->problems, path.data,
+                                "unknown member (expected one of: parameter, values, from, to, "
+                                "count)");
+                ok = false;
+            } else if (*slot != NULL) {
+                api_problem_add(d->problems, path.data, "duplicate member");
+                ok = false;
+            } else {
+                *slot = m;
+            }
+            api_buf_free(&path);
+        }
+        snprintf(p, sizeof p, "%s/parameter", ax->pointer);
+        if (!cJSON_IsString(param)) {
+            api_problem_add(d->problems, p, param ? "must be a string" : "is required");
+            ok = false;
+        } else {
+            const char *why = NULL;
+            const cJSON *target = api_pointer_resolve(root, param->valuestring, &why);
+            if (strncmp(param->valuestring, "/sweep", 6) == 0 &&
+                (param->valuestring[6] == '\0' || param->valuestring[6] == '/')) {
+                api_problem_add(d->problems, p, "cannot point into the sweep itself");
+                ok = false;
+            } else if (target == NULL) {
+                api_problem_add(d->problems, p, "%s", why);
+                ok = false;
+            } else if (!cJSON_IsNumber(target)) {
+                api_problem_add(d->problems, p, "must point to a number of this request");
+                ok = false;
+            } else {
+                ax->parameter = param->valuestring;
+                d->watch[a].node = target;
+                d->n_watch = a + 1;
+            }
+        }
+        if (values != NULL && (from || to || count)) {
+            api_problem_add(d->problems, ax->pointer,
+                            "must have either values or from, to and count, not both");
+            ok = false;
+            continue;
+        }
+        if (values != NULL) {
+            if (!cJSON_IsArray(values) || cJSON_GetArraySize(values) < 1) {
+                snprintf(p, sizeof p, "%s/values", ax->pointer);
+                api_problem_add(d->problems, p, "must be a non-empty array of numbers");
+                ok = false;
+                continue;
+            }
+            size_t n = (size_t)cJSON_GetArraySize(values);
+            if (n > c->lim->max_sweep_points) {
+                snprintf(p, sizeof p, "%s/values", ax->pointer);
+                api_problem_add(d->problems, p, "must have at most %zu values (max-sweep-points)",
+                                c->lim->max_sweep_points);
+                ok = false;
+                continue;
+            }
+            ax->values = api_arena_alloc(&c->arena, n * sizeof *ax->values);
+            if (ax->values == NULL) {
+                return false;
+            }
+            size_t i = 0;
+            const cJSON *v;
+            cJSON_ArrayForEach(v, values) {
+                if (!cJSON_IsNumber(v) || !isfinite(v->valuedouble)) {
+                    snprintf(p, sizeof p, "%s/values/%zu", ax->pointer, i);
+                    api_problem_add(d->problems, p, "must be a finite number");
+                    ok = false;
+                } else {
+                    ax->values[i] = v->valuedouble;
+                }
+                i++;
+            }
+            ax->count = n;
+            ax->has_values = true;
+            continue;
+        }
+        const cJSON *ends[3] = {from, to, count};
+        const char *names[3] = {"from", "to", "count"};
+        bool have = true;
+        for (int k = 0; k < 3; k++) {
+            snprintf(p, sizeof p, "%s/%s", ax->pointer, names[k]);
+            if (ends[k] == NULL) {
+                api_problem_add(d->problems, p, "is required (or give values)");
+                have = false;
+            } else if (!cJSON_IsNumber(ends[k]) || !isfinite(ends[k]->valuedouble)) {
+                api_problem_add(d->problems, p, "must be a finite number");
+                have = false;
+            }
+        }
+        if (!have) {
+            ok = false;
+            continue;
+        }
+        double cnt = count->valuedouble;
+        if (cnt != floor(cnt) || cnt < 1 || cnt > (double)c->lim->max_sweep_points) {
+            snprintf(p, sizeof p, "%s/count", ax->pointer);
+            api_problem_add(d->problems, p, "must be an integer from 1 to %zu (max-sweep-points)",
+                            c->lim->max_sweep_points);
+            ok = false;
+            continue;
+        }
+        size_t n = (size_t)cnt;
+        ax->values = api_arena_alloc(&c->arena, n * sizeof *ax->values);
+        if (ax->values == NULL) {
+            return false;
+        }
+        double a0 = from->valuedouble, a1 = to->valuedouble;
+        for (size_t i = 0; i < n; i++) {
+            ax->values[i] =
+                n == 1 ? a0 : (i + 1 == n ? a1 : a0 + (a1 - a0) * (double)i / (double)(n - 1));
+        }
+        ax->count = n;
+    }
+    if (ok && *n_axes == 2 && d->watch[0].node == d->watch[1].node) {
+        api_problem_add(d->problems, "/sweep/1/parameter", "must differ from the first axis");
+        ok = false;
+    }
+    if (ok && *n_axes == 2 && axes[0].count * axes[1].count > c->lim->max_sweep_points) {
+        api_problem_add(d->problems, "/sweep", "has %zu points, more than %zu (max-sweep-points)",
+                        axes[0].count * axes[1].count, c->lim->max_sweep_points);
+        ok = false;
+    }
+    return ok;
+}
+
+/* Whether p points into one of the request's table arrays (a sweep then re-prepares them). */
+static bool in_table(const api_request *req, const double *p) {
+    const sync_profile *ps[3] = {&req->sys.vehicle, &req->sys.drag, &req->sys.control};
+    for (int l = 0; l < 3; l++) {
+        for (size_t i = 0; i < ps[l]->count; i++) {
+            const sync_term *t = &ps[l]->terms[i];
+            if (t->kind == SYNC_TERM_TABLE &&
+                ((p >= t->u.table.t && p < t->u.table.t + t->u.table.n) ||
+                 (p >= t->u.table.value && p < t->u.table.value + t->u.table.n_value))) {
+                return true;
+            }
+        }
+    }
+    return false;
+}
+
+/* Why a point of the sweep has no t_s (or none: a t_s). Stable codes of the answer. */
+typedef enum {
+    POINT_OK,
+    POINT_NO_ROOT,
+    POINT_CONTROL_ABOVE_MAX,
+    POINT_WORK_LIMIT,
+    POINT_INVALID,
+    POINT_OUT_OF_RANGE,
+    POINT_TIME_BUDGET,
+    POINT_REASONS
+} point_reason;
+
+static const char *const reason_codes[POINT_REASONS] = {
+    "ok",      "no_root",      "control_above_max", "work_limit",
+    "invalid", "out_of_range", "time_budget"};
+
+/* One point's explanation: where (index), and what made it invalid or refused. */
+typedef struct {
+    size_t i, j;
+    point_reason reason;
+    const char *pointer, *detail; /* arena */
+} point_problem;
+
+typedef struct {
+    api_request_ctx *c;
+    const sweep_axis *axes;
+    size_t n_axes;
+    double nominal[2];   /* the request's own values of the axes' members */
+    point_problem *list; /* the first lim->max_problems */
+    size_t count, cap;
+} point_problems;
+
+/* The pointer of value k of an axis: the member itself, or the axis for from/to/count. */
+static void axis_value_pointer(api_buf *out, const sweep_axis *ax, size_t k) {
+    api_buf_puts(out, ax->pointer);
+    if (ax->has_values) {
+        api_buf_printf(out, "/values/%zu", k);
+    }
+}
+
+static void point_problem_add(point_problems *pp, size_t i, size_t j, point_reason reason,
+                              const char *pointer, const char *detail) {
+    size_t k = pp->count++;
+    if (k >= pp->cap) {
+        return;
+    }
+    api_arena *arena = &pp->c->arena;
+    pp->list[k] = (point_problem){.i = i,
+                                  .j = j,
+                                  .reason = reason,
+                                  .pointer = api_arena_strdup(arena, pointer, strlen(pointer)),
+                                  .detail = api_arena_strdup(arena, detail, strlen(detail))};
+}
+
+/*
+ * Names the sweep value(s) that made point (i, j) invalid: an axis whose value alone, with the
+ * request's own value of the other axis, breaks the request; both when only together they do
+ * (the first problem names the member, which may be neither axis's: r <= r1 is named on
+ * gear_step whichever of the two was swept).
+ */
+static void blame(point_problems *pp, api_request *req, size_t i, size_t j) {
+    api_request_ctx *c = pp->c;
+    api_buf ptr, msg, first;
+    api_buf_init(&ptr);
+    api_buf_init(&msg);
+    api_buf_init(&first);
+    if (c->probs.cap > 0) {
+        api_buf_printf(&first, "%s %s", c->probs.items[0].pointer, c->probs.items[0].detail);
+    }
+    size_t idx[2] = {i, j}, blamed = 0;
+    bool alone[2] = {false, false};
+    if (pp->n_axes == 2) {
+        for (size_t a = 0; a < 2; a++) {
+            double *other = c->dec.watch[1 - a].slot, kept = *other;
+            *other = pp->nominal[1 - a];
+            c->probs.count = 0;
+            alone[a] = !api_revalidate(&c->dec, req, API_KIND_PLAN, false);
+            *other = kept;
+            blamed += alone[a];
+        }
+        c->probs.count = 0;
+    }
+    char num[API_DOUBLE_MAX];
+    size_t which = 0;
+    for (size_t a = 0; a < pp->n_axes; a++) {
+        if (blamed == 1 && !alone[a]) {
+            continue;
+        }
+        which = a;
+        const sweep_axis *ax = &pp->axes[a];
+        api_buf_puts(&msg, msg.len ? " and " : "");
+        api_buf_printf(&msg, "value %zu of %s sets %s to ", idx[a], ax->pointer, ax->parameter);
+        api_buf_put(&msg, num, api_format_double(ax->values[idx[a]], num));
+    }
+    if (pp->n_axes == 1 || blamed == 1) {
+        axis_value_pointer(&ptr, &pp->axes[which], idx[which]);
+    } else {
+        api_buf_puts(&ptr, "/sweep");
+    }
+    api_buf_puts(&msg, ", and then ");
+    api_buf_put(&msg, first.data ? first.data : "", first.len);
+    if (ptr.failed || msg.failed || first.failed) {
+        c->arena.failed = true;
+    } else {
+        point_problem_add(pp, i, j, POINT_INVALID, ptr.data, msg.data);
+    }
+    api_buf_free(&ptr);
+    api_buf_free(&msg);
+    api_buf_free(&first);
+}
+
+/* t_s of the request as it stands, or why not. */
+static point_reason solve_point(api_request_ctx *c, api_request *req, bool prepare, size_t i,
+                                size_t j, point_problems *pp, double *t_s) {
+    if (!api_revalidate(&c->dec, req, API_KIND_PLAN, prepare)) {
+        blame(pp, req, i, j);
+        c->probs.count = 0; /* the next point starts clean */
+        return POINT_INVALID;
+    }
+    double mean;
+    sync_status st = sync_solve_time(&req->sys, req->opt.horizon, false, t_s, &mean);
+    switch (st) {
+        case SYNC_OK:
+            break;
+        case SYNC_ERR_NO_ROOT:
+            return POINT_NO_ROOT;
+        case SYNC_ERR_WORK_LIMIT:
+            return POINT_WORK_LIMIT;
+        case SYNC_ERR_RANGE:
+            return POINT_OUT_OF_RANGE;
+        default:
+            return POINT_INVALID;
+    }
+    if (req->opt.has_control_max) {
+        double peak, at;
+        bool approx = false;
+        sync_control_peak(&req->sys, *t_s, &peak, &at, &approx);
+        if (peak > req->opt.control_max) {
+            char detail[160], a[API_DOUBLE_MAX + 1], p[API_DOUBLE_MAX + 1];
+            a[api_format_double(at, a)] = '\0';
+            p[api_format_double(peak, p)] = '\0';
+            snprintf(detail, sizeof detail, "reaches %s N*m at t = %s s, above control_max", p,
+                     a);
+            point_problem_add(pp, i, j, POINT_CONTROL_ABOVE_MAX, "/loads/control", detail);
+            return POINT_CONTROL_ABOVE_MAX;
+        }
+    }
+    return POINT_OK;
+}
+
+static void encode_grid(api_buf *out, const double *t_s, const unsigned char *reason, size_t n0,
+                        size_t n1, size_t n_axes, bool reasons) {
+    api_buf_putc(out, '[');
+    for (size_t i = 0; i < n0; i++) {
+        if (i) {
+            api_buf_putc(out, ',');
+        }
+        if (n_axes == 2) {
+            api_buf_putc(out, '[');
+        }
+        for (size_t j = 0; j < n1; j++) {
+            size_t k = i * n1 + j;
+            if (j) {
+                api_buf_putc(out, ',');
+            }
+            if (reason[k] == POINT_OK) {
+                if (reasons) {
+                    api_buf_puts(out, "null");
+                } else {
+                    api_buf_number(out, t_s[k]);
+                }
+            } else if (reasons) {
+                api_buf_putc(out, '"');
+                api_buf_puts(out, reason_codes[reason[k]]);
+                api_buf_putc(out, '"');
+            } else {
+                api_buf_puts(out, "null");
+            }
+        }
+        if (n_axes == 2) {
+            api_buf_putc(out, ']');
+        }
+    }
+    api_buf_putc(out, ']');
+}
+
+static void encode_sweep(api_buf *out, const sweep_axis *axes, size_t n_axes, const double *t_s,
+                         const unsigned char *reason, const size_t counts[POINT_REASONS],
+                         const point_problems *pp) {
+    size_t n0 = axes[0].count, n1 = n_axes == 2 ? axes[1].count : 1;
+    api_buf_puts(out, "{\"axes\":[");
+    for (size_t a = 0; a < n_axes; a++) {
+        api_buf_puts(out, a ? ",{\"parameter\":" : "{\"parameter\":");
+        api_buf_string(out, axes[a].parameter, strlen(axes[a].parameter));
+        api_buf_puts(out, ",\"values\":[");
+        for (size_t k = 0; k < axes[a].count; k++) {
+            if (k) {
+                api_buf_putc(out, ',');
+            }
+            api_buf_number(out, axes[a].values[k]);
+        }
+        api_buf_puts(out, "]}");
+    }
+    api_buf_puts(out, "],\"t_s\":");
+    encode_grid(out, t_s, reason, n0, n1, n_axes, false);
+    api_buf_puts(out, ",\"reasons\":");
+    encode_grid(out, t_s, reason, n0, n1, n_axes, true);
+    api_buf_puts(out, ",\"counts\":{");
+    for (int r = 0; r < POINT_REASONS; r++) {
+        api_buf_printf(out, "%s\"%s\":%zu", r ? "," : "", reason_codes[r], counts[r]);
+    }
+    api_buf_printf(out, "},\"no_root\":%zu,\"point_problems\":[", counts[POINT_NO_ROOT]);
+    size_t listed = pp->count < pp->cap ? pp->count : pp->cap;
+    for (size_t k = 0; k < listed; k++) {
+        const point_problem *q = &pp->list[k];
+        api_buf_puts(out, k ? ",{\"index\":" : "{\"index\":");
+        if (n_axes == 2) {
+            api_buf_printf(out, "[%zu,%zu]", q->i, q->j);
+        } else {
+            api_buf_printf(out, "%zu", q->i);
+        }
+        api_buf_printf(out, ",\"reason\":\"%s\",\"pointer\":", reason_codes[q->reason]);
+        api_buf_string(out, q->pointer, strlen(q->pointer));
+        api_buf_puts(out, ",\"detail\":");
+        api_buf_string(out, q->detail, strlen(q->detail));
+        api_buf_putc(out, '}');
+    }
+    api_buf_putc(out, ']');
+    if (pp->count > listed) {
+        api_buf_printf(out, ",\"point_problems_omitted\":%zu", pp->count - listed);
+    }
+    api_buf_putc(out, '}');
+}
+
+int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
+    api_request_ctx c;
+    api_ctx_init(&c, lim, "");
+    api_watch watch[2] = {{NULL, NULL}, {NULL, NULL}};
+    c.dec.watch = watch;
+    c.dec.allow_sweep = true;
+    sweep_axis axes[2];
+    memset(axes, 0, sizeof axes);
+    size_t n_axes = 0;
+    const cJSON *sw = cJSON_GetObjectItemCaseSensitive(root, "sweep");
+    bool ok = true;
+    if (sw == NULL) {
+        api_problem_add(&c.probs, "/sweep", "is required");
+        ok = false;
+    } else {
+        ok = sweep_axes(&c, root, sw, axes, &n_axes);
+    }
+    api_request req;
+    bool decoded = api_decode_request(&c.dec, root, API_KIND_PLAN, &req);
+    for (size_t a = 0; ok && a < n_axes; a++) {
+        if (watch[a].slot == NULL) {
+            char p[64];
+            snprintf(p, sizeof p, "%s/parameter", axes[a].pointer);
+            api_problem_add(&c.probs, p,
+                            "must point to a number t_s depends on (not samples or a flag)");
+            ok = false;
+        }
+    }
+    if (!ok || !decoded || c.probs.count > 0) {
+        int status = c.arena.failed ? 503 : 422;
+        if (status == 422) {
+            api_problem_invalid(out, &c.probs);
+        }
+        api_ctx_free(&c);
+        return status;
+    }
+    bool prepare = in_table(&req, watch[0].slot) || (n_axes == 2 && in_table(&req, watch[1].slot));
+    size_t n0 = axes[0].count, n1 = n_axes == 2 ? axes[1].count : 1, n = n0 * n1;
+    double *t_s = api_arena_alloc(&c.arena, n * sizeof *t_s);
+    unsigned char *reason = api_arena_alloc(&c.arena, n);
+    point_problems pp = {.c = &c, .axes = axes, .n_axes = n_axes, .cap = lim->max_problems};
+    pp.list = pp.cap ? api_arena_alloc(&c.arena, pp.cap * sizeof *pp.list) : NULL;
+    for (size_t a = 0; a < n_axes; a++) {
+        pp.nominal[a] = *watch[a].slot;
+    }
+    if (t_s == NULL || reason == NULL || (pp.cap && pp.list == NULL)) {
+        api_ctx_free(&c);
+        return 503;
+    }
+    size_t counts[POINT_REASONS] = {0};
+    double started = api_monotonic_s();
+    bool out_of_time = false;
+    for (size_t i = 0; i < n0; i++) {
+        *watch[0].slot = axes[0].values[i];
+        for (size_t j = 0; j < n1; j++) {
+            size_t k = i * n1 + j;
+            if (n_axes == 2) {
+                *watch[1].slot = axes[1].values[j];
+            }
+            out_of_time = out_of_time || (k > 0 && api_over_budget(lim, started));
+            reason[k] = out_of_time ? POINT_TIME_BUDGET
+                                    : (unsigned char)solve_point(&c, &req, prepare, i, j, &pp,
+                                                                 &t_s[k]);
+            counts[reason[k]]++;
+        }
+    }
+    encode_sweep(out, axes, n_axes, t_s, reason, counts, &pp);
+    int status = c.arena.failed ? 503 : 200;
+    api_ctx_free(&c);
+    return status;
+}
