@@ -128,8 +128,10 @@ paths:
       operationId: sweep
       summary: t_s over one or two swept parameters
       description: |
-        Sets the number the axis's JSON Pointer names and solves t_s again for each value. A
-        value that makes the request invalid refuses the whole sweep, naming that value.
+        Sets the number the axis's JSON Pointer names and solves t_s again for each value. Every
+        point is kept: its t_s, or null with a reason code (`reasons`), counted by reason
+        (`counts`); an invalid or refused point is explained in `point_problems`, naming the axis
+        value that made it so. Only a request that is itself invalid is a 422.
       requestBody:
         required: true
         content:
@@ -224,6 +226,34 @@ paths:
           content:
             text/plain:
               schema: {type: string}
+  /problems/{type}:
+    get:
+      security: []
+      tags: [operations]
+      operationId: problemType
+      summary: What a problem type means and how to fix the request
+      description: |
+        Every problem document's `type` is a URI relative to the server; this page explains it.
+      parameters:
+        - name: type
+          in: path
+          required: true
+          schema:
+            type: string
+            enum: [invalid-request, malformed-json, no-synchronization, work-limit,
+                   control-above-max, out-of-range, out-of-memory, not-found, method-not-allowed,
+                   payload-too-large, unsupported-media-type, unauthorized]
+      responses:
+        '200':
+          description: A short HTML page
+          content:
+            text/html:
+              schema: {type: string}
+        '404':
+          description: Not a problem type of syncplan
+          content:
+            application/problem+json:
+              schema: {$ref: '#/components/schemas/Problem'}
   /openapi.yaml:
     get:
       security: []
@@ -275,8 +305,9 @@ components:
     Unprocessable:
       description: |
         Valid JSON that breaks the contract (every problem, each with its JSON Pointer), a plan
-        with no synchronization within the horizon, a control torque above control_max, or a t_s
-        search over its work limit.
+        with no synchronization within the horizon, a control torque above control_max, a t_s
+        search over its work limit, or a result out of the range of double precision
+        (out-of-range, naming the members that set the scales).
       content:
         application/problem+json:
           schema: {$ref: '#/components/schemas/Problem'}
@@ -415,7 +446,7 @@ components:
           maximum: 100000
           default: 101
           description: Trajectory instants over [0, t_s], both ends included; 0 for none, else at least 2.
-        horizon: {type: number, exclusiveMinimum: 0, default: 60, description: 'latest t_s searched, s'}
+        horizon: {type: number, exclusiveMinimum: 0, maximum: 1000000, default: 60, description: 'latest t_s searched, s; at most 1e6 s, which keeps the search''s derivative bounds finite'}
         control_max: {type: number, description: 'M_F^max, N*m: the control must stay at or below it on [0, t_s]'}
         gradient: {type: boolean, default: false, description: 'add dt_s/dp'}
     PlanRequest:
@@ -522,7 +553,7 @@ components:
       properties:
         code:
           type: string
-          enum: [interface_not_dissipative, tangent_root, no_static_root, approximate, check_incomplete]
+          enum: [tangent_root, gradient_out_of_range, no_static_root, approximate, check_incomplete]
         message: {type: string}
     Plan:
       type: object
@@ -530,7 +561,7 @@ components:
       required: [t_s, t_s_static, impulse, speed_final, split, torques, comfort, friction_work,
                  peak_friction_power, check, warnings]
       properties:
-        t_s: {type: number, description: 'smallest root of eq. (17) in (0, horizon], s'}
+        t_s: {type: number, exclusiveMinimum: 0, description: 'smallest root of eq. (17) in (0, horizon], s; never 0, never a later root'}
         t_s_static: {type: [number, 'null'], description: 't_s without harmonic terms (eq. 27); null when that has no root'}
         impulse: {type: number, description: 'omega [J_v (r-1) + J_r (r-r1)], N*m*s'}
         speed_final: {type: number, description: 'r omega, rad/s'}
@@ -550,7 +581,14 @@ components:
           properties:
             mean: {type: number}
             max: {type: number}
-        friction_work: {$ref: '#/components/schemas/Interfaces'}
+        friction_work:
+          allOf: [{$ref: '#/components/schemas/Interfaces'}]
+          description: |
+            J: the work of each internal torque on its interface's slip over [0, t_s],
+            integral of M_s (w_r - w_s) and of M_r (w_g - w_r); positive dissipates. In the paper's
+            model the gear ends at the speed it started with, so with drag > 0 the ring must on
+            average drive the gear and these are negative by construction: reported with their
+            sign as the model gives them, not as the cone's heat.
         peak_friction_power: {$ref: '#/components/schemas/Interfaces'}
         trajectory:
           type: object
@@ -624,7 +662,7 @@ components:
     Sweep:
       type: object
       additionalProperties: false
-      required: [axes, t_s, no_root]
+      required: [axes, t_s, reasons, counts, no_root, point_problems]
       properties:
         axes:
           type: array
@@ -637,13 +675,53 @@ components:
               values: {type: array, items: {type: number}}
         t_s:
           type: array
-          description: One t_s per value (null without a root); with two axes, one row per value of the first
+          description: One t_s per value, s (null where `reasons` says why not); with two axes, one row per value of the first
           items:
             oneOf:
               - {type: [number, 'null']}
               - type: array
                 items: {type: [number, 'null']}
-        no_root: {type: integer, minimum: 0, description: 'how many points have no root'}
+        reasons:
+          type: array
+          description: The same shape as t_s; null where the point has a t_s, else why it has none
+          items:
+            oneOf:
+              - {$ref: '#/components/schemas/PointReason'}
+              - type: array
+                items: {$ref: '#/components/schemas/PointReason'}
+        counts:
+          type: object
+          additionalProperties: false
+          required: [ok, no_root, control_above_max, work_limit, invalid, out_of_range, time_budget]
+          properties:
+            ok: {type: integer, minimum: 0, description: 'points with a t_s'}
+            no_root: {type: integer, minimum: 0, description: 'eq. (17) has no root in the horizon'}
+            control_above_max: {type: integer, minimum: 0, description: 'the control exceeds control_max before t_s'}
+            work_limit: {type: integer, minimum: 0, description: 'the t_s search reached its step limit'}
+            invalid: {type: integer, minimum: 0, description: 'the swept value makes the request invalid'}
+            out_of_range: {type: integer, minimum: 0, description: 't_s under- or overflows double precision'}
+            time_budget: {type: integer, minimum: 0, description: 'not solved: the request''s time budget (max-request-seconds) ran out first'}
+        no_root: {type: integer, minimum: 0, description: 'the same as counts.no_root (kept for version-1 clients)'}
+        point_problems:
+          type: array
+          description: Why each invalid or control_above_max point is so (at most the server's max-problems)
+          items:
+            type: object
+            additionalProperties: false
+            required: [index, reason, pointer, detail]
+            properties:
+              index:
+                description: The point's index (one axis) or [row, column] (two axes)
+                oneOf:
+                  - {type: integer, minimum: 0}
+                  - {type: array, items: {type: integer, minimum: 0}, minItems: 2, maxItems: 2}
+              reason: {$ref: '#/components/schemas/PointReason'}
+              pointer: {type: string, description: 'the axis value that made the point invalid (/sweep/0/values/3, or the axis for from/to/count), or the member refused'}
+              detail: {type: string}
+        point_problems_omitted: {type: integer, minimum: 1}
+    PointReason:
+      type: [string, 'null']
+      enum: [null, no_root, control_above_max, work_limit, invalid, out_of_range, time_budget]
     Batch:
       type: object
       additionalProperties: false

@@ -587,6 +587,10 @@ int svc_serve_main(int argc, char **argv) {
     }
     srv.log.level = srv.cfg.log_level;
     srv.limits = srv.cfg.limits;
+    /* Blocks of 256 kB and more (bodies, answers with trajectories) always come from mmap and go
+     * back to the OS when freed. Left dynamic, glibc raises the threshold to the largest block
+     * freed so far, and later answers of that size stay resident in the heap. */
+    mallopt(M_MMAP_THRESHOLD, 256 * 1024);
     svc_metrics_init(&srv.metrics);
     atomic_init(&srv.draining, false);
     if (srv.cfg.token_file[0] != '\0') {

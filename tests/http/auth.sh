@@ -3,7 +3,9 @@
 # matches; the probes and /metrics stay open. And TLS with a certificate made here.
 BIN=${1:?usage: auth.sh path/to/syncplan}
 . "$(dirname "$0")/lib.sh"
-[ -n "$EXTERNAL" ] && { echo "auth: skipped for an external server"; exit 0; }
+# against an external server (a container) there is nothing to start with a token or TLS: the
+# container suite runs this file against its own binary instead
+[ -n "$EXTERNAL" ] && { echo "auth: not for an external server (it starts its own)"; exit 0; }
 
 token=$(head -c 24 /dev/urandom | od -An -tx1 | tr -d ' \n')
 printf '%s\n' "$token" >"$TMP/token"
@@ -48,23 +50,46 @@ short_token() {
 }
 check "a token under 16 characters is refused at start" short_token
 
-# TLS: a self-signed certificate for 127.0.0.1 made here
+# TLS: a self-signed certificate for 127.0.0.1 made here (openssl is installed by tests/deps.sh;
+# without it this suite fails rather than skips)
+command -v openssl >/dev/null || { echo "auth: FAIL: openssl is not installed" >&2; exit 1; }
 openssl req -x509 -newkey rsa:2048 -nodes -days 2 -subj "/CN=127.0.0.1" \
     -addext "subjectAltName=IP:127.0.0.1" -keyout "$TMP/key.pem" -out "$TMP/cert.pem" >/dev/null 2>&1
 "$BIN" serve --port 0 --tls-cert "$TMP/cert.pem" --tls-key "$TMP/key.pem" >"$TMP/server.out" 2>"$TMP/server.log" &
 SERVER_PID=$!
+PORT=
 for _ in $(seq 1 100); do
     PORT=$(sed -n 's|^syncplan listening on https://.*:\([0-9]*\)$|\1|p' "$TMP/server.out")
     [ -n "$PORT" ] && break
     sleep 0.05
 done
+# every TLS check first requires the TLS server to be up and to answer with its certificate, so
+# that none of the refusals below can pass because nothing was listening
+tls_up() {
+    [ -n "$PORT" ] &&
+        [ "$(curl -s --cacert "$TMP/cert.pem" -o /dev/null -w '%{http_code}' "https://127.0.0.1:$PORT/healthz")" = 200 ]
+}
+check "TLS: the server announced https and answers with its certificate" tls_up
 tls_ok() {
-    [ "$(curl -s --cacert "$TMP/cert.pem" -o "$TMP/b" -w '%{http_code}' "${J[@]}" "https://127.0.0.1:$PORT/v1/plan")" = 200 ] &&
+    tls_up &&
+        [ "$(curl -s --cacert "$TMP/cert.pem" -o "$TMP/b" -w '%{http_code}' "${J[@]}" "https://127.0.0.1:$PORT/v1/plan")" = 200 ] &&
         "$BIN" solve plan "$EXAMPLES/plan.json" | cmp - "$TMP/b"
 }
 check "TLS: curl --cacert gets the plan" tls_ok
-check "TLS: an unknown certificate is refused by the client" bash -c "! curl -s -o /dev/null https://127.0.0.1:$PORT/healthz"
-check "TLS: plain HTTP on the TLS port gets no answer" bash -c "[ \"\$(curl -s -m 3 -o /dev/null -w '%{http_code}' http://127.0.0.1:$PORT/healthz)\" = 000 ]"
+unknown_cert() { # curl 60: the peer's certificate cannot be authenticated
+    tls_up || return 1
+    curl -s -o /dev/null "https://127.0.0.1:$PORT/healthz"
+    [ $? -eq 60 ]
+}
+check "TLS: an unknown certificate is refused by the client (curl exit 60)" unknown_cert
+plain_on_tls() { # the server speaks TLS only: no HTTP status comes back (curl 52 or 56)
+    tls_up || return 1
+    local out rc
+    out=$(curl -s -m 3 -o /dev/null -w '%{http_code}' "http://127.0.0.1:$PORT/healthz")
+    rc=$?
+    [ "$out" = 000 ] && { [ $rc -eq 52 ] || [ $rc -eq 56 ]; } && tls_up
+}
+check "TLS: plain HTTP on the TLS port gets no answer, and the server goes on" plain_on_tls
 stop_server
 check "TLS server stops cleanly" test "$SERVER_RC" -eq 0
 finish auth
