@@ -1,4 +1,5 @@
-/* api_batch.c - POST /v1/batch: many plans in one request, each answered in order, within budget. */
+/* api_batch.c - POST /v1/batch: many plans in one request, each answered in order, within budget.
+ */
 #include "api_internal.h"
 
 #include <stdio.h>

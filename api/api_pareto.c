@@ -1,4 +1,5 @@
-/* api_pareto.c - POST /v1/pareto: the time-comfort front, the paper's optimum and the weighted one. */
+/* api_pareto.c - POST /v1/pareto: the time-comfort front, the paper's optimum and the weighted one.
+ */
 #include "api_internal.h"
 
 int api_pareto_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {

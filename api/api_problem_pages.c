@@ -93,8 +93,9 @@ bool api_problem_page(const char *name, api_buf *out) {
                           "max-width:44em;margin:2em auto;padding:0 1em}code{background:#eee;"
                           "padding:0 .2em}</style></head><body>\n<h1>");
         api_buf_puts(out, p->title);
-        api_buf_printf(out, "</h1>\n<p>Problem type <code>/problems/%s</code>, HTTP status %d "
-                            "(RFC 9457 problem document).</p>\n<h2>What it means</h2>\n<p>",
+        api_buf_printf(out,
+                       "</h1>\n<p>Problem type <code>/problems/%s</code>, HTTP status %d "
+                       "(RFC 9457 problem document).</p>\n<h2>What it means</h2>\n<p>",
                        p->name, p->status);
         api_buf_puts(out, p->meaning);
         api_buf_puts(out, "</p>\n<h2>How to fix the request</h2>\n<p>");

@@ -215,8 +215,7 @@ typedef enum {
 } point_reason;
 
 static const char *const reason_codes[POINT_REASONS] = {
-    "ok",      "no_root",      "control_above_max", "work_limit",
-    "invalid", "out_of_range", "time_budget"};
+    "ok", "no_root", "control_above_max", "work_limit", "invalid", "out_of_range", "time_budget"};
 
 /* One point's explanation: where (index), and what made it invalid or refused. */
 typedef struct {
@@ -343,8 +342,7 @@ static point_reason solve_point(api_request_ctx *c, api_request *req, bool prepa
             char detail[160], a[API_DOUBLE_MAX + 1], p[API_DOUBLE_MAX + 1];
             a[api_format_double(at, a)] = '\0';
             p[api_format_double(peak, p)] = '\0';
-            snprintf(detail, sizeof detail, "reaches %s N*m at t = %s s, above control_max", p,
-                     a);
+            snprintf(detail, sizeof detail, "reaches %s N*m at t = %s s, above control_max", p, a);
             point_problem_add(pp, i, j, POINT_CONTROL_ABOVE_MAX, "/loads/control", detail);
             return POINT_CONTROL_ABOVE_MAX;
         }
@@ -496,9 +494,9 @@ int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
                 *watch[1].slot = axes[1].values[j];
             }
             out_of_time = out_of_time || (k > 0 && api_over_budget(lim, started));
-            reason[k] = out_of_time ? POINT_TIME_BUDGET
-                                    : (unsigned char)solve_point(&c, &req, prepare, i, j, &pp,
-                                                                 &t_s[k]);
+            reason[k] = out_of_time
+                            ? POINT_TIME_BUDGET
+                            : (unsigned char)solve_point(&c, &req, prepare, i, j, &pp, &t_s[k]);
             counts[reason[k]]++;
         }
     }

@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
 # deps.sh - installs the Debian packages syncplan builds and tests with, when any is missing.
 set -euo pipefail
+# Each suite's tool is here, so that no suite can pass for want of it: valgrind (memcheck),
+# clang and libclang-rt-14-dev (libFuzzer and its sanitizer runtimes, make fuzz), openssl (the
+# TLS certificate of tests/http/auth.sh).
 pkgs=(gcc make libmicrohttpd-dev libcjson-dev libcmocka-dev python3 python3-scipy python3-numpy
-      jq curl clang-format prometheus wrk nginx-light gettext-base)
+      jq curl clang-format prometheus wrk nginx-light gettext-base valgrind clang
+      libclang-rt-14-dev openssl)
 missing=()
 for p in "${pkgs[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

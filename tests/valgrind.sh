@@ -1,24 +1,35 @@
 #!/usr/bin/env bash
 # valgrind.sh - memcheck over `syncplan solve` on every example and every fuzz regression input:
-# no error, no leak (definite or indirect).
+# no error, no leak (definite or indirect), and the same answer and exit status as without it.
 set -u
 bin=${1:?usage: valgrind.sh path/to/syncplan}
 top=$(cd "$(dirname "$0")/.." && pwd)
+. "$top/tests/lib.sh"
+command -v valgrind >/dev/null || { echo "valgrind: FAIL: valgrind is not installed (tests/deps.sh installs it)" >&2; exit 1; }
 pass=0
 fail=0
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
 run() { # endpoint file
-    if valgrind -q --leak-check=full --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect \
-        --error-exitcode=99 "$bin" solve "$1" "$2" >/dev/null 2>"$top/build/valgrind.log"; [ $? -ne 99 ]; then
+    # the answer without valgrind first: solve exits 0 for a 200 and 1 for any other answer
+    "$bin" solve "$1" "$2" >"$out/plain" 2>/dev/null
+    local want=$? got
+    valgrind -q --leak-check=full --errors-for-leak-kinds=definite,indirect \
+        --show-leak-kinds=definite,indirect --error-exitcode=99 \
+        "$bin" solve "$1" "$2" >"$out/vg" 2>"$out/log"
+    got=$?
+    # 99 is valgrind's own error status; anything but the plain run's status (0 or 1) is a
+    # failure too (a crash, valgrind missing its tool, a usage error)
+    if [ "$got" -eq "$want" ] && { [ "$want" -eq 0 ] || [ "$want" -eq 1 ]; } && cmp -s "$out/plain" "$out/vg"; then
         pass=$((pass + 1))
     else
         fail=$((fail + 1))
-        echo "FAIL: valgrind on solve $1 $(basename "$2")" >&2
-        head -30 "$top/build/valgrind.log" >&2
+        echo "FAIL: valgrind on solve $1 $(basename "$2"): exit $got (without valgrind $want)" >&2
+        head -30 "$out/log" >&2
     fi
 }
 for f in "$top"/api/examples/*.json; do
-    case $(basename "$f") in pareto*) ep=pareto ;; sweep*) ep=sweep ;; batch*) ep=batch ;; *) ep=plan ;; esac
-    run "$ep" "$f"
+    run "$(endpoint_of "$f")" "$f"
 done
 for f in "$top"/tests/fuzz/regressions/*; do
     for ep in plan pareto sweep batch; do
@@ -26,4 +37,4 @@ for f in "$top"/tests/fuzz/regressions/*; do
     done
 done
 echo "valgrind: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+[ "$fail" -eq 0 ] && [ "$pass" -gt 0 ]

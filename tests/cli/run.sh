@@ -4,6 +4,7 @@ set -u
 bin=${1:?usage: run.sh path/to/syncplan}
 here=$(cd "$(dirname "$0")" && pwd)
 examples="$here/../../api/examples"
+. "$here/../lib.sh"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 pass=0
@@ -21,14 +22,6 @@ check() { # name, then a command that must succeed
     fi
 }
 
-endpoint_of() {
-    case $(basename "$1" .json) in
-        pareto*) echo pareto ;;
-        sweep*) echo sweep ;;
-        batch*) echo batch ;;
-        *) echo plan ;;
-    esac
-}
 
 # Every example is answered with exit 0, one JSON value ending in a newline, in the contract's shape.
 shape_plan='has("t_s") and has("t_s_static") and has("impulse") and has("speed_final") and has("split")
@@ -97,6 +90,32 @@ too_big() {
     [ $rc -eq 1 ] && echo "$out" | jq -e '.status == 413' >/dev/null
 }
 check "body over 1 MiB: 413, exit 1" too_big
+
+# The server's limits come from the same SYNCPLAN_* variables, so solve and serve answer alike.
+env_limits() {
+    local out rc
+    out=$(SYNCPLAN_MAX_SAMPLES=10 "$bin" solve plan "$examples/vibration-phase0.json")
+    rc=$?
+    [ $rc -eq 1 ] && echo "$out" | jq -e '.status == 422 and .errors[0].pointer == "/samples"
+        and (.errors[0].detail | test("10"))' >/dev/null &&
+        SYNCPLAN_MAX_SAMPLES=1000 "$bin" solve plan "$examples/vibration-phase0.json" >/dev/null
+}
+check "SYNCPLAN_MAX_SAMPLES bounds solve like serve" env_limits
+env_bad() {
+    local rc
+    SYNCPLAN_MAX_SAMPLES=lots "$bin" solve plan "$examples/plan.json" >/dev/null 2>"$tmp/e"
+    rc=$?
+    [ $rc -eq 2 ] && grep -q "SYNCPLAN_MAX_SAMPLES" "$tmp/e"
+}
+check "a bad SYNCPLAN_* value: exit 2 naming it" env_bad
+# Problem types resolve: every type the code can answer with has a page (GET /problems/<name>).
+problem_pages() {
+    local t
+    for t in $(grep -rhoE '"/problems/[a-z-]+' "$here/../../api" "$here/../../service" | sort -u | cut -c12-); do
+        grep -q "{\"$t\"" "$here/../../api/api_problem_pages.c" || { echo "no page for $t"; return 1; }
+    done
+}
+check "every problem type in the code has a page" problem_pages
 
 # Bad usage exits 2 with a usage line on stderr; help and version exit 0.
 usage_exit() {

@@ -1,7 +1,10 @@
-/* fuzz_api.c - libFuzzer harness: decode, solve and encode one request to FUZZ_ENDPOINT. */
-#include "../../api/api.h"
+/* fuzz_api.c - libFuzzer harness: decode, solve and encode one request to FUZZ_ENDPOINT, then
+ * check what the answer promises (shape, status) and what it means (the semantic oracle). */
+#include "../../api/api_internal.h"
 
 #include <cjson/cJSON.h>
+#include <float.h>
+#include <math.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -23,6 +26,199 @@ static api_limits fuzz_limits(void) {
     l.max_table_points = 2000;
     l.max_batch_samples = 4000;
     return l;
+}
+
+#define SCAN_POINTS 512 /* the fine scan of [0, t_s) for a skipped earlier root */
+
+static void fail_oracle(const char *what, double a, double b) {
+    fprintf(stderr, "oracle: %s (%.17g, %.17g)\n", what, a, b);
+    abort();
+}
+
+/* No null anywhere in n except as the value of one of the keys listed (NULL-terminated), and
+ * (when arrays_may_hold_null) as an element of an array. */
+static void no_stray_null(const cJSON *n, const char *const *allowed, bool arrays_may_hold_null,
+                          bool in_array) {
+    if (cJSON_IsNull(n)) {
+        if (in_array && arrays_may_hold_null) {
+            return;
+        }
+        for (size_t i = 0; allowed[i] != NULL; i++) {
+            if (n->string != NULL && strcmp(n->string, allowed[i]) == 0) {
+                return;
+            }
+        }
+        fprintf(stderr, "oracle: null at %s\n", n->string ? n->string : "(array element)");
+        abort();
+    }
+    if (cJSON_IsNumber(n) && !isfinite(n->valuedouble)) {
+        fail_oracle("a non-finite number", n->valuedouble, 0);
+    }
+    const cJSON *c;
+    cJSON_ArrayForEach(c, n) {
+        no_stray_null(c, allowed, arrays_may_hold_null, cJSON_IsArray(n));
+    }
+}
+
+/* G(t) = integral of M_F - M_v - M_d over [0, t] - impulse (eq. 17) from the terms' closed-form
+ * integrals, with the magnitude of what it sums (for its rounding error). */
+static double g_of(const sync_system *s, double t, double *magnitude) {
+    const sync_profile *ps[3] = {&s->control, &s->vehicle, &s->drag};
+    double impulse = s->omega * (s->inertia_sleeve * (s->gear_step - 1.0) +
+                                 s->inertia_ring * (s->gear_step - s->ring_ratio));
+    double g = -impulse, m = impulse;
+    for (int l = 0; l < 3; l++) {
+        for (size_t i = 0; i < ps[l]->count; i++) {
+            double v, i1;
+            sync_term_eval(&ps[l]->terms[i], t, &v, &i1, NULL);
+            g += l == 0 ? i1 : -i1;
+            m += fabs(i1) + fabs(v) * t;
+        }
+    }
+    *magnitude = m;
+    return g;
+}
+
+/* The oracle for one plan answer of a request that decodes to req. */
+static void check_plan(const cJSON *plan, const api_request *req) {
+    static const char *const nullable[] = {"t_s_static", "speed_residual", "gradient", NULL};
+    no_stray_null(plan, nullable, false, false);
+    const sync_system *s = &req->sys;
+    double t_s = cJSON_GetObjectItemCaseSensitive(plan, "t_s")->valuedouble;
+    if (!(t_s >= DBL_MIN && t_s <= req->opt.horizon)) {
+        fail_oracle("t_s outside (0, horizon]", t_s, req->opt.horizon);
+    }
+    double speed_final = cJSON_GetObjectItemCaseSensitive(plan, "speed_final")->valuedouble;
+    if (speed_final != s->gear_step * s->omega) {
+        fail_oracle("speed_final is not r*omega", speed_final, s->gear_step * s->omega);
+    }
+    double m, g = g_of(s, t_s, &m), tol = 256.0 * DBL_EPSILON * m;
+    if (fabs(g) > tol) {
+        fail_oracle("|G(t_s)| beyond rounding", g, tol);
+    }
+    for (int k = 0; k < SCAN_POINTS; k++) {
+        double t = t_s * (double)k / SCAN_POINTS, mk, gk = g_of(s, t, &mk);
+        if (gk > 256.0 * DBL_EPSILON * mk) {
+            fail_oracle("G >= 0 before t_s: an earlier root was skipped", t, gk);
+        }
+    }
+    const cJSON *tr = cJSON_GetObjectItemCaseSensitive(plan, "trajectory");
+    if (tr != NULL) {
+        static const char *const bodies[] = {"sleeve", "ring", "gear"};
+        const cJSON *sp = cJSON_GetObjectItemCaseSensitive(tr, "speed");
+        for (int b = 0; b < 3; b++) {
+            const cJSON *col = cJSON_GetObjectItemCaseSensitive(sp, bodies[b]);
+            double last = cJSON_GetArrayItem(col, cJSON_GetArraySize(col) - 1)->valuedouble;
+            /* eqs. (14)-(16): every body ends at r*omega; the closed forms cancel terms of the
+             * size of omega and of (integral of the loads)/J */
+            double scale =
+                speed_final + m / fmin(s->inertia_sleeve, fmin(s->inertia_ring, s->inertia_gear));
+            if (fabs(last - speed_final) > 1e-9 * scale) {
+                fail_oracle("a final speed is not r*omega", last, speed_final);
+            }
+        }
+    }
+}
+
+static bool decode(const cJSON *node, const char *prefix, const api_limits *lim, api_kind kind,
+                   api_request_ctx *c, api_request *req) {
+    api_ctx_init(c, lim, prefix);
+    return api_decode_request(&c->dec, node, kind, req);
+}
+
+static void oracle_plan(const cJSON *answer, const cJSON *request, const char *prefix,
+                        const api_limits *lim) {
+    api_request_ctx c;
+    api_request req;
+    if (!decode(request, prefix, lim, API_KIND_PLAN, &c, &req)) {
+        fail_oracle("a 200 for a request that does not decode", 0, 0);
+    }
+    check_plan(answer, &req);
+    api_ctx_free(&c);
+}
+
+static void oracle_sweep(const cJSON *answer, const cJSON *request, const api_limits *lim) {
+    static const char *const none[] = {NULL};
+    const cJSON *ts = cJSON_GetObjectItemCaseSensitive(answer, "t_s");
+    const cJSON *reasons = cJSON_GetObjectItemCaseSensitive(answer, "reasons");
+    no_stray_null(cJSON_GetObjectItemCaseSensitive(answer, "axes"), none, false, false);
+    no_stray_null(cJSON_GetObjectItemCaseSensitive(answer, "counts"), none, false, false);
+    double horizon = 60.0;
+    const cJSON *h = cJSON_GetObjectItemCaseSensitive(request, "horizon");
+    if (cJSON_IsNumber(h)) {
+        horizon = h->valuedouble;
+    }
+    const cJSON *sw = cJSON_GetObjectItemCaseSensitive(request, "sweep");
+    bool swept_horizon = false; /* a swept horizon changes the bound point by point */
+    const cJSON *ax, *axes = cJSON_IsArray(sw) ? sw : NULL;
+    cJSON_ArrayForEach(ax, axes) {
+        const cJSON *p = cJSON_GetObjectItemCaseSensitive(ax, "parameter");
+        swept_horizon |= cJSON_IsString(p) && strcmp(p->valuestring, "/horizon") == 0;
+    }
+    const cJSON *p = cJSON_IsObject(sw) ? cJSON_GetObjectItemCaseSensitive(sw, "parameter") : NULL;
+    swept_horizon |= cJSON_IsString(p) && strcmp(p->valuestring, "/horizon") == 0;
+    double points = 0, ok = 0;
+    const cJSON *row, *rrow = reasons ? reasons->child : NULL;
+    cJSON_ArrayForEach(row, ts) {
+        const cJSON *cells = cJSON_IsArray(row) ? row->child : row;
+        const cJSON *rcells = cJSON_IsArray(rrow) ? rrow->child : rrow;
+        for (; cells != NULL; cells = cJSON_IsArray(row) ? cells->next : NULL) {
+            points++;
+            if (cJSON_IsNumber(cells)) {
+                ok++;
+                if (!(cells->valuedouble >= DBL_MIN) ||
+                    (!swept_horizon && cells->valuedouble > horizon)) {
+                    fail_oracle("a sweep t_s outside (0, horizon]", cells->valuedouble, horizon);
+                }
+                if (!cJSON_IsNull(rcells)) {
+                    fail_oracle("a t_s with a reason", cells->valuedouble, 0);
+                }
+            } else if (!cJSON_IsString(rcells)) {
+                fail_oracle("a null t_s without a reason", points, 0);
+            }
+            rcells = rcells ? rcells->next : NULL;
+        }
+        rrow = rrow ? rrow->next : NULL;
+    }
+    double counted = 0;
+    const cJSON *cnt;
+    cJSON_ArrayForEach(cnt, cJSON_GetObjectItemCaseSensitive(answer, "counts")) {
+        counted += cnt->valuedouble;
+    }
+    if (counted != points ||
+        cJSON_GetObjectItemCaseSensitive(cJSON_GetObjectItemCaseSensitive(answer, "counts"), "ok")
+                ->valuedouble != ok) {
+        fail_oracle("counts do not add up to the points", counted, points);
+    }
+    (void)lim;
+}
+
+static void oracle_pareto(const cJSON *answer) {
+    static const char *const none[] = {NULL};
+    no_stray_null(answer, none, false, false);
+    const cJSON *tmin = cJSON_GetObjectItemCaseSensitive(answer, "t_s_min");
+    const cJSON *opt = cJSON_GetObjectItemCaseSensitive(answer, "optimum");
+    double t_opt = cJSON_GetObjectItemCaseSensitive(opt, "t_s")->valuedouble;
+    if (!(tmin->valuedouble >= DBL_MIN) || t_opt < tmin->valuedouble * (1.0 - 1e-12)) {
+        fail_oracle("pareto: t_s_min not positive or above the optimum's t_s", tmin->valuedouble,
+                    t_opt);
+    }
+}
+
+static void oracle_batch(const cJSON *answer, const cJSON *request, const api_limits *lim) {
+    const cJSON *plans = cJSON_GetObjectItemCaseSensitive(request, "plans");
+    const cJSON *res, *req = plans ? plans->child : NULL;
+    size_t i = 0;
+    cJSON_ArrayForEach(res, cJSON_GetObjectItemCaseSensitive(answer, "results")) {
+        const cJSON *st = cJSON_GetObjectItemCaseSensitive(res, "status");
+        if (st->valueint == 200) {
+            char prefix[32];
+            snprintf(prefix, sizeof prefix, "/plans/%zu", i);
+            oracle_plan(cJSON_GetObjectItemCaseSensitive(res, "plan"), req, prefix, lim);
+        }
+        req = req ? req->next : NULL;
+        i++;
+    }
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
@@ -48,6 +244,26 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
             !cJSON_IsString(cJSON_GetObjectItemCaseSensitive(doc, "type"))) {
             abort();
         }
+    } else { /* what a 200 means */
+        cJSON *request = cJSON_ParseWithLength((const char *)data, size);
+        if (request == NULL) {
+            abort(); /* a 200 for a body that is not JSON */
+        }
+        switch (FUZZ_ENDPOINT) {
+            case API_PLAN:
+                oracle_plan(doc, request, "", &lim);
+                break;
+            case API_SWEEP:
+                oracle_sweep(doc, request, &lim);
+                break;
+            case API_PARETO:
+                oracle_pareto(doc);
+                break;
+            case API_BATCH:
+                oracle_batch(doc, request, &lim);
+                break;
+        }
+        cJSON_Delete(request);
     }
     cJSON_Delete(doc);
     api_response_free(&r);

@@ -4,7 +4,7 @@
 BIN=${1:?usage: auth.sh path/to/syncplan}
 . "$(dirname "$0")/lib.sh"
 # against an external server (a container) there is nothing to start with a token or TLS: the
-# container suite runs this file against its own binary instead
+# HTTP suites of make test run this file against the built binary
 [ -n "$EXTERNAL" ] && { echo "auth: not for an external server (it starts its own)"; exit 0; }
 
 token=$(head -c 24 /dev/urandom | od -An -tx1 | tr -d ' \n')

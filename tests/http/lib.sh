@@ -4,6 +4,7 @@
 set -u
 HTTP_DIR=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 TOP=$(cd "$HTTP_DIR/../.." && pwd)
+. "$TOP/tests/lib.sh"
 EXAMPLES="$TOP/api/examples"
 TMP=$(mktemp -d)
 PASS=0
@@ -76,14 +77,6 @@ finish() { # suite name
     [ "$FAIL" -eq 0 ]
 }
 
-endpoint_of() {
-    case $(basename "$1" .json) in
-        pareto*) echo pareto ;;
-        sweep*) echo sweep ;;
-        batch*) echo batch ;;
-        *) echo plan ;;
-    esac
-}
 
 # post PATH FILE [curl args...]: the body to stdout, "status content-type" to $TMP/meta
 post() {

@@ -34,11 +34,12 @@ static void a_huge_horizon_still_gives_the_first_root(void **state) {
     (void)state;
     const double coef[9] = {0.1, 0, 0, 0, 0, 0, 0, 0, 0};
     sync_term f[2] = {test_polynomial(9, coef), test_harmonic(127.0, 50.0, M_PI / 2)};
-    sync_system s = test_system((sync_profile){NULL, 0}, (sync_profile){NULL, 0},
-                                (sync_profile){f, 2});
+    sync_system s =
+        test_system((sync_profile){NULL, 0}, (sync_profile){NULL, 0}, (sync_profile){f, 2});
     double impulse = 100.0 * (0.05 * 0.5 + 0.001 * 0.3), expected = issue8_first_root(impulse);
     assert_true(expected < 0.03); /* the first root, not the later one near 13.4557 s */
-    /* the core's search itself, at horizons whose bounds overflow (h^8 > DBL_MAX) and at the limit */
+    /* the core's search itself, at horizons whose bounds overflow (h^8 > DBL_MAX) and at the limit
+     */
     const double horizons[] = {60.0, SYNC_HORIZON_MAX, 1e39, 1e300, DBL_MAX};
     for (size_t i = 0; i < sizeof horizons / sizeof horizons[0]; i++) {
         double t_s = 0.0;
@@ -151,11 +152,13 @@ static void extreme_requests_are_422s_never_200s_with_nulls(void **state) {
     } cases[] = {
         /* item 2 of issue 8: the impulse underflows to 0 */
         {"{\"inertia\":{\"sleeve\":5e-324,\"ring\":5e-324,\"gear\":0.01},\"speed\":{\"omega\":100,"
-         "\"ring_ratio\":1.2,\"gear_step\":1.5},\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60}}",
+         "\"ring_ratio\":1.2,\"gear_step\":1.5},\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60}"
+         "}",
          "/problems/invalid-request", "/inertia/sleeve"},
         /* ... and overflows */
         {"{\"inertia\":{\"sleeve\":1e300,\"ring\":1e300,\"gear\":0.01},\"speed\":{\"omega\":1e300,"
-         "\"ring_ratio\":1.2,\"gear_step\":1.5},\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60}}",
+         "\"ring_ratio\":1.2,\"gear_step\":1.5},\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60}"
+         "}",
          "/problems/invalid-request", "/speed/omega"},
         /* item 3: the horizon of the report */
         {"{\"inertia\":{\"sleeve\":0.05,\"ring\":0.001,\"gear\":0.01},\"speed\":{\"omega\":100,"
@@ -198,13 +201,14 @@ static void extreme_requests_are_422s_never_200s_with_nulls(void **state) {
     /* and at the horizon limit the report's request is a 200 with the first root */
     cJSON *d;
     assert_int_equal(
-        answer(API_PLAN,
-               "{\"inertia\":{\"sleeve\":0.05,\"ring\":0.001,\"gear\":0.01},\"speed\":{\"omega\":100,"
-               "\"ring_ratio\":1.2,\"gear_step\":1.5},\"loads\":{\"vehicle\":0,\"drag\":0,"
-               "\"control\":[{\"type\":\"polynomial\",\"coefficients\":[0.1,0,0,0,0,0,0,0,0]},"
-               "{\"type\":\"harmonic\",\"amplitude\":127,\"angular_frequency\":50,\"phase\":"
-               "1.5707963267948966}]},\"horizon\":1e6,\"samples\":5,\"gradient\":true}",
-               &d),
+        answer(
+            API_PLAN,
+            "{\"inertia\":{\"sleeve\":0.05,\"ring\":0.001,\"gear\":0.01},\"speed\":{\"omega\":100,"
+            "\"ring_ratio\":1.2,\"gear_step\":1.5},\"loads\":{\"vehicle\":0,\"drag\":0,"
+            "\"control\":[{\"type\":\"polynomial\",\"coefficients\":[0.1,0,0,0,0,0,0,0,0]},"
+            "{\"type\":\"harmonic\",\"amplitude\":127,\"angular_frequency\":50,\"phase\":"
+            "1.5707963267948966}]},\"horizon\":1e6,\"samples\":5,\"gradient\":true}",
+            &d),
         200);
     assert_no_null_numbers(cJSON_GetObjectItem(d, "trajectory"), "trajectory");
     assert_close(cJSON_GetObjectItem(d, "t_s")->valuedouble, issue8_first_root(2.53), 1e-9);
@@ -216,8 +220,8 @@ static void term_eval_allows_every_output_to_be_null(void **state) {
     (void)state;
     const double c[3] = {1, 2, 3}, ts[2] = {0, 1}, vs[2] = {0, 2};
     double cum[4];
-    sync_term terms[4] = {test_constant(2.0), test_harmonic(3.0, 5.0, 0.5),
-                          test_polynomial(3, c), test_table(2, ts, vs, cum)};
+    sync_term terms[4] = {test_constant(2.0), test_harmonic(3.0, 5.0, 0.5), test_polynomial(3, c),
+                          test_table(2, ts, vs, cum)};
     for (int k = 0; k < 4; k++) {
         double i1 = NAN, i2 = NAN;
         sync_term_eval(&terms[k], 0.5, NULL, NULL, NULL);
