@@ -131,6 +131,7 @@ typedef struct {
             size_t n_value;      /* length of value[], validated equal to n */
             double max_abs_value;
             double max_abs_slope;
+            double min_value, max_value; /* of value[], N*m: one-sided bounds */
         } table;
     } u;
 } sync_term;

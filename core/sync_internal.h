@@ -18,6 +18,14 @@ void sync_profile_value_integral(const sync_profile *p, double t, bool static_on
 double sync_profile_bound(const sync_profile *p, int order, double a, double b, bool static_only);
 
 /*
+ * One-sided bounds *lo <= p(t) <= *hi over [a, b] (N*m): tables by their end values and, with a
+ * knot inside, their extreme values; polynomials from their Taylor coefficients at a; harmonics
+ * by +-|A|. Either may be infinite where a polynomial's bound overflows.
+ */
+void sync_profile_range(const sync_profile *p, double a, double b, bool static_only, double *lo,
+                        double *hi);
+
+/*
  * The same bound, valid on every subinterval of [a, b] that holds no table knot: tables count
  * with their largest value, largest slope and no curvature. One call serves a whole search.
  */

@@ -31,7 +31,7 @@ sync_status sync_term_prepare(sync_term *term) {
     if (ts == NULL || vs == NULL || c1 == NULL || c2 == NULL || n == 0) {
         return SYNC_ERR_ARGUMENT;
     }
-    double max_v = fabs(vs[0]), max_s = 0.0;
+    double max_v = fabs(vs[0]), max_s = 0.0, lo = vs[0], hi = vs[0];
     c1[0] = vs[0] * ts[0];
     c2[0] = 0.5 * vs[0] * ts[0] * ts[0];
     for (size_t i = 0; i + 1 < n; i++) {
@@ -41,9 +41,13 @@ sync_status sync_term_prepare(sync_term *term) {
         c2[i + 1] = c2[i] + h * (c1[i] + h * (0.5 * vs[i] + slope * h / 6.0));
         max_v = fmax(max_v, fabs(vs[i + 1]));
         max_s = fmax(max_s, fabs(slope));
+        lo = fmin(lo, vs[i + 1]);
+        hi = fmax(hi, vs[i + 1]);
     }
     term->u.table.max_abs_value = max_v;
     term->u.table.max_abs_slope = max_s;
+    term->u.table.min_value = lo;
+    term->u.table.max_value = hi;
     return SYNC_OK;
 }
 
@@ -255,18 +259,77 @@ void sync_profile_value_integral(const sync_profile *p, double t, bool static_on
     *magnitude += m;
 }
 
-/* Bound on |p^(order)(a + s)| for s in [0, h] from the Taylor coefficients of p at a. */
-static double polynomial_bound(const double *c, size_t count, int order, double a, double h) {
-    double q[SYNC_POLY_MAX_DEGREE + 1];
+/* The Taylor coefficients of a polynomial at a: q[k] of p(a + s) = sum q[k] s^k. */
+static void taylor_shift(const double *c, size_t count, double a, double *q) {
     for (size_t k = 0; k < count; k++) {
         q[k] = c[k];
     }
-    /* Taylor shift: q becomes the coefficients of p(a + s) in s (repeated synthetic division). */
-    for (size_t i = 0; i + 1 < count; i++) {
+    for (size_t i = 0; i + 1 < count; i++) { /* repeated synthetic division */
         for (size_t k = count - 1; k > i; k--) {
             q[k - 1] += a * q[k];
         }
     }
+}
+
+void sync_profile_range(const sync_profile *p, double a, double b, bool static_only, double *lo,
+                        double *hi) {
+    double l = 0.0, u = 0.0, h = b - a;
+    for (size_t i = 0; i < p->count; i++) {
+        const sync_term *term = &p->terms[i];
+        switch (term->kind) {
+            case SYNC_TERM_CONSTANT:
+                l += term->u.constant.value;
+                u += term->u.constant.value;
+                break;
+            case SYNC_TERM_HARMONIC:
+                if (!static_only) {
+                    l -= fabs(term->u.harmonic.amplitude);
+                    u += fabs(term->u.harmonic.amplitude);
+                }
+                break;
+            case SYNC_TERM_POLYNOMIAL: {
+                double q[SYNC_POLY_MAX_DEGREE + 1];
+                size_t count = term->u.polynomial.count;
+                taylor_shift(term->u.polynomial.coef, count, a, q);
+                l += q[0];
+                u += q[0];
+                for (size_t j = 1; j < count; j++) {
+                    if (q[j] == 0.0) {
+                        continue;
+                    }
+                    double x = q[j] * pow(h, (double)j);
+                    if (x > 0.0) {
+                        u += x;
+                    } else {
+                        l += x;
+                    }
+                }
+                break;
+            }
+            case SYNC_TERM_TABLE: {
+                double va, vb;
+                table_eval(term, a, &va, NULL, NULL);
+                table_eval(term, b, &vb, NULL, NULL);
+                double tl = fmin(va, vb), tu = fmax(va, vb);
+                if (sync_profile_knots_between(&(sync_profile){.terms = term, .count = 1}, a, b) >
+                    0) {
+                    tl = fmin(tl, term->u.table.min_value);
+                    tu = fmax(tu, term->u.table.max_value);
+                }
+                l += tl;
+                u += tu;
+                break;
+            }
+        }
+    }
+    *lo = l;
+    *hi = u;
+}
+
+/* Bound on |p^(order)(a + s)| for s in [0, h] from the Taylor coefficients of p at a. */
+static double polynomial_bound(const double *c, size_t count, int order, double a, double h) {
+    double q[SYNC_POLY_MAX_DEGREE + 1];
+    taylor_shift(c, count, a, q);
     double bound = 0.0;
     for (size_t j = (size_t)order; j < count; j++) {
         if (q[j] == 0.0) {

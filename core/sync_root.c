@@ -31,6 +31,15 @@ static void net_eval(const net_ctx *c, double t, double *q, double *g, double *s
     }
 }
 
+/* An upper bound of Q_c = M_F - M_v - M_d over [a, b]: G grows no faster than that. */
+static double net_upper(const net_ctx *c, double a, double b) {
+    double lo, hi, fu, vl, dl;
+    sync_profile_range(&c->sys->control, a, b, c->static_only, &lo, &fu);
+    sync_profile_range(&c->sys->vehicle, a, b, c->static_only, &vl, &hi);
+    sync_profile_range(&c->sys->drag, a, b, c->static_only, &dl, &hi);
+    return fu - vl - dl;
+}
+
 /* Bound on |Q_c^(order)| over [a, b]. */
 static double net_bound(const net_ctx *c, int order, double a, double b) {
     return sync_profile_bound(&c->sys->control, order, a, b, c->static_only) +
@@ -118,11 +127,13 @@ sync_status sync_solve_time(const sync_system *sys, double horizon, bool static_
     }
     /*
      * Safe stepping: while G(t) < 0, no root lies in [t, t + h) when h is below the smallest
-     * root of either bound G(t) + L1 h (|Q_c| <= L1) or G(t) + Q_c(t) h + L2 h^2 / 2
-     * (|Q_c'| <= L2), each bound taken over the window it is used on. The second window stops at
-     * the next table knot, where Q_c' jumps. A bound that is not finite (it overflowed over a
-     * long window) and a trial point where G or its rounding scale is not finite both halve the
-     * window: the search never steps past a stretch it could not bound.
+     * root of either bound G(t) + U h (Q_c <= U, a one-sided bound: a window where U <= 0 holds
+     * no root at all) or G(t) + Q_c(t) h + L2 h^2 / 2 (|Q_c'| <= L2), each bound taken over the
+     * window it is used on. The second window stops at the next table knot, where Q_c' jumps.
+     * A bound that is not finite (it overflowed over a long window) and a trial point where G or
+     * its rounding scale is not finite both halve the window: the search never steps past a
+     * stretch it could not bound. A step too small to move t is a root only where G is zero
+     * within its rounding; anywhere else it is the work limit, never a root.
      */
     double t = 0.0, q, g, scale;
     net_eval(&c, t, &q, &g, &scale);
@@ -132,13 +143,12 @@ sync_status sync_solve_time(const sync_system *sys, double horizon, bool static_
         if (!(b > t)) {
             return SYNC_ERR_RANGE; /* not even the smallest step can be bounded */
         }
-        double l1 = net_bound(&c, 0, t, b);
-        if (!isfinite(l1) || !isfinite(q)) {
+        double u1 = net_upper(&c, t, b);
+        if (!isfinite(u1) || !isfinite(q)) {
             window = 0.5 * (b - t);
             continue;
         }
-        double h1 = l1 > 0.0 ? -g / l1 : HUGE_VAL;
-        h1 = fmin(h1, b - t);
+        double h1 = u1 > 0.0 ? fmin(-g / u1, b - t) : b - t;
         double knot = fmin(b, sync_system_next_knot(sys, t));
         double l2 = net_bound(&c, 1, t, knot);
         double h2 = 0.0;
@@ -151,12 +161,15 @@ sync_status sync_solve_time(const sync_system *sys, double horizon, bool static_
             h2 = fmin(h2, knot - t);
         }
         double h = fmax(h1, h2);
-        if (!(h > 0.0) || t + h <= t || -g <= 8.0 * DBL_EPSILON * scale) {
+        if (-g <= 8.0 * DBL_EPSILON * scale) {
             if (!(t >= DBL_MIN)) {
                 return SYNC_ERR_RANGE;
             }
             *t_s = t; /* G(t) is zero within its rounding: a touching (or reached) root */
             return SYNC_OK;
+        }
+        if (!(h > 0.0) || t + h <= t) {
+            return SYNC_ERR_WORK_LIMIT; /* the bounds allow no step that moves t */
         }
         double t_new = fmin(t + h, horizon);
         double q_new, g_new, scale_new;

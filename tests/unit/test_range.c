@@ -66,6 +66,30 @@ static void a_huge_horizon_still_gives_the_first_root(void **state) {
     assert_int_equal(sync_validate(&s, &o, is, 4), 0);
 }
 
+/* Found by the fuzz oracle: a drag spike of 1.1e300 made the safe step too small to move t at
+ * a knot, and the search took the knot for a root (G = -548 there). The step's first-order bound
+ * is one-sided now, and a step that cannot move t is never a root unless G is zero there. */
+static void a_load_spike_is_no_false_root(void **state) {
+    (void)state;
+    const double ts[9] = {0.0, 0.01, 0.02, 0.03, 0.04, 0.05, 0.06, 0.08, 0.10};
+    const double vs[9] = {1.20, 1.15, 1.05, 0.98, 0.95, 0.97, 1.42, 1.11e300, 1.12};
+    const double ct[2] = {0.0, 0.015}, cv[2] = {0.0, 79.0};
+    double cum[18], ccum[4];
+    sync_term v = test_constant(5.0), d = test_table(9, ts, vs, cum),
+              f = test_table(2, ct, cv, ccum);
+    sync_system s =
+        test_system((sync_profile){&v, 1}, (sync_profile){&d, 1}, (sync_profile){&f, 1});
+    s.inertia_sleeve = 0.055;
+    s.inertia_ring = 5.001;
+    s.ring_ratio = 0.3;
+    s.gear_step = 1.4;
+    /* G at the knot 0.06, by hand: 100 [0.055 (0.4) + 5.001 (1.1)] = 552.31 against
+     * integral of Q_c of about 3.8: far from zero; past 0.06 the spike drives G to about -1e298 */
+    double t_s, mean = 0.0;
+    assert_int_equal(sync_solve_time(&s, 60.0, false, &t_s, &mean), SYNC_ERR_NO_ROOT);
+    assert_true(mean < -1e295);
+}
+
 static void an_impulse_that_underflows_or_overflows_is_invalid(void **state) {
     (void)state;
     sync_term v = test_constant(5.0), d = test_constant(1.0), f = test_constant(60.0);
@@ -234,6 +258,7 @@ static void term_eval_allows_every_output_to_be_null(void **state) {
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(a_huge_horizon_still_gives_the_first_root),
+        cmocka_unit_test(a_load_spike_is_no_false_root),
         cmocka_unit_test(an_impulse_that_underflows_or_overflows_is_invalid),
         cmocka_unit_test(a_t_s_that_underflows_is_out_of_range),
         cmocka_unit_test(extreme_requests_are_422s_never_200s_with_nulls),
