@@ -154,3 +154,17 @@ void api_buf_member_number(api_buf *b, const char *k, double v, bool comma) {
     api_buf_key(b, k);
     api_buf_number(b, v);
 }
+
+void api_buf_warning(api_buf *b, bool *first, const char *code, const char *message) {
+    api_buf_puts(b, *first ? "{\"code\":" : ",{\"code\":");
+    *first = false;
+    api_buf_string(b, code, strlen(code));
+    api_buf_puts(b, ",\"message\":");
+    api_buf_string(b, message, strlen(message));
+    api_buf_putc(b, '}');
+}
+
+void api_buf_message_number(api_buf *m, double v) {
+    char t[API_DOUBLE_MAX];
+    api_buf_put(m, t, api_format_double(v, t));
+}

@@ -53,9 +53,29 @@ void api_write_problem(api_buf *out, int status, const char *type, const char *t
 
 typedef enum { API_KIND_PLAN, API_KIND_PARETO } api_kind;
 
+/* An inertia given as components reflected to the synchronizer's axis (sum J_k ratio_k^2). */
+typedef struct {
+    double *inertia, *ratio;    /* arena, n each; ratio 1 where not given */
+    unsigned char *ratio_given; /* per component */
+    size_t n;                   /* 0: the inertia was one number */
+} api_components;
+
+/* The actuation member: what produces loads.control, and the design checks it asks for. */
+typedef struct {
+    bool present;
+    sync_actuation a;
+    sync_profile force; /* shift_force, N: terms in the arena */
+    bool ratio_given, efficiency_given;
+    double k;              /* N*m of control per N of shift force, set by api_revalidate */
+    sync_term *control;    /* the control terms derived from force (arena, force.count) */
+    double **table_values; /* per control term: its scaled table values (arena), or NULL */
+} api_actuation;
+
 typedef struct {
     sync_system sys;
     sync_options opt;
+    api_components components[3]; /* sleeve, ring, gear */
+    api_actuation act;
     size_t samples;
     bool gradient;
     bool profile_was_number[3];        /* by sync_load: the profile was one number */
@@ -88,6 +108,39 @@ typedef struct {
  */
 bool api_decode_request(api_decoder *d, const cJSON *node, api_kind kind, api_request *req);
 
+/* ---- Decoding helpers (api_decode.c), shared with api_decode_design.c ------------------------ */
+
+#define API_MAX_COMPONENTS 64 /* components of one reflected inertia */
+
+/* A problem at the current path plus key (NULL: the path itself). */
+void api_decode_problem_at(api_decoder *d, const char *key, const char *detail);
+/* "must be <expected>, not <what n is>" at the current path plus key. */
+void api_decode_type_problem(api_decoder *d, const char *key, const cJSON *n, const char *expected);
+/* Checks node is an object whose members are among names[0..n); found[i] gets each (or NULL);
+ * unknown and duplicate members are problems. False when node is not an object. */
+bool api_decode_members(api_decoder *d, const cJSON *node, const char *key,
+                        const char *const *names, size_t n, const cJSON **found);
+/* A finite number at member key (bound to a sweep's watch); NaN and a problem otherwise. */
+void api_decode_number(api_decoder *d, const cJSON *node, const char *key, double *dst,
+                       bool required, double fallback);
+/* A profile (a number or an array of terms) at member key into *p. */
+void api_decode_profile(api_decoder *d, const cJSON *node, const char *key, sync_profile *p,
+                        bool *was_number, unsigned char **term_was_number, bool required);
+/* Adds the core's issues as problems at the current path (skipping members the first `decoded`
+ * problems already name). */
+void api_decode_issues(api_decoder *d, const api_request *req, const sync_issue *issues, size_t n,
+                       size_t decoded);
+
+/* An inertia at member key: a number, or an array of {inertia, ratio} components. */
+void api_decode_inertia(api_decoder *d, const cJSON *node, const char *key, double *dst,
+                        api_components *comp);
+/* The actuation member: shift force, linkage, cones, blocker, limits. */
+void api_decode_actuation(api_decoder *d, const cJSON *node, api_request *req, api_kind kind);
+/* What is derived before validation: inertias from their components, the control profile from
+ * the shift force (scaled by n mu R_m ratio efficiency / sin alpha). False with problems added
+ * when a component or the actuation is invalid. */
+bool api_derive(api_decoder *d, api_request *req);
+
 /* Validates a decoded request again (after a sweep changed it); adds problems to d; prepares the
  * tables again when `prepare` and it is valid. */
 bool api_revalidate(api_decoder *d, api_request *req, api_kind kind, bool prepare);
@@ -99,6 +152,10 @@ void api_path_pop(api_buf *path, size_t len);
 
 /* Resolves a JSON Pointer in a document; NULL with *why set when it does not resolve. */
 const cJSON *api_pointer_resolve(const cJSON *root, const char *pointer, const char **why);
+
+/* The pointer of a profile: "/loads/vehicle", or "/actuation/shift_force" for a control that an
+ * actuation produces. */
+void api_profile_pointer(api_buf *out, const api_request *req, sync_load load);
 
 /* The pointer of a term parameter for gradients: "/loads/vehicle/1/phase" and the like. */
 void api_term_param_pointer(api_buf *out, const api_request *req, sync_load load, size_t term,
@@ -112,6 +169,18 @@ const char *api_load_name(sync_load load);
 void api_buf_key(api_buf *b, const char *k);
 /* ,"k":v (no comma when !comma), v written by api_buf_number. */
 void api_buf_member_number(api_buf *b, const char *k, double v, bool comma);
+
+/* ,{"code":code,"message":message} into a warnings array (no comma before the first). */
+void api_buf_warning(api_buf *b, bool *first, const char *code, const char *message);
+/* A number for a human-readable message: exact, and far cheaper than printf's %g. */
+void api_buf_message_number(api_buf *m, double v);
+
+/* ---- Design figures (api_design.c) ----------------------------------------------------------- */
+
+/* ,"actuation":{control, thermal, blocking} of a plan's design. */
+void api_encode_design(api_buf *b, const sync_actuation *a, const sync_design *d);
+/* The design's warnings (over_limit, blocker_indexes_early, chamfer_self_locking, approximate). */
+void api_design_warnings(api_buf *b, bool *first, const sync_actuation *a, const sync_design *d);
 
 /* ---- One request's working state (api_endpoint.c) -------------------------------------------- */
 

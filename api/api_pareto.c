@@ -30,11 +30,17 @@ int api_pareto_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) 
     api_buf_member_number(out, "control", p.paper_control, false);
     api_buf_member_number(out, "t_s", p.paper_t_s, true);
     api_buf_member_number(out, "comfort", p.paper_comfort, true);
+    if (req.act.present) { /* the shift force that produces it: M_F0 / k */
+        api_buf_member_number(out, "shift_force", p.paper_control / req.act.k, true);
+    }
     api_buf_printf(out, ",\"admissible\":%s}", p.paper_admissible ? "true" : "false");
     api_buf_puts(out, ",\"optimum\":{");
     api_buf_member_number(out, "control", p.optimum_control, false);
     api_buf_member_number(out, "t_s", p.optimum_t_s, true);
     api_buf_member_number(out, "comfort", p.optimum_comfort, true);
+    if (req.act.present) {
+        api_buf_member_number(out, "shift_force", p.optimum_control / req.act.k, true);
+    }
     api_buf_printf(out, ",\"on_bound\":%s", p.on_bound ? "true" : "false");
     api_buf_member_number(out, "time_weight", p.time_weight, true);
     api_buf_puts(out, "},\"front\":{");

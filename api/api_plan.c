@@ -51,6 +51,25 @@ static void trajectory(api_buf *b, const sync_plan *plan, size_t n) {
     api_buf_puts(b, "}}");
 }
 
+/* dt_s/dJ of one body's inertia: its own key, or one per component given (J_k and ratio_k). */
+static void inertia_gradient(api_buf *b, const api_request *req, int body, double dj, bool comma) {
+    static const char *const names[3] = {"sleeve", "ring", "gear"};
+    const api_components *c = &req->components[body];
+    if (c->n == 0) {
+        api_buf_printf(b, "%s\"/inertia/%s\":", comma ? "," : "", names[body]);
+        api_buf_number(b, dj);
+        return;
+    }
+    for (size_t k = 0; k < c->n; k++) { /* J = sum J_k r_k^2 */
+        api_buf_printf(b, "%s\"/inertia/%s/%zu/inertia\":", comma || k ? "," : "", names[body], k);
+        api_buf_number(b, dj * c->ratio[k] * c->ratio[k]);
+        if (c->ratio_given[k]) {
+            api_buf_printf(b, ",\"/inertia/%s/%zu/ratio\":", names[body], k);
+            api_buf_number(b, dj * 2.0 * c->inertia[k] * c->ratio[k]);
+        }
+    }
+}
+
 /*
  * The gradient's members, or null when t_s has no derivative (a touching root) or one overflows;
  * returns the core's status for the warnings.
@@ -62,8 +81,8 @@ static sync_status gradient(api_buf *b, const api_request *req, const sync_plan 
     size_t start = b->len;
     if (st == SYNC_OK) {
         api_buf_putc(b, '{');
-        api_buf_member_number(b, "/inertia/sleeve", g.inertia_sleeve, false);
-        api_buf_member_number(b, "/inertia/ring", g.inertia_ring, true);
+        inertia_gradient(b, req, 0, g.inertia_sleeve, false);
+        inertia_gradient(b, req, 1, g.inertia_ring, true);
         api_buf_member_number(b, "/speed/omega", g.omega, true);
         api_buf_member_number(b, "/speed/ring_ratio", g.ring_ratio, true);
         api_buf_member_number(b, "/speed/gear_step", g.gear_step, true);
@@ -87,7 +106,11 @@ static sync_status gradient(api_buf *b, const api_request *req, const sync_plan 
                 api_buf_putc(b, ',');
                 api_buf_string(b, ptr.data ? ptr.data : "", ptr.len);
                 api_buf_putc(b, ':');
-                api_buf_number(b, d[k]);
+                /* a shift-force term: d(control param)/d(force param) is k where the control
+                 * is linear in the parameter (all but a harmonic's frequency and phase) */
+                bool scaled = l == SYNC_LOAD_CONTROL && req->act.present &&
+                              !(ps[l]->terms[t].kind == SYNC_TERM_HARMONIC && k > 0);
+                api_buf_number(b, scaled ? d[k] * req->act.k : d[k]);
             }
             if (d != small) {
                 free(d);
@@ -95,6 +118,19 @@ static sync_status gradient(api_buf *b, const api_request *req, const sync_plan 
         }
     }
     api_buf_free(&ptr);
+    if (st == SYNC_OK && req->act.present) {
+        sync_gradient_actuation ga;
+        st = sync_plan_gradient_actuation(plan, &req->act.a, &ga);
+        api_buf_member_number(b, "/actuation/cones/friction", ga.friction, true);
+        api_buf_member_number(b, "/actuation/cones/half_angle", ga.half_angle, true);
+        api_buf_member_number(b, "/actuation/cones/mean_radius", ga.mean_radius, true);
+        if (req->act.ratio_given) {
+            api_buf_member_number(b, "/actuation/linkage/ratio", ga.ratio, true);
+        }
+        if (req->act.efficiency_given) {
+            api_buf_member_number(b, "/actuation/linkage/efficiency", ga.efficiency, true);
+        }
+    }
     if (st == SYNC_OK) {
         api_buf_putc(b, '}');
     } else {
@@ -104,22 +140,8 @@ static sync_status gradient(api_buf *b, const api_request *req, const sync_plan 
     return st;
 }
 
-static void warning(api_buf *b, bool *first, const char *code, const char *message) {
-    api_buf_puts(b, *first ? "{\"code\":" : ",{\"code\":");
-    *first = false;
-    api_buf_string(b, code, strlen(code));
-    api_buf_puts(b, ",\"message\":");
-    api_buf_string(b, message, strlen(message));
-    api_buf_putc(b, '}');
-}
-
-/* A number for a human-readable message: exact, and far cheaper than printf's %g. */
-static void message_number(api_buf *m, double v) {
-    char t[API_DOUBLE_MAX];
-    api_buf_put(m, t, api_format_double(v, t));
-}
-
-static void warnings(api_buf *b, const sync_plan *p, sync_status gradient_status) {
+static void warnings(api_buf *b, const sync_plan *p, sync_status gradient_status,
+                     const api_request *req, const sync_design *design) {
     bool first = true;
     api_buf msg;
     api_buf_init(&msg);
@@ -127,30 +149,35 @@ static void warnings(api_buf *b, const sync_plan *p, sync_status gradient_status
     if (p->warnings & SYNC_WARN_TANGENT_ROOT) {
         msg.len = 0;
         api_buf_puts(&msg, "eq. (17) only touches its root at t_s (Q_c(t_s) = ");
-        message_number(&msg, p->comfort_at_ts);
+        api_buf_message_number(&msg, p->comfort_at_ts);
         api_buf_puts(&msg, " N*m): a small change in the loads can move t_s far, and its gradient "
                            "is undefined");
-        warning(b, &first, "tangent_root", msg.data ? msg.data : "");
+        api_buf_warning(b, &first, "tangent_root", msg.data ? msg.data : "");
     }
     if (gradient_status == SYNC_ERR_RANGE) {
-        warning(b, &first, "gradient_out_of_range",
-                "a derivative of t_s overflows double precision (Q_c(t_s) is tiny against the "
-                "parameters), so gradient is null");
+        api_buf_warning(
+            b, &first, "gradient_out_of_range",
+            "a derivative of t_s overflows double precision (Q_c(t_s) is tiny against the "
+            "parameters), so gradient is null");
     }
     if (p->warnings & SYNC_WARN_NO_STATIC_ROOT) {
-        warning(b, &first, "no_static_root",
-                "without its harmonic terms the load never synchronizes within the horizon, "
-                "so t_s_static is null");
+        api_buf_warning(
+            b, &first, "no_static_root",
+            "without its harmonic terms the load never synchronizes within the horizon, "
+            "so t_s_static is null");
     }
     if (p->warnings & SYNC_WARN_APPROXIMATE) {
-        warning(b, &first, "approximate",
-                "a min/max search or integral reached its work limit; statistics may be "
-                "slightly inexact");
+        api_buf_warning(b, &first, "approximate",
+                        "a min/max search or integral reached its work limit; statistics may be "
+                        "slightly inexact");
     }
     if (p->warnings & SYNC_WARN_CHECK_INCOMPLETE) {
-        warning(b, &first, "check_incomplete",
-                "the independent ODE check reached its step limit before t_s; "
-                "check.speed_residual is null");
+        api_buf_warning(b, &first, "check_incomplete",
+                        "the independent ODE check reached its step limit before t_s; "
+                        "check.speed_residual is null");
+    }
+    if (design != NULL) {
+        api_design_warnings(b, &first, &req->act.a, design);
     }
     if (msg.failed) {
         b->failed = true;
@@ -165,7 +192,8 @@ static const char *split_name(sync_split s) {
                                      : "gear_steady";
 }
 
-static void encode_plan(api_buf *b, const api_request *req, const sync_plan *p) {
+static void encode_plan(api_buf *b, const api_request *req, const sync_plan *p,
+                        const sync_design *design) {
     api_buf_putc(b, '{');
     api_buf_member_number(b, "t_s", p->t_s, false);
     api_buf_puts(b, ",\"t_s_static\":");
@@ -206,7 +234,17 @@ static void encode_plan(api_buf *b, const api_request *req, const sync_plan *p) 
         api_buf_puts(b, "null");
     }
     api_buf_putc(b, '}');
-    warnings(b, p, gst);
+    if (design != NULL) {
+        api_encode_design(b, &req->act.a, design);
+    }
+    if (req->components[0].n || req->components[1].n || req->components[2].n) {
+        api_buf_puts(b, ",\"reflected_inertia\":{");
+        api_buf_member_number(b, "sleeve", req->sys.inertia_sleeve, false);
+        api_buf_member_number(b, "ring", req->sys.inertia_ring, true);
+        api_buf_member_number(b, "gear", req->sys.inertia_gear, true);
+        api_buf_putc(b, '}');
+    }
+    warnings(b, p, gst, req, design);
     api_buf_putc(b, '}');
 }
 
@@ -229,8 +267,14 @@ int api_plan_node(const cJSON *node, const char *prefix, const api_limits *lim, 
     sync_status st = sync_plan_solve(&req.sys, &req.opt, &plan, &mean_net);
     size_t start = out->len, nonfinite = out->nonfinite;
     switch (st) {
-        case SYNC_OK:
-            encode_plan(out, &req, &plan);
+        case SYNC_OK: {
+            sync_design design;
+            bool has_design = req.act.present;
+            if (has_design && sync_design_solve(&plan, &req.act.a, &design) != SYNC_OK) {
+                api_problem_range(out, &c.arena, prefix, "a thermal or blocking figure");
+                break;
+            }
+            encode_plan(out, &req, &plan, has_design ? &design : NULL);
             status = 200;
             if (out->nonfinite != nonfinite) { /* a trajectory value overflowed */
                 out->len = start;
@@ -239,6 +283,7 @@ int api_plan_node(const cJSON *node, const char *prefix, const api_limits *lim, 
                 status = 422;
             }
             break;
+        }
         case SYNC_ERR_NO_ROOT:
             api_problem_no_root(out, req.opt.horizon, mean_net);
             break;

@@ -252,9 +252,17 @@ const char *api_load_name(sync_load load) {
     return "";
 }
 
+void api_profile_pointer(api_buf *out, const api_request *req, sync_load load) {
+    if (load == SYNC_LOAD_CONTROL && req->act.present) {
+        api_buf_puts(out, "/actuation/shift_force");
+    } else {
+        api_buf_printf(out, "/loads/%s", api_load_name(load));
+    }
+}
+
 void api_term_param_pointer(api_buf *out, const api_request *req, sync_load load, size_t term,
                             size_t param) {
-    api_buf_printf(out, "/loads/%s", api_load_name(load));
+    api_profile_pointer(out, req, load);
     if (req->profile_was_number[load]) {
         return;
     }

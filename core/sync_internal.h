@@ -4,6 +4,8 @@
 
 #include "sync.h"
 
+#define SYNC_PI 3.14159265358979323846 /* M_PI is not C11 */
+
 /* Sum of a profile's terms at level 0 (value), 1 (first integral) or 2 (second integral). */
 double sync_profile_level(const sync_profile *p, int level, double t, bool static_only);
 

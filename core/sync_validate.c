@@ -280,6 +280,14 @@ const char *sync_status_name(sync_status status) {
             return "impulse out of range";
         case SYNC_ERR_SPEED_RANGE:
             return "final speed out of range";
+        case SYNC_ERR_NEGATIVE:
+            return "negative";
+        case SYNC_ERR_ANGLE_RANGE:
+            return "angle outside (0, pi/2)";
+        case SYNC_ERR_EFFICIENCY_RANGE:
+            return "efficiency outside (0, 1]";
+        case SYNC_ERR_COUNT_RANGE:
+            return "count out of range";
         case SYNC_ERR_NO_ROOT:
             return "no root in horizon";
         case SYNC_ERR_WORK_LIMIT:
