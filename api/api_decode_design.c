@@ -105,14 +105,14 @@ void api_decode_actuation(api_decoder *d, const cJSON *node, api_request *req, a
     }
     {
         static const char *const n[] = {"count", "mean_radius", "half_angle", "friction", "width"};
-        double *dst[] = {&a->cone_count, &a->mean_radius, &a->half_angle, &a->friction,
-                         &a->width};
+        double *dst[] = {&a->cone_count, &a->mean_radius, &a->half_angle, &a->friction, &a->width};
         const double fb[] = {NAN, NAN, NAN, NAN, 0.0};
         const bool req_[] = {true, true, true, true, false};
         bool given[5];
         if (!number_object(d, f[2], "cones", n, 5, dst, fb, req_, given)) {
-            api_decode_problem_at(d, "cones", "is required (count, mean_radius, half_angle, "
-                                              "friction and, for the per-area figures, width)");
+            api_decode_problem_at(d, "cones",
+                                  "is required (count, mean_radius, half_angle, "
+                                  "friction and, for the per-area figures, width)");
         }
         a->has_width = given[4];
     }

@@ -27,7 +27,8 @@ void api_encode_design(api_buf *b, const sync_actuation *a, const sync_design *d
                 sep = ",";
             }
             if (a->has_power_limit) {
-                api_buf_printf(b, "%s\"power_per_area\":%s", sep, d->within_power ? "true" : "false");
+                api_buf_printf(b, "%s\"power_per_area\":%s", sep,
+                               d->within_power ? "true" : "false");
                 sep = ",";
             }
             if (a->has_pressure_limit) {
@@ -52,9 +53,9 @@ void api_encode_design(api_buf *b, const sync_actuation *a, const sync_design *d
     api_buf_putc(b, '}');
 }
 
-void api_design_warnings(api_buf *b, bool *first, const sync_actuation *a,
-                            const sync_design *d) {
-    if (d->warnings & (SYNC_DESIGN_OVER_ENERGY | SYNC_DESIGN_OVER_POWER | SYNC_DESIGN_OVER_PRESSURE)) {
+void api_design_warnings(api_buf *b, bool *first, const sync_actuation *a, const sync_design *d) {
+    if (d->warnings &
+        (SYNC_DESIGN_OVER_ENERGY | SYNC_DESIGN_OVER_POWER | SYNC_DESIGN_OVER_PRESSURE)) {
         api_buf msg;
         api_buf_init(&msg);
         api_buf_puts(&msg, "over the designer's limits:");
@@ -62,12 +63,12 @@ void api_design_warnings(api_buf *b, bool *first, const sync_actuation *a,
             unsigned bit;
             const char *name, *unit;
             double value, limit;
-        } over[3] = {{SYNC_DESIGN_OVER_ENERGY, "energy_per_area", "J/m^2", d->energy_per_area,
-                      a->energy_limit},
-                     {SYNC_DESIGN_OVER_POWER, "power_per_area_peak", "W/m^2",
-                      d->power_per_area_peak, a->power_limit},
-                     {SYNC_DESIGN_OVER_PRESSURE, "pressure.max", "Pa", d->pressure_max,
-                      a->pressure_limit}};
+        } over[3] = {
+            {SYNC_DESIGN_OVER_ENERGY, "energy_per_area", "J/m^2", d->energy_per_area,
+             a->energy_limit},
+            {SYNC_DESIGN_OVER_POWER, "power_per_area_peak", "W/m^2", d->power_per_area_peak,
+             a->power_limit},
+            {SYNC_DESIGN_OVER_PRESSURE, "pressure.max", "Pa", d->pressure_max, a->pressure_limit}};
         const char *sep = " ";
         for (int i = 0; i < 3; i++) {
             if (d->warnings & over[i].bit) {
@@ -95,13 +96,15 @@ void api_design_warnings(api_buf *b, bool *first, const sync_actuation *a,
         api_buf_free(&msg);
     }
     if (d->warnings & SYNC_DESIGN_SELF_LOCKING) {
-        api_buf_warning(b, first, "chamfer_self_locking",
-                "1 - mu_b tan(beta) <= 0: the chamfer is self-locking, so the sleeve could not "
-                "pass the blocker ring even after synchronization");
+        api_buf_warning(
+            b, first, "chamfer_self_locking",
+            "1 - mu_b tan(beta) <= 0: the chamfer is self-locking, so the sleeve could not "
+            "pass the blocker ring even after synchronization");
     }
     if (d->warnings & SYNC_DESIGN_APPROXIMATE) {
-        api_buf_warning(b, first, "approximate",
-                "a design integral or extremum reached its work limit; the thermal figures may "
-                "be slightly inexact");
+        api_buf_warning(
+            b, first, "approximate",
+            "a design integral or extremum reached its work limit; the thermal figures may "
+            "be slightly inexact");
     }
 }

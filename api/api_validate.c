@@ -162,10 +162,10 @@ static void issue_pointer(api_buf *out, const sync_issue *is, const api_request 
         case SYNC_FIELD_LIMIT_POWER:
         case SYNC_FIELD_LIMIT_PRESSURE: {
             static const char *const act[] = {
-                "/linkage/ratio",          "/linkage/efficiency",   "/cones/count",
-                "/cones/mean_radius",      "/cones/half_angle",     "/cones/friction",
-                "/cones/width",            "/blocker/chamfer_angle", "/blocker/pitch_radius",
-                "/blocker/friction",       "/limits/energy_per_area", "/limits/power_per_area",
+                "/linkage/ratio",     "/linkage/efficiency",     "/cones/count",
+                "/cones/mean_radius", "/cones/half_angle",       "/cones/friction",
+                "/cones/width",       "/blocker/chamfer_angle",  "/blocker/pitch_radius",
+                "/blocker/friction",  "/limits/energy_per_area", "/limits/power_per_area",
                 "/limits/pressure"};
             api_buf_puts(out, "/actuation");
             api_buf_puts(out, act[is->field - SYNC_FIELD_LINKAGE_RATIO]);

@@ -12,8 +12,8 @@ typedef struct {
 
 static void add(issue_list *l, sync_field field, sync_status reason, double bound) {
     if (l->count < l->cap) {
-        l->out[l->count] = (sync_issue){.field = field, .reason = reason, .index = SIZE_MAX,
-                                        .bound = bound};
+        l->out[l->count] =
+            (sync_issue){.field = field, .reason = reason, .index = SIZE_MAX, .bound = bound};
     }
     l->count++;
 }
@@ -111,11 +111,24 @@ static sync_combo cone_slip(const sync_plan *plan) {
 }
 
 static bool design_finite(const sync_design *d) {
-    const double v[] = {d->torque_per_newton, d->control_mean, d->control_max, d->control_min,
-                        d->force_mean, d->force_max, d->friction_work, d->power_peak,
-                        d->power_peak_time, d->area, d->energy_per_area, d->power_per_area_mean,
-                        d->power_per_area_peak, d->pressure_mean, d->pressure_max,
-                        d->index_per_newton, d->index_mean, d->index_max,
+    const double v[] = {d->torque_per_newton,
+                        d->control_mean,
+                        d->control_max,
+                        d->control_min,
+                        d->force_mean,
+                        d->force_max,
+                        d->friction_work,
+                        d->power_peak,
+                        d->power_peak_time,
+                        d->area,
+                        d->energy_per_area,
+                        d->power_per_area_mean,
+                        d->power_per_area_peak,
+                        d->pressure_mean,
+                        d->pressure_max,
+                        d->index_per_newton,
+                        d->index_mean,
+                        d->index_max,
                         d->has_safety ? d->safety_min : 0.0};
     for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) {
         if (!isfinite(v[i])) {
