@@ -154,7 +154,10 @@ sync_status sync_solve_time(const sync_system *sys, double horizon, bool static_
         double h2 = 0.0;
         if (isfinite(l2)) {
             if (l2 > 0.0) {
-                h2 = -2.0 * g / (q + sqrt(q * q - 2.0 * l2 * g));
+                /* the positive root of G + q h + l2 h^2 / 2, in the form without cancellation
+                 * for the sign of q (for q < 0 the other form divides by ~0) */
+                double disc = sqrt(q * q - 2.0 * l2 * g);
+                h2 = q >= 0.0 ? -2.0 * g / (q + disc) : (disc - q) / l2;
             } else {
                 h2 = q > 0.0 ? -g / q : HUGE_VAL;
             }

@@ -51,9 +51,9 @@ static void request(char *out, size_t cap, double v, double d, const char *actua
              v, d, actuation, extra ? extra : "");
 }
 
-#define CONES(n, mu, alpha, width)                                                                \
-    "\"cones\":{\"count\":" #n ",\"mean_radius\":0.04,\"half_angle\":" #alpha                      \
-    ",\"friction\":" #mu ",\"width\":" #width "}"
+#define CONES(n, mu, alpha, width)                                                                 \
+    "\"cones\":{\"count\":" #n ",\"mean_radius\":0.04,\"half_angle\":" #alpha ",\"friction\":" #mu \
+    ",\"width\":" #width "}"
 
 static void control_torque_is_n_mu_f_r_over_sin_alpha(void **state) {
     (void)state;
@@ -97,9 +97,15 @@ static void index_torque_follows_a_direct_force_balance(void **state) {
     const double betas[] = {0.3, 0.6, 1.0472, 1.3}, mus[] = {0.0, 0.05, 0.1, 0.3};
     for (int i = 0; i < 4; i++) {
         for (int j = 0; j < 4; j++) {
-            sync_actuation a = {.ratio = 1, .efficiency = 1, .cone_count = 1, .mean_radius = 0.04,
-                                .half_angle = 0.1134, .friction = 0.1, .has_blocker = true,
-                                .chamfer_angle = betas[i], .pitch_radius = 0.045,
+            sync_actuation a = {.ratio = 1,
+                                .efficiency = 1,
+                                .cone_count = 1,
+                                .mean_radius = 0.04,
+                                .half_angle = 0.1134,
+                                .friction = 0.1,
+                                .has_blocker = true,
+                                .chamfer_angle = betas[i],
+                                .pitch_radius = 0.045,
                                 .blocker_friction = mus[j]};
             double want = index_torque_by_force_balance(1.0, betas[i], mus[j], 0.045);
             assert_close_abs(sync_index_torque_per_newton(&a), want, 1e-13, 1e-15);
@@ -108,16 +114,17 @@ static void index_torque_follows_a_direct_force_balance(void **state) {
     /* through the API: T_i for 400 N, and S = M_F / T_i */
     char body[1024];
     request(body, sizeof body, 5, 1,
-            "{\"shift_force\":400," CONES(1, 0.1, 0.1134, 0.008) ",\"blocker\":{\"chamfer_angle\":"
-            "1.0472,\"pitch_radius\":0.045,\"friction\":0.1}}",
+            "{\"shift_force\":400," CONES(1, 0.1, 0.1134,
+                                          0.008) ",\"blocker\":{\"chamfer_angle\":"
+                                                 "1.0472,\"pitch_radius\":0.045,\"friction\":0.1}}",
             NULL);
     int st;
     cJSON *d = solve(body, &st);
     double ti = index_torque_by_force_balance(400.0, 1.0472, 0.1, 0.045);
     assert_close(at(d, "actuation.blocking.index_torque.mean"), ti, 1e-13);
     assert_close(at(d, "actuation.blocking.index_torque.max"), ti, 1e-13);
-    assert_close(at(d, "actuation.blocking.safety_min"),
-                 0.1 * 400 * 0.04 / sin(0.1134) / ti, 1e-13);
+    assert_close(at(d, "actuation.blocking.safety_min"), 0.1 * 400 * 0.04 / sin(0.1134) / ti,
+                 1e-13);
     assert_true(cJSON_IsTrue(cJSON_GetObjectItem(
         cJSON_GetObjectItem(cJSON_GetObjectItem(d, "actuation"), "blocking"), "blocks")));
     cJSON_Delete(d);
@@ -161,10 +168,10 @@ static void cone_heat_is_half_j_dw2_and_scales_with_cones(void **state) {
         if (n == 1) {
             w1 = w, t1 = t_s, epa1 = w / area, p1 = p;
         } else {
-            assert_close(w, w1, 1e-9);            /* the same heat */
-            assert_close(t_s, t1 / 3, 1e-9);      /* three times the torque */
+            assert_close(w, w1, 1e-9);              /* the same heat */
+            assert_close(t_s, t1 / 3, 1e-9);        /* three times the torque */
             assert_close(w / area, epa1 / 3, 1e-9); /* on three times the area */
-            assert_close(p, p1, 1e-15);           /* each cone sees the same force */
+            assert_close(p, p1, 1e-15);             /* each cone sees the same force */
         }
         cJSON_Delete(d);
     }
@@ -177,12 +184,13 @@ static void a_textbook_cone_clutch(void **state) {
     (void)state;
     double w_end = 1440.0 * 2.0 * M_PI / 60.0, w0 = 1e-3, r = w_end / w0;
     char body[1024];
-    snprintf(body, sizeof body,
-             "{\"inertia\":{\"sleeve\":9.375,\"ring\":1e-9,\"gear\":1},\"speed\":{\"omega\":%.17g,"
-             "\"ring_ratio\":1,\"gear_step\":%.17g},\"loads\":{\"vehicle\":0,\"drag\":0},"
-             "\"actuation\":{\"shift_force\":454.83,\"cones\":{\"count\":1,\"mean_radius\":0.084093,"
-             "\"half_angle\":%.17g,\"friction\":0.2}},\"samples\":0}",
-             w0, r, 12.5 * M_PI / 180.0);
+    snprintf(
+        body, sizeof body,
+        "{\"inertia\":{\"sleeve\":9.375,\"ring\":1e-9,\"gear\":1},\"speed\":{\"omega\":%.17g,"
+        "\"ring_ratio\":1,\"gear_step\":%.17g},\"loads\":{\"vehicle\":0,\"drag\":0},"
+        "\"actuation\":{\"shift_force\":454.83,\"cones\":{\"count\":1,\"mean_radius\":0.084093,"
+        "\"half_angle\":%.17g,\"friction\":0.2}},\"samples\":0}",
+        w0, r, 12.5 * M_PI / 180.0);
     int st;
     cJSON *d = solve(body, &st);
     assert_int_equal(st, 200);
@@ -199,7 +207,7 @@ static void reflected_inertia_is_the_sum_of_j_r2(void **state) {
     (void)state;
 #define PLAIN                                                                                      \
     "{\"inertia\":{\"sleeve\":%s,\"ring\":0.001,\"gear\":%s},\"speed\":{\"omega\":100,"            \
-    "\"ring_ratio\":1.2,\"gear_step\":1.5},\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},"    \
+    "\"ring_ratio\":1.2,\"gear_step\":1.5},\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},"   \
     "\"samples\":0}"
     char a[1024], b[1024];
     snprintf(a, sizeof a, PLAIN,
@@ -226,24 +234,25 @@ static void reflected_inertia_is_the_sum_of_j_r2(void **state) {
 
 /* A request with every actuation member given, from 12 numbers, so that each can be nudged. */
 static const char *const grad_names[] = {
-    "/actuation/cones/friction",      "/actuation/cones/half_angle",
-    "/actuation/cones/mean_radius",   "/actuation/linkage/ratio",
-    "/actuation/linkage/efficiency",  "/actuation/shift_force/0",
+    "/actuation/cones/friction",          "/actuation/cones/half_angle",
+    "/actuation/cones/mean_radius",       "/actuation/linkage/ratio",
+    "/actuation/linkage/efficiency",      "/actuation/shift_force/0",
     "/actuation/shift_force/1/amplitude", "/actuation/shift_force/1/angular_frequency",
-    "/actuation/shift_force/1/phase", "/actuation/shift_force/2/value/1",
-    "/inertia/sleeve/0/inertia",      "/inertia/sleeve/0/ratio"};
+    "/actuation/shift_force/1/phase",     "/actuation/shift_force/2/value/1",
+    "/inertia/sleeve/0/inertia",          "/inertia/sleeve/0/ratio"};
 
 static void grad_request(char *out, size_t cap, const double *p) {
-    snprintf(out, cap,
-             "{\"inertia\":{\"sleeve\":[{\"inertia\":%.17g,\"ratio\":%.17g},{\"inertia\":0.02}],"
-             "\"ring\":0.001,\"gear\":0.01},\"speed\":{\"omega\":100,\"ring_ratio\":1.2,"
-             "\"gear_step\":1.5},\"loads\":{\"vehicle\":5,\"drag\":1},\"actuation\":{"
-             "\"shift_force\":[%.17g,{\"type\":\"harmonic\",\"amplitude\":%.17g,"
-             "\"angular_frequency\":%.17g,\"phase\":%.17g},{\"type\":\"table\",\"t\":[0,0.5],"
-             "\"value\":[0,%.17g]}],\"linkage\":{\"ratio\":%.17g,\"efficiency\":%.17g},"
-             "\"cones\":{\"count\":2,\"mean_radius\":%.17g,\"half_angle\":%.17g,\"friction\":%.17g}},"
-             "\"samples\":0,\"gradient\":true}",
-             p[10], p[11], p[5], p[6], p[7], p[8], p[9], p[3], p[4], p[2], p[1], p[0]);
+    snprintf(
+        out, cap,
+        "{\"inertia\":{\"sleeve\":[{\"inertia\":%.17g,\"ratio\":%.17g},{\"inertia\":0.02}],"
+        "\"ring\":0.001,\"gear\":0.01},\"speed\":{\"omega\":100,\"ring_ratio\":1.2,"
+        "\"gear_step\":1.5},\"loads\":{\"vehicle\":5,\"drag\":1},\"actuation\":{"
+        "\"shift_force\":[%.17g,{\"type\":\"harmonic\",\"amplitude\":%.17g,"
+        "\"angular_frequency\":%.17g,\"phase\":%.17g},{\"type\":\"table\",\"t\":[0,0.5],"
+        "\"value\":[0,%.17g]}],\"linkage\":{\"ratio\":%.17g,\"efficiency\":%.17g},"
+        "\"cones\":{\"count\":2,\"mean_radius\":%.17g,\"half_angle\":%.17g,\"friction\":%.17g}},"
+        "\"samples\":0,\"gradient\":true}",
+        p[10], p[11], p[5], p[6], p[7], p[8], p[9], p[3], p[4], p[2], p[1], p[0]);
 }
 
 static void actuation_gradient_matches_central_differences(void **state) {
@@ -296,21 +305,23 @@ static void every_bad_actuation_member_has_its_pointer(void **state) {
          "/actuation/linkage/efficiency"},
         {"{\"shift_force\":400,\"linkage\":{\"ratio\":0}," CONES(1, 0.1, 0.1134, 0.008) "}",
          "/actuation/linkage/ratio"},
-        {"{\"shift_force\":400," CONES(1, 0.1, 0.1134, 0.008) ",\"blocker\":{\"chamfer_angle\":0,"
-         "\"pitch_radius\":0.045,\"friction\":0.1}}",
+        {"{\"shift_force\":400," CONES(1, 0.1, 0.1134,
+                                       0.008) ",\"blocker\":{\"chamfer_angle\":0,"
+                                              "\"pitch_radius\":0.045,\"friction\":0.1}}",
          "/actuation/blocker/chamfer_angle"},
-        {"{\"shift_force\":400," CONES(1, 0.1, 0.1134, 0.008) ",\"blocker\":{\"chamfer_angle\":1,"
-         "\"pitch_radius\":0.045,\"friction\":-0.1}}",
+        {"{\"shift_force\":400," CONES(1, 0.1, 0.1134,
+                                       0.008) ",\"blocker\":{\"chamfer_angle\":1,"
+                                              "\"pitch_radius\":0.045,\"friction\":-0.1}}",
          "/actuation/blocker/friction"},
         {"{\"shift_force\":400," CONES(1, 0.1, 0.1134, 0.008) ",\"blocker\":{\"chamfer_angle\":1,"
-         "\"friction\":0.1}}",
+                                                              "\"friction\":0.1}}",
          "/actuation/blocker/pitch_radius"},
         {"{\"shift_force\":400," CONES(1, 0.1, 0.1134, 0.008) ",\"limits\":{\"pressure\":0}}",
          "/actuation/limits/pressure"},
         {"{\"shift_force\":400," CONES(1, 0.1, 0.1134, 0.008) ",\"limits\":{\"heat\":1}}",
          "/actuation/limits/heat"},
-        {"{\"shift_force\":[{\"type\":\"harmonic\",\"amplitude\":1,\"angular_frequency\":-2}]," CONES(
-             1, 0.1, 0.1134, 0.008) "}",
+        {"{\"shift_force\":[{\"type\":\"harmonic\",\"amplitude\":1,\"angular_frequency\":-2}]"
+         "," CONES(1, 0.1, 0.1134, 0.008) "}",
          "/actuation/shift_force/0/angular_frequency"},
         {"{" CONES(1, 0.1, 0.1134, 0.008) "}", "/actuation/shift_force"},
         {"{\"shift_force\":400}", "/actuation/cones"},
@@ -362,8 +373,9 @@ static void blocking_and_limits_warn_where_actionable(void **state) {
     int st;
     /* a steep chamfer and little cone friction: the ring indexes before synchronization */
     request(body, sizeof body, 5, 1,
-            "{\"shift_force\":400," CONES(1, 0.05, 0.1134, 0.008) ",\"blocker\":{\"chamfer_angle\":"
-            "0.5,\"pitch_radius\":0.045,\"friction\":0.1}}",
+            "{\"shift_force\":400," CONES(1, 0.05, 0.1134,
+                                          0.008) ",\"blocker\":{\"chamfer_angle\":"
+                                                 "0.5,\"pitch_radius\":0.045,\"friction\":0.1}}",
             NULL);
     cJSON *d = solve(body, &st);
     assert_true(at(d, "actuation.blocking.safety_min") < 1.0);
@@ -373,8 +385,9 @@ static void blocking_and_limits_warn_where_actionable(void **state) {
     cJSON_Delete(d);
     /* mu_b tan(beta) >= 1: self-locking, no safety to speak of */
     request(body, sizeof body, 5, 1,
-            "{\"shift_force\":400," CONES(1, 0.1, 0.1134, 0.008) ",\"blocker\":{\"chamfer_angle\":"
-            "1.5,\"pitch_radius\":0.045,\"friction\":0.2}}",
+            "{\"shift_force\":400," CONES(1, 0.1, 0.1134,
+                                          0.008) ",\"blocker\":{\"chamfer_angle\":"
+                                                 "1.5,\"pitch_radius\":0.045,\"friction\":0.2}}",
             NULL);
     d = solve(body, &st);
     assert_true(has_warning(d, "chamfer_self_locking"));
@@ -384,7 +397,7 @@ static void blocking_and_limits_warn_where_actionable(void **state) {
     /* an energy limit below the heat: over_limit names energy_per_area, and only it */
     request(body, sizeof body, 5, 1,
             "{\"shift_force\":400," CONES(1, 0.1, 0.1134, 0.008) ",\"limits\":{\"energy_per_area\":"
-            "1000,\"pressure\":1e9}}",
+                                                                 "1000,\"pressure\":1e9}}",
             NULL);
     d = solve(body, &st);
     assert_true(has_warning(d, "over_limit"));

@@ -90,6 +90,24 @@ static void a_load_spike_is_no_false_root(void **state) {
     assert_true(mean < -1e295);
 }
 
+/* Found by the fuzz oracle: with Q_c(t) = q < 0 and a large curvature bound, the second-order
+ * step -2G/(q + sqrt(q^2 - 2 L2 G)) divided by an exact 0 (q^2 - 2 L2 G rounds to q^2) and the
+ * search jumped from 0 to 364 603 s. A harmonic of amplitude 1.2e36 swings G by 2A/w = 5e34
+ * within its first period, far past the impulse of 10: the first root lies in that period. */
+static void a_falling_start_does_not_overflow_the_step(void **state) {
+    (void)state;
+    const double c[9] = {0.1, 0, 0, 0, 0, 8, 0, 0, 0};
+    sync_term f[2] = {test_polynomial(9, c),
+                      test_harmonic(1.2222222222222222e36, 50.0, 41.1159265332)};
+    sync_system s =
+        test_system((sync_profile){NULL, 0}, (sync_profile){NULL, 0}, (sync_profile){f, 2});
+    s.omega = 403.0;
+    assert_true(f[1].u.harmonic.amplitude * sin(41.1159265332) < 0.0); /* Q_c(0) < 0 */
+    double t_s;
+    assert_int_equal(sync_solve_time(&s, SYNC_HORIZON_MAX, false, &t_s, NULL), SYNC_OK);
+    assert_true(t_s > 0.0 && t_s < 2.0 * M_PI / 50.0);
+}
+
 static void an_impulse_that_underflows_or_overflows_is_invalid(void **state) {
     (void)state;
     sync_term v = test_constant(5.0), d = test_constant(1.0), f = test_constant(60.0);
@@ -259,6 +277,7 @@ int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(a_huge_horizon_still_gives_the_first_root),
         cmocka_unit_test(a_load_spike_is_no_false_root),
+        cmocka_unit_test(a_falling_start_does_not_overflow_the_step),
         cmocka_unit_test(an_impulse_that_underflows_or_overflows_is_invalid),
         cmocka_unit_test(a_t_s_that_underflows_is_out_of_range),
         cmocka_unit_test(extreme_requests_are_422s_never_200s_with_nulls),
