@@ -334,10 +334,70 @@ components:
       type: object
       additionalProperties: false
       required: [sleeve, ring, gear]
+      description: |
+        Each inertia is a number (kg*m^2) or an array of components reflected to the
+        synchronizer's axis, sum of J_k ratio_k^2 (the answer's reflected_inertia says the value used).
       properties:
-        sleeve: {type: number, exclusiveMinimum: 0, description: 'J_v, kg*m^2'}
-        ring: {type: number, exclusiveMinimum: 0, description: 'J_r, kg*m^2'}
-        gear: {type: number, exclusiveMinimum: 0, description: 'J_d, kg*m^2'}
+        sleeve: {$ref: '#/components/schemas/InertiaValue', description: 'J_v, kg*m^2'}
+        ring: {$ref: '#/components/schemas/InertiaValue', description: 'J_r, kg*m^2'}
+        gear: {$ref: '#/components/schemas/InertiaValue', description: 'J_d, kg*m^2'}
+    InertiaValue:
+      oneOf:
+        - {type: number, exclusiveMinimum: 0}
+        - type: array
+          minItems: 1
+          maxItems: 64
+          items:
+            type: object
+            additionalProperties: false
+            required: [inertia]
+            properties:
+              inertia: {type: number, exclusiveMinimum: 0, description: 'J_k, kg*m^2, on its own shaft'}
+              ratio: {type: number, exclusiveMinimum: 0, default: 1, description: 'speed ratio of that shaft to the synchronizer axis'}
+    Actuation:
+      type: object
+      additionalProperties: false
+      required: [cones]
+      description: |
+        What produces the control torque, instead of loads.control (both together are a 422). The
+        axial force on the sleeve is F(t) = shift_force(t) * ratio * efficiency; the control torque
+        is the cones' friction torque M_F(t) = n mu F(t) R_m / sin(alpha). shift_force is required
+        by /v1/plan, /v1/sweep and /v1/batch; /v1/pareto chooses the control and reports the
+        shift force that produces its optima.
+      properties:
+        shift_force: {$ref: '#/components/schemas/Profile', description: 'N, a profile like every load'}
+        linkage:
+          type: object
+          additionalProperties: false
+          properties:
+            ratio: {type: number, exclusiveMinimum: 0, default: 1}
+            efficiency: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1}
+        cones:
+          type: object
+          additionalProperties: false
+          required: [count, mean_radius, half_angle, friction]
+          properties:
+            count: {type: integer, minimum: 1, maximum: 6, description: 'n identical cones in series'}
+            mean_radius: {type: number, exclusiveMinimum: 0, description: 'R_m, m'}
+            half_angle: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1.5707963267948966, description: 'alpha, rad'}
+            friction: {type: number, exclusiveMinimum: 0, description: 'mu, dynamic'}
+            width: {type: number, exclusiveMinimum: 0, description: 'b, m, face width along the cone; for the per-area figures'}
+        blocker:
+          type: object
+          additionalProperties: false
+          required: [chamfer_angle, pitch_radius, friction]
+          properties:
+            chamfer_angle: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1.5707963267948966, description: 'beta, rad, from the axial direction'}
+            pitch_radius: {type: number, exclusiveMinimum: 0, description: 'R_b, m'}
+            friction: {type: number, minimum: 0, description: 'mu_b'}
+        limits:
+          type: object
+          additionalProperties: false
+          description: The designer's allowed values (syncplan has no built-in material limits)
+          properties:
+            energy_per_area: {type: number, exclusiveMinimum: 0, description: 'J/m^2'}
+            power_per_area: {type: number, exclusiveMinimum: 0, description: 'W/m^2, peak'}
+            pressure: {type: number, exclusiveMinimum: 0, description: 'Pa, peak'}
     Speed:
       type: object
       additionalProperties: false
@@ -420,7 +480,8 @@ components:
     Loads:
       type: object
       additionalProperties: false
-      required: [vehicle, drag, control]
+      required: [vehicle, drag]
+      description: control is required unless actuation produces it
       properties:
         vehicle: {$ref: '#/components/schemas/Profile'}
         drag: {$ref: '#/components/schemas/Profile'}
@@ -449,6 +510,7 @@ components:
         horizon: {type: number, exclusiveMinimum: 0, maximum: 1000000, default: 60, description: 'latest t_s searched, s; at most 1e6 s, which keeps the search''s derivative bounds finite'}
         control_max: {type: number, description: 'M_F^max, N*m: the control must stay at or below it on [0, t_s]'}
         gradient: {type: boolean, default: false, description: 'add dt_s/dp'}
+        actuation: {$ref: '#/components/schemas/Actuation'}
     PlanRequest:
       allOf:
         - {$ref: '#/components/schemas/PlanFields'}
@@ -474,6 +536,7 @@ components:
         control_max: {type: number, exclusiveMinimum: 0, description: 'M_F^max > M_v0 + M_d0, N*m'}
         points: {type: integer, minimum: 1, maximum: 10000, default: 51}
         time_weight: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.5}
+        actuation: {$ref: '#/components/schemas/Actuation'}
     SweepAxis:
       description: One axis, by its values or by from, to and count (evenly spaced, both ends included)
       oneOf:
@@ -553,7 +616,8 @@ components:
       properties:
         code:
           type: string
-          enum: [tangent_root, gradient_out_of_range, no_static_root, approximate, check_incomplete]
+          enum: [tangent_root, gradient_out_of_range, no_static_root, approximate, check_incomplete,
+                 over_limit, blocker_indexes_early, chamfer_self_locking]
         message: {type: string}
     Plan:
       type: object
@@ -608,7 +672,11 @@ components:
                 ring_gear: {type: array, items: {type: number}}
         gradient:
           type: [object, 'null']
-          description: dt_s/dp keyed by JSON Pointer (table times left out); null at a touching root
+          description: |
+            dt_s/dp keyed by JSON Pointer (table times left out); null at a touching root. With
+            inertia components, one key per component's inertia and given ratio; with actuation,
+            the shift force's terms and /actuation/cones/friction, half_angle, mean_radius and the
+            linkage members given.
           additionalProperties: {type: number}
         check:
           type: object
@@ -616,9 +684,78 @@ components:
           required: [speed_residual]
           properties:
             speed_residual: {type: [number, 'null']}
+        actuation: {$ref: '#/components/schemas/Design'}
+        reflected_inertia:
+          type: object
+          additionalProperties: false
+          required: [sleeve, ring, gear]
+          description: The inertias used, kg*m^2 (present when any was given as components)
+          properties:
+            sleeve: {type: number}
+            ring: {type: number}
+            gear: {type: number}
         warnings:
           type: array
           items: {$ref: '#/components/schemas/Warning'}
+    Design:
+      type: object
+      additionalProperties: false
+      required: [control, thermal]
+      description: Present when the request had actuation.
+      properties:
+        control:
+          type: object
+          additionalProperties: false
+          required: [torque_per_newton, mean, max]
+          properties:
+            torque_per_newton: {type: number, description: 'n mu R_m / sin(alpha), N*m per N of axial force'}
+            mean: {type: number, description: 'mean of M_F over [0, t_s], N*m'}
+            max: {type: number, description: 'max of M_F over [0, t_s], N*m'}
+        thermal:
+          type: object
+          additionalProperties: false
+          required: [friction_work]
+          properties:
+            friction_work: {type: number, description: 'W_c = integral of M_F (w_g - w_s) over [0, t_s], J: the heat the cones take'}
+            area: {type: number, description: 'n 2 pi R_m b, m^2 (with a width)'}
+            energy_per_area: {type: number, description: 'W_c / area, J/m^2'}
+            power_per_area_mean: {type: number, description: 'W_c / (area t_s), W/m^2'}
+            power_per_area_peak: {type: number, description: 'max of M_F (w_g - w_s) / area, W/m^2'}
+            peak_time: {type: number, description: 'where that peak is, s'}
+            pressure:
+              type: object
+              additionalProperties: false
+              required: [mean, max]
+              description: 'F / (sin(alpha) 2 pi R_m b), Pa'
+              properties:
+                mean: {type: number}
+                max: {type: number}
+            within_limits:
+              type: object
+              additionalProperties: false
+              description: One boolean per limit given
+              properties:
+                energy_per_area: {type: boolean}
+                power_per_area: {type: boolean}
+                pressure: {type: boolean}
+        blocking:
+          type: object
+          additionalProperties: false
+          required: [index_torque, safety_min, blocks]
+          description: With a blocker
+          properties:
+            index_torque:
+              type: object
+              additionalProperties: false
+              required: [mean, max]
+              description: 'T_i = F R_b (1 - mu_b tan beta) / (mu_b + tan beta) over [0, t_s], N*m'
+              properties:
+                mean: {type: number}
+                max: {type: number}
+            safety_min:
+              type: [number, 'null']
+              description: 'min of S = M_F / T_i over [0, t_s] (the same wherever F != 0); null when the chamfer is self-locking'
+            blocks: {type: boolean, description: 'S >= 1 throughout: the ring holds until synchronization'}
     Pareto:
       type: object
       additionalProperties: false
@@ -640,6 +777,7 @@ components:
             control: {type: number}
             t_s: {type: number}
             comfort: {type: number}
+            shift_force: {type: number, description: 'with actuation: the shift force that produces control, N'}
             admissible: {type: boolean}
         optimum:
           type: object
@@ -649,6 +787,7 @@ components:
             control: {type: number}
             t_s: {type: number}
             comfort: {type: number}
+            shift_force: {type: number, description: 'with actuation: the shift force that produces control, N'}
             on_bound: {type: boolean}
             time_weight: {type: number}
         front:

@@ -5,7 +5,12 @@ For each request it runs `syncplan solve plan`, rebuilds the internal torques of
 from the contract's definitions and the returned t_s, checks them against the returned torque
 samples, integrates eqs. (1)-(3) with DOP853 (rtol 1e-12) piecewise between table knots, and
 compares the final speeds with r*omega and every trajectory sample. It also checks eq. (17) at
-t_s by scipy.integrate.quad and that no earlier root exists on a fine grid."""
+t_s by scipy.integrate.quad and that no earlier root exists on a fine grid.
+
+Every fourth request gives an actuation (shift force, linkage, cones, blocker) instead of the
+control: the control is then rebuilt here as n mu R_m ratio efficiency / sin(alpha) times the
+force, the cone's friction work W_c = integral of M_F (w_g - w_s) is integrated by solve_ivp as
+a seventh state, and the per-area, pressure and index-torque figures are compared with it."""
 import argparse
 import json
 import math
@@ -63,6 +68,41 @@ def random_term(rng, kind, scale):
             "value": [float(v) for v in rng.uniform(-scale, scale, n)]}
 
 
+def scale_profile(p, k):
+    """The profile k * p, term by term."""
+    if isinstance(p, (int, float)):
+        return k * p
+    out = []
+    for x in p:
+        if isinstance(x, (int, float)):
+            out.append(k * x)
+            continue
+        x = dict(x)
+        if x["type"] == "constant":
+            x["value"] *= k
+        elif x["type"] == "harmonic":
+            x["amplitude"] *= k
+        elif x["type"] == "polynomial":
+            x["coefficients"] = [k * c for c in x["coefficients"]]
+        else:
+            x["value"] = [k * v for v in x["value"]]
+        out.append(x)
+    return out
+
+
+def torque_per_shift_newton(act):
+    c, l = act["cones"], act.get("linkage", {})
+    return (c["count"] * c["friction"] * c["mean_radius"] / math.sin(c["half_angle"])
+            * l.get("ratio", 1.0) * l.get("efficiency", 1.0))
+
+
+def control_of(req):
+    """The control profile: given, or produced by the actuation."""
+    if "actuation" in req:
+        return scale_profile(req["actuation"]["shift_force"], torque_per_shift_newton(req["actuation"]))
+    return req["loads"]["control"]
+
+
 def random_request(rng, i):
     kinds = ["constant", "harmonic", "polynomial", "table"]
     r1 = rng.uniform(0.8, 1.4)
@@ -83,6 +123,16 @@ def random_request(rng, i):
     if i % 5 == 0:
         vehicle = float(rng.uniform(0, 10))  # a plain number as a profile
     req["loads"] = {"vehicle": vehicle, "drag": drag, "control": control}
+    if i % 4 == 3:  # the same control, produced by a shift force through cones
+        act = {"linkage": {"ratio": rng.uniform(0.8, 2.0), "efficiency": rng.uniform(0.7, 1.0)},
+               "cones": {"count": int(rng.integers(1, 4)), "mean_radius": rng.uniform(0.03, 0.06),
+                         "half_angle": rng.uniform(0.1, 0.15), "friction": rng.uniform(0.06, 0.12),
+                         "width": rng.uniform(0.005, 0.01)},
+               "blocker": {"chamfer_angle": rng.uniform(0.9, 1.2), "pitch_radius": rng.uniform(0.04, 0.05),
+                           "friction": rng.uniform(0.05, 0.12)}}
+        act["shift_force"] = scale_profile(control, 1.0 / torque_per_shift_newton(act))
+        req["actuation"] = act
+        del req["loads"]["control"]
     return req
 
 
@@ -101,7 +151,8 @@ def internal_torques(req, plan):
         ms0 = mr0 - pr / ts
         return (lambda t: ms0), (lambda t: mr0)
     if split == "uniform":
-        ms = lambda t: pv / ts + profile(loads["vehicle"], t) - profile(loads["control"], t)
+        control = control_of(req)
+        ms = lambda t: pv / ts + profile(loads["vehicle"], t) - profile(control, t)
         return ms, (lambda t: ms(t) + pr / ts)
     mr = lambda t: -profile(loads["drag"], t)
     return (lambda t: mr(t) - pr / ts), mr
@@ -117,6 +168,7 @@ def check(req, plan):
     w, r1, r = s["omega"], s["ring_ratio"], s["gear_step"]
     ts, rw = plan["t_s"], s["gear_step"] * s["omega"]
     ms, mr = internal_torques(req, plan)
+    control = control_of(req)
     tr = plan["trajectory"]
     for k, t in enumerate(tr["t"]):
         if not close(tr["torque"]["sleeve_ring"][k], ms(t), 1e-10, 1.0):
@@ -125,14 +177,15 @@ def check(req, plan):
             errs.append("torque.ring_gear[%d]" % k)
 
     def rhs(t, y):
-        mv, md, mf = profile(loads["vehicle"], t), profile(loads["drag"], t), profile(loads["control"], t)
+        mv, md, mf = profile(loads["vehicle"], t), profile(loads["drag"], t), profile(control, t)
         m_s, m_r = ms(t), mr(t)
+        # the seventh state: the cone's friction work, M_F times the gear-sleeve slip
         return [y[3], y[4], y[5], (m_s - mv + mf) / j["sleeve"], (m_r - m_s) / j["ring"],
-                (-md - m_r) / j["gear"]]
+                (-md - m_r) / j["gear"], mf * (y[5] - y[3])]
 
     cuts = sorted(set([0.0, ts] + [k for k in knots(loads["vehicle"]) + knots(loads["drag"]) +
-                                    knots(loads["control"]) if 0 < k < ts]))
-    y = [a0["sleeve"], a0["ring"], a0["gear"], w, r1 * w, rw]
+                                    knots(control) if 0 < k < ts]))
+    y = [a0["sleeve"], a0["ring"], a0["gear"], w, r1 * w, rw, 0.0]
     samples = list(tr["t"])
     got = {}
     for a, b in zip(cuts, cuts[1:]):
@@ -146,7 +199,7 @@ def check(req, plan):
         for idx, t in enumerate(inside):
             got[t] = sol.y[:, idx]
         y = sol.y[:, -1]
-    for name, v in zip(("sleeve", "ring", "gear"), y[3:]):
+    for name, v in zip(("sleeve", "ring", "gear"), y[3:6]):
         if not close(v, rw, RTOL, 1.0):
             errs.append("final speed %s %r vs r*omega %r" % (name, v, rw))
     for k, t in enumerate(samples):
@@ -157,7 +210,9 @@ def check(req, plan):
             if not close(tr["speed"][body][k], ref[3 + i], RTOL, 1.0):
                 errs.append("speed.%s[%d] %r vs %r" % (body, k, tr["speed"][body][k], ref[3 + i]))
     # eq. (17) at t_s, and no earlier root on a fine grid of the integral of Q_c
-    q = lambda t: profile(loads["control"], t) - profile(loads["vehicle"], t) - profile(loads["drag"], t)
+    if "actuation" in req:
+        errs += check_design(req, plan, control, cuts, y[6], got, samples)
+    q = lambda t: profile(control, t) - profile(loads["vehicle"], t) - profile(loads["drag"], t)
     impulse = w * (j["sleeve"] * (r - 1) + j["ring"] * (r - r1))
     total = sum(quad(q, a, b, epsabs=0, epsrel=1e-12, limit=200)[0] for a, b in zip(cuts, cuts[1:]))
     if not close(total, impulse, 1e-10, 1.0):
@@ -170,13 +225,52 @@ def check(req, plan):
     return errs
 
 
+def check_design(req, plan, control, cuts, work, states, samples):
+    """The actuation's figures against the integrated work and quadrature of the force."""
+    errs, act, d = [], req["actuation"], plan["actuation"]
+    c, b = act["cones"], act["blocker"]
+    ts = plan["t_s"]
+    if not close(d["thermal"]["friction_work"], work, 1e-8, 1e-6):
+        errs.append("friction_work %r vs solve_ivp %r" % (d["thermal"]["friction_work"], work))
+    area = c["count"] * 2 * math.pi * c["mean_radius"] * c["width"]
+    if not close(d["thermal"]["energy_per_area"], work / area, 1e-8, 1e-6):
+        errs.append("energy_per_area %r vs %r" % (d["thermal"]["energy_per_area"], work / area))
+    # the peak of M_F * slip bounds every sampled instant's power from above, and is reached
+    powers = [profile(control, t) * (states[t][5] - states[t][3]) for t in samples]
+    peak = d["thermal"]["power_per_area_peak"] * area
+    if max(powers) > peak * (1 + 1e-8) + 1e-9:
+        errs.append("power peak %r below a sampled power %r" % (peak, max(powers)))
+    tp = d["thermal"]["peak_time"]
+    if not 0 <= tp <= ts:
+        errs.append("peak_time %r outside [0, t_s]" % tp)
+    k = torque_per_shift_newton(act)
+    force_axial = lambda t: profile(control, t) * math.sin(c["half_angle"]) / (
+        c["count"] * c["friction"] * c["mean_radius"])
+    f_mean = sum(quad(force_axial, a, e, epsabs=0, epsrel=1e-12, limit=200)[0]
+                 for a, e in zip(cuts, cuts[1:])) / ts
+    face = math.sin(c["half_angle"]) * 2 * math.pi * c["mean_radius"] * c["width"]
+    if not close(d["thermal"]["pressure"]["mean"], f_mean / face, 1e-9, 1e-6):
+        errs.append("pressure.mean %r vs %r" % (d["thermal"]["pressure"]["mean"], f_mean / face))
+    tb = math.tan(b["chamfer_angle"])
+    kb = b["pitch_radius"] * (1 - b["friction"] * tb) / (b["friction"] + tb)
+    if not close(d["blocking"]["index_torque"]["mean"], kb * f_mean, 1e-9, 1e-6):
+        errs.append("index_torque.mean %r vs %r" % (d["blocking"]["index_torque"]["mean"], kb * f_mean))
+    kc = c["count"] * c["friction"] * c["mean_radius"] / math.sin(c["half_angle"])
+    if not close(d["blocking"]["safety_min"], kc / kb, 1e-12, 1.0) or d["blocking"]["blocks"] != (kc / kb >= 1):
+        errs.append("safety %r vs %r" % (d["blocking"]["safety_min"], kc / kb))
+    if not close(d["control"]["torque_per_newton"] * act["linkage"]["ratio"] * act["linkage"]["efficiency"], k, 1e-14, 1.0):
+        errs.append("torque_per_newton")
+    return errs
+
+
 def confirm_no_root(req, problem):
     """A 422 no-synchronization answer: G(t) < 0 over (0, horizon] on a fine grid, independently."""
     j, s, loads = req["inertia"], req["speed"], req["loads"]
     w, r1, r = s["omega"], s["ring_ratio"], s["gear_step"]
     impulse = w * (j["sleeve"] * (r - 1) + j["ring"] * (r - r1))
     horizon = req.get("horizon", 60.0)
-    q = lambda t: profile(loads["control"], t) - profile(loads["vehicle"], t) - profile(loads["drag"], t)
+    control = control_of(req)
+    q = lambda t: profile(control, t) - profile(loads["vehicle"], t) - profile(loads["drag"], t)
     grid = np.linspace(0, horizon, 200001)
     qs = np.array([q(t) for t in grid])
     cum = np.concatenate([[0.0], np.cumsum((qs[1:] + qs[:-1]) / 2 * np.diff(grid))])
@@ -216,8 +310,8 @@ def main():
                                                        json.dumps(req)), file=sys.stderr)
         else:
             passed += 1
-    print("scipy: %d requests, %d of them confirmed to have no root within the horizon"
-          % (args.count, no_root))
+    print("scipy: %d requests (%d with actuation), %d of them confirmed to have no root within the horizon"
+          % (args.count, sum(1 for i in range(args.count) if i % 4 == 3), no_root))
     print("scipy: %d passed, %d failed" % (passed, failed))
     sys.exit(1 if failed else 0)
 
