@@ -81,7 +81,9 @@ static double g_of(const sync_system *s, double t, double *magnitude) {
 
 /* The oracle for one plan answer of a request that decodes to req. */
 static void check_plan(const cJSON *plan, const api_request *req) {
-    static const char *const nullable[] = {"t_s_static", "speed_residual", "gradient", NULL};
+    /* the members the contract makes nullable (safety_min: a self-locking chamfer) */
+    static const char *const nullable[] = {"t_s_static", "speed_residual", "gradient", "safety_min",
+                                           NULL};
     no_stray_null(plan, nullable, false, false);
     const sync_system *s = &req->sys;
     double t_s = cJSON_GetObjectItemCaseSensitive(plan, "t_s")->valuedouble;
