@@ -72,11 +72,29 @@ static bool all_constant(const sync_system *sys, bool static_only, double *q) {
     return true;
 }
 
-/* Polishes a root bracketed by G(a) < 0 <= G(b) to full precision (Illinois). */
+/*
+ * Steps of the polish: with a bisection forced whenever three steps have not halved the bracket,
+ * enough for any bracket in (0, SYNC_HORIZON_MAX] to shrink to one ulp (1e6 s down to DBL_MIN
+ * is about 1100 halvings).
+ */
+#define POLISH_MAX_STEPS 4000
+
+/*
+ * Polishes a root bracketed by G(a) < 0 <= G(b) to full precision: Illinois, with a bisection
+ * whenever three steps have not halved the bracket (regula falsi alone can crawl: a root at
+ * 2e-51 s bracketed by [0, 0.95] did not move b in 200 steps). Returns b, where G(b) >= 0.
+ */
 static double polish(const net_ctx *c, double a, double ga, double b, double gb) {
     int side = 0;
-    for (int i = 0; i < 200 && b - a > 2.0 * DBL_EPSILON * b; i++) {
+    double checkpoint = b - a;
+    for (int i = 0; i < POLISH_MAX_STEPS && b - a > 2.0 * DBL_EPSILON * b; i++) {
         double m = (a * gb - b * ga) / (gb - ga);
+        if (i % 3 == 2) {
+            if (b - a > 0.5 * checkpoint) {
+                m = 0.5 * (a + b);
+            }
+            checkpoint = b - a;
+        }
         if (!(m > a && m < b)) {
             m = 0.5 * (a + b);
         }
@@ -158,6 +176,9 @@ sync_status sync_solve_time(const sync_system *sys, double horizon, bool static_
                  * for the sign of q (for q < 0 the other form divides by ~0) */
                 double disc = sqrt(q * q - 2.0 * l2 * g);
                 h2 = q >= 0.0 ? -2.0 * g / (q + disc) : (disc - q) / l2;
+                if (!isfinite(h2)) {
+                    h2 = 0.0; /* an overflowed bound allows no step */
+                }
             } else {
                 h2 = q > 0.0 ? -g / q : HUGE_VAL;
             }

@@ -121,6 +121,20 @@ metrics_count() {
 # behind a load balancer each /metrics is one replica's
 [ -n "$PROXIED" ] || check "/metrics counts requests by route and status" metrics_count
 
+# Every problem type the code can answer with resolves to a page: GET /problems/<name> is 200
+# HTML that names the type and its status; an unknown name is a 404 problem.
+problem_pages() {
+    local t code n=0
+    for t in $(grep -rhoE '"/problems/[a-z-]+' "$TOP/api" "$TOP/service" | sort -u | cut -c12-); do
+        code=$(curl -s -o "$TMP/page" -w '%{http_code} %{content_type}' "$BASE/problems/$t")
+        [ "$code" = "200 text/html; charset=utf-8" ] || { echo "/problems/$t: $code"; return 1; }
+        grep -q "<code>/problems/$t</code>" "$TMP/page" || { echo "/problems/$t: no name"; return 1; }
+        n=$((n + 1))
+    done
+    [ "$n" -ge 12 ] && [ "$(curl -s -o /dev/null -w '%{http_code}' "$BASE/problems/nonsense")" = 404 ]
+}
+check "every problem type resolves to its page" problem_pages
+
 if [ -n "$EXTERNAL" ]; then
     finish routes
     exit $?

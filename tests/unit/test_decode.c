@@ -1,7 +1,7 @@
 /* test_decode.c - each class of bad input gets its status and names its JSON Pointer. */
 #include "helpers.h"
 
-#include "../../api/api.h"
+#include "../../api/api_internal.h"
 
 #include <cjson/cJSON.h>
 #include <stdio.h>
@@ -282,6 +282,21 @@ static void problem_lists_are_bounded(void **state) {
     free(body);
 }
 
+/* Item 5 of issue 8: a path buffer whose growth failed hands api_problem_add a NULL pointer;
+ * that is out of memory (503), never a strlen(NULL). */
+static void a_null_pointer_from_a_failed_path_is_out_of_memory(void **state) {
+    (void)state;
+    api_arena arena;
+    api_arena_init(&arena);
+    api_problems probs;
+    api_problems_init(&probs, &arena, 4);
+    api_problem_add(&probs, NULL, "must be %s", "anything");
+    assert_true(arena.failed);
+    assert_int_equal(probs.count, 1);
+    assert_string_equal(probs.items[0].pointer, "");
+    api_arena_free(&arena);
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(syntax_errors_are_400_malformed_json),
@@ -293,6 +308,7 @@ int main(void) {
         cmocka_unit_test(every_problem_is_listed_at_once),
         cmocka_unit_test(no_synchronization_is_422_with_the_mean_net_torque),
         cmocka_unit_test(problem_lists_are_bounded),
+        cmocka_unit_test(a_null_pointer_from_a_failed_path_is_out_of_memory),
     };
     return cmocka_run_group_tests_name("decoding", tests, NULL, NULL);
 }

@@ -108,6 +108,22 @@ static void a_falling_start_does_not_overflow_the_step(void **state) {
     assert_true(t_s > 0.0 && t_s < 2.0 * M_PI / 50.0);
 }
 
+/* Found by the fuzz oracle: 1e307 t^5 puts the root at 2e-51 s; the quadratic step overflowed
+ * to an infinite "safe" step, and the regula falsi polish of [0, 0.95] crawled for its 200 steps
+ * without moving its upper end, answering 0.95 s. G = 1e307 t^6/6 - impulse rules there (the
+ * other terms add below 1e-49 N*m*s), so t_s = (6 impulse / 1e307)^(1/6). */
+static void a_root_decades_below_its_bracket_is_polished(void **state) {
+    (void)state;
+    const double c[7] = {0.1, 0, 0, 0, 0, 1e307, 4};
+    sync_term f[2] = {test_polynomial(7, c), test_harmonic(127.0, 50.0, 1451.19265332)};
+    sync_system s =
+        test_system((sync_profile){NULL, 0}, (sync_profile){NULL, 0}, (sync_profile){f, 2});
+    s.inertia_sleeve = 2.05;
+    double impulse = 100.0 * (2.05 * 0.5 + 0.001 * 0.3), t_s;
+    assert_int_equal(sync_solve_time(&s, SYNC_HORIZON_MAX, false, &t_s, NULL), SYNC_OK);
+    assert_close(t_s, pow(6.0 * impulse / 1e307, 1.0 / 6.0), 1e-12);
+}
+
 static void an_impulse_that_underflows_or_overflows_is_invalid(void **state) {
     (void)state;
     sync_term v = test_constant(5.0), d = test_constant(1.0), f = test_constant(60.0);
@@ -278,6 +294,7 @@ int main(void) {
         cmocka_unit_test(a_huge_horizon_still_gives_the_first_root),
         cmocka_unit_test(a_load_spike_is_no_false_root),
         cmocka_unit_test(a_falling_start_does_not_overflow_the_step),
+        cmocka_unit_test(a_root_decades_below_its_bracket_is_polished),
         cmocka_unit_test(an_impulse_that_underflows_or_overflows_is_invalid),
         cmocka_unit_test(a_t_s_that_underflows_is_out_of_range),
         cmocka_unit_test(extreme_requests_are_422s_never_200s_with_nulls),
