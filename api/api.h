@@ -73,32 +73,44 @@ bool api_json_check(const char *s, size_t len, api_syntax_error *err);
 
 /* ---- Requests and responses ------------------------------------------------------------------ */
 
-typedef enum { API_PLAN, API_PARETO, API_SWEEP, API_BATCH } api_endpoint;
+typedef enum {
+    API_PLAN,
+    API_PARETO,
+    API_SWEEP,
+    API_BATCH,
+    API_INVERSE,
+    API_TOLERANCE
+} api_endpoint;
 
-/* "plan", "pareto", "sweep", "batch" to an endpoint; false for anything else. */
+#define API_ENDPOINTS 6
+
+/* "plan", "pareto", "sweep", "batch", "inverse", "tolerance" to an endpoint; false for anything
+ * else. */
 bool api_endpoint_parse(const char *name, api_endpoint *out);
 const char *api_endpoint_name(api_endpoint ep);
 
 /* What one request may ask for. Every request's work and memory are bounded by these. */
 typedef struct {
-    size_t max_samples;         /* trajectory samples of one plan */
-    size_t max_batch;           /* plans in one batch */
-    size_t max_sweep_points;    /* points of one sweep (product over its axes) */
-    size_t max_table_points;    /* points of one table term */
-    size_t max_problems;        /* problems listed in one problem document */
-    size_t max_batch_samples;   /* trajectory samples of all plans of one batch together */
-    double max_request_seconds; /* time a sweep or batch may take, checked between points and
-                                   plans, so the first always runs (each solve is bounded by the
-                                   core's own caps); 0: none */
+    size_t max_samples;           /* trajectory samples of one plan */
+    size_t max_batch;             /* plans in one batch */
+    size_t max_sweep_points;      /* points of one sweep (product over its axes) */
+    size_t max_table_points;      /* points of one table term */
+    size_t max_problems;          /* problems listed in one problem document */
+    size_t max_batch_samples;     /* trajectory samples of all plans of one batch together */
+    size_t max_tolerance_samples; /* samples of one tolerance study */
+    double max_request_seconds;   /* time a sweep or batch may take, checked between points and
+                                     plans, so the first always runs (each solve is bounded by the
+                                     core's own caps); 0: none */
 } api_limits;
 
-#define API_DEFAULT_MAX_SAMPLES         100000
-#define API_DEFAULT_MAX_BATCH           1000
-#define API_DEFAULT_MAX_SWEEP_POINTS    10000
-#define API_DEFAULT_MAX_TABLE_POINTS    100000
-#define API_DEFAULT_MAX_PROBLEMS        100
-#define API_DEFAULT_MAX_BATCH_SAMPLES   1000000
-#define API_DEFAULT_MAX_REQUEST_SECONDS 10.0
+#define API_DEFAULT_MAX_SAMPLES           100000
+#define API_DEFAULT_MAX_BATCH             1000
+#define API_DEFAULT_MAX_SWEEP_POINTS      10000
+#define API_DEFAULT_MAX_TABLE_POINTS      100000
+#define API_DEFAULT_MAX_PROBLEMS          100
+#define API_DEFAULT_MAX_BATCH_SAMPLES     1000000
+#define API_DEFAULT_MAX_REQUEST_SECONDS   10.0
+#define API_DEFAULT_MAX_TOLERANCE_SAMPLES 10000
 
 api_limits api_limits_default(void);
 

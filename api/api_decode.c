@@ -393,9 +393,9 @@ static void number_triple(api_decoder *d, const cJSON *node, const char *key,
 }
 
 bool api_decode_request(api_decoder *d, const cJSON *node, api_kind kind, api_request *req) {
-    static const char *const plan_names[] = {"inertia",  "speed",     "angle0",  "loads",
-                                             "split",    "samples",   "horizon", "control_max",
-                                             "gradient", "actuation", "sweep"};
+    static const char *const plan_names[] = {"inertia",  "speed",    "angle0",  "loads",
+                                             "split",    "samples",  "horizon", "control_max",
+                                             "gradient", "actuation"};
     static const char *const pareto_names[] = {"inertia",     "speed",  "angle0",      "loads",
                                                "control_max", "points", "time_weight", "actuation"};
     static const char *const inertia_names[] = {"sleeve", "ring", "gear"};
@@ -406,10 +406,19 @@ bool api_decode_request(api_decoder *d, const cJSON *node, api_kind kind, api_re
     req->samples = 101;
     req->points = 51;
     req->time_weight = 0.5;
-    const cJSON *f[11];
+    const cJSON *f[10 + API_MAX_EXTRA];
     const cJSON *actuation = NULL;
     if (kind == API_KIND_PLAN) {
-        if (!api_decode_members(d, node, NULL, plan_names, d->allow_sweep ? 11 : 10, f)) {
+        /* the plan's members and those the endpoint handles itself (sweep, target, ...) */
+        const char *names[10 + API_MAX_EXTRA];
+        size_t n = 0;
+        for (; n < 10; n++) {
+            names[n] = plan_names[n];
+        }
+        for (size_t i = 0; i < d->n_extra && i < API_MAX_EXTRA; i++) {
+            names[n++] = d->extra[i];
+        }
+        if (!api_decode_members(d, node, NULL, names, n, f)) {
             return false;
         }
         actuation = f[9];

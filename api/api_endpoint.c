@@ -15,13 +15,15 @@ api_limits api_limits_default(void) {
                         .max_table_points = API_DEFAULT_MAX_TABLE_POINTS,
                         .max_problems = API_DEFAULT_MAX_PROBLEMS,
                         .max_batch_samples = API_DEFAULT_MAX_BATCH_SAMPLES,
+                        .max_tolerance_samples = API_DEFAULT_MAX_TOLERANCE_SAMPLES,
                         .max_request_seconds = API_DEFAULT_MAX_REQUEST_SECONDS};
 }
 
-static const char *const endpoint_names[] = {"plan", "pareto", "sweep", "batch"};
+static const char *const endpoint_names[API_ENDPOINTS] = {"plan",  "pareto",  "sweep",
+                                                          "batch", "inverse", "tolerance"};
 
 bool api_endpoint_parse(const char *name, api_endpoint *out) {
-    for (int i = 0; i < 4; i++) {
+    for (int i = 0; i < API_ENDPOINTS; i++) {
         if (strcmp(name, endpoint_names[i]) == 0) {
             *out = (api_endpoint)i;
             return true;
@@ -31,7 +33,7 @@ bool api_endpoint_parse(const char *name, api_endpoint *out) {
 }
 
 const char *api_endpoint_name(api_endpoint ep) {
-    return (unsigned)ep < 4 ? endpoint_names[ep] : "";
+    return (unsigned)ep < API_ENDPOINTS ? endpoint_names[ep] : "";
 }
 
 void api_response_free(api_response *resp) {
@@ -148,6 +150,12 @@ void api_handle(api_endpoint ep, const char *body, size_t len, const api_limits 
             break;
         case API_BATCH:
             status = api_batch_endpoint(root, lim, &resp->body);
+            break;
+        case API_INVERSE:
+            status = api_inverse_endpoint(root, lim, &resp->body);
+            break;
+        case API_TOLERANCE:
+            status = api_tolerance_endpoint(root, lim, &resp->body);
             break;
     }
     cJSON_Delete(root);

@@ -91,6 +91,8 @@ typedef struct {
     double *slot;
 } api_watch;
 
+#define API_MAX_EXTRA 4 /* endpoint-specific top-level members of a plan request */
+
 typedef struct {
     api_arena *arena;
     api_problems *problems;
@@ -98,7 +100,8 @@ typedef struct {
     api_buf path; /* the JSON Pointer of the node being decoded */
     api_watch *watch;
     size_t n_watch;
-    bool allow_sweep; /* the request may have a "sweep" member */
+    const char *const *extra; /* top-level members the endpoint handles itself ("sweep", ...) */
+    size_t n_extra;           /* at most API_MAX_EXTRA */
 } api_decoder;
 
 /*
@@ -230,5 +233,18 @@ int api_plan_node(const cJSON *node, const char *prefix, const api_limits *lim, 
 int api_pareto_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
 int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
 int api_batch_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
+int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
+int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
+
+/* A plan's answer object (api_plan.c): what /v1/plan returns for a solved plan, with its design
+ * figures when design is not NULL. */
+void api_encode_plan(api_buf *b, const api_request *req, const sync_plan *p,
+                     const sync_design *design);
+/* Whether p points into one of the request's table arrays (then tables must be prepared again
+ * after writing through it). */
+bool api_slot_in_table(const api_request *req, const double *p);
+/* Multiplies the control profile's terms by k in place (tables: their values; prepared again
+ * by the caller); with actuation the shift force's scale follows. */
+void api_scale_control(api_request *req, double k);
 
 #endif

@@ -192,8 +192,8 @@ static const char *split_name(sync_split s) {
                                      : "gear_steady";
 }
 
-static void encode_plan(api_buf *b, const api_request *req, const sync_plan *p,
-                        const sync_design *design) {
+void api_encode_plan(api_buf *b, const api_request *req, const sync_plan *p,
+                     const sync_design *design) {
     api_buf_putc(b, '{');
     api_buf_member_number(b, "t_s", p->t_s, false);
     api_buf_puts(b, ",\"t_s_static\":");
@@ -274,7 +274,7 @@ int api_plan_node(const cJSON *node, const char *prefix, const api_limits *lim, 
                 api_problem_range(out, &c.arena, prefix, "a thermal or blocking figure");
                 break;
             }
-            encode_plan(out, &req, &plan, has_design ? &design : NULL);
+            api_encode_plan(out, &req, &plan, has_design ? &design : NULL);
             status = 200;
             if (out->nonfinite != nonfinite) { /* a trajectory value overflowed */
                 out->len = start;

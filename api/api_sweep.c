@@ -186,22 +186,6 @@ static bool sweep_axes(api_request_ctx *c, const cJSON *root, const cJSON *sweep
     return ok;
 }
 
-/* Whether p points into one of the request's table arrays (a sweep then re-prepares them). */
-static bool in_table(const api_request *req, const double *p) {
-    const sync_profile *ps[3] = {&req->sys.vehicle, &req->sys.drag, &req->sys.control};
-    for (int l = 0; l < 3; l++) {
-        for (size_t i = 0; i < ps[l]->count; i++) {
-            const sync_term *t = &ps[l]->terms[i];
-            if (t->kind == SYNC_TERM_TABLE &&
-                ((p >= t->u.table.t && p < t->u.table.t + t->u.table.n) ||
-                 (p >= t->u.table.value && p < t->u.table.value + t->u.table.n_value))) {
-                return true;
-            }
-        }
-    }
-    return false;
-}
-
 /* Why a point of the sweep has no t_s (or none: a t_s). Stable codes of the answer. */
 typedef enum {
     POINT_OK,
@@ -439,7 +423,9 @@ int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
     api_ctx_init(&c, lim, "");
     api_watch watch[2] = {{NULL, NULL}, {NULL, NULL}};
     c.dec.watch = watch;
-    c.dec.allow_sweep = true;
+    static const char *const extra[] = {"sweep"};
+    c.dec.extra = extra;
+    c.dec.n_extra = 1;
     sweep_axis axes[2];
     memset(axes, 0, sizeof axes);
     size_t n_axes = 0;
@@ -470,7 +456,8 @@ int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
         api_ctx_free(&c);
         return status;
     }
-    bool prepare = in_table(&req, watch[0].slot) || (n_axes == 2 && in_table(&req, watch[1].slot));
+    bool prepare = api_slot_in_table(&req, watch[0].slot) ||
+                   (n_axes == 2 && api_slot_in_table(&req, watch[1].slot));
     size_t n0 = axes[0].count, n1 = n_axes == 2 ? axes[1].count : 1, n = n0 * n1;
     double *t_s = api_arena_alloc(&c.arena, n * sizeof *t_s);
     unsigned char *reason = api_arena_alloc(&c.arena, n);

@@ -237,3 +237,46 @@ bool api_revalidate(api_decoder *d, api_request *req, api_kind kind, bool prepar
     }
     return d->problems->count == 0;
 }
+
+bool api_slot_in_table(const api_request *req, const double *p) {
+    const sync_profile *ps[3] = {&req->sys.vehicle, &req->sys.drag, &req->sys.control};
+    for (int l = 0; l < 3; l++) {
+        for (size_t i = 0; i < ps[l]->count; i++) {
+            const sync_term *t = &ps[l]->terms[i];
+            if (t->kind == SYNC_TERM_TABLE &&
+                ((p >= t->u.table.t && p < t->u.table.t + t->u.table.n) ||
+                 (p >= t->u.table.value && p < t->u.table.value + t->u.table.n_value))) {
+                return true;
+            }
+        }
+    }
+    return false;
+}
+
+void api_scale_control(api_request *req, double k) {
+    sync_profile *p = &req->sys.control;
+    for (size_t i = 0; i < p->count; i++) {
+        sync_term *t = (sync_term *)&p->terms[i];
+        switch (t->kind) {
+            case SYNC_TERM_CONSTANT:
+                t->u.constant.value *= k;
+                break;
+            case SYNC_TERM_HARMONIC:
+                t->u.harmonic.amplitude *= k;
+                break;
+            case SYNC_TERM_POLYNOMIAL:
+                for (size_t j = 0; j < t->u.polynomial.count; j++) {
+                    t->u.polynomial.coef[j] *= k;
+                }
+                break;
+            case SYNC_TERM_TABLE:
+                for (size_t j = 0; j < t->u.table.n_value; j++) {
+                    ((double *)t->u.table.value)[j] *= k;
+                }
+                break;
+        }
+    }
+    if (req->act.present) {
+        req->act.k *= k;
+    }
+}

@@ -50,6 +50,10 @@ double sync_combo_bound(const sync_system *sys, const sync_combo *c, int order, 
 double sync_system_next_knot(const sync_system *sys, double t);
 size_t sync_system_knots_between(const sync_system *sys, double a, double b);
 
+/* sync_solve_time with the control profile scaled by k >= 0 (the inverse problem's t_s(k)). */
+sync_status sync_solve_time_scaled(const sync_system *sys, double horizon, bool static_only,
+                                   double k, double *t_s, double *mean_net_torque);
+
 /* impulse = omega [J_v (r-1) + J_r (r-r1)], the right side of eq. (17). */
 double sync_impulse(const sync_system *sys);
 

@@ -13,6 +13,7 @@ typedef struct {
     const sync_system *sys;
     bool static_only;
     double impulse;
+    double k; /* the control profile's scale (1 but for the inverse problem), >= 0 */
 } net_ctx;
 
 /*
@@ -20,12 +21,13 @@ typedef struct {
  * gets the magnitude of the sum behind G, which bounds its rounding error over DBL_EPSILON.
  */
 static void net_eval(const net_ctx *c, double t, double *q, double *g, double *scale) {
-    double fv, fi, vv, vi, dv, di, m = c->impulse;
-    sync_profile_value_integral(&c->sys->control, t, c->static_only, &fv, &fi, &m);
+    double fv, fi, vv, vi, dv, di, mf = 0.0, m = c->impulse;
+    sync_profile_value_integral(&c->sys->control, t, c->static_only, &fv, &fi, &mf);
     sync_profile_value_integral(&c->sys->vehicle, t, c->static_only, &vv, &vi, &m);
     sync_profile_value_integral(&c->sys->drag, t, c->static_only, &dv, &di, &m);
-    *q = fv - vv - dv;
-    *g = (fi - vi - di) - c->impulse;
+    m += c->k * mf;
+    *q = c->k * fv - vv - dv;
+    *g = (c->k * fi - vi - di) - c->impulse;
     if (scale != NULL) {
         *scale = m;
     }
@@ -37,27 +39,27 @@ static double net_upper(const net_ctx *c, double a, double b) {
     sync_profile_range(&c->sys->control, a, b, c->static_only, &lo, &fu);
     sync_profile_range(&c->sys->vehicle, a, b, c->static_only, &vl, &hi);
     sync_profile_range(&c->sys->drag, a, b, c->static_only, &dl, &hi);
-    return fu - vl - dl;
+    return c->k * fu - vl - dl;
 }
 
 /* Bound on |Q_c^(order)| over [a, b]. */
 static double net_bound(const net_ctx *c, int order, double a, double b) {
-    return sync_profile_bound(&c->sys->control, order, a, b, c->static_only) +
+    return c->k * sync_profile_bound(&c->sys->control, order, a, b, c->static_only) +
            sync_profile_bound(&c->sys->vehicle, order, a, b, c->static_only) +
            sync_profile_bound(&c->sys->drag, order, a, b, c->static_only);
 }
 
-static bool all_constant(const sync_system *sys, bool static_only, double *q) {
+static bool all_constant(const sync_system *sys, bool static_only, double k, double *q) {
     double f = 0.0, v = 0.0, d = 0.0;
     if (static_only) {
         /* harmonics are left out: constant if nothing else varies */
         const sync_profile *ps[3] = {&sys->control, &sys->vehicle, &sys->drag};
         double *sums[3] = {&f, &v, &d};
-        for (int k = 0; k < 3; k++) {
-            for (size_t i = 0; i < ps[k]->count; i++) {
-                const sync_term *term = &ps[k]->terms[i];
+        for (int l = 0; l < 3; l++) {
+            for (size_t i = 0; i < ps[l]->count; i++) {
+                const sync_term *term = &ps[l]->terms[i];
                 if (term->kind == SYNC_TERM_CONSTANT) {
-                    *sums[k] += term->u.constant.value;
+                    *sums[l] += term->u.constant.value;
                 } else if (term->kind != SYNC_TERM_HARMONIC) {
                     return false;
                 }
@@ -68,7 +70,7 @@ static bool all_constant(const sync_system *sys, bool static_only, double *q) {
                !sync_profile_is_constant(&sys->drag, &d)) {
         return false;
     }
-    *q = f - v - d;
+    *q = k * f - v - d;
     return true;
 }
 
@@ -121,12 +123,17 @@ static double polish(const net_ctx *c, double a, double ga, double b, double gb)
 
 sync_status sync_solve_time(const sync_system *sys, double horizon, bool static_only, double *t_s,
                             double *mean_net_torque) {
-    if (sys == NULL || t_s == NULL || !(horizon > 0.0)) {
+    return sync_solve_time_scaled(sys, horizon, static_only, 1.0, t_s, mean_net_torque);
+}
+
+sync_status sync_solve_time_scaled(const sync_system *sys, double horizon, bool static_only,
+                                   double k, double *t_s, double *mean_net_torque) {
+    if (sys == NULL || t_s == NULL || !(horizon > 0.0) || !(k >= 0.0 && isfinite(k))) {
         return SYNC_ERR_ARGUMENT;
     }
-    net_ctx c = {.sys = sys, .static_only = static_only, .impulse = sync_impulse(sys)};
+    net_ctx c = {.sys = sys, .static_only = static_only, .impulse = sync_impulse(sys), .k = k};
     double qconst;
-    if (all_constant(sys, static_only, &qconst)) { /* eq. (20) exactly */
+    if (all_constant(sys, static_only, k, &qconst)) { /* eq. (20) exactly */
         if (!isfinite(qconst)) {
             return SYNC_ERR_RANGE; /* the constant loads' sum overflows */
         }

@@ -302,6 +302,10 @@ const char *sync_status_name(sync_status status) {
             return "touching root: no derivative";
         case SYNC_ERR_RANGE:
             return "result out of the range of double precision";
+        case SYNC_ERR_CONTROL_NEGATIVE:
+            return "control negative before the target";
+        case SYNC_ERR_TARGET_UNREACHABLE:
+            return "target unreachable";
     }
     return "unknown status";
 }

@@ -54,6 +54,8 @@ static const opt_spec specs[] = {
     {"tls-key", "SYNCPLAN_TLS_KEY", "PEM private key of --tls-cert", OPT_STRING, 0, 0},
     {"max-request-seconds", "SYNCPLAN_MAX_REQUEST_SECONDS", "time one sweep or batch may take, s",
      OPT_UINT, 1, 3600},
+    {"max-tolerance-samples", "SYNCPLAN_MAX_TOLERANCE_SAMPLES", "samples of one tolerance study",
+     OPT_SIZE, 1, 1000000},
 };
 
 #define N_SPECS (sizeof specs / sizeof specs[0])
@@ -97,6 +99,9 @@ static const char *default_text(const svc_config *d, size_t i, char *buf, size_t
             return "info";
         case 16:
             snprintf(buf, n, "%g", d->limits.max_request_seconds);
+            return buf;
+        case 17:
+            snprintf(buf, n, "%zu", d->limits.max_tolerance_samples);
             return buf;
         default:
             return "none";
@@ -207,6 +212,9 @@ static bool apply(svc_config *c, size_t i, const char *value, const char *source
         }
         case 16:
             c->limits.max_request_seconds = (double)v;
+            return true;
+        case 17:
+            c->limits.max_tolerance_samples = (size_t)v;
             return true;
         default: {
             static const char *const names[] = {"debug", "info", "warn", "error"};

@@ -69,11 +69,16 @@ static svc_route route_of(const char *url, api_endpoint *ep) {
         const char *path;
         svc_route route;
         api_endpoint ep;
-    } routes[] = {
-        {"/v1/plan", SVC_ROUTE_PLAN, API_PLAN},    {"/v1/pareto", SVC_ROUTE_PARETO, API_PARETO},
-        {"/v1/sweep", SVC_ROUTE_SWEEP, API_SWEEP}, {"/v1/batch", SVC_ROUTE_BATCH, API_BATCH},
-        {"/healthz", SVC_ROUTE_HEALTHZ, API_PLAN}, {"/readyz", SVC_ROUTE_READYZ, API_PLAN},
-        {"/metrics", SVC_ROUTE_METRICS, API_PLAN}, {"/openapi.yaml", SVC_ROUTE_OPENAPI, API_PLAN}};
+    } routes[] = {{"/v1/plan", SVC_ROUTE_PLAN, API_PLAN},
+                  {"/v1/pareto", SVC_ROUTE_PARETO, API_PARETO},
+                  {"/v1/sweep", SVC_ROUTE_SWEEP, API_SWEEP},
+                  {"/v1/batch", SVC_ROUTE_BATCH, API_BATCH},
+                  {"/v1/inverse", SVC_ROUTE_INVERSE, API_INVERSE},
+                  {"/v1/tolerance", SVC_ROUTE_TOLERANCE, API_TOLERANCE},
+                  {"/healthz", SVC_ROUTE_HEALTHZ, API_PLAN},
+                  {"/readyz", SVC_ROUTE_READYZ, API_PLAN},
+                  {"/metrics", SVC_ROUTE_METRICS, API_PLAN},
+                  {"/openapi.yaml", SVC_ROUTE_OPENAPI, API_PLAN}};
     for (size_t i = 0; i < sizeof routes / sizeof routes[0]; i++) {
         if (strcmp(url, routes[i].path) == 0) {
             *ep = routes[i].ep;
@@ -92,7 +97,7 @@ static svc_route route_of(const char *url, api_endpoint *ep) {
 }
 
 static bool is_post_route(svc_route r) {
-    return r <= SVC_ROUTE_BATCH;
+    return r <= SVC_ROUTE_TOLERANCE;
 }
 
 static void cors_headers(const svc_server *srv, struct MHD_Response *resp) {

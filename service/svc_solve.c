@@ -48,7 +48,7 @@ static char *read_all(FILE *f, size_t max, size_t *len, bool *too_big) {
 }
 
 int svc_solve_main(int argc, char **argv) {
-    const char *usage = "usage: syncplan solve plan|pareto|sweep|batch [FILE]";
+    const char *usage = "usage: syncplan solve plan|pareto|sweep|batch|inverse|tolerance [FILE]";
     if (argc < 2 || argc > 3) {
         fprintf(stderr, "%s\n", usage);
         return 2;
