@@ -108,9 +108,9 @@ container-test: $(B)/syncplan
 # libFuzzer harnesses (clang), one per endpoint, over decode -> solve -> encode.
 FUZZ_CC    = clang
 FUZZ_FLAGS = $(CSTD) $(CPPFLAGS) -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
-FUZZ_EPS   = plan pareto sweep batch
+FUZZ_EPS   = plan pareto sweep batch inverse tolerance
 FUZZ_SRC   = $(CORE_SRC) $(API_SRC)
-ep_enum    = $(if $(filter plan,$1),API_PLAN,$(if $(filter pareto,$1),API_PARETO,$(if $(filter sweep,$1),API_SWEEP,API_BATCH)))
+ep_enum    = API_$(shell echo $1 | tr a-z A-Z)
 $(B)/fuzz/fuzz_%: tests/fuzz/fuzz_api.c $(FUZZ_SRC) $(wildcard core/*.h api/*.h) | deps
 	@mkdir -p $(dir $@)
 	$(FUZZ_CC) $(FUZZ_FLAGS) -DFUZZ_ENDPOINT=$(call ep_enum,$*) -o $@ $< $(FUZZ_SRC) -lcjson -lm

@@ -69,8 +69,8 @@ int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_buf *out)
     api_request req;
     bool ok = api_decode_request(&c.dec, root, API_KIND_PLAN, &req);
     double target = NAN;
-    bool target_ok = decode_target(&c.dec, cJSON_GetObjectItemCaseSensitive(root, "target"),
-                                   &req, &target);
+    bool target_ok =
+        decode_target(&c.dec, cJSON_GetObjectItemCaseSensitive(root, "target"), &req, &target);
     if (!ok || !target_ok) {
         int status = c.arena.failed ? 503 : 422;
         if (status == 422) {

@@ -45,6 +45,14 @@ static const problem_page pages[] = {
      "are too far apart (say inertias of 1e-300 kg*m^2 with torques of 1e300 N*m).",
      "State the quantities in SI units of ordinary size; the members named in "
      "<code>errors</code> set the scales."},
+    {"target-unreachable", "Target unreachable", 422,
+     "/v1/inverse: meeting the target t_s needs the control (or shift force) scaled by more than "
+     "the largest scale whose control stays within control_max (or the cones' pressure limit) "
+     "on [0, target]. <code>scale_needed</code> and <code>scale_max</code> say by how much; "
+     "<code>t_s_shortest_admissible</code> is the shortest t_s within the cap.",
+     "Relax the target to at least <code>t_s_shortest_admissible</code>, raise "
+     "<code>control_max</code> or the pressure limit, or change the design (more cones, higher "
+     "friction, a larger radius)."},
     {"out-of-memory", "Out of memory", 503,
      "The server could not get the memory this request needed. Nothing is wrong with the request "
      "itself.",

@@ -7,9 +7,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define TOL_MAX_PARAMETERS 16
+#define TOL_MAX_PARAMETERS        16
 #define TOL_MAX_CORNER_PARAMETERS 12
-#define TOL_BINS 20
+#define TOL_BINS                  20
 
 typedef struct {
     const char *parameter;
@@ -32,9 +32,11 @@ enum {
     FAIL_TIME_BUDGET,
     FAIL_KINDS
 };
-static const char *const fail_names[FAIL_KINDS] = {
-    "no_root",       "control_above_max", "work_limit",     "invalid",  "out_of_range",
-    "blocker_indexes_early", "energy_per_area", "power_per_area", "pressure", "time_budget"};
+static const char *const fail_names[FAIL_KINDS] = {"no_root",         "control_above_max",
+                                                   "work_limit",      "invalid",
+                                                   "out_of_range",    "blocker_indexes_early",
+                                                   "energy_per_area", "power_per_area",
+                                                   "pressure",        "time_budget"};
 
 typedef struct {
     tolerance tol[TOL_MAX_PARAMETERS];
@@ -408,7 +410,8 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
                 v = (i >> j) & 1u ? t->nominal + t->plus : t->nominal - t->minus;
             } else if (t->normal) { /* centred on the interval, 3 sd = half its width */
                 double mid = t->nominal + 0.5 * (t->plus - t->minus);
-                v = mid + (t->minus + t->plus) / 6.0 * sync_truncated_normal_quantile(u[i * s.m + j]);
+                v = mid +
+                    (t->minus + t->plus) / 6.0 * sync_truncated_normal_quantile(u[i * s.m + j]);
             } else {
                 v = t->nominal - t->minus + u[i * s.m + j] * (t->minus + t->plus);
             }
@@ -432,8 +435,8 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
     size_t start = out->len;
     api_buf_puts(out, "{\"nominal\":{");
     api_buf_member_number(out, "t_s", nominal.t_s, false);
-    api_buf_printf(out, "},\"method\":\"%s\",\"count\":%zu", s.corners ? "corners" : "latin_hypercube",
-                   n);
+    api_buf_printf(out, "},\"method\":\"%s\",\"count\":%zu",
+                   s.corners ? "corners" : "latin_hypercube", n);
     api_buf_printf(out, ",\"seed\":%llu", (unsigned long long)s.seed);
     const struct {
         const char *name;

@@ -62,7 +62,8 @@ double sync_truncated_normal_quantile(double u) {
 }
 
 double sync_truncated_normal_sd(void) {
-    double phi3 = exp(-4.5) / sqrt(2.0 * SYNC_PI), mass = std_normal_cdf(3.0) - std_normal_cdf(-3.0);
+    double phi3 = exp(-4.5) / sqrt(2.0 * SYNC_PI),
+           mass = std_normal_cdf(3.0) - std_normal_cdf(-3.0);
     return sqrt(1.0 - 2.0 * 3.0 * phi3 / mass);
 }
 

@@ -2,12 +2,14 @@
 # lib.sh - what every bash suite shares; sourced, defines functions only.
 
 # endpoint_of FILE: the endpoint an example or request file is for, from its name: pareto*,
-# sweep* and batch* are for those endpoints, everything else for plan. One rule for all suites.
+# sweep*, batch*, inverse* and tolerance* are for those endpoints, everything else for plan.
+# One rule for all suites (tests/openapi/validate.mjs reads ENDPOINT_PREFIXES below).
+ENDPOINT_PREFIXES="pareto sweep batch inverse tolerance"
 endpoint_of() {
-    case $(basename "$1" .json) in
-        pareto*) echo pareto ;;
-        sweep*) echo sweep ;;
-        batch*) echo batch ;;
-        *) echo plan ;;
-    esac
+    local name p
+    name=$(basename "$1" .json)
+    for p in $ENDPOINT_PREFIXES; do
+        case $name in "$p"*) echo "$p"; return ;; esac
+    done
+    echo plan
 }

@@ -25,6 +25,7 @@ static api_limits fuzz_limits(void) {
     l.max_sweep_points = 200;
     l.max_table_points = 2000;
     l.max_batch_samples = 4000;
+    l.max_tolerance_samples = 200;
     return l;
 }
 
@@ -124,8 +125,18 @@ static void check_plan(const cJSON *plan, const api_request *req) {
 
 static bool decode(const cJSON *node, const char *prefix, const api_limits *lim, api_kind kind,
                    api_request_ctx *c, api_request *req) {
+    static const char *const extra[] = {"target", "tolerances", "method", "count", "seed"};
     api_ctx_init(c, lim, prefix);
-    return api_decode_request(&c->dec, node, kind, req);
+    /* the endpoint's own members are not the plan's */
+    c->dec.extra = FUZZ_ENDPOINT == API_INVERSE ? extra : extra + 1;
+    c->dec.n_extra = FUZZ_ENDPOINT == API_INVERSE ? 1 : FUZZ_ENDPOINT == API_TOLERANCE ? 4 : 0;
+    api_watch none[16];
+    memset(none, 0, sizeof none);
+    c->dec.watch = none;
+    c->dec.n_watch = 0;
+    bool ok = api_decode_request(&c->dec, node, kind, req);
+    c->dec.watch = NULL;
+    return ok;
 }
 
 static void oracle_plan(const cJSON *answer, const cJSON *request, const char *prefix,
@@ -223,6 +234,83 @@ static void oracle_batch(const cJSON *answer, const cJSON *request, const api_li
     }
 }
 
+/* A 200 of /v1/inverse: the plan at k* is a plan of the scaled request, and synchronizes by the
+ * target. */
+static void oracle_inverse(const cJSON *answer, const cJSON *request, const api_limits *lim) {
+    double k = cJSON_GetObjectItemCaseSensitive(answer, "scale")->valuedouble;
+    double t_s = cJSON_GetObjectItemCaseSensitive(answer, "t_s")->valuedouble;
+    double target =
+        cJSON_GetObjectItemCaseSensitive(cJSON_GetObjectItemCaseSensitive(answer, "target"), "t_s")
+            ->valuedouble;
+    if (!(k >= 0.0) || !(t_s <= target * (1.0 + 1e-9))) {
+        fail_oracle("inverse: a negative scale, or t_s after the target", k, t_s);
+    }
+    api_request_ctx c;
+    api_request req;
+    if (!decode(request, "", lim, API_KIND_PLAN, &c, &req)) {
+        fail_oracle("a 200 for a request that does not decode", 0, 0);
+    }
+    api_scale_control(&req, k);
+    for (size_t i = 0; i < req.sys.control.count; i++) {
+        sync_term_prepare((sync_term *)&req.sys.control.terms[i]);
+    }
+    check_plan(cJSON_GetObjectItemCaseSensitive(answer, "plan"), &req);
+    api_ctx_free(&c);
+}
+
+/* A 200 of /v1/tolerance: summaries ordered and counted, every sample inside its summary. */
+static void oracle_tolerance(const cJSON *answer) {
+    static const char *const nullable[] = {"energy_per_area", "safety_min", "derivative", "share",
+                                           NULL};
+    no_stray_null(answer, nullable, false, false);
+    const cJSON *ts = cJSON_GetObjectItemCaseSensitive(answer, "t_s");
+    const cJSON *samples = cJSON_GetObjectItemCaseSensitive(
+        cJSON_GetObjectItemCaseSensitive(answer, "samples"), "t_s");
+    double count = cJSON_GetObjectItemCaseSensitive(answer, "count")->valuedouble, with = 0;
+    const cJSON *x;
+    cJSON_ArrayForEach(x, samples) {
+        with += cJSON_IsNumber(x);
+    }
+    if ((double)cJSON_GetArraySize(samples) != count) {
+        fail_oracle("tolerance: samples.t_s is not one per sample", count, 0);
+    }
+    if (cJSON_IsNull(ts)) {
+        if (with != 0) {
+            fail_oracle("tolerance: t_s null with solved samples", with, 0);
+        }
+        return;
+    }
+    const char *order[] = {"p1", "p5", "p50", "p95", "p99"};
+    const cJSON *pc = cJSON_GetObjectItemCaseSensitive(ts, "percentiles");
+    double prev = cJSON_GetObjectItemCaseSensitive(ts, "min")->valuedouble;
+    double max = cJSON_GetObjectItemCaseSensitive(ts, "max")->valuedouble;
+    for (int i = 0; i < 5; i++) {
+        double v = cJSON_GetObjectItemCaseSensitive(pc, order[i])->valuedouble;
+        if (v < prev) {
+            fail_oracle("tolerance: percentiles out of order", prev, v);
+        }
+        prev = v;
+    }
+    if (max < prev) {
+        fail_oracle("tolerance: max below p99", max, prev);
+    }
+    double binned = 0;
+    cJSON_ArrayForEach(x, cJSON_GetObjectItemCaseSensitive(
+                              cJSON_GetObjectItemCaseSensitive(ts, "histogram"), "counts")) {
+        binned += x->valuedouble;
+    }
+    if (binned != with || cJSON_GetObjectItemCaseSensitive(ts, "samples")->valuedouble != with) {
+        fail_oracle("tolerance: histogram or samples do not count the solved samples", binned,
+                    with);
+    }
+    double lo = cJSON_GetObjectItemCaseSensitive(ts, "min")->valuedouble;
+    cJSON_ArrayForEach(x, samples) {
+        if (cJSON_IsNumber(x) && (x->valuedouble < lo || x->valuedouble > max)) {
+            fail_oracle("tolerance: a sample outside [min, max]", x->valuedouble, lo);
+        }
+    }
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     api_limits lim = fuzz_limits();
     api_response r;
@@ -263,6 +351,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
                 break;
             case API_BATCH:
                 oracle_batch(doc, request, &lim);
+                break;
+            case API_INVERSE:
+                oracle_inverse(doc, request, &lim);
+                break;
+            case API_TOLERANCE:
+                oracle_tolerance(doc);
                 break;
         }
         cJSON_Delete(request);

@@ -16,6 +16,15 @@ addFormats(ajv);
 ajv.addSchema({ $id: "openapi.json", components: doc.components });
 const schema = (name) => ajv.getSchema(`openapi.json#/components/schemas/${name}`);
 
+// the endpoint of an example from its file name: the one rule of tests/lib.sh (ENDPOINT_PREFIXES)
+const prefixes = readFileSync(path.join(top, "tests/lib.sh"), "utf8")
+  .match(/^ENDPOINT_PREFIXES="([^"]*)"/m)[1].split(/\s+/);
+const endpointOf = (name) => prefixes.find((p) => name.startsWith(p)) ?? "plan";
+const responseSchema = { plan: "Plan", pareto: "Pareto", sweep: "Sweep", batch: "Batch",
+                         inverse: "Inverse", tolerance: "Tolerance" };
+const requestSchema = { plan: "PlanRequest", pareto: "ParetoRequest", sweep: "SweepRequest",
+                        batch: "BatchRequest", inverse: "InverseRequest", tolerance: "ToleranceRequest" };
+
 let passed = 0, failed = 0;
 function check(label, name, value) {
   const v = schema(name);
@@ -40,13 +49,11 @@ function solve(endpoint, input, file) {
 
 if (base) {
   const dir = path.join(top, "api/examples");
-  const responses = { plan: "Plan", pareto: "Pareto", sweep: "Sweep", batch: "Batch" };
   for (const f of readdirSync(dir).filter((n) => n.endsWith(".json")).sort()) {
-    const b = f.replace(/\.json$/, "");
-    const ep = b.startsWith("pareto") ? "pareto" : b.startsWith("sweep") ? "sweep" : b.startsWith("batch") ? "batch" : "plan";
+    const ep = endpointOf(f.replace(/\.json$/, ""));
     const r = await fetchAnswer(ep, readFileSync(path.join(dir, f)));
     if (r.status !== 200 || r.type !== "application/json") { failed++; console.error(`FAIL ${f}: ${r.status} ${r.type}`); continue; }
-    check(`HTTP ${f}`, responses[ep], JSON.parse(r.body));
+    check(`HTTP ${f}`, responseSchema[ep], JSON.parse(r.body));
   }
   const refusals = [
     ["plan", "{\"inertia\": }", 400], ["plan", "{\"inertia\":{}}", 422], ["sweep", "{\"sweep\":1}", 422],
@@ -68,12 +75,9 @@ if (base) {
   process.exit(failed ? 1 : 0);
 }
 
-const responseSchema = { plan: "Plan", pareto: "Pareto", sweep: "Sweep", batch: "Batch" };
-const requestSchema = { plan: "PlanRequest", pareto: "ParetoRequest", sweep: "SweepRequest", batch: "BatchRequest" };
 const dir = path.join(top, "api/examples");
 for (const f of readdirSync(dir).filter((n) => n.endsWith(".json")).sort()) {
-  const base = f.replace(/\.json$/, "");
-  const ep = base.startsWith("pareto") ? "pareto" : base.startsWith("sweep") ? "sweep" : base.startsWith("batch") ? "batch" : "plan";
+  const ep = endpointOf(f.replace(/\.json$/, ""));
   const file = path.join(dir, f);
   check(`example ${f} (request)`, requestSchema[ep], JSON.parse(readFileSync(file, "utf8")));
   const r = solve(ep, undefined, file);
@@ -85,6 +89,8 @@ const bad = [
   ["plan", "{\"inertia\":{\"sleeve\":-1,\"ring\":0.001,\"gear\":0.01},\"speed\":{\"omega\":1,\"ring_ratio\":1,\"gear_step\":1},\"loads\":{\"vehicle\":1,\"drag\":1,\"control\":1}}"],
   ["plan", "{\"inertia\":{\"sleeve\":0.05,\"ring\":0.001,\"gear\":0.01},\"speed\":{\"omega\":100,\"ring_ratio\":1.2,\"gear_step\":1.5},\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":1}}"],
   ["pareto", "{\"x\":1}"],
+  ["inverse", "{\"inertia\":{\"sleeve\":0.05,\"ring\":0.001,\"gear\":0.01},\"speed\":{\"omega\":100,\"ring_ratio\":1.2,\"gear_step\":1.5},\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},\"target\":{\"t_s\":0.025},\"control_max\":90}"],
+  ["tolerance", "{\"tolerances\":[]}"],
 ];
 for (const [ep, body] of bad) {
   const r = solve(ep, body);
