@@ -158,6 +158,61 @@ paths:
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
         '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
+  /v1/inverse:
+    post:
+      tags: [plans]
+      operationId: inverse
+      summary: The least control (or shift force) that synchronizes by a target time
+      description: |
+        Scales the control profile (or, with actuation, the shift force) by k > 0 and returns the
+        least k for which t_s(k) <= target: k* = min over t in (0, target] of
+        (L_1(t) + impulse) / C_1(t), found by bisection on t_s(k) <= target, each step the t_s
+        search with its first-root guarantee, so the minimum is global. Needs M_F >= 0 on
+        [0, target]. With control_max (or actuation.limits.pressure, which caps the force) also
+        the design window [k*, k_max]; a target beyond k_max is a 422 target-unreachable.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/InverseRequest'}
+      responses:
+        '200':
+          description: The least scale, the control or force it gives, and the plan at it
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Inverse'}
+        '400': {$ref: '#/components/responses/MalformedJson'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+  /v1/tolerance:
+    post:
+      tags: [plans]
+      operationId: tolerance
+      summary: t_s and the design checks under parameter scatter
+      description: |
+        Samples the toleranced members (JSON Pointers, at most 16) by a Latin hypercube
+        (SplitMix64 from the seed: the same request gives the same bytes on every replica) or
+        all 2^m corners (m <= 12), solves each sample, and summarizes t_s (and with actuation the
+        energy per area and the blocking safety); the linear estimate from the exact gradient;
+        failures counted by reason, never fatal.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/ToleranceRequest'}
+      responses:
+        '200':
+          description: Statistics, the linear estimate and the failures
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Tolerance'}
+        '400': {$ref: '#/components/responses/MalformedJson'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
   /v1/batch:
     post:
       tags: [plans]
@@ -241,8 +296,8 @@ paths:
           schema:
             type: string
             enum: [invalid-request, malformed-json, no-synchronization, work-limit,
-                   control-above-max, out-of-range, out-of-memory, not-found, method-not-allowed,
-                   payload-too-large, unsupported-media-type, unauthorized]
+                   control-above-max, out-of-range, target-unreachable, out-of-memory, not-found,
+                   method-not-allowed, payload-too-large, unsupported-media-type, unauthorized]
       responses:
         '200':
           description: A short HTML page
@@ -575,6 +630,168 @@ components:
               maxItems: 2
               items: {$ref: '#/components/schemas/SweepAxis'}
       unevaluatedProperties: false
+    InverseRequest:
+      allOf:
+        - {$ref: '#/components/schemas/PlanFields'}
+      required: [inertia, speed, loads, target]
+      properties:
+        target:
+          type: object
+          additionalProperties: false
+          required: [t_s]
+          properties:
+            t_s: {type: number, exclusiveMinimum: 0, description: 'the target synchronization time, s, at most the horizon'}
+      unevaluatedProperties: false
+    Inverse:
+      type: object
+      additionalProperties: false
+      required: [target, scale, t_s, reached_early, plan]
+      properties:
+        target:
+          type: object
+          additionalProperties: false
+          required: [t_s]
+          properties:
+            t_s: {type: number}
+        scale: {type: number, minimum: 0, description: 'k*: the least scale of the control (or shift force) profile'}
+        control: {type: number, description: 'k* times the control, when the control was a constant: the required M_F0, N*m'}
+        shift_force: {type: number, description: 'k* times the shift force, when it was a constant: the required force, N'}
+        t_s: {type: number, description: 't_s at k*, s'}
+        reached_early: {type: boolean, description: 'the minimum lies inside (0, target): t_s jumps there, and the target itself cannot be met exactly by scaling'}
+        window:
+          type: object
+          additionalProperties: false
+          required: [min, max]
+          description: With control_max or a pressure limit, the admissible scales
+          properties:
+            min: {type: number}
+            max: {type: number, description: 'the largest scale whose control stays within the cap on [0, target]'}
+        plan: {$ref: '#/components/schemas/Plan'}
+    ToleranceRequest:
+      allOf:
+        - {$ref: '#/components/schemas/PlanFields'}
+      required: [inertia, speed, loads, tolerances]
+      properties:
+        tolerances:
+          type: array
+          minItems: 1
+          maxItems: 16
+          items:
+            type: object
+            additionalProperties: false
+            required: [parameter, minus, plus]
+            properties:
+              parameter: {type: string, description: 'a JSON Pointer to a number of this request'}
+              minus: {type: number, minimum: 0}
+              plus: {type: number, minimum: 0}
+              distribution:
+                type: string
+                enum: [uniform, normal]
+                default: uniform
+                description: 'uniform on [nominal - minus, nominal + plus]; normal: centred on that interval, 3 sd = half its width, truncated to it'
+        method: {type: string, enum: [latin_hypercube, corners], default: latin_hypercube}
+        count: {type: integer, minimum: 1, maximum: 10000, default: 1000, description: 'samples (latin_hypercube); at most the server''s max-tolerance-samples'}
+        seed: {type: integer, minimum: 0, maximum: 9007199254740992, default: 1}
+      unevaluatedProperties: false
+    Summary:
+      type: [object, 'null']
+      additionalProperties: false
+      required: [samples, min, max, mean, sd, percentiles, histogram]
+      description: Over the samples that have the figure; null when none has
+      properties:
+        samples: {type: integer, minimum: 1}
+        min: {type: number}
+        max: {type: number}
+        mean: {type: number}
+        sd: {type: number, description: 'sample standard deviation (n - 1)'}
+        percentiles:
+          type: object
+          additionalProperties: false
+          required: [p1, p5, p50, p95, p99]
+          description: linear interpolation between order statistics (NumPy's default)
+          properties:
+            p1: {type: number}
+            p5: {type: number}
+            p50: {type: number}
+            p95: {type: number}
+            p99: {type: number}
+        histogram:
+          type: object
+          additionalProperties: false
+          required: [edges, counts]
+          description: 20 equal bins from min to max
+          properties:
+            edges: {type: array, items: {type: number}, minItems: 21, maxItems: 21}
+            counts: {type: array, items: {type: integer, minimum: 0}, minItems: 20, maxItems: 20}
+    Tolerance:
+      type: object
+      additionalProperties: false
+      required: [nominal, method, count, seed, t_s, linear, failures, samples]
+      properties:
+        nominal:
+          type: object
+          additionalProperties: false
+          required: [t_s]
+          properties:
+            t_s: {type: number}
+        method: {type: string, enum: [latin_hypercube, corners]}
+        count: {type: integer}
+        seed: {type: integer}
+        t_s: {$ref: '#/components/schemas/Summary'}
+        energy_per_area: {$ref: '#/components/schemas/Summary'}
+        safety_min: {$ref: '#/components/schemas/Summary'}
+        linear:
+          type: object
+          additionalProperties: false
+          required: [t_s, worst_case, sd, complete, parameters]
+          description: First order from the exact gradient at the nominal point
+          properties:
+            t_s: {type: number}
+            worst_case:
+              type: object
+              additionalProperties: false
+              required: [min, max]
+              description: 't_s + sum of min/max of (-dt/dp minus, dt/dp plus)'
+              properties:
+                min: {type: number}
+                max: {type: number}
+            sd: {type: number, description: 'sqrt(sum (dt_s/dp)^2 sd_p^2)'}
+            complete: {type: boolean, description: 'false when a parameter has no closed-form derivative (a table time)'}
+            parameters:
+              type: array
+              items:
+                type: object
+                additionalProperties: false
+                required: [parameter, derivative, sd, share]
+                properties:
+                  parameter: {type: string}
+                  derivative: {type: [number, 'null']}
+                  sd: {type: number, description: 'of the parameter''s distribution'}
+                  share: {type: [number, 'null'], description: 'its share of the linear variance: what to tighten first'}
+        failures:
+          type: object
+          additionalProperties: false
+          required: [samples, no_root, control_above_max, work_limit, invalid, out_of_range,
+                     blocker_indexes_early, energy_per_area, power_per_area, pressure, time_budget]
+          description: Samples that fail, by reason (a sample may fail several design checks and still have a t_s)
+          properties:
+            samples: {type: integer, minimum: 0}
+            no_root: {type: integer, minimum: 0}
+            control_above_max: {type: integer, minimum: 0}
+            work_limit: {type: integer, minimum: 0}
+            invalid: {type: integer, minimum: 0}
+            out_of_range: {type: integer, minimum: 0}
+            blocker_indexes_early: {type: integer, minimum: 0}
+            energy_per_area: {type: integer, minimum: 0}
+            power_per_area: {type: integer, minimum: 0}
+            pressure: {type: integer, minimum: 0}
+            time_budget: {type: integer, minimum: 0}
+        samples:
+          type: object
+          additionalProperties: false
+          required: [t_s]
+          properties:
+            t_s: {type: array, items: {type: [number, 'null']}, description: 'each sample''s t_s in order, null without one'}
     BatchRequest:
       type: object
       additionalProperties: false
@@ -894,7 +1111,7 @@ components:
         type:
           type: string
           enum: [/problems/malformed-json, /problems/invalid-request, /problems/no-synchronization,
-                 /problems/unauthorized,
+                 /problems/unauthorized, /problems/out-of-range, /problems/target-unreachable,
                  /problems/control-above-max, /problems/work-limit, /problems/not-found,
                  /problems/method-not-allowed, /problems/payload-too-large,
                  /problems/unsupported-media-type, /problems/out-of-memory]

@@ -43,6 +43,12 @@ solve_example() {
         sweep) jq -e '(.axes|length) >= 1 and (.t_s|type == "array") and (.no_root|type == "number")' "$tmp/ans" >/dev/null ;;
         batch) jq -e --arg s "$shape_plan" '.results|length > 0 and all(.[]; (.status == 200 and (.plan|has("t_s")))
                        or (.status == 422 and (.error|has("type"))))' "$tmp/ans" >/dev/null ;;
+        inverse) jq -e '(.scale >= 0) and (.t_s <= .target.t_s * (1 + 1e-9)) and (.plan.t_s == .t_s)
+                       and (.reached_early|type == "boolean")' "$tmp/ans" >/dev/null ;;
+        tolerance) jq -e '(.t_s.min <= .t_s.percentiles.p50) and (.t_s.percentiles.p50 <= .t_s.max)
+                       and ((.samples.t_s|length) == .count) and (.linear.parameters|length) >= 1
+                       and ((.t_s.histogram.counts|add) == .t_s.samples)' "$tmp/ans" >/dev/null ;;
+        *) echo "no shape check for endpoint $ep"; false ;;
     esac
 }
 for f in "$examples"/*.json; do

@@ -91,6 +91,7 @@ const bad = [
   ["pareto", "{\"x\":1}"],
   ["inverse", "{\"inertia\":{\"sleeve\":0.05,\"ring\":0.001,\"gear\":0.01},\"speed\":{\"omega\":100,\"ring_ratio\":1.2,\"gear_step\":1.5},\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},\"target\":{\"t_s\":0.025},\"control_max\":90}"],
   ["tolerance", "{\"tolerances\":[]}"],
+  ["plan", "{\"inertia\":{\"sleeve\":1e-300,\"ring\":1e-300,\"gear\":0.01},\"speed\":{\"omega\":1,\"ring_ratio\":1.2,\"gear_step\":1.5},\"loads\":{\"vehicle\":0,\"drag\":0,\"control\":1e300}}"],
 ];
 for (const [ep, body] of bad) {
   const r = solve(ep, body);
