@@ -129,6 +129,7 @@ valgrind: $(B)/syncplan
 	@tests/valgrind.sh $(B)/syncplan
 scipy: $(B)/syncplan
 	@$(PY) tests/scipy/cross_check.py --syncplan $(B)/syncplan --count 60
+	@$(PY) tests/scipy/tolerance_check.py --syncplan $(B)/syncplan
 openapi: $(B)/syncplan
 	@tests/openapi/lint.sh $(B)/syncplan
 format-check:
