@@ -233,9 +233,14 @@ static void linear_estimate(api_buf *out, const study *s, const cJSON *g, double
     bool known[TOL_MAX_PARAMETERS], complete = g != NULL;
     for (size_t j = 0; j < s->m; j++) {
         const cJSON *d = g ? cJSON_GetObjectItemCaseSensitive(g, s->tol[j].parameter) : NULL;
-        /* t_s does not depend on the gear's inertia or the angles */
-        bool independent = strncmp(s->tol[j].parameter, "/inertia/gear", 13) == 0 ||
-                           strncmp(s->tol[j].parameter, "/angle0", 7) == 0;
+        /* t_s does not depend on the gear's inertia, the angles, the blocker, the limits or
+         * the cones' width (they change the design checks, not the synchronization) */
+        static const char *const none[] = {"/inertia/gear", "/angle0", "/actuation/blocker",
+                                           "/actuation/limits", "/actuation/cones/width"};
+        bool independent = false;
+        for (size_t k = 0; k < sizeof none / sizeof none[0]; k++) {
+            independent |= strncmp(s->tol[j].parameter, none[k], strlen(none[k])) == 0;
+        }
         known[j] = cJSON_IsNumber(d) || independent;
         der[j] = cJSON_IsNumber(d) ? d->valuedouble : 0.0;
         if (!known[j]) {

@@ -166,5 +166,44 @@ int main(void) {
         sink = (double)snprintf(buf, sizeof buf, "%.17g", x);
     });
     printf("number\tsnprintf %%.17g\t%.1f\n", per);
+
+    /* a tolerance study's cost per sample: 2000 Latin hypercube samples of two members, with
+     * constant loads (eq. 20 per sample), a 3-harmonic vehicle load, and a design (cones and
+     * blocker: a whole plan and its thermal figures per sample) */
+    printf("tolerance\tscenario\tus_per_sample\n");
+    static const char *const tol[3][2] = {
+        {"constant", "\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60}"},
+        {"3-harmonic",
+         "\"loads\":{\"vehicle\":[5,{\"type\":\"harmonic\",\"amplitude\":8,\"angular_frequency\":"
+         "150,\"phase\":0},{\"type\":\"harmonic\",\"amplitude\":3,\"angular_frequency\":410},{"
+         "\"type\":"
+         "\"harmonic\",\"amplitude\":2,\"angular_frequency\":900}],\"drag\":1,\"control\":60}"},
+        {"design",
+         "\"loads\":{\"vehicle\":5,\"drag\":1},\"actuation\":{\"shift_force\":400,\"cones\":{"
+         "\"count\":1,\"mean_radius\":0.04,\"half_angle\":0.1134,\"friction\":0.1,\"width\":"
+         "0.008},\"blocker\":{\"chamfer_angle\":1.0472,\"pitch_radius\":0.045,\"friction\":0.1}}"}};
+    static const char *const tol_params[3] = {"/loads/control", "/loads/control",
+                                              "/actuation/cones/friction"};
+    static const double tol_width[3] = {5.0, 5.0, 0.02};
+    for (int k = 0; k < 3; k++) {
+        char req[2048];
+        snprintf(req, sizeof req,
+                 "{\"inertia\":{\"sleeve\":0.05,\"ring\":0.001,\"gear\":0.01},\"speed\":{"
+                 "\"omega\":100,\"ring_ratio\":1.2,\"gear_step\":1.5},%s,\"samples\":0,"
+                 "\"tolerances\":[{\"parameter\":\"%s\",\"minus\":%g,\"plus\":%g},{"
+                 "\"parameter\":\"/inertia/sleeve\",\"minus\":0.002,\"plus\":0.002}],"
+                 "\"count\":2000,\"seed\":1}",
+                 tol[k][1], tol_params[k], tol_width[k], tol_width[k]);
+        double t0 = now_ns();
+        api_response r;
+        api_handle(API_TOLERANCE, req, strlen(req), NULL, &r);
+        double us = (now_ns() - t0) / 1000.0 / 2000.0;
+        if (r.status != 200) {
+            fprintf(stderr, "tolerance %s: status %d\n", tol[k][0], r.status);
+            return 1;
+        }
+        api_response_free(&r);
+        printf("tolerance\t%s\t%.2f\n", tol[k][0], us);
+    }
     return 0;
 }

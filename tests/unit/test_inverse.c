@@ -137,7 +137,8 @@ static void a_table_control_agrees_with_the_plan_solver(void **state) {
         double t = plan_t_s(loads, 60.0);
         assert_true(i == 0 ? (t > 0 && t <= 0.05) : t > 0.05);
     }
-    /* the ramp's closed form: C_1 = 60k (t - 0.005) past 0.01, so k* = (6 T + I)/(60 (T - 0.005)) */
+    /* the ramp's closed form: C_1 = 60k (t - 0.005) past 0.01, so k* = (6 T + I)/(60 (T - 0.005))
+     */
     assert_close(k, (6 * 0.05 + IMPULSE) / (60 * (0.05 - 0.005)), 1e-14);
     cJSON_Delete(d);
 }
@@ -191,7 +192,8 @@ static void control_max_gives_the_window_and_its_limit(void **state) {
             "\"control_max\":90,\"target\":{\"t_s\":0.025}}",
             &st);
     assert_int_equal(st, 422);
-    assert_string_equal(cJSON_GetObjectItem(d, "type")->valuestring, "/problems/target-unreachable");
+    assert_string_equal(cJSON_GetObjectItem(d, "type")->valuestring,
+                        "/problems/target-unreachable");
     assert_close(num(d, "t_s_shortest_admissible", NULL), IMPULSE / 84.0, 1e-12);
     assert_close(num(d, "scale_max", NULL), 1.5, 1e-16);
     cJSON_Delete(d);
@@ -214,7 +216,8 @@ static void a_negative_control_or_bad_target_is_refused(void **state) {
     for (int i = 0; i < 4; i++) {
         char body[512];
         snprintf(body, sizeof body,
-                 "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},\"target\":%s}",
+                 "{" SYNC_JSON
+                 ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},\"target\":%s}",
                  bad[i]);
         d = ask(API_INVERSE, body, &st);
         assert_int_equal(st, 422);

@@ -57,14 +57,16 @@ static void corners_give_the_exact_extremes_of_a_monotone_t_s(void **state) {
     assert_int_equal(st, 200);
     assert_int_equal((int)num(d, "count", NULL), 8);
     /* t_s grows with J_v and M_v and falls with M_F: its extremes are two corners */
-    double lo = closed_form(0.05 - dj, 60 + dc, 5 - dvm), hi = closed_form(0.05 + dj, 60 - dc, 5 + dvp);
+    double lo = closed_form(0.05 - dj, 60 + dc, 5 - dvm),
+           hi = closed_form(0.05 + dj, 60 - dc, 5 + dvp);
     assert_close(num(d, "t_s", "min"), lo, 1e-15);
     assert_close(num(d, "t_s", "max"), hi, 1e-15);
     /* and the mean is the mean of the eight corners */
     double mean = 0.0;
     for (int i = 0; i < 8; i++) {
         mean += closed_form(i & 1 ? 0.05 + dj : 0.05 - dj, i & 2 ? 60 + dc : 60 - dc,
-                            i & 4 ? 5 + dvp : 5 - dvm) / 8.0;
+                            i & 4 ? 5 + dvp : 5 - dvm) /
+                8.0;
     }
     assert_close(num(d, "t_s", "mean"), mean, 1e-14);
     cJSON_Delete(d);
@@ -73,9 +75,10 @@ static void corners_give_the_exact_extremes_of_a_monotone_t_s(void **state) {
 static void the_same_seed_gives_the_same_bytes(void **state) {
     (void)state;
 #define SEEDED                                                                                     \
-    "{" SYNC_JSON ",\"loads\":{\"vehicle\":[5,{\"type\":\"harmonic\",\"amplitude\":8,"               \
-    "\"angular_frequency\":150,\"phase\":0}],\"drag\":1,\"control\":60},\"tolerances\":[{\"parameter\":"         \
-    "\"/loads/vehicle/1/phase\",\"minus\":3.1,\"plus\":3.1},{\"parameter\":\"/inertia/sleeve\","      \
+    "{" SYNC_JSON ",\"loads\":{\"vehicle\":[5,{\"type\":\"harmonic\",\"amplitude\":8,"             \
+    "\"angular_frequency\":150,\"phase\":0}],\"drag\":1,\"control\":60},\"tolerances\":[{"         \
+    "\"parameter\":"                                                                               \
+    "\"/loads/vehicle/1/phase\",\"minus\":3.1,\"plus\":3.1},{\"parameter\":\"/inertia/sleeve\","   \
     "\"minus\":0.001,\"plus\":0.001,\"distribution\":\"normal\"}],\"count\":300,\"seed\":%d}"
     char body[1024];
     api_response r[3];
@@ -96,11 +99,12 @@ static void the_same_seed_gives_the_same_bytes(void **state) {
 static void the_linear_estimate_matches_the_corners_for_small_tolerances(void **state) {
     (void)state;
     int st;
-    cJSON *d = ask("{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},"
-                   "\"tolerances\":[{\"parameter\":\"/inertia/sleeve\",\"minus\":1e-5,\"plus\":1e-5},"
-                   "{\"parameter\":\"/loads/control\",\"minus\":0.006,\"plus\":0.006}],"
-                   "\"method\":\"corners\"}",
-                   &st);
+    cJSON *d =
+        ask("{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},"
+            "\"tolerances\":[{\"parameter\":\"/inertia/sleeve\",\"minus\":1e-5,\"plus\":1e-5},"
+            "{\"parameter\":\"/loads/control\",\"minus\":0.006,\"plus\":0.006}],"
+            "\"method\":\"corners\"}",
+            &st);
     assert_int_equal(st, 200);
     const cJSON *lin = cJSON_GetObjectItem(d, "linear");
     double span = num(d, "t_s", "max") - num(d, "t_s", "min");
@@ -213,7 +217,8 @@ static void the_generator_and_the_hypercube_are_what_they_say(void **state) {
     /* the truncated normal: symmetric, within [-3, 3], its median 0 */
     assert_close_abs(sync_truncated_normal_quantile(0.5), 0.0, 1.0, 1e-14);
     assert_close(sync_truncated_normal_quantile(0.999999999), 3.0, 1e-6);
-    assert_close(sync_truncated_normal_quantile(0.25), -sync_truncated_normal_quantile(0.75), 1e-13);
+    assert_close(sync_truncated_normal_quantile(0.25), -sync_truncated_normal_quantile(0.75),
+                 1e-13);
     /* SciPy: truncnorm(-3, 3).std() and .ppf(0.25) */
     assert_close(sync_truncated_normal_sd(), 0.9865783925581086, 1e-14);
     assert_close(sync_truncated_normal_quantile(0.25), -0.6723672950630585, 1e-13);
