@@ -130,6 +130,22 @@ typedef struct {
 void api_handle(api_endpoint ep, const char *body, size_t len, const api_limits *lim,
                 api_response *resp);
 
+/* The forms an answer can take (content negotiation). */
+typedef enum { API_FORMAT_JSON, API_FORMAT_CSV, API_FORMAT_SVG } api_format;
+
+/* "json", "csv", "svg" to a format; false for anything else. */
+bool api_format_parse(const char *name, api_format *out);
+/* The media type of a format: "application/json", "text/csv; charset=utf-8" and so on. */
+const char *api_format_media_type(api_format fmt);
+
+/*
+ * api_handle, answering a 200 in the given form: RFC 4180 CSV with a header row and units in
+ * the column names, or an SVG figure of about 800 x 500 with axes, ticks and a legend, every
+ * number exactly the JSON's. Problem documents stay JSON whatever the format.
+ */
+void api_handle_format(api_endpoint ep, api_format fmt, const char *body, size_t len,
+                       const api_limits *lim, api_response *resp);
+
 /*
  * A problem document with no `errors` member: status, a stable type ("/problems/not-found"),
  * its title and a detail (may be NULL). For the service's own refusals (401, 404, 405, 413, 415).

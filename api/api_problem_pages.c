@@ -63,6 +63,11 @@ static const problem_page pages[] = {
      "The path exists but not for this method; the <code>Allow</code> header lists the methods "
      "it takes.",
      "POST to /v1/*; GET (or HEAD) the others."},
+    {"not-acceptable", "Not acceptable", 406,
+     "The request's <code>Accept</code> header (or <code>?format=</code>) allows none of the "
+     "forms syncplan answers in: application/json, text/csv and image/svg+xml.",
+     "Accept one of them, or leave Accept out (or send */*) for JSON; "
+     "<code>?format=json|csv|svg</code> chooses directly."},
     {"payload-too-large", "Payload too large", 413,
      "The body is longer than the server's max-body (1 MiB by default), by Content-Length or by "
      "the bytes received.",

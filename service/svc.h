@@ -74,7 +74,7 @@ typedef enum {
     SVC_ROUTE_COUNT
 } svc_route;
 
-#define SVC_STATUS_SLOTS    12
+#define SVC_STATUS_SLOTS    13
 #define SVC_LATENCY_BUCKETS 16
 
 /* Counters shared by all threads; every field is atomic, so any thread may record. */
@@ -94,6 +94,13 @@ void svc_metrics_record(svc_metrics *m, svc_route route, int status, double seco
 void svc_metrics_render(const svc_metrics *m, api_buf *out);
 
 /* ---- Commands -------------------------------------------------------------------------------- */
+
+/*
+ * The form of an answer: format (a ?format= value, may be NULL) wins, else the Accept header
+ * (NULL, empty, the any-type range and application/json give JSON). False when neither allows
+ * JSON, CSV or SVG (a 406), or when format names none of them.
+ */
+bool svc_negotiate(const char *accept, const char *format, api_format *out);
 
 /* `syncplan solve ENDPOINT [FILE]`; argv[0] is "solve". Returns the process exit status:
  * 0 answered, 1 the request was refused (its problem document printed), 2 bad usage or I/O. */

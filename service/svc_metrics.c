@@ -4,7 +4,7 @@
 #include <stdio.h>
 #include <time.h>
 
-static const int status_codes[SVC_STATUS_SLOTS] = {200, 204, 400, 401, 404, 405,
+static const int status_codes[SVC_STATUS_SLOTS] = {200, 204, 400, 401, 404, 405, 406,
                                                    413, 415, 422, 431, 503, 0};
 static const double bucket_le[SVC_LATENCY_BUCKETS - 1] = {0.00005, 0.0001, 0.00025, 0.0005, 0.001,
                                                           0.0025,  0.005,  0.01,    0.025,  0.05,

@@ -43,6 +43,7 @@ typedef struct {
 typedef struct {
     svc_route route;
     api_endpoint endpoint;
+    api_format format; /* of a 200 answer: negotiated on the first call */
     double start;
     api_buf body;
     size_t received;
@@ -325,6 +326,14 @@ static enum MHD_Result first_call(svc_server *srv, struct MHD_Connection *conn, 
         return refuse(rq, 405, "/problems/method-not-allowed", "Method not allowed", "use POST",
                       cors ? "POST, OPTIONS" : "POST");
     }
+    if (!svc_negotiate(MHD_lookup_connection_value(conn, MHD_HEADER_KIND, MHD_HTTP_HEADER_ACCEPT),
+                       MHD_lookup_connection_value(conn, MHD_GET_ARGUMENT_KIND, "format"),
+                       &rq->format)) {
+        return refuse(rq, 406, "/problems/not-acceptable", "Not acceptable",
+                      "syncplan answers application/json, text/csv or image/svg+xml (Accept, or "
+                      "?format=json|csv|svg)",
+                      NULL);
+    }
     if (!json_media_type(conn)) {
         return refuse(rq, 415, "/problems/unsupported-media-type", "Unsupported media type",
                       "send the request as Content-Type: application/json", NULL);
@@ -431,7 +440,8 @@ static enum MHD_Result handle(void *cls, struct MHD_Connection *conn, const char
                             detail, NULL);
     }
     api_response resp;
-    api_handle(rq->endpoint, rq->body.data ? rq->body.data : "", rq->body.len, &srv->limits, &resp);
+    api_handle_format(rq->endpoint, rq->format, rq->body.data ? rq->body.data : "", rq->body.len,
+                      &srv->limits, &resp);
     api_buf_free(&rq->body);
     return send_body(srv, conn, rq, resp.status, resp.content_type, &resp.body, NULL);
 }

@@ -48,7 +48,20 @@ static char *read_all(FILE *f, size_t max, size_t *len, bool *too_big) {
 }
 
 int svc_solve_main(int argc, char **argv) {
-    const char *usage = "usage: syncplan solve plan|pareto|sweep|batch|inverse|tolerance [FILE]";
+    const char *usage =
+        "usage: syncplan solve [--format json|csv|svg] plan|pareto|sweep|batch|inverse|tolerance "
+        "[FILE]";
+    api_format fmt = API_FORMAT_JSON;
+    if (argc >= 3 && strcmp(argv[1], "--format") == 0) { /* solve --format F ENDPOINT [FILE] */
+        if (!api_format_parse(argv[2], &fmt)) {
+            fprintf(stderr, "syncplan solve: unknown format '%s' (json, csv or svg)\n%s\n", argv[2],
+                    usage);
+            return 2;
+        }
+        argv[2] = argv[0];
+        argv += 2;
+        argc -= 2;
+    }
     if (argc < 2 || argc > 3) {
         fprintf(stderr, "%s\n", usage);
         return 2;
@@ -94,7 +107,7 @@ int svc_solve_main(int argc, char **argv) {
         api_problem_response(&resp, 413, "/problems/payload-too-large", "Payload too large",
                              detail);
     } else {
-        api_handle(ep, body, len, &cfg.limits, &resp);
+        api_handle_format(ep, fmt, body, len, &cfg.limits, &resp);
         free(body);
     }
     fwrite(resp.body.data, 1, resp.body.len, stdout);

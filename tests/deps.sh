@@ -3,10 +3,14 @@
 set -euo pipefail
 # Each suite's tool is here, so that no suite can pass for want of it: valgrind (memcheck),
 # clang and libclang-rt-14-dev (libFuzzer and its sanitizer runtimes, make fuzz), openssl (the
-# TLS certificate of tests/http/auth.sh).
+# TLS certificate of tests/http/auth.sh), libxml2-utils (xmllint for every SVG), chromium (the
+# playground's browser tests and the figures' renders; driven by npm playwright-core, which is
+# installed under build/ and never downloads a browser), python3-requests and -matplotlib (the
+# client example of the README, run by make test).
 pkgs=(gcc make libmicrohttpd-dev libcjson-dev libcmocka-dev python3 python3-scipy python3-numpy
       jq curl clang-format prometheus wrk nginx-light gettext-base valgrind clang
-      libclang-rt-14-dev openssl)
+      libclang-rt-14-dev openssl libxml2-utils chromium python3-requests python3-matplotlib
+      fonts-dejavu-core)
 missing=()
 for p in "${pkgs[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,0 +1,204 @@
+#!/usr/bin/python3
+"""check.py - CSV and SVG against the JSON, for every example: each CSV parses with Python's csv
+module to exactly the JSON's numbers (and the control column to the request's own M_F, computed
+here); each SVG is well-formed XML (xmllint), has the series its kind must have, and its plotted
+points, mapped back through the plot's data-* attributes, land on the JSON's numbers to within
+the 0.001 px its coordinates are printed to."""
+import csv
+import io
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+
+BIN = sys.argv[1]
+TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+EX = os.path.join(TOP, "api", "examples")
+SVG = "{http://www.w3.org/2000/svg}"
+PREFIXES = ["pareto", "sweep", "batch", "inverse", "tolerance"]
+passed = failed = 0
+
+
+def ok(cond, what):
+    global passed, failed
+    if cond:
+        passed += 1
+    else:
+        failed += 1
+        print("FAIL: " + what, file=sys.stderr)
+
+
+def solve(ep, path, fmt):
+    out = subprocess.run([BIN, "solve", "--format", fmt, ep, path], capture_output=True)
+    return out.stdout
+
+
+def num(field):
+    return None if field == "" else float(field)
+
+
+def same(a, b):
+    return (a is None and b is None) or (a is not None and b is not None and a == b)
+
+
+def term_value(term, t):
+    if isinstance(term, (int, float)):
+        return float(term)
+    k = term["type"]
+    if k == "constant":
+        return term["value"]
+    if k == "harmonic":
+        return term["amplitude"] * math.sin(term["angular_frequency"] * t + term.get("phase", 0.0))
+    if k == "polynomial":
+        return sum(c * t ** i for i, c in enumerate(term["coefficients"]))
+    ts, vs = term["t"], term["value"]
+    if t <= ts[0]:
+        return vs[0]
+    for i in range(len(ts) - 1):
+        if t <= ts[i + 1]:
+            return vs[i] + (vs[i + 1] - vs[i]) * (t - ts[i]) / (ts[i + 1] - ts[i])
+    return vs[-1]
+
+
+def profile(p, t):
+    return float(p) if isinstance(p, (int, float)) else sum(term_value(x, t) for x in p)
+
+
+def control_of(req):
+    if "actuation" in req:
+        a = req["actuation"]
+        c, l = a["cones"], a.get("linkage", {})
+        k = c["count"] * c["friction"] * c["mean_radius"] / math.sin(c["half_angle"]) * l.get("ratio", 1) * l.get("efficiency", 1)
+        return lambda t: k * profile(a["shift_force"], t)
+    return lambda t: profile(req["loads"]["control"], t)
+
+
+def check_plan_csv(name, rows, plan, req, scale):
+    tr = plan.get("trajectory")
+    if tr is None:
+        ok(len(rows) == 0, name + ": rows without a trajectory")
+        return
+    cols = [tr["t"], tr["angle"]["sleeve"], tr["angle"]["ring"], tr["angle"]["gear"],
+            tr["speed"]["sleeve"], tr["speed"]["ring"], tr["speed"]["gear"],
+            tr["torque"]["sleeve_ring"], tr["torque"]["ring_gear"]]
+    ok(len(rows) == len(tr["t"]), name + ": one row per instant")
+    exact = all(num(r[j]) == cols[j][i] for i, r in enumerate(rows) for j in range(9))
+    ok(exact, name + ": CSV numbers are the JSON's")
+    mf = control_of(req)
+    ok(all(abs(num(r[9]) - scale * mf(num(r[0]))) <= 1e-12 * max(1.0, abs(num(r[9]))) for r in rows),
+       name + ": control column is the request's M_F")
+
+
+def check_csv(f, ep, req, ans, text):
+    name = os.path.basename(f) + " csv"
+    ok(text.endswith("\r\n") or text == "", name + ": RFC 4180 CRLF line ends")
+    rows = list(csv.reader(io.StringIO(text, newline="")))
+    head, body = rows[0], rows[1:]
+    ok(all("(" in h or h in ("reason", "index", "status", "sample", "problem_type") or h.startswith("/") for h in head),
+       name + ": units in the column names " + repr(head))
+    if ep == "plan":
+        check_plan_csv(name, body, ans, req, 1.0)
+    elif ep == "inverse":
+        check_plan_csv(name, body, ans["plan"], req, ans["scale"])
+    elif ep == "sweep":
+        flat = ans["t_s"] if len(ans["axes"]) == 1 else [x for row in ans["t_s"] for x in row]
+        reasons = ans["reasons"] if len(ans["axes"]) == 1 else [x for row in ans["reasons"] for x in row]
+        ok(len(body) == len(flat), name + ": one row per point")
+        ok(all(same(num(r[-2]), flat[i]) and (r[-1] or None) == reasons[i] for i, r in enumerate(body)),
+           name + ": t_s and reasons are the JSON's")
+    elif ep == "pareto":
+        fr = ans["front"]
+        ok(all(num(r[0]) == fr["control"][i] and num(r[1]) == fr["t_s"][i] and num(r[2]) == fr["comfort"][i]
+               for i, r in enumerate(body)) and len(body) == len(fr["t_s"]), name + ": the front")
+    elif ep == "batch":
+        ok(all(same(num(r[2]), (res.get("plan") or {}).get("t_s")) and int(r[1]) == res["status"]
+               for r, res in zip(body, ans["results"])) and len(body) == len(ans["results"]), name + ": one row per plan")
+    elif ep == "tolerance":
+        ok(all(same(num(r[1]), x) for r, x in zip(body, ans["samples"]["t_s"])) and len(body) == ans["count"],
+           name + ": one row per sample")
+
+
+def series_points(root, label):
+    """(x, y) in data units of a named series, through its plot's mapping."""
+    for plot in root.iter(SVG + "g"):
+        if plot.get("class") != "plot":
+            continue
+    plots = [g for g in root.iter(SVG + "g") if g.get("class") == "plot"]
+    for s in root.iter(SVG + "g"):
+        if s.get("data-series") != label:
+            continue
+        pts = []
+        for pl in s.iter(SVG + "polyline"):
+            pts += [tuple(map(float, p.split(","))) for p in pl.get("points").split()]
+        return plots, pts
+    return plots, None
+
+
+def to_data(plot, x, y):
+    g = {k: float(plot.get("data-" + k)) for k in ("left", "top", "width", "height", "x-min", "x-max", "y-min", "y-max")}
+    dx = g["x-min"] + (x - g["left"]) / g["width"] * (g["x-max"] - g["x-min"])
+    dy = g["y-min"] + (g["top"] + g["height"] - y) / g["height"] * (g["y-max"] - g["y-min"])
+    tol_x = 0.002 / g["width"] * (g["x-max"] - g["x-min"])
+    tol_y = 0.002 / g["height"] * (g["y-max"] - g["y-min"])
+    return dx, dy, tol_x, tol_y
+
+
+def check_svg(f, ep, ans, data):
+    name = os.path.basename(f) + " svg"
+    lint = subprocess.run(["xmllint", "--noout", "-"], input=data, capture_output=True)
+    ok(lint.returncode == 0, name + ": xmllint: " + lint.stderr.decode()[:200])
+    root = ET.fromstring(data)
+    ok(root.get("width") == "800" and root.get("height") == "500", name + ": 800 x 500")
+    ok(b"<script" not in data and b"@import" not in data and b"href=\"http" not in data, name + ": nothing external")
+    want = {"plan": ["speed sleeve", "speed ring", "speed gear", "M_s sleeve_ring", "M_r ring_gear"],
+            "inverse": ["speed sleeve", "M_F control"], "pareto": ["front", "paper optimum", "weighted optimum"],
+            "tolerance": ["histogram"], "batch": ["t_s"]}
+    if ep == "sweep":
+        want["sweep"] = ["t_s"] if len(ans["axes"]) == 1 else ["t_s heat map"]
+    plan = ans.get("plan", ans) if ep in ("plan", "inverse") else None
+    if plan is not None and "trajectory" not in plan:
+        return
+    labels = {g.get("data-series") for g in root.iter(SVG + "g")}
+    ok(all(w in labels for w in want[ep]), name + ": series %r in %r" % (want[ep], labels))
+    # points back to the JSON's numbers
+    if plan is not None:
+        plots, pts = series_points(root, "speed sleeve")
+        xs, ys = plan["trajectory"]["t"], plan["trajectory"]["speed"]["sleeve"]
+    elif ep == "sweep" and len(ans["axes"]) == 1:
+        plots, pts = series_points(root, "t_s")
+        pairs = [(x, y) for x, y in zip(ans["axes"][0]["values"], ans["t_s"]) if y is not None]
+        xs, ys = [p[0] for p in pairs], [p[1] for p in pairs]
+    elif ep == "pareto":
+        plots, pts = series_points(root, "front")
+        xs, ys = ans["front"]["comfort"], ans["front"]["t_s"]
+    else:
+        return
+    plot = plots[0]
+    inside = [(x, y) for x, y in zip(xs, ys)]
+    back = [to_data(plot, x, y) for x, y in pts]
+    ok(len(back) == len(inside), name + ": one point per value (%d vs %d)" % (len(back), len(inside)))
+    ok(all(abs(bx - x) <= tx and abs(by - y) <= ty for (bx, by, tx, ty), (x, y) in zip(back, inside)),
+       name + ": plotted points map back to the JSON")
+
+
+def main():
+    if shutil.which("xmllint") is None:
+        print("formats: FAIL: xmllint is not installed (tests/deps.sh installs libxml2-utils)", file=sys.stderr)
+        sys.exit(1)
+    for fn in sorted(os.listdir(EX)):
+        if not fn.endswith(".json"):
+            continue
+        f = os.path.join(EX, fn)
+        ep = next((p for p in PREFIXES if fn.startswith(p)), "plan")
+        req = json.load(open(f))
+        ans = json.loads(solve(ep, f, "json"))
+        check_csv(f, ep, req, ans, solve(ep, f, "csv").decode())
+        check_svg(f, ep, ans, solve(ep, f, "svg"))
+    print("formats-py: %d passed, %d failed" % (passed, failed))
+    sys.exit(1 if failed else 0)
+
+
+main()
