@@ -50,9 +50,11 @@ $(B)/san/%.o: %.c $(wildcard core/*.h api/*.h service/*.h) | deps
 	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) -O1 -g $(SAN) -c $< -o $@
 
 # /openapi.yaml is served from the binary: the document as a C array.
-$(B)/gen/svc_openapi.c: api/openapi.yaml service/gen_embed.py | deps
+# and the playground page with the examples it offers
+$(B)/gen/svc_openapi.c: api/openapi.yaml service/playground.html $(wildcard api/examples/*.json) service/gen_embed.py | deps
 	@mkdir -p $(dir $@)
-	python3 service/gen_embed.py api/openapi.yaml > $@
+	python3 service/gen_embed.py svc_openapi_yaml api/openapi.yaml \
+	    svc_playground_html service/playground.html svc_examples_json api/examples > $@
 $(B)/gen/svc_openapi.o: $(B)/gen/svc_openapi.c service/svc.h
 	$(CC) $(CSTD) $(CPPFLAGS) -O2 -c $< -o $@
 

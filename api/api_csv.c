@@ -49,12 +49,19 @@ static void header(api_buf *b, const char *const *names, size_t n) {
 /* One row per trajectory instant; with actuation the slip power and the blocking safety. */
 static bool plan_csv(const api_render_input *in, const cJSON *plan, const cJSON *request,
                      double scale, api_buf *b) {
-    static const char *const cols[] = {
-        "t (s)",           "angle_sleeve (rad)",      "angle_ring (rad)",
-        "angle_gear (rad)", "speed_sleeve (rad/s)",   "speed_ring (rad/s)",
-        "speed_gear (rad/s)", "torque_sleeve_ring (N*m)", "torque_ring_gear (N*m)",
-        "control_M_F (N*m)", "comfort_Q_c (N*m)",     "slip_power (W)",
-        "blocking_safety (1)"};
+    static const char *const cols[] = {"t (s)",
+                                       "angle_sleeve (rad)",
+                                       "angle_ring (rad)",
+                                       "angle_gear (rad)",
+                                       "speed_sleeve (rad/s)",
+                                       "speed_ring (rad/s)",
+                                       "speed_gear (rad/s)",
+                                       "torque_sleeve_ring (N*m)",
+                                       "torque_ring_gear (N*m)",
+                                       "control_M_F (N*m)",
+                                       "comfort_Q_c (N*m)",
+                                       "slip_power (W)",
+                                       "blocking_safety (1)"};
     const cJSON *design = get(plan, "actuation");
     header(b, cols, design ? 13 : 11);
     const cJSON *tr = get(plan, "trajectory");
@@ -165,10 +172,15 @@ static void pareto_csv(const cJSON *a, api_buf *b) {
 }
 
 static void batch_csv(const cJSON *a, api_buf *b) {
-    static const char *const cols[] = {
-        "index", "status", "t_s (s)", "comfort_mean (N*m)", "comfort_max (N*m)",
-        "torque_sleeve_ring_rms (N*m)", "torque_ring_gear_rms (N*m)", "speed_residual (1)",
-        "problem_type"};
+    static const char *const cols[] = {"index",
+                                       "status",
+                                       "t_s (s)",
+                                       "comfort_mean (N*m)",
+                                       "comfort_max (N*m)",
+                                       "torque_sleeve_ring_rms (N*m)",
+                                       "torque_ring_gear_rms (N*m)",
+                                       "speed_residual (1)",
+                                       "problem_type"};
     header(b, cols, 9);
     size_t i = 0;
     const cJSON *r;

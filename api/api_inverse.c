@@ -1,6 +1,7 @@
 /* api_inverse.c - POST /v1/inverse: the least control (or shift force) for a target t_s. */
 #include "api_internal.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -129,14 +130,30 @@ int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_buf *out)
     double c0 = 0.0, f0 = 0.0;
     bool control_constant = !req.act.present && constant_of(&req.sys.control, &c0);
     bool force_constant = req.act.present && constant_of(&req.act.force, &f0);
-    api_scale_control(&req, inv.scale); /* valid before, so valid now unless it overflows, */
-    for (size_t i = 0; i < req.sys.control.count; i++) { /* which the solve reports */
-        sync_term_prepare((sync_term *)&req.sys.control.terms[i]);
-    }
+    /*
+     * The plan at k*, with horizon = target (t_s(k*) <= target). Where the ratio's minimum lies
+     * inside the interval, the root at k* is a touch within rounding, and the plan's own
+     * arithmetic (scaled terms) may not reach it: nudge k up by growing ulps (at most 1e-9
+     * relative) until the plan itself synchronizes by the target, and report that k.
+     */
     sync_plan plan;
-    double mean_net;
+    double mean_net, k = 1.0, applied = 1.0;
     sync_design design;
-    st = sync_plan_solve(&req.sys, &req.opt, &plan, &mean_net);
+    req.opt.horizon = target;
+    st = SYNC_ERR_NO_ROOT;
+    for (int i = 0; i < 40 && st == SYNC_ERR_NO_ROOT; i++) {
+        k = inv.scale * (1.0 + (i == 0 ? 0.0 : ldexp(DBL_EPSILON, i - 1)));
+        if (i > 0 && k / inv.scale - 1.0 > 1e-9) {
+            break;
+        }
+        api_scale_control(&req, k / applied); /* valid before, so valid now unless it */
+        applied = k;                          /* overflows, which the solve reports */
+        for (size_t j = 0; j < req.sys.control.count; j++) {
+            sync_term_prepare((sync_term *)&req.sys.control.terms[j]);
+        }
+        st = sync_plan_solve(&req.sys, &req.opt, &plan, &mean_net);
+    }
+    inv.scale = k;
     if (st != SYNC_OK || (req.act.present && sync_design_solve(&plan, a, &design) != SYNC_OK)) {
         api_problem_range(out, &c.arena, "", "the plan at the least scale");
         api_ctx_free(&c);

@@ -30,8 +30,8 @@ bool api_render_loads(const api_render_input *in, const cJSON *plan, const cJSON
                       size_t *n) {
     *control = *comfort = NULL;
     *n = 0;
-    const cJSON *t = cJSON_GetObjectItemCaseSensitive(
-        cJSON_GetObjectItemCaseSensitive(plan, "trajectory"), "t");
+    const cJSON *t =
+        cJSON_GetObjectItemCaseSensitive(cJSON_GetObjectItemCaseSensitive(plan, "trajectory"), "t");
     if (!cJSON_IsArray(t)) {
         return false;
     }
@@ -81,8 +81,8 @@ void api_handle_format(api_endpoint ep, api_format fmt, const char *body, size_t
     cJSON *request = cJSON_ParseWithLength(body, len);
     api_buf out;
     api_buf_init(&out);
-    api_render_input in = {.ep = ep, .request = request, .answer = answer,
-                           .lim = lim ? lim : &defaults};
+    api_render_input in = {
+        .ep = ep, .request = request, .answer = answer, .lim = lim ? lim : &defaults};
     bool ok = answer != NULL && request != NULL &&
               (fmt == API_FORMAT_CSV ? api_render_csv(&in, &out) : api_render_svg(&in, &out)) &&
               !out.failed;

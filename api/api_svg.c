@@ -185,8 +185,8 @@ static void legend(api_buf *b, const panel *p, const char *const *names, const c
         api_buf_printf(b,
                        "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" "
                        "stroke-width=\"3\"/><text x=\"%.1f\" y=\"%.1f\">",
-                       x + 8, y + 14 + 18 * (double)i, x + 30, y + 14 + 18 * (double)i,
-                       colours[i], x + 36, y + 18 + 18 * (double)i);
+                       x + 8, y + 14 + 18 * (double)i, x + 30, y + 14 + 18 * (double)i, colours[i],
+                       x + 36, y + 18 + 18 * (double)i);
         text(b, names[i]);
         api_buf_puts(b, "</text>");
     }
@@ -194,12 +194,13 @@ static void legend(api_buf *b, const panel *p, const char *const *names, const c
 }
 
 static void begin(api_buf *b, const char *title) {
-    api_buf_printf(b,
-                   "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/"
-                   "svg\" width=\"%d\" height=\"%d\" viewBox=\"0 0 %d %d\" font-family=\"sans-serif\" "
-                   "font-size=\"12\">\n<rect width=\"100%%\" height=\"100%%\" fill=\"#fafafa\"/>\n"
-                   "<text x=\"%d\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">",
-                   FIG_W, FIG_H, FIG_W, FIG_H, FIG_W / 2);
+    api_buf_printf(
+        b,
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/"
+        "svg\" width=\"%d\" height=\"%d\" viewBox=\"0 0 %d %d\" font-family=\"sans-serif\" "
+        "font-size=\"12\">\n<rect width=\"100%%\" height=\"100%%\" fill=\"#fafafa\"/>\n"
+        "<text x=\"%d\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">",
+        FIG_W, FIG_H, FIG_W, FIG_H, FIG_W / 2);
     text(b, title);
     api_buf_puts(b, "</text>\n");
 }
@@ -231,8 +232,9 @@ static void plan_svg(const api_render_input *in, const cJSON *plan, const cJSON 
     const cJSON *tr = get(plan, "trajectory");
     double t_s = get(plan, "t_s")->valuedouble;
     if (tr == NULL) {
-        api_buf_printf(b, "<text x=\"400\" y=\"250\" text-anchor=\"middle\">t_s = %.6g s (no "
-                          "trajectory: ask for samples to see it)</text>\n",
+        api_buf_printf(b,
+                       "<text x=\"400\" y=\"250\" text-anchor=\"middle\">t_s = %.6g s (no "
+                       "trajectory: ask for samples to see it)</text>\n",
                        t_s);
         end(b);
         return;
@@ -241,8 +243,13 @@ static void plan_svg(const api_render_input *in, const cJSON *plan, const cJSON 
     double *t = numbers(get(tr, "t"), a, &n);
     static const char *const bodies[3] = {"sleeve", "ring", "gear"};
     double *w[3], *trq[3];
-    panel top = {.left = 80, .top = 40, .width = 690, .height = 180, .ymin = HUGE_VAL,
-                 .ymax = -HUGE_VAL, .clip = 1};
+    panel top = {.left = 80,
+                 .top = 40,
+                 .width = 690,
+                 .height = 180,
+                 .ymin = HUGE_VAL,
+                 .ymax = -HUGE_VAL,
+                 .clip = 1};
     panel bot = top;
     bot.top = 280;
     bot.clip = 2;
@@ -319,8 +326,14 @@ static void sweep_svg(const cJSON *ans, api_buf *b, api_arena *a) {
         begin(b, "Sweep: t_s against the parameter");
         size_t n;
         double *ts = numbers(get(ans, "t_s"), a, &n);
-        panel p = {.left = 80, .top = 50, .width = 690, .height = 390, .xmin = HUGE_VAL,
-                   .xmax = -HUGE_VAL, .ymin = HUGE_VAL, .ymax = -HUGE_VAL};
+        panel p = {.left = 80,
+                   .top = 50,
+                   .width = 690,
+                   .height = 390,
+                   .xmin = HUGE_VAL,
+                   .xmax = -HUGE_VAL,
+                   .ymin = HUGE_VAL,
+                   .ymax = -HUGE_VAL};
         range_of(v0, n0, &p.xmin, &p.xmax);
         range_of(ts, n, &p.ymin, &p.ymax);
         axes(b, &p, p0, "t_s (s)");
@@ -332,8 +345,14 @@ static void sweep_svg(const cJSON *ans, api_buf *b, api_arena *a) {
     }
     begin(b, "Sweep: t_s over two parameters");
     double *v1 = numbers(get(ax1, "values"), a, &n1);
-    panel p = {.left = 80, .top = 50, .width = 600, .height = 390, .xmin = HUGE_VAL,
-               .xmax = -HUGE_VAL, .ymin = HUGE_VAL, .ymax = -HUGE_VAL};
+    panel p = {.left = 80,
+               .top = 50,
+               .width = 600,
+               .height = 390,
+               .xmin = HUGE_VAL,
+               .xmax = -HUGE_VAL,
+               .ymin = HUGE_VAL,
+               .ymax = -HUGE_VAL};
     double lo = HUGE_VAL, hi = -HUGE_VAL;
     const cJSON *row;
     cJSON_ArrayForEach(row, get(ans, "t_s")) {
@@ -408,8 +427,14 @@ static void pareto_svg(const cJSON *ans, api_buf *b, api_arena *a) {
     double bound = get(adm, "max")->valuedouble - get(adm, "min_exclusive")->valuedouble;
     double pq = get(paper, "comfort")->valuedouble, pt = get(paper, "t_s")->valuedouble;
     double oq = get(opt, "comfort")->valuedouble, ot = get(opt, "t_s")->valuedouble;
-    panel p = {.left = 80, .top = 50, .width = 690, .height = 390, .xmin = HUGE_VAL,
-               .xmax = -HUGE_VAL, .ymin = HUGE_VAL, .ymax = -HUGE_VAL};
+    panel p = {.left = 80,
+               .top = 50,
+               .width = 690,
+               .height = 390,
+               .xmin = HUGE_VAL,
+               .xmax = -HUGE_VAL,
+               .ymin = HUGE_VAL,
+               .ymax = -HUGE_VAL};
     double xs[3] = {pq, oq, bound}, ys[2] = {pt, ot};
     range_of(q, n, &p.xmin, &p.xmax);
     range_of(xs, 3, &p.xmin, &p.xmax);
@@ -449,8 +474,14 @@ static void tolerance_svg(const cJSON *ans, api_buf *b, api_arena *a) {
     size_t ne, nc;
     double *e = numbers(get(get(s, "histogram"), "edges"), a, &ne);
     double *c = numbers(get(get(s, "histogram"), "counts"), a, &nc);
-    panel p = {.left = 80, .top = 50, .width = 690, .height = 390, .xmin = HUGE_VAL,
-               .xmax = -HUGE_VAL, .ymin = 0.0, .ymax = 0.0};
+    panel p = {.left = 80,
+               .top = 50,
+               .width = 690,
+               .height = 390,
+               .xmin = HUGE_VAL,
+               .xmax = -HUGE_VAL,
+               .ymin = 0.0,
+               .ymax = 0.0};
     range_of(e, ne, &p.xmin, &p.xmax);
     for (size_t i = 0; i < nc; i++) {
         p.ymax = fmax(p.ymax, c[i] * 1.1);
@@ -493,8 +524,14 @@ static void batch_svg(const cJSON *ans, api_buf *b, api_arena *a) {
         idx[i] = (double)i;
         ts[i++] = cJSON_IsNumber(t) ? t->valuedouble : (double)NAN;
     }
-    panel p = {.left = 80, .top = 50, .width = 690, .height = 390, .xmin = -0.5,
-               .xmax = (double)n - 0.5, .ymin = 0.0, .ymax = -HUGE_VAL};
+    panel p = {.left = 80,
+               .top = 50,
+               .width = 690,
+               .height = 390,
+               .xmin = -0.5,
+               .xmax = (double)n - 0.5,
+               .ymin = 0.0,
+               .ymax = -HUGE_VAL};
     range_of(ts, n, &p.ymin, &p.ymax);
     p.ymin = 0.0;
     axes(b, &p, "plan (index in the batch)", "t_s (s)");

@@ -542,7 +542,8 @@ typedef struct {
     double scale;        /* k* = min over t in (0, target] of (L_1(t) + impulse) / C_1(t), with
                             C_1, L_1 the integrals of M_F and of M_v + M_d; 0 when the loads alone
                             synchronize by the target */
-    double t_s;          /* t_s at k* (s): the target, or earlier when reached_early */
+    double t_s;          /* t_s at k* (s), searched over (0, target]: the target, or earlier
+                            when reached_early */
     bool reached_early;  /* the minimum lies inside (0, target): t_s jumps there, and the target
                             itself cannot be met exactly by scaling */
     bool has_max;        /* with a cap on the control: */

@@ -80,10 +80,13 @@ sync_status sync_inverse_solve(const sync_system *sys, double target, double hor
         }
     }
     out->scale = hi;
-    double t_s;
-    st = sync_solve_time_scaled(sys, horizon, false, hi, &t_s, NULL);
+    /* t_s at k*, by the very search that decided the predicate (horizon = target): near k* the
+     * root can be a touch within rounding, which a search with other steps could pass for a
+     * later root */
+    double t_s = 0.0;
+    st = sync_solve_time_scaled(sys, target, false, hi, &t_s, NULL);
     if (st != SYNC_OK) {
-        return st;
+        return st == SYNC_ERR_NO_ROOT ? SYNC_ERR_RANGE : st;
     }
     out->t_s = t_s;
     out->reached_early = t_s < target * (1.0 - 1e-9);

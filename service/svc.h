@@ -69,7 +69,9 @@ typedef enum {
     SVC_ROUTE_READYZ,
     SVC_ROUTE_METRICS,
     SVC_ROUTE_OPENAPI,
-    SVC_ROUTE_PROBLEM, /* GET /problems/<type>: the page of a problem type */
+    SVC_ROUTE_PROBLEM,    /* GET /problems/<type>: the page of a problem type */
+    SVC_ROUTE_PLAYGROUND, /* GET /: the playground */
+    SVC_ROUTE_EXAMPLES,   /* GET /examples.json */
     SVC_ROUTE_UNMATCHED,
     SVC_ROUTE_COUNT
 } svc_route;
@@ -117,5 +119,11 @@ int svc_health_main(int argc, char **argv);
 /* The OpenAPI document built into the program (api/openapi.yaml). */
 extern const char svc_openapi_yaml[];
 extern const size_t svc_openapi_yaml_len;
+/* GET /: the playground page (HTML, CSS, JavaScript in one file); GET /examples.json: every
+ * example of api/examples as one object, by file name. */
+extern const char svc_playground_html[];
+extern const size_t svc_playground_html_len;
+extern const char svc_examples_json[];
+extern const size_t svc_examples_json_len;
 
 #endif

@@ -38,7 +38,8 @@ static double quality(const char *accept, const char *type, const char *subtype)
         size_t tl = (size_t)(slash - start), sl = len - tl - 1;
         bool any_type = tl == 1 && start[0] == '*', any_sub = sl == 1 && slash[1] == '*';
         bool type_ok = any_type || (tl == strlen(type) && strncasecmp(start, type, tl) == 0);
-        bool sub_ok = any_sub || (sl == strlen(subtype) && strncasecmp(slash + 1, subtype, sl) == 0);
+        bool sub_ok =
+            any_sub || (sl == strlen(subtype) && strncasecmp(slash + 1, subtype, sl) == 0);
         int rank = any_type ? 0 : any_sub ? 1 : 2;
         if (type_ok && sub_ok && rank > best_rank) {
             best_rank = rank;

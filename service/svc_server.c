@@ -79,7 +79,9 @@ static svc_route route_of(const char *url, api_endpoint *ep) {
                   {"/healthz", SVC_ROUTE_HEALTHZ, API_PLAN},
                   {"/readyz", SVC_ROUTE_READYZ, API_PLAN},
                   {"/metrics", SVC_ROUTE_METRICS, API_PLAN},
-                  {"/openapi.yaml", SVC_ROUTE_OPENAPI, API_PLAN}};
+                  {"/openapi.yaml", SVC_ROUTE_OPENAPI, API_PLAN},
+                  {"/", SVC_ROUTE_PLAYGROUND, API_PLAN},
+                  {"/examples.json", SVC_ROUTE_EXAMPLES, API_PLAN}};
     for (size_t i = 0; i < sizeof routes / sizeof routes[0]; i++) {
         if (strcmp(url, routes[i].path) == 0) {
             *ep = routes[i].ep;
@@ -223,6 +225,12 @@ static enum MHD_Result answer_get(svc_server *srv, struct MHD_Connection *conn, 
             }
             return send_body(srv, conn, rq, 200, "text/html; charset=utf-8", &b, NULL);
         }
+        case SVC_ROUTE_PLAYGROUND:
+            return send_text(srv, conn, rq, 200, "text/html; charset=utf-8", svc_playground_html,
+                             svc_playground_html_len);
+        case SVC_ROUTE_EXAMPLES:
+            return send_text(srv, conn, rq, 200, "application/json", svc_examples_json,
+                             svc_examples_json_len);
         default:
             return send_text(srv, conn, rq, 200, "application/yaml", svc_openapi_yaml,
                              svc_openapi_yaml_len);

@@ -262,7 +262,11 @@ static void oracle_inverse(const cJSON *answer, const cJSON *request, const api_
 static void oracle_tolerance(const cJSON *answer) {
     static const char *const nullable[] = {"energy_per_area", "safety_min", "derivative", "share",
                                            NULL};
-    no_stray_null(answer, nullable, false, false);
+    /* samples.t_s holds null for each failed sample; nothing else holds null */
+    cJSON *copy = cJSON_Duplicate(answer, true);
+    cJSON_DeleteItemFromObjectCaseSensitive(copy, "samples");
+    no_stray_null(copy, nullable, false, false);
+    cJSON_Delete(copy);
     const cJSON *ts = cJSON_GetObjectItemCaseSensitive(answer, "t_s");
     const cJSON *samples = cJSON_GetObjectItemCaseSensitive(
         cJSON_GetObjectItemCaseSensitive(answer, "samples"), "t_s");
