@@ -30,7 +30,7 @@ SAN_UNIT_BIN = $(UNIT_SRC:tests/unit/%.c=$(B)/san/tests/%)
 PY = /usr/bin/python3
 FUZZ_SECONDS ?= 60
 
-.PHONY: fuzz fuzz-build fuzz-replay valgrind
+.PHONY: fuzz fuzz-build fuzz-replay valgrind browser clients figures figures-check
 .PHONY: all deps run test unit unit-san cli cli-san http http-san scale k8s scipy openapi format \
         format-check container-test bench bench-http load clean
 .DEFAULT_GOAL := all
@@ -129,6 +129,19 @@ fuzz-replay: $(FUZZ_EPS:%=$(B)/fuzz/replay_%)
 	    ASAN_OPTIONS=detect_leaks=1 $(B)/fuzz/replay_$$ep tests/fuzz/regressions/* api/examples/*.json; done
 valgrind: $(B)/syncplan
 	@tests/valgrind.sh $(B)/syncplan
+# The README's figures, one per kind, written by syncplan itself from the examples.
+FIGURES = plan:vibration-phase0 sweep:sweep-phase sweep:sweep-grid pareto:pareto \
+          tolerance:tolerance-design-lhs inverse:inverse-vibration-window batch:batch
+figures: $(B)/syncplan
+	@mkdir -p api/figures; for f in $(FIGURES); do \
+	    $(B)/syncplan solve --format svg $${f%%:*} api/examples/$${f#*:}.json > api/figures/$${f#*:}.svg; done
+figures-check: $(B)/syncplan
+	@for f in $(FIGURES); do $(B)/syncplan solve --format svg $${f%%:*} api/examples/$${f#*:}.json | \
+	    cmp -s - api/figures/$${f#*:}.svg || { echo "api/figures/$${f#*:}.svg is stale: make figures"; exit 1; }; done
+browser: $(B)/syncplan
+	@tests/browser/run.sh $(B)/syncplan
+clients: $(B)/syncplan
+	@tests/clients/run.sh $(B)/syncplan
 scipy: $(B)/syncplan
 	@$(PY) tests/scipy/cross_check.py --syncplan $(B)/syncplan --count 60
 	@$(PY) tests/scipy/tolerance_check.py --syncplan $(B)/syncplan

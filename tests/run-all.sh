@@ -24,6 +24,7 @@ suite() { # name, command...
 suite "build (warnings are errors)" make -s -j"$jobs" all
 suite "format (.clang-format)" make -s format-check
 suite "generated power table is current" bash -c 'python3 api/gen_pow10.py | cmp - api/api_pow10.h'
+suite "the README's figures are current (make figures)" make -s figures-check
 suite "unit tests" make -s -j"$jobs" unit
 suite "unit tests under ASan+UBSan" make -s -j"$jobs" unit-san
 suite "CLI suite" make -s cli
@@ -35,6 +36,8 @@ suite "scale-out: three replicas behind nginx, one killed under load" make -s sc
 suite "Kubernetes manifests against the Kubernetes schemas" make -s k8s
 suite "fuzz regressions replayed under ASan+UBSan" make -s -j"$jobs" fuzz-replay
 suite "valgrind memcheck over every example and regression" make -s valgrind
+suite "the playground and every figure in headless Chromium" make -s browser
+suite "the README's Python client (requests, matplotlib)" make -s clients
 suite "SciPy cross-check" make -s scipy
 suite "OpenAPI lint and answer validation" make -s openapi
 echo
