@@ -35,6 +35,7 @@ paths:
     post:
       tags: [plans]
       operationId: plan
+      parameters: [{$ref: '#/components/parameters/Format'}]
       summary: Solve one synchronization plan
       description: |
         t_s is the smallest root of eq. (17) in (0, horizon], never a later one. The internal
@@ -71,6 +72,10 @@ paths:
           content:
             application/json:
               schema: {$ref: '#/components/schemas/Plan'}
+            text/csv:
+              schema: {type: string, description: 'RFC 4180 CSV with a header row, units in the column names, numbers exactly as in the JSON'}
+            image/svg+xml:
+              schema: {type: string, description: 'an 800 x 500 SVG figure of the answer'}
               example:
                 t_s: 0.04685185185185186
                 t_s_static: 0.04685185185185186
@@ -87,6 +92,7 @@ paths:
                 warnings: []
         '400': {$ref: '#/components/responses/MalformedJson'}
         '401': {$ref: '#/components/responses/Unauthorized'}
+        '406': {$ref: '#/components/responses/NotAcceptable'}
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
         '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
@@ -94,6 +100,7 @@ paths:
     post:
       tags: [plans]
       operationId: pareto
+      parameters: [{$ref: '#/components/parameters/Format'}]
       summary: Time-comfort Pareto-optimal control torque (section 4.2)
       description: |
         Needs constant vehicle and drag torques. `paper_optimum` is eq. (36) as printed, which
@@ -117,8 +124,13 @@ paths:
           content:
             application/json:
               schema: {$ref: '#/components/schemas/Pareto'}
+            text/csv:
+              schema: {type: string, description: 'RFC 4180 CSV with a header row, units in the column names, numbers exactly as in the JSON'}
+            image/svg+xml:
+              schema: {type: string, description: 'an 800 x 500 SVG figure of the answer'}
         '400': {$ref: '#/components/responses/MalformedJson'}
         '401': {$ref: '#/components/responses/Unauthorized'}
+        '406': {$ref: '#/components/responses/NotAcceptable'}
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
         '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
@@ -126,6 +138,7 @@ paths:
     post:
       tags: [plans]
       operationId: sweep
+      parameters: [{$ref: '#/components/parameters/Format'}]
       summary: t_s over one or two swept parameters
       description: |
         Sets the number the axis's JSON Pointer names and solves t_s again for each value. Every
@@ -153,8 +166,13 @@ paths:
           content:
             application/json:
               schema: {$ref: '#/components/schemas/Sweep'}
+            text/csv:
+              schema: {type: string, description: 'RFC 4180 CSV with a header row, units in the column names, numbers exactly as in the JSON'}
+            image/svg+xml:
+              schema: {type: string, description: 'an 800 x 500 SVG figure of the answer'}
         '400': {$ref: '#/components/responses/MalformedJson'}
         '401': {$ref: '#/components/responses/Unauthorized'}
+        '406': {$ref: '#/components/responses/NotAcceptable'}
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
         '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
@@ -162,6 +180,7 @@ paths:
     post:
       tags: [plans]
       operationId: inverse
+      parameters: [{$ref: '#/components/parameters/Format'}]
       summary: The least control (or shift force) that synchronizes by a target time
       description: |
         Scales the control profile (or, with actuation, the shift force) by k > 0 and returns the
@@ -181,8 +200,13 @@ paths:
           content:
             application/json:
               schema: {$ref: '#/components/schemas/Inverse'}
+            text/csv:
+              schema: {type: string, description: 'RFC 4180 CSV with a header row, units in the column names, numbers exactly as in the JSON'}
+            image/svg+xml:
+              schema: {type: string, description: 'an 800 x 500 SVG figure of the answer'}
         '400': {$ref: '#/components/responses/MalformedJson'}
         '401': {$ref: '#/components/responses/Unauthorized'}
+        '406': {$ref: '#/components/responses/NotAcceptable'}
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
         '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
@@ -190,6 +214,7 @@ paths:
     post:
       tags: [plans]
       operationId: tolerance
+      parameters: [{$ref: '#/components/parameters/Format'}]
       summary: t_s and the design checks under parameter scatter
       description: |
         Samples the toleranced members (JSON Pointers, at most 16) by a Latin hypercube
@@ -208,8 +233,13 @@ paths:
           content:
             application/json:
               schema: {$ref: '#/components/schemas/Tolerance'}
+            text/csv:
+              schema: {type: string, description: 'RFC 4180 CSV with a header row, units in the column names, numbers exactly as in the JSON'}
+            image/svg+xml:
+              schema: {type: string, description: 'an 800 x 500 SVG figure of the answer'}
         '400': {$ref: '#/components/responses/MalformedJson'}
         '401': {$ref: '#/components/responses/Unauthorized'}
+        '406': {$ref: '#/components/responses/NotAcceptable'}
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
         '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
@@ -217,6 +247,7 @@ paths:
     post:
       tags: [plans]
       operationId: batch
+      parameters: [{$ref: '#/components/parameters/Format'}]
       summary: Many plans in one request, in order, past any bad one
       requestBody:
         required: true
@@ -229,8 +260,13 @@ paths:
           content:
             application/json:
               schema: {$ref: '#/components/schemas/Batch'}
+            text/csv:
+              schema: {type: string, description: 'RFC 4180 CSV with a header row, units in the column names, numbers exactly as in the JSON'}
+            image/svg+xml:
+              schema: {type: string, description: 'an 800 x 500 SVG figure of the answer'}
         '400': {$ref: '#/components/responses/MalformedJson'}
         '401': {$ref: '#/components/responses/Unauthorized'}
+        '406': {$ref: '#/components/responses/NotAcceptable'}
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
         '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
@@ -281,6 +317,34 @@ paths:
           content:
             text/plain:
               schema: {type: string}
+  /:
+    get:
+      security: []
+      tags: [operations]
+      operationId: playground
+      summary: The playground, a page to try syncplan in a browser
+      description: |
+        One page served from the binary (nothing loaded from elsewhere): an example picker, a JSON
+        editor, Solve; the headline figures, the SVG figure, the CSV, the raw JSON; a problem
+        document as its pointers, each highlighting its member; a slider sweeping one member live.
+      responses:
+        '200':
+          description: The page
+          content:
+            text/html:
+              schema: {type: string}
+  /examples.json:
+    get:
+      security: []
+      tags: [operations]
+      operationId: examples
+      summary: Every example request of api/examples, by file name
+      responses:
+        '200':
+          description: An object whose members are the examples
+          content:
+            application/json:
+              schema: {type: object, additionalProperties: {type: object}}
   /problems/{type}:
     get:
       security: []
@@ -297,7 +361,8 @@ paths:
             type: string
             enum: [invalid-request, malformed-json, no-synchronization, work-limit,
                    control-above-max, out-of-range, target-unreachable, out-of-memory, not-found,
-                   method-not-allowed, payload-too-large, unsupported-media-type, unauthorized]
+                   method-not-allowed, not-acceptable, payload-too-large, unsupported-media-type,
+                   unauthorized]
       responses:
         '200':
           description: A short HTML page
@@ -322,6 +387,13 @@ paths:
             application/yaml:
               schema: {type: string}
 components:
+  parameters:
+    Format:
+      name: format
+      in: query
+      required: false
+      description: The form of a 200 answer, instead of the Accept header (problems stay JSON)
+      schema: {type: string, enum: [json, csv, svg]}
   securitySchemes:
     bearer:
       type: http
@@ -347,6 +419,11 @@ components:
             title: Malformed JSON
             status: 400
             detail: trailing bytes after the JSON value at byte 212
+    NotAcceptable:
+      description: The Accept header (or ?format=) allows none of application/json, text/csv and image/svg+xml
+      content:
+        application/problem+json:
+          schema: {$ref: '#/components/schemas/Problem'}
     PayloadTooLarge:
       description: The body is over the limit (1 MiB by default), counted on the bytes received
       content:
@@ -1114,7 +1191,7 @@ components:
                  /problems/unauthorized, /problems/out-of-range, /problems/target-unreachable,
                  /problems/control-above-max, /problems/work-limit, /problems/not-found,
                  /problems/method-not-allowed, /problems/payload-too-large,
-                 /problems/unsupported-media-type, /problems/out-of-memory]
+                 /problems/unsupported-media-type, /problems/out-of-memory, /problems/not-acceptable]
         title: {type: string}
         status: {type: integer}
         detail: {type: string}
