@@ -1,6 +1,10 @@
 /* helpers.c - builders and independent numerical references shared by the unit tests. */
 #include "helpers.h"
 
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
@@ -107,4 +111,33 @@ uint64_t test_rng_next(test_rng *r) {
 
 double test_rng_uniform(test_rng *r, double lo, double hi) {
     return lo + (hi - lo) * (double)(test_rng_next(r) >> 11) * 0x1.0p-53;
+}
+
+cJSON *test_ask(api_endpoint ep, const char *body, int *status) {
+    api_response r;
+    api_handle(ep, body, strlen(body), NULL, &r);
+    *status = r.status;
+    cJSON *doc = cJSON_ParseWithLength(r.body.data, r.body.len);
+    if (r.status != 200) {
+        print_message("%s", r.body.data);
+    }
+    api_response_free(&r);
+    assert_non_null(doc);
+    return doc;
+}
+
+double test_num(const cJSON *doc, const char *path) {
+    const cJSON *n = doc;
+    char buf[160];
+    snprintf(buf, sizeof buf, "%s", path);
+    for (char *tok = strtok(buf, "."); tok; tok = strtok(NULL, ".")) {
+        n = cJSON_IsArray(n) ? cJSON_GetArrayItem(n, atoi(tok))
+                             : cJSON_GetObjectItemCaseSensitive(n, tok);
+        if (n == NULL) {
+            print_error("no %s\n", path);
+            fail();
+        }
+    }
+    assert_true(cJSON_IsNumber(n));
+    return n->valuedouble;
 }

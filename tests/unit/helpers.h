@@ -13,7 +13,10 @@
 #define M_PI 3.14159265358979323846
 #endif
 
+#include "../../api/api.h"
 #include "../../core/sync.h"
+
+#include <cjson/cJSON.h>
 
 /* Fails the test unless |actual - expected| <= rtol * max(|expected|, scale_floor). */
 #define assert_close(actual, expected, rtol)                                                       \
@@ -42,5 +45,13 @@ typedef struct {
 } test_rng;
 uint64_t test_rng_next(test_rng *r);
 double test_rng_uniform(test_rng *r, double lo, double hi);
+
+/* Answers body at endpoint ep through the JSON API (printing a refusal's document); *status gets
+ * the HTTP status. The answer is the caller's (cJSON_Delete). */
+cJSON *test_ask(api_endpoint ep, const char *body, int *status);
+
+/* The number at a dotted path of a document ("results.0.plan.t_s": array indices as numbers);
+ * fails the test when it is absent or not a number. */
+double test_num(const cJSON *doc, const char *path);
 
 #endif

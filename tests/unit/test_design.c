@@ -11,36 +11,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Solves body (a plan request) and returns the answer; *status gets the HTTP status. */
-static cJSON *solve(const char *body, int *status) {
-    api_response r;
-    api_handle(API_PLAN, body, strlen(body), NULL, &r);
-    *status = r.status;
-    cJSON *d = cJSON_ParseWithLength(r.body.data, r.body.len);
-    if (r.status != 200) {
-        print_message("%s", r.body.data);
-    }
-    api_response_free(&r);
-    assert_non_null(d);
-    return d;
-}
-
-/* The number at a dotted path ("actuation.thermal.friction_work"). */
-static double at(const cJSON *d, const char *path) {
-    char buf[160];
-    snprintf(buf, sizeof buf, "%s", path);
-    const cJSON *n = d;
-    for (char *tok = strtok(buf, "."); tok; tok = strtok(NULL, ".")) {
-        n = cJSON_GetObjectItemCaseSensitive(n, tok);
-        if (n == NULL) {
-            print_error("no %s\n", path);
-            fail();
-        }
-    }
-    assert_true(cJSON_IsNumber(n));
-    return n->valuedouble;
-}
-
 /* A plan request: the contract's synchronizer with vehicle v, drag d and this actuation. */
 static void request(char *out, size_t cap, double v, double d, const char *actuation,
                     const char *extra) {
@@ -64,14 +34,15 @@ static void control_torque_is_n_mu_f_r_over_sin_alpha(void **state) {
                 3, 0.1, 0.1134, 0.008) "}",
             NULL);
     int st;
-    cJSON *d = solve(body, &st);
+    cJSON *d = test_ask(API_PLAN, body, &st);
     assert_int_equal(st, 200);
     double mf = n * mu * (f * ratio * eta) * rm / sin(alpha);
-    assert_close(at(d, "actuation.control.torque_per_newton"), n * mu * rm / sin(alpha), 1e-15);
-    assert_close(at(d, "actuation.control.mean"), mf, 1e-14);
-    assert_close(at(d, "actuation.control.max"), mf, 1e-14);
+    assert_close(test_num(d, "actuation.control.torque_per_newton"), n * mu * rm / sin(alpha),
+                 1e-15);
+    assert_close(test_num(d, "actuation.control.mean"), mf, 1e-14);
+    assert_close(test_num(d, "actuation.control.max"), mf, 1e-14);
     /* and t_s is eq. (20) with that control */
-    assert_close(at(d, "t_s"), 100.0 * (0.05 * 0.5 + 0.001 * 0.3) / (mf - 6.0), 1e-14);
+    assert_close(test_num(d, "t_s"), 100.0 * (0.05 * 0.5 + 0.001 * 0.3) / (mf - 6.0), 1e-14);
     cJSON_Delete(d);
 }
 
@@ -119,11 +90,11 @@ static void index_torque_follows_a_direct_force_balance(void **state) {
                                                  "1.0472,\"pitch_radius\":0.045,\"friction\":0.1}}",
             NULL);
     int st;
-    cJSON *d = solve(body, &st);
+    cJSON *d = test_ask(API_PLAN, body, &st);
     double ti = index_torque_by_force_balance(400.0, 1.0472, 0.1, 0.045);
-    assert_close(at(d, "actuation.blocking.index_torque.mean"), ti, 1e-13);
-    assert_close(at(d, "actuation.blocking.index_torque.max"), ti, 1e-13);
-    assert_close(at(d, "actuation.blocking.safety_min"), 0.1 * 400 * 0.04 / sin(0.1134) / ti,
+    assert_close(test_num(d, "actuation.blocking.index_torque.mean"), ti, 1e-13);
+    assert_close(test_num(d, "actuation.blocking.index_torque.max"), ti, 1e-13);
+    assert_close(test_num(d, "actuation.blocking.safety_min"), 0.1 * 400 * 0.04 / sin(0.1134) / ti,
                  1e-13);
     assert_true(cJSON_IsTrue(cJSON_GetObjectItem(
         cJSON_GetObjectItem(cJSON_GetObjectItem(d, "actuation"), "blocking"), "blocks")));
@@ -150,21 +121,21 @@ static void cone_heat_is_half_j_dw2_and_scales_with_cones(void **state) {
                  "\"drag\":0},\"actuation\":%s,\"samples\":0}",
                  act);
         int st;
-        cJSON *d = solve(body, &st);
+        cJSON *d = test_ask(API_PLAN, body, &st);
         assert_int_equal(st, 200);
-        double w = at(d, "actuation.thermal.friction_work");
+        double w = test_num(d, "actuation.thermal.friction_work");
         assert_close(w, 0.5 * jv * dw * dw, 1e-9);
         double area = n * 2 * M_PI * 0.04 * 0.008;
-        assert_close(at(d, "actuation.thermal.area"), area, 1e-15);
-        assert_close(at(d, "actuation.thermal.energy_per_area"), w / area, 1e-15);
-        double t_s = at(d, "t_s");
-        assert_close(at(d, "actuation.thermal.power_per_area_mean"), w / (area * t_s), 1e-14);
+        assert_close(test_num(d, "actuation.thermal.area"), area, 1e-15);
+        assert_close(test_num(d, "actuation.thermal.energy_per_area"), w / area, 1e-15);
+        double t_s = test_num(d, "t_s");
+        assert_close(test_num(d, "actuation.thermal.power_per_area_mean"), w / (area * t_s), 1e-14);
         /* the slip falls linearly: the power M_F (w_g - w_s) peaks at t = 0 */
         double mf = n * 0.1 * 400 * 0.04 / sin(0.1134);
-        assert_close(at(d, "actuation.thermal.power_per_area_peak"), mf * dw / area, 1e-9);
-        assert_close_abs(at(d, "actuation.thermal.peak_time"), 0.0, 0, 1e-12);
+        assert_close(test_num(d, "actuation.thermal.power_per_area_peak"), mf * dw / area, 1e-9);
+        assert_close_abs(test_num(d, "actuation.thermal.peak_time"), 0.0, 0, 1e-12);
         double p = 400 / (sin(0.1134) * 2 * M_PI * 0.04 * 0.008);
-        assert_close(at(d, "actuation.thermal.pressure.max"), p, 1e-14);
+        assert_close(test_num(d, "actuation.thermal.pressure.max"), p, 1e-14);
         if (n == 1) {
             w1 = w, t1 = t_s, epa1 = w / area, p1 = p;
         } else {
@@ -192,12 +163,12 @@ static void a_textbook_cone_clutch(void **state) {
         "\"half_angle\":%.17g,\"friction\":0.2}},\"samples\":0}",
         w0, r, 12.5 * M_PI / 180.0);
     int st;
-    cJSON *d = solve(body, &st);
+    cJSON *d = test_ask(API_PLAN, body, &st);
     assert_int_equal(st, 200);
     /* the book gives five significant figures: agreement to half a unit in the last */
-    assert_close(at(d, "actuation.control.mean"), 35.343, 0.5e-3 / 35.343);
-    assert_close(at(d, "actuation.thermal.friction_work"), 106.59e3, 0.005e3 / 106.59e3);
-    assert_close(at(d, "t_s"), 40.0, 0.5e-3 / 40.0);
+    assert_close(test_num(d, "actuation.control.mean"), 35.343, 0.5e-3 / 35.343);
+    assert_close(test_num(d, "actuation.thermal.friction_work"), 106.59e3, 0.005e3 / 106.59e3);
+    assert_close(test_num(d, "t_s"), 40.0, 0.5e-3 / 40.0);
     cJSON_Delete(d);
 }
 
@@ -220,11 +191,11 @@ static void reflected_inertia_is_the_sum_of_j_r2(void **state) {
     snprintf(n2, sizeof n2, "%.17g", jd);
     snprintf(b, sizeof b, PLAIN, n1, n2);
     int st;
-    cJSON *da = solve(a, &st), *db = solve(b, &st);
-    assert_close(at(da, "reflected_inertia.sleeve"), js, 1e-15);
-    assert_close(at(da, "reflected_inertia.gear"), jd, 1e-15);
-    assert_close(at(da, "reflected_inertia.ring"), 0.001, 0);
-    assert_close(at(da, "t_s"), at(db, "t_s"), 1e-15);
+    cJSON *da = test_ask(API_PLAN, a, &st), *db = test_ask(API_PLAN, b, &st);
+    assert_close(test_num(da, "reflected_inertia.sleeve"), js, 1e-15);
+    assert_close(test_num(da, "reflected_inertia.gear"), jd, 1e-15);
+    assert_close(test_num(da, "reflected_inertia.ring"), 0.001, 0);
+    assert_close(test_num(da, "t_s"), test_num(db, "t_s"), 1e-15);
     assert_null(cJSON_GetObjectItem(db, "reflected_inertia")); /* only when components were given */
     cJSON_Delete(da);
     cJSON_Delete(db);
@@ -261,7 +232,7 @@ static void actuation_gradient_matches_central_differences(void **state) {
     char body[2048];
     grad_request(body, sizeof body, p0);
     int st;
-    cJSON *d = solve(body, &st);
+    cJSON *d = test_ask(API_PLAN, body, &st);
     assert_int_equal(st, 200);
     const cJSON *g = cJSON_GetObjectItem(d, "gradient");
     for (int i = 0; i < 12; i++) {
@@ -274,11 +245,11 @@ static void actuation_gradient_matches_central_differences(void **state) {
         memcpy(p, p0, sizeof p);
         p[i] = p0[i] + h;
         grad_request(body, sizeof body, p);
-        cJSON *up = solve(body, &st);
+        cJSON *up = test_ask(API_PLAN, body, &st);
         p[i] = p0[i] - h;
         grad_request(body, sizeof body, p);
-        cJSON *down = solve(body, &st);
-        double fd = (at(up, "t_s") - at(down, "t_s")) / (2 * h);
+        cJSON *down = test_ask(API_PLAN, body, &st);
+        double fd = (test_num(up, "t_s") - test_num(down, "t_s")) / (2 * h);
         assert_close_abs(gi->valuedouble, fd, 1e-5, 1e-9);
         cJSON_Delete(up);
         cJSON_Delete(down);
@@ -330,7 +301,7 @@ static void every_bad_actuation_member_has_its_pointer(void **state) {
         char body[1024];
         request(body, sizeof body, 5, 1, cases[i].actuation, NULL);
         int st;
-        cJSON *d = solve(body, &st);
+        cJSON *d = test_ask(API_PLAN, body, &st);
         assert_int_equal(st, 422);
         char *text = cJSON_PrintUnformatted(d);
         char want[96];
@@ -344,11 +315,13 @@ static void every_bad_actuation_member_has_its_pointer(void **state) {
     }
     /* both the control and the actuation: a problem on each */
     int st;
-    cJSON *d = solve("{\"inertia\":{\"sleeve\":0.05,\"ring\":0.001,\"gear\":0.01},\"speed\":{"
-                     "\"omega\":100,\"ring_ratio\":1.2,\"gear_step\":1.5},\"loads\":{\"vehicle\":5,"
-                     "\"drag\":1,\"control\":60},\"actuation\":{\"shift_force\":400," CONES(
-                         1, 0.1, 0.1134, 0.008) "}}",
-                     &st);
+    cJSON *d =
+        test_ask(API_PLAN,
+                 "{\"inertia\":{\"sleeve\":0.05,\"ring\":0.001,\"gear\":0.01},\"speed\":{"
+                 "\"omega\":100,\"ring_ratio\":1.2,\"gear_step\":1.5},\"loads\":{\"vehicle\":5,"
+                 "\"drag\":1,\"control\":60},\"actuation\":{\"shift_force\":400," CONES(
+                     1, 0.1, 0.1134, 0.008) "}}",
+                 &st);
     assert_int_equal(st, 422);
     char *text = cJSON_PrintUnformatted(d);
     assert_non_null(strstr(text, "\"pointer\":\"/loads/control\""));
@@ -377,8 +350,8 @@ static void blocking_and_limits_warn_where_actionable(void **state) {
                                           0.008) ",\"blocker\":{\"chamfer_angle\":"
                                                  "0.5,\"pitch_radius\":0.045,\"friction\":0.1}}",
             NULL);
-    cJSON *d = solve(body, &st);
-    assert_true(at(d, "actuation.blocking.safety_min") < 1.0);
+    cJSON *d = test_ask(API_PLAN, body, &st);
+    assert_true(test_num(d, "actuation.blocking.safety_min") < 1.0);
     assert_true(cJSON_IsFalse(cJSON_GetObjectItem(
         cJSON_GetObjectItem(cJSON_GetObjectItem(d, "actuation"), "blocking"), "blocks")));
     assert_true(has_warning(d, "blocker_indexes_early"));
@@ -389,7 +362,7 @@ static void blocking_and_limits_warn_where_actionable(void **state) {
                                           0.008) ",\"blocker\":{\"chamfer_angle\":"
                                                  "1.5,\"pitch_radius\":0.045,\"friction\":0.2}}",
             NULL);
-    d = solve(body, &st);
+    d = test_ask(API_PLAN, body, &st);
     assert_true(has_warning(d, "chamfer_self_locking"));
     assert_true(cJSON_IsNull(cJSON_GetObjectItem(
         cJSON_GetObjectItem(cJSON_GetObjectItem(d, "actuation"), "blocking"), "safety_min")));
@@ -399,7 +372,7 @@ static void blocking_and_limits_warn_where_actionable(void **state) {
             "{\"shift_force\":400," CONES(1, 0.1, 0.1134, 0.008) ",\"limits\":{\"energy_per_area\":"
                                                                  "1000,\"pressure\":1e9}}",
             NULL);
-    d = solve(body, &st);
+    d = test_ask(API_PLAN, body, &st);
     assert_true(has_warning(d, "over_limit"));
     const cJSON *wl = cJSON_GetObjectItem(
         cJSON_GetObjectItem(cJSON_GetObjectItem(d, "actuation"), "thermal"), "within_limits");

@@ -14,41 +14,15 @@
     "\"speed\":{\"omega\":100,\"ring_ratio\":1.2,\"gear_step\":1.5}"
 #define IMPULSE (100.0 * (0.05 * 0.5 + 0.001 * 0.3))
 
-static cJSON *ask(api_endpoint ep, const char *body, int *status) {
-    api_response r;
-    api_handle(ep, body, strlen(body), NULL, &r);
-    *status = r.status;
-    cJSON *doc = cJSON_ParseWithLength(r.body.data, r.body.len);
-    if (r.status != 200) {
-        print_message("%s", r.body.data);
-    }
-    api_response_free(&r);
-    assert_non_null(doc);
-    return doc;
-}
-
-static double num(const cJSON *doc, const char *path) {
-    const cJSON *n = doc;
-    char buf[128];
-    snprintf(buf, sizeof buf, "%s", path);
-    for (char *tok = strtok(buf, "."); tok; tok = strtok(NULL, ".")) {
-        n = cJSON_IsArray(n) ? cJSON_GetArrayItem(n, atoi(tok))
-                             : cJSON_GetObjectItemCaseSensitive(n, tok);
-        assert_non_null(n);
-    }
-    assert_true(cJSON_IsNumber(n));
-    return n->valuedouble;
-}
-
 static void plan_has_every_member_of_the_contract(void **state) {
     (void)state;
     int st;
     cJSON *d =
-        ask(API_PLAN,
-            "{" SYNC_JSON ",\"loads\":{\"vehicle\":[5,{\"type\":\"harmonic\",\"amplitude\":3,"
-            "\"angular_frequency\":200}],\"drag\":1,\"control\":60},\"samples\":11,"
-            "\"gradient\":true}",
-            &st);
+        test_ask(API_PLAN,
+                 "{" SYNC_JSON ",\"loads\":{\"vehicle\":[5,{\"type\":\"harmonic\",\"amplitude\":3,"
+                 "\"angular_frequency\":200}],\"drag\":1,\"control\":60},\"samples\":11,"
+                 "\"gradient\":true}",
+                 &st);
     assert_int_equal(st, 200);
     const char *members[] = {
         "t_s",      "t_s_static", "impulse",       "speed_final",         "split",
@@ -57,11 +31,11 @@ static void plan_has_every_member_of_the_contract(void **state) {
     for (size_t i = 0; i < sizeof members / sizeof members[0]; i++) {
         assert_non_null(cJSON_GetObjectItemCaseSensitive(d, members[i]));
     }
-    double ts = num(d, "t_s");
-    assert_close(num(d, "t_s_static"), IMPULSE / 54.0, 1e-15);
-    assert_close(num(d, "impulse"), IMPULSE, 1e-15);
-    assert_close(num(d, "speed_final"), 150.0, 0);
-    assert_close(num(d, "comfort.mean"), IMPULSE / ts, 1e-15);
+    double ts = test_num(d, "t_s");
+    assert_close(test_num(d, "t_s_static"), IMPULSE / 54.0, 1e-15);
+    assert_close(test_num(d, "impulse"), IMPULSE, 1e-15);
+    assert_close(test_num(d, "speed_final"), 150.0, 0);
+    assert_close(test_num(d, "comfort.mean"), IMPULSE / ts, 1e-15);
     const cJSON *traj = cJSON_GetObjectItemCaseSensitive(d, "trajectory");
     const char *cols[] = {"t",          "angle.sleeve",       "angle.ring",
                           "angle.gear", "speed.sleeve",       "speed.ring",
@@ -69,7 +43,7 @@ static void plan_has_every_member_of_the_contract(void **state) {
     for (size_t i = 0; i < 9; i++) {
         char path[64];
         snprintf(path, sizeof path, "%s.10", cols[i]);
-        num(traj, path); /* 11 samples: index 10 exists */
+        test_num(traj, path); /* 11 samples: index 10 exists */
         snprintf(path, sizeof path, "%s", cols[i]);
         const cJSON *arr = traj;
         for (char *tok = strtok(path, "."); tok; tok = strtok(NULL, ".")) {
@@ -77,12 +51,12 @@ static void plan_has_every_member_of_the_contract(void **state) {
         }
         assert_int_equal(cJSON_GetArraySize(arr), 11);
     }
-    assert_true(num(traj, "t.0") == 0.0 && num(traj, "t.10") == ts);
-    assert_close(num(traj, "speed.sleeve.10"), 150.0, 1e-12);
-    assert_close(num(traj, "speed.ring.10"), 150.0, 1e-12);
-    assert_close(num(traj, "speed.gear.10"), 150.0, 1e-12);
-    assert_close(num(traj, "speed.sleeve.0"), 100.0, 0);
-    assert_close(num(traj, "speed.ring.0"), 120.0, 0);
+    assert_true(test_num(traj, "t.0") == 0.0 && test_num(traj, "t.10") == ts);
+    assert_close(test_num(traj, "speed.sleeve.10"), 150.0, 1e-12);
+    assert_close(test_num(traj, "speed.ring.10"), 150.0, 1e-12);
+    assert_close(test_num(traj, "speed.gear.10"), 150.0, 1e-12);
+    assert_close(test_num(traj, "speed.sleeve.0"), 100.0, 0);
+    assert_close(test_num(traj, "speed.ring.0"), 120.0, 0);
     const cJSON *g = cJSON_GetObjectItemCaseSensitive(d, "gradient");
     const char *keys[] = {"/inertia/sleeve",
                           "/inertia/ring",
@@ -102,14 +76,14 @@ static void plan_has_every_member_of_the_contract(void **state) {
         }
     }
     assert_null(cJSON_GetObjectItemCaseSensitive(g, "/inertia/gear")); /* t_s ignores J_d */
-    assert_true(num(d, "check.speed_residual") < 1e-10);
+    assert_true(test_num(d, "check.speed_residual") < 1e-10);
     cJSON_Delete(d);
 }
 
 static void samples_zero_leaves_the_trajectory_out(void **state) {
     (void)state;
     int st;
-    cJSON *d = ask(
+    cJSON *d = test_ask(
         API_PLAN,
         "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},\"samples\":0}", &st);
     assert_int_equal(st, 200);
@@ -121,38 +95,38 @@ static void samples_zero_leaves_the_trajectory_out(void **state) {
 static void pareto_reports_the_paper_optimum_honestly(void **state) {
     (void)state;
     int st;
-    cJSON *d =
-        ask(API_PARETO,
-            "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1},\"control_max\":100,\"points\":5}",
-            &st);
+    cJSON *d = test_ask(API_PARETO,
+                        "{" SYNC_JSON
+                        ",\"loads\":{\"vehicle\":5,\"drag\":1},\"control_max\":100,\"points\":5}",
+                        &st);
     assert_int_equal(st, 200);
-    assert_close(num(d, "admissible.min_exclusive"), 6.0, 0);
-    assert_close(num(d, "admissible.max"), 100.0, 0);
-    assert_close(num(d, "t_s_min"), IMPULSE / 94.0, 1e-15);
-    assert_close(num(d, "paper_optimum.control"), 6.0 + sqrt(9400.0), 1e-15);
+    assert_close(test_num(d, "admissible.min_exclusive"), 6.0, 0);
+    assert_close(test_num(d, "admissible.max"), 100.0, 0);
+    assert_close(test_num(d, "t_s_min"), IMPULSE / 94.0, 1e-15);
+    assert_close(test_num(d, "paper_optimum.control"), 6.0 + sqrt(9400.0), 1e-15);
     assert_true(cJSON_IsFalse(cJSON_GetObjectItemCaseSensitive(
         cJSON_GetObjectItemCaseSensitive(d, "paper_optimum"), "admissible")));
-    assert_close(num(d, "optimum.control"), 100.0, 0);
+    assert_close(test_num(d, "optimum.control"), 100.0, 0);
     assert_true(cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(
         cJSON_GetObjectItemCaseSensitive(d, "optimum"), "on_bound")));
     assert_int_equal(cJSON_GetArraySize(cJSON_GetObjectItemCaseSensitive(
                          cJSON_GetObjectItemCaseSensitive(d, "front"), "control")),
                      5);
-    assert_close(num(d, "front.control.4"), 100.0, 0);
-    assert_close(num(d, "front.t_s.0"), IMPULSE / (94.0 / 5.0), 1e-14);
+    assert_close(test_num(d, "front.control.4"), 100.0, 0);
+    assert_close(test_num(d, "front.t_s.0"), IMPULSE / (94.0 / 5.0), 1e-14);
     cJSON_Delete(d);
     /* non-constant loads and an empty U_F are refused with pointers */
-    d = ask(API_PARETO,
-            "{" SYNC_JSON ",\"loads\":{\"vehicle\":[{\"type\":\"harmonic\",\"amplitude\":1,"
-            "\"angular_frequency\":3}],\"drag\":1},\"control_max\":100}",
-            &st);
+    d = test_ask(API_PARETO,
+                 "{" SYNC_JSON ",\"loads\":{\"vehicle\":[{\"type\":\"harmonic\",\"amplitude\":1,"
+                 "\"angular_frequency\":3}],\"drag\":1},\"control_max\":100}",
+                 &st);
     assert_int_equal(st, 422);
     char *text = cJSON_PrintUnformatted(d);
     assert_non_null(strstr(text, "/loads/vehicle/0"));
     free(text);
     cJSON_Delete(d);
-    d = ask(API_PARETO, "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1},\"control_max\":6}",
-            &st);
+    d = test_ask(API_PARETO,
+                 "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1},\"control_max\":6}", &st);
     assert_int_equal(st, 422);
     cJSON_Delete(d);
 }
@@ -164,21 +138,21 @@ static void plan_ts(const char *phase_json, double *ts) {
              "\"angular_frequency\":150,\"phase\":%s}],\"drag\":1,\"control\":60},\"samples\":0}",
              phase_json);
     int st;
-    cJSON *d = ask(API_PLAN, body, &st);
+    cJSON *d = test_ask(API_PLAN, body, &st);
     assert_int_equal(st, 200);
-    *ts = num(d, "t_s");
+    *ts = test_num(d, "t_s");
     cJSON_Delete(d);
 }
 
 static void sweep_solves_each_point_like_a_plan(void **state) {
     (void)state;
     int st;
-    cJSON *d =
-        ask(API_SWEEP,
-            "{" SYNC_JSON ",\"loads\":{\"vehicle\":[5,{\"type\":\"harmonic\",\"amplitude\":10,"
-            "\"angular_frequency\":150,\"phase\":0}],\"drag\":1,\"control\":60},"
-            "\"sweep\":{\"parameter\":\"/loads/vehicle/1/phase\",\"from\":0,\"to\":6,\"count\":7}}",
-            &st);
+    cJSON *d = test_ask(
+        API_SWEEP,
+        "{" SYNC_JSON ",\"loads\":{\"vehicle\":[5,{\"type\":\"harmonic\",\"amplitude\":10,"
+        "\"angular_frequency\":150,\"phase\":0}],\"drag\":1,\"control\":60},"
+        "\"sweep\":{\"parameter\":\"/loads/vehicle/1/phase\",\"from\":0,\"to\":6,\"count\":7}}",
+        &st);
     assert_int_equal(st, 200);
     for (int i = 0; i < 7; i++) {
         char phase[32], path[32];
@@ -186,23 +160,23 @@ static void sweep_solves_each_point_like_a_plan(void **state) {
         snprintf(path, sizeof path, "t_s.%d", i);
         double ts;
         plan_ts(phase, &ts);
-        assert_true(num(d, path) == ts);
+        assert_true(test_num(d, path) == ts);
     }
-    assert_int_equal((int)num(d, "no_root"), 0);
+    assert_int_equal((int)test_num(d, "no_root"), 0);
     cJSON_Delete(d);
     /* two axes: rows by the first axis; points without a root are null and counted */
-    d = ask(API_SWEEP,
-            "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},"
-            "\"sweep\":[{\"parameter\":\"/loads/control\",\"values\":[3,60,100]},"
-            "{\"parameter\":\"/inertia/sleeve\",\"values\":[0.05,0.1]}]}",
-            &st);
+    d = test_ask(API_SWEEP,
+                 "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},"
+                 "\"sweep\":[{\"parameter\":\"/loads/control\",\"values\":[3,60,100]},"
+                 "{\"parameter\":\"/inertia/sleeve\",\"values\":[0.05,0.1]}]}",
+                 &st);
     assert_int_equal(st, 200);
     const cJSON *rows = cJSON_GetObjectItemCaseSensitive(d, "t_s");
     assert_int_equal(cJSON_GetArraySize(rows), 3);
     assert_true(cJSON_IsNull(cJSON_GetArrayItem(cJSON_GetArrayItem(rows, 0), 1)));
-    assert_close(num(d, "t_s.1.1"), 100.0 * (0.1 * 0.5 + 0.001 * 0.3) / 54.0, 1e-15);
-    assert_close(num(d, "t_s.2.0"), IMPULSE / 94.0, 1e-15);
-    assert_int_equal((int)num(d, "no_root"), 2);
+    assert_close(test_num(d, "t_s.1.1"), 100.0 * (0.1 * 0.5 + 0.001 * 0.3) / 54.0, 1e-15);
+    assert_close(test_num(d, "t_s.2.0"), IMPULSE / 94.0, 1e-15);
+    assert_int_equal((int)test_num(d, "no_root"), 2);
     cJSON_Delete(d);
 }
 
@@ -225,7 +199,7 @@ static void sweep_refuses_bad_axes_with_pointers(void **state) {
                  "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},\"sweep\":%s}",
                  cases[i].sweep);
         int st;
-        cJSON *d = ask(API_SWEEP, body, &st);
+        cJSON *d = test_ask(API_SWEEP, body, &st);
         assert_int_equal(st, 422);
         char *text = cJSON_PrintUnformatted(d);
         if (strstr(text, cases[i].pointer) == NULL) {
@@ -240,30 +214,30 @@ static void sweep_refuses_bad_axes_with_pointers(void **state) {
 static void batch_keeps_going_past_a_bad_plan(void **state) {
     (void)state;
     int st;
-    cJSON *d =
-        ask(API_BATCH,
-            "{\"plans\":[{" SYNC_JSON
-            ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},\"samples\":0},"
-            "{\"inertia\":{\"sleeve\":0.05,\"ring\":0,\"gear\":0.01},\"speed\":{\"omega\":100,"
-            "\"ring_ratio\":1.2,\"gear_step\":1.5},\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":"
-            "60}},"
-            "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":3}},"
-            "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":100},\"samples\":0}]}",
-            &st);
+    cJSON *d = test_ask(
+        API_BATCH,
+        "{\"plans\":[{" SYNC_JSON
+        ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},\"samples\":0},"
+        "{\"inertia\":{\"sleeve\":0.05,\"ring\":0,\"gear\":0.01},\"speed\":{\"omega\":100,"
+        "\"ring_ratio\":1.2,\"gear_step\":1.5},\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":"
+        "60}},"
+        "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":3}},"
+        "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":100},\"samples\":0}]}",
+        &st);
     assert_int_equal(st, 200);
     const cJSON *results = cJSON_GetObjectItemCaseSensitive(d, "results");
     assert_int_equal(cJSON_GetArraySize(results), 4);
-    assert_int_equal((int)num(d, "results.0.status"), 200);
-    assert_close(num(d, "results.0.plan.t_s"), IMPULSE / 54.0, 0);
-    assert_int_equal((int)num(d, "results.1.status"), 422);
+    assert_int_equal((int)test_num(d, "results.0.status"), 200);
+    assert_close(test_num(d, "results.0.plan.t_s"), IMPULSE / 54.0, 0);
+    assert_int_equal((int)test_num(d, "results.1.status"), 422);
     char *text = cJSON_PrintUnformatted(cJSON_GetArrayItem(results, 1));
     assert_non_null(strstr(text, "\"/plans/1/inertia/ring\""));
     free(text);
-    assert_int_equal((int)num(d, "results.2.status"), 422);
-    assert_close(num(d, "results.2.error.mean_net_torque"), -3.0, 0);
-    assert_close(num(d, "results.3.plan.t_s"), IMPULSE / 94.0, 0);
+    assert_int_equal((int)test_num(d, "results.2.status"), 422);
+    assert_close(test_num(d, "results.2.error.mean_net_torque"), -3.0, 0);
+    assert_close(test_num(d, "results.3.plan.t_s"), IMPULSE / 94.0, 0);
     cJSON_Delete(d);
-    d = ask(API_BATCH, "{\"plans\":{}}", &st);
+    d = test_ask(API_BATCH, "{\"plans\":{}}", &st);
     assert_int_equal(st, 422);
     cJSON_Delete(d);
 }
@@ -281,8 +255,8 @@ static void sweeps_and_batches_stop_at_their_time_budget(void **state) {
     assert_int_equal(r.status, 200); /* every point is kept: solved, or why not */
     cJSON *d = cJSON_ParseWithLength(r.body.data, r.body.len);
     assert_true(cJSON_IsNumber(cJSON_GetArrayItem(cJSON_GetObjectItem(d, "t_s"), 0)));
-    assert_int_equal((int)num(d, "counts.ok"), 1);
-    assert_int_equal((int)num(d, "counts.time_budget"), 49);
+    assert_int_equal((int)test_num(d, "counts.ok"), 1);
+    assert_int_equal((int)test_num(d, "counts.time_budget"), 49);
     assert_string_equal(cJSON_GetArrayItem(cJSON_GetObjectItem(d, "reasons"), 49)->valuestring,
                         "time_budget");
     cJSON_Delete(d);
@@ -293,8 +267,8 @@ static void sweeps_and_batches_stop_at_their_time_budget(void **state) {
     api_handle(API_BATCH, batch, strlen(batch), &lim, &r);
     assert_int_equal(r.status, 200); /* the batch answers; its unsolved plans say why */
     d = cJSON_ParseWithLength(r.body.data, r.body.len);
-    assert_int_equal((int)num(d, "results.0.status"), 200);
-    assert_int_equal((int)num(d, "results.1.status"), 422);
+    assert_int_equal((int)test_num(d, "results.0.status"), 200);
+    assert_int_equal((int)test_num(d, "results.1.status"), 422);
     assert_non_null(strstr(r.body.data, "after 1 of 2 plans"));
     cJSON_Delete(d);
     api_response_free(&r);
@@ -302,7 +276,7 @@ static void sweeps_and_batches_stop_at_their_time_budget(void **state) {
     lim.max_request_seconds = 0.0;
     api_handle(API_BATCH, batch, strlen(batch), &lim, &r);
     d = cJSON_ParseWithLength(r.body.data, r.body.len);
-    assert_int_equal((int)num(d, "results.1.status"), 200);
+    assert_int_equal((int)test_num(d, "results.1.status"), 200);
     cJSON_Delete(d);
     api_response_free(&r);
 }
@@ -311,11 +285,11 @@ static void sweeps_and_batches_stop_at_their_time_budget(void **state) {
 static void sweep_keeps_every_point_with_its_reason(void **state) {
     (void)state;
     int st;
-    cJSON *d = ask(API_SWEEP,
-                   "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},"
-                   "\"control_max\":80,\"sweep\":{\"parameter\":\"/loads/control\","
-                   "\"values\":[60,3,90,1e308,70]}}",
-                   &st);
+    cJSON *d = test_ask(API_SWEEP,
+                        "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},"
+                        "\"control_max\":80,\"sweep\":{\"parameter\":\"/loads/control\","
+                        "\"values\":[60,3,90,1e308,70]}}",
+                        &st);
     assert_int_equal(st, 200);
     const char *want[] = {NULL, "no_root", "control_above_max", "control_above_max", NULL};
     const cJSON *reasons = cJSON_GetObjectItem(d, "reasons"), *ts = cJSON_GetObjectItem(d, "t_s");
@@ -329,23 +303,23 @@ static void sweep_keeps_every_point_with_its_reason(void **state) {
             assert_true(cJSON_IsNull(t));
         }
     }
-    assert_close(num(d, "t_s.0"), IMPULSE / 54.0, 0);
-    assert_close(num(d, "t_s.4"), IMPULSE / 64.0, 0);
-    assert_int_equal((int)num(d, "counts.ok"), 2);
-    assert_int_equal((int)num(d, "counts.no_root"), 1);
-    assert_int_equal((int)num(d, "counts.control_above_max"), 2);
+    assert_close(test_num(d, "t_s.0"), IMPULSE / 54.0, 0);
+    assert_close(test_num(d, "t_s.4"), IMPULSE / 64.0, 0);
+    assert_int_equal((int)test_num(d, "counts.ok"), 2);
+    assert_int_equal((int)test_num(d, "counts.no_root"), 1);
+    assert_int_equal((int)test_num(d, "counts.control_above_max"), 2);
     cJSON_Delete(d);
     /* an invalid value of a values axis is named by its own pointer */
-    d = ask(API_SWEEP,
-            "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},"
-            "\"sweep\":{\"parameter\":\"/speed/gear_step\",\"values\":[1.5,0.5]}}",
-            &st);
+    d = test_ask(API_SWEEP,
+                 "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},"
+                 "\"sweep\":{\"parameter\":\"/speed/gear_step\",\"values\":[1.5,0.5]}}",
+                 &st);
     assert_int_equal(st, 200);
     assert_string_equal(cJSON_GetArrayItem(cJSON_GetObjectItem(d, "reasons"), 1)->valuestring,
                         "invalid");
     const cJSON *pp = cJSON_GetArrayItem(cJSON_GetObjectItem(d, "point_problems"), 0);
     assert_string_equal(cJSON_GetObjectItem(pp, "pointer")->valuestring, "/sweep/values/1");
-    assert_int_equal((int)num(d, "point_problems.0.index"), 1);
+    assert_int_equal((int)test_num(d, "point_problems.0.index"), 1);
     cJSON_Delete(d);
 }
 
@@ -354,14 +328,14 @@ static void sweep_keeps_every_point_with_its_reason(void **state) {
 static void two_axis_sweep_blames_the_right_axis(void **state) {
     (void)state;
     int st;
-    cJSON *d = ask(API_SWEEP,
-                   "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},"
-                   "\"sweep\":[{\"parameter\":\"/loads/control\",\"values\":[60,70]},"
-                   "{\"parameter\":\"/inertia/sleeve\",\"from\":0.05,\"to\":-0.05,"
-                   "\"count\":2}]}",
-                   &st);
+    cJSON *d = test_ask(API_SWEEP,
+                        "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},"
+                        "\"sweep\":[{\"parameter\":\"/loads/control\",\"values\":[60,70]},"
+                        "{\"parameter\":\"/inertia/sleeve\",\"from\":0.05,\"to\":-0.05,"
+                        "\"count\":2}]}",
+                        &st);
     assert_int_equal(st, 200);
-    assert_int_equal((int)num(d, "counts.invalid"), 2); /* sleeve -0.05, for each control */
+    assert_int_equal((int)test_num(d, "counts.invalid"), 2); /* sleeve -0.05, for each control */
     const cJSON *pp = cJSON_GetObjectItem(d, "point_problems");
     assert_int_equal(cJSON_GetArraySize(pp), 2);
     for (int k = 0; k < 2; k++) {
@@ -373,11 +347,11 @@ static void two_axis_sweep_blames_the_right_axis(void **state) {
     }
     cJSON_Delete(d);
     /* a bad value of the first axis is blamed on the first axis */
-    d = ask(API_SWEEP,
-            "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},"
-            "\"sweep\":[{\"parameter\":\"/speed/omega\",\"values\":[100,-1]},"
-            "{\"parameter\":\"/loads/control\",\"values\":[60,70]}]}",
-            &st);
+    d = test_ask(API_SWEEP,
+                 "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},"
+                 "\"sweep\":[{\"parameter\":\"/speed/omega\",\"values\":[100,-1]},"
+                 "{\"parameter\":\"/loads/control\",\"values\":[60,70]}]}",
+                 &st);
     assert_int_equal(st, 200);
     const cJSON *q = cJSON_GetArrayItem(cJSON_GetObjectItem(d, "point_problems"), 0);
     assert_string_equal(cJSON_GetObjectItem(q, "pointer")->valuestring, "/sweep/0/values/1");

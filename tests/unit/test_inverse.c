@@ -16,33 +16,14 @@
 /* omega [J_v (r - 1) + J_r (r - r1)], with r - r1 as the double 1.5 - 1.2 */
 #define IMPULSE (100.0 * (0.05 * (1.5 - 1.0) + 0.001 * (1.5 - 1.2)))
 
-static cJSON *ask(api_endpoint ep, const char *body, int *status) {
-    api_response r;
-    api_handle(ep, body, strlen(body), NULL, &r);
-    *status = r.status;
-    cJSON *d = cJSON_ParseWithLength(r.body.data, r.body.len);
-    api_response_free(&r);
-    assert_non_null(d);
-    return d;
-}
-
-static double num(const cJSON *d, const char *a, const char *b) {
-    const cJSON *n = cJSON_GetObjectItemCaseSensitive(d, a);
-    if (b != NULL) {
-        n = cJSON_GetObjectItemCaseSensitive(n, b);
-    }
-    assert_true(cJSON_IsNumber(n));
-    return n->valuedouble;
-}
-
 /* t_s of a plan with the given loads JSON, or -1 without synchronization within horizon. */
 static double plan_t_s(const char *loads, double horizon) {
     char body[1024];
     snprintf(body, sizeof body, "{" SYNC_JSON ",\"loads\":%s,\"samples\":0,\"horizon\":%.17g}",
              loads, horizon);
     int st;
-    cJSON *d = ask(API_PLAN, body, &st);
-    double t = st == 200 ? num(d, "t_s", NULL) : -1.0;
+    cJSON *d = test_ask(API_PLAN, body, &st);
+    double t = st == 200 ? test_num(d, "t_s") : -1.0;
     cJSON_Delete(d);
     return t;
 }
@@ -57,14 +38,14 @@ static void constant_loads_give_the_closed_form(void **state) {
                  "\"target\":{\"t_s\":%.17g},\"samples\":0}",
                  targets[i]);
         int st;
-        cJSON *d = ask(API_INVERSE, body, &st);
+        cJSON *d = test_ask(API_INVERSE, body, &st);
         assert_int_equal(st, 200);
         double m_f0 = IMPULSE / targets[i] + 5.0 + 1.0; /* M_F0 = impulse/target + M_v0 + M_d0 */
-        assert_close(num(d, "control", NULL), m_f0, 4e-16);
-        assert_close(num(d, "scale", NULL), m_f0 / 60.0, 4e-16);
-        assert_close(num(d, "t_s", NULL), targets[i], 4e-15);
+        assert_close(test_num(d, "control"), m_f0, 4e-16);
+        assert_close(test_num(d, "scale"), m_f0 / 60.0, 4e-16);
+        assert_close(test_num(d, "t_s"), targets[i], 4e-15);
         assert_true(cJSON_IsFalse(cJSON_GetObjectItem(d, "reached_early")));
-        assert_close(num(d, "plan", "t_s"), num(d, "t_s", NULL), 0);
+        assert_close(test_num(d, "plan.t_s"), test_num(d, "t_s"), 0);
         cJSON_Delete(d);
     }
 }
@@ -88,9 +69,9 @@ static void a_harmonic_load_agrees_with_a_dense_scan_and_the_plan_solver(void **
              "\"angular_frequency\":150}],\"drag\":1,\"control\":60},\"target\":{\"t_s\":0.04},"
              "\"samples\":0}");
     int st;
-    cJSON *d = ask(API_INVERSE, body, &st);
+    cJSON *d = test_ask(API_INVERSE, body, &st);
     assert_int_equal(st, 200);
-    double k = num(d, "scale", NULL);
+    double k = test_num(d, "scale");
     /* (a) the ratio's minimum over (0, target] on a grid of 10^6 points bounds k* from above,
      * and the grid's resolution bounds the gap (the ratio's slope is below 1e4 there) */
     double best = HUGE_VAL;
@@ -120,13 +101,13 @@ static void a_harmonic_load_agrees_with_a_dense_scan_and_the_plan_solver(void **
 static void a_table_control_agrees_with_the_plan_solver(void **state) {
     (void)state;
     int st;
-    cJSON *d = ask(API_INVERSE,
-                   "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":[{\"type\":"
-                   "\"table\",\"t\":[0,0.01],\"value\":[0,60]}]},\"target\":{\"t_s\":0.05},"
-                   "\"samples\":0}",
-                   &st);
+    cJSON *d = test_ask(API_INVERSE,
+                        "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":[{\"type\":"
+                        "\"table\",\"t\":[0,0.01],\"value\":[0,60]}]},\"target\":{\"t_s\":0.05},"
+                        "\"samples\":0}",
+                        &st);
     assert_int_equal(st, 200);
-    double k = num(d, "scale", NULL);
+    double k = test_num(d, "scale");
     const double f[2] = {1 + 1e-12, 1 - 1e-12};
     for (int i = 0; i < 2; i++) {
         char loads[256];
@@ -148,11 +129,12 @@ static void a_table_control_agrees_with_the_plan_solver(void **state) {
 static void a_minimum_inside_the_interval_reaches_early(void **state) {
     (void)state;
     int st;
-    cJSON *d = ask(API_INVERSE,
-                   "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":[{\"type\":"
-                   "\"table\",\"t\":[0,0.01,0.02],\"value\":[200,200,0]}]},\"target\":{\"t_s\":"
-                   "0.05},\"samples\":0}",
-                   &st);
+    cJSON *d =
+        test_ask(API_INVERSE,
+                 "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":[{\"type\":"
+                 "\"table\",\"t\":[0,0.01,0.02],\"value\":[200,200,0]}]},\"target\":{\"t_s\":"
+                 "0.05},\"samples\":0}",
+                 &st);
     assert_int_equal(st, 200);
     assert_true(cJSON_IsTrue(cJSON_GetObjectItem(d, "reached_early")));
     /* the ratio (6 t + I) / C_1(t) by a dense scan, with C_1 the pulse's integral written out:
@@ -167,46 +149,47 @@ static void a_minimum_inside_the_interval_reaches_early(void **state) {
             at = t;
         }
     }
-    double k = num(d, "scale", NULL);
+    double k = test_num(d, "scale");
     assert_true(k <= best * (1 + 1e-15) && k >= best * (1 - 1e-9));
     assert_true(at > 0.01 && at < 0.02); /* inside the ramp, well before the target */
-    assert_close(num(d, "t_s", NULL), at, 1e-4);
+    assert_close(test_num(d, "t_s"), at, 1e-4);
     cJSON_Delete(d);
 }
 
 static void control_max_gives_the_window_and_its_limit(void **state) {
     (void)state;
     int st;
-    cJSON *d = ask(API_INVERSE,
-                   "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},"
-                   "\"control_max\":150,\"target\":{\"t_s\":0.025},\"samples\":0}",
-                   &st);
+    cJSON *d = test_ask(API_INVERSE,
+                        "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},"
+                        "\"control_max\":150,\"target\":{\"t_s\":0.025},\"samples\":0}",
+                        &st);
     assert_int_equal(st, 200);
-    assert_close(num(d, "window", "max"), 150.0 / 60.0, 1e-16);
-    assert_close(num(d, "window", "min"), num(d, "scale", NULL), 0);
+    assert_close(test_num(d, "window.max"), 150.0 / 60.0, 1e-16);
+    assert_close(test_num(d, "window.min"), test_num(d, "scale"), 0);
     cJSON_Delete(d);
     /* a target that needs more than control_max allows: 422, with the shortest admissible t_s
      * impulse / (control_max - 6) */
-    d = ask(API_INVERSE,
-            "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},"
-            "\"control_max\":90,\"target\":{\"t_s\":0.025}}",
-            &st);
+    d = test_ask(API_INVERSE,
+                 "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},"
+                 "\"control_max\":90,\"target\":{\"t_s\":0.025}}",
+                 &st);
     assert_int_equal(st, 422);
     assert_string_equal(cJSON_GetObjectItem(d, "type")->valuestring,
                         "/problems/target-unreachable");
-    assert_close(num(d, "t_s_shortest_admissible", NULL), IMPULSE / 84.0, 1e-12);
-    assert_close(num(d, "scale_max", NULL), 1.5, 1e-16);
+    assert_close(test_num(d, "t_s_shortest_admissible"), IMPULSE / 84.0, 1e-12);
+    assert_close(test_num(d, "scale_max"), 1.5, 1e-16);
     cJSON_Delete(d);
 }
 
 static void a_negative_control_or_bad_target_is_refused(void **state) {
     (void)state;
     int st;
-    cJSON *d = ask(API_INVERSE,
-                   "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":[60,{\"type\":"
-                   "\"harmonic\",\"amplitude\":80,\"angular_frequency\":100}]},\"target\":{\"t_s\":"
-                   "0.05}}",
-                   &st);
+    cJSON *d =
+        test_ask(API_INVERSE,
+                 "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":[60,{\"type\":"
+                 "\"harmonic\",\"amplitude\":80,\"angular_frequency\":100}]},\"target\":{\"t_s\":"
+                 "0.05}}",
+                 &st);
     assert_int_equal(st, 422);
     char *text = cJSON_PrintUnformatted(d);
     assert_non_null(strstr(text, "\"pointer\":\"/loads/control\""));
@@ -219,7 +202,7 @@ static void a_negative_control_or_bad_target_is_refused(void **state) {
                  "{" SYNC_JSON
                  ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},\"target\":%s}",
                  bad[i]);
-        d = ask(API_INVERSE, body, &st);
+        d = test_ask(API_INVERSE, body, &st);
         assert_int_equal(st, 422);
         text = cJSON_PrintUnformatted(d);
         assert_non_null(strstr(text, "\"pointer\":\"/target"));
@@ -231,16 +214,17 @@ static void a_negative_control_or_bad_target_is_refused(void **state) {
 static void a_shift_force_is_scaled_the_same_way(void **state) {
     (void)state;
     int st;
-    cJSON *d = ask(API_INVERSE,
-                   "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1},\"actuation\":{"
-                   "\"shift_force\":400,\"cones\":{\"count\":1,\"mean_radius\":0.04,\"half_angle\":"
-                   "0.1134,\"friction\":0.1}},\"target\":{\"t_s\":0.1},\"samples\":0}",
-                   &st);
+    cJSON *d =
+        test_ask(API_INVERSE,
+                 "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1},\"actuation\":{"
+                 "\"shift_force\":400,\"cones\":{\"count\":1,\"mean_radius\":0.04,\"half_angle\":"
+                 "0.1134,\"friction\":0.1}},\"target\":{\"t_s\":0.1},\"samples\":0}",
+                 &st);
     assert_int_equal(st, 200);
     /* the closed form in force: F = (impulse/T + 6) sin(alpha) / (n mu R_m) */
     double f = (IMPULSE / 0.1 + 6.0) * sin(0.1134) / (0.1 * 0.04);
-    assert_close(num(d, "shift_force", NULL), f, 1e-14);
-    assert_close(num(d, "plan", "t_s"), 0.1, 1e-13);
+    assert_close(test_num(d, "shift_force"), f, 1e-14);
+    assert_close(test_num(d, "plan.t_s"), 0.1, 1e-13);
     cJSON_Delete(d);
 }
 

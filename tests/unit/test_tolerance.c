@@ -15,28 +15,6 @@
     "\"inertia\":{\"sleeve\":0.05,\"ring\":0.001,\"gear\":0.01},"                                  \
     "\"speed\":{\"omega\":100,\"ring_ratio\":1.2,\"gear_step\":1.5}"
 
-static cJSON *ask(const char *body, int *status) {
-    api_response r;
-    api_handle(API_TOLERANCE, body, strlen(body), NULL, &r);
-    *status = r.status;
-    cJSON *d = cJSON_ParseWithLength(r.body.data, r.body.len);
-    if (r.status != 200) {
-        print_message("%s", r.body.data);
-    }
-    api_response_free(&r);
-    assert_non_null(d);
-    return d;
-}
-
-static double num(const cJSON *d, const char *a, const char *b) {
-    const cJSON *n = cJSON_GetObjectItemCaseSensitive(d, a);
-    if (b != NULL) {
-        n = cJSON_GetObjectItemCaseSensitive(n, b);
-    }
-    assert_true(cJSON_IsNumber(n));
-    return n->valuedouble;
-}
-
 /* t_s = impulse / (M_F - M_v - M_d) for constant loads (eq. 20), written out. */
 static double closed_form(double jv, double mf, double mv) {
     return 100.0 * (jv * (1.5 - 1.0) + 0.001 * (1.5 - 1.2)) / (mf - mv - 1.0);
@@ -53,14 +31,14 @@ static void corners_give_the_exact_extremes_of_a_monotone_t_s(void **state) {
              "{\"parameter\":\"/loads/vehicle\",\"minus\":%g,\"plus\":%g}],\"method\":\"corners\"}",
              dj, dj, dc, dc, dvm, dvp);
     int st;
-    cJSON *d = ask(body, &st);
+    cJSON *d = test_ask(API_TOLERANCE, body, &st);
     assert_int_equal(st, 200);
-    assert_int_equal((int)num(d, "count", NULL), 8);
+    assert_int_equal((int)test_num(d, "count"), 8);
     /* t_s grows with J_v and M_v and falls with M_F: its extremes are two corners */
     double lo = closed_form(0.05 - dj, 60 + dc, 5 - dvm),
            hi = closed_form(0.05 + dj, 60 - dc, 5 + dvp);
-    assert_close(num(d, "t_s", "min"), lo, 1e-15);
-    assert_close(num(d, "t_s", "max"), hi, 1e-15);
+    assert_close(test_num(d, "t_s.min"), lo, 1e-15);
+    assert_close(test_num(d, "t_s.max"), hi, 1e-15);
     /* and the mean is the mean of the eight corners */
     double mean = 0.0;
     for (int i = 0; i < 8; i++) {
@@ -68,7 +46,7 @@ static void corners_give_the_exact_extremes_of_a_monotone_t_s(void **state) {
                             i & 4 ? 5 + dvp : 5 - dvm) /
                 8.0;
     }
-    assert_close(num(d, "t_s", "mean"), mean, 1e-14);
+    assert_close(test_num(d, "t_s.mean"), mean, 1e-14);
     cJSON_Delete(d);
 }
 
@@ -100,18 +78,19 @@ static void the_linear_estimate_matches_the_corners_for_small_tolerances(void **
     (void)state;
     int st;
     cJSON *d =
-        ask("{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},"
-            "\"tolerances\":[{\"parameter\":\"/inertia/sleeve\",\"minus\":1e-5,\"plus\":1e-5},"
-            "{\"parameter\":\"/loads/control\",\"minus\":0.006,\"plus\":0.006}],"
-            "\"method\":\"corners\"}",
-            &st);
+        test_ask(API_TOLERANCE,
+                 "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},"
+                 "\"tolerances\":[{\"parameter\":\"/inertia/sleeve\",\"minus\":1e-5,\"plus\":1e-5},"
+                 "{\"parameter\":\"/loads/control\",\"minus\":0.006,\"plus\":0.006}],"
+                 "\"method\":\"corners\"}",
+                 &st);
     assert_int_equal(st, 200);
     const cJSON *lin = cJSON_GetObjectItem(d, "linear");
-    double span = num(d, "t_s", "max") - num(d, "t_s", "min");
+    double span = test_num(d, "t_s.max") - test_num(d, "t_s.min");
     /* first order in tolerances of 2e-4 and 1e-4 relative: the gap is second order, below
      * 1e-3 of the span */
-    assert_true(fabs(num(lin, "worst_case", "min") - num(d, "t_s", "min")) < 1e-3 * span);
-    assert_true(fabs(num(lin, "worst_case", "max") - num(d, "t_s", "max")) < 1e-3 * span);
+    assert_true(fabs(test_num(lin, "worst_case.min") - test_num(d, "t_s.min")) < 1e-3 * span);
+    assert_true(fabs(test_num(lin, "worst_case.max") - test_num(d, "t_s.max")) < 1e-3 * span);
     /* and the variance shares add up to 1 */
     double shares = 0.0;
     const cJSON *p;
@@ -126,20 +105,21 @@ static void failures_are_counted_by_reason_never_fatal(void **state) {
     (void)state;
     int st;
     /* the control spans 3 to 63: below M_v + M_d = 6 no root; above 50 over control_max */
-    cJSON *d = ask("{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":33},"
-                   "\"control_max\":50,\"tolerances\":[{\"parameter\":\"/loads/control\","
-                   "\"minus\":30,\"plus\":30}],\"count\":600,\"seed\":3}",
-                   &st);
+    cJSON *d = test_ask(API_TOLERANCE,
+                        "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":33},"
+                        "\"control_max\":50,\"tolerances\":[{\"parameter\":\"/loads/control\","
+                        "\"minus\":30,\"plus\":30}],\"count\":600,\"seed\":3}",
+                        &st);
     assert_int_equal(st, 200);
     const cJSON *f = cJSON_GetObjectItem(d, "failures");
     /* the Latin hypercube puts exactly one sample in each of 600 strata of width 0.1 N*m: the
      * strata below 6 N*m (30 of them) have no root, those above 50 N*m (130) exceed the cap;
      * the stratum across each boundary (at 6 and at 50, both edges) holds one either way */
-    double no_root = num(f, "no_root", NULL), above = num(f, "control_above_max", NULL);
+    double no_root = test_num(f, "no_root"), above = test_num(f, "control_above_max");
     assert_true(no_root >= 30 && no_root <= 31);
     assert_true(above >= 129 && above <= 130);
-    assert_close(num(f, "samples", NULL), no_root + above, 0);
-    assert_close(num(d, "t_s", "samples"), 600 - no_root - above, 0);
+    assert_close(test_num(f, "samples"), no_root + above, 0);
+    assert_close(test_num(d, "t_s.samples"), 600 - no_root - above, 0);
     cJSON_Delete(d);
 }
 
@@ -176,7 +156,7 @@ static void bad_tolerances_have_their_pointers(void **state) {
                  "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},%s}",
                  cases[i].extra);
         int st;
-        cJSON *d = ask(body, &st);
+        cJSON *d = test_ask(API_TOLERANCE, body, &st);
         assert_int_equal(st, 422);
         char *text = cJSON_PrintUnformatted(d);
         char want[96];
