@@ -157,6 +157,11 @@ def expect(resp, code, ptype=None):
 
 
 def closed_or(resp, *codes):
+    """For protocol violations only: RFC 9112 lets a server answer a malformed message with a
+    4xx or close the connection without one, and libmicrohttpd does either depending on where in
+    the message it stops reading; each caller lists the statuses that name its violation. What
+    the case checks is that no other answer comes (no 200, no 5xx) and that the server stays
+    healthy (checked after every case)."""
     return True if (resp == b"" or status(resp) in codes) else "got %r" % resp[:120]
 
 
