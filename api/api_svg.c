@@ -158,7 +158,9 @@ static void series(api_buf *b, const panel *p, const double *x, const double *y,
     api_buf_puts(b, "</g>\n");
 }
 
-static void vline(api_buf *b, const panel *p, double x, const char *colour, const char *label) {
+/* A dashed vertical marker at x with its label in row `row` (0 the lowest) of the frame's foot. */
+static void vline(api_buf *b, const panel *p, double x, const char *colour, const char *label,
+                  int row) {
     if (!(x >= p->xmin && x <= p->xmax)) {
         return;
     }
@@ -168,7 +170,7 @@ static void vline(api_buf *b, const panel *p, double x, const char *colour, cons
                    "stroke=\"%s\" stroke-dasharray=\"6 4\"/><text x=\"%.3f\" y=\"%.3f\" "
                    "fill=\"%s\" text-anchor=\"end\">",
                    px(p, x), p->top, px(p, x), p->top + p->height, colour, px(p, x) - 4,
-                   p->top + p->height - 8, colour);
+                   p->top + p->height - 8 - 16 * row, colour);
     text(b, label);
     api_buf_puts(b, "</text></g>\n");
 }
@@ -274,10 +276,10 @@ static void plan_svg(const api_render_input *in, const cJSON *plan, const cJSON 
     }
     char lab[64];
     snprintf(lab, sizeof lab, "t_s = %.6g s", t_s);
-    vline(b, &top, t_s, "#000", lab);
+    vline(b, &top, t_s, "#000", lab, 0);
     if (target > 0) {
         snprintf(lab, sizeof lab, "target %.6g s", target);
-        vline(b, &top, target, "#ff7f0e", lab);
+        vline(b, &top, target, "#ff7f0e", lab, 1);
     }
     legend(b, &top, speed_names, palette, 3);
     axes(b, &bot, "time t (s)", "torque (N*m)");
@@ -286,7 +288,7 @@ static void plan_svg(const api_render_input *in, const cJSON *plan, const cJSON 
     for (size_t i = 0; i < series_n; i++) {
         series(b, &bot, t, trq[i], n, torque_names[i], torque_colours[i], false);
     }
-    vline(b, &bot, t_s, "#000", "t_s");
+    vline(b, &bot, t_s, "#000", "t_s", 0);
     legend(b, &bot, torque_names, torque_colours, series_n);
     end(b);
 }
@@ -443,7 +445,7 @@ static void pareto_svg(const cJSON *ans, api_buf *b, api_arena *a) {
     p.ymax = fmin(p.ymax, 4.0 * ot); /* the front's long tail near the open end */
     axes(b, &p, "comfort Q_c (N*m)", "t_s (s)");
     series(b, &p, q, t, n, "front", palette[0], false);
-    vline(b, &p, bound, "#d62728", "bound of U_F");
+    vline(b, &p, bound, "#d62728", "bound of U_F", 0);
     bool ok = cJSON_IsTrue(get(paper, "admissible"));
     api_buf_printf(b,
                    "<g class=\"marker\" data-series=\"paper optimum\"><circle cx=\"%.3f\" "
@@ -500,9 +502,9 @@ static void tolerance_svg(const cJSON *ans, api_buf *b, api_arena *a) {
     }
     api_buf_puts(b, "</g>\n");
     const cJSON *pc = get(s, "percentiles");
-    vline(b, &p, get(pc, "p5")->valuedouble, "#d62728", "p5");
-    vline(b, &p, get(pc, "p50")->valuedouble, "#000", "p50");
-    vline(b, &p, get(pc, "p95")->valuedouble, "#d62728", "p95");
+    vline(b, &p, get(pc, "p5")->valuedouble, "#d62728", "p5", 0);
+    vline(b, &p, get(pc, "p50")->valuedouble, "#000", "p50", 0);
+    vline(b, &p, get(pc, "p95")->valuedouble, "#d62728", "p95", 0);
     static const char *const names[1] = {"samples per bin"};
     legend(b, &p, names, palette, 1);
     end(b);
