@@ -265,6 +265,9 @@ static void oracle_tolerance(const cJSON *answer) {
     /* samples.t_s holds null for each failed sample; nothing else holds null */
     cJSON *copy = cJSON_Duplicate(answer, true);
     cJSON_DeleteItemFromObjectCaseSensitive(copy, "samples");
+    if (cJSON_IsNull(cJSON_GetObjectItemCaseSensitive(copy, "t_s"))) {
+        cJSON_DeleteItemFromObjectCaseSensitive(copy, "t_s"); /* no sample synchronized */
+    }
     no_stray_null(copy, nullable, false, false);
     cJSON_Delete(copy);
     const cJSON *ts = cJSON_GetObjectItemCaseSensitive(answer, "t_s");
