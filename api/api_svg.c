@@ -19,6 +19,18 @@ typedef struct {
     int clip; /* the id of its clipPath: series stay inside the frame */
 } panel;
 
+/* The plot area of a one-panel figure, width px wide, its ranges empty (range_of widens them). */
+static panel plot_area(double width) {
+    return (panel){.left = 80,
+                   .top = 50,
+                   .width = width,
+                   .height = 390,
+                   .xmin = HUGE_VAL,
+                   .xmax = -HUGE_VAL,
+                   .ymin = HUGE_VAL,
+                   .ymax = -HUGE_VAL};
+}
+
 static double px(const panel *p, double x) {
     return p->left + (x - p->xmin) / (p->xmax - p->xmin) * p->width;
 }
@@ -328,14 +340,7 @@ static void sweep_svg(const cJSON *ans, api_buf *b, api_arena *a) {
         begin(b, "Sweep: t_s against the parameter");
         size_t n;
         double *ts = numbers(get(ans, "t_s"), a, &n);
-        panel p = {.left = 80,
-                   .top = 50,
-                   .width = 690,
-                   .height = 390,
-                   .xmin = HUGE_VAL,
-                   .xmax = -HUGE_VAL,
-                   .ymin = HUGE_VAL,
-                   .ymax = -HUGE_VAL};
+        panel p = plot_area(690);
         range_of(v0, n0, &p.xmin, &p.xmax);
         range_of(ts, n, &p.ymin, &p.ymax);
         axes(b, &p, p0, "t_s (s)");
@@ -347,14 +352,7 @@ static void sweep_svg(const cJSON *ans, api_buf *b, api_arena *a) {
     }
     begin(b, "Sweep: t_s over two parameters");
     double *v1 = numbers(get(ax1, "values"), a, &n1);
-    panel p = {.left = 80,
-               .top = 50,
-               .width = 600,
-               .height = 390,
-               .xmin = HUGE_VAL,
-               .xmax = -HUGE_VAL,
-               .ymin = HUGE_VAL,
-               .ymax = -HUGE_VAL};
+    panel p = plot_area(600);
     double lo = HUGE_VAL, hi = -HUGE_VAL;
     const cJSON *row;
     cJSON_ArrayForEach(row, get(ans, "t_s")) {
@@ -429,14 +427,7 @@ static void pareto_svg(const cJSON *ans, api_buf *b, api_arena *a) {
     double bound = get(adm, "max")->valuedouble - get(adm, "min_exclusive")->valuedouble;
     double pq = get(paper, "comfort")->valuedouble, pt = get(paper, "t_s")->valuedouble;
     double oq = get(opt, "comfort")->valuedouble, ot = get(opt, "t_s")->valuedouble;
-    panel p = {.left = 80,
-               .top = 50,
-               .width = 690,
-               .height = 390,
-               .xmin = HUGE_VAL,
-               .xmax = -HUGE_VAL,
-               .ymin = HUGE_VAL,
-               .ymax = -HUGE_VAL};
+    panel p = plot_area(690);
     double xs[3] = {pq, oq, bound}, ys[2] = {pt, ot};
     range_of(q, n, &p.xmin, &p.xmax);
     range_of(xs, 3, &p.xmin, &p.xmax);
@@ -476,14 +467,8 @@ static void tolerance_svg(const cJSON *ans, api_buf *b, api_arena *a) {
     size_t ne, nc;
     double *e = numbers(get(get(s, "histogram"), "edges"), a, &ne);
     double *c = numbers(get(get(s, "histogram"), "counts"), a, &nc);
-    panel p = {.left = 80,
-               .top = 50,
-               .width = 690,
-               .height = 390,
-               .xmin = HUGE_VAL,
-               .xmax = -HUGE_VAL,
-               .ymin = 0.0,
-               .ymax = 0.0};
+    panel p = plot_area(690);
+    p.ymin = p.ymax = 0.0;
     range_of(e, ne, &p.xmin, &p.xmax);
     for (size_t i = 0; i < nc; i++) {
         p.ymax = fmax(p.ymax, c[i] * 1.1);
@@ -526,14 +511,10 @@ static void batch_svg(const cJSON *ans, api_buf *b, api_arena *a) {
         idx[i] = (double)i;
         ts[i++] = cJSON_IsNumber(t) ? t->valuedouble : (double)NAN;
     }
-    panel p = {.left = 80,
-               .top = 50,
-               .width = 690,
-               .height = 390,
-               .xmin = -0.5,
-               .xmax = (double)n - 0.5,
-               .ymin = 0.0,
-               .ymax = -HUGE_VAL};
+    panel p = plot_area(690);
+    p.xmin = -0.5;
+    p.xmax = (double)n - 0.5;
+    p.ymin = 0.0;
     range_of(ts, n, &p.ymin, &p.ymax);
     p.ymin = 0.0;
     axes(b, &p, "plan (index in the batch)", "t_s (s)");

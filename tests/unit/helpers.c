@@ -141,3 +141,18 @@ double test_num(const cJSON *doc, const char *path) {
     assert_true(cJSON_IsNumber(n));
     return n->valuedouble;
 }
+
+void test_expect_problem(api_endpoint ep, const char *body, const char *pointer, size_t which) {
+    int st;
+    cJSON *d = test_ask(ep, body, &st);
+    assert_int_equal(st, 422);
+    char *text = cJSON_PrintUnformatted(d);
+    char want[160];
+    snprintf(want, sizeof want, "\"pointer\":\"%s\"", pointer);
+    if (text == NULL || strstr(text, want) == NULL) {
+        print_error("case %zu: wanted %s in %s\n", which, want, text ? text : "(nothing)");
+        fail();
+    }
+    cJSON_free(text);
+    cJSON_Delete(d);
+}

@@ -54,4 +54,8 @@ cJSON *test_ask(api_endpoint ep, const char *body, int *status);
  * fails the test when it is absent or not a number. */
 double test_num(const cJSON *doc, const char *path);
 
+/* Asks ep for body and fails the test unless the answer is a 422 whose errors name pointer
+ * (case is the caller's index, for the message). */
+void test_expect_problem(api_endpoint ep, const char *body, const char *pointer, size_t which);
+
 #endif

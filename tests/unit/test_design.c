@@ -300,18 +300,7 @@ static void every_bad_actuation_member_has_its_pointer(void **state) {
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         char body[1024];
         request(body, sizeof body, 5, 1, cases[i].actuation, NULL);
-        int st;
-        cJSON *d = test_ask(API_PLAN, body, &st);
-        assert_int_equal(st, 422);
-        char *text = cJSON_PrintUnformatted(d);
-        char want[96];
-        snprintf(want, sizeof want, "\"pointer\":\"%s\"", cases[i].pointer);
-        if (strstr(text, want) == NULL) {
-            print_error("case %zu: wanted %s in %s\n", i, want, text);
-            fail();
-        }
-        cJSON_free(text);
-        cJSON_Delete(d);
+        test_expect_problem(API_PLAN, body, cases[i].pointer, i);
     }
     /* both the control and the actuation: a problem on each */
     int st;

@@ -155,18 +155,7 @@ static void bad_tolerances_have_their_pointers(void **state) {
         snprintf(body, sizeof body,
                  "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},%s}",
                  cases[i].extra);
-        int st;
-        cJSON *d = test_ask(API_TOLERANCE, body, &st);
-        assert_int_equal(st, 422);
-        char *text = cJSON_PrintUnformatted(d);
-        char want[96];
-        snprintf(want, sizeof want, "\"pointer\":\"%s\"", cases[i].pointer);
-        if (strstr(text, want) == NULL) {
-            print_error("case %zu: wanted %s in %s\n", i, want, text);
-            fail();
-        }
-        cJSON_free(text);
-        cJSON_Delete(d);
+        test_expect_problem(API_TOLERANCE, body, cases[i].pointer, i);
     }
 }
 
