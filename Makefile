@@ -31,7 +31,7 @@ PY = /usr/bin/python3
 FUZZ_SECONDS ?= 60
 
 .PHONY: fuzz fuzz-build fuzz-replay valgrind browser clients figures figures-check
-.PHONY: all deps run test unit unit-san cli cli-san http http-san scale k8s scipy openapi format \
+.PHONY: all deps run test numbers unit unit-san cli cli-san http http-san scale k8s scipy openapi format \
         format-check container-test bench bench-http load clean
 .DEFAULT_GOAL := all
 
@@ -85,6 +85,11 @@ $(B)/san/tests/%: tests/unit/%.c $(UNIT_HELPER) tests/unit/helpers.h $(B)/san/li
 run: $(B)/syncplan
 	$(B)/syncplan serve $(ARGS)
 
+# Number printing: Ryu's tables are what the generator writes; the digits are Python's repr's.
+numbers: $(B)/tests/print_doubles $(B)/san/tests/print_doubles
+	@python3 api/gen_ryu_tables.py | cmp - api/api_ryu_tables.h
+	@python3 tests/unit/shortest.py $(B)/tests/print_doubles 1000000
+	@python3 tests/unit/shortest.py $(B)/san/tests/print_doubles 100000
 unit: $(UNIT_BIN)
 	@tests/run-unit.sh $(UNIT_BIN)
 unit-san: $(SAN_UNIT_BIN)

@@ -37,6 +37,9 @@ void api_buf_putc(api_buf *b, char c);
 void api_buf_string(api_buf *b, const char *s, size_t n);
 /* A JSON number that reads back as exactly v (null for a non-finite v, counted in nonfinite). */
 void api_buf_number(api_buf *b, double v);
+/* A JSON array of n numbers values[0], values[stride], ... as api_buf_number writes them, with
+ * one reservation for the whole array. */
+void api_buf_number_array(api_buf *b, const double *values, size_t stride, size_t n);
 /* printf-style text, for human-readable details. */
 void api_buf_printf(api_buf *b, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 

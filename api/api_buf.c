@@ -119,6 +119,27 @@ void api_buf_number(api_buf *b, double v) {
     b->data[b->len] = '\0';
 }
 
+void api_buf_number_array(api_buf *b, const double *values, size_t stride, size_t n) {
+    if (n > ((size_t)-1) / (API_DOUBLE_MAX + 1) - 4 ||
+        !api_buf_reserve(b, n * (API_DOUBLE_MAX + 1) + 2)) {
+        b->failed = true;
+        return;
+    }
+    char *o = b->data + b->len;
+    *o++ = '[';
+    for (size_t i = 0; i < n; i++) {
+        double v = values[i * stride];
+        b->nonfinite += isfinite(v) ? 0u : 1u;
+        if (i) {
+            *o++ = ',';
+        }
+        o += api_format_double(v, o);
+    }
+    *o++ = ']';
+    *o = '\0';
+    b->len = (size_t)(o - b->data);
+}
+
 void api_buf_printf(api_buf *b, const char *fmt, ...) {
     va_list ap;
     va_start(ap, fmt);

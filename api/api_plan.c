@@ -14,41 +14,54 @@ static void stats(api_buf *b, const char *k, const sync_stats *s) {
     api_buf_putc(b, '}');
 }
 
-/* One column of the trajectory: a quantity at each of n evenly spaced instants of [0, t_s]. */
-static void column(api_buf *b, const sync_plan *plan, const sync_combo *c, size_t n) {
-    api_buf_reserve(b, n * 25 + 2);
-    api_buf_putc(b, '[');
-    for (size_t i = 0; i < n; i++) {
-        double t = (i + 1 == n) ? plan->t_s : plan->t_s * (double)i / (double)(n - 1);
-        if (i) {
-            api_buf_putc(b, ',');
-        }
-        api_buf_number(b, c == NULL ? t : sync_combo_eval(plan->sys, c, t));
-    }
-    api_buf_putc(b, ']');
+#define TRAJECTORY_COLUMNS 8  /* three angles, three speeds, two torques */
+#define TRAJECTORY_BLOCK   64 /* instants whose loads are evaluated together */
+
+static double instant(const sync_plan *plan, size_t i, size_t n) {
+    return (i + 1 == n) ? plan->t_s : plan->t_s * (double)i / (double)(n - 1);
 }
 
+/* The trajectory at n evenly spaced instants of [0, t_s]: the loads are evaluated once per instant
+ * (sync_loads_sample) and every column combines them; 8 n doubles are held while encoding. */
 static void trajectory(api_buf *b, const sync_plan *plan, size_t n) {
-    static const char *const bodies[] = {"sleeve", "ring", "gear"};
+    static const char *const keys[TRAJECTORY_COLUMNS] = {
+        ",\"angle\":{\"sleeve\":",        ",\"ring\":",     ",\"gear\":",
+        "},\"speed\":{\"sleeve\":",       ",\"ring\":",     ",\"gear\":",
+        "},\"torque\":{\"sleeve_ring\":", ",\"ring_gear\":"};
+    sync_combo combos[TRAJECTORY_COLUMNS];
+    for (int q = 0; q < 6; q++) {
+        combos[q] = sync_plan_combo(plan, (sync_quantity)(SYNC_Q_ANGLE_SLEEVE + q));
+    }
+    combos[6] = plan->m_s;
+    combos[7] = plan->m_r;
+    double *values = malloc(n * (TRAJECTORY_COLUMNS + 1) * sizeof *values);
+    if (values == NULL) {
+        b->failed = true; /* answered 503 like any buffer that runs out of memory */
+        return;
+    }
+    for (size_t start = 0; start < n; start += TRAJECTORY_BLOCK) {
+        size_t m = n - start < TRAJECTORY_BLOCK ? n - start : TRAJECTORY_BLOCK;
+        double t[TRAJECTORY_BLOCK], loads[9 * TRAJECTORY_BLOCK];
+        for (size_t i = 0; i < m; i++) {
+            t[i] = instant(plan, start + i, n);
+        }
+        sync_loads_sample(plan->sys, t, m, loads);
+        for (size_t i = 0; i < m; i++) {
+            double *row = values + (start + i) * (TRAJECTORY_COLUMNS + 1);
+            row[0] = t[i];
+            for (int q = 0; q < TRAJECTORY_COLUMNS; q++) {
+                row[q + 1] = sync_combo_from_loads(&combos[q], t[i], loads + 9 * i);
+            }
+        }
+    }
     api_buf_puts(b, ",\"trajectory\":{\"t\":");
-    column(b, plan, NULL, n);
-    api_buf_puts(b, ",\"angle\":{");
-    for (int i = 0; i < 3; i++) {
-        sync_combo c = sync_plan_combo(plan, (sync_quantity)(SYNC_Q_ANGLE_SLEEVE + i));
-        api_buf_printf(b, "%s\"%s\":", i ? "," : "", bodies[i]);
-        column(b, plan, &c, n);
+    api_buf_number_array(b, values, TRAJECTORY_COLUMNS + 1, n);
+    for (int q = 0; q < TRAJECTORY_COLUMNS; q++) {
+        api_buf_puts(b, keys[q]);
+        api_buf_number_array(b, values + q + 1, TRAJECTORY_COLUMNS + 1, n);
     }
-    api_buf_puts(b, "},\"speed\":{");
-    for (int i = 0; i < 3; i++) {
-        sync_combo c = sync_plan_combo(plan, (sync_quantity)(SYNC_Q_SPEED_SLEEVE + i));
-        api_buf_printf(b, "%s\"%s\":", i ? "," : "", bodies[i]);
-        column(b, plan, &c, n);
-    }
-    api_buf_puts(b, "},\"torque\":{\"sleeve_ring\":");
-    column(b, plan, &plan->m_s, n);
-    api_buf_puts(b, ",\"ring_gear\":");
-    column(b, plan, &plan->m_r, n);
     api_buf_puts(b, "}}");
+    free(values);
 }
 
 /* dt_s/dJ of one body's inertia: its own key, or one per component given (J_k and ratio_k). */

@@ -29,7 +29,7 @@
 #define SYNC_ROOT_MAX_STEPS           20000 /* steps of the t_s search before SYNC_ERR_WORK_LIMIT */
 #define SYNC_EXTREMUM_MAX_EVALS       4000  /* evaluations of one min/max search */
 #define SYNC_QUADRATURE_MAX_INTERVALS 400   /* subintervals of one adaptive quadrature */
-#define SYNC_ODE_MAX_STEPS            20000 /* steps of the independent speed check */
+#define SYNC_ODE_MAX_STEPS            20000 /* quadrature panels of the independent speed check */
 /*
  * The latest horizon accepted, s (about 11.6 days; a synchronization takes well under a second).
  * With it t^8 <= 1e48 over the horizon, so the derivative bounds of the t_s search stay finite
@@ -287,7 +287,7 @@ typedef struct {
 typedef enum {
     SYNC_WARN_TANGENT_ROOT = 1u << 2,     /* G touches 0 at t_s: Q_c(t_s) ~ 0, no gradient */
     SYNC_WARN_APPROXIMATE = 1u << 3,      /* an extremum or integral hit its work limit */
-    SYNC_WARN_CHECK_INCOMPLETE = 1u << 4, /* the ODE check hit SYNC_ODE_MAX_STEPS */
+    SYNC_WARN_CHECK_INCOMPLETE = 1u << 4, /* the speed check hit SYNC_ODE_MAX_STEPS */
     SYNC_WARN_NO_STATIC_ROOT = 1u << 5    /* without harmonics eq. (17) has no root */
 } sync_warning;
 
@@ -317,7 +317,8 @@ typedef struct {
     double peak_power_sr, peak_power_rg; /* max |power| per interface, W */
     double power_min_sr, power_max_sr, power_min_rg, power_max_rg;
     bool has_residual;
-    double speed_residual; /* max_i |omega_i(t_s) - r omega| / (r omega), from an ODE solve */
+    double speed_residual; /* max_i |omega_i(t_s) - r omega| / (r omega), by quadrature of the loads
+                              (eqs. 1-3) */
     double control_peak;   /* max M_F on [0, t_s], N*m */
     double control_peak_time;
     unsigned warnings;   /* sync_warning bits */
@@ -369,6 +370,29 @@ sync_combo sync_plan_combo(const sync_plan *plan, sync_quantity q);
 
 /* Value of a combination at t (s) for a system: O(terms), tables O(log n). */
 double sync_combo_eval(const sync_system *sys, const sync_combo *combo, double t);
+
+/* The three load profiles' levels at n instants t[i] (s): loads[9*i + 3*p + level] with p = 0
+ * control, 1 vehicle, 2 drag and level 0 value (N*m), 1 its integral from 0 (N*m*s), 2 the double
+ * integral (N*m*s^2). Each term is evaluated once per instant, so a trajectory of many columns
+ * costs one evaluation of the loads per instant; the caller owns t and loads (9 n doubles). */
+void sync_loads_sample(const sync_system *sys, const double *t, size_t n, double *loads);
+
+/* A combination's value at t (s) from the loads sync_loads_sample gave at t: a few flops, inline
+ * because a trajectory calls it for every column at every instant. sync_combo_eval's result,
+ * except that a harmonic term's value (level 0) may differ from it in the last bit. */
+static inline double sync_combo_from_loads(const sync_combo *c, double t, const double loads[9]) {
+    double v = c->c0 + t * (c->c1 + t * c->c2);
+    if (c->k_control != 0.0) {
+        v += c->k_control * loads[c->level];
+    }
+    if (c->k_vehicle != 0.0) {
+        v += c->k_vehicle * loads[3 + c->level];
+    }
+    if (c->k_drag != 0.0) {
+        v += c->k_drag * loads[6 + c->level];
+    }
+    return v;
+}
 
 /* A quantity of a solved plan at t (s); units as the quantity (rad, rad/s, N*m). */
 double sync_plan_value(const sync_plan *plan, sync_quantity q, double t);

@@ -8,6 +8,10 @@
 
 /* Sum of a profile's terms at level 0 (value), 1 (first integral) or 2 (second integral). */
 double sync_profile_level(const sync_profile *p, int level, double t, bool static_only);
+/* The profile's value and first two integrals at n instants t[i], each term evaluated once per
+ * instant (harmonic phases once per call): out[i*stride + level], overwritten. */
+void sync_profile_sample(const sync_profile *p, const double *t, size_t n, double *out,
+                         size_t stride);
 
 /* Value and first integral of a profile at t in one pass; *magnitude += sum of |integrals|. */
 void sync_profile_value_integral(const sync_profile *p, double t, bool static_only, double *value,

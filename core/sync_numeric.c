@@ -20,6 +20,12 @@ double sync_combo_eval(const sync_system *sys, const sync_combo *c, double t) {
     return v;
 }
 
+void sync_loads_sample(const sync_system *sys, const double *t, size_t n, double *loads) {
+    sync_profile_sample(&sys->control, t, n, loads, 9);
+    sync_profile_sample(&sys->vehicle, t, n, loads + 3, 9);
+    sync_profile_sample(&sys->drag, t, n, loads + 6, 9);
+}
+
 /* Bound on |d^order/dt^order| of a profile's level-th integral over [a, b]; with between_knots,
  * valid on the knot-free subintervals of [a, b] (see sync_profile_bound_between_knots). */
 static double level_bound(const sync_profile *p, int level, int order, double a, double b,
@@ -360,112 +366,107 @@ double sync_integrate(const sync_target *tg, double a, double b, bool *approx) {
     }
 }
 
-/* ---- The independent check: Dormand-Prince 5(4) on eqs. (1)-(3) ----------------------------- */
+/* ---- The independent check: eqs. (1)-(3) integrated by Gauss-Kronrod quadrature ------------ */
 
-typedef struct {
-    const sync_plan *plan;
-    double jv, jr, jd;
-} ode_ctx;
+/*
+ * The right side of eqs. (1)-(3) depends on t alone (the split's torques are combinations of the
+ * loads' values), so integrating the equations of motion from 0 to t_s is quadrature of the three
+ * load profiles' values: omega_i(t_s) = omega_i(0) + (1/J_i) * integral of body i's net torque.
+ * The check evaluates only the loads' values (level 0, never the closed-form integrals that t_s,
+ * the speeds and the angles come from), by Gauss-Kronrod (7, 15) on panels that end on every
+ * table knot and span at most half a period of the fastest harmonic, halving a panel until the
+ * Kronrod-Gauss difference, carried through to each body's speed, is within its share of
+ * SYNC_ODE_RTOL * r omega. A wrong closed form, root or split shows up as a residual far above
+ * that tolerance.
+ */
 
-/* y = (theta_s, theta_r, theta_g, omega_s, omega_r, omega_g); dy/dt by eqs. (1)-(3). */
-static void ode_rhs(const ode_ctx *c, double t, const double *y, double *dy) {
-    const sync_system *sys = c->plan->sys;
-    double mf = sync_profile_level(&sys->control, 0, t, false);
-    double mv = sync_profile_level(&sys->vehicle, 0, t, false);
-    double md = sync_profile_level(&sys->drag, 0, t, false);
-    const sync_combo *s = &c->plan->m_s, *r = &c->plan->m_r;
-    double ms = s->c0 + s->k_control * mf + s->k_vehicle * mv + s->k_drag * md;
-    double mr = r->c0 + r->k_control * mf + r->k_vehicle * mv + r->k_drag * md;
-    dy[0] = y[3];
-    dy[1] = y[4];
-    dy[2] = y[5];
-    dy[3] = (ms - mv + mf) / c->jv;
-    dy[4] = (mr - ms) / c->jr;
-    dy[5] = (-md - mr) / c->jd;
+static double fastest_harmonic(const sync_profile *p, double w) {
+    for (size_t i = 0; i < p->count; i++) {
+        if (p->terms[i].kind == SYNC_TERM_HARMONIC) {
+            w = fmax(w, fabs(p->terms[i].u.harmonic.angular_frequency));
+        }
+    }
+    return w;
+}
+
+/* Kronrod integrals of the three loads' values over [a, b] and |Kronrod - Gauss| of each. */
+static void check_panel(const sync_system *sys, double a, double b, double k[3], double err[3]) {
+    double c = 0.5 * (a + b), h = 0.5 * (b - a);
+    double kron[3] = {0, 0, 0}, gauss[3] = {0, 0, 0};
+    for (int j = 0; j < 15; j++) {
+        int idx = j < 8 ? j : 14 - j;
+        double t = j < 8 ? c - h * gk_x[idx] : c + h * gk_x[idx];
+        double v[3] = {sync_profile_level(&sys->control, 0, t, false),
+                       sync_profile_level(&sys->vehicle, 0, t, false),
+                       sync_profile_level(&sys->drag, 0, t, false)};
+        for (int p = 0; p < 3; p++) {
+            kron[p] += gk_wk[idx] * v[p];
+            if (idx % 2 == 1) { /* the Gauss nodes: x[1], x[3], x[5] and the centre x[7] */
+                gauss[p] += gk_wg[idx / 2] * v[p];
+            }
+        }
+    }
+    for (int p = 0; p < 3; p++) {
+        k[p] = h * kron[p];
+        err[p] = h * fabs(kron[p] - gauss[p]);
+    }
 }
 
 bool sync_ode_check(const sync_plan *plan, double speeds[3]) {
-    static const double a21 = 1.0 / 5.0;
-    static const double a31 = 3.0 / 40.0, a32 = 9.0 / 40.0;
-    static const double a41 = 44.0 / 45.0, a42 = -56.0 / 15.0, a43 = 32.0 / 9.0;
-    static const double a51 = 19372.0 / 6561.0, a52 = -25360.0 / 2187.0, a53 = 64448.0 / 6561.0,
-                        a54 = -212.0 / 729.0;
-    static const double a61 = 9017.0 / 3168.0, a62 = -355.0 / 33.0, a63 = 46732.0 / 5247.0,
-                        a64 = 49.0 / 176.0, a65 = -5103.0 / 18656.0;
-    static const double b1 = 35.0 / 384.0, b3 = 500.0 / 1113.0, b4 = 125.0 / 192.0,
-                        b5 = -2187.0 / 6784.0, b6 = 11.0 / 84.0;
-    static const double e1 = 71.0 / 57600.0, e3 = -71.0 / 16695.0, e4 = 71.0 / 1920.0,
-                        e5 = -17253.0 / 339200.0, e6 = 22.0 / 525.0, e7 = -1.0 / 40.0;
-    static const double c2 = 0.2, c3 = 0.3, c4 = 0.8, c5 = 8.0 / 9.0;
     const sync_system *sys = plan->sys;
-    ode_ctx c = {plan, sys->inertia_sleeve, sys->inertia_ring, sys->inertia_gear};
-    double y[6] = {
-        sys->angle0_sleeve,           sys->angle0_ring,           sys->angle0_gear, sys->omega,
-        sys->ring_ratio * sys->omega, sys->gear_step * sys->omega};
-    double t = 0.0, t_end = plan->t_s, h = plan->t_s;
-    double speed_scale = plan->speed_final, angle_scale = fmax(1.0, speed_scale * t_end);
-    double k1[6], k2[6], k3[6], k4[6], k5[6], k6[6], k7[6], yt[6], y5[6];
-    ode_rhs(&c, t, y, k1);
-    for (int step = 0; step < SYNC_ODE_MAX_STEPS && t < t_end; step++) {
+    const sync_combo *s = &plan->m_s, *r = &plan->m_r;
+    /* body i's net torque = c0[i] + sum_p coef[i][p] * load_p (control, vehicle, drag) */
+    const double c0[3] = {s->c0, r->c0 - s->c0, -r->c0};
+    const double coef[3][3] = {
+        {s->k_control + 1.0, s->k_vehicle - 1.0, s->k_drag},
+        {r->k_control - s->k_control, r->k_vehicle - s->k_vehicle, r->k_drag - s->k_drag},
+        {-r->k_control, -r->k_vehicle, -1.0 - r->k_drag}};
+    const double inertia[3] = {sys->inertia_sleeve, sys->inertia_ring, sys->inertia_gear};
+    const double omega0[3] = {sys->omega, sys->ring_ratio * sys->omega,
+                              sys->gear_step * sys->omega};
+    double t_end = plan->t_s, tol = SYNC_ODE_RTOL * plan->speed_final;
+    double w = fastest_harmonic(&sys->control,
+                                fastest_harmonic(&sys->vehicle, fastest_harmonic(&sys->drag, 0)));
+    double h_max = w > 0.0 ? fmin(t_end, 4.0 * 3.14159265358979323846 / w) : t_end;
+    double integral[3] = {0, 0, 0}, t = 0.0, h = h_max;
+    for (int panels = 0; t < t_end; panels++) {
+        if (panels >= SYNC_ODE_MAX_STEPS) {
+            return false;
+        }
         double knot = fmin(t_end, sync_system_next_knot(sys, t));
-        double hs = fmin(h, knot - t);
-        bool to_knot = hs >= knot - t;
-        if (to_knot) {
-            hs = knot - t;
+        double b = fmin(t + h, knot);
+        if (!(b > t)) {
+            return false;
         }
-        for (int i = 0; i < 6; i++) {
-            yt[i] = y[i] + hs * a21 * k1[i];
+        if (knot - b < 1e-3 * h) { /* no sliver before a knot */
+            b = knot;
         }
-        ode_rhs(&c, t + c2 * hs, yt, k2);
-        for (int i = 0; i < 6; i++) {
-            yt[i] = y[i] + hs * (a31 * k1[i] + a32 * k2[i]);
-        }
-        ode_rhs(&c, t + c3 * hs, yt, k3);
-        for (int i = 0; i < 6; i++) {
-            yt[i] = y[i] + hs * (a41 * k1[i] + a42 * k2[i] + a43 * k3[i]);
-        }
-        ode_rhs(&c, t + c4 * hs, yt, k4);
-        for (int i = 0; i < 6; i++) {
-            yt[i] = y[i] + hs * (a51 * k1[i] + a52 * k2[i] + a53 * k3[i] + a54 * k4[i]);
-        }
-        ode_rhs(&c, t + c5 * hs, yt, k5);
-        for (int i = 0; i < 6; i++) {
-            yt[i] =
-                y[i] + hs * (a61 * k1[i] + a62 * k2[i] + a63 * k3[i] + a64 * k4[i] + a65 * k5[i]);
-        }
-        ode_rhs(&c, t + hs, yt, k6);
-        for (int i = 0; i < 6; i++) {
-            y5[i] = y[i] + hs * (b1 * k1[i] + b3 * k3[i] + b4 * k4[i] + b5 * k5[i] + b6 * k6[i]);
-        }
-        /* the right side is taken just before a knot, so the last stage stays on this side */
-        ode_rhs(&c, to_knot ? nextafter(t + hs, t) : t + hs, y5, k7);
-        double err = 0.0;
-        for (int i = 0; i < 6; i++) {
-            double e =
-                hs * (e1 * k1[i] + e3 * k3[i] + e4 * k4[i] + e5 * k5[i] + e6 * k6[i] + e7 * k7[i]);
-            double sc = SYNC_ODE_RTOL *
-                        ((i < 3 ? angle_scale : speed_scale) + fmax(fabs(y[i]), fabs(y5[i])));
-            err = fmax(err, fabs(e) / sc);
-        }
-        if (err <= 1.0) {
-            t = to_knot ? knot : t + hs;
-            for (int i = 0; i < 6; i++) {
-                y[i] = y5[i];
+        double k[3], err[3];
+        check_panel(sys, t, b, k, err);
+        bool ok = true;
+        for (int i = 0; i < 3 && ok; i++) {
+            double e = 0.0;
+            for (int p = 0; p < 3; p++) {
+                e += fabs(coef[i][p]) * err[p];
             }
-            if (to_knot) {
-                ode_rhs(&c, t, y, k1); /* the right side jumps at a knot */
-            } else {
-                for (int i = 0; i < 6; i++) {
-                    k1[i] = k7[i];
-                }
-            }
+            ok = e / inertia[i] <= tol * (b - t) / t_end;
         }
-        double factor = err > 0.0 ? 0.9 * pow(err, -0.2) : 5.0;
-        double grown = hs * fmin(5.0, fmax(0.2, factor));
-        h = (err <= 1.0 && to_knot) ? fmax(h, grown) : grown;
+        if (!ok && b - t > 64.0 * DBL_EPSILON * fmax(1.0, b)) {
+            h = 0.5 * (b - t);
+            continue;
+        }
+        for (int p = 0; p < 3; p++) {
+            integral[p] += k[p];
+        }
+        t = b;
+        h = fmin(h_max, 2.0 * h);
     }
-    speeds[0] = y[3];
-    speeds[1] = y[4];
-    speeds[2] = y[5];
-    return t >= t_end;
+    for (int i = 0; i < 3; i++) {
+        double net = c0[i] * t_end;
+        for (int p = 0; p < 3; p++) {
+            net += coef[i][p] * integral[p];
+        }
+        speeds[i] = omega0[i] + net / inertia[i];
+    }
+    return true;
 }

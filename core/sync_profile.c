@@ -52,39 +52,54 @@ sync_status sync_term_prepare(sync_term *term) {
 }
 
 /* x - sin x, accurate also for small |x|. */
-static double x_minus_sin(double x) {
+/* x - sin x without cancellation for small |x|; sx is sin x. */
+static double x_minus_sin(double x, double sx) {
     if (fabs(x) >= 1.0) {
-        return x - sin(x);
+        return x - sx;
     }
+    static const double ratio[9] = {1.0 / 20,  1.0 / 42,  1.0 / 72,  1.0 / 110, 1.0 / 156,
+                                    1.0 / 210, 1.0 / 272, 1.0 / 342, 1.0 / 420};
     double x2 = x * x, term = x * x2 / 6.0, sum = 0.0;
     for (int k = 0; k < 9; k++) { /* x^3/3! - x^5/5! + ... through x^19/19! */
         sum += term;
-        term *= -x2 / ((double)(2 * k + 4) * (double)(2 * k + 5));
+        term *= -x2 * ratio[k]; /* 1 / ((2k + 4)(2k + 5)) */
     }
     return sum;
 }
 
-static void harmonic_eval(double a, double w, double phi, double t, double *value, double *i1,
-                          double *i2) {
-    double x = w * t;
-    if (i1 == NULL && i2 == NULL) { /* the common case of the ODE check and the extrema */
-        if (value != NULL) {
-            *value = a * sin(x + phi);
-        }
-        return;
-    }
-    double sp = sin(phi), cp = cos(phi);
-    double sx = sin(x), half = sin(0.5 * x);
-    double one_minus_cos = 2.0 * half * half; /* 1 - cos x without cancellation */
+/* A sin(w t + phi) and its first two integrals from 0, given sin phi, cos phi, A/w and A/w^2
+ * (computed once per term when sampling); one sine and
+ * one cosine (of w t / 2: sin x = 2 sh ch and 1 - cos x = 2 sh^2, free of cancellation). */
+static inline void harmonic_eval_sc(double a, double w, double sp, double cp, double a_w,
+                                    double a_w2, double t, double *value, double *i1, double *i2) {
+    double x = w * t, sh, ch;
+#if defined(__GNUC__) && !defined(__clang__)
+    __builtin_sincos(0.5 * x, &sh, &ch); /* one call for both (glibc's sincos) */
+#else
+    sh = sin(0.5 * x);
+    ch = cos(0.5 * x);
+#endif
+    double sx = 2.0 * sh * ch, one_minus_cos = 2.0 * sh * sh;
     if (value != NULL) {
         *value = a * (sx * cp + (1.0 - one_minus_cos) * sp); /* sin(x + phi) */
     }
     if (i1 != NULL) { /* A/w (cos phi - cos(x + phi)) */
-        *i1 = a / w * (cp * one_minus_cos + sp * sx);
+        *i1 = a_w * (cp * one_minus_cos + sp * sx);
     }
     if (i2 != NULL) { /* A/w^2 (x cos phi - sin(x + phi) + sin phi) */
-        *i2 = a / (w * w) * (cp * x_minus_sin(x) + sp * one_minus_cos);
+        *i2 = a_w2 * (cp * x_minus_sin(x, sx) + sp * one_minus_cos);
     }
+}
+
+static void harmonic_eval(double a, double w, double phi, double t, double *value, double *i1,
+                          double *i2) {
+    if (i1 == NULL && i2 == NULL) { /* the common case of the check and the extrema */
+        if (value != NULL) {
+            *value = a * sin(w * t + phi);
+        }
+        return;
+    }
+    harmonic_eval_sc(a, w, sin(phi), cos(phi), a / w, a / (w * w), t, value, i1, i2);
 }
 
 static void polynomial_eval(const double *c, size_t count, double t, double *value, double *i1,
@@ -257,6 +272,46 @@ void sync_profile_value_integral(const sync_profile *p, double t, bool static_on
     *value = v;
     *integral1 = s;
     *magnitude += m;
+}
+
+void sync_profile_sample(const sync_profile *p, const double *t, size_t n, double *out,
+                         size_t stride) {
+    for (size_t i = 0; i < n; i++) {
+        out[i * stride] = out[i * stride + 1] = out[i * stride + 2] = 0.0;
+    }
+    for (size_t k = 0; k < p->count; k++) {
+        const sync_term *term = &p->terms[k];
+        if (term->kind == SYNC_TERM_HARMONIC) { /* the phase's sine and cosine once per term */
+            double a = term->u.harmonic.amplitude, w = term->u.harmonic.angular_frequency;
+            double sp = sin(term->u.harmonic.phase), cp = cos(term->u.harmonic.phase);
+            double a_w = a / w, a_w2 = a / (w * w);
+            for (size_t i = 0; i < n; i++) {
+                double v, a1, a2, *o = out + i * stride;
+                harmonic_eval_sc(a, w, sp, cp, a_w, a_w2, t[i], &v, &a1, &a2);
+                o[0] += v;
+                o[1] += a1;
+                o[2] += a2;
+            }
+            continue;
+        }
+        if (term->kind == SYNC_TERM_CONSTANT) { /* as sync_term_eval, without the call */
+            double c = term->u.constant.value;
+            for (size_t i = 0; i < n; i++) {
+                double *o = out + i * stride;
+                o[0] += c;
+                o[1] += c * t[i];
+                o[2] += 0.5 * c * t[i] * t[i];
+            }
+            continue;
+        }
+        for (size_t i = 0; i < n; i++) {
+            double v, a1, a2, *o = out + i * stride;
+            sync_term_eval(term, t[i], &v, &a1, &a2);
+            o[0] += v;
+            o[1] += a1;
+            o[2] += a2;
+        }
+    }
 }
 
 /* The Taylor coefficients of a polynomial at a: q[k] of p(a + s) = sum q[k] s^k. */

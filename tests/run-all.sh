@@ -23,7 +23,7 @@ suite() { # name, command...
 }
 suite "build (warnings are errors)" make -s -j"$jobs" all
 suite "format (.clang-format)" make -s format-check
-suite "generated power table is current" bash -c 'python3 api/gen_pow10.py | cmp - api/api_pow10.h'
+suite "number printing: Ryu's tables current, digits = Python's repr" make -s numbers
 suite "the README's figures are current (make figures)" make -s figures-check
 suite "unit tests" make -s -j"$jobs" unit
 suite "unit tests under ASan+UBSan" make -s -j"$jobs" unit-san

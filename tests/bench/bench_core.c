@@ -117,20 +117,26 @@ int main(void) {
             sink = t;
         });
         printf("solve\t%s\t%.0f\t%.0f\n", s.name, full, ts_only);
-        if (kind == 1) { /* a trajectory sample: the eight columns at one instant */
-            double per;
+        if (kind == 1) { /* a trajectory instant: the loads once, then the eight columns */
+            double per, t101[101], loads[9 * 101];
             sync_combo c[8];
             for (int q = 0; q < 8; q++) {
                 c[q] = sync_plan_combo(&p, (sync_quantity)q);
             }
-            MEASURE(per, 20000, {
-                double x = p.t_s * (double)(rep_ % 101) / 100.0, acc = 0.0;
-                for (int q = 0; q < 8; q++) {
-                    acc += sync_combo_eval(&s.sys, &c[q], x);
+            for (int i = 0; i < 101; i++) {
+                t101[i] = p.t_s * (double)i / 100.0;
+            }
+            MEASURE(per, 200, {
+                double acc = 0.0;
+                sync_loads_sample(&s.sys, t101, 101, loads);
+                for (int i = 0; i < 101; i++) {
+                    for (int q = 0; q < 8; q++) {
+                        acc += sync_combo_from_loads(&c[q], t101[i], loads + 9 * i);
+                    }
                 }
                 sink = acc;
             });
-            printf("sample\t3-harmonic\t%.0f\n", per);
+            printf("sample\t3-harmonic\t%.0f\n", per / 101.0);
         }
         free(s.tt);
         free(s.tv);

@@ -2,6 +2,8 @@
  * kind. */
 #include "helpers.h"
 
+#include "../../core/sync_internal.h" /* sync_ode_check, to feed it wrong plans */
+
 #include <math.h>
 
 enum { KIND_CONSTANT, KIND_HARMONIC, KIND_POLYNOMIAL, KIND_TABLE, KIND_MIXED, KIND_COUNT };
@@ -260,12 +262,49 @@ static void statistics_match_a_dense_scan(void **state) {
     }
 }
 
+/* The check integrates only the loads' values: it confirms a right plan to its tolerance and
+ * exposes a t_s one part in 10^6 off, or a split's torque off by 0.1 % of the control load. */
+static void the_check_confirms_right_plans_and_exposes_wrong_ones(void **state) {
+    (void)state;
+    for (int kind = 0; kind < KIND_COUNT; kind++) {
+        for (int split = 0; split < 3; split++) {
+            fixture fx;
+            build(&fx, kind);
+            sync_options o = test_options((sync_split)split);
+            sync_plan p;
+            assert_int_equal(sync_plan_solve(&fx.sys, &o, &p, NULL), SYNC_OK);
+            double speeds[3], rw = p.speed_final;
+            assert_true(sync_ode_check(&p, speeds));
+            for (int i = 0; i < 3; i++) {
+                assert_close(speeds[i], rw, 1e-10);
+            }
+            sync_plan late = p, skewed = p;
+            late.t_s *= 1.0 + 1e-6;
+            skewed.m_s.c0 += 0.06; /* 0.1 % of the 60 N*m control load */
+            const sync_plan *wrong[2] = {&late, &skewed};
+            for (int w = 0; w < 2; w++) {
+                assert_true(sync_ode_check(wrong[w], speeds));
+                double worst = 0.0;
+                for (int i = 0; i < 3; i++) {
+                    worst = fmax(worst, fabs(speeds[i] - rw) / rw);
+                }
+                if (!(worst > 1e-8)) {
+                    print_error("%s split %d wrong plan %d: residual %g\n", kind_name(kind), split,
+                                w, worst);
+                    fail();
+                }
+            }
+        }
+    }
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(every_split_satisfies_eqs14_to_16),
         cmocka_unit_test(comfort_load_does_not_depend_on_the_split),
         cmocka_unit_test(constant_split_has_the_least_rms_and_peak),
         cmocka_unit_test(statistics_match_a_dense_scan),
+        cmocka_unit_test(the_check_confirms_right_plans_and_exposes_wrong_ones),
     };
     return cmocka_run_group_tests_name("identities", tests, NULL, NULL);
 }

@@ -42,7 +42,7 @@ static void a_million_random_doubles_round_trip_exactly(void **state) {
             continue;
         }
         assert_round_trip(v);
-        if (i % 100 == 0) { /* compare with the shortest %.Ng that round-trips */
+        if (i % 10 == 0) { /* compare with the shortest %.Ng that round-trips */
             char out[API_DOUBLE_MAX], ref[40];
             size_t n = api_format_double(v, out);
             int digits = 1;
@@ -66,8 +66,8 @@ static void a_million_random_doubles_round_trip_exactly(void **state) {
             not_shortest += m > (size_t)digits;
         }
     }
-    print_message("  digits longer than the shortest in %ld of 10000 sampled\n", not_shortest);
-    assert_true(not_shortest < 20); /* Grisu2 is shortest in all but rare cases */
+    print_message("  digits longer than the shortest in %ld of 100000 sampled\n", not_shortest);
+    assert_true(not_shortest == 0); /* Ryu is always shortest */
 }
 
 static void random_values_of_every_scale_round_trip(void **state) {
