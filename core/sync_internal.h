@@ -84,8 +84,9 @@ double sync_integrate(const sync_target *tg, double a, double b, bool *approx);
 
 /*
  * The independent check: integrates eqs. (1)-(3) with the plan's internal torques from 0 to t_s
- * by Dormand-Prince 5(4) with error control, stepping onto table knots. Writes the three speeds
- * at t_s; returns false when SYNC_ODE_MAX_STEPS was not enough.
+ * by Gauss-Kronrod quadrature of the loads' values (the right side depends on t alone), panels
+ * ending on table knots. Writes the three speeds (rad/s) at t_s; returns false when
+ * SYNC_ODE_MAX_STEPS panels were not enough.
  */
 bool sync_ode_check(const sync_plan *plan, double speeds[3]);
 
