@@ -427,7 +427,7 @@ bool sync_ode_check(const sync_plan *plan, double speeds[3]) {
     double t_end = plan->t_s, tol = SYNC_ODE_RTOL * plan->speed_final;
     double w = fastest_harmonic(&sys->control,
                                 fastest_harmonic(&sys->vehicle, fastest_harmonic(&sys->drag, 0)));
-    double h_max = w > 0.0 ? fmin(t_end, 4.0 * 3.14159265358979323846 / w) : t_end;
+    double h_max = w > 0.0 ? fmin(t_end, 2.0 * 3.14159265358979323846 / w) : t_end;
     double integral[3] = {0, 0, 0}, t = 0.0, h = h_max;
     for (int panels = 0; t < t_end; panels++) {
         if (panels >= SYNC_ODE_MAX_STEPS) {

@@ -240,8 +240,41 @@ void sync_term_integral_partials(const sync_term *term, double t, double *out) {
     }
 }
 
+/* A term's value alone: what sync_term_eval writes to *value, bit for bit, without the
+ * integrals (the check, the extrema and the root search evaluate values most). */
+static double term_value(const sync_term *term, double t) {
+    switch (term->kind) {
+        case SYNC_TERM_CONSTANT:
+            return term->u.constant.value;
+        case SYNC_TERM_HARMONIC:
+            return term->u.harmonic.amplitude *
+                   sin(term->u.harmonic.angular_frequency * t + term->u.harmonic.phase);
+        case SYNC_TERM_POLYNOMIAL: {
+            const double *c = term->u.polynomial.coef;
+            double v = 0.0;
+            for (size_t k = term->u.polynomial.count; k-- > 0;) {
+                v = v * t + c[k];
+            }
+            return v;
+        }
+        case SYNC_TERM_TABLE:
+            break;
+    }
+    double v;
+    table_eval(term, t, &v, NULL, NULL);
+    return v;
+}
+
 double sync_profile_level(const sync_profile *p, int level, double t, bool static_only) {
     double sum = 0.0;
+    if (level == 0) {
+        for (size_t i = 0; i < p->count; i++) {
+            if (!static_only || p->terms[i].kind != SYNC_TERM_HARMONIC) {
+                sum += term_value(&p->terms[i], t);
+            }
+        }
+        return sum;
+    }
     for (size_t i = 0; i < p->count; i++) {
         const sync_term *term = &p->terms[i];
         if (static_only && term->kind == SYNC_TERM_HARMONIC) {

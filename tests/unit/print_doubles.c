@@ -1,4 +1,4 @@
-/* print_doubles.c - reads 16-hex-digit bit patterns, one per line, prints api_format_double of each. */
+/* print_doubles.c - bit patterns in (16 hex digits a line), api_format_double of each out. */
 #include "../../api/api.h"
 
 #include <inttypes.h>
