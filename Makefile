@@ -31,7 +31,7 @@ PY = /usr/bin/python3
 FUZZ_SECONDS ?= 60
 
 .PHONY: fuzz fuzz-build fuzz-replay valgrind browser clients figures figures-check
-.PHONY: all deps run test numbers unit unit-san cli cli-san http http-san scale k8s scipy openapi format \
+.PHONY: all deps run test numbers unit unit-tsan unit-san cli cli-san http http-san scale k8s scipy openapi format \
         format-check container-test bench bench-http load clean
 .DEFAULT_GOAL := all
 
@@ -72,14 +72,15 @@ $(B)/syncplan: $(SVC_OBJ) $(B)/libsyncapi.a $(B)/libsynccore.a
 $(B)/san/syncplan: $(SAN_SVC_OBJ) $(B)/san/libsyncapi.a $(B)/san/libsynccore.a
 	$(CC) -g $(SAN) -o $@ $(SAN_SVC_OBJ) $(B)/san/libsyncapi.a $(B)/san/libsynccore.a $(LIBS) $(SVC_LIBS)
 
-$(B)/tests/%: tests/unit/%.c $(UNIT_HELPER) tests/unit/helpers.h $(B)/libsyncapi.a $(B)/libsynccore.a
+# Unit tests link the service's thread pool too (test_parallel shares requests out over it).
+$(B)/tests/%: tests/unit/%.c $(UNIT_HELPER) tests/unit/helpers.h $(B)/service/svc_pool.o $(B)/libsyncapi.a $(B)/libsynccore.a
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTD) $(WARN) -Wno-missing-prototypes $(CPPFLAGS) $(CFLAGS) -o $@ $< $(UNIT_HELPER) \
-	    $(B)/libsyncapi.a $(B)/libsynccore.a -lcmocka $(LIBS)
-$(B)/san/tests/%: tests/unit/%.c $(UNIT_HELPER) tests/unit/helpers.h $(B)/san/libsyncapi.a $(B)/san/libsynccore.a
+	    $(B)/service/svc_pool.o $(B)/libsyncapi.a $(B)/libsynccore.a -lcmocka $(LIBS) -lpthread
+$(B)/san/tests/%: tests/unit/%.c $(UNIT_HELPER) tests/unit/helpers.h $(B)/san/service/svc_pool.o $(B)/san/libsyncapi.a $(B)/san/libsynccore.a
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTD) $(WARN) -Wno-missing-prototypes $(CPPFLAGS) -O1 -g $(SAN) -o $@ $< $(UNIT_HELPER) \
-	    $(B)/san/libsyncapi.a $(B)/san/libsynccore.a -lcmocka $(LIBS)
+	    $(B)/san/service/svc_pool.o $(B)/san/libsyncapi.a $(B)/san/libsynccore.a -lcmocka $(LIBS) -lpthread
 
 # Serves on 127.0.0.1:8080 (SYNCPLAN_* variables and `make run ARGS="--port 9000"` change it).
 run: $(B)/syncplan
@@ -92,6 +93,13 @@ numbers: $(B)/tests/print_doubles $(B)/san/tests/print_doubles
 	@python3 tests/unit/shortest.py $(B)/san/tests/print_doubles 100000
 unit: $(UNIT_BIN)
 	@tests/run-unit.sh $(UNIT_BIN)
+# The thread pool and the shared-out endpoints under ThreadSanitizer: no data race.
+$(B)/tsan/test_parallel: tests/unit/test_parallel.c $(UNIT_HELPER) service/svc_pool.c $(CORE_SRC) $(API_SRC) | deps
+	@mkdir -p $(dir $@)
+	$(CC) $(CSTD) $(WARN) -Wno-missing-prototypes $(CPPFLAGS) -O1 -g -fsanitize=thread -o $@ \
+	    $< $(UNIT_HELPER) service/svc_pool.c $(CORE_SRC) $(API_SRC) -lcmocka $(LIBS) -lpthread
+unit-tsan: $(B)/tsan/test_parallel
+	@TSAN_OPTIONS=halt_on_error=1:exitcode=66 $(B)/tsan/test_parallel
 unit-san: $(SAN_UNIT_BIN)
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	    tests/run-unit.sh $(SAN_UNIT_BIN)
@@ -168,8 +176,9 @@ bench-http: $(B)/syncplan $(B)/ceiling
 	@tests/bench/http.sh
 $(B)/ceiling: tests/bench/ceiling.c | deps
 	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) -O2 -o $@ $< -lmicrohttpd -lpthread
-$(B)/bench_core: tests/bench/bench_core.c $(B)/libsyncapi.a $(B)/libsynccore.a
-	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) -O2 -g -o $@ $< $(B)/libsyncapi.a $(B)/libsynccore.a $(LIBS)
+$(B)/bench_core: tests/bench/bench_core.c $(B)/service/svc_pool.o $(B)/libsyncapi.a $(B)/libsynccore.a
+	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) -O2 -g -o $@ $< $(B)/service/svc_pool.o $(B)/libsyncapi.a \
+	    $(B)/libsynccore.a $(LIBS) -lpthread
 
 clean:
 	rm -rf $(B)

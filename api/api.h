@@ -92,6 +92,22 @@ typedef enum {
 bool api_endpoint_parse(const char *name, api_endpoint *out);
 const char *api_endpoint_name(api_endpoint ep);
 
+/* One task of a shared-out request: index is 0 .. tasks - 1. */
+typedef void (*api_task_fn)(void *ctx, size_t index);
+
+/*
+ * Threads a request's independent items (sweep points, batch plans, tolerance samples) may be
+ * shared out over. run(pool, tasks, fn, ctx) calls fn(ctx, i) once for each i < tasks, on the
+ * calling thread and up to workers - 1 others, and returns when every call has returned; it must
+ * make progress even when the other threads are busy (the caller takes tasks itself). Answers
+ * do not depend on it: items are written to their own slots and encoded in order.
+ */
+typedef struct {
+    void (*run)(void *pool, size_t tasks, api_task_fn fn, void *ctx);
+    void *pool;
+    size_t workers; /* threads that may run this request's tasks at once, the caller included */
+} api_executor;
+
 /* What one request may ask for. Every request's work and memory are bounded by these. */
 typedef struct {
     size_t max_samples;           /* trajectory samples of one plan */
@@ -104,6 +120,7 @@ typedef struct {
     double max_request_seconds;   /* time a sweep or batch may take, checked between points and
                                      plans, so the first always runs (each solve is bounded by the
                                      core's own caps); 0: none */
+    const api_executor *executor; /* NULL: every item on the calling thread, in order */
 } api_limits;
 
 #define API_DEFAULT_MAX_SAMPLES           100000

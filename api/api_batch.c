@@ -17,6 +17,35 @@ static size_t plan_samples(const cJSON *plan) {
     return (size_t)s->valuedouble;
 }
 
+#define BATCH_SKIPPED 0 /* not solved: the time budget was spent first */
+
+/* The plans of one batch: each answered into its own buffer, on whichever worker takes it. */
+typedef struct {
+    const api_limits *lim;
+    const cJSON **items;
+    api_buf *results; /* the plan or its problem document */
+    int *status;      /* its status, or BATCH_SKIPPED */
+    size_t n;
+    api_share share;
+} batch_job;
+
+static void batch_worker(void *ctx, size_t worker) {
+    (void)worker;
+    batch_job *job = ctx;
+    size_t begin, end;
+    char prefix[32];
+    while (api_share_claim(&job->share, &begin, &end)) {
+        for (size_t i = begin; i < end; i++) {
+            if (api_share_out_of_time(&job->share, i)) {
+                job->status[i] = BATCH_SKIPPED;
+                continue;
+            }
+            snprintf(prefix, sizeof prefix, "/plans/%zu", i);
+            job->status[i] = api_plan_node(job->items[i], prefix, job->lim, &job->results[i]);
+        }
+    }
+}
+
 int api_batch_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
     api_request_ctx c;
     api_ctx_init(&c, lim, "");
@@ -58,41 +87,45 @@ int api_batch_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
         api_ctx_free(&c);
         return 422;
     }
-    api_buf_puts(out, "{\"results\":[");
-    size_t i = 0, total = (size_t)cJSON_GetArraySize(plans);
-    char prefix[32];
-    int status = 200;
-    double started = api_monotonic_s();
+    size_t total = (size_t)cJSON_GetArraySize(plans);
+    batch_job job = {.lim = lim, .n = total};
+    job.items = api_arena_alloc(&c.arena, (total ? total : 1) * sizeof *job.items);
+    job.results = api_arena_alloc(&c.arena, (total ? total : 1) * sizeof *job.results);
+    job.status = api_arena_alloc(&c.arena, (total ? total : 1) * sizeof *job.status);
+    if (job.items == NULL || job.results == NULL || job.status == NULL) {
+        api_ctx_free(&c);
+        return 503;
+    }
+    size_t i = 0;
     cJSON_ArrayForEach(m, plans) {
-        snprintf(prefix, sizeof prefix, "/plans/%zu", i);
+        job.items[i] = m;
+        api_buf_init(&job.results[i]);
+        i++;
+    }
+    api_share_init(&job.share, lim, total, 1);
+    api_share_run(lim, api_share_workers(lim, total, 2), batch_worker, &job);
+    size_t solved = 0, bytes = 16;
+    for (i = 0; i < total; i++) {
+        solved += job.status[i] != BATCH_SKIPPED;
+        bytes += job.results[i].len + 1;
+    }
+    int status = 200;
+    api_buf_reserve(out, bytes);
+    api_buf_puts(out, "{\"results\":[");
+    for (i = 0; i < total; i++) {
         api_buf_puts(out, i ? ",{\"status\":" : "{\"status\":");
-        if (i > 0 && api_over_budget(lim, started)) { /* the plans solved so far are kept */
+        if (job.status[i] == BATCH_SKIPPED) { /* out of time: the plans solved are kept */
             api_buf_puts(out, "422,\"error\":");
-            api_problem_budget(out, lim, i, total, "plans");
-            api_buf_putc(out, '}');
-            i++;
-            continue;
-        }
-        size_t at = out->len;
-        api_buf_puts(out, "200,\"plan\":");
-        int st = api_plan_node(m, prefix, lim, out);
-        if (st == 503) {
+            api_problem_budget(out, lim, solved, total, "plans");
+        } else if (job.status[i] == 503 || job.results[i].failed) {
             status = 503;
-            break;
-        }
-        if (st != 200) { /* rewrite the head: status and member name */
-            api_buf tail;
-            api_buf_init(&tail);
-            size_t head = strlen("200,\"plan\":");
-            api_buf_put(&tail, out->data + at + head, out->len - at - head);
-            out->len = at;
-            api_buf_printf(out, "%d,\"error\":", st);
-            api_buf_put(out, tail.data, tail.len);
-            status = tail.failed ? 503 : status;
-            api_buf_free(&tail);
+        } else {
+            api_buf_printf(out, "%d,\"%s\":", job.status[i],
+                           job.status[i] == 200 ? "plan" : "error");
+            api_buf_put(out, job.results[i].data, job.results[i].len);
         }
         api_buf_putc(out, '}');
-        i++;
+        api_buf_free(&job.results[i]);
     }
     api_buf_puts(out, "]}");
     api_ctx_free(&c);

@@ -6,6 +6,8 @@
 #include "../core/sync.h"
 
 #include <cjson/cJSON.h>
+#include <stdatomic.h>
+#include <stdbool.h>
 #include <stddef.h>
 
 /* ---- Arena: many small allocations freed together ------------------------------------------- */
@@ -201,6 +203,32 @@ void api_ctx_free(api_request_ctx *c);
 
 /* Seconds on the monotonic clock. */
 double api_monotonic_s(void);
+
+/* ---- Sharing a request's items over the executor's threads (api_share.c) -------------------- */
+
+/*
+ * Items 0 .. n - 1 handed out in chunks to whichever worker asks next; the time budget is
+ * checked before every item but the first, and once one worker finds it spent, no worker starts
+ * another item. Safe to use from any number of threads at once.
+ */
+typedef struct {
+    _Atomic size_t next;
+    _Atomic bool out_of_time;
+    size_t n, chunk;
+    double started;
+    const api_limits *lim;
+} api_share;
+
+void api_share_init(api_share *s, const api_limits *lim, size_t n, size_t chunk);
+/* The next chunk [*begin, *end); false when every item has been handed out. */
+bool api_share_claim(api_share *s, size_t *begin, size_t *end);
+/* Whether item k must not start because the request's time is spent (never for k = 0). */
+bool api_share_out_of_time(api_share *s, size_t k);
+/* Workers worth starting for n items of which each worker should get at least min_items: 1
+ * without an executor. */
+size_t api_share_workers(const api_limits *lim, size_t n, size_t min_items);
+/* fn(ctx, w) for w < workers, via the executor when workers > 1, else on this thread. */
+void api_share_run(const api_limits *lim, size_t workers, api_task_fn fn, void *ctx);
 /* Whether a request that started at `start` (api_monotonic_s) has used up its time budget. */
 bool api_over_budget(const api_limits *lim, double start);
 

@@ -3,6 +3,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 typedef struct {
@@ -418,6 +419,77 @@ static void encode_sweep(api_buf *out, const sweep_axis *axes, size_t n_axes, co
     api_buf_putc(out, '}');
 }
 
+/* One worker's own decoded copy of the request (worker 0 uses the endpoint's), whose watched
+ * members it sets point by point. */
+typedef struct {
+    api_request_ctx own;
+    api_watch own_watch[2];
+    api_request own_req;
+    api_request_ctx *c;
+    api_request *req;
+    point_problems pp; /* its first max_problems point problems, in index order */
+    bool decoded;
+} sweep_worker;
+
+typedef struct {
+    const cJSON *root;
+    const sweep_axis *axes;
+    size_t n_axes, n1;
+    bool prepare;
+    double *t_s;
+    unsigned char *reason;
+    sweep_worker *workers;
+    api_share share;
+} sweep_job;
+
+static bool worker_decode(sweep_job *job, sweep_worker *wk, const api_request_ctx *main) {
+    static const char *const extra[] = {"sweep"};
+    api_ctx_init(&wk->own, main->lim, "");
+    for (size_t a = 0; a < 2; a++) {
+        wk->own_watch[a] = (api_watch){main->dec.watch[a].node, NULL};
+    }
+    wk->own.dec.watch = wk->own_watch;
+    wk->own.dec.n_watch = main->dec.n_watch;
+    wk->own.dec.extra = extra;
+    wk->own.dec.n_extra = 1;
+    wk->c = &wk->own;
+    wk->req = &wk->own_req;
+    bool ok = api_decode_request(&wk->own.dec, job->root, API_KIND_PLAN, &wk->own_req) &&
+              wk->own.probs.count == 0 && wk->own_watch[0].slot != NULL &&
+              (job->n_axes < 2 || wk->own_watch[1].slot != NULL);
+    wk->pp.c = &wk->own;
+    wk->pp.list =
+        ok && wk->pp.cap ? api_arena_alloc(&wk->own.arena, wk->pp.cap * sizeof *wk->pp.list) : NULL;
+    return ok && (wk->pp.cap == 0 || wk->pp.list != NULL);
+}
+
+static void sweep_work(void *ctx, size_t w) {
+    sweep_job *job = ctx;
+    sweep_worker *wk = &job->workers[w];
+    if (!wk->decoded) { /* out of memory: the other workers take its points */
+        return;
+    }
+    size_t begin, end;
+    while (api_share_claim(&job->share, &begin, &end)) {
+        for (size_t k = begin; k < end; k++) {
+            size_t i = k / job->n1, j = k % job->n1;
+            *wk->c->dec.watch[0].slot = job->axes[0].values[i];
+            if (job->n_axes == 2) {
+                *wk->c->dec.watch[1].slot = job->axes[1].values[j];
+            }
+            job->reason[k] = api_share_out_of_time(&job->share, k)
+                                 ? POINT_TIME_BUDGET
+                                 : (unsigned char)solve_point(wk->c, wk->req, job->prepare, i, j,
+                                                              &wk->pp, &job->t_s[k]);
+        }
+    }
+}
+
+static int by_index(const void *x, const void *y) {
+    const point_problem *p = x, *q = y;
+    return p->i != q->i ? (p->i > q->i) - (p->i < q->i) : (p->j > q->j) - (p->j < q->j);
+}
+
 int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
     api_request_ctx c;
     api_ctx_init(&c, lim, "");
@@ -470,25 +542,65 @@ int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
         api_ctx_free(&c);
         return 503;
     }
-    size_t counts[POINT_REASONS] = {0};
-    double started = api_monotonic_s();
-    bool out_of_time = false;
-    for (size_t i = 0; i < n0; i++) {
-        *watch[0].slot = axes[0].values[i];
-        for (size_t j = 0; j < n1; j++) {
-            size_t k = i * n1 + j;
-            if (n_axes == 2) {
-                *watch[1].slot = axes[1].values[j];
+    /* share the points out: each worker its own copy of the request, every point its own slot */
+    size_t workers = api_share_workers(lim, n, 64);
+    sweep_worker *wks = api_arena_alloc(&c.arena, workers * sizeof *wks);
+    if (wks == NULL) {
+        api_ctx_free(&c);
+        return 503;
+    }
+    sweep_job job = {.root = root,
+                     .axes = axes,
+                     .n_axes = n_axes,
+                     .n1 = n1,
+                     .prepare = prepare,
+                     .t_s = t_s,
+                     .reason = reason,
+                     .workers = wks};
+    wks[0] = (sweep_worker){.c = &c, .req = &req, .pp = pp, .decoded = true};
+    for (size_t w = 1; w < workers; w++) {
+        wks[w].pp = pp;
+        wks[w].decoded = worker_decode(&job, &wks[w], &c);
+    }
+    api_share_init(&job.share, lim, n, 16);
+    api_share_run(lim, workers, sweep_work, &job);
+    /* the first max_problems problems of the whole sweep are among each worker's first ones */
+    pp.count = 0;
+    size_t held = 0;
+    for (size_t w = 0; w < workers; w++) {
+        pp.count += wks[w].pp.count;
+        held += wks[w].pp.count < wks[w].pp.cap ? wks[w].pp.count : wks[w].pp.cap;
+    }
+    point_problem *merged = held ? api_arena_alloc(&c.arena, held * sizeof *merged) : NULL;
+    if (held && merged == NULL) {
+        c.arena.failed = true;
+    } else {
+        size_t m = 0;
+        for (size_t w = 0; w < workers; w++) {
+            size_t own = wks[w].pp.count < wks[w].pp.cap ? wks[w].pp.count : wks[w].pp.cap;
+            if (own > 0) {
+                memcpy(merged + m, wks[w].pp.list, own * sizeof *merged);
+                m += own;
             }
-            out_of_time = out_of_time || (k > 0 && api_over_budget(lim, started));
-            reason[k] = out_of_time
-                            ? POINT_TIME_BUDGET
-                            : (unsigned char)solve_point(&c, &req, prepare, i, j, &pp, &t_s[k]);
-            counts[reason[k]]++;
         }
+        if (held > 1) {
+            qsort(merged, held, sizeof *merged, by_index);
+        }
+        pp.list = merged;
+        pp.cap = held < pp.cap ? held : pp.cap;
+    }
+    size_t counts[POINT_REASONS] = {0};
+    for (size_t k = 0; k < n; k++) {
+        counts[reason[k]]++;
+    }
+    for (size_t w = 1; w < workers; w++) {
+        c.arena.failed |= wks[w].own.arena.failed;
     }
     encode_sweep(out, axes, n_axes, t_s, reason, counts, &pp);
     int status = c.arena.failed ? 503 : 200;
+    for (size_t w = 1; w < workers; w++) {
+        api_ctx_free(&wks[w].own);
+    }
     api_ctx_free(&c);
     return status;
 }

@@ -335,6 +335,86 @@ static void solve_sample(api_request_ctx *c, api_request *req, bool prepare, dou
     fails[FAIL_INVALID] |= st == SYNC_ERR_INVALID;
 }
 
+/* One worker's own decoded copy of the request (worker 0 uses the endpoint's). */
+typedef struct {
+    api_request_ctx own;
+    api_watch own_watch[TOL_MAX_PARAMETERS];
+    api_request own_req;
+    api_request_ctx *c;
+    api_request *req;
+    bool decoded;
+} tol_worker;
+
+typedef struct {
+    const study *s;
+    const double *u; /* the hypercube's unit coordinates, m per sample */
+    bool prepare;
+    double *ts, *epa, *safety;
+    bool (*fails)[FAIL_KINDS]; /* per sample */
+    tol_worker *workers;
+    api_share share;
+} tol_job;
+
+static bool tol_worker_decode(const cJSON *root, tol_worker *wk, const api_request_ctx *main) {
+    static const char *const extra[] = {"tolerances", "method", "count", "seed"};
+    api_ctx_init(&wk->own, main->lim, "");
+    for (size_t j = 0; j < main->dec.n_watch; j++) {
+        wk->own_watch[j] = (api_watch){main->dec.watch[j].node, NULL};
+    }
+    wk->own.dec.watch = wk->own_watch;
+    wk->own.dec.n_watch = main->dec.n_watch;
+    wk->own.dec.extra = extra;
+    wk->own.dec.n_extra = 4;
+    wk->c = &wk->own;
+    wk->req = &wk->own_req;
+    if (!api_decode_request(&wk->own.dec, root, API_KIND_PLAN, &wk->own_req) ||
+        wk->own.probs.count > 0) {
+        return false;
+    }
+    for (size_t j = 0; j < main->dec.n_watch; j++) {
+        if (wk->own_watch[j].slot == NULL) {
+            return false;
+        }
+    }
+    return true;
+}
+
+/* Sample i's value of tolerance j. */
+static double sample_value(const study *s, const double *u, size_t i, size_t j) {
+    const tolerance *t = &s->tol[j];
+    if (s->corners) {
+        return (i >> j) & 1u ? t->nominal + t->plus : t->nominal - t->minus;
+    }
+    if (t->normal) { /* centred on the interval, 3 sd = half its width */
+        double mid = t->nominal + 0.5 * (t->plus - t->minus);
+        return mid + (t->minus + t->plus) / 6.0 * sync_truncated_normal_quantile(u[i * s->m + j]);
+    }
+    return t->nominal - t->minus + u[i * s->m + j] * (t->minus + t->plus);
+}
+
+static void tol_work(void *ctx, size_t w) {
+    tol_job *job = ctx;
+    tol_worker *wk = &job->workers[w];
+    if (!wk->decoded) { /* out of memory: the other workers take its samples */
+        return;
+    }
+    size_t begin, end;
+    while (api_share_claim(&job->share, &begin, &end)) {
+        for (size_t i = begin; i < end; i++) {
+            for (size_t j = 0; j < job->s->m; j++) {
+                *wk->c->dec.watch[j].slot = sample_value(job->s, job->u, i, j);
+            }
+            if (api_share_out_of_time(&job->share, i)) {
+                job->ts[i] = job->epa[i] = job->safety[i] = NAN;
+                job->fails[i][FAIL_TIME_BUDGET] = true;
+            } else {
+                solve_sample(wk->c, wk->req, job->prepare, &job->ts[i], &job->epa[i],
+                             &job->safety[i], job->fails[i]);
+            }
+        }
+    }
+}
+
 int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
     api_request_ctx c;
     api_ctx_init(&c, lim, "");
@@ -404,36 +484,38 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
     if (!s.corners) {
         sync_latin_hypercube(&rng, n, s.m, u, perm);
     }
+    bool(*sample_fails)[FAIL_KINDS] = api_arena_alloc(&c.arena, n * sizeof *sample_fails);
+    size_t workers = api_share_workers(lim, n, 16);
+    tol_worker *wks = api_arena_alloc(&c.arena, workers * sizeof *wks);
+    if (sample_fails == NULL || wks == NULL) {
+        cJSON_Delete(grad);
+        api_ctx_free(&c);
+        return 503;
+    }
+    wks[0] = (tol_worker){.c = &c, .req = &req, .decoded = true};
+    for (size_t w = 1; w < workers; w++) {
+        wks[w].decoded = tol_worker_decode(root, &wks[w], &c);
+    }
+    tol_job job = {.s = &s,
+                   .u = u,
+                   .prepare = prepare,
+                   .ts = ts,
+                   .epa = epa,
+                   .safety = safety,
+                   .fails = sample_fails,
+                   .workers = wks};
+    api_share_init(&job.share, lim, n, 4);
+    api_share_run(lim, workers, tol_work, &job);
+    for (size_t w = 1; w < workers; w++) {
+        c.arena.failed |= wks[w].own.arena.failed;
+        api_ctx_free(&wks[w].own);
+    }
     size_t fails[FAIL_KINDS] = {0}, failed = 0;
-    double started = api_monotonic_s();
-    bool out_of_time = false;
     for (size_t i = 0; i < n; i++) {
-        for (size_t j = 0; j < s.m; j++) {
-            const tolerance *t = &s.tol[j];
-            double v;
-            if (s.corners) {
-                v = (i >> j) & 1u ? t->nominal + t->plus : t->nominal - t->minus;
-            } else if (t->normal) { /* centred on the interval, 3 sd = half its width */
-                double mid = t->nominal + 0.5 * (t->plus - t->minus);
-                v = mid +
-                    (t->minus + t->plus) / 6.0 * sync_truncated_normal_quantile(u[i * s.m + j]);
-            } else {
-                v = t->nominal - t->minus + u[i * s.m + j] * (t->minus + t->plus);
-            }
-            *watch[j].slot = v;
-        }
-        bool f[FAIL_KINDS] = {false};
-        out_of_time = out_of_time || (i > 0 && api_over_budget(lim, started));
-        if (out_of_time) {
-            ts[i] = epa[i] = safety[i] = NAN;
-            f[FAIL_TIME_BUDGET] = true;
-        } else {
-            solve_sample(&c, &req, prepare, &ts[i], &epa[i], &safety[i], f);
-        }
         bool any = false;
         for (int k = 0; k < FAIL_KINDS; k++) {
-            fails[k] += f[k];
-            any |= f[k];
+            fails[k] += sample_fails[i][k];
+            any |= sample_fails[i][k];
         }
         failed += any;
     }

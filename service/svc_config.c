@@ -32,7 +32,10 @@ typedef struct {
 static const opt_spec specs[] = {
     {"bind", "SYNCPLAN_BIND", "address to listen on (numeric IPv4 or IPv6)", OPT_STRING, 0, 0},
     {"port", "SYNCPLAN_PORT", "TCP port; 0 picks a free one and prints it", OPT_UINT, 0, 65535},
-    {"threads", "SYNCPLAN_THREADS", "worker threads; 0 = one per core", OPT_UINT, 0, 256},
+    {"threads", "SYNCPLAN_THREADS",
+     "connection threads, and the threads one sweep, batch or study shares its items over; 0 = "
+     "one per core",
+     OPT_UINT, 0, 256},
     {"max-body", "SYNCPLAN_MAX_BODY", "bytes of one request body", OPT_SIZE, 64, 1ull << 30},
     {"max-samples", "SYNCPLAN_MAX_SAMPLES", "trajectory samples of one plan", OPT_SIZE, 2,
      10000000},

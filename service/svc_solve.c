@@ -1,5 +1,6 @@
 /* svc_solve.c - `syncplan solve`: the HTTP API's JSON, from a file or standard input. */
 #include "svc.h"
+#include "svc_pool.h"
 
 #include "../api/api.h"
 
@@ -7,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 /* Reads all of f into a malloc'd buffer of at most max bytes; NULL with *too_big or errno set. */
 static char *read_all(FILE *f, size_t max, size_t *len, bool *too_big) {
@@ -107,7 +109,13 @@ int svc_solve_main(int argc, char **argv) {
         api_problem_response(&resp, 413, "/problems/payload-too-large", "Payload too large",
                              detail);
     } else {
+        /* SYNCPLAN_THREADS as for serve (0: one per core): sweeps, batches and studies use them */
+        long cores = sysconf(_SC_NPROCESSORS_ONLN);
+        svc_pool pool;
+        svc_pool_start(&pool, cfg.threads ? cfg.threads : (unsigned)(cores > 0 ? cores : 1));
+        cfg.limits.executor = &pool.executor;
         api_handle_format(ep, fmt, body, len, &cfg.limits, &resp);
+        svc_pool_stop(&pool);
         free(body);
     }
     fwrite(resp.body.data, 1, resp.body.len, stdout);

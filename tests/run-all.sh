@@ -27,6 +27,7 @@ suite "number printing: Ryu's tables current, digits = Python's repr" make -s nu
 suite "the README's figures are current (make figures)" make -s figures-check
 suite "unit tests" make -s -j"$jobs" unit
 suite "unit tests under ASan+UBSan" make -s -j"$jobs" unit-san
+suite "the thread pool under ThreadSanitizer" make -s unit-tsan
 suite "CLI suite" make -s cli
 suite "CLI suite under ASan+UBSan" make -s -j"$jobs" cli-san
 suite "HTTP suites (curl)" make -s http

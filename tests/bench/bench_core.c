@@ -2,6 +2,7 @@
  * nothing. */
 #include "../../api/api.h"
 #include "../../core/sync.h"
+#include "../../service/svc_pool.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -99,7 +100,76 @@ static char *plan_json(int samples, int kind) {
     return b;
 }
 
-int main(void) {
+static char *read_file(const char *path, size_t *len) {
+    FILE *f = fopen(path, "rb");
+    if (f == NULL) {
+        return NULL;
+    }
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    char *b = malloc((size_t)n + 1);
+    *len = b ? fread(b, 1, (size_t)n, f) : 0;
+    fclose(f);
+    return b;
+}
+
+/* Large requests on one thread and shared over a pool of 2, side by side: ms (best of 5) and the
+ * speed-up; the answers must be byte-identical. */
+static int threads_section(const char *dir) {
+    static const struct {
+        const char *file;
+        api_endpoint ep;
+    } large[3] = {{"large-sweep.json", API_SWEEP},
+                  {"large-batch.json", API_BATCH},
+                  {"large-tolerance.json", API_TOLERANCE}};
+    svc_pool pool;
+    svc_pool_start(&pool, 2);
+    api_limits one = api_limits_default(), two = one;
+    one.max_request_seconds = two.max_request_seconds = 0.0; /* the whole request, always */
+    two.executor = &pool.executor;
+    printf("threads\trequest\tms_1_thread\tms_%zu_threads\tspeedup\tidentical\n",
+           pool.executor.workers);
+    int rc = 0;
+    for (int k = 0; k < 3; k++) {
+        char path[1024];
+        snprintf(path, sizeof path, "%s/%s", dir, large[k].file);
+        size_t len;
+        char *body = read_file(path, &len);
+        if (body == NULL) {
+            fprintf(stderr, "cannot read %s\n", path);
+            rc = 1;
+            break;
+        }
+        api_response r1, r2;
+        api_handle(large[k].ep, body, len, &one, &r1);
+        api_handle(large[k].ep, body, len, &two, &r2);
+        bool same = r1.status == 200 && r2.status == 200 && r1.body.len == r2.body.len &&
+                    memcmp(r1.body.data, r2.body.data, r1.body.len) == 0;
+        api_response_free(&r1);
+        api_response_free(&r2);
+        double t1 = INFINITY, t2 = INFINITY;
+        for (int round = 0; round < 5; round++) { /* alternate, so that both see the same load */
+            api_response r;
+            double t0 = now_ns();
+            api_handle(large[k].ep, body, len, &one, &r);
+            t1 = fmin(t1, now_ns() - t0);
+            api_response_free(&r);
+            t0 = now_ns();
+            api_handle(large[k].ep, body, len, &two, &r);
+            t2 = fmin(t2, now_ns() - t0);
+            api_response_free(&r);
+        }
+        printf("threads\t%s\t%.1f\t%.1f\t%.2f\t%s\n", large[k].file, t1 / 1e6, t2 / 1e6, t1 / t2,
+               same ? "yes" : "NO");
+        rc |= !same;
+        free(body);
+    }
+    svc_pool_stop(&pool);
+    return rc;
+}
+
+int main(int argc, char **argv) {
     printf("solve\tscenario\tns_per_plan\tns_per_ts_only\n");
     sync_options opt = {.split = SYNC_SPLIT_CONSTANT, .horizon = 60.0};
     for (int kind = 0; kind < 3; kind++) {
@@ -117,6 +187,28 @@ int main(void) {
             sink = t;
         });
         printf("solve\t%s\t%.0f\t%.0f\n", s.name, full, ts_only);
+        if (kind == 1) { /* the whole plan and its 101-instant trajectory, as /v1/plan computes */
+            double with_samples, t101[101], loads[9 * 101];
+            sync_combo c[8];
+            MEASURE(with_samples, reps, {
+                sync_plan_solve(&s.sys, &opt, &p, NULL);
+                for (int q = 0; q < 8; q++) {
+                    c[q] = sync_plan_combo(&p, (sync_quantity)q);
+                }
+                for (int i = 0; i < 101; i++) {
+                    t101[i] = p.t_s * (double)i / 100.0;
+                }
+                sync_loads_sample(&s.sys, t101, 101, loads);
+                double acc = 0.0;
+                for (int i = 0; i < 101; i++) {
+                    for (int q = 0; q < 8; q++) {
+                        acc += sync_combo_from_loads(&c[q], t101[i], loads + 9 * i);
+                    }
+                }
+                sink = acc;
+            });
+            printf("solve\t3-harmonic + 101 instants\t%.0f\t-\n", with_samples);
+        }
         if (kind == 1) { /* a trajectory instant: the loads once, then the eight columns */
             double per, t101[101], loads[9 * 101];
             sync_combo c[8];
@@ -211,5 +303,5 @@ int main(void) {
         api_response_free(&r);
         printf("tolerance\t%s\t%.2f\n", tol[k][0], us);
     }
-    return 0;
+    return argc > 1 ? threads_section(argv[1]) : 0;
 }

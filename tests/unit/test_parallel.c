@@ -1,0 +1,161 @@
+/* test_parallel.c - sweeps, batches and studies shared over threads: the same bytes, in order,
+ * within the budget, whatever the executor does. */
+#include "helpers.h"
+
+#include "../../service/svc_pool.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define SYNC_JSON_INERTIA "\"inertia\":{\"sleeve\":0.05,\"ring\":0.001,\"gear\":0.01}"
+#define SYNC_JSON                                                                                  \
+    SYNC_JSON_INERTIA ",\"speed\":{\"omega\":100,\"ring_ratio\":1.2,\"gear_step\":1.5}"
+
+/* An executor that runs the tasks on the calling thread, last first: an order no pool uses. */
+static void backwards(void *pool, size_t tasks, api_task_fn fn, void *ctx) {
+    (void)pool;
+    for (size_t i = tasks; i-- > 0;) {
+        fn(ctx, i);
+    }
+}
+
+/* Sweep points that fail in different ways, with a short problem list (its first entries must be
+ * the first problem points of the whole sweep), a batch with refused plans among solved ones,
+ * and a study with failing samples. */
+static char *large_sweep(void) {
+    char *b = malloc(1024);
+    snprintf(
+        b, 1024,
+        "{" SYNC_JSON_INERTIA ",\"speed\":{\"omega\":100,\"ring_ratio\":1.2,\"gear_step\":1.5},"
+        "\"loads\":{\"vehicle\":[5,{\"type\":\"harmonic\",\"amplitude\":8,"
+        "\"angular_frequency\":150}],\"drag\":1,\"control\":60},\"control_max\":95,"
+        "\"sweep\":[{\"parameter\":\"/speed/ring_ratio\",\"from\":0.9,\"to\":1.6,\"count\":70},"
+        "{\"parameter\":\"/loads/control\",\"from\":-20,\"to\":120,\"count\":100}]}");
+    return b;
+}
+
+static char *large_batch(void) {
+    size_t cap = 400 * 256;
+    char *b = malloc(cap), *o = b;
+    o += sprintf(o, "{\"plans\":[");
+    for (int i = 0; i < 400; i++) {
+        double control = i % 7 == 3 ? -5.0 : 30.0 + 0.25 * i; /* every 7th plan has no root */
+        o += sprintf(o,
+                     "%s{" SYNC_JSON ",\"loads\":{\"vehicle\":[5,{\"type\":\"harmonic\","
+                     "\"amplitude\":4,\"angular_frequency\":300}],\"drag\":1,\"control\":%g}%s}",
+                     i ? "," : "", control, i % 11 == 5 ? ",\"samples\":-1" : ",\"samples\":7");
+    }
+    sprintf(o, "]}");
+    return b;
+}
+
+static char *large_study(void) {
+    char *b = malloc(1024);
+    snprintf(b, 1024,
+             "{" SYNC_JSON ",\"loads\":{\"vehicle\":[5,{\"type\":\"harmonic\",\"amplitude\":8,"
+             "\"angular_frequency\":150}],\"drag\":1,\"control\":60},\"control_max\":62,"
+             "\"samples\":0,\"tolerances\":[{\"parameter\":\"/loads/control\",\"minus\":5,"
+             "\"plus\":5},{\"parameter\":\"/inertia/sleeve\",\"minus\":0.002,\"plus\":0.002,"
+             "\"distribution\":\"normal\"}],\"count\":3000,\"seed\":11}");
+    return b;
+}
+
+static void answer(api_endpoint ep, const char *body, const api_limits *lim, api_response *r) {
+    api_handle(ep, body, strlen(body), lim, r);
+    assert_int_equal(r->status, 200);
+}
+
+static void shared_out_answers_are_byte_identical(void **state) {
+    (void)state;
+    char *bodies[3] = {large_sweep(), large_batch(), large_study()};
+    const api_endpoint eps[3] = {API_SWEEP, API_BATCH, API_TOLERANCE};
+    api_limits serial = api_limits_default();
+    serial.max_request_seconds = 0.0;
+    serial.max_problems = 7;
+    svc_pool pools[3];
+    const unsigned sizes[3] = {2, 3, 8};
+    api_executor reverse = {.run = backwards, .workers = 5};
+    for (int e = 0; e < 3; e++) {
+        api_response ref;
+        answer(eps[e], bodies[e], &serial, &ref);
+        for (int p = 0; p < 4; p++) {
+            api_limits lim = serial;
+            if (p < 3) {
+                assert_true(svc_pool_start(&pools[p], sizes[p]));
+                lim.executor = &pools[p].executor;
+            } else {
+                lim.executor = &reverse;
+            }
+            api_response r;
+            answer(eps[e], bodies[e], &lim, &r);
+            if (r.body.len != ref.body.len || memcmp(r.body.data, ref.body.data, r.body.len)) {
+                print_error("%s with executor %d differs from the serial answer\n",
+                            api_endpoint_name(eps[e]), p);
+                fail();
+            }
+            api_response_free(&r);
+            if (p < 3) {
+                svc_pool_stop(&pools[p]);
+            }
+        }
+        /* the answers hold what the test meant them to: failures of several kinds */
+        cJSON *d = cJSON_ParseWithLength(ref.body.data, ref.body.len);
+        if (eps[e] == API_SWEEP) {
+            assert_true(test_num(d, "counts.ok") > 1000);
+            assert_true(test_num(d, "counts.invalid") > 100);
+            assert_true(test_num(d, "counts.control_above_max") > 100);
+            assert_int_equal(cJSON_GetArraySize(cJSON_GetObjectItem(d, "point_problems")), 7);
+        } else if (eps[e] == API_BATCH) {
+            assert_int_equal((int)test_num(d, "results.3.status"), 422);
+            assert_int_equal((int)test_num(d, "results.5.status"), 422);
+            assert_int_equal((int)test_num(d, "results.4.status"), 200);
+        } else {
+            assert_true(test_num(d, "failures.control_above_max") > 100);
+            assert_true(test_num(d, "t_s.samples") > 1000);
+        }
+        cJSON_Delete(d);
+        api_response_free(&ref);
+        free(bodies[e]);
+    }
+}
+
+/* With a pool the budget still holds: point 0 always runs, nothing starts once it is spent. */
+static void the_budget_holds_on_every_thread(void **state) {
+    (void)state;
+    svc_pool pool;
+    assert_true(svc_pool_start(&pool, 4));
+    api_limits lim = api_limits_default();
+    lim.executor = &pool.executor;
+    lim.max_request_seconds = 1e-9;
+    char *sweep = large_sweep();
+    api_response r;
+    answer(API_SWEEP, sweep, &lim, &r);
+    cJSON *d = cJSON_ParseWithLength(r.body.data, r.body.len);
+    double solved = 7000 - test_num(d, "counts.time_budget");
+    assert_true(solved >= 1 && solved <= 4); /* at most the one each worker had started */
+    const cJSON *first =
+        cJSON_GetArrayItem(cJSON_GetArrayItem(cJSON_GetObjectItem(d, "reasons"), 0), 0);
+    assert_true(cJSON_IsString(first)); /* point 0 ran: with control -20 it has no root */
+    assert_string_equal(first->valuestring, "no_root");
+    cJSON_Delete(d);
+    api_response_free(&r);
+    free(sweep);
+    char *batch = large_batch();
+    answer(API_BATCH, batch, &lim, &r);
+    d = cJSON_ParseWithLength(r.body.data, r.body.len);
+    assert_int_equal((int)test_num(d, "results.0.status"), 200);
+    assert_int_equal((int)test_num(d, "results.399.status"), 422);
+    cJSON_Delete(d);
+    api_response_free(&r);
+    free(batch);
+    svc_pool_stop(&pool);
+}
+
+int main(void) {
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(shared_out_answers_are_byte_identical),
+        cmocka_unit_test(the_budget_holds_on_every_thread),
+    };
+    return cmocka_run_group_tests_name("parallel", tests, NULL, NULL);
+}
