@@ -6,10 +6,9 @@ bin=${1:?usage: valgrind.sh path/to/syncplan}
 top=$(cd "$(dirname "$0")/.." && pwd)
 . "$top/tests/lib.sh"
 command -v valgrind >/dev/null || { echo "valgrind: FAIL: valgrind is not installed (tests/deps.sh installs it)" >&2; exit 1; }
-pass=0
-fail=0
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
+suite_begin
+out=$TEST_TMP
+trap suite_cleanup EXIT
 run() { # endpoint file
     # the answer without valgrind first: solve exits 0 for a 200 and 1 for any other answer
     "$bin" solve "$1" "$2" >"$out/plain" 2>/dev/null
@@ -21,10 +20,9 @@ run() { # endpoint file
     # 99 is valgrind's own error status; anything but the plain run's status (0 or 1) is a
     # failure too (a crash, valgrind missing its tool, a usage error)
     if [ "$got" -eq "$want" ] && { [ "$want" -eq 0 ] || [ "$want" -eq 1 ]; } && cmp -s "$out/plain" "$out/vg"; then
-        pass=$((pass + 1))
+        pass
     else
-        fail=$((fail + 1))
-        echo "FAIL: valgrind on solve $1 $(basename "$2"): exit $got (without valgrind $want)" >&2
+        fail "valgrind on solve $1 $(basename "$2"): exit $got (without valgrind $want)"
         head -30 "$out/log" >&2
     fi
 }
@@ -36,5 +34,4 @@ for f in "$top"/tests/fuzz/regressions/*; do
         run "$ep" "$f"
     done
 done
-echo "valgrind: $pass passed, $fail failed"
-[ "$fail" -eq 0 ] && [ "$pass" -gt 0 ]
+suite_end valgrind

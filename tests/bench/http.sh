@@ -43,7 +43,8 @@ run_wrk() { # port path body -> "req/s p50 p99 MB/s"
          /Non-2xx/ {bad=$NF} END {printf "%s %s %s %.1f %s\n", r, p50, p99, m, (bad == "" ? 0 : bad)}' "$tmp/wrk.txt"
 }
 
-wait_port() { for _ in $(seq 100); do curl -s -o /dev/null "http://127.0.0.1:$1/" && return 0; sleep 0.05; done; return 1; }
+. "$top/tests/lib.sh"
+wait_port() { wait_http "http://127.0.0.1:$1/"; }
 
 echo "HTTP benchmark: wrk 1 thread, 64 connections, ${secs} s per run; servers on core 0 (1 thread), wrk on core 1"
 printf '%-36s %10s %9s %9s %9s | %10s %9s | %6s\n' scenario "req/s" p50 p99 "MB/s" "ceiling" "p99" ratio

@@ -21,11 +21,8 @@ start_server || exit 1
 # a second server that asks for a token
 "$BIN" serve --port 0 --token-file "$TMP/token" >"$TMP/auth.out" 2>"$TMP/auth.log" &
 AUTH_PID=$!
-for _ in $(seq 1 100); do
-    AUTH_PORT=$(sed -n 's|^syncplan listening on http://.*:\([0-9]*\)$|\1|p' "$TMP/auth.out")
-    [ -n "$AUTH_PORT" ] && break
-    sleep 0.05
-done
+AUTH_PORT=$(listening_port "$TMP/auth.out" "$AUTH_PID") && wait_ready "http://127.0.0.1:$AUTH_PORT" ||
+    { echo "browser: FAIL: the token server did not start" >&2; exit 1; }
 mkdir -p "$top/build/browser/shots"
 curl -s "$BASE/examples.json" >"$top/build/browser/examples.json"
 NODE_PATH="$modules/node_modules" node "$here/playground.mjs" "$BASE" "http://127.0.0.1:$AUTH_PORT" "$token" \

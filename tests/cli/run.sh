@@ -5,22 +5,9 @@ bin=${1:?usage: run.sh path/to/syncplan}
 here=$(cd "$(dirname "$0")" && pwd)
 examples="$here/../../api/examples"
 . "$here/../lib.sh"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-pass=0
-fail=0
-
-check() { # name, then a command that must succeed
-    local name=$1
-    shift
-    if "$@" >"$tmp/out" 2>"$tmp/err"; then
-        pass=$((pass + 1))
-    else
-        fail=$((fail + 1))
-        echo "FAIL: $name" >&2
-        sed 's/^/    /' "$tmp/err" | head -20 >&2
-    fi
-}
+suite_begin
+tmp=$TEST_TMP
+trap suite_cleanup EXIT
 
 
 # Every example is answered with exit 0, one JSON value ending in a newline, in the contract's shape.
@@ -144,5 +131,4 @@ check "missing file: exit 2" missing_file
 check "--help exits 0" bash -c "'$bin' --help | grep -q 'syncplan solve'"
 check "--version exits 0" bash -c "'$bin' --version | grep -Eq '^syncplan [0-9]+\.[0-9]+\.[0-9]+$'"
 
-echo "cli: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+suite_end cli

@@ -6,21 +6,16 @@ set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$top"
 export CONTAINERS_CONF="$top/docker/podman/containers.conf"
-tmp=$(mktemp -d)
-pass=0
-fail=0
+. "$top/tests/lib.sh"
+suite_begin
+tmp=$TEST_TMP
 ctr=syncplan-container-test
 cleanup() {
     podman rm -f -t 0 "$ctr" >/dev/null 2>&1 || true
     podman-compose -f docker/compose.yaml -p syncplan-test down -t 5 >/dev/null 2>&1 || true
-    [ -n "${KEEP_TMP:-}" ] || rm -rf "$tmp"
+    suite_cleanup
 }
 trap cleanup EXIT
-check() {
-    local name=$1
-    shift
-    if "$@" >"$tmp/out" 2>&1; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $name" >&2; tail -20 "$tmp/out" >&2; fi
-}
 step() { echo "--- $* ($(date +%T))"; }
 
 step "tools"
@@ -43,18 +38,9 @@ size=$(podman image inspect localhost/syncplan:latest --format '{{.Size}}')
 base=$(podman image inspect docker.io/library/debian:bookworm-slim --format '{{.Size}}')
 echo "built in $(( $(date +%s) - start )) s; image size: $(awk -v s="$size" -v b="$base" 'BEGIN {printf "%.1f MB, of which %.1f MB above the base image", s/1e6, (s-b)/1e6}')"
 
-wait_ready() { # url
-    local i
-    for i in $(seq 1 100); do
-        [ "$(curl -s -o /dev/null -w '%{http_code}' "$1/readyz")" = 200 ] && return 0
-        sleep 0.1
-    done
-    return 1
-}
-
 step "run the image"
 podman run -d --name "$ctr" --read-only -p 127.0.0.1:18090:8080 localhost/syncplan:latest >/dev/null
-check "the container becomes ready" wait_ready http://127.0.0.1:18090
+check "the container becomes ready" wait_ready http://127.0.0.1:18090 200
 check "it runs as a non-root user" bash -c "[ \"\$(podman exec $ctr sh -c 'id -u')\" = 10001 ]"
 check "its HEALTHCHECK passes" podman healthcheck run "$ctr"
 check "the curl suite against the container" env SYNCPLAN_URL=http://127.0.0.1:18090 tests/http/routes.sh build/syncplan
@@ -75,11 +61,11 @@ all_ok() { for i in 1 2 3; do grep -qx 200 "$tmp/slow$i.code" && jq -e ".results
 check "every request in flight finishes with 200" all_ok
 check "the container exits 0" bash -c "[ \"\$(podman inspect $ctr --format '{{.State.ExitCode}}')\" = 0 ]"
 check "well inside the 30 s grace period (${stop_ms} ms)" test "$stop_ms" -lt 15000
-podman logs "$ctr" 2>&1 | grep -q '"msg":"stopped","unfinished":0' && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: drained log line" >&2; }
+podman logs "$ctr" 2>&1 | grep -q '"msg":"stopped","unfinished":0' && pass || fail "drained log line"
 
 step "compose: three replicas behind nginx"
 podman-compose -f docker/compose.yaml -p syncplan-test up -d >"$tmp/compose.log" 2>&1 || { cat "$tmp/compose.log"; exit 1; }
-check "nginx answers" wait_ready http://127.0.0.1:18080
+check "nginx answers" wait_ready http://127.0.0.1:18080 200
 check "the curl suite through nginx" env SYNCPLAN_URL=http://127.0.0.1:18080 SYNCPLAN_PROXIED=1 tests/http/routes.sh build/syncplan
 spread() { # every replica served part of 30 plans
     for i in $(seq 1 30); do curl -s -o /dev/null -H 'Content-Type: application/json' --data-binary @api/examples/plan.json http://127.0.0.1:18080/v1/plan; done
@@ -90,5 +76,4 @@ spread() { # every replica served part of 30 plans
 }
 check "nginx spreads requests over the three replicas" spread
 podman-compose -f docker/compose.yaml -p syncplan-test down -t 10 >/dev/null 2>&1
-echo "container: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+suite_end container

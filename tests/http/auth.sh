@@ -57,12 +57,7 @@ openssl req -x509 -newkey rsa:2048 -nodes -days 2 -subj "/CN=127.0.0.1" \
     -addext "subjectAltName=IP:127.0.0.1" -keyout "$TMP/key.pem" -out "$TMP/cert.pem" >/dev/null 2>&1
 "$BIN" serve --port 0 --tls-cert "$TMP/cert.pem" --tls-key "$TMP/key.pem" >"$TMP/server.out" 2>"$TMP/server.log" &
 SERVER_PID=$!
-PORT=
-for _ in $(seq 1 100); do
-    PORT=$(sed -n 's|^syncplan listening on https://.*:\([0-9]*\)$|\1|p' "$TMP/server.out")
-    [ -n "$PORT" ] && break
-    sleep 0.05
-done
+PORT=$(listening_port "$TMP/server.out" "$SERVER_PID") || PORT=
 # every TLS check first requires the TLS server to be up and to answer with its certificate, so
 # that none of the refusals below can pass because nothing was listening
 tls_up() {

@@ -1,16 +1,16 @@
 #!/usr/bin/env bash
 # lib.sh - shared by the HTTP suites: start and stop `syncplan serve --port 0`, count checks.
-# Sourced with BIN set to the syncplan binary; defines start_server, stop_server, check, finish.
+# Sourced with BIN set to the syncplan binary; defines start_server, stop_server, finish and post
+# (check and the waits come from tests/lib.sh).
 set -u
 HTTP_DIR=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 TOP=$(cd "$HTTP_DIR/../.." && pwd)
 . "$TOP/tests/lib.sh"
 EXAMPLES="$TOP/api/examples"
-TMP=$(mktemp -d)
-PASS=0
-FAIL=0
+suite_begin
+TMP=$TEST_TMP
 SERVER_PID=
-trap 'stop_server >/dev/null 2>&1; [ -n "${KEEP_TMP:-}" ] || rm -rf "$TMP"' EXIT
+trap 'stop_server >/dev/null 2>&1; suite_cleanup' EXIT
 
 # With SYNCPLAN_URL set (a container, or nginx in front of replicas) the suites test that server
 # instead of starting one; SYNCPLAN_PROXIED=1 says a proxy answers in front of it.
@@ -26,20 +26,9 @@ start_server() {
     fi
     "$BIN" serve --port 0 "$@" >"$TMP/server.out" 2>"$TMP/server.log" &
     SERVER_PID=$!
-    local i
-    for i in $(seq 1 100); do
-        PORT=$(sed -n 's|^syncplan listening on http://.*:\([0-9]*\)$|\1|p' "$TMP/server.out")
-        [ -n "$PORT" ] && break
-        kill -0 "$SERVER_PID" 2>/dev/null || { cat "$TMP/server.log" >&2; return 1; }
-        sleep 0.05
-    done
+    PORT=$(listening_port "$TMP/server.out" "$SERVER_PID") || { cat "$TMP/server.log" >&2; return 1; }
     BASE="http://127.0.0.1:$PORT"
-    for i in $(seq 1 100); do
-        [ "$(curl -s -o /dev/null -w '%{http_code}' "$BASE/readyz")" = 200 ] && return 0
-        sleep 0.05
-    done
-    echo "server did not become ready" >&2
-    return 1
+    wait_ready "$BASE"
 }
 
 # stop_server: SIGTERM, then waits; sets SERVER_RC. Bounded: SIGKILL after 30 s.
@@ -58,25 +47,7 @@ stop_server() {
     SERVER_PID=
 }
 
-check() { # name, then a command that must succeed
-    local t0=$(date +%s%N)
-    local name=$1
-    shift
-    if "$@" >"$TMP/out" 2>"$TMP/err"; then
-        PASS=$((PASS + 1))
-        [ -z "${TIME_CHECKS:-}" ] || echo "  $(( ($(date +%s%N) - t0) / 1000000 )) ms  $1" >&2
-    else
-        FAIL=$((FAIL + 1))
-        echo "FAIL: $name" >&2
-        sed 's/^/    /' "$TMP/err" "$TMP/out" | head -20 >&2
-    fi
-}
-
-finish() { # suite name
-    echo "$1: $PASS passed, $FAIL failed"
-    [ "$FAIL" -eq 0 ]
-}
-
+finish() { suite_end "$1"; } # suite name
 
 # post PATH FILE [curl args...]: the body to stdout, "status content-type" to $TMP/meta
 post() {

@@ -6,38 +6,25 @@
 set -u
 BIN=${1:?usage: run.sh path/to/syncplan}
 top=$(cd "$(dirname "$0")/../.." && pwd)
-tmp=$(mktemp -d)
+. "$top/tests/lib.sh"
+suite_begin
+tmp=$TEST_TMP
 secs=${SCALE_SECONDS:-12}
-pass=0
-fail=0
 pids=()
 nginx_pid=
 cleanup() {
     [ -n "$nginx_pid" ] && kill "$nginx_pid" 2>/dev/null
     for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null; done
     wait 2>/dev/null
-    [ -n "${KEEP_TMP:-}" ] || rm -rf "$tmp"
+    suite_cleanup
 }
 trap cleanup EXIT
-check() {
-    local name=$1
-    shift
-    if "$@" >"$tmp/out" 2>&1; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $name" >&2; tail -20 "$tmp/out" >&2; fi
-}
-ready() { # url
-    for _ in $(seq 1 100); do
-        [ "$(curl -s -o /dev/null -w '%{http_code}' "$1/readyz")" = 200 ] && return 0
-        sleep 0.05
-    done
-    return 1
-}
-free_port() { /usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'; }
 
 ports=($(free_port) $(free_port) $(free_port))
 start_replica() { # index
     "$BIN" serve --port "${ports[$1]}" --threads 1 --log-level warn >/dev/null 2>"$tmp/replica$1.log" &
     pids[$1]=$!
-    ready "http://127.0.0.1:${ports[$1]}"
+    wait_ready "http://127.0.0.1:${ports[$1]}"
 }
 for i in 0 1 2; do
     start_replica $i || { echo "scale: replica $i did not start"; exit 1; }
@@ -70,7 +57,7 @@ CONF
 nginx -p "$tmp/nginx" -c "$tmp/nginx.conf" &
 nginx_pid=$!
 base="http://127.0.0.1:$nginx_port"
-check "nginx answers for the replicas" ready "$base"
+check "nginx answers for the replicas" wait_ready "$base"
 check "the curl suite through nginx" env SYNCPLAN_URL="$base" SYNCPLAN_PROXIED=1 "$top/tests/http/routes.sh" "$BIN"
 
 # The bounded load: wrk for $secs s; replica 2 is killed at a quarter and restarted at half.
@@ -107,5 +94,4 @@ check "every replica's /metrics shows it served (the restarted one too)" served
 cat "$tmp/out"
 retried=$(grep -c 'upstream' "$tmp/nginx-error.log" 2>/dev/null || true)
 echo "nginx logged $retried upstream errors, each retried on another replica"
-echo "scale: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+suite_end scale
