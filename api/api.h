@@ -108,6 +108,13 @@ typedef struct {
     size_t workers; /* threads that may run this request's tasks at once, the caller included */
 } api_executor;
 
+/*
+ * Once per process, before any thread handles a request: lets cJSON take a request's nodes from
+ * a block per request instead of one malloc each (about 30 for a small plan). Optional: without
+ * it everything works the same, a little slower. Not thread-safe (it sets cJSON's hooks).
+ */
+void api_init(void);
+
 /* What one request may ask for. Every request's work and memory are bounded by these. */
 typedef struct {
     size_t max_samples;           /* trajectory samples of one plan */

@@ -1,6 +1,8 @@
 /* api_endpoint.c - the entry of every request: syntax, parse, dispatch, limits, memory failures. */
 #include "api_internal.h"
 
+#include <stdalign.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
@@ -43,8 +45,13 @@ void api_response_free(api_response *resp) {
 }
 
 void api_ctx_init(api_request_ctx *c, const api_limits *lim, const char *prefix) {
+    api_ctx_init_buffer(c, lim, prefix, NULL, 0);
+}
+
+void api_ctx_init_buffer(api_request_ctx *c, const api_limits *lim, const char *prefix, void *buf,
+                         size_t size) {
     c->lim = lim;
-    api_arena_init(&c->arena);
+    api_arena_init_buffer(&c->arena, buf, size);
     api_problems_init(&c->probs, &c->arena, lim->max_problems);
     c->dec = (api_decoder){.arena = &c->arena, .problems = &c->probs, .limits = lim};
     api_buf_init(&c->dec.path);
@@ -115,6 +122,7 @@ void api_handle(api_endpoint ep, const char *body, size_t len, const api_limits 
         lim = &defaults;
     }
     api_buf_init(&resp->body);
+    api_buf_reserve(&resp->body, 2048); /* a small plan's answer in one allocation */
     api_syntax_error err;
     if (!api_json_check(body, len, &err)) {
         syntax_problem(resp, &err);
@@ -123,8 +131,13 @@ void api_handle(api_endpoint ep, const char *body, size_t len, const api_limits 
         }
         return;
     }
+    /* the tree's nodes come from this block (and more only for large requests) */
+    alignas(max_align_t) unsigned char first_block[8192];
+    api_json_pool pool;
+    api_json_pool_begin(&pool, first_block, sizeof first_block);
     cJSON *root = cJSON_ParseWithLength(body, len);
     if (root == NULL) {
+        api_json_pool_end(&pool);
         out_of_memory(resp);
         return;
     }
@@ -135,6 +148,7 @@ void api_handle(api_endpoint ep, const char *body, size_t len, const api_limits 
                           "the body must be one JSON object", NULL, NULL);
         api_buf_putc(&resp->body, '\n');
         cJSON_Delete(root);
+        api_json_pool_end(&pool);
         return;
     }
     int status = 200;
@@ -159,6 +173,7 @@ void api_handle(api_endpoint ep, const char *body, size_t len, const api_limits 
             break;
     }
     cJSON_Delete(root);
+    api_json_pool_end(&pool);
     if (status == 200 && resp->body.nonfinite > 0) {
         /* every encoder checks its own numbers; this is the last line, never a null in a 200 */
         api_arena arena;

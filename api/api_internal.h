@@ -20,10 +20,31 @@ typedef struct {
 } api_arena;
 
 void api_arena_init(api_arena *a);
+/* An arena whose first chunk is the caller's size bytes at buf (usually on its stack), which
+ * must outlive the arena; more chunks come from malloc as usual. */
+void api_arena_init_buffer(api_arena *a, void *buf, size_t size);
 /* Zeroed memory that lives until api_arena_free; NULL (and failed set) when memory runs out. */
 void *api_arena_alloc(api_arena *a, size_t bytes);
 char *api_arena_strdup(api_arena *a, const char *s, size_t n);
 void api_arena_free(api_arena *a);
+
+/* ---- cJSON's allocations of one request (api_json_pool.c) ---------------------------------- */
+
+/*
+ * Between begin and end, cJSON's allocations on this thread come from `first` (size bytes,
+ * owned by the caller, usually on its stack) and then from 64 kB blocks, and its frees cost
+ * nothing; end frees the blocks. Trees parsed inside must be deleted (or no longer used) by end.
+ * Pools nest. Without api_init (which installs the hooks) cJSON uses malloc as before.
+ */
+typedef struct api_json_pool {
+    unsigned char *base;
+    size_t used, cap;
+    struct api_json_block *blocks;
+    struct api_json_pool *outer;
+} api_json_pool;
+
+void api_json_pool_begin(api_json_pool *p, void *first, size_t size);
+void api_json_pool_end(api_json_pool *p);
 
 /* ---- Problems -------------------------------------------------------------------------------- */
 
@@ -199,6 +220,9 @@ typedef struct {
 /* Sets up a context whose JSON Pointers start with prefix ("" or "/plans/3"); free with
  * api_ctx_free. */
 void api_ctx_init(api_request_ctx *c, const api_limits *lim, const char *prefix);
+/* The same, with the arena's first chunk the caller's (api_arena_init_buffer). */
+void api_ctx_init_buffer(api_request_ctx *c, const api_limits *lim, const char *prefix, void *buf,
+                         size_t size);
 void api_ctx_free(api_request_ctx *c);
 
 /* Seconds on the monotonic clock. */

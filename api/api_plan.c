@@ -1,6 +1,8 @@
 /* api_plan.c - POST /v1/plan: a decoded request solved and encoded, every number exact. */
 #include "api_internal.h"
 
+#include <stdalign.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -262,8 +264,9 @@ void api_encode_plan(api_buf *b, const api_request *req, const sync_plan *p,
 }
 
 int api_plan_node(const cJSON *node, const char *prefix, const api_limits *lim, api_buf *out) {
+    alignas(max_align_t) unsigned char first_chunk[4096]; /* a small plan's whole arena */
     api_request_ctx c;
-    api_ctx_init(&c, lim, prefix);
+    api_ctx_init_buffer(&c, lim, prefix, first_chunk, sizeof first_chunk);
     api_request req;
     int status = 422;
     if (!api_decode_request(&c.dec, node, API_KIND_PLAN, &req)) {

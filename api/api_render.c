@@ -1,6 +1,8 @@
 /* api_render.c - an answer in another form: parse the JSON answer back, render CSV or SVG. */
 #include "api_internal.h"
 
+#include <stdalign.h>
+#include <stddef.h>
 #include <string.h>
 
 bool api_format_parse(const char *name, api_format *out) {
@@ -77,6 +79,9 @@ void api_handle_format(api_endpoint ep, api_format fmt, const char *body, size_t
         return; /* problem documents stay JSON */
     }
     api_limits defaults = api_limits_default();
+    alignas(max_align_t) unsigned char first_block[8192];
+    api_json_pool pool;
+    api_json_pool_begin(&pool, first_block, sizeof first_block);
     cJSON *answer = cJSON_ParseWithLength(resp->body.data, resp->body.len);
     cJSON *request = cJSON_ParseWithLength(body, len);
     api_buf out;
@@ -88,6 +93,7 @@ void api_handle_format(api_endpoint ep, api_format fmt, const char *body, size_t
               !out.failed;
     cJSON_Delete(answer);
     cJSON_Delete(request);
+    api_json_pool_end(&pool);
     api_buf_free(&resp->body);
     if (!ok) {
         api_buf_free(&out);

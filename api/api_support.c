@@ -5,11 +5,13 @@
 #include <stdalign.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <stdint.h>
 #include <string.h>
 
 struct api_arena_chunk {
     api_arena_chunk *next;
     size_t used, cap;
+    bool borrowed; /* the caller's memory (api_arena_init_buffer): not freed */
     alignas(max_align_t) unsigned char data[];
 };
 
@@ -18,6 +20,19 @@ struct api_arena_chunk {
 void api_arena_init(api_arena *a) {
     a->head = NULL;
     a->failed = false;
+}
+
+void api_arena_init_buffer(api_arena *a, void *buf, size_t size) {
+    api_arena_init(a);
+    uintptr_t start = ((uintptr_t)buf + alignof(api_arena_chunk) - 1) / alignof(api_arena_chunk) *
+                      alignof(api_arena_chunk);
+    size_t lost = (size_t)(start - (uintptr_t)buf);
+    if (size < lost + sizeof(api_arena_chunk) + 64) {
+        return; /* too small to be worth it: the arena mallocs as usual */
+    }
+    api_arena_chunk *c = (api_arena_chunk *)start;
+    *c = (api_arena_chunk){.cap = size - lost - sizeof *c, .borrowed = true};
+    a->head = c;
 }
 
 void *api_arena_alloc(api_arena *a, size_t bytes) {
@@ -41,6 +56,7 @@ void *api_arena_alloc(api_arena *a, size_t bytes) {
         c->next = a->head;
         c->used = 0;
         c->cap = cap;
+        c->borrowed = false;
         a->head = c;
     }
     void *p = c->data + c->used;
@@ -62,7 +78,9 @@ void api_arena_free(api_arena *a) {
     api_arena_chunk *c = a->head;
     while (c != NULL) {
         api_arena_chunk *next = c->next;
-        free(c);
+        if (!c->borrowed) {
+            free(c);
+        }
         c = next;
     }
     a->head = NULL;

@@ -27,6 +27,7 @@ static void help(FILE *out) {
 }
 
 int main(int argc, char **argv) {
+    api_init(); /* before any thread: cJSON's per-request blocks */
     if (argc >= 2 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 ||
                       strcmp(argv[1], "help") == 0)) {
         help(stdout);

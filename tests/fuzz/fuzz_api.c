@@ -318,6 +318,14 @@ static void oracle_tolerance(const cJSON *answer) {
     }
 }
 
+int LLVMFuzzerInitialize(int *argc, char ***argv);
+int LLVMFuzzerInitialize(int *argc, char ***argv) {
+    (void)argc;
+    (void)argv;
+    api_init(); /* the server's allocation path */
+    return 0;
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     api_limits lim = fuzz_limits();
     api_response r;

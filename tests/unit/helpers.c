@@ -156,3 +156,8 @@ void test_expect_problem(api_endpoint ep, const char *body, const char *pointer,
     cJSON_free(text);
     cJSON_Delete(d);
 }
+
+/* Every test binary runs with cJSON's hooks installed, as syncplan does (api_init). */
+__attribute__((constructor)) static void install_api_hooks(void) {
+    api_init();
+}

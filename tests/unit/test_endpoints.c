@@ -123,7 +123,7 @@ static void pareto_reports_the_paper_optimum_honestly(void **state) {
     assert_int_equal(st, 422);
     char *text = cJSON_PrintUnformatted(d);
     assert_non_null(strstr(text, "/loads/vehicle/0"));
-    free(text);
+    cJSON_free(text); /* cJSON's memory goes back through cJSON */
     cJSON_Delete(d);
     d = test_ask(API_PARETO,
                  "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1},\"control_max\":6}", &st);
@@ -206,7 +206,7 @@ static void sweep_refuses_bad_axes_with_pointers(void **state) {
             print_error("wanted %s in %s\n", cases[i].pointer, text);
             fail();
         }
-        free(text);
+        cJSON_free(text); /* cJSON's memory goes back through cJSON */
         cJSON_Delete(d);
     }
 }
@@ -232,7 +232,7 @@ static void batch_keeps_going_past_a_bad_plan(void **state) {
     assert_int_equal((int)test_num(d, "results.1.status"), 422);
     char *text = cJSON_PrintUnformatted(cJSON_GetArrayItem(results, 1));
     assert_non_null(strstr(text, "\"/plans/1/inertia/ring\""));
-    free(text);
+    cJSON_free(text); /* cJSON's memory goes back through cJSON */
     assert_int_equal((int)test_num(d, "results.2.status"), 422);
     assert_close(test_num(d, "results.2.error.mean_net_torque"), -3.0, 0);
     assert_close(test_num(d, "results.3.plan.t_s"), IMPULSE / 94.0, 0);
