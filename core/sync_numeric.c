@@ -373,12 +373,44 @@ double sync_integrate(const sync_target *tg, double a, double b, bool *approx) {
  * loads' values), so integrating the equations of motion from 0 to t_s is quadrature of the three
  * load profiles' values: omega_i(t_s) = omega_i(0) + (1/J_i) * integral of body i's net torque.
  * The check evaluates only the loads' values (level 0, never the closed-form integrals that t_s,
- * the speeds and the angles come from), by Gauss-Kronrod (7, 15) on panels that end on every
- * table knot and span at most half a period of the fastest harmonic, halving a panel until the
+ * the speeds and the angles come from): two-point Gauss-Legendre from knot to knot when every
+ * term is a cubic or less between knots (exact), else Gauss-Kronrod (7, 15) on panels that end
+ * on every table knot and span at most one period of the fastest harmonic, halving a panel until the
  * Kronrod-Gauss difference, carried through to each body's speed, is within its share of
  * SYNC_ODE_RTOL * r omega. A wrong closed form, root or split shows up as a residual far above
  * that tolerance.
  */
+
+/* Whether every term is a polynomial of degree <= 3 between knots (constants, tables, short
+ * polynomials): then two-point Gauss-Legendre is exact on each knot-free panel. */
+static bool cubic_between_knots(const sync_profile *p) {
+    for (size_t i = 0; i < p->count; i++) {
+        const sync_term *t = &p->terms[i];
+        if (t->kind == SYNC_TERM_HARMONIC ||
+            (t->kind == SYNC_TERM_POLYNOMIAL && t->u.polynomial.count > 4)) {
+            return false;
+        }
+    }
+    return true;
+}
+
+/* Two-point Gauss-Legendre integrals of the three loads' values over [a, b]: exact for cubics. */
+static void check_panel_exact(const sync_system *sys, double a, double b, double k[3]) {
+    static const double node = 0.577350269189625764509148780501957; /* 1 / sqrt(3) */
+    double c = 0.5 * (a + b), h = 0.5 * (b - a);
+    double t[2] = {c - h * node, c + h * node};
+    for (int p = 0; p < 3; p++) {
+        k[p] = 0.0;
+    }
+    for (int j = 0; j < 2; j++) {
+        k[0] += sync_profile_level(&sys->control, 0, t[j], false);
+        k[1] += sync_profile_level(&sys->vehicle, 0, t[j], false);
+        k[2] += sync_profile_level(&sys->drag, 0, t[j], false);
+    }
+    for (int p = 0; p < 3; p++) {
+        k[p] *= h;
+    }
+}
 
 static double fastest_harmonic(const sync_profile *p, double w) {
     for (size_t i = 0; i < p->count; i++) {
@@ -429,6 +461,8 @@ bool sync_ode_check(const sync_plan *plan, double speeds[3]) {
                                 fastest_harmonic(&sys->vehicle, fastest_harmonic(&sys->drag, 0)));
     double h_max = w > 0.0 ? fmin(t_end, 2.0 * 3.14159265358979323846 / w) : t_end;
     double integral[3] = {0, 0, 0}, t = 0.0, h = h_max;
+    bool exact = cubic_between_knots(&sys->control) && cubic_between_knots(&sys->vehicle) &&
+                 cubic_between_knots(&sys->drag);
     for (int panels = 0; t < t_end; panels++) {
         if (panels >= SYNC_ODE_MAX_STEPS) {
             return false;
@@ -441,8 +475,12 @@ bool sync_ode_check(const sync_plan *plan, double speeds[3]) {
         if (knot - b < 1e-3 * h) { /* no sliver before a knot */
             b = knot;
         }
-        double k[3], err[3];
-        check_panel(sys, t, b, k, err);
+        double k[3], err[3] = {0, 0, 0};
+        if (exact) {
+            check_panel_exact(sys, t, b, k);
+        } else {
+            check_panel(sys, t, b, k, err);
+        }
         bool ok = true;
         for (int i = 0; i < 3 && ok; i++) {
             double e = 0.0;
