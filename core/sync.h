@@ -123,6 +123,10 @@ typedef struct {
             double amplitude;         /* N*m */
             double angular_frequency; /* rad/s, > 0 */
             double phase;             /* rad */
+            /* filled by sync_term_prepare: sin and cos of cached_phase, used only while phase
+             * equals it (a changed phase is evaluated from scratch, never from a stale cache) */
+            bool cached;
+            double cached_phase, sin_phase, cos_phase;
         } harmonic;
         struct {
             double coef[SYNC_POLY_MAX_DEGREE + 1]; /* N*m / s^k */
@@ -149,9 +153,11 @@ typedef struct {
 } sync_profile;
 
 /*
- * Prepares a table term for evaluation: fills cum1, cum2 and the bounds in O(n). Must be called
- * after the table's arrays are set or changed, and only on a term that passed validation; other
- * kinds are left as they are. Returns SYNC_ERR_ARGUMENT for NULL.
+ * Prepares a term for evaluation. A table: fills cum1, cum2 and the bounds in O(n); must be
+ * called after the table's arrays are set or changed, and only on a term that passed validation.
+ * A harmonic: caches the phase's sine and cosine (optional: an unprepared or since changed phase
+ * costs two more trigonometric calls per evaluation, with the same result). Other kinds are left
+ * as they are. Returns SYNC_ERR_ARGUMENT for NULL.
  */
 sync_status sync_term_prepare(sync_term *term);
 

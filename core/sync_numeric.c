@@ -375,8 +375,8 @@ double sync_integrate(const sync_target *tg, double a, double b, bool *approx) {
  * The check evaluates only the loads' values (level 0, never the closed-form integrals that t_s,
  * the speeds and the angles come from): two-point Gauss-Legendre from knot to knot when every
  * term is a cubic or less between knots (exact), else Gauss-Kronrod (7, 15) on panels that end
- * on every table knot and span at most one period of the fastest harmonic, halving a panel until the
- * Kronrod-Gauss difference, carried through to each body's speed, is within its share of
+ * on every table knot and span at most one period of the fastest harmonic, halving a panel until
+ * the Kronrod-Gauss difference, carried through to each body's speed, is within its share of
  * SYNC_ODE_RTOL * r omega. A wrong closed form, root or split shows up as a residual far above
  * that tolerance.
  */

@@ -22,6 +22,14 @@ sync_status sync_term_prepare(sync_term *term) {
     if (term == NULL) {
         return SYNC_ERR_ARGUMENT;
     }
+    if (term->kind == SYNC_TERM_HARMONIC) {
+        double phi = term->u.harmonic.phase;
+        term->u.harmonic.cached = true;
+        term->u.harmonic.cached_phase = phi;
+        term->u.harmonic.sin_phase = sin(phi);
+        term->u.harmonic.cos_phase = cos(phi);
+        return SYNC_OK;
+    }
     if (term->kind != SYNC_TERM_TABLE) {
         return SYNC_OK;
     }
@@ -51,7 +59,6 @@ sync_status sync_term_prepare(sync_term *term) {
     return SYNC_OK;
 }
 
-/* x - sin x, accurate also for small |x|. */
 /* x - sin x without cancellation for small |x|; sx is sin x. */
 static double x_minus_sin(double x, double sx) {
     if (fabs(x) >= 1.0) {
@@ -91,15 +98,28 @@ static inline void harmonic_eval_sc(double a, double w, double sp, double cp, do
     }
 }
 
-static void harmonic_eval(double a, double w, double phi, double t, double *value, double *i1,
-                          double *i2) {
+/* sin and cos of a harmonic term's phase: from sync_term_prepare's cache while it is current. */
+static void harmonic_phase(const sync_term *term, double *sp, double *cp) {
+    if (term->u.harmonic.cached && term->u.harmonic.cached_phase == term->u.harmonic.phase) {
+        *sp = term->u.harmonic.sin_phase;
+        *cp = term->u.harmonic.cos_phase;
+    } else {
+        *sp = sin(term->u.harmonic.phase);
+        *cp = cos(term->u.harmonic.phase);
+    }
+}
+
+static void harmonic_eval(const sync_term *term, double t, double *value, double *i1, double *i2) {
+    double a = term->u.harmonic.amplitude, w = term->u.harmonic.angular_frequency;
     if (i1 == NULL && i2 == NULL) { /* the common case of the check and the extrema */
         if (value != NULL) {
-            *value = a * sin(w * t + phi);
+            *value = a * sin(w * t + term->u.harmonic.phase);
         }
         return;
     }
-    harmonic_eval_sc(a, w, sin(phi), cos(phi), a / w, a / (w * w), t, value, i1, i2);
+    double sp, cp;
+    harmonic_phase(term, &sp, &cp);
+    harmonic_eval_sc(a, w, sp, cp, a / w, i2 != NULL ? a / (w * w) : 0.0, t, value, i1, i2);
 }
 
 static void polynomial_eval(const double *c, size_t count, double t, double *value, double *i1,
@@ -167,8 +187,7 @@ void sync_term_eval(const sync_term *term, double t, double *value, double *inte
             return;
         }
         case SYNC_TERM_HARMONIC:
-            harmonic_eval(term->u.harmonic.amplitude, term->u.harmonic.angular_frequency,
-                          term->u.harmonic.phase, t, value, integral1, integral2);
+            harmonic_eval(term, t, value, integral1, integral2);
             return;
         case SYNC_TERM_POLYNOMIAL:
             polynomial_eval(term->u.polynomial.coef, term->u.polynomial.count, t, value, integral1,
@@ -316,8 +335,8 @@ void sync_profile_sample(const sync_profile *p, const double *t, size_t n, doubl
         const sync_term *term = &p->terms[k];
         if (term->kind == SYNC_TERM_HARMONIC) { /* the phase's sine and cosine once per term */
             double a = term->u.harmonic.amplitude, w = term->u.harmonic.angular_frequency;
-            double sp = sin(term->u.harmonic.phase), cp = cos(term->u.harmonic.phase);
-            double a_w = a / w, a_w2 = a / (w * w);
+            double sp, cp, a_w = a / w, a_w2 = a / (w * w);
+            harmonic_phase(term, &sp, &cp);
             for (size_t i = 0; i < n; i++) {
                 double v, a1, a2, *o = out + i * stride;
                 harmonic_eval_sc(a, w, sp, cp, a_w, a_w2, t[i], &v, &a1, &a2);

@@ -72,6 +72,9 @@ static void build(scenario *s, int kind) {
         s->d[0].u.table.cum2 = s->cum + n;
         sync_term_prepare(&s->d[0]);
     }
+    for (size_t i = 0; i < s->nv; i++) { /* as the API's decoder prepares every term */
+        sync_term_prepare(&s->v[i]);
+    }
     s->sys = (sync_system){.inertia_sleeve = 0.05,
                            .inertia_ring = 0.001,
                            .inertia_gear = 0.01,

@@ -3,11 +3,18 @@
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
 out=$(mktemp)
-trap 'rm -f "$out"' EXIT
 echo "syncplan benchmark on $(nproc) cores, $(date -u +%Y-%m-%d)"
-"$top/build/bench_core" | tee "$out"
+large=$(mktemp -d)
+trap 'rm -f "$out"; rm -rf "$large"' EXIT
+/usr/bin/python3 "$top/tests/bench/large_requests.py" "$large"
+"$top/build/bench_core" "$large" | tee "$out"
 /usr/bin/python3 "$top/tests/bench/scipy_peer.py" | tee -a "$out"
 echo
-echo "ratios (SciPy peer time / syncplan full plan solve, same scenario, same run):"
-awk -F'\t' '$1 == "solve" { c[$2] = $3 } $1 == "scipy" { s[$2] = $3 }
-    END { for (k in s) if (k in c) printf "  %-18s %12.0f x faster\n", k, s[k] * 1000 / c[k] }' "$out"
+echo "ratios, SciPy peer time / syncplan time, same scenario, same run (targets: t_s >= 10000 x,"
+echo "whole plan >= 1000 x):"
+printf '  %-18s %14s %14s\n' scenario "t_s alone" "whole plan"
+awk -F'\t' '$1 == "solve" { plan[$2] = $3; ts[$2] = $4 } $1 == "scipy" && $3 ~ /^[0-9]/ { sp[$2] = $3; st[$2] = $4 }
+    END { n = split("constant|3-harmonic|1000-point table", order, "|")
+          for (i = 1; i <= n; i++) { k = order[i]
+              if (k in sp && k in plan)
+                  printf "  %-18s %12.0f x %12.0f x\n", k, st[k] * 1000 / ts[k], sp[k] * 1000 / plan[k] } }' "$out"

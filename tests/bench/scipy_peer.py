@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """scipy_peer.py - the same plans solved the way a user would without syncplan: SciPy's quad and
 brentq for t_s (eq. 17), the constant split's torques, and solve_ivp for the speeds. Prints
-microseconds per plan for each scenario as tab-separated lines."""
+microseconds per plan and for t_s alone, for each scenario, as tab-separated lines."""
 import math
 import time
 import warnings
@@ -27,7 +27,7 @@ def loads(kind):
     return (lambda t: 5.0), (lambda t: float(np.interp(t, TT, TV))), (lambda t: 60.0)
 
 
-def solve(kind):
+def first_root(kind):
     mv, md, mf = loads(kind)
     q = lambda t: mf(t) - mv(t) - md(t)
     g = lambda t: quad(q, 0, t, limit=200)[0] - IMPULSE
@@ -35,7 +35,12 @@ def solve(kind):
     h, t = 1e-3, 0.0
     while g(t + h) < 0:
         t += h
-    ts = brentq(g, t, t + h, xtol=1e-15)
+    return brentq(g, t, t + h, xtol=1e-15)
+
+
+def solve(kind):
+    mv, md, mf = loads(kind)
+    ts = first_root(kind)
     mr = -quad(md, 0, ts, limit=200)[0] / ts
     ms = mr - JR * W * (R - R1) / ts
 
@@ -47,17 +52,23 @@ def solve(kind):
     return ts, sol.y[:, -1]
 
 
+def best_us(f, kind, reps):
+    f(kind)
+    best = math.inf
+    for _ in range(3):
+        t0 = time.perf_counter()
+        for _ in range(reps):
+            f(kind)
+        best = min(best, (time.perf_counter() - t0) / reps)
+    return best * 1e6
+
+
 def main():
+    print("scipy\tscenario\tus_per_plan\tus_per_ts_only")
     for kind in ("constant", "3-harmonic", "1000-point table"):
-        solve(kind)
         reps = 5 if kind != "constant" else 20
-        best = math.inf
-        for _ in range(3):
-            t0 = time.perf_counter()
-            for _ in range(reps):
-                solve(kind)
-            best = min(best, (time.perf_counter() - t0) / reps)
-        print("scipy\t%s\t%.0f" % (kind, best * 1e6))
+        print("scipy\t%s\t%.0f\t%.0f" % (kind, best_us(solve, kind, reps),
+                                          best_us(first_root, kind, reps)))
 
 
 if __name__ == "__main__":
