@@ -180,6 +180,7 @@ int svc_serve_main(int argc, char **argv) {
         MHD_OPTION_CONNECTION_LIMIT, srv.cfg.max_connections, MHD_OPTION_PER_IP_CONNECTION_LIMIT,
         srv.cfg.max_per_ip, MHD_OPTION_NOTIFY_COMPLETED, svc_completed, &srv,
         MHD_OPTION_STRICT_FOR_CLIENT, 1, /* e.g. HTTP/1.1 without Host is a 400 */
+        MHD_OPTION_CONNECTION_MEMORY_LIMIT, (size_t)SVC_CONNECTION_MEMORY,
         /* the TLS files; without TLS the list ends here instead */
         tls_cert != NULL ? MHD_OPTION_HTTPS_MEM_CERT : MHD_OPTION_END, tls_cert,
         MHD_OPTION_HTTPS_MEM_KEY, tls_key, MHD_OPTION_END);

@@ -16,6 +16,10 @@
 /* Bytes of an over-limit body read and dropped before the connection is closed instead. */
 #define SVC_DISCARD_LIMIT (64u * 1024u * 1024u)
 
+/* Bytes of libmicrohttpd's per-connection pool (headers and the read buffer; its default is
+ * 32 kB). It clears the pool for every request, so a smaller one costs less per request. */
+#define SVC_CONNECTION_MEMORY (16u * 1024u)
+
 /* The server: configuration, logs, metrics and the secrets, shared by every thread. */
 typedef struct {
     svc_config cfg;
