@@ -1,13 +1,30 @@
 /* svc_complete.c - a request's end: metrics, its log line, freeing, trimming the heap. */
 #include "svc_server.h"
 
+#include <arpa/inet.h>
 #include <malloc.h>
+#include <netinet/in.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/socket.h>
+
+/* The client's numeric address, looked up only for a log line that is written. */
+static void client_address(struct MHD_Connection *conn, char *out, socklen_t size) {
+    const union MHD_ConnectionInfo *ci =
+        MHD_get_connection_info(conn, MHD_CONNECTION_INFO_CLIENT_ADDRESS);
+    if (ci == NULL || ci->client_addr == NULL) {
+        return;
+    }
+    const struct sockaddr *sa = ci->client_addr;
+    if (sa->sa_family == AF_INET) {
+        inet_ntop(AF_INET, &((const struct sockaddr_in *)(const void *)sa)->sin_addr, out, size);
+    } else if (sa->sa_family == AF_INET6) {
+        inet_ntop(AF_INET6, &((const struct sockaddr_in6 *)(const void *)sa)->sin6_addr, out, size);
+    }
+}
 
 void svc_completed(void *cls, struct MHD_Connection *conn, void **con_cls,
                    enum MHD_RequestTerminationCode toe) {
-    (void)conn;
     svc_server *srv = cls;
     svc_request *rq = *con_cls;
     if (rq == NULL) {
@@ -29,8 +46,10 @@ void svc_completed(void *cls, struct MHD_Connection *conn, void **con_cls,
                        ",\"status\":%d,\"bytes\":%zu,\"received\":%zu,\"duration_ms\":", rq->status,
                        rq->bytes, rq->received);
         api_buf_number(&f, (double)(long long)(seconds * 1e6) / 1000.0);
+        char remote[INET6_ADDRSTRLEN] = "";
+        client_address(conn, remote, sizeof remote);
         api_buf_puts(&f, ",\"remote\":");
-        api_buf_string(&f, rq->remote, strlen(rq->remote));
+        api_buf_string(&f, remote, strlen(remote));
         if (toe != MHD_REQUEST_TERMINATED_COMPLETED_OK) {
             static const char *const why[] = {"completed", "error",      "timeout",
                                               "shutdown",  "read_error", "client_abort"};

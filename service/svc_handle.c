@@ -1,12 +1,16 @@
 /* svc_handle.c - libmicrohttpd's access handler: a request's calls, its body, its answer. */
 #include "svc_server.h"
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/socket.h>
+
+/* src into dst[size], cut to fit and NUL-terminated (what snprintf("%s") did, without it). */
+static void copy_bounded(char *dst, size_t size, const char *src) {
+    size_t n = strnlen(src, size - 1);
+    memcpy(dst, src, n);
+    dst[n] = '\0';
+}
 
 enum MHD_Result svc_handle(void *cls, struct MHD_Connection *conn, const char *url,
                            const char *method, const char *version, const char *upload_data,
@@ -22,20 +26,8 @@ enum MHD_Result svc_handle(void *cls, struct MHD_Connection *conn, const char *u
         *con_cls = rq;
         rq->start = svc_now_s();
         api_buf_init(&rq->body);
-        snprintf(rq->method, sizeof rq->method, "%s", method);
-        snprintf(rq->path, sizeof rq->path, "%s", url);
-        const union MHD_ConnectionInfo *ci =
-            MHD_get_connection_info(conn, MHD_CONNECTION_INFO_CLIENT_ADDRESS);
-        if (ci != NULL && ci->client_addr != NULL) {
-            const struct sockaddr *sa = ci->client_addr;
-            if (sa->sa_family == AF_INET) {
-                inet_ntop(AF_INET, &((const struct sockaddr_in *)(const void *)sa)->sin_addr,
-                          rq->remote, sizeof rq->remote);
-            } else if (sa->sa_family == AF_INET6) {
-                inet_ntop(AF_INET6, &((const struct sockaddr_in6 *)(const void *)sa)->sin6_addr,
-                          rq->remote, sizeof rq->remote);
-            }
-        }
+        copy_bounded(rq->method, sizeof rq->method, method);
+        copy_bounded(rq->path, sizeof rq->path, url);
         atomic_fetch_add(&srv->metrics.in_flight, 1);
         rq->route = svc_route_of(url, &rq->endpoint);
         return svc_first_call(srv, conn, rq, method);

@@ -49,7 +49,6 @@ typedef struct {
     size_t bytes;
     char method[16];
     char path[160];
-    char remote[64];
 } svc_request;
 
 /* Monotonic seconds. */
