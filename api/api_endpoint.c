@@ -115,6 +115,8 @@ static void syntax_problem(api_response *resp, const api_syntax_error *err) {
     api_buf_putc(&resp->body, '\n');
 }
 
+static void finish(api_response *resp, int status);
+
 void api_handle(api_endpoint ep, const char *body, size_t len, const api_limits *lim,
                 api_response *resp) {
     api_limits defaults = api_limits_default();
@@ -131,6 +133,7 @@ void api_handle(api_endpoint ep, const char *body, size_t len, const api_limits 
         }
         return;
     }
+    int status = 200;
     /* the tree's nodes come from this block (and more only for large requests) */
     alignas(max_align_t) unsigned char first_block[8192];
     api_json_pool pool;
@@ -147,11 +150,10 @@ void api_handle(api_endpoint ep, const char *body, size_t len, const api_limits 
         api_write_problem(&resp->body, 400, "/problems/malformed-json", "Malformed JSON",
                           "the body must be one JSON object", NULL, NULL);
         api_buf_putc(&resp->body, '\n');
-        cJSON_Delete(root);
+        api_json_delete(&pool, root);
         api_json_pool_end(&pool);
         return;
     }
-    int status = 200;
     switch (ep) {
         case API_PLAN:
             status = api_plan_node(root, "", lim, &resp->body);
@@ -172,8 +174,14 @@ void api_handle(api_endpoint ep, const char *body, size_t len, const api_limits 
             status = api_tolerance_endpoint(root, lim, &resp->body);
             break;
     }
-    cJSON_Delete(root);
+    api_json_delete(&pool, root);
     api_json_pool_end(&pool);
+    finish(resp, status);
+}
+
+/* The common end of an answer: a non-finite number never leaves in a 200, memory failures are
+ * 503, and the body ends with a newline. */
+static void finish(api_response *resp, int status) {
     if (status == 200 && resp->body.nonfinite > 0) {
         /* every encoder checks its own numbers; this is the last line, never a null in a 200 */
         api_arena arena;

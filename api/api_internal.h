@@ -41,9 +41,13 @@ typedef struct api_json_pool {
     size_t used, cap;
     struct api_json_block *blocks;
     struct api_json_pool *outer;
+    bool served; /* it gave cJSON memory: the hooks are installed */
 } api_json_pool;
 
 void api_json_pool_begin(api_json_pool *p, void *first, size_t size);
+/* Deletes a tree parsed while p was active on this thread: nothing to walk when the pool holds
+ * it (api_json_pool_end frees it with the pool), cJSON_Delete otherwise. */
+void api_json_delete(api_json_pool *p, cJSON *tree);
 void api_json_pool_end(api_json_pool *p);
 
 /* ---- Problems -------------------------------------------------------------------------------- */

@@ -34,6 +34,9 @@ static void *pool_malloc(size_t n) {
     unsigned char *b;
     uint64_t tag = FROM_POOL;
     api_json_pool *p = active;
+    if (p != NULL) {
+        p->served = true;
+    }
     if (p != NULL && p->cap - p->used >= need) {
         b = p->base + p->used;
         p->used += need;
@@ -83,6 +86,12 @@ void api_json_pool_begin(api_json_pool *p, void *first, size_t size) {
     *p = (api_json_pool){
         .base = (unsigned char *)start, .cap = size > lost ? size - lost : 0, .outer = active};
     active = p;
+}
+
+void api_json_delete(api_json_pool *p, cJSON *tree) {
+    if (!p->served) { /* the hooks are not installed: the tree is malloc's, node by node */
+        cJSON_Delete(tree);
+    } /* else every node is in the pool's blocks, which api_json_pool_end frees at once */
 }
 
 void api_json_pool_end(api_json_pool *p) {

@@ -91,8 +91,8 @@ void api_handle_format(api_endpoint ep, api_format fmt, const char *body, size_t
     bool ok = answer != NULL && request != NULL &&
               (fmt == API_FORMAT_CSV ? api_render_csv(&in, &out) : api_render_svg(&in, &out)) &&
               !out.failed;
-    cJSON_Delete(answer);
-    cJSON_Delete(request);
+    api_json_delete(&pool, answer);
+    api_json_delete(&pool, request);
     api_json_pool_end(&pool);
     api_buf_free(&resp->body);
     if (!ok) {

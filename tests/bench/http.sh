@@ -34,6 +34,9 @@ declare -A names
 names[a]="(a) constant plan, samples 0"; names[b]="(b) constant plan, 101 samples"
 names[c]="(c) 3-harmonic plan, 101 samples"; names[d]="(d) constant plan, 10 000 samples"
 names[e]="(e) batch of 100 plans"
+declare -A targets
+targets[a]=">= 0.80, p99 <= 2 ms"; targets[b]=">= 0.50"; targets[c]=">= 0.30"; targets[d]=">= 0.30"
+targets[e]="(none)"
 
 run_wrk() { # port path body -> "req/s p50 p99 MB/s"
     BODY_FILE=$3 URL_PATH=$2 $pin_wrk wrk -t1 -c64 -d"${secs}s" --latency -s "$top/tests/bench/post.lua" \
@@ -47,7 +50,7 @@ run_wrk() { # port path body -> "req/s p50 p99 MB/s"
 wait_port() { wait_http "http://127.0.0.1:$1/"; }
 
 echo "HTTP benchmark: wrk 1 thread, 64 connections, ${secs} s per run; servers on core 0 (1 thread), wrk on core 1"
-printf '%-36s %10s %9s %9s %9s | %10s %9s | %6s\n' scenario "req/s" p50 p99 "MB/s" "ceiling" "p99" ratio
+printf '%-36s %10s %9s %9s %9s | %10s %9s | %6s  %s\n' scenario "req/s" p50 p99 "MB/s" "ceiling" "p99" ratio target
 for k in a b c d e; do
     ep=$(cat "$tmp/$k.ep")
     "$bin" solve "$ep" "$tmp/$k.json" >"$tmp/$k.answer"
@@ -62,6 +65,6 @@ for k in a b c d e; do
     read -r crps cp50 cp99 cmbs cbad < <(run_wrk 18482 "/v1/$ep" "$tmp/$k.json")
     kill -TERM $cpid; wait $cpid || true
     ratio=$(awk -v a="$rps" -v b="$crps" 'BEGIN {printf "%.2f", a / b}')
-    printf '%-36s %10s %9s %9s %9s | %10s %9s | %6s%s\n' "${names[$k]}" "$rps" "$p50" "$p99" "$mbs" "$crps" "$cp99" "$ratio" \
-        "$([ "$bad" = 0 ] || echo "  ($bad non-2xx!)")"
+    printf '%-36s %10s %9s %9s %9s | %10s %9s | %6s  %s%s\n' "${names[$k]}" "$rps" "$p50" "$p99" "$mbs" "$crps" "$cp99" "$ratio" \
+        "${targets[$k]}" "$([ "$bad" = 0 ] || echo "  ($bad non-2xx!)")"
 done
