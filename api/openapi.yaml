@@ -40,7 +40,7 @@ paths:
       description: |
         t_s is the smallest root of eq. (17) in (0, horizon], never a later one. The internal
         torques follow the chosen split; `check.speed_residual` comes from an independent
-        Dormand-Prince integration of eqs. (1)-(3).
+        integration of eqs. (1)-(3): Gauss-Kronrod quadrature of the loads' values.
       requestBody:
         required: true
         content:
