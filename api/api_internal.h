@@ -287,6 +287,22 @@ void api_problem_range(api_buf *out, api_arena *arena, const char *prefix, const
  */
 int api_plan_node(const cJSON *node, const char *prefix, const api_limits *lim, api_buf *out);
 int api_pareto_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
+/* One axis of a sweep. */
+typedef struct {
+    const char *parameter;
+    double *values; /* arena */
+    size_t count;
+    char pointer[16]; /* of the axis in the request: "/sweep" or "/sweep/1" */
+    bool has_values;  /* given as values (else from, to and count) */
+} sweep_axis;
+
+/*
+ * Decodes the sweep member (one axis object or an array of one or two) into axes[0..*n_axes),
+ * binding each axis's member to c->dec.watch[a] (its node; the decoder later finds the slot).
+ * Adds a problem, with its pointer, for everything wrong; false when there was any.
+ */
+bool api_sweep_axes(api_request_ctx *c, const cJSON *root, const cJSON *sweep, sweep_axis *axes,
+                    size_t *n_axes);
 int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
 int api_batch_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
 int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
