@@ -138,7 +138,7 @@ void api_handle(api_endpoint ep, const char *body, size_t len, const api_limits 
     alignas(max_align_t) unsigned char first_block[8192];
     api_json_pool pool;
     api_json_pool_begin(&pool, first_block, sizeof first_block);
-    cJSON *root = cJSON_ParseWithLength(body, len);
+    cJSON *root = api_json_parse(body, len); /* api_json_check accepted it */
     if (root == NULL) {
         api_json_pool_end(&pool);
         out_of_memory(resp);

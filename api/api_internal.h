@@ -28,6 +28,15 @@ void *api_arena_alloc(api_arena *a, size_t bytes);
 char *api_arena_strdup(api_arena *a, const char *s, size_t n);
 void api_arena_free(api_arena *a);
 
+/* ---- Parsing (api_json_parse.c) ------------------------------------------------------------ */
+
+/*
+ * The tree of a text that api_json_check accepted (anything else is undefined): the same nodes,
+ * strings and numbers as cJSON_ParseWithLength gives, in one pass and mostly without strtod.
+ * NULL when memory runs out. Free it with cJSON_Delete (or with its pool).
+ */
+cJSON *api_json_parse(const char *s, size_t len);
+
 /* ---- cJSON's allocations of one request (api_json_pool.c) ---------------------------------- */
 
 /*

@@ -82,8 +82,9 @@ void api_handle_format(api_endpoint ep, api_format fmt, const char *body, size_t
     alignas(max_align_t) unsigned char first_block[8192];
     api_json_pool pool;
     api_json_pool_begin(&pool, first_block, sizeof first_block);
-    cJSON *answer = cJSON_ParseWithLength(resp->body.data, resp->body.len);
-    cJSON *request = cJSON_ParseWithLength(body, len);
+    /* both texts are valid JSON: the answer is syncplan's, the request passed api_json_check */
+    cJSON *answer = api_json_parse(resp->body.data, resp->body.len);
+    cJSON *request = api_json_parse(body, len);
     api_buf out;
     api_buf_init(&out);
     api_render_input in = {
