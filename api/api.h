@@ -28,11 +28,24 @@ typedef struct {
 void api_buf_init(api_buf *b);
 /* Frees the buffer's memory; the buffer is empty and usable again afterwards. NULL is allowed. */
 void api_buf_free(api_buf *b);
-/* Ensures room for `extra` more bytes; false (and failed set) when memory runs out. */
-bool api_buf_reserve(api_buf *b, size_t extra);
+/* api_buf_reserve's slow path: grows the buffer (doubling) to hold `extra` more bytes and a NUL. */
+bool api_buf_grow(api_buf *b, size_t extra);
+/* The writers below are inline: an encoder calls them for every comma and bracket. */
+
+/* Ensures room for `extra` more bytes (and the NUL kept after them); false (and failed set) when
+ * memory runs out. */
+static inline bool api_buf_reserve(api_buf *b, size_t extra) {
+    return !b->failed && (b->cap - b->len > extra || api_buf_grow(b, extra));
+}
+/* Appends n bytes at s; the data stays NUL-terminated. */
 void api_buf_put(api_buf *b, const char *s, size_t n);
 void api_buf_puts(api_buf *b, const char *s);
-void api_buf_putc(api_buf *b, char c);
+static inline void api_buf_putc(api_buf *b, char c) {
+    if (api_buf_reserve(b, 1)) {
+        b->data[b->len++] = c;
+        b->data[b->len] = '\0';
+    }
+}
 /* A JSON string literal (quotes and escapes added) of the n bytes at s, which are UTF-8. */
 void api_buf_string(api_buf *b, const char *s, size_t n);
 /* A JSON number that reads back as exactly v (null for a non-finite v, counted in nonfinite). */

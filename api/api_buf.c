@@ -22,7 +22,7 @@ void api_buf_free(api_buf *b) {
     api_buf_init(b);
 }
 
-bool api_buf_reserve(api_buf *b, size_t extra) {
+bool api_buf_grow(api_buf *b, size_t extra) {
     if (b->failed) {
         return false;
     }
@@ -58,14 +58,6 @@ void api_buf_put(api_buf *b, const char *s, size_t n) {
 
 void api_buf_puts(api_buf *b, const char *s) {
     api_buf_put(b, s, strlen(s));
-}
-
-void api_buf_putc(api_buf *b, char c) {
-    if (!api_buf_reserve(b, 1)) {
-        return;
-    }
-    b->data[b->len++] = c;
-    b->data[b->len] = '\0';
 }
 
 void api_buf_string(api_buf *b, const char *s, size_t n) {
