@@ -29,20 +29,63 @@ typedef struct {
     api_share share;
 } batch_job;
 
+/* The head of result i, as it stands in the answer. */
+static void result_head(api_buf *r, size_t i, int status) {
+    api_buf_puts(r, i ? ",{\"status\":" : "{\"status\":");
+    api_buf_puts(r, status == 200 ? "200,\"plan\":" : "");
+    if (status != 200) {
+        api_buf_printf(r, "%d,\"error\":", status);
+    }
+}
+
+/* Solves plan i into its result: the whole element of the answer, comma included. */
+static void solve_one(batch_job *job, size_t i) {
+    char prefix[32];
+    snprintf(prefix, sizeof prefix, "/plans/%zu", i);
+    api_buf *r = &job->results[i];
+    result_head(r, i, 200);
+    size_t head = r->len;
+    int st = api_plan_node(job->items[i], prefix, job->lim, r);
+    job->status[i] = st;
+    if (st != 200 && st != 503) { /* a problem document: rewrite the head */
+        api_buf doc;
+        api_buf_init(&doc);
+        result_head(&doc, i, st);
+        api_buf_put(&doc, r->data + head, r->len - head);
+        api_buf_free(r);
+        *r = doc;
+    }
+    api_buf_putc(r, '}');
+}
+
 static void batch_worker(void *ctx, size_t worker) {
     (void)worker;
     batch_job *job = ctx;
     size_t begin, end;
-    char prefix[32];
     while (api_share_claim(&job->share, &begin, &end)) {
         for (size_t i = begin; i < end; i++) {
             if (api_share_out_of_time(&job->share, i)) {
                 job->status[i] = BATCH_SKIPPED;
-                continue;
+            } else {
+                solve_one(job, i);
             }
-            snprintf(prefix, sizeof prefix, "/plans/%zu", i);
-            job->status[i] = api_plan_node(job->items[i], prefix, job->lim, &job->results[i]);
         }
+    }
+}
+
+/* The answer's elements copied to their places in it, a range per worker, in parallel. */
+typedef struct {
+    api_buf *results;
+    const size_t *offset; /* of element i in the answer */
+    char *answer;
+    size_t n, workers;
+} copy_job;
+
+static void copy_worker(void *ctx, size_t w) {
+    copy_job *cj = ctx;
+    for (size_t i = cj->n * w / cj->workers; i < cj->n * (w + 1) / cj->workers; i++) {
+        memcpy(cj->answer + cj->offset[i], cj->results[i].data, cj->results[i].len);
+        api_buf_free(&cj->results[i]);
     }
 }
 
@@ -104,29 +147,40 @@ int api_batch_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
     }
     api_share_init(&job.share, lim, total, 1);
     api_share_run(lim, api_share_workers(lim, total, 2), batch_worker, &job);
-    size_t solved = 0, bytes = 16;
+    size_t solved = 0;
+    int status = 200;
     for (i = 0; i < total; i++) {
         solved += job.status[i] != BATCH_SKIPPED;
-        bytes += job.results[i].len + 1;
+        status = job.status[i] == 503 || job.results[i].failed ? 503 : status;
     }
-    int status = 200;
-    api_buf_reserve(out, bytes);
-    api_buf_puts(out, "{\"results\":[");
-    for (i = 0; i < total; i++) {
-        api_buf_puts(out, i ? ",{\"status\":" : "{\"status\":");
+    for (i = 0; i < total && status == 200; i++) {
         if (job.status[i] == BATCH_SKIPPED) { /* out of time: the plans solved are kept */
-            api_buf_puts(out, "422,\"error\":");
-            api_problem_budget(out, lim, solved, total, "plans");
-        } else if (job.status[i] == 503 || job.results[i].failed) {
-            status = 503;
-        } else {
-            api_buf_printf(out, "%d,\"%s\":", job.status[i],
-                           job.status[i] == 200 ? "plan" : "error");
-            api_buf_put(out, job.results[i].data, job.results[i].len);
+            result_head(&job.results[i], i, 422);
+            api_problem_budget(&job.results[i], lim, solved, total, "plans");
+            api_buf_putc(&job.results[i], '}');
+            status = job.results[i].failed ? 503 : status;
         }
-        api_buf_putc(out, '}');
-        api_buf_free(&job.results[i]);
     }
+    static const char open[] = "{\"results\":[";
+    size_t *offset = api_arena_alloc(&c.arena, (total ? total : 1) * sizeof *offset);
+    size_t bytes = sizeof open - 1;
+    for (i = 0; i < total && offset != NULL; i++) {
+        offset[i] = out->len + bytes;
+        bytes += job.results[i].len;
+    }
+    if (status != 200 || offset == NULL || !api_buf_reserve(out, bytes + 2)) {
+        for (i = 0; i < total; i++) {
+            api_buf_free(&job.results[i]);
+        }
+        api_ctx_free(&c);
+        return 503;
+    }
+    memcpy(out->data + out->len, open, sizeof open - 1);
+    size_t workers = api_share_workers(lim, bytes, 256 * 1024); /* worth it for large answers */
+    copy_job cj = {job.results, offset, out->data, total, workers};
+    api_share_run(lim, workers, copy_worker, &cj);
+    out->len += bytes;
+    out->data[out->len] = '\0';
     api_buf_puts(out, "]}");
     api_ctx_free(&c);
     return status;
