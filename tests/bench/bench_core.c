@@ -117,7 +117,7 @@ static char *read_file(const char *path, size_t *len) {
     return b;
 }
 
-/* Large requests on one thread and shared over a pool of 2, side by side: ms (best of 5) and the
+/* Large requests on one thread and shared over a pool of 2, side by side: ms (best of 15) and the
  * speed-up; the answers must be byte-identical. */
 static int threads_section(const char *dir) {
     static const struct {
@@ -152,7 +152,7 @@ static int threads_section(const char *dir) {
         api_response_free(&r1);
         api_response_free(&r2);
         double t1 = INFINITY, t2 = INFINITY;
-        for (int round = 0; round < 5; round++) { /* alternate, so that both see the same load */
+        for (int round = 0; round < 15; round++) { /* alternate, so that both see the same load */
             api_response r;
             double t0 = now_ns();
             api_handle(large[k].ep, body, len, &one, &r);
