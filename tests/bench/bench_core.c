@@ -295,15 +295,18 @@ int main(int argc, char **argv) {
                  "\"parameter\":\"/inertia/sleeve\",\"minus\":0.002,\"plus\":0.002}],"
                  "\"count\":2000,\"seed\":1}",
                  tol[k][1], tol_params[k], tol_width[k], tol_width[k]);
-        double t0 = now_ns();
-        api_response r;
-        api_handle(API_TOLERANCE, req, strlen(req), NULL, &r);
-        double us = (now_ns() - t0) / 1000.0 / 2000.0;
-        if (r.status != 200) {
-            fprintf(stderr, "tolerance %s: status %d\n", tol[k][0], r.status);
-            return 1;
+        double us = INFINITY; /* best of 5 studies */
+        for (int round = 0; round < 5; round++) {
+            double t0 = now_ns();
+            api_response r;
+            api_handle(API_TOLERANCE, req, strlen(req), NULL, &r);
+            us = fmin(us, (now_ns() - t0) / 1000.0 / 2000.0);
+            if (r.status != 200) {
+                fprintf(stderr, "tolerance %s: status %d\n", tol[k][0], r.status);
+                return 1;
+            }
+            api_response_free(&r);
         }
-        api_response_free(&r);
         printf("tolerance\t%s\t%.2f\n", tol[k][0], us);
     }
     return argc > 1 ? threads_section(argv[1]) : 0;
