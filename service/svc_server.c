@@ -159,19 +159,21 @@ int svc_serve_main(int argc, char **argv) {
     }
     long cores = sysconf(_SC_NPROCESSORS_ONLN);
     unsigned threads = srv.cfg.threads ? srv.cfg.threads : (unsigned)(cores > 0 ? cores : 1);
-    /* a sweep, batch or study shares its items over `threads` threads: its own and the pool's */
-    if (!svc_pool_start(&srv.pool, threads)) {
-        svc_log_line(&srv.log, SVC_LOG_WARN, "fewer pool threads than asked", "");
-    }
-    srv.limits.executor = &srv.pool.executor;
-
-    /* SIGTERM and SIGINT go to this thread's sigwait: block them before any thread starts. */
+    /* SIGTERM and SIGINT go to this thread's sigwait: block them before any thread starts (a
+     * thread that left them unblocked would take them, and their default action ends the process
+     * without the drain). */
     sigset_t stop;
     sigemptyset(&stop);
     sigaddset(&stop, SIGTERM);
     sigaddset(&stop, SIGINT);
     pthread_sigmask(SIG_BLOCK, &stop, NULL);
     signal(SIGPIPE, SIG_IGN);
+
+    /* a sweep, batch or study shares its items over `threads` threads: its own and the pool's */
+    if (!svc_pool_start(&srv.pool, threads)) {
+        svc_log_line(&srv.log, SVC_LOG_WARN, "fewer pool threads than asked", "");
+    }
+    srv.limits.executor = &srv.pool.executor;
 
     struct MHD_Daemon *d = MHD_start_daemon(
         flags, (uint16_t)srv.cfg.port, NULL, NULL, svc_handle, &srv, MHD_OPTION_EXTERNAL_LOGGER,

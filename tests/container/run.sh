@@ -57,7 +57,7 @@ start=$(date +%s%N)
 podman stop -t 30 "$ctr" >/dev/null
 stop_ms=$(( ($(date +%s%N) - start) / 1000000 ))
 wait
-all_ok() { for i in 1 2 3; do grep -qx 200 "$tmp/slow$i.code" && jq -e ".results | length == 1000" "$tmp/slow$i.out" >/dev/null || { echo "request $i: $(cat "$tmp/slow$i.code")"; return 1; }; done; }
+all_ok() { for i in 1 2 3; do grep -qx 200 "$tmp/slow$i.code" && jq -e ".results | length == 400" "$tmp/slow$i.out" >/dev/null || { echo "request $i: $(cat "$tmp/slow$i.code")"; return 1; }; done; }
 check "every request in flight finishes with 200" all_ok
 check "the container exits 0" bash -c "[ \"\$(podman inspect $ctr --format '{{.State.ExitCode}}')\" = 0 ]"
 check "well inside the 30 s grace period (${stop_ms} ms)" test "$stop_ms" -lt 15000

@@ -4,7 +4,7 @@
 BIN=${1:?usage: shutdown.sh path/to/syncplan}
 . "$(dirname "$0")/lib.sh"
 
-# A batch that takes about a second: fast vibration makes each plan's ODE check long.
+# A batch that takes about a second on two threads (24 fast harmonics per plan).
 /usr/bin/python3 "$HTTP_DIR/slow_batch.py" >"$TMP/slow.json"
 start_server --drain-timeout 30 || exit 1
 curl -s -o "$TMP/slow.out" -w '%{http_code}' -H 'Content-Type: application/json' \
@@ -35,7 +35,7 @@ check "readyz is 200 before the signal" grep -qx "before 200" "$TMP/drain.txt"
 check "readyz is 503 while draining" grep -qx "during 503" "$TMP/drain.txt"
 check "no new connections while draining" grep -qx "new refused" "$TMP/drain.txt"
 check "the request in flight finishes with 200" grep -qx 200 "$TMP/slow.code"
-check "its answer is complete" jq -e '.results | length == 1000 and all(.[]; .status == 200)' "$TMP/slow.out"
+check "its answer is complete" jq -e '.results | length == 400 and all(.[]; .status == 200)' "$TMP/slow.out"
 check "exit status 0" test "$SERVER_RC" -eq 0
 check "exit within the drain bound" test "$elapsed" -le 30
 check "draining and stopped are logged" bash -c "grep -q '\"msg\":\"draining\"' '$TMP/server.log' && grep -q '\"unfinished\":0' '$TMP/server.log'"
@@ -57,4 +57,19 @@ queued_ok() {
 }
 check "requests waiting behind a busy worker are answered too" queued_ok
 check "exit status 0 after the queued requests" test "$SERVER_RC" -eq 0
+# Every thread but the one waiting for the signal blocks SIGTERM (the pool's threads included): a
+# thread that did not would take the signal, and its default action ends the process undrained.
+start_server --threads 3 || exit 1
+blocked_everywhere() {
+    local open=0 blocked=0 t mask
+    for t in /proc/"$SERVER_PID"/task/*; do
+        mask=$(awk '/^SigBlk:/ {print $2}' "$t/status")
+        if (( (16#$mask >> 14) & 1 )); then blocked=$((blocked + 1)); else open=$((open + 1)); fi
+    done
+    echo "threads blocking SIGTERM: $blocked, not blocking: $open"
+    [ "$open" -le 1 ] && [ "$blocked" -ge 5 ] # 3 connection threads, 2 pool threads, the epoll thread
+}
+check "every thread but the signal waiter blocks SIGTERM" blocked_everywhere
+stop_server
+check "exit status 0 with a pool" test "$SERVER_RC" -eq 0
 finish shutdown
