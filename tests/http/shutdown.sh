@@ -67,7 +67,7 @@ blocked_everywhere() {
         if (( (16#$mask >> 14) & 1 )); then blocked=$((blocked + 1)); else open=$((open + 1)); fi
     done
     echo "threads blocking SIGTERM: $blocked, not blocking: $open"
-    [ "$open" -le 1 ] && [ "$blocked" -ge 5 ] # 3 connection threads, 2 pool threads, the epoll thread
+    [ "$open" -le 1 ] && [ "$blocked" -ge 5 ] # 3 connection threads and 2 pool threads at least
 }
 check "every thread but the signal waiter blocks SIGTERM" blocked_everywhere
 stop_server
