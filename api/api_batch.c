@@ -32,8 +32,9 @@ typedef struct {
 /* The head of result i, as it stands in the answer. */
 static void result_head(api_buf *r, size_t i, int status) {
     api_buf_puts(r, i ? ",{\"status\":" : "{\"status\":");
-    api_buf_puts(r, status == 200 ? "200,\"plan\":" : "");
-    if (status != 200) {
+    if (status == 200) {
+        api_buf_puts(r, "200,\"plan\":");
+    } else {
         api_buf_printf(r, "%d,\"error\":", status);
     }
 }
