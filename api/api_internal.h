@@ -266,6 +266,14 @@ bool api_share_out_of_time(api_share *s, size_t k);
 size_t api_share_workers(const api_limits *lim, size_t n, size_t min_items);
 /* fn(ctx, w) for w < workers, via the executor when workers > 1, else on this thread. */
 void api_share_run(const api_limits *lim, size_t workers, api_task_fn fn, void *ctx);
+/*
+ * A worker's own copy of a request that main already decoded and validated: *own initialized
+ * (free it with api_ctx_free whatever the result), the request decoded again from root into
+ * *req with main's extra members, and main's watched members bound anew in watch[] (as many as
+ * main watches). False when that fails, which can only be memory: the worker then takes no items.
+ */
+bool api_share_decode(const api_request_ctx *main, const cJSON *root, api_request_ctx *own,
+                      api_watch *watch, api_request *req);
 /* Whether a request that started at `start` (api_monotonic_s) has used up its time budget. */
 bool api_over_budget(const api_limits *lim, double start);
 

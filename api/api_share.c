@@ -51,3 +51,24 @@ void api_share_run(const api_limits *lim, size_t workers, api_task_fn fn, void *
     }
     fn(ctx, 0);
 }
+
+bool api_share_decode(const api_request_ctx *main, const cJSON *root, api_request_ctx *own,
+                      api_watch *watch, api_request *req) {
+    api_ctx_init(own, main->lim, "");
+    for (size_t j = 0; j < main->dec.n_watch; j++) {
+        watch[j] = (api_watch){main->dec.watch[j].node, NULL};
+    }
+    own->dec.watch = watch;
+    own->dec.n_watch = main->dec.n_watch;
+    own->dec.extra = main->dec.extra;
+    own->dec.n_extra = main->dec.n_extra;
+    if (!api_decode_request(&own->dec, root, API_KIND_PLAN, req) || own->probs.count > 0) {
+        return false;
+    }
+    for (size_t j = 0; j < main->dec.n_watch; j++) {
+        if (watch[j].slot == NULL) {
+            return false;
+        }
+    }
+    return true;
+}

@@ -260,25 +260,16 @@ typedef struct {
     api_share share;
 } sweep_job;
 
-static bool worker_decode(sweep_job *job, sweep_worker *wk, const api_request_ctx *main) {
-    static const char *const extra[] = {"sweep"};
-    api_ctx_init(&wk->own, main->lim, "");
-    for (size_t a = 0; a < 2; a++) {
-        wk->own_watch[a] = (api_watch){main->dec.watch[a].node, NULL};
-    }
-    wk->own.dec.watch = wk->own_watch;
-    wk->own.dec.n_watch = main->dec.n_watch;
-    wk->own.dec.extra = extra;
-    wk->own.dec.n_extra = 1;
+static bool worker_decode(const sweep_job *job, sweep_worker *wk, const api_request_ctx *main) {
     wk->c = &wk->own;
     wk->req = &wk->own_req;
-    bool ok = api_decode_request(&wk->own.dec, job->root, API_KIND_PLAN, &wk->own_req) &&
-              wk->own.probs.count == 0 && wk->own_watch[0].slot != NULL &&
-              (job->n_axes < 2 || wk->own_watch[1].slot != NULL);
     wk->pp.c = &wk->own;
+    if (!api_share_decode(main, job->root, &wk->own, wk->own_watch, &wk->own_req)) {
+        return false;
+    }
     wk->pp.list =
-        ok && wk->pp.cap ? api_arena_alloc(&wk->own.arena, wk->pp.cap * sizeof *wk->pp.list) : NULL;
-    return ok && (wk->pp.cap == 0 || wk->pp.list != NULL);
+        wk->pp.cap ? api_arena_alloc(&wk->own.arena, wk->pp.cap * sizeof *wk->pp.list) : NULL;
+    return wk->pp.cap == 0 || wk->pp.list != NULL;
 }
 
 static void sweep_work(void *ctx, size_t w) {

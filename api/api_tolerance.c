@@ -356,27 +356,9 @@ typedef struct {
 } tol_job;
 
 static bool tol_worker_decode(const cJSON *root, tol_worker *wk, const api_request_ctx *main) {
-    static const char *const extra[] = {"tolerances", "method", "count", "seed"};
-    api_ctx_init(&wk->own, main->lim, "");
-    for (size_t j = 0; j < main->dec.n_watch; j++) {
-        wk->own_watch[j] = (api_watch){main->dec.watch[j].node, NULL};
-    }
-    wk->own.dec.watch = wk->own_watch;
-    wk->own.dec.n_watch = main->dec.n_watch;
-    wk->own.dec.extra = extra;
-    wk->own.dec.n_extra = 4;
     wk->c = &wk->own;
     wk->req = &wk->own_req;
-    if (!api_decode_request(&wk->own.dec, root, API_KIND_PLAN, &wk->own_req) ||
-        wk->own.probs.count > 0) {
-        return false;
-    }
-    for (size_t j = 0; j < main->dec.n_watch; j++) {
-        if (wk->own_watch[j].slot == NULL) {
-            return false;
-        }
-    }
-    return true;
+    return api_share_decode(main, root, &wk->own, wk->own_watch, &wk->own_req);
 }
 
 /* Sample i's value of tolerance j. */

@@ -18,8 +18,10 @@ def pow5(i):
 
 
 def rows(values):
+    """Two {low, high} pairs a line (hex literals with a u suffix are unsigned and fit 64 bits)."""
     mask = (1 << 64) - 1
-    return ["    {UINT64_C(0x%016x), UINT64_C(0x%016x)}," % (v & mask, v >> 64) for v in values]
+    pairs = ["{0x%016xu, 0x%016xu}," % (v & mask, v >> 64) for v in values]
+    return ["    " + " ".join(pairs[i:i + 2]) for i in range(0, len(pairs), 2)]
 
 
 def main():
