@@ -130,6 +130,8 @@ static void contract_breaks_name_their_pointers(void **state) {
     (void)state;
     expect_problem("{" BASE_INERTIA "," BASE_SPEED "}", 422, "/loads", "is required");
     expect_problem("{" BASE ",\"Split\":\"constant\"}", 422, "/Split", "unknown member");
+    /* RFC 6901: '~' and '/' in a member name are written ~0 and ~1 in its pointer */
+    expect_problem("{" BASE ",\"a/b~c\":1}", 422, "/a~1b~0c", "unknown member");
     expect_problem("{\"inertia\":{\"Sleeve\":0.05,\"ring\":0.001,\"gear\":0.01}," BASE_SPEED
                    "," BASE_LOADS "}",
                    422, "/inertia/Sleeve", "unknown member");
