@@ -213,6 +213,17 @@ void api_decode_issues(api_decoder *d, const api_request *req, const sync_issue 
     }
 }
 
+/* Harmonic terms whose phase was changed (a swept or toleranced phase) get their cached sine and
+ * cosine again: O(terms), and the evaluations after it read the cache instead of two more calls. */
+static void refresh_phases(sync_profile *p) {
+    for (size_t i = 0; i < p->count; i++) {
+        sync_term *t = (sync_term *)&p->terms[i];
+        if (t->kind == SYNC_TERM_HARMONIC && t->u.harmonic.cached_phase != t->u.harmonic.phase) {
+            sync_term_prepare(t);
+        }
+    }
+}
+
 bool api_revalidate(api_decoder *d, api_request *req, api_kind kind, bool prepare) {
     size_t decoded = d->problems->count;
     api_derive(d, req);
@@ -234,6 +245,9 @@ bool api_revalidate(api_decoder *d, api_request *req, api_kind kind, bool prepar
         if (prepare || req->act.present) { /* a derived control changes with the actuation */
             prepare_tables(&req->sys.control);
         }
+        refresh_phases(&req->sys.vehicle);
+        refresh_phases(&req->sys.drag);
+        refresh_phases(&req->sys.control);
     }
     return d->problems->count == 0;
 }
