@@ -12,8 +12,9 @@ SVC_LIBS  = -lmicrohttpd -lpthread
 B         = build
 
 CORE_SRC    = $(wildcard core/*.c)
-API_SRC     = $(wildcard api/*.c)
-SVC_SRC     = $(wildcard service/*.c)
+API_SRC     = $(wildcard api/*.c api/*/*.c)
+SVC_SRC     = $(wildcard service/*.c service/*/*.c)
+HEADERS     = $(wildcard core/*.h api/*.h api/*/*.h service/*/*.h)
 UNIT_SRC    = $(wildcard tests/unit/test_*.c)
 UNIT_HELPER = tests/unit/helpers.c
 
@@ -31,7 +32,7 @@ PY = /usr/bin/python3
 FUZZ_SECONDS ?= 60
 
 .PHONY: fuzz fuzz-build fuzz-replay valgrind browser clients figures figures-check
-.PHONY: all deps run test numbers unit unit-tsan unit-san cli cli-san http http-san scale k8s scipy openapi format \
+.PHONY: all deps run test layers numbers unit unit-tsan unit-san cli cli-san http http-san scale k8s scipy openapi format \
         format-check container-test bench bench-http load clean
 .DEFAULT_GOAL := all
 
@@ -41,21 +42,21 @@ all: $(B)/syncplan
 deps:
 	@[ -n "$(NO_DEPS)" ] || tests/deps.sh
 
-$(B)/%.o: %.c $(wildcard core/*.h api/*.h service/*.h) | deps
+$(B)/%.o: %.c $(HEADERS) | deps
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) $(CFLAGS) -c $< -o $@
 
-$(B)/san/%.o: %.c $(wildcard core/*.h api/*.h service/*.h) | deps
+$(B)/san/%.o: %.c $(HEADERS) | deps
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) -O1 -g $(SAN) -c $< -o $@
 
 # /openapi.yaml is served from the binary: the document as a C array.
 # and the playground page with the examples it offers
-$(B)/gen/svc_openapi.c: api/openapi.yaml service/playground.html $(wildcard api/examples/*.json) service/gen_embed.py | deps
+$(B)/gen/svc_openapi.c: api/openapi.yaml service/server/playground.html $(wildcard api/examples/*.json) service/server/gen_embed.py | deps
 	@mkdir -p $(dir $@)
-	python3 service/gen_embed.py svc_openapi_yaml api/openapi.yaml \
-	    svc_playground_html service/playground.html svc_examples_json api/examples > $@
-$(B)/gen/svc_openapi.o: $(B)/gen/svc_openapi.c service/svc.h
+	python3 service/server/gen_embed.py svc_openapi_yaml api/openapi.yaml \
+	    svc_playground_html service/server/playground.html svc_examples_json api/examples > $@
+$(B)/gen/svc_openapi.o: $(B)/gen/svc_openapi.c service/server/svc_server.h
 	$(CC) $(CSTD) $(CPPFLAGS) -O2 -c $< -o $@
 
 $(B)/libsynccore.a: $(CORE_OBJ)
@@ -73,14 +74,14 @@ $(B)/san/syncplan: $(SAN_SVC_OBJ) $(B)/san/libsyncapi.a $(B)/san/libsynccore.a
 	$(CC) -g $(SAN) -o $@ $(SAN_SVC_OBJ) $(B)/san/libsyncapi.a $(B)/san/libsynccore.a $(LIBS) $(SVC_LIBS)
 
 # Unit tests link the service's thread pool too (test_parallel shares requests out over it).
-$(B)/tests/%: tests/unit/%.c $(UNIT_HELPER) tests/unit/helpers.h $(B)/service/svc_pool.o $(B)/libsyncapi.a $(B)/libsynccore.a
+$(B)/tests/%: tests/unit/%.c $(UNIT_HELPER) tests/unit/helpers.h $(B)/service/base/svc_pool.o $(B)/libsyncapi.a $(B)/libsynccore.a
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTD) $(WARN) -Wno-missing-prototypes $(CPPFLAGS) $(CFLAGS) -o $@ $< $(UNIT_HELPER) \
-	    $(B)/service/svc_pool.o $(B)/libsyncapi.a $(B)/libsynccore.a -lcmocka $(LIBS) -lpthread
-$(B)/san/tests/%: tests/unit/%.c $(UNIT_HELPER) tests/unit/helpers.h $(B)/san/service/svc_pool.o $(B)/san/libsyncapi.a $(B)/san/libsynccore.a
+	    $(B)/service/base/svc_pool.o $(B)/libsyncapi.a $(B)/libsynccore.a -lcmocka $(LIBS) -lpthread
+$(B)/san/tests/%: tests/unit/%.c $(UNIT_HELPER) tests/unit/helpers.h $(B)/san/service/base/svc_pool.o $(B)/san/libsyncapi.a $(B)/san/libsynccore.a
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTD) $(WARN) -Wno-missing-prototypes $(CPPFLAGS) -O1 -g $(SAN) -o $@ $< $(UNIT_HELPER) \
-	    $(B)/san/service/svc_pool.o $(B)/san/libsyncapi.a $(B)/san/libsynccore.a -lcmocka $(LIBS) -lpthread
+	    $(B)/san/service/base/svc_pool.o $(B)/san/libsyncapi.a $(B)/san/libsynccore.a -lcmocka $(LIBS) -lpthread
 
 # Serves on 127.0.0.1:8080 (SYNCPLAN_* variables and `make run ARGS="--port 9000"` change it).
 run: $(B)/syncplan
@@ -88,16 +89,19 @@ run: $(B)/syncplan
 
 # Number printing: Ryu's tables are what the generator writes; the digits are Python's repr's.
 numbers: $(B)/tests/print_doubles $(B)/san/tests/print_doubles
-	@python3 api/gen_ryu_tables.py | cmp - api/api_ryu_tables.h
+	@python3 api/base/gen_ryu_tables.py | cmp - api/base/api_ryu_tables.h
 	@python3 tests/unit/shortest.py $(B)/tests/print_doubles 1000000
 	@python3 tests/unit/shortest.py $(B)/san/tests/print_doubles 100000
+# The floors of the code (tests/layers/check.py): includes never point up, no circle of files.
+layers: $(B)/syncplan
+	@python3 tests/layers/check.py . $(B)
 unit: $(UNIT_BIN)
 	@tests/run-unit.sh $(UNIT_BIN)
 # The thread pool and the shared-out endpoints under ThreadSanitizer: no data race.
-$(B)/tsan/test_parallel: tests/unit/test_parallel.c $(UNIT_HELPER) service/svc_pool.c $(CORE_SRC) $(API_SRC) | deps
+$(B)/tsan/test_parallel: tests/unit/test_parallel.c $(UNIT_HELPER) service/base/svc_pool.c $(CORE_SRC) $(API_SRC) | deps
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTD) $(WARN) -Wno-missing-prototypes $(CPPFLAGS) -O1 -g -fsanitize=thread -o $@ \
-	    $< $(UNIT_HELPER) service/svc_pool.c $(CORE_SRC) $(API_SRC) -lcmocka $(LIBS) -lpthread
+	    $< $(UNIT_HELPER) service/base/svc_pool.c $(CORE_SRC) $(API_SRC) -lcmocka $(LIBS) -lpthread
 unit-tsan: $(B)/tsan/test_parallel
 	@TSAN_OPTIONS=halt_on_error=1:exitcode=66 $(B)/tsan/test_parallel
 unit-san: $(SAN_UNIT_BIN)
@@ -126,11 +130,11 @@ FUZZ_FLAGS = $(CSTD) $(CPPFLAGS) -g -O1 -fsanitize=fuzzer,address,undefined -fno
 FUZZ_EPS   = plan pareto sweep batch inverse tolerance
 FUZZ_SRC   = $(CORE_SRC) $(API_SRC)
 ep_enum    = API_$(shell echo $1 | tr a-z A-Z)
-$(B)/fuzz/fuzz_%: tests/fuzz/fuzz_api.c $(FUZZ_SRC) $(wildcard core/*.h api/*.h) | deps
+$(B)/fuzz/fuzz_%: tests/fuzz/fuzz_api.c $(FUZZ_SRC) $(HEADERS) | deps
 	@mkdir -p $(dir $@)
 	$(FUZZ_CC) $(FUZZ_FLAGS) -DFUZZ_ENDPOINT=$(call ep_enum,$*) -o $@ $< $(FUZZ_SRC) -lcjson -lm
 # the same harness without libFuzzer, to replay files under ASan+UBSan in make test
-$(B)/fuzz/replay_%: tests/fuzz/fuzz_api.c tests/fuzz/replay.c $(FUZZ_SRC) $(wildcard core/*.h api/*.h) | deps
+$(B)/fuzz/replay_%: tests/fuzz/fuzz_api.c tests/fuzz/replay.c $(FUZZ_SRC) $(HEADERS) | deps
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTD) $(CPPFLAGS) -g -O1 $(SAN) -DFUZZ_ENDPOINT=$(call ep_enum,$*) -o $@ tests/fuzz/fuzz_api.c \
 	    tests/fuzz/replay.c $(FUZZ_SRC) -lcjson -lm
@@ -176,8 +180,8 @@ bench-http: $(B)/syncplan $(B)/ceiling
 	@tests/bench/http.sh
 $(B)/ceiling: tests/bench/ceiling.c | deps
 	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) -O2 -o $@ $< -lmicrohttpd -lpthread
-$(B)/bench_core: tests/bench/bench_core.c $(B)/service/svc_pool.o $(B)/libsyncapi.a $(B)/libsynccore.a
-	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) -O2 -g -o $@ $< $(B)/service/svc_pool.o $(B)/libsyncapi.a \
+$(B)/bench_core: tests/bench/bench_core.c $(B)/service/base/svc_pool.o $(B)/libsyncapi.a $(B)/libsynccore.a
+	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) -O2 -g -o $@ $< $(B)/service/base/svc_pool.o $(B)/libsyncapi.a \
 	    $(B)/libsynccore.a $(LIBS) -lpthread
 
 clean:

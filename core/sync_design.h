@@ -2,7 +2,7 @@
 #ifndef SYNC_DESIGN_H
 #define SYNC_DESIGN_H
 
-#include "sync.h"
+#include "sync_model.h"
 
 /* ---- Design inputs: shift force, cones, blocker ring (sync_design.c) ---------------------------
  */

@@ -2,7 +2,7 @@
 #ifndef SYNC_INTERNAL_H
 #define SYNC_INTERNAL_H
 
-#include "sync.h"
+#include "sync.h" /* the whole contract: model, design, studies */
 
 #define SYNC_PI 3.14159265358979323846 /* M_PI is not C11 */
 

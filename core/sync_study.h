@@ -2,7 +2,7 @@
 #ifndef SYNC_STUDY_H
 #define SYNC_STUDY_H
 
-#include "sync.h"
+#include "sync_model.h"
 
 #include <stdint.h>
 

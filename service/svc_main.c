@@ -1,6 +1,7 @@
 /* svc_main.c - the syncplan program: dispatches to its subcommands. */
-#include "svc.h"
-#include "svc_version.h"
+#include "base/svc_base.h"
+#include "cli/svc_cli.h"
+#include "server/svc_server.h"
 
 #include <stdio.h>
 #include <string.h>

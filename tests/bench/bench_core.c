@@ -2,7 +2,7 @@
  * nothing. */
 #include "../../api/api.h"
 #include "../../core/sync.h"
-#include "../../service/svc_pool.h"
+#include "../../service/base/svc_base.h"
 
 #include <math.h>
 #include <stdio.h>

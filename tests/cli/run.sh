@@ -105,7 +105,7 @@ check "a bad SYNCPLAN_* value: exit 2 naming it" env_bad
 problem_pages() {
     local t
     for t in $(grep -rhoE '"/problems/[a-z-]+' "$here/../../api" "$here/../../service" | sort -u | cut -c12-); do
-        grep -q "{\"$t\"" "$here/../../api/api_problem_pages.c" || { echo "no page for $t"; return 1; }
+        grep -q "{\"$t\"" "$here/../../api/problems/api_problem_pages.c" || { echo "no page for $t"; return 1; }
     done
 }
 check "every problem type in the code has a page" problem_pages

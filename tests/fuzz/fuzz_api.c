@@ -1,6 +1,7 @@
 /* fuzz_api.c - libFuzzer harness: decode, solve and encode one request to FUZZ_ENDPOINT, then
  * check what the answer promises (shape, status) and what it means (the semantic oracle). */
-#include "../../api/api_internal.h"
+#include "../../api/api.h"
+#include "../../api/request/api_request.h"
 
 #include <cjson/cJSON.h>
 #include <float.h>

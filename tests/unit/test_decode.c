@@ -1,7 +1,8 @@
 /* test_decode.c - each class of bad input gets its status and names its JSON Pointer. */
 #include "helpers.h"
 
-#include "../../api/api_internal.h"
+#include "../../api/api.h"
+#include "../../api/request/api_request.h"
 
 #include <cjson/cJSON.h>
 #include <stdio.h>

@@ -2,7 +2,8 @@
  * bit, from generated documents, every example and every fuzz regression. */
 #include "helpers.h"
 
-#include "../../api/api_internal.h"
+#include "../../api/api.h"
+#include "../../api/json/api_json.h"
 
 #include <dirent.h>
 #include <math.h>

@@ -2,7 +2,7 @@
  * within the budget, whatever the executor does. */
 #include "helpers.h"
 
-#include "../../service/svc_pool.h"
+#include "../../service/base/svc_base.h"
 
 #include <stdio.h>
 #include <stdlib.h>

@@ -1,0 +1,182 @@
+/* api_base.h - what every layer of the api shares: buffers, numbers, arenas, names, limits. */
+#ifndef API_BASE_H
+#define API_BASE_H
+
+/*
+ * Contract of every function of the api: no I/O and no globals; reentrant (any thread may call
+ * any function); memory is malloc'd and owned as each function says; nothing aborts. When memory
+ * runs out, responses become a 503 problem document from static storage. This floor needs only
+ * the C library.
+ */
+
+#include <stdbool.h>
+#include <stddef.h>
+
+/* ---- Buffers --------------------------------------------------------------------------------- */
+
+/*
+ * A growable byte buffer. `failed` is set (and further writes are dropped) when malloc fails.
+ * `nonfinite` counts the non-finite numbers api_buf_number was given (written as null): an
+ * encoder that promises numbers checks it, so that no 200 carries a null where a number belongs.
+ */
+typedef struct {
+    char *data;
+    size_t len, cap;
+    bool failed;
+    size_t nonfinite;
+} api_buf;
+
+void api_buf_init(api_buf *b);
+/* Frees the buffer's memory; the buffer is empty and usable again afterwards. NULL is allowed. */
+void api_buf_free(api_buf *b);
+/* api_buf_reserve's slow path: grows the buffer (doubling) to hold `extra` more bytes and a NUL. */
+bool api_buf_grow(api_buf *b, size_t extra);
+/* The writers below are inline: an encoder calls them for every comma and bracket. */
+
+/* Ensures room for `extra` more bytes (and the NUL kept after them); false (and failed set) when
+ * memory runs out. */
+static inline bool api_buf_reserve(api_buf *b, size_t extra) {
+    return !b->failed && (b->cap - b->len > extra || api_buf_grow(b, extra));
+}
+/* Appends n bytes at s; the data stays NUL-terminated. */
+void api_buf_put(api_buf *b, const char *s, size_t n);
+void api_buf_puts(api_buf *b, const char *s);
+static inline void api_buf_putc(api_buf *b, char c) {
+    if (api_buf_reserve(b, 1)) {
+        b->data[b->len++] = c;
+        b->data[b->len] = '\0';
+    }
+}
+/* A JSON string literal (quotes and escapes added) of the n bytes at s, which are UTF-8. */
+void api_buf_string(api_buf *b, const char *s, size_t n);
+/* A JSON number that reads back as exactly v (null for a non-finite v, counted in nonfinite). */
+void api_buf_number(api_buf *b, double v);
+/* A JSON array of n numbers values[0], values[stride], ... as api_buf_number writes them, with
+ * one reservation for the whole array. */
+void api_buf_number_array(api_buf *b, const double *values, size_t stride, size_t n);
+/* printf-style text, for human-readable details. */
+void api_buf_printf(api_buf *b, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+/* ---- Numbers --------------------------------------------------------------------------------- */
+
+#define API_DOUBLE_MAX 32
+
+/*
+ * Writes v as the shortest (or next to shortest) decimal that strtod reads back as exactly v,
+ * in JavaScript's Number-to-String layout (150, 0.046851851851851853,
+ * 1e-7, 1.7976931348623157e308); "null" for NaN and infinities. Not NUL-terminated; returns the
+ * length (< API_DOUBLE_MAX).
+ */
+size_t api_format_double(double v, char out[API_DOUBLE_MAX]);
+
+typedef enum {
+    API_PLAN,
+    API_PARETO,
+    API_SWEEP,
+    API_BATCH,
+    API_INVERSE,
+    API_TOLERANCE
+} api_endpoint;
+
+#define API_ENDPOINTS 6
+
+/* "plan", "pareto", "sweep", "batch", "inverse", "tolerance" to an endpoint; false for anything
+ * else. */
+bool api_endpoint_parse(const char *name, api_endpoint *out);
+const char *api_endpoint_name(api_endpoint ep);
+
+/* One task of a shared-out request: index is 0 .. tasks - 1. */
+typedef void (*api_task_fn)(void *ctx, size_t index);
+
+/*
+ * Threads a request's independent items (sweep points, batch plans, tolerance samples) may be
+ * shared out over. run(pool, tasks, fn, ctx) calls fn(ctx, i) once for each i < tasks, on the
+ * calling thread and up to workers - 1 others, and returns when every call has returned; it must
+ * make progress even when the other threads are busy (the caller takes tasks itself). Answers
+ * do not depend on it: items are written to their own slots and encoded in order.
+ */
+typedef struct {
+    void (*run)(void *pool, size_t tasks, api_task_fn fn, void *ctx);
+    void *pool;
+    size_t workers; /* threads that may run this request's tasks at once, the caller included */
+} api_executor;
+
+/* What one request may ask for. Every request's work and memory are bounded by these. */
+typedef struct {
+    size_t max_samples;           /* trajectory samples of one plan */
+    size_t max_batch;             /* plans in one batch */
+    size_t max_sweep_points;      /* points of one sweep (product over its axes) */
+    size_t max_table_points;      /* points of one table term */
+    size_t max_problems;          /* problems listed in one problem document */
+    size_t max_batch_samples;     /* trajectory samples of all plans of one batch together */
+    size_t max_tolerance_samples; /* samples of one tolerance study */
+    double max_request_seconds;   /* time a sweep or batch may take, checked between points and
+                                     plans, so the first always runs (each solve is bounded by the
+                                     core's own caps); 0: none */
+    const api_executor *executor; /* NULL: every item on the calling thread, in order */
+} api_limits;
+
+#define API_DEFAULT_MAX_SAMPLES           100000
+#define API_DEFAULT_MAX_BATCH             1000
+#define API_DEFAULT_MAX_SWEEP_POINTS      10000
+#define API_DEFAULT_MAX_TABLE_POINTS      100000
+#define API_DEFAULT_MAX_PROBLEMS          100
+#define API_DEFAULT_MAX_BATCH_SAMPLES     1000000
+#define API_DEFAULT_MAX_REQUEST_SECONDS   10.0
+#define API_DEFAULT_MAX_TOLERANCE_SAMPLES 10000
+
+api_limits api_limits_default(void);
+
+/* A response: HTTP status, media type (static) and body (owned; free with api_response_free). */
+typedef struct {
+    int status;
+    const char *content_type;
+    api_buf body;
+} api_response;
+/* Frees the body. The response may be reused afterwards. NULL is allowed. */
+void api_response_free(api_response *resp);
+
+/* The forms an answer can take (content negotiation). */
+typedef enum { API_FORMAT_JSON, API_FORMAT_CSV, API_FORMAT_SVG } api_format;
+
+/* "json", "csv", "svg" to a format; false for anything else. */
+bool api_format_parse(const char *name, api_format *out);
+/* The media type of a format: "application/json", "text/csv; charset=utf-8" and so on. */
+const char *api_format_media_type(api_format fmt);
+
+/* ---- Arena: many small allocations freed together ------------------------------------------- */
+
+typedef struct api_arena_chunk api_arena_chunk;
+
+typedef struct {
+    api_arena_chunk *head;
+    bool failed;
+} api_arena;
+
+void api_arena_init(api_arena *a);
+/* An arena whose first chunk is the caller's size bytes at buf (usually on its stack), which
+ * must outlive the arena; more chunks come from malloc as usual. */
+void api_arena_init_buffer(api_arena *a, void *buf, size_t size);
+/* Zeroed memory that lives until api_arena_free; NULL (and failed set) when memory runs out. */
+void *api_arena_alloc(api_arena *a, size_t bytes);
+char *api_arena_strdup(api_arena *a, const char *s, size_t n);
+void api_arena_free(api_arena *a);
+
+/* ---- JSON members (api_buf.c) ---------------------------------------------------------------- */
+
+/* "k": (the key is written as it is: it must need no escaping). */
+void api_buf_key(api_buf *b, const char *k);
+/* ,"k":v (no comma when !comma), v written by api_buf_number. */
+void api_buf_member_number(api_buf *b, const char *k, double v, bool comma);
+
+/* ,{"code":code,"message":message} into a warnings array (no comma before the first). */
+void api_buf_warning(api_buf *b, bool *first, const char *code, const char *message);
+/* A number for a human-readable message: exact, and far cheaper than printf's %g. */
+void api_buf_message_number(api_buf *m, double v);
+
+/* Seconds on the monotonic clock. */
+double api_monotonic_s(void);
+/* Whether a request that started at `start` (api_monotonic_s) has used up its time budget. */
+bool api_over_budget(const api_limits *lim, double start);
+
+#endif

@@ -1,0 +1,415 @@
+/* api_sweep.c - POST /v1/sweep: t_s over one or two axes, every point kept with its reason. */
+#include "api_endpoints.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Why a point of the sweep has no t_s (or none: a t_s). Stable codes of the answer. */
+typedef enum {
+    POINT_OK,
+    POINT_NO_ROOT,
+    POINT_CONTROL_ABOVE_MAX,
+    POINT_WORK_LIMIT,
+    POINT_INVALID,
+    POINT_OUT_OF_RANGE,
+    POINT_TIME_BUDGET,
+    POINT_REASONS
+} point_reason;
+
+static const char *const reason_codes[POINT_REASONS] = {
+    "ok", "no_root", "control_above_max", "work_limit", "invalid", "out_of_range", "time_budget"};
+
+/* One point's explanation: where (index), and what made it invalid or refused. */
+typedef struct {
+    size_t i, j;
+    point_reason reason;
+    const char *pointer, *detail; /* arena */
+} point_problem;
+
+typedef struct {
+    api_request_ctx *c;
+    const sweep_axis *axes;
+    size_t n_axes;
+    double nominal[2];   /* the request's own values of the axes' members */
+    point_problem *list; /* the first lim->max_problems */
+    size_t count, cap;
+} point_problems;
+
+/* The pointer of value k of an axis: the member itself, or the axis for from/to/count. */
+static void axis_value_pointer(api_buf *out, const sweep_axis *ax, size_t k) {
+    api_buf_puts(out, ax->pointer);
+    if (ax->has_values) {
+        api_buf_printf(out, "/values/%zu", k);
+    }
+}
+
+static void point_problem_add(point_problems *pp, size_t i, size_t j, point_reason reason,
+                              const char *pointer, const char *detail) {
+    size_t k = pp->count++;
+    if (k >= pp->cap) {
+        return;
+    }
+    api_arena *arena = &pp->c->arena;
+    pp->list[k] = (point_problem){.i = i,
+                                  .j = j,
+                                  .reason = reason,
+                                  .pointer = api_arena_strdup(arena, pointer, strlen(pointer)),
+                                  .detail = api_arena_strdup(arena, detail, strlen(detail))};
+}
+
+/*
+ * Names the sweep value(s) that made point (i, j) invalid: an axis whose value alone, with the
+ * request's own value of the other axis, breaks the request; both when only together they do
+ * (the first problem names the member, which may be neither axis's: r <= r1 is named on
+ * gear_step whichever of the two was swept).
+ */
+static void blame(point_problems *pp, api_request *req, size_t i, size_t j) {
+    api_request_ctx *c = pp->c;
+    api_buf ptr, msg, first;
+    api_buf_init(&ptr);
+    api_buf_init(&msg);
+    api_buf_init(&first);
+    if (c->probs.cap > 0) {
+        api_buf_printf(&first, "%s %s", c->probs.items[0].pointer, c->probs.items[0].detail);
+    }
+    size_t idx[2] = {i, j}, blamed = 0;
+    bool alone[2] = {false, false};
+    if (pp->n_axes == 2) {
+        for (size_t a = 0; a < 2; a++) {
+            double *other = c->dec.watch[1 - a].slot, kept = *other;
+            *other = pp->nominal[1 - a];
+            c->probs.count = 0;
+            alone[a] = !api_revalidate(&c->dec, req, API_KIND_PLAN, false);
+            *other = kept;
+            blamed += alone[a];
+        }
+        c->probs.count = 0;
+    }
+    char num[API_DOUBLE_MAX];
+    size_t which = 0;
+    for (size_t a = 0; a < pp->n_axes; a++) {
+        if (blamed == 1 && !alone[a]) {
+            continue;
+        }
+        which = a;
+        const sweep_axis *ax = &pp->axes[a];
+        api_buf_puts(&msg, msg.len ? " and " : "");
+        api_buf_printf(&msg, "value %zu of %s sets %s to ", idx[a], ax->pointer, ax->parameter);
+        api_buf_put(&msg, num, api_format_double(ax->values[idx[a]], num));
+    }
+    if (pp->n_axes == 1 || blamed == 1) {
+        axis_value_pointer(&ptr, &pp->axes[which], idx[which]);
+    } else {
+        api_buf_puts(&ptr, "/sweep");
+    }
+    api_buf_puts(&msg, ", and then ");
+    api_buf_put(&msg, first.data ? first.data : "", first.len);
+    if (ptr.failed || msg.failed || first.failed) {
+        c->arena.failed = true;
+    } else {
+        point_problem_add(pp, i, j, POINT_INVALID, ptr.data, msg.data);
+    }
+    api_buf_free(&ptr);
+    api_buf_free(&msg);
+    api_buf_free(&first);
+}
+
+/* t_s of the request as it stands, or why not. */
+static point_reason solve_point(api_request_ctx *c, api_request *req, bool prepare, size_t i,
+                                size_t j, point_problems *pp, double *t_s) {
+    if (!api_revalidate(&c->dec, req, API_KIND_PLAN, prepare)) {
+        blame(pp, req, i, j);
+        c->probs.count = 0; /* the next point starts clean */
+        return POINT_INVALID;
+    }
+    double mean;
+    sync_status st = sync_solve_time(&req->sys, req->opt.horizon, false, t_s, &mean);
+    switch (st) {
+        case SYNC_OK:
+            break;
+        case SYNC_ERR_NO_ROOT:
+            return POINT_NO_ROOT;
+        case SYNC_ERR_WORK_LIMIT:
+            return POINT_WORK_LIMIT;
+        case SYNC_ERR_RANGE:
+            return POINT_OUT_OF_RANGE;
+        default:
+            return POINT_INVALID;
+    }
+    if (req->opt.has_control_max) {
+        double peak, at;
+        bool approx = false;
+        sync_control_peak(&req->sys, *t_s, &peak, &at, &approx);
+        if (peak > req->opt.control_max) {
+            char detail[160], a[API_DOUBLE_MAX + 1], p[API_DOUBLE_MAX + 1];
+            a[api_format_double(at, a)] = '\0';
+            p[api_format_double(peak, p)] = '\0';
+            snprintf(detail, sizeof detail, "reaches %s N*m at t = %s s, above control_max", p, a);
+            point_problem_add(pp, i, j, POINT_CONTROL_ABOVE_MAX, "/loads/control", detail);
+            return POINT_CONTROL_ABOVE_MAX;
+        }
+    }
+    return POINT_OK;
+}
+
+static void encode_grid(api_buf *out, const double *t_s, const unsigned char *reason, size_t n0,
+                        size_t n1, size_t n_axes, bool reasons) {
+    api_buf_putc(out, '[');
+    for (size_t i = 0; i < n0; i++) {
+        if (i) {
+            api_buf_putc(out, ',');
+        }
+        if (n_axes == 2) {
+            api_buf_putc(out, '[');
+        }
+        for (size_t j = 0; j < n1; j++) {
+            size_t k = i * n1 + j;
+            if (j) {
+                api_buf_putc(out, ',');
+            }
+            if (reason[k] == POINT_OK) {
+                if (reasons) {
+                    api_buf_puts(out, "null");
+                } else {
+                    api_buf_number(out, t_s[k]);
+                }
+            } else if (reasons) {
+                api_buf_putc(out, '"');
+                api_buf_puts(out, reason_codes[reason[k]]);
+                api_buf_putc(out, '"');
+            } else {
+                api_buf_puts(out, "null");
+            }
+        }
+        if (n_axes == 2) {
+            api_buf_putc(out, ']');
+        }
+    }
+    api_buf_putc(out, ']');
+}
+
+static void encode_sweep(api_buf *out, const sweep_axis *axes, size_t n_axes, const double *t_s,
+                         const unsigned char *reason, const size_t counts[POINT_REASONS],
+                         const point_problems *pp) {
+    size_t n0 = axes[0].count, n1 = n_axes == 2 ? axes[1].count : 1;
+    api_buf_puts(out, "{\"axes\":[");
+    for (size_t a = 0; a < n_axes; a++) {
+        api_buf_puts(out, a ? ",{\"parameter\":" : "{\"parameter\":");
+        api_buf_string(out, axes[a].parameter, strlen(axes[a].parameter));
+        api_buf_puts(out, ",\"values\":[");
+        for (size_t k = 0; k < axes[a].count; k++) {
+            if (k) {
+                api_buf_putc(out, ',');
+            }
+            api_buf_number(out, axes[a].values[k]);
+        }
+        api_buf_puts(out, "]}");
+    }
+    api_buf_puts(out, "],\"t_s\":");
+    encode_grid(out, t_s, reason, n0, n1, n_axes, false);
+    api_buf_puts(out, ",\"reasons\":");
+    encode_grid(out, t_s, reason, n0, n1, n_axes, true);
+    api_buf_puts(out, ",\"counts\":{");
+    for (int r = 0; r < POINT_REASONS; r++) {
+        api_buf_printf(out, "%s\"%s\":%zu", r ? "," : "", reason_codes[r], counts[r]);
+    }
+    api_buf_printf(out, "},\"no_root\":%zu,\"point_problems\":[", counts[POINT_NO_ROOT]);
+    size_t listed = pp->count < pp->cap ? pp->count : pp->cap;
+    for (size_t k = 0; k < listed; k++) {
+        const point_problem *q = &pp->list[k];
+        api_buf_puts(out, k ? ",{\"index\":" : "{\"index\":");
+        if (n_axes == 2) {
+            api_buf_printf(out, "[%zu,%zu]", q->i, q->j);
+        } else {
+            api_buf_printf(out, "%zu", q->i);
+        }
+        api_buf_printf(out, ",\"reason\":\"%s\",\"pointer\":", reason_codes[q->reason]);
+        api_buf_string(out, q->pointer, strlen(q->pointer));
+        api_buf_puts(out, ",\"detail\":");
+        api_buf_string(out, q->detail, strlen(q->detail));
+        api_buf_putc(out, '}');
+    }
+    api_buf_putc(out, ']');
+    if (pp->count > listed) {
+        api_buf_printf(out, ",\"point_problems_omitted\":%zu", pp->count - listed);
+    }
+    api_buf_putc(out, '}');
+}
+
+/* One worker's own decoded copy of the request (worker 0 uses the endpoint's), whose watched
+ * members it sets point by point. */
+typedef struct {
+    api_request_ctx own;
+    api_watch own_watch[2];
+    api_request own_req;
+    api_request_ctx *c;
+    api_request *req;
+    point_problems pp; /* its first max_problems point problems, in index order */
+    bool decoded;
+} sweep_worker;
+
+typedef struct {
+    const cJSON *root;
+    const sweep_axis *axes;
+    size_t n_axes, n1;
+    bool prepare;
+    double *t_s;
+    unsigned char *reason;
+    sweep_worker *workers;
+    api_share share;
+} sweep_job;
+
+static bool worker_decode(const sweep_job *job, sweep_worker *wk, const api_request_ctx *main) {
+    wk->c = &wk->own;
+    wk->req = &wk->own_req;
+    wk->pp.c = &wk->own;
+    if (!api_share_decode(main, job->root, &wk->own, wk->own_watch, &wk->own_req)) {
+        return false;
+    }
+    wk->pp.list =
+        wk->pp.cap ? api_arena_alloc(&wk->own.arena, wk->pp.cap * sizeof *wk->pp.list) : NULL;
+    return wk->pp.cap == 0 || wk->pp.list != NULL;
+}
+
+static void sweep_work(void *ctx, size_t w) {
+    sweep_job *job = ctx;
+    sweep_worker *wk = &job->workers[w];
+    if (!wk->decoded) { /* out of memory: the other workers take its points */
+        return;
+    }
+    size_t begin, end;
+    while (api_share_claim(&job->share, &begin, &end)) {
+        for (size_t k = begin; k < end; k++) {
+            size_t i = k / job->n1, j = k % job->n1;
+            *wk->c->dec.watch[0].slot = job->axes[0].values[i];
+            if (job->n_axes == 2) {
+                *wk->c->dec.watch[1].slot = job->axes[1].values[j];
+            }
+            job->reason[k] = api_share_out_of_time(&job->share, k)
+                                 ? POINT_TIME_BUDGET
+                                 : (unsigned char)solve_point(wk->c, wk->req, job->prepare, i, j,
+                                                              &wk->pp, &job->t_s[k]);
+        }
+    }
+}
+
+static int by_index(const void *x, const void *y) {
+    const point_problem *p = x, *q = y;
+    return p->i != q->i ? (p->i > q->i) - (p->i < q->i) : (p->j > q->j) - (p->j < q->j);
+}
+
+int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
+    api_request_ctx c;
+    api_ctx_init(&c, lim, "");
+    api_watch watch[2] = {{NULL, NULL}, {NULL, NULL}};
+    c.dec.watch = watch;
+    static const char *const extra[] = {"sweep"};
+    c.dec.extra = extra;
+    c.dec.n_extra = 1;
+    sweep_axis axes[2];
+    memset(axes, 0, sizeof axes);
+    size_t n_axes = 0;
+    const cJSON *sw = cJSON_GetObjectItemCaseSensitive(root, "sweep");
+    bool ok = true;
+    if (sw == NULL) {
+        api_problem_add(&c.probs, "/sweep", "is required");
+        ok = false;
+    } else {
+        ok = api_sweep_axes(&c, root, sw, axes, &n_axes);
+    }
+    api_request req;
+    bool decoded = api_decode_request(&c.dec, root, API_KIND_PLAN, &req);
+    for (size_t a = 0; ok && a < n_axes; a++) {
+        if (watch[a].slot == NULL) {
+            char p[64];
+            snprintf(p, sizeof p, "%s/parameter", axes[a].pointer);
+            api_problem_add(&c.probs, p,
+                            "must point to a number t_s depends on (not samples or a flag)");
+            ok = false;
+        }
+    }
+    if (!ok || !decoded || c.probs.count > 0) {
+        int status = c.arena.failed ? 503 : 422;
+        if (status == 422) {
+            api_problem_invalid(out, &c.probs);
+        }
+        api_ctx_free(&c);
+        return status;
+    }
+    bool prepare = api_slot_in_table(&req, watch[0].slot) ||
+                   (n_axes == 2 && api_slot_in_table(&req, watch[1].slot));
+    size_t n0 = axes[0].count, n1 = n_axes == 2 ? axes[1].count : 1, n = n0 * n1;
+    double *t_s = api_arena_alloc(&c.arena, n * sizeof *t_s);
+    unsigned char *reason = api_arena_alloc(&c.arena, n);
+    point_problems pp = {.c = &c, .axes = axes, .n_axes = n_axes, .cap = lim->max_problems};
+    pp.list = pp.cap ? api_arena_alloc(&c.arena, pp.cap * sizeof *pp.list) : NULL;
+    for (size_t a = 0; a < n_axes; a++) {
+        pp.nominal[a] = *watch[a].slot;
+    }
+    if (t_s == NULL || reason == NULL || (pp.cap && pp.list == NULL)) {
+        api_ctx_free(&c);
+        return 503;
+    }
+    /* share the points out: each worker its own copy of the request, every point its own slot */
+    size_t workers = api_share_workers(lim, n, 64);
+    sweep_worker *wks = api_arena_alloc(&c.arena, workers * sizeof *wks);
+    if (wks == NULL) {
+        api_ctx_free(&c);
+        return 503;
+    }
+    sweep_job job = {.root = root,
+                     .axes = axes,
+                     .n_axes = n_axes,
+                     .n1 = n1,
+                     .prepare = prepare,
+                     .t_s = t_s,
+                     .reason = reason,
+                     .workers = wks};
+    wks[0] = (sweep_worker){.c = &c, .req = &req, .pp = pp, .decoded = true};
+    for (size_t w = 1; w < workers; w++) {
+        wks[w].pp = pp;
+        wks[w].decoded = worker_decode(&job, &wks[w], &c);
+    }
+    api_share_init(&job.share, lim, n, 16);
+    api_share_run(lim, workers, sweep_work, &job);
+    /* the first max_problems problems of the whole sweep are among each worker's first ones */
+    pp.count = 0;
+    size_t held = 0;
+    for (size_t w = 0; w < workers; w++) {
+        pp.count += wks[w].pp.count;
+        held += wks[w].pp.count < wks[w].pp.cap ? wks[w].pp.count : wks[w].pp.cap;
+    }
+    point_problem *merged = held ? api_arena_alloc(&c.arena, held * sizeof *merged) : NULL;
+    if (held && merged == NULL) {
+        c.arena.failed = true;
+    } else {
+        size_t m = 0;
+        for (size_t w = 0; w < workers; w++) {
+            size_t own = wks[w].pp.count < wks[w].pp.cap ? wks[w].pp.count : wks[w].pp.cap;
+            if (own > 0) {
+                memcpy(merged + m, wks[w].pp.list, own * sizeof *merged);
+                m += own;
+            }
+        }
+        if (held > 1) {
+            qsort(merged, held, sizeof *merged, by_index);
+        }
+        pp.list = merged;
+        pp.cap = held < pp.cap ? held : pp.cap;
+    }
+    size_t counts[POINT_REASONS] = {0};
+    for (size_t k = 0; k < n; k++) {
+        counts[reason[k]]++;
+    }
+    for (size_t w = 1; w < workers; w++) {
+        c.arena.failed |= wks[w].own.arena.failed;
+    }
+    encode_sweep(out, axes, n_axes, t_s, reason, counts, &pp);
+    int status = c.arena.failed ? 503 : 200;
+    for (size_t w = 1; w < workers; w++) {
+        api_ctx_free(&wks[w].own);
+    }
+    api_ctx_free(&c);
+    return status;
+}

@@ -1,0 +1,71 @@
+/* api_json.h - JSON in: the strict syntax check, the parser, its node pool, JSON Pointers. */
+#ifndef API_JSON_H
+#define API_JSON_H
+
+#include "../base/api_base.h"
+
+#include <cjson/cJSON.h>
+
+/* ---- Strict JSON syntax ---------------------------------------------------------------------- */
+
+#define API_MAX_DEPTH         64 /* nesting of arrays and objects */
+#define API_MAX_NUMBER_LENGTH 63 /* characters of one number literal */
+
+typedef struct {
+    size_t offset;       /* byte where the problem is */
+    const char *message; /* static English text */
+    bool too_deep;       /* nesting beyond API_MAX_DEPTH (valid JSON, refused as 422) */
+} api_syntax_error;
+
+/*
+ * Checks that s[0..len) is exactly one JSON value (RFC 8259) with optional white space around
+ * it: valid UTF-8, no byte order mark, no control characters or \u0000 in strings, no lone
+ * surrogates, numbers in the JSON grammar and at most API_MAX_NUMBER_LENGTH long, nesting at
+ * most API_MAX_DEPTH. Returns true if so; otherwise fills *err.
+ */
+bool api_json_check(const char *s, size_t len, api_syntax_error *err);
+
+/* ---- Parsing (api_json_parse.c) ------------------------------------------------------------ */
+
+/*
+ * The tree of a text that api_json_check accepted (anything else is undefined): the same nodes,
+ * strings and numbers as cJSON_ParseWithLength gives, in one pass and mostly without strtod.
+ * NULL when memory runs out. Free it with cJSON_Delete (or with its pool).
+ */
+cJSON *api_json_parse(const char *s, size_t len);
+
+/* ---- cJSON's allocations of one request (api_json_pool.c) ---------------------------------- */
+
+/*
+ * Between begin and end, cJSON's allocations on this thread come from `first` (size bytes,
+ * owned by the caller, usually on its stack) and then from 64 kB blocks, and its frees cost
+ * nothing; end frees the blocks. Trees parsed inside must be deleted (or no longer used) by end.
+ * Pools nest. Without api_init (which installs the hooks) cJSON uses malloc as before.
+ */
+typedef struct api_json_pool {
+    unsigned char *base;
+    size_t used, cap;
+    struct api_json_block *blocks;
+    struct api_json_pool *outer;
+    bool served; /* it gave cJSON memory: the hooks are installed */
+} api_json_pool;
+
+void api_json_pool_begin(api_json_pool *p, void *first, size_t size);
+/* Deletes a tree parsed while p was active on this thread: nothing to walk when the pool holds
+ * it (api_json_pool_end frees it with the pool), cJSON_Delete otherwise. */
+void api_json_delete(api_json_pool *p, cJSON *tree);
+void api_json_pool_end(api_json_pool *p);
+
+/* Once per process, before any thread handles a request: cJSON's hooks that take a request's
+ * nodes from its pool (api_init calls it). Not thread-safe. */
+void api_json_pool_install(void);
+
+/* Pointer tokens (RFC 6901: '~' and '/' escaped) appended to, and removed from, a path. */
+void api_path_push_key(api_buf *path, const char *key);
+void api_path_push_index(api_buf *path, size_t index);
+void api_path_pop(api_buf *path, size_t len);
+
+/* Resolves a JSON Pointer in a document; NULL with *why set when it does not resolve. */
+const cJSON *api_pointer_resolve(const cJSON *root, const char *pointer, const char **why);
+
+#endif

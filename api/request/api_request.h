@@ -1,0 +1,158 @@
+/* api_request.h - a request decoded into core structures, every problem at its pointer. */
+#ifndef API_REQUEST_H
+#define API_REQUEST_H
+
+#include "../../core/sync.h"
+#include "../base/api_base.h"
+#include "../json/api_json.h"
+#include "../problems/api_problems.h"
+
+/* ---- Decoded requests ------------------------------------------------------------------------ */
+
+typedef enum { API_KIND_PLAN, API_KIND_PARETO } api_kind;
+
+/* An inertia given as components reflected to the synchronizer's axis (sum J_k ratio_k^2). */
+typedef struct {
+    double *inertia, *ratio;    /* arena, n each; ratio 1 where not given */
+    unsigned char *ratio_given; /* per component */
+    size_t n;                   /* 0: the inertia was one number */
+} api_components;
+
+/* The actuation member: what produces loads.control, and the design checks it asks for. */
+typedef struct {
+    bool present;
+    sync_actuation a;
+    sync_profile force; /* shift_force, N: terms in the arena */
+    bool ratio_given, efficiency_given;
+    double k;              /* N*m of control per N of shift force, set by api_revalidate */
+    sync_term *control;    /* the control terms derived from force (arena, force.count) */
+    double **table_values; /* per control term: its scaled table values (arena), or NULL */
+} api_actuation;
+
+typedef struct {
+    sync_system sys;
+    sync_options opt;
+    api_components components[3]; /* sleeve, ring, gear */
+    api_actuation act;
+    size_t samples;
+    bool gradient;
+    bool profile_was_number[3];        /* by sync_load: the profile was one number */
+    unsigned char *term_was_number[3]; /* by sync_load, per term: a number in the terms array */
+    double control_max;                /* pareto */
+    double time_weight;
+    size_t points;
+} api_request;
+
+/* Where a sweep writes: the cJSON node it names and the double it decodes into. */
+typedef struct {
+    const cJSON *node;
+    double *slot;
+} api_watch;
+
+#define API_MAX_EXTRA 4 /* endpoint-specific top-level members of a plan request */
+
+typedef struct {
+    api_arena *arena;
+    api_problems *problems;
+    const api_limits *limits;
+    api_buf path; /* the JSON Pointer of the node being decoded */
+    api_watch *watch;
+    size_t n_watch;
+    const char *const *extra; /* top-level members the endpoint handles itself ("sweep", ...) */
+    size_t n_extra;           /* at most API_MAX_EXTRA */
+} api_decoder;
+
+/*
+ * Decodes a plan or pareto request object at the decoder's current path into *req (terms and
+ * tables in the arena), adds a problem for everything wrong with it, types and ranges alike,
+ * and prepares its tables when it is valid. Returns true when no problem was found.
+ */
+bool api_decode_request(api_decoder *d, const cJSON *node, api_kind kind, api_request *req);
+
+/* ---- Decoding's steps (api_decode_members.c), shared by every decoder ----------------------- */
+
+#define API_MAX_COMPONENTS 64 /* components of one reflected inertia */
+
+/* A problem at the current path plus key (NULL: the path itself). */
+void api_decode_problem_at(api_decoder *d, const char *key, const char *detail);
+/* "must be <expected>, not <what n is>" at the current path plus key. */
+void api_decode_type_problem(api_decoder *d, const char *key, const cJSON *n, const char *expected);
+/* Checks node is an object whose members are among names[0..n); found[i] gets each (or NULL);
+ * unknown and duplicate members are problems. False when node is not an object. */
+bool api_decode_members(api_decoder *d, const cJSON *node, const char *key,
+                        const char *const *names, size_t n, const cJSON **found);
+/* A finite number at member key (bound to a sweep's watch); NaN and a problem otherwise. */
+void api_decode_number(api_decoder *d, const cJSON *node, const char *key, double *dst,
+                       bool required, double fallback);
+/* A non-negative integer from min to max at member key (fallback when absent); a problem naming
+ * limit_name when it is above max. */
+void api_decode_count(api_decoder *d, const cJSON *node, const char *key, size_t *dst,
+                      size_t fallback, size_t min, size_t max, const char *limit_name);
+/* A profile (a number or an array of terms) at member key into *p. */
+void api_decode_profile(api_decoder *d, const cJSON *node, const char *key, sync_profile *p,
+                        bool *was_number, unsigned char **term_was_number, bool required);
+/* Adds the core's issues as problems at the current path (skipping members the first `decoded`
+ * problems already name). */
+void api_decode_issues(api_decoder *d, const api_request *req, const sync_issue *issues, size_t n,
+                       size_t decoded);
+
+/* An inertia at member key: a number, or an array of {inertia, ratio} components. */
+void api_decode_inertia(api_decoder *d, const cJSON *node, const char *key, double *dst,
+                        api_components *comp);
+/* The actuation member: shift force, linkage, cones, blocker, limits. */
+void api_decode_actuation(api_decoder *d, const cJSON *node, api_request *req, api_kind kind);
+/* What is derived before validation: inertias from their components, the control profile from
+ * the shift force (scaled by n mu R_m ratio efficiency / sin alpha). False with problems added
+ * when a component or the actuation is invalid. */
+bool api_derive(api_decoder *d, api_request *req);
+
+/* Validates a decoded request again (after a sweep changed it); adds problems to d; prepares the
+ * tables again when `prepare` and it is valid. */
+bool api_revalidate(api_decoder *d, api_request *req, api_kind kind, bool prepare);
+
+/* Pointer tokens. */
+void api_path_push_key(api_buf *path, const char *key);
+void api_path_push_index(api_buf *path, size_t index);
+void api_path_pop(api_buf *path, size_t len);
+
+/* Resolves a JSON Pointer in a document; NULL with *why set when it does not resolve. */
+const cJSON *api_pointer_resolve(const cJSON *root, const char *pointer, const char **why);
+
+/* The pointer of a profile: "/loads/vehicle", or "/actuation/shift_force" for a control that an
+ * actuation produces. */
+void api_profile_pointer(api_buf *out, const api_request *req, sync_load load);
+
+/* The pointer of a term parameter for gradients: "/loads/vehicle/1/phase" and the like. */
+void api_term_param_pointer(api_buf *out, const api_request *req, sync_load load, size_t term,
+                            size_t param);
+
+const char *api_load_name(sync_load load);
+
+/* ---- One request's working state (api_ctx.c) ------------------------------------------------- */
+
+typedef struct {
+    const api_limits *lim;
+    api_arena arena;
+    api_problems probs;
+    api_decoder dec;
+} api_request_ctx;
+
+/* Sets up a context whose JSON Pointers start with prefix ("" or "/plans/3"); free with
+ * api_ctx_free. */
+void api_ctx_init(api_request_ctx *c, const api_limits *lim, const char *prefix);
+/* The same, with the arena's first chunk the caller's (api_arena_init_buffer). */
+void api_ctx_init_buffer(api_request_ctx *c, const api_limits *lim, const char *prefix, void *buf,
+                         size_t size);
+void api_ctx_free(api_request_ctx *c);
+
+/* Seconds on the monotonic clock. */
+double api_monotonic_s(void);
+
+/* Whether p points into one of the request's table arrays (then tables must be prepared again
+ * after writing through it). */
+bool api_slot_in_table(const api_request *req, const double *p);
+/* Multiplies the control profile's terms by k in place (tables: their values; prepared again
+ * by the caller); with actuation the shift force's scale follows. */
+void api_scale_control(api_request *req, double k);
+
+#endif

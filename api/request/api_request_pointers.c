@@ -1,0 +1,54 @@
+/* api_request_pointers.c - the JSON Pointers of a request's profiles and term parameters. */
+#include "api_request.h"
+
+const char *api_load_name(sync_load load) {
+    switch (load) {
+        case SYNC_LOAD_VEHICLE:
+            return "vehicle";
+        case SYNC_LOAD_DRAG:
+            return "drag";
+        case SYNC_LOAD_CONTROL:
+            return "control";
+    }
+    return "";
+}
+
+void api_profile_pointer(api_buf *out, const api_request *req, sync_load load) {
+    if (load == SYNC_LOAD_CONTROL && req->act.present) {
+        api_buf_puts(out, "/actuation/shift_force");
+    } else {
+        api_buf_printf(out, "/loads/%s", api_load_name(load));
+    }
+}
+
+void api_term_param_pointer(api_buf *out, const api_request *req, sync_load load, size_t term,
+                            size_t param) {
+    api_profile_pointer(out, req, load);
+    if (req->profile_was_number[load]) {
+        return;
+    }
+    const sync_profile *p = load == SYNC_LOAD_VEHICLE ? &req->sys.vehicle
+                            : load == SYNC_LOAD_DRAG  ? &req->sys.drag
+                                                      : &req->sys.control;
+    const sync_term *t = &p->terms[term];
+    api_buf_printf(out, "/%zu", term);
+    if (req->term_was_number[load] != NULL && req->term_was_number[load][term]) {
+        return;
+    }
+    switch (t->kind) {
+        case SYNC_TERM_CONSTANT:
+            api_buf_puts(out, "/value");
+            break;
+        case SYNC_TERM_HARMONIC:
+            api_buf_puts(out, param == 0   ? "/amplitude"
+                              : param == 1 ? "/angular_frequency"
+                                           : "/phase");
+            break;
+        case SYNC_TERM_POLYNOMIAL:
+            api_buf_printf(out, "/coefficients/%zu", param);
+            break;
+        case SYNC_TERM_TABLE:
+            api_buf_printf(out, "/value/%zu", param);
+            break;
+    }
+}

@@ -1,0 +1,54 @@
+/* svc_get.c - the GET routes' answers: probes, metrics, OpenAPI, problem pages, playground. */
+#include "svc_server.h"
+
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+
+enum MHD_Result svc_answer_get(svc_server *srv, struct MHD_Connection *conn, svc_request *rq) {
+    char text[160];
+    switch (rq->route) {
+        case SVC_ROUTE_HEALTHZ: {
+            int n = snprintf(text, sizeof text, "{\"status\":\"ok\",\"version\":\"%s\"}\n",
+                             SVC_VERSION);
+            return svc_send_text(srv, conn, rq, 200, "application/json", text, (size_t)n);
+        }
+        case SVC_ROUTE_READYZ: {
+            bool draining = atomic_load(&srv->draining);
+            int n = snprintf(text, sizeof text, "{\"status\":\"%s\"}\n",
+                             draining ? "draining" : "ready");
+            return svc_send_text(srv, conn, rq, draining ? 503 : 200, "application/json", text,
+                                 (size_t)n);
+        }
+        case SVC_ROUTE_METRICS: {
+            api_buf b;
+            api_buf_init(&b);
+            svc_metrics_render(&srv->metrics, &b);
+            if (b.failed) {
+                api_buf_free(&b);
+                return MHD_NO;
+            }
+            return svc_send_body(srv, conn, rq, 200, "text/plain; version=0.0.4; charset=utf-8", &b,
+                                 NULL);
+        }
+        case SVC_ROUTE_PROBLEM: {
+            api_buf b;
+            api_buf_init(&b);
+            api_problem_page(rq->path + strlen("/problems/"), &b);
+            if (b.failed) {
+                api_buf_free(&b);
+                return MHD_NO;
+            }
+            return svc_send_body(srv, conn, rq, 200, "text/html; charset=utf-8", &b, NULL);
+        }
+        case SVC_ROUTE_PLAYGROUND:
+            return svc_send_text(srv, conn, rq, 200, "text/html; charset=utf-8",
+                                 svc_playground_html, svc_playground_html_len);
+        case SVC_ROUTE_EXAMPLES:
+            return svc_send_text(srv, conn, rq, 200, "application/json", svc_examples_json,
+                                 svc_examples_json_len);
+        default:
+            return svc_send_text(srv, conn, rq, 200, "application/yaml", svc_openapi_yaml,
+                                 svc_openapi_yaml_len);
+    }
+}
