@@ -7,6 +7,9 @@ WARN      = -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wstrict-prototypes \
 CPPFLAGS += -D_POSIX_C_SOURCE=200809L
 CFLAGS   ?= -O2 -g
 SAN       = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+# The promises (core/sync_assert.h) are checked in every build that tests: build/san, build/chk
+# (the unit tests), the fuzz, replay and ThreadSanitizer builds. build/syncplan has none.
+CHECKS    = -DSYNC_CHECKS=1
 LIBS      = -lcjson -lm
 SVC_LIBS  = -lmicrohttpd -lpthread
 B         = build
@@ -28,6 +31,9 @@ SAN_API_OBJ  = $(API_SRC:%.c=$(B)/san/%.o)
 SAN_SVC_OBJ  = $(SVC_SRC:%.c=$(B)/san/%.o) $(B)/gen/svc_openapi.o
 SAN_UNIT_BIN = $(UNIT_SRC:tests/unit/%.c=$(B)/san/tests/%)
 
+CHK_CORE_OBJ = $(CORE_SRC:%.c=$(B)/chk/%.o)
+CHK_API_OBJ  = $(API_SRC:%.c=$(B)/chk/%.o)
+
 PY = /usr/bin/python3
 FUZZ_SECONDS ?= 60
 
@@ -48,7 +54,12 @@ $(B)/%.o: %.c $(HEADERS) | deps
 
 $(B)/san/%.o: %.c $(HEADERS) | deps
 	@mkdir -p $(dir $@)
-	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) -O1 -g $(SAN) -c $< -o $@
+	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) $(CHECKS) -O1 -g $(SAN) -c $< -o $@
+
+# The release objects with the promises checked: what the unit tests link.
+$(B)/chk/%.o: %.c $(HEADERS) | deps
+	@mkdir -p $(dir $@)
+	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) $(CHECKS) $(CFLAGS) -c $< -o $@
 
 # /openapi.yaml is served from the binary: the document as a C array.
 # and the playground page with the examples it offers
@@ -63,6 +74,10 @@ $(B)/libsynccore.a: $(CORE_OBJ)
 	ar rcs $@ $^
 $(B)/libsyncapi.a: $(API_OBJ)
 	ar rcs $@ $^
+$(B)/chk/libsynccore.a: $(CHK_CORE_OBJ)
+	ar rcs $@ $^
+$(B)/chk/libsyncapi.a: $(CHK_API_OBJ)
+	ar rcs $@ $^
 $(B)/san/libsynccore.a: $(SAN_CORE_OBJ)
 	ar rcs $@ $^
 $(B)/san/libsyncapi.a: $(SAN_API_OBJ)
@@ -74,14 +89,14 @@ $(B)/san/syncplan: $(SAN_SVC_OBJ) $(B)/san/libsyncapi.a $(B)/san/libsynccore.a
 	$(CC) -g $(SAN) -o $@ $(SAN_SVC_OBJ) $(B)/san/libsyncapi.a $(B)/san/libsynccore.a $(LIBS) $(SVC_LIBS)
 
 # Unit tests link the service's thread pool too (test_parallel shares requests out over it).
-$(B)/tests/%: tests/unit/%.c $(UNIT_HELPER) tests/unit/helpers.h $(B)/service/base/svc_pool.o $(B)/libsyncapi.a $(B)/libsynccore.a
+$(B)/tests/%: tests/unit/%.c $(UNIT_HELPER) tests/unit/helpers.h $(B)/chk/service/base/svc_pool.o $(B)/chk/libsyncapi.a $(B)/chk/libsynccore.a
 	@mkdir -p $(dir $@)
-	$(CC) $(CSTD) $(WARN) -Wno-missing-prototypes $(CPPFLAGS) $(CFLAGS) -o $@ $< $(UNIT_HELPER) \
-	    $(B)/service/base/svc_pool.o $(B)/libsyncapi.a $(B)/libsynccore.a -lcmocka $(LIBS) -lpthread
+	$(CC) $(CSTD) $(WARN) -Wno-missing-prototypes $(CPPFLAGS) $(CHECKS) $(CFLAGS) -o $@ $< $(UNIT_HELPER) \
+	    $(B)/chk/service/base/svc_pool.o $(B)/chk/libsyncapi.a $(B)/chk/libsynccore.a -lcmocka $(LIBS) -lpthread $(WRAP_$*)
 $(B)/san/tests/%: tests/unit/%.c $(UNIT_HELPER) tests/unit/helpers.h $(B)/san/service/base/svc_pool.o $(B)/san/libsyncapi.a $(B)/san/libsynccore.a
 	@mkdir -p $(dir $@)
-	$(CC) $(CSTD) $(WARN) -Wno-missing-prototypes $(CPPFLAGS) -O1 -g $(SAN) -o $@ $< $(UNIT_HELPER) \
-	    $(B)/san/service/base/svc_pool.o $(B)/san/libsyncapi.a $(B)/san/libsynccore.a -lcmocka $(LIBS) -lpthread
+	$(CC) $(CSTD) $(WARN) -Wno-missing-prototypes $(CPPFLAGS) $(CHECKS) -O1 -g $(SAN) -o $@ $< $(UNIT_HELPER) \
+	    $(B)/san/service/base/svc_pool.o $(B)/san/libsyncapi.a $(B)/san/libsynccore.a -lcmocka $(LIBS) -lpthread $(WRAP_$*)
 
 # Serves on 127.0.0.1:8080 (SYNCPLAN_* variables and `make run ARGS="--port 9000"` change it).
 run: $(B)/syncplan
@@ -100,7 +115,7 @@ unit: $(UNIT_BIN)
 # The thread pool and the shared-out endpoints under ThreadSanitizer: no data race.
 $(B)/tsan/test_parallel: tests/unit/test_parallel.c $(UNIT_HELPER) service/base/svc_pool.c $(CORE_SRC) $(API_SRC) | deps
 	@mkdir -p $(dir $@)
-	$(CC) $(CSTD) $(WARN) -Wno-missing-prototypes $(CPPFLAGS) -O1 -g -fsanitize=thread -o $@ \
+	$(CC) $(CSTD) $(WARN) -Wno-missing-prototypes $(CPPFLAGS) $(CHECKS) -O1 -g -fsanitize=thread -o $@ \
 	    $< $(UNIT_HELPER) service/base/svc_pool.c $(CORE_SRC) $(API_SRC) -lcmocka $(LIBS) -lpthread
 unit-tsan: $(B)/tsan/test_parallel
 	@TSAN_OPTIONS=halt_on_error=1:exitcode=66 $(B)/tsan/test_parallel
@@ -126,7 +141,7 @@ container-test: $(B)/syncplan
 	@tests/container/run.sh
 # libFuzzer harnesses (clang), one per endpoint, over decode -> solve -> encode.
 FUZZ_CC    = clang
-FUZZ_FLAGS = $(CSTD) $(CPPFLAGS) -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
+FUZZ_FLAGS = $(CSTD) $(CPPFLAGS) $(CHECKS) -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
 FUZZ_EPS   = plan pareto sweep batch inverse tolerance
 FUZZ_SRC   = $(CORE_SRC) $(API_SRC)
 ep_enum    = API_$(shell echo $1 | tr a-z A-Z)
@@ -136,7 +151,7 @@ $(B)/fuzz/fuzz_%: tests/fuzz/fuzz_api.c $(FUZZ_SRC) $(HEADERS) | deps
 # the same harness without libFuzzer, to replay files under ASan+UBSan in make test
 $(B)/fuzz/replay_%: tests/fuzz/fuzz_api.c tests/fuzz/replay.c $(FUZZ_SRC) $(HEADERS) | deps
 	@mkdir -p $(dir $@)
-	$(CC) $(CSTD) $(CPPFLAGS) -g -O1 $(SAN) -DFUZZ_ENDPOINT=$(call ep_enum,$*) -o $@ tests/fuzz/fuzz_api.c \
+	$(CC) $(CSTD) $(CPPFLAGS) $(CHECKS) -g -O1 $(SAN) -DFUZZ_ENDPOINT=$(call ep_enum,$*) -o $@ tests/fuzz/fuzz_api.c \
 	    tests/fuzz/replay.c $(FUZZ_SRC) -lcjson -lm
 fuzz-build: $(FUZZ_EPS:%=$(B)/fuzz/fuzz_%)
 fuzz: fuzz-build

@@ -3,6 +3,7 @@
 #define SYNC_INTERNAL_H
 
 #include "sync.h" /* the whole contract: model, design, studies */
+#include "sync_assert.h"
 
 #define SYNC_PI 3.14159265358979323846 /* M_PI is not C11 */
 

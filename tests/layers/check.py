@@ -37,7 +37,7 @@ FLOORS = [
 ]
 # What each folder offers the floors above it.
 PUBLIC = {
-    "core": {"sync.h", "sync_limits.h"},
+    "core": {"sync.h", "sync_limits.h", "sync_assert.h"},
     "api/base": {"api_base.h"},
     "api/json": {"api_json.h"},
     "api/problems": {"api_problems.h"},
