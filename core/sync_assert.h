@@ -1,4 +1,4 @@
-/* sync_assert.h - promises the code checks: SYNC_ASSERT, ALWAYS and NEVER, as SQLite states them. */
+/* sync_assert.h - promises the code checks: SYNC_ASSERT, ALWAYS and NEVER, as SQLite has them. */
 #ifndef SYNC_ASSERT_H
 #define SYNC_ASSERT_H
 

@@ -5,73 +5,52 @@
 #include <math.h>
 #include <stdint.h>
 
-typedef struct {
-    sync_issue *out;
-    size_t cap, count;
-} issue_list;
-
-static void add(issue_list *l, sync_field field, sync_status reason, double bound) {
-    if (l->count < l->cap) {
-        l->out[l->count] =
-            (sync_issue){.field = field, .reason = reason, .index = SIZE_MAX, .bound = bound};
-    }
-    l->count++;
-}
-
-static void positive(issue_list *l, sync_field f, double x) {
+static void acute(sync_issue_list *l, sync_field f, double x) {
     if (!isfinite(x)) {
-        add(l, f, SYNC_ERR_NOT_FINITE, 0.0);
-    } else if (!(x > 0.0)) {
-        add(l, f, SYNC_ERR_NOT_POSITIVE, 0.0);
-    }
-}
-
-static void acute(issue_list *l, sync_field f, double x) {
-    if (!isfinite(x)) {
-        add(l, f, SYNC_ERR_NOT_FINITE, 0.0);
+        sync_issue_field(l, f, SYNC_ERR_NOT_FINITE, 0.0);
     } else if (!(x > 0.0 && x < 0.5 * SYNC_PI)) {
-        add(l, f, SYNC_ERR_ANGLE_RANGE, 0.5 * SYNC_PI);
+        sync_issue_field(l, f, SYNC_ERR_ANGLE_RANGE, 0.5 * SYNC_PI);
     }
 }
 
 size_t sync_validate_actuation(const sync_actuation *a, sync_issue *out, size_t cap) {
-    issue_list l = {.out = out, .cap = out == NULL ? 0 : cap};
+    sync_issue_list l = {.out = out, .cap = out == NULL ? 0 : cap};
     if (a == NULL) {
         return 1;
     }
-    positive(&l, SYNC_FIELD_LINKAGE_RATIO, a->ratio);
+    sync_issue_positive(&l, SYNC_FIELD_LINKAGE_RATIO, a->ratio);
     if (!isfinite(a->efficiency)) {
-        add(&l, SYNC_FIELD_LINKAGE_EFFICIENCY, SYNC_ERR_NOT_FINITE, 0.0);
+        sync_issue_field(&l, SYNC_FIELD_LINKAGE_EFFICIENCY, SYNC_ERR_NOT_FINITE, 0.0);
     } else if (!(a->efficiency > 0.0 && a->efficiency <= 1.0)) {
-        add(&l, SYNC_FIELD_LINKAGE_EFFICIENCY, SYNC_ERR_EFFICIENCY_RANGE, 1.0);
+        sync_issue_field(&l, SYNC_FIELD_LINKAGE_EFFICIENCY, SYNC_ERR_EFFICIENCY_RANGE, 1.0);
     }
     double n = a->cone_count;
     if (!(isfinite(n) && n == floor(n) && n >= 1.0 && n <= SYNC_MAX_CONES)) {
-        add(&l, SYNC_FIELD_CONE_COUNT, SYNC_ERR_COUNT_RANGE, SYNC_MAX_CONES);
+        sync_issue_field(&l, SYNC_FIELD_CONE_COUNT, SYNC_ERR_COUNT_RANGE, SYNC_MAX_CONES);
     }
-    positive(&l, SYNC_FIELD_CONE_MEAN_RADIUS, a->mean_radius);
+    sync_issue_positive(&l, SYNC_FIELD_CONE_MEAN_RADIUS, a->mean_radius);
     acute(&l, SYNC_FIELD_CONE_HALF_ANGLE, a->half_angle);
-    positive(&l, SYNC_FIELD_CONE_FRICTION, a->friction);
+    sync_issue_positive(&l, SYNC_FIELD_CONE_FRICTION, a->friction);
     if (a->has_width) {
-        positive(&l, SYNC_FIELD_CONE_WIDTH, a->width);
+        sync_issue_positive(&l, SYNC_FIELD_CONE_WIDTH, a->width);
     }
     if (a->has_blocker) {
         acute(&l, SYNC_FIELD_BLOCKER_CHAMFER_ANGLE, a->chamfer_angle);
-        positive(&l, SYNC_FIELD_BLOCKER_PITCH_RADIUS, a->pitch_radius);
+        sync_issue_positive(&l, SYNC_FIELD_BLOCKER_PITCH_RADIUS, a->pitch_radius);
         if (!isfinite(a->blocker_friction)) {
-            add(&l, SYNC_FIELD_BLOCKER_FRICTION, SYNC_ERR_NOT_FINITE, 0.0);
+            sync_issue_field(&l, SYNC_FIELD_BLOCKER_FRICTION, SYNC_ERR_NOT_FINITE, 0.0);
         } else if (!(a->blocker_friction >= 0.0)) {
-            add(&l, SYNC_FIELD_BLOCKER_FRICTION, SYNC_ERR_NEGATIVE, 0.0);
+            sync_issue_field(&l, SYNC_FIELD_BLOCKER_FRICTION, SYNC_ERR_NEGATIVE, 0.0);
         }
     }
     if (a->has_energy_limit) {
-        positive(&l, SYNC_FIELD_LIMIT_ENERGY, a->energy_limit);
+        sync_issue_positive(&l, SYNC_FIELD_LIMIT_ENERGY, a->energy_limit);
     }
     if (a->has_power_limit) {
-        positive(&l, SYNC_FIELD_LIMIT_POWER, a->power_limit);
+        sync_issue_positive(&l, SYNC_FIELD_LIMIT_POWER, a->power_limit);
     }
     if (a->has_pressure_limit) {
-        positive(&l, SYNC_FIELD_LIMIT_PRESSURE, a->pressure_limit);
+        sync_issue_positive(&l, SYNC_FIELD_LIMIT_PRESSURE, a->pressure_limit);
     }
     return l.count;
 }
@@ -99,15 +78,12 @@ double sync_reflected_inertia(const double *inertia, const double *ratio, size_t
 
 /* w_g - w_s of a plan: the slip the cones work against, (r - 1) omega at 0 and 0 at t_s. */
 static sync_combo cone_slip(const sync_plan *plan) {
-    sync_combo g = sync_plan_combo(plan, SYNC_Q_SPEED_GEAR);
     sync_combo s = sync_plan_combo(plan, SYNC_Q_SPEED_SLEEVE);
-    g.c0 -= s.c0;
-    g.c1 -= s.c1;
-    g.c2 -= s.c2;
-    g.k_control -= s.k_control;
-    g.k_vehicle -= s.k_vehicle;
-    g.k_drag -= s.k_drag;
-    return g;
+    return sync_combo_sub(sync_plan_combo(plan, SYNC_Q_SPEED_GEAR), &s);
+}
+
+double sync_cone_pressure_area(const sync_actuation *a) {
+    return sin(a->half_angle) * 2.0 * SYNC_PI * a->mean_radius * a->width;
 }
 
 static bool design_finite(const sync_design *d) {
@@ -130,12 +106,7 @@ static bool design_finite(const sync_design *d) {
                         d->index_mean,
                         d->index_max,
                         d->has_safety ? d->safety_min : 0.0};
-    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) {
-        if (!isfinite(v[i])) {
-            return false;
-        }
-    }
-    return true;
+    return sync_all_finite(v, sizeof v / sizeof v[0]);
 }
 
 sync_status sync_design_solve(const sync_plan *plan, const sync_actuation *a, sync_design *out) {
@@ -167,7 +138,7 @@ sync_status sync_design_solve(const sync_plan *plan, const sync_actuation *a, sy
         out->energy_per_area = out->friction_work / out->area;
         out->power_per_area_mean = out->energy_per_area / T;
         out->power_per_area_peak = out->power_peak / out->area;
-        double face = sin(a->half_angle) * 2.0 * SYNC_PI * a->mean_radius * a->width;
+        double face = sync_cone_pressure_area(a);
         out->pressure_mean = out->force_mean / face;
         out->pressure_max = out->force_max / face;
         if (a->has_energy_limit && out->energy_per_area > a->energy_limit) {
@@ -227,10 +198,5 @@ sync_status sync_plan_gradient_actuation(const sync_plan *plan, const sync_actua
     out->efficiency = r / a->efficiency;
     const double v[] = {out->friction, out->mean_radius, out->half_angle, out->ratio,
                         out->efficiency};
-    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) {
-        if (!isfinite(v[i])) {
-            return SYNC_ERR_RANGE;
-        }
-    }
-    return SYNC_OK;
+    return sync_all_finite(v, sizeof v / sizeof v[0]) ? SYNC_OK : SYNC_ERR_RANGE;
 }

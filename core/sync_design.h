@@ -44,6 +44,9 @@ size_t sync_validate_actuation(const sync_actuation *a, sync_issue *out, size_t 
 double sync_cone_torque_per_newton(const sync_actuation *a);
 /* The same per N of shift force (times ratio * efficiency): the control profile's scale. */
 double sync_control_per_shift_newton(const sync_actuation *a);
+/* sin(alpha) 2 pi R_m b (m^2), for an actuation with a width: the contact pressure of each cone
+ * is the axial force over it, so a pressure limit p caps the force at p times it. */
+double sync_cone_pressure_area(const sync_actuation *a);
 /* R_b (1 - mu_b tan beta) / (mu_b + tan beta): N*m of index torque per N of axial force; <= 0
  * when the chamfer is self-locking (the sleeve could not pass even after synchronization). */
 double sync_index_torque_per_newton(const sync_actuation *a);

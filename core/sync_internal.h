@@ -7,6 +7,24 @@
 
 #define SYNC_PI 3.14159265358979323846 /* M_PI is not C11 */
 
+/* Whether every v[0 .. n) is finite: what a SYNC_OK result promises of its figures. */
+bool sync_all_finite(const double *v, size_t n);
+
+/* x - y, term by term (levels must match). */
+sync_combo sync_combo_sub(sync_combo x, const sync_combo *y);
+
+/* Validation issues gathered into a caller's array: the first cap kept, all counted. */
+typedef struct {
+    sync_issue *out;
+    size_t cap, count;
+} sync_issue_list;
+
+void sync_issue_add(sync_issue_list *list, sync_issue issue);
+/* An issue about a whole field (index SIZE_MAX), with the bound it broke. */
+void sync_issue_field(sync_issue_list *list, sync_field field, sync_status reason, double bound);
+/* A number that must be finite and > 0: SYNC_ERR_NOT_FINITE or SYNC_ERR_NOT_POSITIVE. */
+void sync_issue_positive(sync_issue_list *list, sync_field field, double x);
+
 /* Sum of a profile's terms at level 0 (value), 1 (first integral) or 2 (second integral). */
 double sync_profile_level(const sync_profile *p, int level, double t, bool static_only);
 /* The profile's value and first two integrals at n instants t[i], each term evaluated once per

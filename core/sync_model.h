@@ -180,6 +180,13 @@ typedef struct {
     sync_profile control; /* M_F(t), on the sleeve */
 } sync_system;
 
+/* ---- Which profile is which ------------------------------------------------------------------ */
+
+typedef enum { SYNC_LOAD_VEHICLE = 0, SYNC_LOAD_DRAG = 1, SYNC_LOAD_CONTROL = 2 } sync_load;
+
+/* The system's profile of a load (vehicle, drag or control); sys must not be NULL. */
+const sync_profile *sync_system_profile(const sync_system *sys, sync_load load);
+
 /* Which internal torques (the paper shows they are not unique). */
 typedef enum {
     SYNC_SPLIT_CONSTANT = 0,   /* constant M_s, M_r (eqs. 21-22 for any loads); least RMS */
@@ -228,8 +235,6 @@ typedef enum {
     SYNC_FIELD_LIMIT_POWER,
     SYNC_FIELD_LIMIT_PRESSURE
 } sync_field;
-
-typedef enum { SYNC_LOAD_VEHICLE = 0, SYNC_LOAD_DRAG = 1, SYNC_LOAD_CONTROL = 2 } sync_load;
 
 /* The member of a term an issue is about. */
 typedef enum {

@@ -80,6 +80,15 @@ static double combo_bound(const sync_system *sys, const sync_combo *c, int order
     return isnan(sum) ? HUGE_VAL : sum;
 }
 
+bool sync_all_finite(const double *v, size_t n) {
+    for (size_t i = 0; i < n; i++) {
+        if (!isfinite(v[i])) {
+            return false;
+        }
+    }
+    return true;
+}
+
 double sync_combo_bound(const sync_system *sys, const sync_combo *c, int order, double a,
                         double b) {
     return combo_bound(sys, c, order, a, b, false);
@@ -459,7 +468,7 @@ bool sync_ode_check(const sync_plan *plan, double speeds[3]) {
     double t_end = plan->t_s, tol = SYNC_ODE_RTOL * plan->speed_final;
     double w = fastest_harmonic(&sys->control,
                                 fastest_harmonic(&sys->vehicle, fastest_harmonic(&sys->drag, 0)));
-    double h_max = w > 0.0 ? fmin(t_end, 2.0 * 3.14159265358979323846 / w) : t_end;
+    double h_max = w > 0.0 ? fmin(t_end, 2.0 * SYNC_PI / w) : t_end;
     double integral[3] = {0, 0, 0}, t = 0.0, h = h_max;
     bool exact = cubic_between_knots(&sys->control) && cubic_between_knots(&sys->vehicle) &&
                  cubic_between_knots(&sys->drag);

@@ -42,10 +42,8 @@ sync_status sync_pareto_solve(const sync_system *sys, double control_max, double
                               out->paper_t_s,
                               out->optimum_t_s,
                               out->optimum_control};
-    for (size_t i = 0; i < sizeof results / sizeof results[0]; i++) {
-        if (!isfinite(results[i])) {
-            return SYNC_ERR_RANGE;
-        }
+    if (!sync_all_finite(results, sizeof results / sizeof results[0])) {
+        return SYNC_ERR_RANGE;
     }
     if (!(out->t_s_min >= DBL_MIN && out->paper_t_s >= DBL_MIN)) {
         return SYNC_ERR_RANGE; /* a time that underflows is no answer */

@@ -4,7 +4,7 @@
 #include <float.h>
 #include <math.h>
 
-static sync_combo combo_sub(sync_combo x, const sync_combo *y) {
+sync_combo sync_combo_sub(sync_combo x, const sync_combo *y) {
     x.c0 -= y->c0;
     x.c1 -= y->c1;
     x.c2 -= y->c2;
@@ -81,11 +81,11 @@ sync_combo sync_plan_combo(const sync_plan *plan, sync_quantity q) {
             return (sync_combo){.level = 0, .k_control = 1.0, .k_vehicle = -1.0, .k_drag = -1.0};
         case SYNC_Q_SLIP_SR: {
             sync_combo r = speed_combo(plan, 1), s = speed_combo(plan, 0);
-            return combo_sub(r, &s);
+            return sync_combo_sub(r, &s);
         }
         case SYNC_Q_SLIP_RG: {
             sync_combo g = speed_combo(plan, 2), r = speed_combo(plan, 1);
-            return combo_sub(g, &r);
+            return sync_combo_sub(g, &r);
         }
     }
     return (sync_combo){.level = 0};
@@ -211,12 +211,7 @@ static bool plan_in_range(const sync_plan *p) {
                         p->control_peak,
                         p->control_peak_time,
                         p->has_residual ? p->speed_residual : 0.0};
-    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) {
-        if (!isfinite(v[i])) {
-            return false;
-        }
-    }
-    return p->t_s >= DBL_MIN;
+    return sync_all_finite(v, sizeof v / sizeof v[0]) && p->t_s >= DBL_MIN;
 }
 
 static bool system_has_harmonic(const sync_system *sys) {
@@ -316,12 +311,7 @@ static sync_status gradient_defined(const sync_plan *plan, const void *out) {
 }
 
 static sync_status all_finite(const double *v, size_t n) {
-    for (size_t i = 0; i < n; i++) {
-        if (!isfinite(v[i])) {
-            return SYNC_ERR_RANGE;
-        }
-    }
-    return SYNC_OK;
+    return sync_all_finite(v, n) ? SYNC_OK : SYNC_ERR_RANGE;
 }
 
 sync_status sync_plan_gradient_base(const sync_plan *plan, sync_gradient_base *out) {
@@ -349,9 +339,7 @@ sync_status sync_plan_gradient_term(const sync_plan *plan, sync_load load, size_
         return st;
     }
     const sync_system *s = plan->sys;
-    const sync_profile *p = load == SYNC_LOAD_CONTROL   ? &s->control
-                            : load == SYNC_LOAD_VEHICLE ? &s->vehicle
-                                                        : &s->drag;
+    const sync_profile *p = sync_system_profile(s, load);
     if (term >= p->count) {
         return SYNC_ERR_ARGUMENT;
     }

@@ -565,6 +565,18 @@ double sync_profile_next_knot(const sync_profile *p, double t) {
     return next;
 }
 
+const sync_profile *sync_system_profile(const sync_system *sys, sync_load load) {
+    switch (load) {
+        case SYNC_LOAD_VEHICLE:
+            return &sys->vehicle;
+        case SYNC_LOAD_DRAG:
+            return &sys->drag;
+        case SYNC_LOAD_CONTROL:
+            break;
+    }
+    return &sys->control;
+}
+
 bool sync_profile_has_harmonic(const sync_profile *p) {
     for (size_t i = 0; i < p->count; i++) {
         if (p->terms[i].kind == SYNC_TERM_HARMONIC) {

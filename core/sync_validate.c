@@ -5,44 +5,41 @@
 #include <math.h>
 #include <stdint.h>
 
-typedef struct {
-    sync_issue *out;
-    size_t cap, count;
-} issue_list;
+typedef sync_issue_list issue_list;
 
-static void add(issue_list *list, sync_issue issue) {
+void sync_issue_add(issue_list *list, sync_issue issue) {
     if (list->count < list->cap) {
         list->out[list->count] = issue;
     }
     list->count++;
 }
 
-static void add_field(issue_list *list, sync_field field, sync_status reason, double bound) {
-    add(list, (sync_issue){.field = field, .reason = reason, .index = SIZE_MAX, .bound = bound});
+void sync_issue_field(issue_list *list, sync_field field, sync_status reason, double bound) {
+    sync_issue_add(
+        list, (sync_issue){.field = field, .reason = reason, .index = SIZE_MAX, .bound = bound});
 }
 
 static void add_term(issue_list *list, sync_load load, size_t term, sync_member member,
                      size_t index, sync_status reason) {
-    add(list, (sync_issue){.field = SYNC_FIELD_TERM,
-                           .reason = reason,
-                           .load = load,
-                           .term = term,
-                           .member = member,
-                           .index = index});
+    sync_issue_add(list, (sync_issue){.field = SYNC_FIELD_TERM,
+                                      .reason = reason,
+                                      .load = load,
+                                      .term = term,
+                                      .member = member,
+                                      .index = index});
 }
 
-/* A number that must be finite and > 0. */
-static void check_positive(issue_list *list, sync_field field, double x) {
+void sync_issue_positive(issue_list *list, sync_field field, double x) {
     if (!isfinite(x)) {
-        add_field(list, field, SYNC_ERR_NOT_FINITE, 0.0);
+        sync_issue_field(list, field, SYNC_ERR_NOT_FINITE, 0.0);
     } else if (!(x > 0.0)) {
-        add_field(list, field, SYNC_ERR_NOT_POSITIVE, 0.0);
+        sync_issue_field(list, field, SYNC_ERR_NOT_POSITIVE, 0.0);
     }
 }
 
 static void check_finite(issue_list *list, sync_field field, double x) {
     if (!isfinite(x)) {
-        add_field(list, field, SYNC_ERR_NOT_FINITE, 0.0);
+        sync_issue_field(list, field, SYNC_ERR_NOT_FINITE, 0.0);
     }
 }
 
@@ -55,11 +52,11 @@ static void check_term_number(issue_list *list, sync_load load, size_t i, sync_m
 
 static void check_profile(issue_list *list, const sync_profile *p, sync_load load) {
     if (p->count > SYNC_MAX_TERMS) {
-        add(list, (sync_issue){.field = SYNC_FIELD_PROFILE,
-                               .reason = SYNC_ERR_TOO_MANY_TERMS,
-                               .load = load,
-                               .index = SIZE_MAX,
-                               .bound = SYNC_MAX_TERMS});
+        sync_issue_add(list, (sync_issue){.field = SYNC_FIELD_PROFILE,
+                                          .reason = SYNC_ERR_TOO_MANY_TERMS,
+                                          .load = load,
+                                          .index = SIZE_MAX,
+                                          .bound = SYNC_MAX_TERMS});
         return;
     }
     for (size_t i = 0; i < p->count; i++) {
@@ -150,31 +147,31 @@ static void check_derived(issue_list *list, const sync_system *sys) {
                                             SYNC_FIELD_OMEGA, SYNC_FIELD_RING_RATIO,
                                             SYNC_FIELD_GEAR_STEP};
         for (size_t i = 0; i < sizeof fields / sizeof fields[0]; i++) {
-            add_field(list, fields[i], SYNC_ERR_IMPULSE_RANGE, impulse);
+            sync_issue_field(list, fields[i], SYNC_ERR_IMPULSE_RANGE, impulse);
         }
     }
     double final_speed = r * w;
     if (!isfinite(final_speed)) {
-        add_field(list, SYNC_FIELD_OMEGA, SYNC_ERR_SPEED_RANGE, final_speed);
-        add_field(list, SYNC_FIELD_GEAR_STEP, SYNC_ERR_SPEED_RANGE, final_speed);
+        sync_issue_field(list, SYNC_FIELD_OMEGA, SYNC_ERR_SPEED_RANGE, final_speed);
+        sync_issue_field(list, SYNC_FIELD_GEAR_STEP, SYNC_ERR_SPEED_RANGE, final_speed);
     }
 }
 
 static void check_synchronizer(issue_list *list, const sync_system *sys) {
-    check_positive(list, SYNC_FIELD_INERTIA_SLEEVE, sys->inertia_sleeve);
-    check_positive(list, SYNC_FIELD_INERTIA_RING, sys->inertia_ring);
-    check_positive(list, SYNC_FIELD_INERTIA_GEAR, sys->inertia_gear);
-    check_positive(list, SYNC_FIELD_OMEGA, sys->omega);
-    check_positive(list, SYNC_FIELD_RING_RATIO, sys->ring_ratio);
+    sync_issue_positive(list, SYNC_FIELD_INERTIA_SLEEVE, sys->inertia_sleeve);
+    sync_issue_positive(list, SYNC_FIELD_INERTIA_RING, sys->inertia_ring);
+    sync_issue_positive(list, SYNC_FIELD_INERTIA_GEAR, sys->inertia_gear);
+    sync_issue_positive(list, SYNC_FIELD_OMEGA, sys->omega);
+    sync_issue_positive(list, SYNC_FIELD_RING_RATIO, sys->ring_ratio);
     double r = sys->gear_step, r1 = sys->ring_ratio;
     if (!isfinite(r)) {
-        add_field(list, SYNC_FIELD_GEAR_STEP, SYNC_ERR_NOT_FINITE, 0.0);
+        sync_issue_field(list, SYNC_FIELD_GEAR_STEP, SYNC_ERR_NOT_FINITE, 0.0);
     } else {
         if (!(r > 1.0)) {
-            add_field(list, SYNC_FIELD_GEAR_STEP, SYNC_ERR_GEAR_STEP_LE_ONE, 1.0);
+            sync_issue_field(list, SYNC_FIELD_GEAR_STEP, SYNC_ERR_GEAR_STEP_LE_ONE, 1.0);
         }
         if (isfinite(r1) && r1 > 0.0 && !(r > r1)) {
-            add_field(list, SYNC_FIELD_GEAR_STEP, SYNC_ERR_GEAR_STEP_LE_RATIO, r1);
+            sync_issue_field(list, SYNC_FIELD_GEAR_STEP, SYNC_ERR_GEAR_STEP_LE_RATIO, r1);
         }
     }
     check_derived(list, sys);
@@ -195,11 +192,11 @@ size_t sync_validate(const sync_system *sys, const sync_options *opt, sync_issue
     if (opt != NULL) {
         if (opt->split != SYNC_SPLIT_CONSTANT && opt->split != SYNC_SPLIT_UNIFORM &&
             opt->split != SYNC_SPLIT_GEAR_STEADY) {
-            add_field(&list, SYNC_FIELD_SPLIT, SYNC_ERR_BAD_SPLIT, 0.0);
+            sync_issue_field(&list, SYNC_FIELD_SPLIT, SYNC_ERR_BAD_SPLIT, 0.0);
         }
-        check_positive(&list, SYNC_FIELD_HORIZON, opt->horizon);
+        sync_issue_positive(&list, SYNC_FIELD_HORIZON, opt->horizon);
         if (isfinite(opt->horizon) && opt->horizon > SYNC_HORIZON_MAX) {
-            add_field(&list, SYNC_FIELD_HORIZON, SYNC_ERR_ABOVE_LIMIT, SYNC_HORIZON_MAX);
+            sync_issue_field(&list, SYNC_FIELD_HORIZON, SYNC_ERR_ABOVE_LIMIT, SYNC_HORIZON_MAX);
         }
         if (opt->has_control_max) {
             check_finite(&list, SYNC_FIELD_CONTROL_MAX, opt->control_max);
@@ -230,14 +227,14 @@ size_t sync_validate_pareto(const sync_system *sys, double control_max, double t
                     sync_profile_is_constant(&sys->drag, &d) && list.count == 0;
     load = v + d;
     if (!isfinite(control_max)) {
-        add_field(&list, SYNC_FIELD_CONTROL_MAX, SYNC_ERR_NOT_FINITE, 0.0);
+        sync_issue_field(&list, SYNC_FIELD_CONTROL_MAX, SYNC_ERR_NOT_FINITE, 0.0);
     } else if (!(control_max > 0.0)) {
-        add_field(&list, SYNC_FIELD_CONTROL_MAX, SYNC_ERR_NOT_POSITIVE, 0.0);
+        sync_issue_field(&list, SYNC_FIELD_CONTROL_MAX, SYNC_ERR_NOT_POSITIVE, 0.0);
     } else if (constant && isfinite(load) && !(control_max > load)) {
-        add_field(&list, SYNC_FIELD_CONTROL_MAX, SYNC_ERR_CONTROL_MAX_LE_LOAD, load);
+        sync_issue_field(&list, SYNC_FIELD_CONTROL_MAX, SYNC_ERR_CONTROL_MAX_LE_LOAD, load);
     }
     if (!isfinite(time_weight) || !(time_weight > 0.0 && time_weight < 1.0)) {
-        add_field(&list, SYNC_FIELD_TIME_WEIGHT, SYNC_ERR_WEIGHT_RANGE, 0.0);
+        sync_issue_field(&list, SYNC_FIELD_TIME_WEIGHT, SYNC_ERR_WEIGHT_RANGE, 0.0);
     }
     return list.count;
 }

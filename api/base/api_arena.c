@@ -72,6 +72,24 @@ char *api_arena_strdup(api_arena *a, const char *s, size_t n) {
     return p;
 }
 
+void api_arena_reset(api_arena *a) {
+    api_arena_chunk *c = a->head, *keep = NULL;
+    while (c != NULL) {
+        api_arena_chunk *next = c->next;
+        if (c->borrowed) {
+            keep = c;
+        } else {
+            free(c);
+        }
+        c = next;
+    }
+    if (keep != NULL) {
+        keep->used = 0;
+        keep->next = NULL;
+    }
+    a->head = keep;
+}
+
 void api_arena_free(api_arena *a) {
     api_arena_chunk *c = a->head;
     while (c != NULL) {

@@ -160,6 +160,9 @@ void api_arena_init_buffer(api_arena *a, void *buf, size_t size);
 /* Zeroed memory that lives until api_arena_free; NULL (and failed set) when memory runs out. */
 void *api_arena_alloc(api_arena *a, size_t bytes);
 char *api_arena_strdup(api_arena *a, const char *s, size_t n);
+/* Frees everything allocated so far but keeps the caller's first chunk (emptied), so that an
+ * arena can serve one item after another without malloc; failed stays as it was. */
+void api_arena_reset(api_arena *a);
 void api_arena_free(api_arena *a);
 
 /* ---- JSON members (api_buf.c) ---------------------------------------------------------------- */

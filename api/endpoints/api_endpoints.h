@@ -4,6 +4,7 @@
 
 #include "../encode/api_encode.h"
 
+#include <stdalign.h>
 #include <stdatomic.h>
 
 /* ---- Sharing a request's items over the executor's threads (api_share.c) -------------------- */
@@ -39,6 +40,65 @@ void api_share_run(const api_limits *lim, size_t workers, api_task_fn fn, void *
  */
 bool api_share_decode(const api_request_ctx *main, const cJSON *root, api_request_ctx *own,
                       api_watch *watch, api_request *req);
+
+/* ---- A request solved item by item over threads: sweeps and studies (api_study.c) ---------- */
+
+#define API_MAX_WATCH 16 /* members one sweep or study varies (a study's toleranced parameters) */
+
+/*
+ * One worker of a study: a copy of the request of its own (worker 0 uses the endpoint's), whose
+ * watched members it sets item by item, and a scratch arena for the problems of one item (they
+ * explain that item only, so that an invalid item costs the request no memory).
+ */
+typedef struct {
+    api_request_ctx own;
+    api_watch own_watch[API_MAX_WATCH];
+    api_request own_req;
+    api_request_ctx *c; /* the context and request this worker uses */
+    api_request *req;
+    bool decoded; /* false: out of memory, the other workers take its items */
+    void *data;   /* the endpoint's own per-worker state */
+    api_arena scratch;
+    alignas(max_align_t) unsigned char scratch_first[1024];
+} api_study_worker;
+
+typedef struct api_study api_study;
+/* Sets item k's members on worker w and solves it, or (out_of_time) records that it was not. */
+typedef void (*api_study_item_fn)(api_study *s, api_study_worker *w, size_t k, bool out_of_time);
+
+struct api_study {
+    api_request_ctx *c; /* the endpoint's context and request, decoded and valid */
+    api_request *req;
+    const cJSON *root;
+    size_t n;     /* items */
+    bool prepare; /* a watched member lies in a table: prepare the tables for every item */
+    void *job;    /* the endpoint's own */
+    api_study_item_fn item;
+    api_study_worker *workers;
+    size_t n_workers;
+    api_share share;
+};
+
+/*
+ * After the request decoded: a problem at where[a] + "/parameter" for each watched member that
+ * did not bind to a number t_s depends on (`what` says what that excludes); false when any.
+ */
+bool api_study_bound(api_request_ctx *c, char (*where)[24], const char *what);
+/*
+ * Sets up the workers for n items (at least min_items each): worker 0 the endpoint's own
+ * context, the others their own decoded copies. False (and c's arena failed) when memory ran out.
+ */
+bool api_study_begin(api_study *s, size_t min_items);
+/* Calls s->item for every item, in chunks, on every worker; the time budget as api_share says. */
+void api_study_run(api_study *s, size_t chunk);
+/* Frees the workers' own copies; a worker's memory failure marks the endpoint's arena failed. */
+void api_study_end(api_study *s);
+
+/* Revalidates the item as it stands in w's request, its problems in w's scratch arena (read them
+ * in c->probs until api_study_item_done). True when valid. */
+bool api_study_revalidate(api_study *s, api_study_worker *w);
+/* Forgets the item's problems and empties the scratch arena. */
+void api_study_item_done(api_study_worker *w);
 
 /* ---- Endpoints ------------------------------------------------------------------------------- */
 

@@ -73,21 +73,15 @@ int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_buf *out)
     bool target_ok =
         decode_target(&c.dec, cJSON_GetObjectItemCaseSensitive(root, "target"), &req, &target);
     if (!ok || !target_ok) {
-        int status = c.arena.failed ? 503 : 422;
-        if (status == 422) {
-            api_problem_invalid(out, &c.probs);
-        }
-        api_ctx_free(&c);
-        return status;
+        return api_ctx_refuse(&c, out);
     }
     /* the cap: control_max, and the force the pressure limit allows through the cones */
     bool has_cap = req.opt.has_control_max;
     double cap = req.opt.control_max;
     const sync_actuation *a = &req.act.a;
     if (req.act.present && a->has_width && a->has_pressure_limit) {
-        double f_max = a->pressure_limit * sin(a->half_angle) * 2.0 * 3.14159265358979323846 *
-                       a->mean_radius * a->width;
-        double c_max = sync_cone_torque_per_newton(a) * f_max;
+        double c_max =
+            sync_cone_torque_per_newton(a) * a->pressure_limit * sync_cone_pressure_area(a);
         cap = has_cap ? fmin(cap, c_max) : c_max;
         has_cap = true;
     }
@@ -159,7 +153,7 @@ int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_buf *out)
         api_ctx_free(&c);
         return 422;
     }
-    size_t start = out->len, nonfinite = out->nonfinite;
+    api_answer_start start = api_answer_begin(out);
     api_buf_puts(out, "{\"target\":{");
     api_buf_member_number(out, "t_s", target, false);
     api_buf_putc(out, '}');
@@ -181,13 +175,7 @@ int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_buf *out)
     api_buf_puts(out, ",\"plan\":");
     api_encode_plan(out, &req, &plan, req.act.present ? &design : NULL);
     api_buf_putc(out, '}');
-    status = 200;
-    if (out->nonfinite != nonfinite) {
-        out->len = start;
-        out->nonfinite = nonfinite;
-        api_problem_range(out, &c.arena, "", "a value of the plan at the least scale");
-        status = 422;
-    }
+    status = api_answer_end(out, start, &c.arena, "", "a value of the plan at the least scale");
     api_ctx_free(&c);
     return status;
 }

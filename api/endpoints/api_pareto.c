@@ -7,12 +7,7 @@ int api_pareto_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) 
     api_ctx_init(&c, lim, "");
     api_request req;
     if (!api_decode_request(&c.dec, root, API_KIND_PARETO, &req)) {
-        int status = c.arena.failed ? 503 : 422;
-        if (status == 422) {
-            api_problem_invalid(out, &c.probs);
-        }
-        api_ctx_free(&c);
-        return status;
+        return api_ctx_refuse(&c, out);
     }
     sync_pareto p;
     if (sync_pareto_solve(&req.sys, req.control_max, req.time_weight, &p) != SYNC_OK) {
@@ -20,7 +15,7 @@ int api_pareto_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) 
         api_ctx_free(&c);
         return 422;
     }
-    size_t start = out->len, nonfinite = out->nonfinite;
+    api_answer_start start = api_answer_begin(out);
     api_buf_puts(out, "{\"admissible\":{");
     api_buf_member_number(out, "min_exclusive", p.load, false);
     api_buf_member_number(out, "max", p.control_max, true);
@@ -58,13 +53,7 @@ int api_pareto_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) 
         api_buf_putc(out, ']');
     }
     api_buf_puts(out, "}}");
-    int status = 200;
-    if (out->nonfinite != nonfinite) { /* a point of the front overflows */
-        out->len = start;
-        out->nonfinite = nonfinite;
-        api_problem_range(out, &c.arena, "", "a point of the front");
-        status = 422;
-    }
+    int status = api_answer_end(out, start, &c.arena, "", "a point of the front");
     api_ctx_free(&c);
     return status;
 }

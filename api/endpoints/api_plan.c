@@ -11,18 +11,12 @@ int api_plan_node(const cJSON *node, const char *prefix, const api_limits *lim, 
     api_request req;
     int status = 422;
     if (!api_decode_request(&c.dec, node, API_KIND_PLAN, &req)) {
-        if (c.arena.failed) {
-            status = 503;
-        } else {
-            api_problem_invalid(out, &c.probs);
-        }
-        api_ctx_free(&c);
-        return status;
+        return api_ctx_refuse(&c, out);
     }
     sync_plan plan;
     double mean_net = 0.0;
     sync_status st = sync_plan_solve(&req.sys, &req.opt, &plan, &mean_net);
-    size_t start = out->len, nonfinite = out->nonfinite;
+    api_answer_start start = api_answer_begin(out);
     switch (st) {
         case SYNC_OK: {
             sync_design design;
@@ -32,13 +26,7 @@ int api_plan_node(const cJSON *node, const char *prefix, const api_limits *lim, 
                 break;
             }
             api_encode_plan(out, &req, &plan, has_design ? &design : NULL);
-            status = 200;
-            if (out->nonfinite != nonfinite) { /* a trajectory value overflowed */
-                out->len = start;
-                out->nonfinite = nonfinite;
-                api_problem_range(out, &c.arena, prefix, "a value of the trajectory");
-                status = 422;
-            }
+            status = api_answer_end(out, start, &c.arena, prefix, "a value of the trajectory");
             break;
         }
         case SYNC_ERR_NO_ROOT:

@@ -115,12 +115,16 @@ static void blame(point_problems *pp, api_request *req, size_t i, size_t j) {
     api_buf_free(&first);
 }
 
-/* t_s of the request as it stands, or why not. */
-static point_reason solve_point(api_request_ctx *c, api_request *req, bool prepare, size_t i,
-                                size_t j, point_problems *pp, double *t_s) {
-    if (!api_revalidate(&c->dec, req, API_KIND_PLAN, prepare)) {
+/* t_s of the request as it stands on worker w, or why not. */
+static point_reason solve_point(api_study *s, api_study_worker *w, size_t i, size_t j,
+                                point_problems *pp, double *t_s) {
+    api_request *req = w->req;
+    bool valid = api_study_revalidate(s, w);
+    if (!valid) {
         blame(pp, req, i, j);
-        c->probs.count = 0; /* the next point starts clean */
+    }
+    api_study_item_done(w); /* the next point starts clean, and its problems cost nothing */
+    if (!valid) {
         return POINT_INVALID;
     }
     double mean;
@@ -237,61 +241,24 @@ static void encode_sweep(api_buf *out, const sweep_axis *axes, size_t n_axes, co
     api_buf_putc(out, '}');
 }
 
-/* One worker's own decoded copy of the request (worker 0 uses the endpoint's), whose watched
- * members it sets point by point. */
 typedef struct {
-    api_request_ctx own;
-    api_watch own_watch[2];
-    api_request own_req;
-    api_request_ctx *c;
-    api_request *req;
-    point_problems pp; /* its first max_problems point problems, in index order */
-    bool decoded;
-} sweep_worker;
-
-typedef struct {
-    const cJSON *root;
     const sweep_axis *axes;
     size_t n_axes, n1;
-    bool prepare;
     double *t_s;
     unsigned char *reason;
-    sweep_worker *workers;
-    api_share share;
+    point_problems *pp; /* per worker: its first max_problems point problems, in index order */
 } sweep_job;
 
-static bool worker_decode(const sweep_job *job, sweep_worker *wk, const api_request_ctx *main) {
-    wk->c = &wk->own;
-    wk->req = &wk->own_req;
-    wk->pp.c = &wk->own;
-    if (!api_share_decode(main, job->root, &wk->own, wk->own_watch, &wk->own_req)) {
-        return false;
+static void sweep_point(api_study *s, api_study_worker *w, size_t k, bool out_of_time) {
+    sweep_job *job = s->job;
+    size_t i = k / job->n1, j = k % job->n1;
+    *w->c->dec.watch[0].slot = job->axes[0].values[i];
+    if (job->n_axes == 2) {
+        *w->c->dec.watch[1].slot = job->axes[1].values[j];
     }
-    wk->pp.list =
-        wk->pp.cap ? api_arena_alloc(&wk->own.arena, wk->pp.cap * sizeof *wk->pp.list) : NULL;
-    return wk->pp.cap == 0 || wk->pp.list != NULL;
-}
-
-static void sweep_work(void *ctx, size_t w) {
-    sweep_job *job = ctx;
-    sweep_worker *wk = &job->workers[w];
-    if (!wk->decoded) { /* out of memory: the other workers take its points */
-        return;
-    }
-    size_t begin, end;
-    while (api_share_claim(&job->share, &begin, &end)) {
-        for (size_t k = begin; k < end; k++) {
-            size_t i = k / job->n1, j = k % job->n1;
-            *wk->c->dec.watch[0].slot = job->axes[0].values[i];
-            if (job->n_axes == 2) {
-                *wk->c->dec.watch[1].slot = job->axes[1].values[j];
-            }
-            job->reason[k] = api_share_out_of_time(&job->share, k)
-                                 ? POINT_TIME_BUDGET
-                                 : (unsigned char)solve_point(wk->c, wk->req, job->prepare, i, j,
-                                                              &wk->pp, &job->t_s[k]);
-        }
-    }
+    point_problems *pp = w->data;
+    job->reason[k] =
+        out_of_time ? POINT_TIME_BUDGET : (unsigned char)solve_point(s, w, i, j, pp, &job->t_s[k]);
 }
 
 static int by_index(const void *x, const void *y) {
@@ -320,65 +287,46 @@ int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
     }
     api_request req;
     bool decoded = api_decode_request(&c.dec, root, API_KIND_PLAN, &req);
-    for (size_t a = 0; ok && a < n_axes; a++) {
-        if (watch[a].slot == NULL) {
-            char p[64];
-            snprintf(p, sizeof p, "%s/parameter", axes[a].pointer);
-            api_problem_add(&c.probs, p,
-                            "must point to a number t_s depends on (not samples or a flag)");
-            ok = false;
-        }
+    char where[2][24];
+    for (size_t a = 0; a < n_axes; a++) {
+        snprintf(where[a], sizeof where[a], "%s", axes[a].pointer);
     }
+    ok = ok && api_study_bound(&c, where, "not samples or a flag");
     if (!ok || !decoded || c.probs.count > 0) {
-        int status = c.arena.failed ? 503 : 422;
-        if (status == 422) {
-            api_problem_invalid(out, &c.probs);
-        }
-        api_ctx_free(&c);
-        return status;
+        return api_ctx_refuse(&c, out);
     }
-    bool prepare = api_slot_in_table(&req, watch[0].slot) ||
-                   (n_axes == 2 && api_slot_in_table(&req, watch[1].slot));
     size_t n0 = axes[0].count, n1 = n_axes == 2 ? axes[1].count : 1, n = n0 * n1;
     double *t_s = api_arena_alloc(&c.arena, n * sizeof *t_s);
     unsigned char *reason = api_arena_alloc(&c.arena, n);
     point_problems pp = {.c = &c, .axes = axes, .n_axes = n_axes, .cap = lim->max_problems};
-    pp.list = pp.cap ? api_arena_alloc(&c.arena, pp.cap * sizeof *pp.list) : NULL;
     for (size_t a = 0; a < n_axes; a++) {
         pp.nominal[a] = *watch[a].slot;
     }
-    if (t_s == NULL || reason == NULL || (pp.cap && pp.list == NULL)) {
-        api_ctx_free(&c);
-        return 503;
-    }
+    sweep_job job = {.axes = axes, .n_axes = n_axes, .n1 = n1, .t_s = t_s, .reason = reason};
     /* share the points out: each worker its own copy of the request, every point its own slot */
-    size_t workers = api_share_workers(lim, n, 64);
-    sweep_worker *wks = api_arena_alloc(&c.arena, workers * sizeof *wks);
-    if (wks == NULL) {
+    api_study study = {
+        .c = &c, .req = &req, .root = root, .n = n, .job = &job, .item = sweep_point};
+    bool ready = t_s != NULL && reason != NULL && api_study_begin(&study, 64);
+    job.pp = ready ? api_arena_alloc(&c.arena, study.n_workers * sizeof *job.pp) : NULL;
+    for (size_t w = 0; job.pp != NULL && w < study.n_workers; w++) {
+        point_problems *wp = &job.pp[w];
+        *wp = pp;
+        wp->c = study.workers[w].c; /* its strings in the worker's own arena */
+        wp->list = pp.cap ? api_arena_alloc(&c.arena, pp.cap * sizeof *wp->list) : NULL;
+        study.workers[w].data = wp;
+        ready &= pp.cap == 0 || wp->list != NULL;
+    }
+    if (!ready || job.pp == NULL) {
+        api_study_end(&study);
         api_ctx_free(&c);
         return 503;
     }
-    sweep_job job = {.root = root,
-                     .axes = axes,
-                     .n_axes = n_axes,
-                     .n1 = n1,
-                     .prepare = prepare,
-                     .t_s = t_s,
-                     .reason = reason,
-                     .workers = wks};
-    wks[0] = (sweep_worker){.c = &c, .req = &req, .pp = pp, .decoded = true};
-    for (size_t w = 1; w < workers; w++) {
-        wks[w].pp = pp;
-        wks[w].decoded = worker_decode(&job, &wks[w], &c);
-    }
-    api_share_init(&job.share, lim, n, 16);
-    api_share_run(lim, workers, sweep_work, &job);
+    api_study_run(&study, 16);
     /* the first max_problems problems of the whole sweep are among each worker's first ones */
-    pp.count = 0;
-    size_t held = 0;
+    size_t workers = study.n_workers, held = 0;
     for (size_t w = 0; w < workers; w++) {
-        pp.count += wks[w].pp.count;
-        held += wks[w].pp.count < wks[w].pp.cap ? wks[w].pp.count : wks[w].pp.cap;
+        pp.count += job.pp[w].count;
+        held += job.pp[w].count < job.pp[w].cap ? job.pp[w].count : job.pp[w].cap;
     }
     point_problem *merged = held ? api_arena_alloc(&c.arena, held * sizeof *merged) : NULL;
     if (held && merged == NULL) {
@@ -386,9 +334,9 @@ int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
     } else {
         size_t m = 0;
         for (size_t w = 0; w < workers; w++) {
-            size_t own = wks[w].pp.count < wks[w].pp.cap ? wks[w].pp.count : wks[w].pp.cap;
+            size_t own = job.pp[w].count < job.pp[w].cap ? job.pp[w].count : job.pp[w].cap;
             if (own > 0) {
-                memcpy(merged + m, wks[w].pp.list, own * sizeof *merged);
+                memcpy(merged + m, job.pp[w].list, own * sizeof *merged);
                 m += own;
             }
         }
@@ -402,14 +350,9 @@ int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
     for (size_t k = 0; k < n; k++) {
         counts[reason[k]]++;
     }
-    for (size_t w = 1; w < workers; w++) {
-        c.arena.failed |= wks[w].own.arena.failed;
-    }
     encode_sweep(out, axes, n_axes, t_s, reason, counts, &pp);
+    api_study_end(&study); /* the workers' point problems are encoded: their memory may go */
     int status = c.arena.failed ? 503 : 200;
-    for (size_t w = 1; w < workers; w++) {
-        api_ctx_free(&wks[w].own);
-    }
     api_ctx_free(&c);
     return status;
 }

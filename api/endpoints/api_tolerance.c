@@ -283,12 +283,14 @@ static void linear_estimate(api_buf *out, const study *s, const cJSON *g, double
     api_buf_puts(out, "]}");
 }
 
-/* Solves one sample as it stands in req; fills t_s (or NAN) and the design figures. */
-static void solve_sample(api_request_ctx *c, api_request *req, bool prepare, double *t_s,
-                         double *epa, double *safety, bool fails[FAIL_KINDS]) {
+/* Solves one sample as it stands on worker w; fills t_s (or NAN) and the design figures. */
+static void solve_sample(api_study *run, api_study_worker *w, double *t_s, double *epa,
+                         double *safety, bool fails[FAIL_KINDS]) {
+    api_request *req = w->req;
     *t_s = *epa = *safety = NAN;
-    if (!api_revalidate(&c->dec, req, API_KIND_PLAN, prepare)) {
-        c->probs.count = 0;
+    bool valid = api_study_revalidate(run, w);
+    api_study_item_done(w);
+    if (!valid) {
         fails[FAIL_INVALID] = true;
         return;
     }
@@ -335,31 +337,12 @@ static void solve_sample(api_request_ctx *c, api_request *req, bool prepare, dou
     fails[FAIL_INVALID] |= st == SYNC_ERR_INVALID;
 }
 
-/* One worker's own decoded copy of the request (worker 0 uses the endpoint's). */
-typedef struct {
-    api_request_ctx own;
-    api_watch own_watch[TOL_MAX_PARAMETERS];
-    api_request own_req;
-    api_request_ctx *c;
-    api_request *req;
-    bool decoded;
-} tol_worker;
-
 typedef struct {
     const study *s;
     const double *u; /* the hypercube's unit coordinates, m per sample */
-    bool prepare;
     double *ts, *epa, *safety;
     bool (*fails)[FAIL_KINDS]; /* per sample */
-    tol_worker *workers;
-    api_share share;
 } tol_job;
-
-static bool tol_worker_decode(const cJSON *root, tol_worker *wk, const api_request_ctx *main) {
-    wk->c = &wk->own;
-    wk->req = &wk->own_req;
-    return api_share_decode(main, root, &wk->own, wk->own_watch, &wk->own_req);
-}
 
 /* Sample i's value of tolerance j. */
 static double sample_value(const study *s, const double *u, size_t i, size_t j) {
@@ -374,26 +357,16 @@ static double sample_value(const study *s, const double *u, size_t i, size_t j) 
     return t->nominal - t->minus + u[i * s->m + j] * (t->minus + t->plus);
 }
 
-static void tol_work(void *ctx, size_t w) {
-    tol_job *job = ctx;
-    tol_worker *wk = &job->workers[w];
-    if (!wk->decoded) { /* out of memory: the other workers take its samples */
-        return;
+static void tol_sample(api_study *run, api_study_worker *w, size_t i, bool out_of_time) {
+    tol_job *job = run->job;
+    for (size_t j = 0; j < job->s->m; j++) {
+        *w->c->dec.watch[j].slot = sample_value(job->s, job->u, i, j);
     }
-    size_t begin, end;
-    while (api_share_claim(&job->share, &begin, &end)) {
-        for (size_t i = begin; i < end; i++) {
-            for (size_t j = 0; j < job->s->m; j++) {
-                *wk->c->dec.watch[j].slot = sample_value(job->s, job->u, i, j);
-            }
-            if (api_share_out_of_time(&job->share, i)) {
-                job->ts[i] = job->epa[i] = job->safety[i] = NAN;
-                job->fails[i][FAIL_TIME_BUDGET] = true;
-            } else {
-                solve_sample(wk->c, wk->req, job->prepare, &job->ts[i], &job->epa[i],
-                             &job->safety[i], job->fails[i]);
-            }
-        }
+    if (out_of_time) {
+        job->ts[i] = job->epa[i] = job->safety[i] = NAN;
+        job->fails[i][FAIL_TIME_BUDGET] = true;
+    } else {
+        solve_sample(run, w, &job->ts[i], &job->epa[i], &job->safety[i], job->fails[i]);
     }
 }
 
@@ -410,21 +383,13 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
     bool ok = decode_study(&c, root, &s);
     api_request req;
     bool decoded = api_decode_request(&c.dec, root, API_KIND_PLAN, &req);
-    for (size_t j = 0; ok && j < s.m; j++) {
-        if (watch[j].slot == NULL) {
-            char p[48];
-            snprintf(p, sizeof p, "/tolerances/%zu/parameter", j);
-            api_problem_add(&c.probs, p, "must point to a number t_s depends on (not samples)");
-            ok = false;
-        }
+    char where[TOL_MAX_PARAMETERS][24];
+    for (size_t j = 0; j < s.m && j < TOL_MAX_PARAMETERS; j++) {
+        snprintf(where[j], sizeof where[j], "/tolerances/%u", (unsigned)j);
     }
+    ok = ok && api_study_bound(&c, where, "not samples");
     if (!ok || !decoded || c.probs.count > 0) {
-        int status = c.arena.failed ? 503 : 422;
-        if (status == 422) {
-            api_problem_invalid(out, &c.probs);
-        }
-        api_ctx_free(&c);
-        return status;
+        return api_ctx_refuse(&c, out);
     }
     /* the nominal plan: its t_s and the gradient of the linear estimate */
     sync_plan nominal;
@@ -445,53 +410,34 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
         return 422;
     }
     cJSON *grad = nominal_gradient(&req, &nominal);
-    bool prepare = false;
     for (size_t j = 0; j < s.m; j++) {
         s.tol[j].nominal = *watch[j].slot;
-        prepare |= api_slot_in_table(&req, watch[j].slot);
     }
     size_t n = s.count;
     double *u = api_arena_alloc(&c.arena, n * s.m * sizeof *u);
     size_t *perm = api_arena_alloc(&c.arena, n * sizeof *perm);
     double *ts = api_arena_alloc(&c.arena, 3 * n * sizeof *ts);
     double *sorted = api_arena_alloc(&c.arena, n * sizeof *sorted);
-    if (u == NULL || perm == NULL || ts == NULL || sorted == NULL) {
+    bool(*sample_fails)[FAIL_KINDS] = api_arena_alloc(&c.arena, n * sizeof *sample_fails);
+    tol_job job = {.s = &s, .u = u, .ts = ts, .fails = sample_fails};
+    api_study run = {.c = &c, .req = &req, .root = root, .n = n, .job = &job, .item = tol_sample};
+    if (u == NULL || perm == NULL || ts == NULL || sorted == NULL || sample_fails == NULL ||
+        !api_study_begin(&run, 16)) {
+        api_study_end(&run);
         cJSON_Delete(grad);
         api_ctx_free(&c);
         return 503;
     }
     double *epa = ts + n, *safety = ts + 2 * n;
+    job.epa = epa;
+    job.safety = safety;
     sync_rng rng;
     sync_rng_seed(&rng, s.seed);
     if (!s.corners) {
         sync_latin_hypercube(&rng, n, s.m, u, perm);
     }
-    bool(*sample_fails)[FAIL_KINDS] = api_arena_alloc(&c.arena, n * sizeof *sample_fails);
-    size_t workers = api_share_workers(lim, n, 16);
-    tol_worker *wks = api_arena_alloc(&c.arena, workers * sizeof *wks);
-    if (sample_fails == NULL || wks == NULL) {
-        cJSON_Delete(grad);
-        api_ctx_free(&c);
-        return 503;
-    }
-    wks[0] = (tol_worker){.c = &c, .req = &req, .decoded = true};
-    for (size_t w = 1; w < workers; w++) {
-        wks[w].decoded = tol_worker_decode(root, &wks[w], &c);
-    }
-    tol_job job = {.s = &s,
-                   .u = u,
-                   .prepare = prepare,
-                   .ts = ts,
-                   .epa = epa,
-                   .safety = safety,
-                   .fails = sample_fails,
-                   .workers = wks};
-    api_share_init(&job.share, lim, n, 4);
-    api_share_run(lim, workers, tol_work, &job);
-    for (size_t w = 1; w < workers; w++) {
-        c.arena.failed |= wks[w].own.arena.failed;
-        api_ctx_free(&wks[w].own);
-    }
+    api_study_run(&run, 4);
+    api_study_end(&run);
     size_t fails[FAIL_KINDS] = {0}, failed = 0;
     for (size_t i = 0; i < n; i++) {
         bool any = false;
@@ -501,7 +447,7 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
         }
         failed += any;
     }
-    size_t start = out->len;
+    api_answer_start start = api_answer_begin(out);
     api_buf_puts(out, "{\"nominal\":{");
     api_buf_member_number(out, "t_s", nominal.t_s, false);
     api_buf_printf(out, "},\"method\":\"%s\",\"count\":%zu",
@@ -544,8 +490,8 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
     }
     api_buf_puts(out, "]}}");
     cJSON_Delete(grad);
-    int status = c.arena.failed ? 503 : 200;
-    (void)start;
+    int status =
+        c.arena.failed ? 503 : api_answer_end(out, start, &c.arena, "", "a figure of the study");
     api_ctx_free(&c);
     return status;
 }

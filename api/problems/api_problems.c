@@ -78,6 +78,21 @@ void api_problem_range(api_buf *out, api_arena *arena, const char *prefix, const
                       NULL);
 }
 
+api_answer_start api_answer_begin(const api_buf *out) {
+    return (api_answer_start){out->len, out->nonfinite};
+}
+
+int api_answer_end(api_buf *out, api_answer_start start, api_arena *arena, const char *prefix,
+                   const char *what) {
+    if (out->nonfinite == start.nonfinite) {
+        return 200;
+    }
+    out->len = start.len;
+    out->nonfinite = start.nonfinite;
+    api_problem_range(out, arena, prefix, what);
+    return 422;
+}
+
 void api_problem_response(api_response *resp, int status, const char *type, const char *title,
                           const char *detail) {
     api_buf_init(&resp->body);

@@ -48,6 +48,21 @@ void api_problem_budget(api_buf *out, const api_limits *lim, size_t done, size_t
  * prefix that set the scales (inertia, speed, loads). */
 void api_problem_range(api_buf *out, api_arena *arena, const char *prefix, const char *what);
 
+/* Where an answer begins in its buffer, so that it can be taken back (api_answer_end). */
+typedef struct {
+    size_t len, nonfinite;
+} api_answer_start;
+
+api_answer_start api_answer_begin(const api_buf *out);
+/*
+ * The end of a 200 answer written to out since start: 200, or, when a number of it was not
+ * finite (api_buf_number wrote null), the answer taken back and replaced by the 422 out-of-range
+ * document about `what` (pointers under prefix), and 422. The promise of every endpoint: no
+ * null where the contract says number.
+ */
+int api_answer_end(api_buf *out, api_answer_start start, api_arena *arena, const char *prefix,
+                   const char *what);
+
 /*
  * A problem document with no `errors` member: status, a stable type ("/problems/not-found"),
  * its title and a detail (may be NULL). For the service's own refusals (401, 404, 405, 413, 415).

@@ -16,6 +16,15 @@ void api_ctx_init_buffer(api_request_ctx *c, const api_limits *lim, const char *
     api_buf_reserve(&c->dec.path, 1);
 }
 
+int api_ctx_refuse(api_request_ctx *c, api_buf *out) {
+    int status = c->arena.failed ? 503 : 422;
+    if (status == 422) {
+        api_problem_invalid(out, &c->probs);
+    }
+    api_ctx_free(c);
+    return status;
+}
+
 void api_ctx_free(api_request_ctx *c) {
     api_buf_free(&c->dec.path);
     api_arena_free(&c->arena);

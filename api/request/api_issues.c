@@ -55,9 +55,7 @@ static const char *reason_text(const sync_issue *is, const api_request *req, cha
         case SYNC_ERR_TABLE_EMPTY:
             return "must have at least one point";
         case SYNC_ERR_TABLE_LENGTH: {
-            const sync_profile *p = is->load == SYNC_LOAD_VEHICLE ? &req->sys.vehicle
-                                    : is->load == SYNC_LOAD_DRAG  ? &req->sys.drag
-                                                                  : &req->sys.control;
+            const sync_profile *p = sync_system_profile(&req->sys, is->load);
             const sync_term *t = &p->terms[is->term];
             snprintf(buf, n, "must have as many values as t has times (%zu values, %zu times)",
                      t->u.table.n_value, t->u.table.n);
@@ -120,9 +118,7 @@ static void issue_pointer(api_buf *out, const sync_issue *is, const api_request 
     char buf[64];
     switch (is->field) {
         case SYNC_FIELD_TERM: {
-            const sync_profile *p = is->load == SYNC_LOAD_VEHICLE ? &req->sys.vehicle
-                                    : is->load == SYNC_LOAD_DRAG  ? &req->sys.drag
-                                                                  : &req->sys.control;
+            const sync_profile *p = sync_system_profile(&req->sys, is->load);
             api_profile_pointer(out, req, is->load);
             if (!req->profile_was_number[is->load]) {
                 api_buf_printf(out, "/%zu", is->term);

@@ -144,6 +144,9 @@ void api_ctx_init(api_request_ctx *c, const api_limits *lim, const char *prefix)
 void api_ctx_init_buffer(api_request_ctx *c, const api_limits *lim, const char *prefix, void *buf,
                          size_t size);
 void api_ctx_free(api_request_ctx *c);
+/* The end of a request whose decoding found problems: the 422 invalid-request document listing
+ * them, or 503 (nothing written) when memory ran out. Frees the context; returns the status. */
+int api_ctx_refuse(api_request_ctx *c, api_buf *out);
 
 /* Seconds on the monotonic clock. */
 double api_monotonic_s(void);

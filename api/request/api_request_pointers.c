@@ -27,9 +27,7 @@ void api_term_param_pointer(api_buf *out, const api_request *req, sync_load load
     if (req->profile_was_number[load]) {
         return;
     }
-    const sync_profile *p = load == SYNC_LOAD_VEHICLE ? &req->sys.vehicle
-                            : load == SYNC_LOAD_DRAG  ? &req->sys.drag
-                                                      : &req->sys.control;
+    const sync_profile *p = sync_system_profile(&req->sys, load);
     const sync_term *t = &p->terms[term];
     api_buf_printf(out, "/%zu", term);
     if (req->term_was_number[load] != NULL && req->term_was_number[load][term]) {
