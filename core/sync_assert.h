@@ -29,7 +29,7 @@ _Noreturn void sync_promise_broken(const char *what, const char *file, int line)
 
 #else
 
-#define SYNC_ASSERT(x) ((void)0)
+#define SYNC_ASSERT(x) ((void)sizeof(!(x))) /* not evaluated: its names count as used */
 #define ALWAYS(x)      (x)
 #define NEVER(x)       (x)
 

@@ -77,6 +77,18 @@ size_t sync_system_knots_between(const sync_system *sys, double a, double b);
 sync_status sync_solve_time_scaled(const sync_system *sys, double horizon, bool static_only,
                                    double k, double *t_s, double *mean_net_torque);
 
+/* A function of t (s) that a search or a polish evaluates, with its context. */
+typedef double (*sync_scalar_fn)(const void *ctx, double t);
+
+/*
+ * Polishes a root bracketed by g(a) < 0 <= g(b) to full precision: Illinois, with a bisection
+ * whenever three steps have not halved the bracket (regula falsi alone can crawl: a root at
+ * 2e-51 s bracketed by [0, 0.95] did not move b in 200 steps). SYNC_OK with *root = the final b,
+ * where g >= 0, the bracket within 2 ulps of it and the first root of g in (a, b] never passed.
+ */
+sync_status sync_polish_root(sync_scalar_fn g, const void *ctx, double a, double ga, double b,
+                             double gb, double *root);
+
 /* impulse = omega [J_v (r-1) + J_r (r-r1)], the right side of eq. (17). */
 double sync_impulse(const sync_system *sys);
 

@@ -490,7 +490,7 @@ bool sync_ode_check(const sync_plan *plan, double speeds[3]) {
         } else {
             check_panel(sys, t, b, k, err);
         }
-        bool ok = true;
+        bool ok = sync_all_finite(k, 3);
         for (int i = 0; i < 3 && ok; i++) {
             double e = 0.0;
             for (int p = 0; p < 3; p++) {
@@ -498,9 +498,17 @@ bool sync_ode_check(const sync_plan *plan, double speeds[3]) {
             }
             ok = e / inertia[i] <= tol * (b - t) / t_end;
         }
-        if (!ok && b - t > 64.0 * DBL_EPSILON * fmax(1.0, b)) {
-            h = 0.5 * (b - t);
-            continue;
+        if (!ok) {
+            /* a panel is accepted only when it met its share of the tolerance: one that did not
+             * is halved, down to 64 ulps of where it ends (relative, so that a t_s of 1e-12 s
+             * is checked as closely as one of 1 s); one that still fails there cannot be
+             * checked to SYNC_ODE_RTOL (rounding noise swamps the estimate): the check is
+             * incomplete, never passed */
+            if (b - t > 64.0 * DBL_EPSILON * b) {
+                h = 0.5 * (b - t);
+                continue;
+            }
+            return false;
         }
         for (int p = 0; p < 3; p++) {
             integral[p] += k[p];

@@ -283,12 +283,14 @@ sync_status sync_plan_solve(const sync_system *sys, const sync_options *opt, syn
     double speeds[3];
     if (sync_ode_check(plan, speeds)) {
         double res = 0.0;
-        for (int i = 0; i < 3; i++) {
-            res = fmax(res, fabs(speeds[i] - plan->speed_final) / plan->speed_final);
+        for (int i = 0; i < 3; i++) { /* a NaN speed must not vanish in fmax */
+            double r = fabs(speeds[i] - plan->speed_final) / plan->speed_final;
+            res = isfinite(r) ? fmax(res, r) : r;
         }
         plan->speed_residual = res;
         plan->has_residual = isfinite(res);
-    } else {
+    }
+    if (!plan->has_residual) {
         plan->warnings |= SYNC_WARN_CHECK_INCOMPLETE;
     }
     if (approx) {

@@ -59,24 +59,57 @@ sync_status sync_term_prepare(sync_term *term) {
     return SYNC_OK;
 }
 
-/* x - sin x without cancellation for small |x|; sx is sin x. */
-static double x_minus_sin(double x, double sx) {
-    if (fabs(x) >= 1.0) {
-        return x - sx;
+/*
+ * sin(x)/x, (1 - cos x)/x^2 and (x - sin x)/x^3 for |x| < 1, by their Taylor series (through
+ * x^20: the next terms are below 1e-19 of the first). A harmonic's integrals are A/w and A/w^2
+ * times functions of x = w t that vanish like x and x^2; written with these ratios they are A t
+ * and A t^2 times functions near 1/2 or 1, which neither divide by w (A/w^2 overflows for
+ * w = 1e-170 while the integral is an ordinary A t^2 / 2) nor lose their digits to underflow.
+ */
+typedef struct {
+    double s1, c2, s3;
+} small_x;
+
+static small_x small_x_ratios(double x) {
+    static const double inv_fact[24] = {1.0,
+                                        1.0,
+                                        1.0 / 2,
+                                        1.0 / 6,
+                                        1.0 / 24,
+                                        1.0 / 120,
+                                        1.0 / 720,
+                                        1.0 / 5040,
+                                        1.0 / 40320,
+                                        1.0 / 362880,
+                                        1.0 / 3628800,
+                                        1.0 / 39916800,
+                                        1.0 / 479001600,
+                                        1.0 / 6227020800.0,
+                                        1.0 / 87178291200.0,
+                                        1.0 / 1307674368000.0,
+                                        1.0 / 20922789888000.0,
+                                        1.0 / 355687428096000.0,
+                                        1.0 / 6402373705728000.0,
+                                        1.0 / 121645100408832000.0,
+                                        1.0 / 2432902008176640000.0,
+                                        1.0 / 51090942171709440000.0,
+                                        1.0 / 1124000727777607680000.0,
+                                        1.0 / 25852016738884976640000.0};
+    double u = -x * x, p = 1.0;
+    small_x r = {0.0, 0.0, 0.0};
+    for (int k = 0; k <= 10; k++) { /* (-x^2)^k over (2k+1)!, (2k+2)!, (2k+3)! */
+        r.s1 += p * inv_fact[2 * k + 1];
+        r.c2 += p * inv_fact[2 * k + 2];
+        r.s3 += p * inv_fact[2 * k + 3];
+        p *= u;
     }
-    static const double ratio[9] = {1.0 / 20,  1.0 / 42,  1.0 / 72,  1.0 / 110, 1.0 / 156,
-                                    1.0 / 210, 1.0 / 272, 1.0 / 342, 1.0 / 420};
-    double x2 = x * x, term = x * x2 / 6.0, sum = 0.0;
-    for (int k = 0; k < 9; k++) { /* x^3/3! - x^5/5! + ... through x^19/19! */
-        sum += term;
-        term *= -x2 * ratio[k]; /* 1 / ((2k + 4)(2k + 5)) */
-    }
-    return sum;
+    return r;
 }
 
 /* A sin(w t + phi) and its first two integrals from 0, given sin phi, cos phi, A/w and A/w^2
- * (computed once per term when sampling); one sine and
- * one cosine (of w t / 2: sin x = 2 sh ch and 1 - cos x = 2 sh^2, free of cancellation). */
+ * (computed once per term when sampling); one sine and one cosine (of w t / 2: sin x = 2 sh ch
+ * and 1 - cos x = 2 sh^2, free of cancellation). For |x| < 1 the integrals come from the
+ * ratios of small_x_ratios, scaled by t rather than divided by w. */
 static inline void harmonic_eval_sc(double a, double w, double sp, double cp, double a_w,
                                     double a_w2, double t, double *value, double *i1, double *i2) {
     double x = w * t, sh, ch;
@@ -90,11 +123,21 @@ static inline void harmonic_eval_sc(double a, double w, double sp, double cp, do
     if (value != NULL) {
         *value = a * (sx * cp + (1.0 - one_minus_cos) * sp); /* sin(x + phi) */
     }
+    if (fabs(x) < 1.0) {
+        small_x r = small_x_ratios(x);
+        if (i1 != NULL) { /* A t (cos phi (1 - cos x)/x + sin phi sin x / x) */
+            *i1 = a * t * (cp * r.c2 * x + sp * r.s1);
+        }
+        if (i2 != NULL) { /* A t^2 (cos phi (x - sin x)/x^2 + sin phi (1 - cos x)/x^2) */
+            *i2 = a * t * t * (cp * r.s3 * x + sp * r.c2);
+        }
+        return;
+    }
     if (i1 != NULL) { /* A/w (cos phi - cos(x + phi)) */
         *i1 = a_w * (cp * one_minus_cos + sp * sx);
     }
     if (i2 != NULL) { /* A/w^2 (x cos phi - sin(x + phi) + sin phi) */
-        *i2 = a_w2 * (cp * x_minus_sin(x, sx) + sp * one_minus_cos);
+        *i2 = a_w2 * (cp * (x - sx) + sp * one_minus_cos);
     }
 }
 
@@ -221,7 +264,16 @@ void sync_term_integral_partials(const sync_term *term, double t, double *out) {
         case SYNC_TERM_HARMONIC: {
             double a = term->u.harmonic.amplitude, w = term->u.harmonic.angular_frequency;
             double phi = term->u.harmonic.phase, x = w * t;
-            double sp = sin(phi), cp = cos(phi), sx = sin(x), half = sin(0.5 * x);
+            double sp = sin(phi), cp = cos(phi);
+            if (fabs(x) < 1.0) { /* as harmonic_eval_sc: scaled by t, never divided by w */
+                small_x r = small_x_ratios(x);
+                out[0] = t * (cp * r.c2 * x + sp * r.s1);
+                /* x cos x - sin x = x^3 (s3 - c2) */
+                out[1] = a * t * t * (cp * (r.s1 - r.c2) + sp * x * (r.s3 - r.c2));
+                out[2] = a * t * (cp * r.s1 - sp * r.c2 * x);
+                return;
+            }
+            double sx = sin(x), half = sin(0.5 * x);
             double omc = 2.0 * half * half;
             double g = cp * omc + sp * sx; /* cos phi - cos(x + phi) */
             out[0] = g / w;

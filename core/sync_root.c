@@ -81,14 +81,12 @@ static bool all_constant(const sync_system *sys, bool static_only, double k, dou
  */
 #define POLISH_MAX_STEPS 4000
 
-/*
- * Polishes a root bracketed by G(a) < 0 <= G(b) to full precision: Illinois, with a bisection
- * whenever three steps have not halved the bracket (regula falsi alone can crawl: a root at
- * 2e-51 s bracketed by [0, 0.95] did not move b in 200 steps). Returns b, where G(b) >= 0.
- */
-static double polish(const net_ctx *c, double a, double ga, double b, double gb) {
+sync_status sync_polish_root(sync_scalar_fn g, const void *ctx, double a, double ga, double b,
+                             double gb, double *root) {
+    SYNC_ASSERT(a < b && ga < 0.0 && gb >= 0.0);
     int side = 0;
     double checkpoint = b - a;
+    double hole = HUGE_VAL; /* the lowest point of (a, b) where g was not a number */
     for (int i = 0; i < POLISH_MAX_STEPS && b - a > 2.0 * DBL_EPSILON * b; i++) {
         double m = (a * gb - b * ga) / (gb - ga);
         if (i % 3 == 2) {
@@ -100,8 +98,18 @@ static double polish(const net_ctx *c, double a, double ga, double b, double gb)
         if (!(m > a && m < b)) {
             m = 0.5 * (a + b);
         }
-        double q, gm;
-        net_eval(c, m, &q, &gm, NULL);
+        if (m >= hole) { /* look between a and the hole: the first root may lie there */
+            m = 0.5 * (a + hole);
+            if (!(m > a && m < hole)) {
+                return SYNC_ERR_RANGE; /* g cannot be told right after a: no root is sure */
+            }
+        }
+        double gm = g(ctx, m);
+        if (isnan(gm)) { /* a NaN tells neither side: it never moves the bracket */
+            hole = m;
+            continue;
+        }
+        double width = b - a;
         if (gm >= 0.0) {
             b = m;
             gb = gm;
@@ -117,8 +125,19 @@ static double polish(const net_ctx *c, double a, double ga, double b, double gb)
             }
             side = -1;
         }
+        SYNC_ASSERT(b - a < width && a < b && ga <= 0.0 && gb >= 0.0); /* progress, order */
     }
-    return b;
+    if (hole < b) {
+        return SYNC_ERR_RANGE; /* steps ran out with a stretch of (a, b) not known */
+    }
+    *root = b;
+    return SYNC_OK;
+}
+
+static double net_g(const void *ctx, double t) {
+    double q, g;
+    net_eval(ctx, t, &q, &g, NULL);
+    return g;
 }
 
 sync_status sync_solve_time(const sync_system *sys, double horizon, bool static_only, double *t_s,
@@ -211,7 +230,11 @@ sync_status sync_solve_time_scaled(const sync_system *sys, double horizon, bool 
         }
         window = (h >= b - t) ? 2.0 * window : 2.0 * h;
         if (g_new >= 0.0) {
-            double root = polish(&c, t, g, t_new, g_new);
+            double root;
+            sync_status ps = sync_polish_root(net_g, &c, t, g, t_new, g_new, &root);
+            if (ps != SYNC_OK) {
+                return ps;
+            }
             if (!(root >= DBL_MIN)) {
                 return SYNC_ERR_RANGE;
             }

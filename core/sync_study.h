@@ -8,32 +8,48 @@
 
 /* ---- The inverse problem: the least control for a target time (sync_inverse.c) --------------- */
 
-/* The least scale k of the control profile for which t_s(k) <= target, and its window. */
+/*
+ * The least scale k of the control profile for which t_s(k) <= target (within the cap, when
+ * there is one), and its window. A scale is admissible when its plan keeps k M_F within the cap
+ * on its own [0, t_s(k)].
+ */
 typedef struct {
-    double scale;        /* k* = min over t in (0, target] of (L_1(t) + impulse) / C_1(t), with
-                            C_1, L_1 the integrals of M_F and of M_v + M_d; 0 when the loads alone
-                            synchronize by the target */
-    double t_s;          /* t_s at k* (s), searched over (0, target]: the target, or earlier
-                            when reached_early */
-    bool reached_early;  /* the minimum lies inside (0, target): t_s jumps there, and the target
-                            itself cannot be met exactly by scaling */
-    bool has_max;        /* with a cap on the control: */
-    double scale_max;    /* the largest k whose control stays within the cap on [0, target] */
+    double scale;        /* without a cap (or when k* is admissible), k* = min over t in
+                            (0, target] of (L_1(t) + impulse) / C_1(t), with C_1, L_1 the
+                            integrals of M_F and of M_v + M_d; 0 when the loads alone synchronize
+                            by the target. With a cap that k* breaks, the least admissible scale
+                            above it. For SYNC_ERR_TARGET_UNREACHABLE: k* */
+    double t_s;          /* t_s at scale (s): the target, or earlier when reached_early */
+    bool reached_early;  /* t_s < target: the ratio's minimum lies inside (0, target), or a
+                            larger scale was needed to end before a peak of the control */
+    bool capped;         /* there was a cap */
+    bool has_max;        /* ... and a finite upper end of the window: */
+    double scale_max;    /* cap / max M_F on [0, t_s]: every scale in [scale, scale_max] meets
+                            the target within the cap (t_s(k) does not grow with k). For
+                            SYNC_ERR_TARGET_UNREACHABLE the same of k*, below k* */
     bool has_t_s_at_max; /* for SYNC_ERR_TARGET_UNREACHABLE: the shortest admissible t_s, */
-    double t_s_at_max;   /* s, reached by the largest scale whose control stays within the cap
-                            up to its own t_s */
+    double t_s_at_max;   /* s, the t_s of the largest admissible scale, */
+    double scale_at_max; /* that scale */
+    bool no_control;     /* for SYNC_ERR_TARGET_UNREACHABLE: C_1 = 0 on [0, target], no scale
+                            acts; scale and scale_max are meaningless */
+    bool approximate;    /* a peak search stopped at its work limit, a bisection or a search for
+                            an admissible scale at its step limit, or a step of the monotonicity
+                            argument was decided by rounding */
     double control_min, control_min_time; /* for SYNC_ERR_CONTROL_NEGATIVE: where M_F < 0 */
 } sync_inverse;
 
 /*
  * Solves the inverse problem for a validated system: t_s(k) is the smallest root of
- * k C_1(t) - L_1(t) - impulse = 0, which does not increase with k when M_F >= 0 on [0, target].
- * k* is found by bisection on the predicate "t_s(k) <= target", each evaluated by the t_s search
- * with its first-root guarantee, so the minimum is global (a local minimiser of the ratio could
- * miss it); to about 4 ulps. With has_cap, scale_max = cap / max of M_F over [0, target]. Errors:
- * SYNC_ERR_CONTROL_NEGATIVE (control_min and its time set), SYNC_ERR_TARGET_UNREACHABLE (k* >
- * scale_max; t_s_at_max set when some scale synchronizes within horizon), SYNC_ERR_WORK_LIMIT,
- * SYNC_ERR_RANGE, SYNC_ERR_ARGUMENT (target not in (0, horizon], cap not > 0).
+ * k C_1(t) - L_1(t) - impulse = 0. "t_s(k) <= target" is monotone in k whenever the loads alone
+ * do not synchronize by the target (sync_inverse.c says why), so k* is found by bisection on it,
+ * each step the t_s search with its first-root guarantee: the minimum is global (a local
+ * minimiser of the ratio could miss it), to about 4 ulps. With has_cap, a scale must keep the
+ * control within cap (N*m, >= 0) on its own [0, t_s]; when k* does not, the least scale above it
+ * that does is searched, skipping only scales proven inadmissible. Errors:
+ * SYNC_ERR_CONTROL_NEGATIVE (control_min and its time set), SYNC_ERR_TARGET_UNREACHABLE (no
+ * control before the target, or no admissible scale meets it; then the shortest admissible t_s
+ * when one exists within horizon), SYNC_ERR_WORK_LIMIT, SYNC_ERR_RANGE (the scale needed is no
+ * double: a denormal control), SYNC_ERR_ARGUMENT (target not in (0, horizon], cap not >= 0).
  */
 sync_status sync_inverse_solve(const sync_system *sys, double target, double horizon, bool has_cap,
                                double cap, sync_inverse *out);

@@ -6,8 +6,10 @@
  * Contract of every function of the api: no I/O and no globals; reentrant (any thread may call
  * any function); memory is malloc'd and owned as each function says; nothing aborts. When memory
  * runs out, responses become a 503 problem document from static storage. This floor needs only
- * the C library.
+ * the C library (and the core's promise macros).
  */
+
+#include "../../core/sync_assert.h" /* SYNC_ASSERT, ALWAYS, NEVER: the promises checked */
 
 #include <stdbool.h>
 #include <stddef.h>

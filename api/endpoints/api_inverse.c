@@ -43,22 +43,47 @@ static bool constant_of(const sync_profile *p, double *c) {
     return p->count > 0;
 }
 
+/* ,"key":v into a problem's extension members. */
+static void extra_number(api_buf *x, const char *key, double v) {
+    api_buf_puts(x, x->len ? ",\"" : "\"");
+    api_buf_puts(x, key);
+    api_buf_puts(x, "\":");
+    api_buf_number(x, v);
+}
+
 static void unreachable(api_buf *out, const sync_inverse *inv, double target) {
-    char detail[320], extra[256], k[API_DOUBLE_MAX + 1], m[API_DOUBLE_MAX + 1];
-    k[api_format_double(inv->scale, k)] = '\0';
-    m[api_format_double(inv->scale_max, m)] = '\0';
-    snprintf(detail, sizeof detail,
-             "t_s = %g s needs the control scaled by %s, above %s, the largest scale whose "
-             "control stays within control_max (or the pressure limit) on [0, target]",
-             target, k, m);
-    size_t n = (size_t)snprintf(extra, sizeof extra, "\"scale_needed\":%s,\"scale_max\":%s", k, m);
-    if (inv->has_t_s_at_max) {
-        char t[API_DOUBLE_MAX + 1];
-        t[api_format_double(inv->t_s_at_max, t)] = '\0';
-        snprintf(extra + n, sizeof extra - n, ",\"t_s_shortest_admissible\":%s", t);
+    api_buf detail, extra;
+    api_buf_init(&detail);
+    api_buf_init(&extra);
+    api_buf_puts(&detail, "t_s = ");
+    api_buf_message_number(&detail, target);
+    if (inv->no_control) {
+        api_buf_puts(&detail, " s cannot be met by scaling the control: it is zero on [0, target] "
+                              "(its integral there is 0), so no scale of it acts before the "
+                              "target");
+    } else {
+        api_buf_puts(&detail, " s needs the control scaled by ");
+        api_buf_message_number(&detail, inv->scale);
+        api_buf_puts(&detail, ", whose plan exceeds control_max (or the pressure limit) on its own "
+                              "[0, t_s]: within the cap the scale is at most ");
+        api_buf_message_number(&detail, inv->scale_max);
+        api_buf_puts(&detail, " there, and no larger scale that meets the target ends before the "
+                              "control passes the cap");
+        extra_number(&extra, "scale_needed", inv->scale);
+        extra_number(&extra, "scale_max", inv->scale_max);
+        if (inv->has_t_s_at_max) {
+            extra_number(&extra, "t_s_shortest_admissible", inv->t_s_at_max);
+            extra_number(&extra, "scale_shortest_admissible", inv->scale_at_max);
+        }
     }
-    api_write_problem(out, 422, "/problems/target-unreachable", "Target unreachable", detail, NULL,
-                      extra);
+    if (inv->approximate) {
+        api_buf_puts(&extra, extra.len ? ",\"approximate\":true" : "\"approximate\":true");
+    }
+    api_write_problem(out, 422, "/problems/target-unreachable", "Target unreachable",
+                      detail.data ? detail.data : "", NULL, extra.len ? extra.data : NULL);
+    out->failed |= detail.failed || extra.failed;
+    api_buf_free(&detail);
+    api_buf_free(&extra);
 }
 
 int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
@@ -69,6 +94,12 @@ int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_buf *out)
     c.dec.n_extra = 1;
     api_request req;
     bool ok = api_decode_request(&c.dec, root, API_KIND_PLAN, &req);
+    if (ok && req.opt.has_control_max && !(req.opt.control_max > 0.0)) {
+        api_problem_add(&c.probs, "/control_max",
+                        "must be greater than 0 for the inverse problem: the scaled control is at "
+                        "least 0, so it could never stay within it");
+        ok = false;
+    }
     double target = NAN;
     bool target_ok =
         decode_target(&c.dec, cJSON_GetObjectItemCaseSensitive(root, "target"), &req, &target);
@@ -166,12 +197,22 @@ int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_buf *out)
     }
     api_buf_member_number(out, "t_s", plan.t_s, true);
     api_buf_printf(out, ",\"reached_early\":%s", inv.reached_early ? "true" : "false");
-    if (inv.has_max) {
+    if (inv.capped) { /* no max where every scale keeps a zero control within the cap */
         api_buf_puts(out, ",\"window\":{");
         api_buf_member_number(out, "min", inv.scale, false);
-        api_buf_member_number(out, "max", inv.scale_max, true);
+        if (inv.has_max) {
+            api_buf_member_number(out, "max", inv.scale_max, true);
+        }
         api_buf_putc(out, '}');
     }
+    bool first = true;
+    api_buf_puts(out, ",\"warnings\":[");
+    if (inv.approximate) {
+        api_buf_warning(out, &first, "approximate",
+                        "a peak search or bisection of the inverse reached its work limit; the "
+                        "scale and its window may be slightly inexact");
+    }
+    api_buf_putc(out, ']');
     api_buf_puts(out, ",\"plan\":");
     api_encode_plan(out, &req, &plan, req.act.present ? &design : NULL);
     api_buf_putc(out, '}');

@@ -35,10 +35,13 @@ int api_plan_node(const cJSON *node, const char *prefix, const api_limits *lim, 
         case SYNC_ERR_WORK_LIMIT:
             api_problem_work_limit(out);
             break;
-        case SYNC_ERR_CONTROL_ABOVE_MAX:
-            api_problem_control_above(out, &c.arena, prefix, plan.control_peak,
-                                      plan.control_peak_time, req.opt.control_max);
-            break;
+        case SYNC_ERR_CONTROL_ABOVE_MAX: {
+            char ptr[512];
+            api_problem_control_above(
+                out, &c.arena,
+                api_profile_pointer_at(ptr, sizeof ptr, prefix, &req, SYNC_LOAD_CONTROL),
+                plan.control_peak, plan.control_peak_time, req.opt.control_max);
+        } break;
         case SYNC_ERR_RANGE:
             api_problem_range(out, &c.arena, prefix, "t_s or a statistic of the plan");
             break;

@@ -150,7 +150,10 @@ static point_reason solve_point(api_study *s, api_study_worker *w, size_t i, siz
             a[api_format_double(at, a)] = '\0';
             p[api_format_double(peak, p)] = '\0';
             snprintf(detail, sizeof detail, "reaches %s N*m at t = %s s, above control_max", p, a);
-            point_problem_add(pp, i, j, POINT_CONTROL_ABOVE_MAX, "/loads/control", detail);
+            char ptr[64];
+            point_problem_add(pp, i, j, POINT_CONTROL_ABOVE_MAX,
+                              api_profile_pointer_at(ptr, sizeof ptr, "", req, SYNC_LOAD_CONTROL),
+                              detail);
             return POINT_CONTROL_ABOVE_MAX;
         }
     }

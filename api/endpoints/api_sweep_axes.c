@@ -159,10 +159,16 @@ bool api_sweep_axes(api_request_ctx *c, const cJSON *root, const cJSON *sweep, s
         if (ax->values == NULL) {
             return false;
         }
-        double a0 = from->valuedouble, a1 = to->valuedouble;
+        double a0 = from->valuedouble, a1 = to->valuedouble, step = a1 - a0;
         for (size_t i = 0; i < n; i++) {
-            ax->values[i] =
-                n == 1 ? a0 : (i + 1 == n ? a1 : a0 + (a1 - a0) * (double)i / (double)(n - 1));
+            double u = n == 1 ? 0.0 : (double)i / (double)(n - 1);
+            /* a step that overflows (from -1e308 to 1e308): the convex combination of the ends,
+             * which stays between them */
+            ax->values[i] = i == 0           ? a0
+                            : i + 1 == n     ? a1
+                            : isfinite(step) ? a0 + step * u
+                                             : (1.0 - u) * a0 + u * a1;
+            SYNC_ASSERT(isfinite(ax->values[i]));
         }
         ax->count = n;
     }

@@ -401,8 +401,10 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
         } else if (st == SYNC_ERR_WORK_LIMIT) {
             api_problem_work_limit(out);
         } else if (st == SYNC_ERR_CONTROL_ABOVE_MAX) {
-            api_problem_control_above(out, &c.arena, "", nominal.control_peak,
-                                      nominal.control_peak_time, req.opt.control_max);
+            char ptr[64];
+            api_problem_control_above(
+                out, &c.arena, api_profile_pointer_at(ptr, sizeof ptr, "", &req, SYNC_LOAD_CONTROL),
+                nominal.control_peak, nominal.control_peak_time, req.opt.control_max);
         } else {
             api_problem_range(out, &c.arena, "", "the nominal plan");
         }

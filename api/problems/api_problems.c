@@ -37,14 +37,13 @@ void api_problem_work_limit(api_buf *out) {
     api_write_problem(out, 422, "/problems/work-limit", "Work limit reached", detail, NULL, NULL);
 }
 
-void api_problem_control_above(api_buf *out, api_arena *arena, const char *prefix, double peak,
+void api_problem_control_above(api_buf *out, api_arena *arena, const char *pointer, double peak,
                                double at, double max) {
     api_problems probs;
     api_problems_init(&probs, arena, 1);
-    char ptr[512];
-    snprintf(ptr, sizeof ptr, "%s/loads/control", prefix);
-    api_problem_add(&probs, ptr, "reaches %.17g N*m at t = %.17g s, above control_max = %.17g N*m",
-                    peak, at, max);
+    api_problem_add(&probs, pointer,
+                    "reaches %.17g N*m at t = %.17g s, above control_max = %.17g N*m", peak, at,
+                    max);
     api_write_problem(out, 422, "/problems/control-above-max", "Control torque above control_max",
                       "the control torque exceeds control_max before synchronization", &probs,
                       NULL);

@@ -38,8 +38,10 @@ void api_problem_invalid(api_buf *out, const api_problems *probs);
 void api_problem_no_root(api_buf *out, double horizon, double mean_net);
 /* 422 work-limit: the t_s search ran out of steps. */
 void api_problem_work_limit(api_buf *out);
-/* 422 control-above-max: the control reaches peak (N*m) at `at` (s), above max. */
-void api_problem_control_above(api_buf *out, api_arena *arena, const char *prefix, double peak,
+/* 422 control-above-max: the control reaches peak (N*m) at `at` (s), above max; the problem
+ * names `pointer`, the control's profile as the request gave it (/loads/control, or
+ * /actuation/shift_force where an actuation produces the control). */
+void api_problem_control_above(api_buf *out, api_arena *arena, const char *pointer, double peak,
                                double at, double max);
 /* 422 work-limit: the request's time budget ran out after `done` of `total` `what`. */
 void api_problem_budget(api_buf *out, const api_limits *lim, size_t done, size_t total,

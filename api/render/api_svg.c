@@ -31,11 +31,20 @@ static panel plot_area(double width) {
                    .ymax = -HUGE_VAL};
 }
 
+/* Where u falls on a pixel span of size px_size for data in [lo, hi]: the middle when the range
+ * is empty, and never beyond a million pixels (a finite coordinate even for 1e300 in 1e-300). */
+static double to_pixels(double u, double lo, double hi, double px_size) {
+    double f = (u - lo) / (hi - lo);
+    if (!(hi > lo) || !isfinite(f)) {
+        f = 0.5;
+    }
+    return fmin(1e6, fmax(-1e6, f * px_size));
+}
 static double px(const panel *p, double x) {
-    return p->left + (x - p->xmin) / (p->xmax - p->xmin) * p->width;
+    return p->left + to_pixels(x, p->xmin, p->xmax, p->width);
 }
 static double py(const panel *p, double y) {
-    return p->top + p->height - (y - p->ymin) / (p->ymax - p->ymin) * p->height;
+    return p->top + p->height - to_pixels(y, p->ymin, p->ymax, p->height);
 }
 
 static void text(api_buf *b, const char *s) { /* XML-escaped */
@@ -86,6 +95,31 @@ static double tick_step(double lo, double hi) {
     return (f < 1.5 ? 1.0 : f < 3.5 ? 2.0 : f < 7.5 ? 5.0 : 10.0) * p;
 }
 
+#define TICKS_MAX 16 /* tick_step gives at most 10; the rest is room for rounding */
+
+/*
+ * The ticks of [lo, hi] at round numbers, written to v[0 .. return): tick k is first + k step,
+ * computed from k (so that a step below the values' ulp, as on an axis from 1e16 to 1e16 + 4,
+ * cannot stall a loop), repeats dropped.
+ */
+static size_t ticks(double lo, double hi, double v[TICKS_MAX]) {
+    double st = tick_step(lo, hi), first = ceil(lo / st) * st;
+    if (!(isfinite(st) && st > 0.0 && isfinite(first))) {
+        return 0;
+    }
+    size_t n = 0;
+    for (int k = 0; k < TICKS_MAX; k++) {
+        double t = first + k * st;
+        if (t > hi + 1e-9 * st) {
+            break;
+        }
+        if (n == 0 || t > v[n - 1]) {
+            v[n++] = t;
+        }
+    }
+    return n;
+}
+
 static void tick_label(char *out, size_t n, double v, double step) {
     if (fabs(v) < step * 1e-9) {
         v = 0.0;
@@ -107,9 +141,10 @@ static void axes(api_buf *b, const panel *p, const char *xlabel, const char *yla
                    p->left, p->top, p->width, p->height, p->clip, p->left, p->top, p->width,
                    p->height);
     char lab[48];
-    double st = tick_step(p->xmin, p->xmax);
-    for (double v = ceil(p->xmin / st) * st; v <= p->xmax + 1e-9 * st; v += st) {
-        double x = px(p, v);
+    double tv[TICKS_MAX], st = tick_step(p->xmin, p->xmax);
+    size_t nt = ticks(p->xmin, p->xmax, tv);
+    for (size_t k = 0; k < nt; k++) {
+        double v = tv[k], x = px(p, v);
         tick_label(lab, sizeof lab, v, st);
         api_buf_printf(b,
                        "<line x1=\"%.3f\" y1=\"%.3f\" x2=\"%.3f\" y2=\"%.3f\" stroke=\"#ddd\"/>"
@@ -117,8 +152,9 @@ static void axes(api_buf *b, const panel *p, const char *xlabel, const char *yla
                        x, p->top, x, p->top + p->height, x, p->top + p->height + 15, lab);
     }
     st = tick_step(p->ymin, p->ymax);
-    for (double v = ceil(p->ymin / st) * st; v <= p->ymax + 1e-9 * st; v += st) {
-        double y = py(p, v);
+    nt = ticks(p->ymin, p->ymax, tv);
+    for (size_t k = 0; k < nt; k++) {
+        double v = tv[k], y = py(p, v);
         tick_label(lab, sizeof lab, v, st);
         api_buf_printf(b,
                        "<line x1=\"%.3f\" y1=\"%.3f\" x2=\"%.3f\" y2=\"%.3f\" stroke=\"#ddd\"/>"
@@ -323,8 +359,8 @@ static void heat_colour(double u, char out[8]) {
 static void cell_edges(const double *v, size_t n, size_t i, double *lo, double *hi) {
     double left = i > 0 ? 0.5 * (v[i] - v[i - 1]) : (n > 1 ? 0.5 * (v[1] - v[0]) : 0.5);
     double right = i + 1 < n ? 0.5 * (v[i + 1] - v[i]) : (n > 1 ? 0.5 * (v[i] - v[i - 1]) : 0.5);
-    if (n == 1 && v[0] != 0.0) {
-        left = right = 0.05 * fabs(v[0]);
+    if ((n == 1 && v[0] != 0.0) || !(left > 0.0 || right > 0.0)) { /* one value, or repeats */
+        left = right = v[i] != 0.0 ? 0.05 * fabs(v[i]) : 0.5;
     }
     *lo = v[i] - left;
     *hi = v[i] + right;
@@ -378,6 +414,14 @@ static void sweep_svg(const cJSON *ans, api_buf *b, api_arena *a) {
     if (p.ymin > p.ymax) {
         double t = p.ymin;
         p.ymin = p.ymax, p.ymax = t;
+    }
+    /* all values of an axis equal: cells of no width; give the axis the width range_of gives one
+     * value, so that each cell has a size and every coordinate a number */
+    if (!(p.xmax > p.xmin)) {
+        range_of(v0, n0, &p.xmin, &p.xmax);
+    }
+    if (!(p.ymax > p.ymin)) {
+        range_of(v1, n1, &p.ymin, &p.ymax);
     }
     axes(b, &p, p0, get(ax1, "parameter")->valuestring);
     api_buf_puts(b, "<g class=\"series\" data-series=\"t_s heat map\">");

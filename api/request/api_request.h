@@ -122,6 +122,10 @@ const cJSON *api_pointer_resolve(const cJSON *root, const char *pointer, const c
  * actuation produces. */
 void api_profile_pointer(api_buf *out, const api_request *req, sync_load load);
 
+/* The same under a prefix ("/plans/3"), into the caller's out (cap bytes; truncated past it). */
+const char *api_profile_pointer_at(char *out, size_t cap, const char *prefix,
+                                   const api_request *req, sync_load load);
+
 /* The pointer of a term parameter for gradients: "/loads/vehicle/1/phase" and the like. */
 void api_term_param_pointer(api_buf *out, const api_request *req, sync_load load, size_t term,
                             size_t param);

@@ -1,6 +1,8 @@
 /* api_request_pointers.c - the JSON Pointers of a request's profiles and term parameters. */
 #include "api_request.h"
 
+#include <stdio.h>
+
 const char *api_load_name(sync_load load) {
     switch (load) {
         case SYNC_LOAD_VEHICLE:
@@ -19,6 +21,14 @@ void api_profile_pointer(api_buf *out, const api_request *req, sync_load load) {
     } else {
         api_buf_printf(out, "/loads/%s", api_load_name(load));
     }
+}
+
+const char *api_profile_pointer_at(char *out, size_t cap, const char *prefix,
+                                   const api_request *req, sync_load load) {
+    bool shift_force = load == SYNC_LOAD_CONTROL && req->act.present;
+    snprintf(out, cap, shift_force ? "%s/actuation/shift_force" : "%s/loads/%s", prefix,
+             api_load_name(load));
+    return out;
 }
 
 void api_term_param_pointer(api_buf *out, const api_request *req, sync_load load, size_t term,
