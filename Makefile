@@ -88,6 +88,9 @@ $(B)/syncplan: $(SVC_OBJ) $(B)/libsyncapi.a $(B)/libsynccore.a
 $(B)/san/syncplan: $(SAN_SVC_OBJ) $(B)/san/libsyncapi.a $(B)/san/libsynccore.a
 	$(CC) -g $(SAN) -o $@ $(SAN_SVC_OBJ) $(B)/san/libsyncapi.a $(B)/san/libsynccore.a $(LIBS) $(SVC_LIBS)
 
+# test_request_memory counts the api's heap bytes: its malloc calls reach the test's wrappers.
+WRAP_test_request_memory = -Wl,--wrap=malloc,--wrap=free,--wrap=calloc,--wrap=realloc
+
 # Unit tests link the service's thread pool too (test_parallel shares requests out over it).
 $(B)/tests/%: tests/unit/%.c $(UNIT_HELPER) tests/unit/helpers.h $(B)/chk/service/base/svc_pool.o $(B)/chk/libsyncapi.a $(B)/chk/libsynccore.a
 	@mkdir -p $(dir $@)
