@@ -229,6 +229,7 @@ double sync_extremum(const sync_target *tg, double a, double b, double sign, dou
     if (knots > 0 && knots <= EXT_SEED_KNOTS) {
         for (double k = sync_system_next_knot(tg->sys, a); k < b && np < EXT_SEED_KNOTS + 1;
              k = sync_system_next_knot(tg->sys, k)) {
+            SYNC_ASSERT(k > points[np - 1]); /* progress: knots strictly increase */
             points[np++] = k;
         }
     } else {
@@ -274,7 +275,8 @@ double sync_extremum(const sync_target *tg, double a, double b, double sign, dou
             break;
         }
         double fm = sign * sync_target_eval(tg, m);
-        evals++;
+        evals++; /* the loop is bounded by SYNC_EXTREMUM_MAX_EVALS and the heap's room */
+        SYNC_ASSERT(evals <= SYNC_EXTREMUM_MAX_EVALS && heap.n + 2 <= EXT_HEAP_CAP);
         scale = fmax(scale, fabs(fm));
         if (fm > best) {
             best = fm;
@@ -339,6 +341,10 @@ double sync_integrate(const sync_target *tg, double a, double b, bool *approx) {
     if (knots > 0 && knots <= QUAD_SEED_KNOTS) {
         for (double k = sync_system_next_knot(tg->sys, a); k < b;
              k = sync_system_next_knot(tg->sys, k)) {
+            SYNC_ASSERT(k > prev); /* progress: knots strictly increase */
+            if (NEVER(n + 1 >= SYNC_QUADRATURE_MAX_INTERVALS)) {
+                break; /* more knots than counted: keep to the array */
+            }
             ivs[n++] = gk15(tg, prev, k);
             prev = k;
         }
@@ -371,7 +377,8 @@ double sync_integrate(const sync_target *tg, double a, double b, bool *approx) {
         }
         double hi = ivs[worst].b;
         ivs[worst] = gk15(tg, ivs[worst].a, m);
-        ivs[n++] = gk15(tg, m, hi);
+        ivs[n++] = gk15(tg, m, hi); /* progress: one more interval, at most the limit */
+        SYNC_ASSERT(n <= SYNC_QUADRATURE_MAX_INTERVALS);
     }
 }
 
@@ -513,6 +520,7 @@ bool sync_ode_check(const sync_plan *plan, double speeds[3]) {
         for (int p = 0; p < 3; p++) {
             integral[p] += k[p];
         }
+        SYNC_ASSERT(b > t); /* progress: each accepted panel moves t; the panels are counted */
         t = b;
         h = fmin(h_max, 2.0 * h);
     }

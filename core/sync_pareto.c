@@ -48,6 +48,7 @@ sync_status sync_pareto_solve(const sync_system *sys, double control_max, double
     if (!(out->t_s_min >= DBL_MIN && out->paper_t_s >= DBL_MIN)) {
         return SYNC_ERR_RANGE; /* a time that underflows is no answer */
     }
+    SYNC_ASSERT(out->optimum_t_s >= out->t_s_min * (1.0 - 4.0 * DBL_EPSILON)); /* x <= span */
     return SYNC_OK;
 }
 

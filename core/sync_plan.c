@@ -296,7 +296,11 @@ sync_status sync_plan_solve(const sync_system *sys, const sync_options *opt, syn
     if (approx) {
         plan->warnings |= SYNC_WARN_APPROXIMATE;
     }
-    return plan_in_range(plan) ? SYNC_OK : SYNC_ERR_RANGE;
+    if (!plan_in_range(plan)) {
+        return SYNC_ERR_RANGE;
+    }
+    SYNC_ASSERT(plan->t_s <= opt->horizon && (!plan->has_static || plan->t_s_static > 0.0));
+    return SYNC_OK;
 }
 
 /* ---- Gradient -------------------------------------------------------------------------------- */
@@ -312,6 +316,7 @@ static sync_status gradient_defined(const sync_plan *plan, const void *out) {
     return SYNC_OK;
 }
 
+/* SYNC_OK only when every derivative is finite (SYNC_ERR_RANGE otherwise). */
 static sync_status all_finite(const double *v, size_t n) {
     return sync_all_finite(v, n) ? SYNC_OK : SYNC_ERR_RANGE;
 }

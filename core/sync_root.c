@@ -162,6 +162,7 @@ sync_status sync_solve_time_scaled(const sync_system *sys, double horizon, bool 
                 return SYNC_ERR_RANGE;
             }
             *t_s = t;
+            SYNC_ASSERT(isfinite(t) && t <= horizon); /* SYNC_OK: t_s in [DBL_MIN, horizon] */
             return SYNC_OK;
         }
         if (mean_net_torque != NULL) {
@@ -216,6 +217,7 @@ sync_status sync_solve_time_scaled(const sync_system *sys, double horizon, bool 
                 return SYNC_ERR_RANGE;
             }
             *t_s = t; /* G(t) is zero within its rounding: a touching (or reached) root */
+            SYNC_ASSERT(isfinite(t) && t <= horizon);
             return SYNC_OK;
         }
         if (!(h > 0.0) || t + h <= t) {
@@ -239,6 +241,7 @@ sync_status sync_solve_time_scaled(const sync_system *sys, double horizon, bool 
                 return SYNC_ERR_RANGE;
             }
             *t_s = root;
+            SYNC_ASSERT(isfinite(root) && root > t && root <= t_new); /* in the bracket */
             return SYNC_OK;
         }
         if (t_new >= horizon) {
@@ -247,12 +250,13 @@ sync_status sync_solve_time_scaled(const sync_system *sys, double horizon, bool 
             }
             return SYNC_ERR_NO_ROOT;
         }
+        SYNC_ASSERT(t_new > t && g_new < 0.0); /* progress: t only grows, while G < 0 */
         t = t_new;
         q = q_new;
         g = g_new;
         scale = scale_new;
     }
-    return SYNC_ERR_WORK_LIMIT;
+    return SYNC_ERR_WORK_LIMIT; /* the loop is bounded by its count of steps */
 }
 
 double sync_system_next_knot(const sync_system *sys, double t) {

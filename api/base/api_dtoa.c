@@ -292,6 +292,9 @@ size_t api_format_double(double v, char out[API_DOUBLE_MAX]) {
     }
     int len = decimal_length(d.digits);
     int kk = len + d.exponent; /* v = 0.d1d2... * 10^kk, as ECMAScript's Number::toString */
+    /* the shortest digits of a double: at most 17, and its decimal exponent within a double's;
+     * then the longest layout, -0.00000ddd...d or -d.ddd...de-308, fits API_DOUBLE_MAX */
+    SYNC_ASSERT(len >= 1 && len <= 17 && kk >= -323 && kk <= 309);
     char *o = out + n;
     if (len <= kk && kk <= 21) { /* an integer: digits then zeros */
         write_digits(o, d.digits, len);

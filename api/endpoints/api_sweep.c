@@ -351,6 +351,7 @@ int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
     }
     size_t counts[POINT_REASONS] = {0};
     for (size_t k = 0; k < n; k++) {
+        SYNC_ASSERT(reason[k] < POINT_REASONS); /* every point was given its reason */
         counts[reason[k]]++;
     }
     encode_sweep(out, axes, n_axes, t_s, reason, counts, &pp);

@@ -21,8 +21,17 @@
 typedef struct {
     const char *s;
     size_t len, pos;
+    int depth;   /* of the container being read */
     bool failed; /* out of memory */
 } builder;
+
+/*
+ * Each assumption "api_json_check accepted it" is stated where it is made (SYNC_ASSERT, checked
+ * in the test and fuzz builds): a byte read is inside the text, a literal is what its first
+ * letter says, an escape is one of JSON's, a \u is four hex digits, a high surrogate has its low
+ * one, a number is at most API_MAX_NUMBER_LENGTH long, nesting at most API_MAX_DEPTH. The one
+ * that guards memory (the number's buffer) is also handled in the release build (NEVER).
+ */
 
 static void skip_ws(builder *b) {
     while (b->pos < b->len) {
@@ -34,10 +43,15 @@ static void skip_ws(builder *b) {
     }
 }
 
+static bool is_hex(char c) {
+    return (c >= '0' && c <= '9') || ((c | 0x20) >= 'a' && (c | 0x20) <= 'f');
+}
+
 static unsigned hex4(const char *p) {
     unsigned v = 0;
     for (int i = 0; i < 4; i++) {
         char c = p[i];
+        SYNC_ASSERT(is_hex(c));
         v = v * 16 + (unsigned)(c <= '9' ? c - '0' : (c | 0x20) - 'a' + 10);
     }
     return v;
@@ -70,9 +84,11 @@ static size_t put_utf8(char *out, unsigned long cp) {
 static char *read_string(builder *b) {
     size_t start = ++b->pos, end = start;
     bool escaped = false;
+    SYNC_ASSERT(end < b->len);
     while (b->s[end] != '"') {
         escaped |= b->s[end] == '\\';
         end += b->s[end] == '\\' ? 2 : 1;
+        SYNC_ASSERT(end < b->len); /* the closing quote is inside the text */
     }
     b->pos = end + 1;
     char *out = cJSON_malloc(end - start + 1); /* escapes only shrink */
@@ -93,6 +109,7 @@ static char *read_string(builder *b) {
             continue;
         }
         c = b->s[++i];
+        SYNC_ASSERT(i < end && strchr("\"\\/bfnrtu", c) != NULL); /* one of JSON's escapes */
         switch (c) {
             case 'b':
                 out[n++] = '\b';
@@ -110,10 +127,15 @@ static char *read_string(builder *b) {
                 out[n++] = '\t';
                 break;
             case 'u': {
+                SYNC_ASSERT(i + 4 < end);
                 unsigned long cp = hex4(b->s + i + 1);
                 i += 4;
+                SYNC_ASSERT(cp != 0 &&
+                            !(cp >= 0xDC00 && cp <= 0xDFFF)); /* no \u0000, no lone low */
                 if (cp >= 0xD800 && cp <= 0xDBFF) { /* a high surrogate: its pair follows */
+                    SYNC_ASSERT(i + 6 < end && b->s[i + 1] == '\\' && b->s[i + 2] == 'u');
                     unsigned long low = hex4(b->s + i + 3);
+                    SYNC_ASSERT(low >= 0xDC00 && low <= 0xDFFF);
                     cp = 0x10000 + ((cp - 0xD800) << 10) + (low - 0xDC00);
                     i += 6;
                 }
@@ -125,6 +147,7 @@ static char *read_string(builder *b) {
                 break;
         }
     }
+    SYNC_ASSERT(n <= end - start); /* escapes only shrink: out holds end - start + 1 bytes */
     out[n] = '\0';
     return out;
 }
@@ -137,6 +160,7 @@ static const double exact_pow10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6, 
 static double read_number(builder *b) {
     const char *p = b->s + b->pos, *end = b->s + b->len;
     const char *start = p;
+    SYNC_ASSERT(p < end && (*p == '-' || (*p >= '0' && *p <= '9')));
     bool negative = *p == '-';
     p += negative;
     uint64_t m = 0;
@@ -183,6 +207,9 @@ static double read_number(builder *b) {
     }
     char buf[API_MAX_NUMBER_LENGTH + 1]; /* the checker bounds its length */
     size_t n = (size_t)(p - start);
+    if (NEVER(n > API_MAX_NUMBER_LENGTH)) {
+        n = API_MAX_NUMBER_LENGTH; /* the checker refuses longer ones: never past the buffer */
+    }
     memcpy(buf, start, n);
     buf[n] = '\0';
     return strtod(buf, NULL);
@@ -211,7 +238,10 @@ static cJSON *read_container(builder *b, bool object) {
     char close = object ? '}' : ']';
     b->pos++;
     skip_ws(b);
+    b->depth++;
+    SYNC_ASSERT(b->depth <= API_MAX_DEPTH && b->pos < b->len);
     if (b->s[b->pos] == close) {
+        b->depth--;
         b->pos++;
         return node;
     }
@@ -219,8 +249,10 @@ static cJSON *read_container(builder *b, bool object) {
         char *key = NULL;
         skip_ws(b);
         if (object) {
+            SYNC_ASSERT(b->pos < b->len && b->s[b->pos] == '"');
             key = read_string(b);
             skip_ws(b);
+            SYNC_ASSERT(b->failed || (b->pos < b->len && b->s[b->pos] == ':'));
             b->pos++; /* ':' */
         }
         cJSON *item = b->failed ? NULL : read_value(b);
@@ -233,14 +265,22 @@ static cJSON *read_container(builder *b, bool object) {
         item->string = key;
         append(node, item);
         skip_ws(b);
+        SYNC_ASSERT(b->pos < b->len && (b->s[b->pos] == ',' || b->s[b->pos] == close));
         if (b->s[b->pos++] == close) {
+            b->depth--;
             return node;
         }
     }
 }
 
+/* Whether the text at pos is the literal w (n bytes). */
+static bool literal(const builder *b, const char *w, size_t n) {
+    return b->pos + n <= b->len && memcmp(b->s + b->pos, w, n) == 0;
+}
+
 static cJSON *read_value(builder *b) {
     skip_ws(b);
+    SYNC_ASSERT(b->pos < b->len);
     char c = b->s[b->pos];
     cJSON *node;
     switch (c) {
@@ -259,14 +299,17 @@ static cJSON *read_value(builder *b) {
             return node;
         }
         case 't':
+            SYNC_ASSERT(literal(b, "true", 4));
             b->pos += 4;
             node = cJSON_CreateTrue();
             break;
         case 'f':
+            SYNC_ASSERT(literal(b, "false", 5));
             b->pos += 5;
             node = cJSON_CreateFalse();
             break;
         case 'n':
+            SYNC_ASSERT(literal(b, "null", 4));
             b->pos += 4;
             node = cJSON_CreateNull();
             break;
@@ -283,5 +326,9 @@ static cJSON *read_value(builder *b) {
 cJSON *api_json_parse(const char *s, size_t len) {
     builder b = {.s = s, .len = len};
     cJSON *root = read_value(&b);
+    if (!b.failed) {
+        skip_ws(&b);
+        SYNC_ASSERT(b.pos == len && b.depth == 0); /* one value, nothing after it */
+    }
     return b.failed ? NULL : root;
 }

@@ -117,6 +117,7 @@ static size_t ticks(double lo, double hi, double v[TICKS_MAX]) {
             v[n++] = t;
         }
     }
+    SYNC_ASSERT(n <= TICKS_MAX); /* bounded: the loop counts ticks, not values */
     return n;
 }
 
