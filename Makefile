@@ -38,7 +38,7 @@ PY = /usr/bin/python3
 FUZZ_SECONDS ?= 60
 
 .PHONY: fuzz fuzz-build fuzz-replay valgrind browser clients figures figures-check
-.PHONY: all deps run test layers numbers unit unit-tsan unit-san cli cli-san http http-san scale k8s scipy openapi format \
+.PHONY: all deps run test layers limits numbers unit unit-tsan unit-san cli cli-san http http-san scale k8s scipy openapi format \
         format-check container-test bench bench-http load clean
 .DEFAULT_GOAL := all
 
@@ -113,6 +113,9 @@ numbers: $(B)/tests/print_doubles $(B)/san/tests/print_doubles
 # The floors of the code (tests/layers/check.py): includes never point up, no circle of files.
 layers: $(B)/syncplan
 	@python3 tests/layers/check.py . $(B)
+# Every limit in core/sync_limits.h, and the README tables and OpenAPI saying the same values.
+limits:
+	@python3 tests/limits/check.py .
 unit: $(UNIT_BIN)
 	@tests/run-unit.sh $(UNIT_BIN)
 # The thread pool and the shared-out endpoints under ThreadSanitizer: no data race.
@@ -148,14 +151,15 @@ FUZZ_FLAGS = $(CSTD) $(CPPFLAGS) $(CHECKS) -g -O1 -fsanitize=fuzzer,address,unde
 FUZZ_EPS   = plan pareto sweep batch inverse tolerance
 FUZZ_SRC   = $(CORE_SRC) $(API_SRC)
 ep_enum    = API_$(shell echo $1 | tr a-z A-Z)
-$(B)/fuzz/fuzz_%: tests/fuzz/fuzz_api.c $(FUZZ_SRC) $(HEADERS) | deps
+FUZZ_ORACLE = tests/fuzz/render_oracle.c
+$(B)/fuzz/fuzz_%: tests/fuzz/fuzz_api.c $(FUZZ_ORACLE) tests/fuzz/render_oracle.h $(FUZZ_SRC) $(HEADERS) | deps
 	@mkdir -p $(dir $@)
-	$(FUZZ_CC) $(FUZZ_FLAGS) -DFUZZ_ENDPOINT=$(call ep_enum,$*) -o $@ $< $(FUZZ_SRC) -lcjson -lm
+	$(FUZZ_CC) $(FUZZ_FLAGS) -DFUZZ_ENDPOINT=$(call ep_enum,$*) -o $@ $< $(FUZZ_ORACLE) $(FUZZ_SRC) -lcjson -lm
 # the same harness without libFuzzer, to replay files under ASan+UBSan in make test
-$(B)/fuzz/replay_%: tests/fuzz/fuzz_api.c tests/fuzz/replay.c $(FUZZ_SRC) $(HEADERS) | deps
+$(B)/fuzz/replay_%: tests/fuzz/fuzz_api.c tests/fuzz/replay.c $(FUZZ_ORACLE) tests/fuzz/render_oracle.h $(FUZZ_SRC) $(HEADERS) | deps
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTD) $(CPPFLAGS) $(CHECKS) -g -O1 $(SAN) -DFUZZ_ENDPOINT=$(call ep_enum,$*) -o $@ tests/fuzz/fuzz_api.c \
-	    tests/fuzz/replay.c $(FUZZ_SRC) -lcjson -lm
+	    tests/fuzz/replay.c $(FUZZ_ORACLE) $(FUZZ_SRC) -lcjson -lm
 fuzz-build: $(FUZZ_EPS:%=$(B)/fuzz/fuzz_%)
 fuzz: fuzz-build
 	@FUZZ_SECONDS=$(FUZZ_SECONDS) tests/fuzz/run.sh

@@ -7,8 +7,6 @@
 /* ---- Design inputs: shift force, cones, blocker ring (sync_design.c) ---------------------------
  */
 
-#define SYNC_MAX_CONES 6
-
 /*
  * How a shift force becomes the control torque, and what the blocker ring and the cones must
  * bear. The axial force on the sleeve is F(t) = shift_force(t) * ratio * efficiency; n identical

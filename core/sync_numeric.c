@@ -127,8 +127,8 @@ static double target_bound(const sync_target *tg, int order, double a, double b)
 
 /* ---- Global extremum by branch and bound ----------------------------------------------------- */
 
-#define EXT_HEAP_CAP     1024
-#define EXT_SEED_KNOTS   256
+#define EXT_HEAP_CAP     SYNC_EXTREMUM_HEAP
+#define EXT_SEED_KNOTS   SYNC_EXTREMUM_SEED_KNOTS
 #define EXT_SEED_UNIFORM 8
 
 typedef struct {
@@ -139,6 +139,12 @@ typedef struct {
     ext_interval items[EXT_HEAP_CAP];
     size_t n;
 } ext_heap;
+
+/* What sync_limits.h says of the search's stack frame. */
+_Static_assert(sizeof(ext_interval) == 40 &&
+                   sizeof(ext_heap) + sizeof(double) * (EXT_SEED_KNOTS + EXT_SEED_UNIFORM + 2) <=
+                       SYNC_FRAME_MAX,
+               "the search's heap and seeds fit SYNC_FRAME_MAX");
 
 static bool heap_push(ext_heap *h, ext_interval iv) {
     if (h->n >= EXT_HEAP_CAP) {
@@ -327,8 +333,10 @@ static quad_interval gk15(const sync_target *tg, double a, double b) {
     return (quad_interval){a, b, k * h, fabs((k - g) * h), ak * fabs(h)};
 }
 
-#define QUAD_SEED_KNOTS   64
+#define QUAD_SEED_KNOTS   SYNC_QUADRATURE_SEED_KNOTS
 #define QUAD_SEED_UNIFORM 4
+_Static_assert(sizeof(quad_interval) * SYNC_QUADRATURE_MAX_INTERVALS <= SYNC_FRAME_MAX,
+               "a quadrature's intervals fit SYNC_FRAME_MAX");
 
 double sync_integrate(const sync_target *tg, double a, double b, bool *approx) {
     quad_interval ivs[SYNC_QUADRATURE_MAX_INTERVALS];

@@ -74,20 +74,13 @@ static bool all_constant(const sync_system *sys, bool static_only, double k, dou
     return true;
 }
 
-/*
- * Steps of the polish: with a bisection forced whenever three steps have not halved the bracket,
- * enough for any bracket in (0, SYNC_HORIZON_MAX] to shrink to one ulp (1e6 s down to DBL_MIN
- * is about 1100 halvings).
- */
-#define POLISH_MAX_STEPS 4000
-
 sync_status sync_polish_root(sync_scalar_fn g, const void *ctx, double a, double ga, double b,
                              double gb, double *root) {
     SYNC_ASSERT(a < b && ga < 0.0 && gb >= 0.0);
     int side = 0;
     double checkpoint = b - a;
     double hole = HUGE_VAL; /* the lowest point of (a, b) where g was not a number */
-    for (int i = 0; i < POLISH_MAX_STEPS && b - a > 2.0 * DBL_EPSILON * b; i++) {
+    for (int i = 0; i < SYNC_POLISH_MAX_STEPS && b - a > 2.0 * DBL_EPSILON * b; i++) {
         double m = (a * gb - b * ga) / (gb - ga);
         if (i % 3 == 2) {
             if (b - a > 0.5 * checkpoint) {

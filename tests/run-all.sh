@@ -24,6 +24,7 @@ suite() { # name, command...
 suite "build (warnings are errors)" make -s -j"$jobs" all
 suite "format (.clang-format)" make -s format-check
 suite "the floors: no include points up, no circle of files" make -s layers
+suite "the limits: one header, and the documents say its values" make -s limits
 suite "number printing: Ryu's tables current, digits = Python's repr" make -s numbers
 suite "the README's figures are current (make figures)" make -s figures-check
 suite "unit tests" make -s -j"$jobs" unit

@@ -10,6 +10,7 @@
  */
 
 #include "../../core/sync_assert.h" /* SYNC_ASSERT, ALWAYS, NEVER: the promises checked */
+#include "../../core/sync_limits.h" /* every limit, the api's request limits among them */
 
 #include <stdbool.h>
 #include <stddef.h>
@@ -118,14 +119,7 @@ typedef struct {
     const api_executor *executor; /* NULL: every item on the calling thread, in order */
 } api_limits;
 
-#define API_DEFAULT_MAX_SAMPLES           100000
-#define API_DEFAULT_MAX_BATCH             1000
-#define API_DEFAULT_MAX_SWEEP_POINTS      10000
-#define API_DEFAULT_MAX_TABLE_POINTS      100000
-#define API_DEFAULT_MAX_PROBLEMS          100
-#define API_DEFAULT_MAX_BATCH_SAMPLES     1000000
-#define API_DEFAULT_MAX_REQUEST_SECONDS   10.0
-#define API_DEFAULT_MAX_TOLERANCE_SAMPLES 10000
+/* The defaults (API_DEFAULT_MAX_*), what each protects and costs: core/sync_limits.h. */
 
 api_limits api_limits_default(void);
 

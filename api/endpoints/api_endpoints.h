@@ -43,7 +43,7 @@ bool api_share_decode(const api_request_ctx *main, const cJSON *root, api_reques
 
 /* ---- A request solved item by item over threads: sweeps and studies (api_study.c) ---------- */
 
-#define API_MAX_WATCH 16 /* members one sweep or study varies (a study's toleranced parameters) */
+#define API_MAX_WATCH API_MAX_TOLERANCES /* members one sweep or study varies */
 
 /*
  * One worker of a study: a copy of the request of its own (worker 0 uses the endpoint's), whose

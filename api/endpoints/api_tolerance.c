@@ -7,9 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define TOL_MAX_PARAMETERS        16
-#define TOL_MAX_CORNER_PARAMETERS 12
-#define TOL_BINS                  20
+#define TOL_BINS 20
 
 typedef struct {
     const char *parameter;
@@ -39,7 +37,7 @@ static const char *const fail_names[FAIL_KINDS] = {"no_root",         "control_a
                                                    "pressure",        "time_budget"};
 
 typedef struct {
-    tolerance tol[TOL_MAX_PARAMETERS];
+    tolerance tol[API_MAX_TOLERANCES];
     size_t m;
     bool corners;
     size_t count;
@@ -89,16 +87,20 @@ static bool decode_study(api_request_ctx *c, const cJSON *root, study *s) {
         }
     }
     if (!cJSON_IsArray(tols) || cJSON_GetArraySize(tols) < 1 ||
-        cJSON_GetArraySize(tols) > TOL_MAX_PARAMETERS) {
+        cJSON_GetArraySize(tols) > API_MAX_TOLERANCES) {
         api_problem_add(d->problems, "/tolerances",
-                        tols == NULL ? "is required (an array of 1 to 16 tolerances)"
-                                     : "must be an array of 1 to 16 tolerances");
+                        tols == NULL ? "is required (an array of 1 to " SYNC_LIMIT_TEXT(
+                                           API_MAX_TOLERANCES) " tolerances)"
+                                     : "must be an array of 1 to " SYNC_LIMIT_TEXT(
+                                           API_MAX_TOLERANCES) " tolerances");
         return false;
     }
     s->m = (size_t)cJSON_GetArraySize(tols);
-    if (s->corners && s->m > TOL_MAX_CORNER_PARAMETERS) {
-        api_problem_add(d->problems, "/method",
-                        "corners takes at most 12 parameters (2^12 vertices); use latin_hypercube");
+    if (s->corners && s->m > API_MAX_CORNER_TOLERANCES) {
+        api_problem_add(
+            d->problems, "/method",
+            "corners takes at most " SYNC_LIMIT_TEXT(
+                API_MAX_CORNER_TOLERANCES) " parameters (2^" SYNC_LIMIT_TEXT(API_MAX_CORNER_TOLERANCES) " vertices); use latin_hypercube");
         ok = false;
     }
     if (s->corners) {
@@ -229,8 +231,8 @@ static double tol_sd(const tolerance *t) {
 
 static void linear_estimate(api_buf *out, const study *s, const cJSON *g, double t_nom) {
     double lo = t_nom, hi = t_nom, var = 0.0;
-    double der[TOL_MAX_PARAMETERS];
-    bool known[TOL_MAX_PARAMETERS], complete = g != NULL;
+    double der[API_MAX_TOLERANCES];
+    bool known[API_MAX_TOLERANCES], complete = g != NULL;
     for (size_t j = 0; j < s->m; j++) {
         const cJSON *d = g ? cJSON_GetObjectItemCaseSensitive(g, s->tol[j].parameter) : NULL;
         /* t_s does not depend on the gear's inertia, the angles, the blocker, the limits or
@@ -373,7 +375,7 @@ static void tol_sample(api_study *run, api_study_worker *w, size_t i, bool out_o
 int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
     api_request_ctx c;
     api_ctx_init(&c, lim, "");
-    api_watch watch[TOL_MAX_PARAMETERS];
+    api_watch watch[API_MAX_TOLERANCES];
     memset(watch, 0, sizeof watch);
     c.dec.watch = watch;
     static const char *const extra[] = {"tolerances", "method", "count", "seed"};
@@ -383,8 +385,8 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
     bool ok = decode_study(&c, root, &s);
     api_request req;
     bool decoded = api_decode_request(&c.dec, root, API_KIND_PLAN, &req);
-    char where[TOL_MAX_PARAMETERS][24];
-    for (size_t j = 0; j < s.m && j < TOL_MAX_PARAMETERS; j++) {
+    char where[API_MAX_TOLERANCES][24];
+    for (size_t j = 0; j < s.m && j < API_MAX_TOLERANCES; j++) {
         snprintf(where[j], sizeof where[j], "/tolerances/%u", (unsigned)j);
     }
     ok = ok && api_study_bound(&c, where, "not samples");

@@ -8,8 +8,7 @@
 
 /* ---- Strict JSON syntax ---------------------------------------------------------------------- */
 
-#define API_MAX_DEPTH         64 /* nesting of arrays and objects */
-#define API_MAX_NUMBER_LENGTH 63 /* characters of one number literal */
+/* API_MAX_DEPTH (nesting) and API_MAX_NUMBER_LENGTH (characters of a number): sync_limits.h */
 
 typedef struct {
     size_t offset;       /* byte where the problem is */

@@ -14,7 +14,9 @@ void api_decode_inertia(api_decoder *d, const cJSON *node, const char *key, doub
     }
     size_t n = (size_t)cJSON_GetArraySize(node);
     if (n < 1 || n > API_MAX_COMPONENTS) {
-        api_decode_problem_at(d, key, "must be a number or an array of 1 to 64 components");
+        api_decode_problem_at(d, key,
+                              "must be a number or an array of 1 to " SYNC_LIMIT_TEXT(
+                                  API_MAX_COMPONENTS) " components");
         *dst = NAN;
         return;
     }

@@ -244,8 +244,7 @@ static bool term(api_decoder *d, const cJSON *node, sync_term *t) {
             api_decode_problem_at(d, "coefficients", "is required");
         } else if (cJSON_IsArray(f[1]) && (cJSON_GetArraySize(f[1]) < 1 ||
                                            cJSON_GetArraySize(f[1]) > SYNC_POLY_MAX_DEGREE + 1)) {
-            api_decode_problem_at(d, "coefficients",
-                                  "must have 1 to 9 coefficients (degree at most 8)");
+            api_decode_problem_at(d, "coefficients", API_TEXT_COEFFICIENTS);
         } else {
             size_t n;
             double *c = number_array(d, f[1], "coefficients", &n, SYNC_POLY_MAX_DEGREE + 1);
@@ -336,7 +335,7 @@ void api_decode_profile(api_decoder *d, const cJSON *node, const char *key, sync
     }
     size_t n = (size_t)cJSON_GetArraySize(node);
     if (n > SYNC_MAX_TERMS) {
-        api_decode_problem_at(d, key, "must have at most 64 terms");
+        api_decode_problem_at(d, key, API_TEXT_TERMS);
         return;
     }
     sync_term *terms = api_arena_alloc(d->arena, (n ? n : 1) * sizeof *terms);

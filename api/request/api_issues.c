@@ -51,7 +51,7 @@ static const char *reason_text(const sync_issue *is, const api_request *req, cha
             snprintf(buf, n, "must be greater than speed.ring_ratio (%.17g)", is->bound);
             return buf;
         case SYNC_ERR_POLY_DEGREE:
-            return "must have 1 to 9 coefficients (degree at most 8)";
+            return API_TEXT_COEFFICIENTS;
         case SYNC_ERR_TABLE_EMPTY:
             return "must have at least one point";
         case SYNC_ERR_TABLE_LENGTH: {
@@ -76,7 +76,7 @@ static const char *reason_text(const sync_issue *is, const api_request *req, cha
         case SYNC_ERR_WEIGHT_RANGE:
             return "must be greater than 0 and less than 1";
         case SYNC_ERR_TOO_MANY_TERMS:
-            return "must have at most 64 terms";
+            return API_TEXT_TERMS;
         case SYNC_ERR_BAD_SPLIT:
             return "must be one of: constant, uniform, gear_steady";
         case SYNC_ERR_ABOVE_LIMIT:

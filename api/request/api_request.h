@@ -71,7 +71,14 @@ bool api_decode_request(api_decoder *d, const cJSON *node, api_kind kind, api_re
 
 /* ---- Decoding's steps (api_decode_members.c), shared by every decoder ----------------------- */
 
-#define API_MAX_COMPONENTS 64 /* components of one reflected inertia */
+/* API_MAX_COMPONENTS (components of one reflected inertia): sync_limits.h */
+
+/* Problems that state a limit, its value from sync_limits.h. */
+#define API_TEXT_COEFFICIENTS                                                                      \
+    "must have 1 to " SYNC_LIMIT_TEXT(SYNC_POLY_MAX_COEFFICIENTS) " coefficients (degree at "      \
+                                                                  "most " SYNC_LIMIT_TEXT(         \
+                                                                      SYNC_POLY_MAX_DEGREE) ")"
+#define API_TEXT_TERMS "must have at most " SYNC_LIMIT_TEXT(SYNC_MAX_TERMS) " terms"
 
 /* A problem at the current path plus key (NULL: the path itself). */
 void api_decode_problem_at(api_decoder *d, const char *key, const char *detail);

@@ -35,7 +35,7 @@ typedef struct {
     char tls_key[512];
 } svc_config;
 
-#define SVC_DEFAULT_MAX_BODY (1024u * 1024u)
+/* SVC_DEFAULT_* and the other limits of the server: core/sync_limits.h (through api.h). */
 
 svc_config svc_config_default(void);
 

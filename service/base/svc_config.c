@@ -12,10 +12,10 @@ svc_config svc_config_default(void) {
                     .max_body = SVC_DEFAULT_MAX_BODY,
                     .port = 8080,
                     .threads = 0,
-                    .timeout = 15,
-                    .max_connections = 1024,
-                    .max_per_ip = 256,
-                    .drain_timeout = 20,
+                    .timeout = SVC_DEFAULT_TIMEOUT,
+                    .max_connections = SVC_DEFAULT_MAX_CONNECTIONS,
+                    .max_per_ip = SVC_DEFAULT_MAX_PER_IP,
+                    .drain_timeout = SVC_DEFAULT_DRAIN_TIMEOUT,
                     .log_level = SVC_LOG_INFO};
     snprintf(c.bind, sizeof c.bind, "127.0.0.1");
     return c;
@@ -36,11 +36,12 @@ static const opt_spec specs[] = {
      "connection threads, and the threads one sweep, batch or study shares its items over; 0 = "
      "one per core",
      OPT_UINT, 0, 256},
-    {"max-body", "SYNCPLAN_MAX_BODY", "bytes of one request body", OPT_SIZE, 64, 1ull << 30},
+    {"max-body", "SYNCPLAN_MAX_BODY", "bytes of one request body", OPT_SIZE, 64, SVC_CEILING_MAX_BODY},
     {"max-samples", "SYNCPLAN_MAX_SAMPLES", "trajectory samples of one plan", OPT_SIZE, 2,
-     10000000},
-    {"max-batch", "SYNCPLAN_MAX_BATCH", "plans in one batch", OPT_SIZE, 1, 1000000},
-    {"max-sweep-points", "SYNCPLAN_MAX_SWEEP_POINTS", "points of one sweep", OPT_SIZE, 1, 10000000},
+     API_CEILING_MAX_SAMPLES},
+    {"max-batch", "SYNCPLAN_MAX_BATCH", "plans in one batch", OPT_SIZE, 1, API_CEILING_MAX_BATCH},
+    {"max-sweep-points", "SYNCPLAN_MAX_SWEEP_POINTS", "points of one sweep", OPT_SIZE, 1,
+     API_CEILING_MAX_SWEEP_POINTS},
     {"timeout", "SYNCPLAN_TIMEOUT", "idle connection timeout, s", OPT_UINT, 1, 86400},
     {"max-connections", "SYNCPLAN_MAX_CONNECTIONS", "open connections in all", OPT_UINT, 1,
      1000000},
@@ -56,9 +57,9 @@ static const opt_spec specs[] = {
     {"tls-cert", "SYNCPLAN_TLS_CERT", "PEM certificate (chain): serve HTTPS", OPT_STRING, 0, 0},
     {"tls-key", "SYNCPLAN_TLS_KEY", "PEM private key of --tls-cert", OPT_STRING, 0, 0},
     {"max-request-seconds", "SYNCPLAN_MAX_REQUEST_SECONDS", "time one sweep or batch may take, s",
-     OPT_UINT, 1, 3600},
+     OPT_UINT, 1, API_CEILING_MAX_REQUEST_SECONDS},
     {"max-tolerance-samples", "SYNCPLAN_MAX_TOLERANCE_SAMPLES", "samples of one tolerance study",
-     OPT_SIZE, 1, 1000000},
+     OPT_SIZE, 1, API_CEILING_MAX_TOLERANCE_SAMPLES},
 };
 
 #define N_SPECS (sizeof specs / sizeof specs[0])

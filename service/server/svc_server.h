@@ -72,12 +72,7 @@ extern const size_t svc_examples_json_len;
 /* Seconds with nothing in flight after which a drain takes the open connections as idle. */
 #define SVC_DRAIN_QUIET 0.25
 
-/* Bytes of an over-limit body read and dropped before the connection is closed instead. */
-#define SVC_DISCARD_LIMIT (64u * 1024u * 1024u)
-
-/* Bytes of libmicrohttpd's per-connection pool (headers and the read buffer; its default is
- * 32 kB). It clears the pool for every request, so a smaller one costs less per request. */
-#define SVC_CONNECTION_MEMORY (16u * 1024u)
+/* SVC_DISCARD_LIMIT and SVC_CONNECTION_MEMORY: core/sync_limits.h, with every limit. */
 
 /* The server: configuration, logs, metrics and the secrets, shared by every thread. */
 typedef struct {

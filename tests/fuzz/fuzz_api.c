@@ -1,7 +1,9 @@
 /* fuzz_api.c - libFuzzer harness: decode, solve and encode one request to FUZZ_ENDPOINT, then
- * check what the answer promises (shape, status) and what it means (the semantic oracle). */
+ * check what the answer promises (shape, status) and what it means (the semantic oracle), and
+ * what its CSV and SVG forms must be (render_oracle.c). */
 #include "../../api/api.h"
 #include "../../api/request/api_request.h"
+#include "render_oracle.h"
 
 #include <cjson/cJSON.h>
 #include <float.h>
@@ -319,6 +321,42 @@ static void oracle_tolerance(const cJSON *answer) {
     }
 }
 
+/*
+ * The CSV and SVG forms of a request answered 200 in JSON: 200 too (or 503), they end, they are
+ * no larger than a bound of the JSON answer (a renderer that loops or grows without end is
+ * stopped by libFuzzer's -timeout or by this bound), every CSV record has the header's fields,
+ * and the SVG is well-formed XML with finite coordinates.
+ */
+static void check_forms(const uint8_t *data, size_t size, const api_limits *lim, size_t json_len) {
+    static const api_format forms[2] = {API_FORMAT_CSV, API_FORMAT_SVG};
+    for (int f = 0; f < 2; f++) {
+        api_response r;
+        api_handle_format(FUZZ_ENDPOINT, forms[f], (const char *)data, size, lim, &r);
+        const char *name = f ? "SVG" : "CSV", *why = NULL;
+        size_t at = 0;
+        if (r.status != 200 && r.status != 503) {
+            fprintf(stderr, "oracle: %s answered %d where JSON answered 200\n", name, r.status);
+            abort();
+        }
+        if (r.status == 200) {
+            if (r.body.len > 8 * json_len + 65536) {
+                fprintf(stderr, "oracle: %s of %zu bytes for a JSON answer of %zu\n", name,
+                        r.body.len, json_len);
+                abort();
+            }
+            bool ok = f ? oracle_svg(r.body.data, r.body.len, &why, &at)
+                        : oracle_csv(r.body.data, r.body.len, &why, &at);
+            if (!ok) {
+                size_t from = at > 80 ? at - 80 : 0;
+                fprintf(stderr, "oracle: %s: %s at byte %zu: ...%.160s\n", name, why, at,
+                        r.body.data + from);
+                abort();
+            }
+        }
+        api_response_free(&r);
+    }
+}
+
 int LLVMFuzzerInitialize(int *argc, char ***argv);
 int LLVMFuzzerInitialize(int *argc, char ***argv) {
     (void)argc;
@@ -376,6 +414,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
                 break;
         }
         cJSON_Delete(request);
+        check_forms(data, size, &lim, r.body.len);
     }
     cJSON_Delete(doc);
     api_response_free(&r);
