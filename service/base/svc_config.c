@@ -36,7 +36,8 @@ static const opt_spec specs[] = {
      "connection threads, and the threads one sweep, batch or study shares its items over; 0 = "
      "one per core",
      OPT_UINT, 0, 256},
-    {"max-body", "SYNCPLAN_MAX_BODY", "bytes of one request body", OPT_SIZE, 64, SVC_CEILING_MAX_BODY},
+    {"max-body", "SYNCPLAN_MAX_BODY", "bytes of one request body", OPT_SIZE, 64,
+     SVC_CEILING_MAX_BODY},
     {"max-samples", "SYNCPLAN_MAX_SAMPLES", "trajectory samples of one plan", OPT_SIZE, 2,
      API_CEILING_MAX_SAMPLES},
     {"max-batch", "SYNCPLAN_MAX_BATCH", "plans in one batch", OPT_SIZE, 1, API_CEILING_MAX_BATCH},
