@@ -185,10 +185,14 @@ paths:
       description: |
         Scales the control profile (or, with actuation, the shift force) by k > 0 and returns the
         least k for which t_s(k) <= target: k* = min over t in (0, target] of
-        (L_1(t) + impulse) / C_1(t), found by bisection on t_s(k) <= target, each step the t_s
-        search with its first-root guarantee, so the minimum is global. Needs M_F >= 0 on
-        [0, target]. With control_max (or actuation.limits.pressure, which caps the force) also
-        the design window [k*, k_max]; a target beyond k_max is a 422 target-unreachable.
+        (L_1(t) + impulse) / C_1(t), found by bisection on t_s(k) <= target (monotone in k when
+        the loads alone do not reach the target), each step the t_s search with its first-root
+        guarantee, so the minimum is global. Needs M_F >= 0 on [0, target]. With control_max (or
+        actuation.limits.pressure, which caps the force) a scale is admissible when its plan keeps
+        the control within the cap on its own [0, t_s]: the answer is the least admissible scale
+        that meets the target, with a window [scale, max] of scales that all do; the admissible
+        scales need not be one interval (api/README.md says what is guaranteed). When none meets
+        the target: a 422 target-unreachable with the shortest admissible t_s.
       requestBody:
         required: true
         content:
@@ -722,7 +726,7 @@ components:
     Inverse:
       type: object
       additionalProperties: false
-      required: [target, scale, t_s, reached_early, plan]
+      required: [target, scale, t_s, reached_early, warnings, plan]
       properties:
         target:
           type: object
@@ -730,19 +734,23 @@ components:
           required: [t_s]
           properties:
             t_s: {type: number}
-        scale: {type: number, minimum: 0, description: 'k*: the least scale of the control (or shift force) profile'}
+        scale: {type: number, minimum: 0, description: 'k*: the least scale of the control (or shift force) profile; with a cap, the least admissible one'}
         control: {type: number, description: 'k* times the control, when the control was a constant: the required M_F0, N*m'}
         shift_force: {type: number, description: 'k* times the shift force, when it was a constant: the required force, N'}
         t_s: {type: number, description: 't_s at k*, s'}
-        reached_early: {type: boolean, description: 'the minimum lies inside (0, target): t_s jumps there, and the target itself cannot be met exactly by scaling'}
+        reached_early: {type: boolean, description: 't_s < target: the minimum lies inside (0, target), where t_s jumps and the target itself cannot be met exactly by scaling'}
         window:
           type: object
           additionalProperties: false
-          required: [min, max]
-          description: With control_max or a pressure limit, the admissible scales
+          required: [min]
+          description: With control_max or a pressure limit, scales that all meet the target within the cap on their own [0, t_s]
           properties:
             min: {type: number}
-            max: {type: number, description: 'the largest scale whose control stays within the cap on [0, target]'}
+            max: {type: number, description: 'cap / the peak of the control on [0, t_s(min)]; left out when that peak is 0 (no scale is too large)'}
+        warnings:
+          type: array
+          description: 'approximate: a peak search or bisection of the inverse stopped at its work limit'
+          items: {$ref: '#/components/schemas/Warning'}
         plan: {$ref: '#/components/schemas/Plan'}
     ToleranceRequest:
       allOf:
@@ -977,7 +985,7 @@ components:
           additionalProperties: false
           required: [speed_residual]
           properties:
-            speed_residual: {type: [number, 'null']}
+            speed_residual: {type: [number, 'null'], description: 'max |omega_i(t_s) - r omega| / (r omega) by quadrature of the loads; null (warning check_incomplete) when the check could not meet its tolerance within its panels'}
         actuation: {$ref: '#/components/schemas/Design'}
         reflected_inertia:
           type: object
@@ -1207,3 +1215,8 @@ components:
         errors_omitted: {type: integer, description: 'problems found beyond the first 100 listed'}
         horizon: {type: number}
         mean_net_torque: {type: number, description: 'mean of M_F - M_v - M_d over the horizon, N*m'}
+        scale_needed: {type: number, description: 'target-unreachable: k*, the least scale that meets the target (not admissible)'}
+        scale_max: {type: number, description: 'target-unreachable: the largest scale whose control stays within the cap on [0, t_s(k*)]'}
+        t_s_shortest_admissible: {type: number, description: 'target-unreachable: t_s of the largest admissible scale, s'}
+        scale_shortest_admissible: {type: number, description: 'target-unreachable: that scale'}
+        approximate: {type: boolean, description: 'target-unreachable: a search stopped at its work limit'}

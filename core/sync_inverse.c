@@ -211,11 +211,11 @@ static bool largest_admissible(inverse_ctx *x, double horizon, double cap, doubl
         if (!(sync_profile_level(&x->sys->control, 1, t, false) > 0.0)) {
             x->approx = true; /* past the target M_F may dip: t_s(k) need not fall with k */
         }
-        double next = cap / p;
-        SYNC_ASSERT(next < k); /* progress: k was not admissible */
-        if (k - next <= STALL * k) {
-            next *= 1.0 - STALL;
+        double next = cap / p; /* below k, since k p > cap, but for rounding at the limit */
+        if (!(k - next > STALL * k)) {
+            next = fmin(next, k) * (1.0 - STALL); /* a step too small: just below the limit */
         }
+        SYNC_ASSERT(next < k); /* progress: every round moves down */
         k = next;
     }
     x->approx = true;
