@@ -39,7 +39,7 @@ FUZZ_SECONDS ?= 60
 
 .PHONY: fuzz fuzz-build fuzz-replay valgrind browser clients figures figures-check
 .PHONY: all deps run test layers limits numbers unit unit-tsan unit-san cli cli-san http http-san scale k8s scipy openapi format \
-        format-check container-test bench bench-http load clean
+        format-check container-test bench bench-http bench-promises load clean
 .DEFAULT_GOAL := all
 
 all: $(B)/syncplan
@@ -200,6 +200,12 @@ bench: $(B)/syncplan $(B)/bench_core
 	@tests/bench/run.sh
 bench-http: $(B)/syncplan $(B)/ceiling
 	@tests/bench/http.sh
+# What the promises cost: main's release bench_core, this tree's and its checked build, one run.
+bench-promises:
+	@tests/bench/promises.sh
+$(B)/chk/bench_core: tests/bench/bench_core.c $(B)/chk/service/base/svc_pool.o $(B)/chk/libsyncapi.a $(B)/chk/libsynccore.a
+	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) $(CHECKS) -O2 -g -o $@ $< $(B)/chk/service/base/svc_pool.o \
+	    $(B)/chk/libsyncapi.a $(B)/chk/libsynccore.a $(LIBS) -lpthread
 $(B)/ceiling: tests/bench/ceiling.c | deps
 	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) -O2 -o $@ $< -lmicrohttpd -lpthread
 $(B)/bench_core: tests/bench/bench_core.c $(B)/service/base/svc_pool.o $(B)/libsyncapi.a $(B)/libsynccore.a

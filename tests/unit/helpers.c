@@ -126,6 +126,30 @@ cJSON *test_ask(api_endpoint ep, const char *body, int *status) {
     return doc;
 }
 
+char *test_read_file(const char *path, size_t *n) {
+    FILE *f = fopen(path, "rb");
+    if (f == NULL) {
+        print_error("cannot read %s\n", path);
+        fail();
+    }
+    size_t cap = 1 << 16, len = 0, got;
+    char *buf = malloc(cap + 1);
+    assert_non_null(buf);
+    while ((got = fread(buf + len, 1, cap - len, f)) > 0) {
+        len += got;
+        if (len == cap) {
+            buf = realloc(buf, (cap *= 2) + 1);
+            assert_non_null(buf);
+        }
+    }
+    fclose(f);
+    buf[len] = '\0';
+    if (n != NULL) {
+        *n = len;
+    }
+    return buf;
+}
+
 double test_num(const cJSON *doc, const char *path) {
     const cJSON *n = doc;
     char buf[160];

@@ -50,6 +50,10 @@ double test_rng_uniform(test_rng *r, double lo, double hi);
  * the HTTP status. The answer is the caller's (cJSON_Delete). */
 cJSON *test_ask(api_endpoint ep, const char *body, int *status);
 
+/* The bytes of a file, NUL-terminated (*n without the NUL, when n is not NULL); the caller
+ * frees them. Fails the test when the file cannot be read. */
+char *test_read_file(const char *path, size_t *n);
+
 /* The number at a dotted path of a document ("results.0.plan.t_s": array indices as numbers);
  * fails the test when it is absent or not a number. */
 double test_num(const cJSON *doc, const char *path);

@@ -19,17 +19,12 @@
     "\"speed\":{\"omega\":100,\"ring_ratio\":1.2,\"gear_step\":1.5}"
 #define IMPULSE (100.0 * (0.05 * (1.5 - 1.0) + 0.001 * (1.5 - 1.2)))
 
-/* The text of a file of /work/shared/cases kept in the regression corpus (tests/fuzz). */
+/* The text of a file of /work/shared/cases kept in the regression corpus (tests/fuzz); the
+ * caller frees it. */
 static char *read_case(const char *name) {
     char path[256];
     snprintf(path, sizeof path, "tests/fuzz/regressions/%s", name);
-    FILE *f = fopen(path, "rb");
-    assert_non_null(f);
-    static char buf[1 << 16];
-    size_t n = fread(buf, 1, sizeof buf - 1, f);
-    fclose(f);
-    buf[n] = '\0';
-    return buf;
+    return test_read_file(path, NULL);
 }
 
 static const cJSON *member(const cJSON *doc, const char *key) {
@@ -344,6 +339,7 @@ static void an_unreachable_target_names_the_shortest_admissible_time(void **stat
     assert_true(p_more > limit && t_more < t_s); /* a little more force: shorter, over the limit */
     assert_close(shortest, 2.895, 1e-3);         /* the figure from /v1/plan */
     cJSON_Delete(d);
+    free(body);
 }
 
 static void an_inverse_judges_the_cap_on_the_plans_own_interval(void **state) {
@@ -364,6 +360,7 @@ static void an_inverse_judges_the_cap_on_the_plans_own_interval(void **state) {
     assert_close(test_num(d, "window.max"), cap / 60.0, 1e-15);
     assert_int_equal(plan_at_scale(body, test_num(d, "window.max"), cap, &t_s, &unused), 200);
     cJSON_Delete(d);
+    free(body);
 }
 
 /* ---- 10. The heat map ends and draws only finite numbers --------------------------------- */
@@ -397,7 +394,9 @@ static void svg_in_a_child(api_endpoint ep, const char *body) {
 
 static void a_heat_map_whose_ticks_do_not_move_ends(void **state) {
     (void)state;
-    svg_in_a_child(API_SWEEP, read_case("sweep-svg-heatmap-loop.json"));
+    char *body = read_case("sweep-svg-heatmap-loop.json");
+    svg_in_a_child(API_SWEEP, body);
+    free(body);
 }
 
 static void a_heat_map_of_equal_axis_values_has_finite_cells(void **state) {

@@ -67,12 +67,8 @@ static void every_example_renders_to_forms_the_oracle_accepts(void **state) {
             }
             char path[512];
             snprintf(path, sizeof path, "%s/%s", dirs[d], e->d_name);
-            FILE *f = fopen(path, "rb");
-            assert_non_null(f);
-            static char body[1 << 17];
-            size_t n = fread(body, 1, sizeof body - 1, f);
-            fclose(f);
-            body[n] = '\0';
+            size_t n;
+            char *body = test_read_file(path, &n);
             for (int ep = 0; ep < API_ENDPOINTS; ep++) {
                 for (int form = 0; form < 2; form++) {
                     api_response r;
@@ -94,6 +90,7 @@ static void every_example_renders_to_forms_the_oracle_accepts(void **state) {
                     api_response_free(&r);
                 }
             }
+            free(body);
         }
         closedir(dir);
     }

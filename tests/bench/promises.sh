@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# promises.sh - `make bench-promises`: what the promises cost, side by side in one run. Three
+# builds of bench_core: a baseline revision's release build (default main), this tree's release
+# build (the asserts compiled out) and this tree's build/chk (the asserts on, as the unit tests
+# run them). They run in alternating rounds; each figure is the best of its rounds, and the
+# ratios are this release / baseline (should be 1 within noise) and checked / release.
+set -euo pipefail
+top=$(cd "$(dirname "$0")/../.." && pwd)
+base=${BENCH_BASE:-main}
+rounds=${BENCH_ROUNDS:-5}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+git -C "$top" archive "$base" | tar -x -C "$work"
+make -s -C "$work" NO_DEPS=1 build/bench_core >/dev/null
+make -s -C "$top" build/bench_core build/chk/bench_core >/dev/null
+echo "bench_core of $base ($(git -C "$top" rev-parse --short "$base")), this tree's release and" \
+     "its checked build, $rounds alternating rounds, best of each, $(date -u +%Y-%m-%d), $(nproc) cores"
+for r in $(seq "$rounds"); do
+    "$work/build/bench_core" | sed 's/^/base\t/' >>"$work/out"
+    "$top/build/bench_core" | sed 's/^/release\t/' >>"$work/out"
+    "$top/build/chk/bench_core" | sed 's/^/checked\t/' >>"$work/out"
+done
+# the figures: every numeric column of every row (its name is the row's first two fields)
+awk -F'\t' '
+    $3 ~ /^[a-z]/ && $4 !~ /^[0-9.]+$/ { for (i = 4; i <= NF; i++) col[$2 "\t" i] = $i; next }
+    { key = $2 "\t" $3
+      for (i = 4; i <= NF; i++) if ($i ~ /^[0-9.]+$/ && col[$2 "\t" i] !~ /bytes|identical/) {
+          f = key " (" col[$2 "\t" i] ")"
+          if (!(f in seen)) { seen[f] = 1; order[++n] = f }
+          v = $i + 0
+          if (!((f, $1) in best) || v < best[f, $1]) best[f, $1] = v } }
+    END { printf "%-52s %12s %12s %12s %9s %9s\n", "figure", "base", "release", "checked",
+                 "rel/base", "chk/rel"
+          lb = 0; lc = 0; m = 0
+          for (k = 1; k <= n; k++) { f = order[k]; b = best[f, "base"]; r = best[f, "release"]
+              c = best[f, "checked"]
+              if (b > 0 && r > 0 && c > 0) {
+                  printf "%-52s %12.1f %12.1f %12.1f %9.3f %9.3f\n", f, b, r, c, r / b, c / r
+                  lb += log(r / b); lc += log(c / r); m++ } }
+          if (m) printf "geometric mean over %d figures: release/base %.3f, checked/release %.3f\n",
+                        m, exp(lb / m), exp(lc / m) }' "$work/out"
