@@ -102,7 +102,7 @@ sync_status sync_polish_root(sync_scalar_fn g, const void *ctx, double a, double
             hole = m;
             continue;
         }
-        double width = b - a;
+        double a0 = a, b0 = b;
         if (gm >= 0.0) {
             b = m;
             gb = gm;
@@ -118,7 +118,8 @@ sync_status sync_polish_root(sync_scalar_fn g, const void *ctx, double a, double
             }
             side = -1;
         }
-        SYNC_ASSERT(b - a < width && a < b && ga <= 0.0 && gb >= 0.0); /* progress, order */
+        /* progress: one end moved strictly inward (the width as a double may not change) */
+        SYNC_ASSERT(((a > a0 && b == b0) || (b < b0 && a == a0)) && ga <= 0.0 && gb >= 0.0);
     }
     if (hole < b) {
         return SYNC_ERR_RANGE; /* steps ran out with a stretch of (a, b) not known */
