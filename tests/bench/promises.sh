@@ -7,7 +7,7 @@
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
 base=${BENCH_BASE:-main}
-rounds=${BENCH_ROUNDS:-5}
+rounds=${BENCH_ROUNDS:-9}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 git -C "$top" archive "$base" | tar -x -C "$work"
@@ -22,10 +22,11 @@ for r in $(seq "$rounds"); do
 done
 # the figures: every numeric column of every row (its name is the row's first two fields)
 awk -F'\t' '
-    $3 ~ /^[a-z]/ && $4 !~ /^[0-9.]+$/ { for (i = 4; i <= NF; i++) col[$2 "\t" i] = $i; next }
+    $3 ~ /^[a-z_]+$/ && $4 !~ /^[0-9.]+$/ { for (i = 4; i <= NF; i++) col[$2 "\t" i] = $i; next }
     { key = $2 "\t" $3
       for (i = 4; i <= NF; i++) if ($i ~ /^[0-9.]+$/ && col[$2 "\t" i] !~ /bytes|identical/) {
-          f = key " (" col[$2 "\t" i] ")"
+          unit = col[$2 "\t" i]; if (unit == "") unit = "ns"
+          f = key " (" unit ")"
           if (!(f in seen)) { seen[f] = 1; order[++n] = f }
           v = $i + 0
           if (!((f, $1) in best) || v < best[f, $1]) best[f, $1] = v } }
@@ -35,7 +36,7 @@ awk -F'\t' '
           for (k = 1; k <= n; k++) { f = order[k]; b = best[f, "base"]; r = best[f, "release"]
               c = best[f, "checked"]
               if (b > 0 && r > 0 && c > 0) {
-                  printf "%-52s %12.1f %12.1f %12.1f %9.3f %9.3f\n", f, b, r, c, r / b, c / r
+                  printf "%-52s %12.4g %12.4g %12.4g %9.3f %9.3f\n", f, b, r, c, r / b, c / r
                   lb += log(r / b); lc += log(c / r); m++ } }
           if (m) printf "geometric mean over %d figures: release/base %.3f, checked/release %.3f\n",
                         m, exp(lb / m), exp(lc / m) }' "$work/out"
