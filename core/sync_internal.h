@@ -25,6 +25,18 @@ void sync_issue_field(sync_issue_list *list, sync_field field, sync_status reaso
 /* A number that must be finite and > 0: SYNC_ERR_NOT_FINITE or SYNC_ERR_NOT_POSITIVE. */
 void sync_issue_positive(sync_issue_list *list, sync_field field, double x);
 
+/*
+ * sin(x)/x, (1 - cos x)/x^2 and (x - sin x)/x^3 for |x| < 1, by their Taylor series (through
+ * x^20: the next terms are below 1e-19 of the first). A harmonic's integrals are A/w and A/w^2
+ * times functions of x = w t that vanish like x and x^2; written with these ratios they are A t
+ * and A t^2 times functions near 1/2 or 1, which neither divide by w (A/w^2 overflows for
+ * w = 1e-170 while the integral is an ordinary A t^2 / 2) nor lose their digits to underflow.
+ */
+typedef struct {
+    double s1, c2, s3;
+} small_x;
+small_x sync_small_x_ratios(double x);
+
 /* Sum of a profile's terms at level 0 (value), 1 (first integral) or 2 (second integral). */
 double sync_profile_level(const sync_profile *p, int level, double t, bool static_only);
 /* The profile's value and first two integrals at n instants t[i], each term evaluated once per

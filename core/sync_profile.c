@@ -59,49 +59,19 @@ sync_status sync_term_prepare(sync_term *term) {
     return SYNC_OK;
 }
 
-/*
- * sin(x)/x, (1 - cos x)/x^2 and (x - sin x)/x^3 for |x| < 1, by their Taylor series (through
- * x^20: the next terms are below 1e-19 of the first). A harmonic's integrals are A/w and A/w^2
- * times functions of x = w t that vanish like x and x^2; written with these ratios they are A t
- * and A t^2 times functions near 1/2 or 1, which neither divide by w (A/w^2 overflows for
- * w = 1e-170 while the integral is an ordinary A t^2 / 2) nor lose their digits to underflow.
- */
-typedef struct {
-    double s1, c2, s3;
-} small_x;
-
-static small_x small_x_ratios(double x) {
-    static const double inv_fact[24] = {1.0,
-                                        1.0,
-                                        1.0 / 2,
-                                        1.0 / 6,
-                                        1.0 / 24,
-                                        1.0 / 120,
-                                        1.0 / 720,
-                                        1.0 / 5040,
-                                        1.0 / 40320,
-                                        1.0 / 362880,
-                                        1.0 / 3628800,
-                                        1.0 / 39916800,
-                                        1.0 / 479001600,
-                                        1.0 / 6227020800.0,
-                                        1.0 / 87178291200.0,
-                                        1.0 / 1307674368000.0,
-                                        1.0 / 20922789888000.0,
-                                        1.0 / 355687428096000.0,
-                                        1.0 / 6402373705728000.0,
-                                        1.0 / 121645100408832000.0,
-                                        1.0 / 2432902008176640000.0,
-                                        1.0 / 51090942171709440000.0,
-                                        1.0 / 1124000727777607680000.0,
-                                        1.0 / 25852016738884976640000.0};
-    double u = -x * x, p = 1.0;
+/* sync_small_x_ratios (sync_internal.h says why): the harmonic's integrals for |x| < 1. */
+small_x sync_small_x_ratios(double x) {
+    double u = -x * x, p = 1.0, f1 = 1.0, f2 = 0.5, f3 = 1.0 / 6.0; /* 1/1!, 1/2!, 1/3! */
     small_x r = {0.0, 0.0, 0.0};
     for (int k = 0; k <= 10; k++) { /* (-x^2)^k over (2k+1)!, (2k+2)!, (2k+3)! */
-        r.s1 += p * inv_fact[2 * k + 1];
-        r.c2 += p * inv_fact[2 * k + 2];
-        r.s3 += p * inv_fact[2 * k + 3];
+        r.s1 += p * f1;
+        r.c2 += p * f2;
+        r.s3 += p * f3;
         p *= u;
+        double n = 2.0 * k + 2.0;
+        f1 /= n * (n + 1.0);
+        f2 /= (n + 1.0) * (n + 2.0);
+        f3 /= (n + 2.0) * (n + 3.0);
     }
     return r;
 }
@@ -124,7 +94,7 @@ static inline void harmonic_eval_sc(double a, double w, double sp, double cp, do
         *value = a * (sx * cp + (1.0 - one_minus_cos) * sp); /* sin(x + phi) */
     }
     if (fabs(x) < 1.0) {
-        small_x r = small_x_ratios(x);
+        small_x r = sync_small_x_ratios(x);
         if (i1 != NULL) { /* A t (cos phi (1 - cos x)/x + sin phi sin x / x) */
             *i1 = a * t * (cp * r.c2 * x + sp * r.s1);
         }
@@ -239,75 +209,6 @@ void sync_term_eval(const sync_term *term, double t, double *value, double *inte
         case SYNC_TERM_TABLE:
             table_eval(term, t, value, integral1, integral2);
             return;
-    }
-}
-
-size_t sync_term_param_count(const sync_term *term) {
-    switch (term->kind) {
-        case SYNC_TERM_CONSTANT:
-            return 1;
-        case SYNC_TERM_HARMONIC:
-            return 3;
-        case SYNC_TERM_POLYNOMIAL:
-            return term->u.polynomial.count;
-        case SYNC_TERM_TABLE:
-            return term->u.table.n;
-    }
-    return 0;
-}
-
-void sync_term_integral_partials(const sync_term *term, double t, double *out) {
-    switch (term->kind) {
-        case SYNC_TERM_CONSTANT:
-            out[0] = t;
-            return;
-        case SYNC_TERM_HARMONIC: {
-            double a = term->u.harmonic.amplitude, w = term->u.harmonic.angular_frequency;
-            double phi = term->u.harmonic.phase, x = w * t;
-            double sp = sin(phi), cp = cos(phi);
-            if (fabs(x) < 1.0) { /* as harmonic_eval_sc: scaled by t, never divided by w */
-                small_x r = small_x_ratios(x);
-                out[0] = t * (cp * r.c2 * x + sp * r.s1);
-                /* x cos x - sin x = x^3 (s3 - c2) */
-                out[1] = a * t * t * (cp * (r.s1 - r.c2) + sp * x * (r.s3 - r.c2));
-                out[2] = a * t * (cp * r.s1 - sp * r.c2 * x);
-                return;
-            }
-            double sx = sin(x), half = sin(0.5 * x);
-            double omc = 2.0 * half * half;
-            double g = cp * omc + sp * sx; /* cos phi - cos(x + phi) */
-            out[0] = g / w;
-            out[1] = a / w * (t * sin(x + phi) - g / w);
-            out[2] = a / w * (cp * sx - sp * omc);
-            return;
-        }
-        case SYNC_TERM_POLYNOMIAL: {
-            double p = t;
-            for (size_t k = 0; k < term->u.polynomial.count; k++) {
-                out[k] = p / (double)(k + 1);
-                p *= t;
-            }
-            return;
-        }
-        case SYNC_TERM_TABLE: {
-            const double *ts = term->u.table.t;
-            size_t n = term->u.table.n;
-            for (size_t j = 0; j < n; j++) {
-                out[j] = 0.0;
-            }
-            out[0] += fmin(t, ts[0]);
-            for (size_t i = 0; i + 1 < n && t > ts[i]; i++) {
-                double h = ts[i + 1] - ts[i];
-                double x = fmin(t, ts[i + 1]) - ts[i];
-                double tail = 0.5 * x * x / h;
-                out[i] += x - tail;
-                out[i + 1] += tail;
-            }
-            if (t > ts[n - 1]) {
-                out[n - 1] += t - ts[n - 1];
-            }
-            return;
-        }
     }
 }
 
