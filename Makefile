@@ -200,9 +200,12 @@ bench: $(B)/syncplan $(B)/bench_core
 	@tests/bench/run.sh
 bench-http: $(B)/syncplan $(B)/ceiling
 	@tests/bench/http.sh
-# What the promises cost: main's release bench_core, this tree's and its checked build, one run.
+# What the promises cost: main's release bench_core, this tree's and its checked build, one run
+# (and the instructions each build of syncplan executes over every example, by callgrind).
 bench-promises:
 	@tests/bench/promises.sh
+$(B)/chk/syncplan: $(SVC_OBJ) $(B)/chk/libsyncapi.a $(B)/chk/libsynccore.a
+	$(CC) $(CFLAGS) -o $@ $(SVC_OBJ) $(B)/chk/libsyncapi.a $(B)/chk/libsynccore.a $(LIBS) $(SVC_LIBS)
 $(B)/chk/bench_core: tests/bench/bench_core.c $(B)/chk/service/base/svc_pool.o $(B)/chk/libsyncapi.a $(B)/chk/libsynccore.a
 	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) $(CHECKS) -O2 -g -o $@ $< $(B)/chk/service/base/svc_pool.o \
 	    $(B)/chk/libsyncapi.a $(B)/chk/libsynccore.a $(LIBS) -lpthread
