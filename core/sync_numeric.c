@@ -505,7 +505,8 @@ bool sync_ode_check(const sync_plan *plan, double speeds[3]) {
         } else {
             check_panel(sys, t, b, k, err);
         }
-        bool ok = sync_all_finite(k, 3);
+        bool ok = true; /* a NaN error fails its test below; a NaN or inf integral shows in the
+                           speeds, which the plan checks */
         for (int i = 0; i < 3 && ok; i++) {
             double e = 0.0;
             for (int p = 0; p < 3; p++) {

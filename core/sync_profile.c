@@ -59,7 +59,22 @@ sync_status sync_term_prepare(sync_term *term) {
     return SYNC_OK;
 }
 
-/* sync_small_x_ratios (sync_internal.h says why): the harmonic's integrals for |x| < 1. */
+/* x - sin x without cancellation for small |x|; sx is sin x. */
+static double x_minus_sin(double x, double sx) {
+    if (fabs(x) >= 1.0) {
+        return x - sx;
+    }
+    static const double ratio[9] = {1.0 / 20,  1.0 / 42,  1.0 / 72,  1.0 / 110, 1.0 / 156,
+                                    1.0 / 210, 1.0 / 272, 1.0 / 342, 1.0 / 420};
+    double x2 = x * x, term = x * x2 / 6.0, sum = 0.0;
+    for (int k = 0; k < 9; k++) { /* x^3/3! - x^5/5! + ... through x^19/19! */
+        sum += term;
+        term *= -x2 * ratio[k]; /* 1 / ((2k + 4)(2k + 5)) */
+    }
+    return sum;
+}
+
+/* sync_small_x_ratios (sync_internal.h says why): a harmonic's integrals where x or w is tiny. */
 small_x sync_small_x_ratios(double x) {
     double u = -x * x, p = 1.0, f1 = 1.0, f2 = 0.5, f3 = 1.0 / 6.0; /* 1/1!, 1/2!, 1/3! */
     small_x r = {0.0, 0.0, 0.0};
@@ -78,8 +93,9 @@ small_x sync_small_x_ratios(double x) {
 
 /* A sin(w t + phi) and its first two integrals from 0, given sin phi, cos phi, A/w and A/w^2
  * (computed once per term when sampling); one sine and one cosine (of w t / 2: sin x = 2 sh ch
- * and 1 - cos x = 2 sh^2, free of cancellation). For |x| < 1 the integrals come from the
- * ratios of small_x_ratios, scaled by t rather than divided by w. */
+ * and 1 - cos x = 2 sh^2, free of cancellation). Where x or w is so small that those forms
+ * under- or overflow, the integrals come from sync_small_x_ratios, scaled by t, not divided by w.
+ */
 static inline void harmonic_eval_sc(double a, double w, double sp, double cp, double a_w,
                                     double a_w2, double t, double *value, double *i1, double *i2) {
     double x = w * t, sh, ch;
@@ -93,7 +109,9 @@ static inline void harmonic_eval_sc(double a, double w, double sp, double cp, do
     if (value != NULL) {
         *value = a * (sx * cp + (1.0 - one_minus_cos) * sp); /* sin(x + phi) */
     }
-    if (fabs(x) < 1.0) {
+    /* the closed forms below lose their range only for a frequency so low that A/w or A/w^2
+     * overflows (their other factors then underflow: inf * 0); there the scaled forms */
+    if (fabs(x) < 1.0 && !(isfinite(a_w) && isfinite(a_w2))) {
         small_x r = sync_small_x_ratios(x);
         if (i1 != NULL) { /* A t (cos phi (1 - cos x)/x + sin phi sin x / x) */
             *i1 = a * t * (cp * r.c2 * x + sp * r.s1);
@@ -107,7 +125,7 @@ static inline void harmonic_eval_sc(double a, double w, double sp, double cp, do
         *i1 = a_w * (cp * one_minus_cos + sp * sx);
     }
     if (i2 != NULL) { /* A/w^2 (x cos phi - sin(x + phi) + sin phi) */
-        *i2 = a_w2 * (cp * (x - sx) + sp * one_minus_cos);
+        *i2 = a_w2 * (cp * x_minus_sin(x, sx) + sp * one_minus_cos);
     }
 }
 

@@ -74,8 +74,9 @@ static bool all_constant(const sync_system *sys, bool static_only, double k, dou
     return true;
 }
 
-sync_status sync_polish_root(sync_scalar_fn g, const void *ctx, double a, double ga, double b,
-                             double gb, double *root) {
+/* The polish itself, inline so that the t_s search gets it with its own G inlined too. */
+static inline sync_status polish(sync_scalar_fn g, const void *ctx, double a, double ga, double b,
+                                 double gb, double *root) {
     SYNC_ASSERT(a < b && ga < 0.0 && gb >= 0.0);
     int side = 0;
     double checkpoint = b - a;
@@ -126,6 +127,11 @@ sync_status sync_polish_root(sync_scalar_fn g, const void *ctx, double a, double
     }
     *root = b;
     return SYNC_OK;
+}
+
+sync_status sync_polish_root(sync_scalar_fn g, const void *ctx, double a, double ga, double b,
+                             double gb, double *root) {
+    return polish(g, ctx, a, ga, b, gb, root);
 }
 
 static double net_g(const void *ctx, double t) {
@@ -227,7 +233,7 @@ sync_status sync_solve_time_scaled(const sync_system *sys, double horizon, bool 
         window = (h >= b - t) ? 2.0 * window : 2.0 * h;
         if (g_new >= 0.0) {
             double root;
-            sync_status ps = sync_polish_root(net_g, &c, t, g, t_new, g_new, &root);
+            sync_status ps = polish(net_g, &c, t, g, t_new, g_new, &root);
             if (ps != SYNC_OK) {
                 return ps;
             }
