@@ -168,6 +168,7 @@ static bool least_admissible(inverse_ctx *x, double cap, double k_in, double t_i
         if (!(k_next > k * (1.0 + STALL))) { /* stalled: the rounds approach a limit */
             k_next = k * (1.0 + STALL);
             if (sync_solve_time_scaled(x->sys, t, false, k_next, &t_next, NULL) != SYNC_OK) {
+                x->approx = true; /* a larger scale that does not reach t: rounding decided */
                 return false;
             }
         }
