@@ -6,9 +6,19 @@
 
 #define BISECTION_STEPS 200 /* far more than the ~60 that reach 4 ulps from any bracket */
 
+/* Whether the caller's budget ends the search before the next t_s evaluation. */
+static bool stopped(const sync_budget *budget) {
+    return budget != NULL && budget->stop != NULL && budget->stop(budget->ctx);
+}
+
 /* Whether t_s(k) <= target: the t_s search itself, with its first-root guarantee. */
-static sync_status reaches(const sync_system *sys, double target, double k, bool *yes) {
+static sync_status reaches(const sync_system *sys, const sync_budget *budget, double target,
+                           double k, bool *yes) {
     double t_s;
+    *yes = false;
+    if (stopped(budget)) {
+        return SYNC_ERR_STOPPED;
+    }
     sync_status st = sync_solve_time_scaled(sys, target, false, k, &t_s, NULL);
     *yes = st == SYNC_OK;
     return st == SYNC_OK || st == SYNC_ERR_NO_ROOT ? SYNC_OK : st;
@@ -16,6 +26,12 @@ static sync_status reaches(const sync_system *sys, double target, double k, bool
 
 sync_status sync_inverse_solve(const sync_system *sys, double target, double horizon, bool has_cap,
                                double cap, sync_inverse *out) {
+    return sync_inverse_solve_budget(sys, target, horizon, has_cap, cap, NULL, out);
+}
+
+sync_status sync_inverse_solve_budget(const sync_system *sys, double target, double horizon,
+                                      bool has_cap, double cap, const sync_budget *budget,
+                                      sync_inverse *out) {
     if (sys == NULL || out == NULL || !(target > 0.0 && target <= horizon) ||
         (has_cap && !(cap > 0.0))) {
         return SYNC_ERR_ARGUMENT;
@@ -32,7 +48,7 @@ sync_status sync_inverse_solve(const sync_system *sys, double target, double hor
     double l1 = sync_profile_level(&sys->vehicle, 1, target, false) +
                 sync_profile_level(&sys->drag, 1, target, false);
     bool yes;
-    sync_status st = reaches(sys, target, 0.0, &yes);
+    sync_status st = reaches(sys, budget, target, 0.0, &yes);
     if (st != SYNC_OK) {
         return st;
     }
@@ -45,7 +61,7 @@ sync_status sync_inverse_solve(const sync_system *sys, double target, double hor
          * past rounding */
         hi = (l1 + impulse) / c1;
         for (int i = 0; i < 64; i++) {
-            st = reaches(sys, target, hi, &yes);
+            st = reaches(sys, budget, target, hi, &yes);
             if (st != SYNC_OK) {
                 return st;
             }
@@ -60,7 +76,7 @@ sync_status sync_inverse_solve(const sync_system *sys, double target, double hor
         /* a lower end that does not reach, found by halving (k* may lie decades below hi) */
         lo = 0.5 * hi;
         for (int i = 0; i < 2100; i++) {
-            st = reaches(sys, target, lo, &yes);
+            st = reaches(sys, budget, target, lo, &yes);
             if (st != SYNC_OK) {
                 return st;
             }
@@ -72,7 +88,7 @@ sync_status sync_inverse_solve(const sync_system *sys, double target, double hor
         }
         for (int i = 0; i < BISECTION_STEPS && hi - lo > 2.0 * DBL_EPSILON * hi; i++) {
             double m = (hi / lo > 4.0) ? sqrt(lo * hi) : 0.5 * (lo + hi);
-            st = reaches(sys, target, m, &yes);
+            st = reaches(sys, budget, target, m, &yes);
             if (st != SYNC_OK) {
                 return st;
             }
@@ -100,6 +116,9 @@ sync_status sync_inverse_solve(const sync_system *sys, double target, double hor
             double a = 0.0, b = out->scale_max;
             for (int i = 0; i < BISECTION_STEPS && b - a > 2.0 * DBL_EPSILON * b; i++) {
                 double m = i == 0 ? b : 0.5 * (a + b), tm, pm;
+                if (stopped(budget)) {
+                    return SYNC_ERR_STOPPED;
+                }
                 bool ok = sync_solve_time_scaled(sys, horizon, false, m, &tm, NULL) == SYNC_OK;
                 if (ok) {
                     pm = m * sync_extremum(&mf, 0.0, tm, 1.0, NULL, &approx);

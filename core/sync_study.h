@@ -38,6 +38,22 @@ typedef struct {
 sync_status sync_inverse_solve(const sync_system *sys, double target, double horizon, bool has_cap,
                                double cap, sync_inverse *out);
 
+/*
+ * A caller's say over a long search: stop(ctx) is asked before every t_s evaluation of the
+ * search (each bounded by SYNC_ROOT_MAX_STEPS steps); when it returns true the search ends with
+ * SYNC_ERR_STOPPED. The callback may take its time (a server runs other work in it), must not
+ * touch the system being solved, and is called on the solving thread.
+ */
+typedef struct {
+    bool (*stop)(void *ctx);
+    void *ctx;
+} sync_budget;
+
+/* sync_inverse_solve under a budget (NULL: none), which may end it with SYNC_ERR_STOPPED. */
+sync_status sync_inverse_solve_budget(const sync_system *sys, double target, double horizon,
+                                      bool has_cap, double cap, const sync_budget *budget,
+                                      sync_inverse *out);
+
 /* ---- Sampling and summaries for tolerance studies (sync_sample.c) -----------------------------
  */
 

@@ -94,9 +94,17 @@ typedef void (*api_task_fn)(void *ctx, size_t index);
  * calling thread and up to workers - 1 others, and returns when every call has returned; it must
  * make progress even when the other threads are busy (the caller takes tasks itself). Answers
  * do not depend on it: items are written to their own slots and encoded in order.
+ * stop(pool), when set, is asked at every checkpoint of the request's work (between items, t_s
+ * searches of the inverse and blocks of rendered rows): true means the request must end now (its
+ * client went away, the server drains); it may run other requests' work before it returns (the
+ * checkpoints are where a scheduler takes turns). reserve(pool, bytes), when set, is called
+ * once the size of the answer is known, before the work: it may wait until the server has
+ * memory for it, and false means stop.
  */
 typedef struct {
     void (*run)(void *pool, size_t tasks, api_task_fn fn, void *ctx);
+    bool (*stop)(void *pool);
+    bool (*reserve)(void *pool, size_t bytes);
     void *pool;
     size_t workers; /* threads that may run this request's tasks at once, the caller included */
 } api_executor;
@@ -110,9 +118,12 @@ typedef struct {
     size_t max_problems;          /* problems listed in one problem document */
     size_t max_batch_samples;     /* trajectory samples of all plans of one batch together */
     size_t max_tolerance_samples; /* samples of one tolerance study */
-    double max_request_seconds;   /* time a sweep or batch may take, checked between points and
-                                     plans, so the first always runs (each solve is bounded by the
-                                     core's own caps); 0: none */
+    double max_request_seconds;   /* time a request may take, checked between points, plans,
+                                     samples, t_s searches and rendered rows, so the first always
+                                     runs (each solve is bounded by the core's own caps); 0: none */
+    double deadline;              /* api_monotonic_s() after which the request stops; 0: from
+                                     when api_handle starts, max_request_seconds later */
+    size_t max_answer_bytes;      /* bytes of one answer, bounded before the work; 0: none */
     const api_executor *executor; /* NULL: every item on the calling thread, in order */
 } api_limits;
 
@@ -124,6 +135,7 @@ typedef struct {
 #define API_DEFAULT_MAX_BATCH_SAMPLES     1000000
 #define API_DEFAULT_MAX_REQUEST_SECONDS   10.0
 #define API_DEFAULT_MAX_TOLERANCE_SAMPLES 10000
+#define API_DEFAULT_MAX_ANSWER_BYTES      (64u * 1024u * 1024u)
 
 api_limits api_limits_default(void);
 
@@ -176,7 +188,8 @@ void api_buf_message_number(api_buf *m, double v);
 
 /* Seconds on the monotonic clock. */
 double api_monotonic_s(void);
-/* Whether a request that started at `start` (api_monotonic_s) has used up its time budget. */
-bool api_over_budget(const api_limits *lim, double start);
+/* A checkpoint of a request's work: true when it must stop now, being past lim->deadline or
+ * stopped by its executor (which may run other work first). Cheap when nothing waits. */
+bool api_stop_requested(const api_limits *lim);
 
 #endif

@@ -11,7 +11,8 @@ api_limits api_limits_default(void) {
                         .max_problems = API_DEFAULT_MAX_PROBLEMS,
                         .max_batch_samples = API_DEFAULT_MAX_BATCH_SAMPLES,
                         .max_tolerance_samples = API_DEFAULT_MAX_TOLERANCE_SAMPLES,
-                        .max_request_seconds = API_DEFAULT_MAX_REQUEST_SECONDS};
+                        .max_request_seconds = API_DEFAULT_MAX_REQUEST_SECONDS,
+                        .max_answer_bytes = API_DEFAULT_MAX_ANSWER_BYTES};
 }
 
 double api_monotonic_s(void) {
@@ -20,6 +21,10 @@ double api_monotonic_s(void) {
     return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
 }
 
-bool api_over_budget(const api_limits *lim, double start) {
-    return lim->max_request_seconds > 0.0 && api_monotonic_s() - start > lim->max_request_seconds;
+bool api_stop_requested(const api_limits *lim) {
+    if (lim->deadline > 0.0 && api_monotonic_s() > lim->deadline) {
+        return true;
+    }
+    const api_executor *ex = lim->executor;
+    return ex != NULL && ex->stop != NULL && ex->stop(ex->pool);
 }

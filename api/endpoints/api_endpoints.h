@@ -17,14 +17,15 @@ typedef struct {
     _Atomic size_t next;
     _Atomic bool out_of_time;
     size_t n, chunk;
-    double started;
+    double started, deadline; /* deadline: 0 for none */
     const api_limits *lim;
 } api_share;
 
 void api_share_init(api_share *s, const api_limits *lim, size_t n, size_t chunk);
 /* The next chunk [*begin, *end); false when every item has been handed out. */
 bool api_share_claim(api_share *s, size_t *begin, size_t *end);
-/* Whether item k must not start because the request's time is spent (never for k = 0). */
+/* Whether item k must not start because the request's time is spent or its executor stops it
+ * (never for k = 0). A checkpoint: the executor may run other work in it. */
 bool api_share_out_of_time(api_share *s, size_t k);
 /* Workers worth starting for n items of which each worker should get at least min_items: 1
  * without an executor. */

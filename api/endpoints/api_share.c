@@ -8,6 +8,10 @@ void api_share_init(api_share *s, const api_limits *lim, size_t n, size_t chunk)
     s->chunk = chunk > 0 ? chunk : 1;
     s->started = api_monotonic_s();
     s->lim = lim;
+    /* from the request's own deadline, else (an endpoint called directly) from now */
+    s->deadline = lim->deadline > 0.0              ? lim->deadline
+                  : lim->max_request_seconds > 0.0 ? s->started + lim->max_request_seconds
+                                                   : 0.0;
 }
 
 bool api_share_claim(api_share *s, size_t *begin, size_t *end) {
@@ -27,7 +31,9 @@ bool api_share_out_of_time(api_share *s, size_t k) {
     if (atomic_load_explicit(&s->out_of_time, memory_order_relaxed)) {
         return true;
     }
-    if (api_over_budget(s->lim, s->started)) {
+    const api_executor *ex = s->lim->executor;
+    if ((s->deadline > 0.0 && api_monotonic_s() > s->deadline) ||
+        (ex != NULL && ex->stop != NULL && ex->stop(ex->pool))) {
         atomic_store(&s->out_of_time, true);
         return true;
     }

@@ -59,30 +59,83 @@ typedef struct {
 void svc_log_line(const svc_log *log, svc_log_level level, const char *msg,
                   const char *fields_json);
 
-/* ---- The thread pool behind api_executor (svc_pool.c) -----------------------------------------
- */
-
-typedef struct svc_job svc_job;
-
-typedef struct {
-    pthread_mutex_t lock;
-    pthread_cond_t work; /* a job was queued, or the pool stops */
-    svc_job *head;       /* jobs with tasks left to claim, oldest first */
-    bool stopping, started;
-    pthread_t *threads;
-    size_t n_threads;
-    api_executor executor; /* what api_limits.executor points to */
-} svc_pool;
+/* ---- The compute pool behind api_executor (svc_pool.c) ------------------------------------- */
 
 /*
- * Starts threads - 1 pool threads (none for threads <= 1), so that one request's items run on
- * up to `threads` threads: its own and the pool's. Returns false when fewer could be started
- * (the pool still works with those). The pool must stay at its address until svc_pool_stop.
+ * --threads CPU slots shared by every request's work. A request is a task: it runs on a worker
+ * thread holding a slot, its sweep points, plans and samples shared out over helpers that also
+ * need a slot; at every checkpoint of its work (between items, t_s searches and rendered rows,
+ * through api_executor.stop) a worker hands its slot to a request that has not started yet, or,
+ * after SVC_POOL_QUANTUM_S of running, to any work that waits: a small plan waits at most for
+ * one chunk, and large requests take turns. A worker that waits (for helpers, for a slot) holds
+ * no slot. Workers are threads of SVC_POOL_STACK bytes of stack that block every asynchronous
+ * signal; they are started as needed, at most max_workers.
+ */
+#define SVC_POOL_STACK     (1024u * 1024u) /* the core's frames are near 40 kB, api's 20 kB */
+#define SVC_POOL_QUANTUM_S 0.002           /* s of running before a worker gives way to others */
+
+typedef struct svc_pool svc_pool;
+typedef struct svc_task svc_task;
+typedef struct svc_worker svc_worker;
+
+/* Something waiting for a slot; the pool's business. */
+typedef struct svc_waiter {
+    struct svc_waiter *prev, *next;
+    int kind;
+    void *what;
+    size_t index;
+} svc_waiter;
+
+/* One request's work, owned by the caller of svc_pool_submit until its run returns. */
+struct svc_task {
+    void (*run)(svc_task *t); /* the work: on a worker holding a slot */
+    bool (*stop)(
+        svc_task *t); /* asked at each checkpoint: true ends the work early (NULL: never) */
+    void (*done)(svc_task *t); /* after run, once the pool no longer uses t (NULL: nothing) */
+    size_t answer_bytes;       /* of a large answer being built, reserved by api_executor.reserve */
+    api_executor executor;     /* this task's: run shares items, stop checkpoints, reserve waits */
+    svc_pool *pool;
+    svc_waiter wait; /* the pool's */
+};
+
+struct svc_pool {
+    pthread_mutex_t lock;
+    size_t slots, free_slots;  /* --threads, and how many no worker holds */
+    svc_waiter fresh, resumed; /* waiting for a slot: tasks not started yet first, then the rest */
+    atomic_size_t waiting;     /* entries of both queues, read without the lock at checkpoints */
+    svc_worker *idle;          /* workers with nothing to do */
+    svc_worker *all;           /* every worker started */
+    size_t workers, max_workers;
+    size_t tasks, max_tasks;        /* admitted and not finished; svc_pool_admit refuses beyond */
+    size_t reserved, answer_budget; /* bytes of large answers being built, and their ceiling */
+    svc_waiter memory;              /* tasks waiting for answer_budget */
+    bool stopping, started;
+    pthread_cond_t quiet;  /* no task left (svc_pool_stop waits on it) */
+    api_executor executor; /* for a caller that is not a task (tests, benchmarks) */
+    size_t stack_size;     /* SVC_POOL_STACK unless a test sets it before svc_pool_start */
+};
+
+/*
+ * Sets up a pool of `threads` slots (at least 1) that admits at most max_tasks tasks at once,
+ * and builds at most answer_budget bytes of large answers at once (0: threads x 64 MiB). No
+ * thread starts until work comes. False (the pool unusable, nothing to stop) when a lock or
+ * condition cannot be made. The pool must stay at its address until svc_pool_stop.
  */
 bool svc_pool_start(svc_pool *p, unsigned threads);
+bool svc_pool_start_with(svc_pool *p, unsigned threads, size_t max_tasks, size_t answer_budget);
 
-/* Lets the pool threads finish the tasks they hold, joins them and frees the pool. Call it after
- * every request that may use the pool has returned. */
+/* Takes a place for one task: false when max_tasks are admitted (answer 503). Every admitted
+ * task must be submitted. */
+bool svc_pool_admit(svc_pool *p);
+/* Queues an admitted task: t->run and t->stop set; the pool fills the rest. t->run is called
+ * once on a worker, at once when a slot and an idle worker are free and nothing waits. When no
+ * worker thread can be started at all, it runs on the calling thread. */
+void svc_pool_submit(svc_pool *p, svc_task *t);
+
+/* Lets every task finish, stops and joins the workers, frees the pool. */
 void svc_pool_stop(svc_pool *p);
+
+/* Worker threads started so far (for tests). */
+size_t svc_pool_workers(svc_pool *p);
 
 #endif
