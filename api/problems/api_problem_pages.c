@@ -77,10 +77,41 @@ static const problem_page pages[] = {
      "A POST body must be sent as <code>Content-Type: application/json</code>.",
      "Add the header <code>Content-Type: application/json</code>."},
     {"unauthorized", "Unauthorized", 401,
-     "This server requires a bearer token on /v1/* (--token-file), and the request had none or a "
-     "wrong one.",
+     "This server requires a bearer token (--token-file) on every path but the open ones (the "
+     "probes, /metrics, /openapi.yaml, the playground, /examples.json and these pages), and the "
+     "request had none or a wrong one.",
      "Send <code>Authorization: Bearer &lt;token&gt;</code> with the token the operator gave "
      "you."},
+    {"answer-too-large", "Answer too large", 422,
+     "The answer this request asks for (samples times plans times columns, points, samples) "
+     "would be larger than the server's max-answer-bytes; it was refused before any work. "
+     "<code>answer_bytes</code> says how large it could be, <code>max_answer_bytes</code> the "
+     "limit.",
+     "Ask for fewer samples, points or plans, split the request, or ask for CSV or SVG when "
+     "that is what you need (their size depends on other things)."},
+    {"bad-request", "Bad request", 400,
+     "The HTTP message itself is unsound: Content-Length together with Transfer-Encoding, two "
+     "different Content-Lengths, a header folded over two lines, more than one "
+     "Transfer-Encoding, or a NUL byte (%00) in the path or query. A proxy in front could read "
+     "such a message otherwise than syncplan, so it is refused and the connection closed.",
+     "Send one Content-Length or Transfer-Encoding: chunked, one header per line, and no %00."},
+    {"not-implemented", "Not implemented", 501,
+     "The request's body uses a transfer coding syncplan does not read (anything but "
+     "<code>chunked</code>).",
+     "Send the body as it is, with Content-Length, or with Transfer-Encoding: chunked."},
+    {"request-timeout", "Request timeout", 408,
+     "The request's headers did not arrive within the server's header-timeout, or its body came "
+     "slower than its min-body-rate; the connection was closed.",
+     "Send the request in one go; a client on a slow link can ask the operator to raise "
+     "--header-timeout or lower --min-body-rate."},
+    {"overloaded", "Overloaded", 503,
+     "The server's queue of requests (max-queue) or its memory for request bodies and answers "
+     "in flight (max-inflight-bytes) is full. Nothing is wrong with the request.",
+     "Send it again after the <code>Retry-After</code> seconds, or to another replica."},
+    {"shutting-down", "Shutting down", 503,
+     "The server is stopping: this request was still waiting or computing when its drain time "
+     "ran out, so its work was cancelled. The connection is closed.",
+     "Send it again (a load balancer sends it to another replica)."},
 };
 
 #define N_PAGES (sizeof pages / sizeof pages[0])

@@ -33,6 +33,12 @@ typedef struct {
     char token_file[512]; /* empty: no authentication */
     char tls_cert[512];   /* PEM files; both or neither */
     char tls_key[512];
+    unsigned header_timeout; /* s for a request's headers, from accept or the previous answer */
+    size_t min_body_rate;    /* bytes/s a body must keep up after header_timeout s of grace */
+    unsigned max_queue;      /* requests handed to the pool and not yet answered */
+    size_t max_inflight;     /* bytes of request bodies held and answers being sent, in all */
+    char log_file[512];      /* empty: standard error */
+    char trusted_proxy[256]; /* comma-separated addresses whose X-Forwarded-For is believed */
 } svc_config;
 
 #define SVC_DEFAULT_MAX_BODY (1024u * 1024u)
@@ -53,11 +59,17 @@ void svc_config_help(void);
 
 typedef struct {
     svc_log_level level;
+    int fd; /* standard error, or --log-file (reopened on SIGHUP onto the same descriptor) */
 } svc_log;
 
-/* Writes {"ts":…,"level":…,"msg":msg <fields>} where fields_json is "" or ,"k":v… (raw JSON). */
+/* Writes {"ts":…,"level":…,"msg":msg <fields>} where fields_json is "" or ,"k":v… (raw JSON),
+ * with one write(2), to log->fd (standard error when log is zeroed). */
 void svc_log_line(const svc_log *log, svc_log_level level, const char *msg,
                   const char *fields_json);
+/* Opens path for appending (created 0640) onto log->fd, which then stays the same descriptor:
+ * threads writing meanwhile write to the old file or the new one, never to a closed one.
+ * False (errno set, the old file kept) when it cannot be opened. */
+bool svc_log_open(svc_log *log, const char *path);
 
 /* ---- The compute pool behind api_executor (svc_pool.c) ------------------------------------- */
 

@@ -16,7 +16,11 @@ svc_config svc_config_default(void) {
                     .max_connections = 1024,
                     .max_per_ip = 256,
                     .drain_timeout = 20,
-                    .log_level = SVC_LOG_INFO};
+                    .log_level = SVC_LOG_INFO,
+                    .header_timeout = 10,
+                    .min_body_rate = 16384,
+                    .max_queue = 256,
+                    .max_inflight = 64u * 1024u * 1024u};
     snprintf(c.bind, sizeof c.bind, "127.0.0.1");
     return c;
 }
@@ -33,32 +37,50 @@ static const opt_spec specs[] = {
     {"bind", "SYNCPLAN_BIND", "address to listen on (numeric IPv4 or IPv6)", OPT_STRING, 0, 0},
     {"port", "SYNCPLAN_PORT", "TCP port; 0 picks a free one and prints it", OPT_UINT, 0, 65535},
     {"threads", "SYNCPLAN_THREADS",
-     "connection threads, and the threads one sweep, batch or study shares its items over; 0 = "
-     "one per core",
-     OPT_UINT, 0, 256},
+     "workers that compute every request (and connection threads); 0 = one per core", OPT_UINT, 0,
+     256},
     {"max-body", "SYNCPLAN_MAX_BODY", "bytes of one request body", OPT_SIZE, 64, 1ull << 30},
     {"max-samples", "SYNCPLAN_MAX_SAMPLES", "trajectory samples of one plan", OPT_SIZE, 2,
      10000000},
     {"max-batch", "SYNCPLAN_MAX_BATCH", "plans in one batch", OPT_SIZE, 1, 1000000},
     {"max-sweep-points", "SYNCPLAN_MAX_SWEEP_POINTS", "points of one sweep", OPT_SIZE, 1, 10000000},
-    {"timeout", "SYNCPLAN_TIMEOUT", "idle connection timeout, s", OPT_UINT, 1, 86400},
+    {"timeout", "SYNCPLAN_TIMEOUT", "idle connection timeout (no byte either way), s", OPT_UINT, 1,
+     86400},
     {"max-connections", "SYNCPLAN_MAX_CONNECTIONS", "open connections in all", OPT_UINT, 1,
      1000000},
-    {"max-per-ip", "SYNCPLAN_MAX_PER_IP", "open connections from one address", OPT_UINT, 1,
+    {"max-per-ip", "SYNCPLAN_MAX_PER_IP",
+     "open connections from one address (behind a gateway: its pool or more)", OPT_UINT, 1,
      1000000},
-    {"drain-timeout", "SYNCPLAN_DRAIN_TIMEOUT", "s for requests in flight after SIGTERM", OPT_UINT,
-     0, 3600},
+    {"drain-timeout", "SYNCPLAN_DRAIN_TIMEOUT",
+     "s for requests in flight after SIGTERM; then 503 and close", OPT_UINT, 0, 3600},
     {"cors-origin", "SYNCPLAN_CORS_ORIGIN", "allowed browser origin (off when empty)", OPT_STRING,
      0, 0},
     {"log-level", "SYNCPLAN_LOG_LEVEL", "debug, info, warn or error", OPT_LEVEL, 0, 0},
-    {"token-file", "SYNCPLAN_TOKEN_FILE", "file with the bearer token /v1/* requires", OPT_STRING,
-     0, 0},
+    {"token-file", "SYNCPLAN_TOKEN_FILE",
+     "file (mode 0600 or 0400) with the bearer token every non-open route requires", OPT_STRING, 0,
+     0},
     {"tls-cert", "SYNCPLAN_TLS_CERT", "PEM certificate (chain): serve HTTPS", OPT_STRING, 0, 0},
     {"tls-key", "SYNCPLAN_TLS_KEY", "PEM private key of --tls-cert", OPT_STRING, 0, 0},
-    {"max-request-seconds", "SYNCPLAN_MAX_REQUEST_SECONDS", "time one sweep or batch may take, s",
-     OPT_UINT, 1, 3600},
+    {"max-request-seconds", "SYNCPLAN_MAX_REQUEST_SECONDS",
+     "s one request may take from its body's arrival, rendering included", OPT_UINT, 1, 3600},
     {"max-tolerance-samples", "SYNCPLAN_MAX_TOLERANCE_SAMPLES", "samples of one tolerance study",
      OPT_SIZE, 1, 1000000},
+    {"header-timeout", "SYNCPLAN_HEADER_TIMEOUT",
+     "s for a request's headers from accept or the last answer (408 and close)", OPT_UINT, 1, 3600},
+    {"min-body-rate", "SYNCPLAN_MIN_BODY_RATE",
+     "bytes/s a body must average after header-timeout s of grace (408)", OPT_SIZE, 1, 1ull << 30},
+    {"max-queue", "SYNCPLAN_MAX_QUEUE", "requests computing or waiting to; beyond: 503", OPT_UINT,
+     1, 100000},
+    {"max-inflight-bytes", "SYNCPLAN_MAX_INFLIGHT_BYTES",
+     "bytes of request bodies and unsent answers in all; beyond: 503", OPT_SIZE, 1u << 20,
+     1ull << 40},
+    {"max-answer-bytes", "SYNCPLAN_MAX_ANSWER_BYTES",
+     "bytes one answer may take, bounded before the work (422)", OPT_SIZE, 1u << 16, 1ull << 34},
+    {"log-file", "SYNCPLAN_LOG_FILE", "file the JSON log lines go to (SIGHUP reopens it)",
+     OPT_STRING, 0, 0},
+    {"trusted-proxy", "SYNCPLAN_TRUSTED_PROXY",
+     "comma-separated addresses whose X-Forwarded-For names the client in the log", OPT_STRING, 0,
+     0},
 };
 
 #define N_SPECS (sizeof specs / sizeof specs[0])
@@ -106,6 +128,23 @@ static const char *default_text(const svc_config *d, size_t i, char *buf, size_t
         case 17:
             snprintf(buf, n, "%zu", d->limits.max_tolerance_samples);
             return buf;
+        case 18:
+            snprintf(buf, n, "%u", d->header_timeout);
+            return buf;
+        case 19:
+            snprintf(buf, n, "%zu", d->min_body_rate);
+            return buf;
+        case 20:
+            snprintf(buf, n, "%u", d->max_queue);
+            return buf;
+        case 21:
+            snprintf(buf, n, "%zu", d->max_inflight);
+            return buf;
+        case 22:
+            snprintf(buf, n, "%zu", d->limits.max_answer_bytes);
+            return buf;
+        case 23:
+            return "stderr";
         default:
             return "none";
     }
@@ -114,11 +153,17 @@ static const char *default_text(const svc_config *d, size_t i, char *buf, size_t
 void svc_config_help(void) {
     svc_config d = svc_config_default();
     printf("usage: syncplan serve [FLAGS]\n\n"
-           "Serves the syncplan HTTP API (POST /v1/plan, /v1/pareto, /v1/sweep, /v1/batch;\n"
-           "GET /healthz, /readyz, /metrics, /openapi.yaml) until SIGTERM or SIGINT, then\n"
-           "drains: /readyz answers 503, no new connections are accepted, requests in flight\n"
-           "finish, and it exits 0. Each flag may also be set by its environment variable;\n"
-           "a flag wins over its variable. FLAG VALUE and FLAG=VALUE both work.\n\n");
+           "Serves the syncplan HTTP API until SIGTERM or SIGINT:\n"
+           "  POST /v1/plan, /v1/pareto, /v1/sweep, /v1/batch, /v1/inverse, /v1/tolerance\n"
+           "       (JSON, or CSV and SVG by Accept or ?format=json|csv|svg)\n"
+           "  GET  /healthz, /readyz, /metrics, /openapi.yaml, / (the playground),\n"
+           "       /examples.json, /problems/<type>: open without the token\n"
+           "Signals: SIGTERM or SIGINT drains (/readyz answers 503, no new connections,\n"
+           "requests in flight finish within --drain-timeout, then the rest are answered 503\n"
+           "and closed) and exits 0; a second one exits at once with 1. SIGHUP (and SIGUSR1)\n"
+           "reopen --log-file; SIGHUP also rereads --token-file.\n"
+           "Each flag may also be set by its environment variable; a flag wins over its\n"
+           "variable. FLAG VALUE and FLAG=VALUE both work.\n\n");
     for (size_t i = 0; i < N_SPECS; i++) {
         char buf[32], flag[40];
         snprintf(flag, sizeof flag, "--%s", specs[i].flag);
@@ -139,6 +184,27 @@ static bool parse_number(const char *s, unsigned long long min, unsigned long lo
         return false;
     }
     *out = v;
+    return true;
+}
+
+/* --trusted-proxy: numeric addresses separated by commas. */
+static bool apply_proxies(svc_config *c, const char *value, const char *source) {
+    if (strlen(value) >= sizeof c->trusted_proxy) {
+        fprintf(stderr, "syncplan serve: %s: too long\n", source);
+        return false;
+    }
+    char list[sizeof c->trusted_proxy];
+    snprintf(list, sizeof list, "%s", value);
+    for (char *save = NULL, *a = strtok_r(list, ",", &save); a != NULL;
+         a = strtok_r(NULL, ",", &save)) {
+        unsigned char addr[16];
+        if (inet_pton(AF_INET, a, addr) != 1 && inet_pton(AF_INET6, a, addr) != 1) {
+            fprintf(stderr, "syncplan serve: %s: '%s' is not a numeric IPv4 or IPv6 address\n",
+                    source, a);
+            return false;
+        }
+    }
+    snprintf(c->trusted_proxy, sizeof c->trusted_proxy, "%s", value);
     return true;
 }
 
@@ -219,6 +285,30 @@ static bool apply(svc_config *c, size_t i, const char *value, const char *source
         case 17:
             c->limits.max_tolerance_samples = (size_t)v;
             return true;
+        case 18:
+            c->header_timeout = (unsigned)v;
+            return true;
+        case 19:
+            c->min_body_rate = (size_t)v;
+            return true;
+        case 20:
+            c->max_queue = (unsigned)v;
+            return true;
+        case 21:
+            c->max_inflight = (size_t)v;
+            return true;
+        case 22:
+            c->limits.max_answer_bytes = (size_t)v;
+            return true;
+        case 23:
+            if (strlen(value) >= sizeof c->log_file) {
+                fprintf(stderr, "syncplan serve: %s: the path is too long\n", source);
+                return false;
+            }
+            snprintf(c->log_file, sizeof c->log_file, "%s", value);
+            return true;
+        case 24:
+            return apply_proxies(c, value, source);
         default: {
             static const char *const names[] = {"debug", "info", "warn", "error"};
             for (int k = 0; k < 4; k++) {

@@ -1,4 +1,4 @@
-/* svc_auth.c - bearer token authentication of the API routes, in constant time. */
+/* svc_auth.c - bearer token authentication of every route that is not open, in constant time. */
 #include "svc_server.h"
 
 #include <string.h>
@@ -14,7 +14,7 @@ static bool same_secret(const char *secret, size_t n, const char *given, size_t 
 }
 
 /* Whether the request carries "Authorization: Bearer <token>" with the right token. */
-bool svc_authorized(const svc_server *srv, struct MHD_Connection *conn, bool *had_token) {
+bool svc_authorized(svc_server *srv, struct MHD_Connection *conn, bool *had_token) {
     const char *h =
         MHD_lookup_connection_value(conn, MHD_HEADER_KIND, MHD_HTTP_HEADER_AUTHORIZATION);
     *had_token = false;
@@ -30,5 +30,8 @@ bool svc_authorized(const svc_server *srv, struct MHD_Connection *conn, bool *ha
         m--;
     }
     *had_token = m > 0;
-    return same_secret(srv->token, srv->token_len, tok, m);
+    pthread_rwlock_rdlock(&srv->token_lock); /* SIGHUP may be replacing it */
+    bool ok = srv->token != NULL && same_secret(srv->token, srv->token_len, tok, m);
+    pthread_rwlock_unlock(&srv->token_lock);
+    return ok;
 }

@@ -3,25 +3,8 @@
 
 #include <arpa/inet.h>
 #include <malloc.h>
-#include <netinet/in.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/socket.h>
-
-/* The client's numeric address, looked up only for a log line that is written. */
-static void client_address(struct MHD_Connection *conn, char *out, socklen_t size) {
-    const union MHD_ConnectionInfo *ci =
-        MHD_get_connection_info(conn, MHD_CONNECTION_INFO_CLIENT_ADDRESS);
-    if (ci == NULL || ci->client_addr == NULL) {
-        return;
-    }
-    const struct sockaddr *sa = ci->client_addr;
-    if (sa->sa_family == AF_INET) {
-        inet_ntop(AF_INET, &((const struct sockaddr_in *)(const void *)sa)->sin_addr, out, size);
-    } else if (sa->sa_family == AF_INET6) {
-        inet_ntop(AF_INET6, &((const struct sockaddr_in6 *)(const void *)sa)->sin6_addr, out, size);
-    }
-}
 
 void svc_completed(void *cls, struct MHD_Connection *conn, void **con_cls,
                    enum MHD_RequestTerminationCode toe) {
@@ -31,9 +14,14 @@ void svc_completed(void *cls, struct MHD_Connection *conn, void **con_cls,
         return;
     }
     *con_cls = NULL;
+    if (svc_conn_request_ends(srv, rq->cc, toe == MHD_REQUEST_TERMINATED_COMPLETED_OK) ==
+        SVC_CLOSE_BODY_RATE) {
+        rq->status = 408; /* the reaper closed it (and wrote the 408 on plain HTTP) */
+    }
     double seconds = api_monotonic_s() - rq->start;
     svc_metrics_record(&srv->metrics, rq->route, rq->status, seconds);
     atomic_fetch_sub(&srv->metrics.in_flight, 1);
+    int why = atomic_load(&rq->cancel);
     svc_log_level level = rq->status >= 500 || rq->status == 0 ? SVC_LOG_WARN : SVC_LOG_INFO;
     if (level >= srv->log.level) { /* the line is formatted only when it is written */
         api_buf f;
@@ -47,13 +35,17 @@ void svc_completed(void *cls, struct MHD_Connection *conn, void **con_cls,
                        rq->bytes, rq->received);
         api_buf_number(&f, (double)(long long)(seconds * 1e6) / 1000.0);
         char remote[INET6_ADDRSTRLEN] = "";
-        client_address(conn, remote, sizeof remote);
+        svc_client_address(srv, conn, remote, sizeof remote);
         api_buf_puts(&f, ",\"remote\":");
         api_buf_string(&f, remote, strlen(remote));
+        if (why != SVC_CANCEL_NONE) {
+            api_buf_puts(&f, why == SVC_CANCEL_CLIENT ? ",\"cancelled\":\"client_gone\""
+                                                      : ",\"cancelled\":\"drain\"");
+        }
         if (toe != MHD_REQUEST_TERMINATED_COMPLETED_OK) {
-            static const char *const why[] = {"completed", "error",      "timeout",
-                                              "shutdown",  "read_error", "client_abort"};
-            api_buf_printf(&f, ",\"terminated\":\"%s\"", (unsigned)toe < 6 ? why[toe] : "other");
+            static const char *const reason[] = {"completed", "error",      "timeout",
+                                                 "shutdown",  "read_error", "client_abort"};
+            api_buf_printf(&f, ",\"terminated\":\"%s\"", (unsigned)toe < 6 ? reason[toe] : "other");
         }
         if (!f.failed) {
             svc_log_line(&srv->log, level, "request", f.data);
@@ -62,6 +54,8 @@ void svc_completed(void *cls, struct MHD_Connection *conn, void **con_cls,
     }
     bool large = rq->received > SVC_TRIM_AFTER || rq->bytes > 4 * SVC_TRIM_AFTER;
     api_buf_free(&rq->body);
+    api_response_free(&rq->resp);
+    svc_inflight_give(srv, rq->reserved);
     free(rq);
     if (large) {
         /* A large request leaves large free blocks that glibc keeps; give them back, so that

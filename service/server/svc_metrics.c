@@ -4,8 +4,8 @@
 #include <stdio.h>
 #include <time.h>
 
-static const int status_codes[SVC_STATUS_SLOTS] = {200, 204, 400, 401, 404, 405, 406,
-                                                   413, 415, 422, 431, 503, 0};
+static const int status_codes[SVC_STATUS_SLOTS] = {200, 204, 304, 400, 401, 404, 405, 406, 408,
+                                                   413, 415, 422, 431, 499, 501, 503, 0};
 static const double bucket_le[SVC_LATENCY_BUCKETS - 1] = {0.00005, 0.0001, 0.00025, 0.0005, 0.001,
                                                           0.0025,  0.005,  0.01,    0.025,  0.05,
                                                           0.1,     0.25,   1.0,     5.0,    10.0};
@@ -20,8 +20,17 @@ void svc_metrics_init(svc_metrics *m) {
         }
         atomic_init(&m->latency_count[r], 0);
         atomic_init(&m->latency_sum_ns[r], 0);
+        for (int c = 0; c < SVC_CANCEL_REASONS; c++) {
+            atomic_init(&m->cancelled[r][c], 0);
+        }
+        atomic_init(&m->work_steps[r], 0);
     }
+    for (int c = 0; c < SVC_CLOSE_REASONS; c++) {
+        atomic_init(&m->closed[c], 0);
+    }
+    atomic_init(&m->refused_busy, 0);
     atomic_init(&m->in_flight, 0);
+    atomic_init(&m->queued, 0);
     struct timespec ts;
     clock_gettime(CLOCK_REALTIME, &ts);
     m->start_time = (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
@@ -53,13 +62,59 @@ void svc_metrics_record(svc_metrics *m, svc_route route, int status, double seco
                               memory_order_relaxed);
 }
 
-void svc_metrics_render(const svc_metrics *m, api_buf *out) {
+/* The counters that are not requests by route and status: cancellations, the work's
+ * checkpoints, closed connections, refusals for want of room. */
+static void render_work(const svc_metrics *m, api_buf *out) {
+    static const char *const cancel_names[SVC_CANCEL_REASONS] = {"", "client_gone", "drain"};
+    api_buf_puts(out, "# HELP syncplan_requests_cancelled_total Requests whose work stopped "
+                      "before its answer, by route and reason.\n"
+                      "# TYPE syncplan_requests_cancelled_total counter\n");
+    for (int r = 0; r <= SVC_ROUTE_TOLERANCE; r++) {
+        for (int c = SVC_CANCEL_CLIENT; c < SVC_CANCEL_REASONS; c++) {
+            api_buf_printf(out,
+                           "syncplan_requests_cancelled_total{route=\"%s\",reason=\"%s\"} %llu\n",
+                           svc_route_name((svc_route)r), cancel_names[c],
+                           (unsigned long long)atomic_load_explicit(&m->cancelled[r][c],
+                                                                    memory_order_relaxed));
+        }
+    }
+    api_buf_puts(out, "# HELP syncplan_work_steps_total Checkpoints passed by requests' work "
+                      "(items, t_s searches, blocks of rendered rows), by route.\n"
+                      "# TYPE syncplan_work_steps_total counter\n");
+    for (int r = 0; r <= SVC_ROUTE_TOLERANCE; r++) {
+        api_buf_printf(
+            out, "syncplan_work_steps_total{route=\"%s\"} %llu\n", svc_route_name((svc_route)r),
+            (unsigned long long)atomic_load_explicit(&m->work_steps[r], memory_order_relaxed));
+    }
+    static const char *const close_names[SVC_CLOSE_REASONS] = {"header_timeout", "body_rate"};
+    api_buf_puts(out, "# HELP syncplan_connections_closed_total Connections the server closed "
+                      "for slowness (408), by reason.\n"
+                      "# TYPE syncplan_connections_closed_total counter\n");
+    for (int c = 0; c < SVC_CLOSE_REASONS; c++) {
+        api_buf_printf(
+            out, "syncplan_connections_closed_total{reason=\"%s\"} %llu\n", close_names[c],
+            (unsigned long long)atomic_load_explicit(&m->closed[c], memory_order_relaxed));
+    }
+    api_buf_printf(out,
+                   "# HELP syncplan_requests_refused_busy_total Requests answered 503 because "
+                   "the queue or the bytes in flight were full.\n"
+                   "# TYPE syncplan_requests_refused_busy_total counter\n"
+                   "syncplan_requests_refused_busy_total %llu\n"
+                   "# HELP syncplan_requests_queued Requests handed to the compute pool and not "
+                   "answered yet.\n"
+                   "# TYPE syncplan_requests_queued gauge\n"
+                   "syncplan_requests_queued %lld\n",
+                   (unsigned long long)atomic_load_explicit(&m->refused_busy, memory_order_relaxed),
+                   (long long)atomic_load_explicit(&m->queued, memory_order_relaxed));
+}
+
+void svc_metrics_render(const svc_metrics *m, size_t bytes_in_flight, api_buf *out) {
     api_buf_puts(out, "# HELP syncplan_requests_total Requests answered, by route and status.\n"
                       "# TYPE syncplan_requests_total counter\n");
     for (int r = 0; r < SVC_ROUTE_COUNT; r++) {
         for (int s = 0; s < SVC_STATUS_SLOTS; s++) {
             uint_fast64_t n = atomic_load_explicit(&m->requests[r][s], memory_order_relaxed);
-            if (n == 0 && !(s == 0 && r <= SVC_ROUTE_BATCH)) {
+            if (n == 0 && !(s == 0 && r != SVC_ROUTE_UNMATCHED)) { /* every route's 200 */
                 continue;
             }
             char code[8];
@@ -98,6 +153,13 @@ void svc_metrics_render(const svc_metrics *m, api_buf *out) {
             out, "\nsyncplan_request_duration_seconds_count{route=\"%s\"} %llu\n", route,
             (unsigned long long)atomic_load_explicit(&m->latency_count[r], memory_order_relaxed));
     }
+    render_work(m, out);
+    api_buf_printf(out,
+                   "# HELP syncplan_bytes_in_flight Bytes of request bodies held and answers not "
+                   "yet sent.\n"
+                   "# TYPE syncplan_bytes_in_flight gauge\n"
+                   "syncplan_bytes_in_flight %zu\n",
+                   bytes_in_flight);
     api_buf_printf(out,
                    "# HELP syncplan_requests_in_flight Requests being received or answered.\n"
                    "# TYPE syncplan_requests_in_flight gauge\n"

@@ -1,4 +1,4 @@
-/* svc_route.c - which route a URL is: the POST endpoints, the GET pages, the problem pages. */
+/* svc_route.c - which route a URL is: the POST endpoints, the GET pages, which are open. */
 #include "svc_server.h"
 
 #include <stdio.h>
@@ -41,4 +41,13 @@ svc_route svc_route_of(const char *url, api_endpoint *ep) {
 
 bool svc_is_post_route(svc_route r) {
     return r <= SVC_ROUTE_TOLERANCE;
+}
+
+bool svc_is_open_route(svc_route r) {
+    return r > SVC_ROUTE_TOLERANCE && r != SVC_ROUTE_UNMATCHED;
+}
+
+bool svc_is_static_route(svc_route r) {
+    return r == SVC_ROUTE_OPENAPI || r == SVC_ROUTE_PROBLEM || r == SVC_ROUTE_PLAYGROUND ||
+           r == SVC_ROUTE_EXAMPLES;
 }

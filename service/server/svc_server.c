@@ -73,10 +73,12 @@ static void log_config(svc_server *srv, unsigned port, unsigned threads) {
         &f,
         ",\"port\":%u,\"threads\":%u,\"max_body\":%zu,\"max_samples\":%zu,\"max_batch\":%zu,"
         "\"max_sweep_points\":%zu,\"timeout\":%u,\"max_connections\":%u,\"max_per_ip\":%u,"
-        "\"drain_timeout\":%u,\"cors_origin\":",
+        "\"drain_timeout\":%u,\"header_timeout\":%u,\"min_body_rate\":%zu,\"max_queue\":%u,"
+        "\"max_inflight_bytes\":%zu,\"max_answer_bytes\":%zu,\"cors_origin\":",
         port, threads, c->max_body, c->limits.max_samples, c->limits.max_batch,
-        c->limits.max_sweep_points, c->timeout, c->max_connections, c->max_per_ip,
-        c->drain_timeout);
+        c->limits.max_sweep_points, c->timeout, c->max_connections, c->max_per_ip, c->drain_timeout,
+        c->header_timeout, c->min_body_rate, c->max_queue, c->max_inflight,
+        c->limits.max_answer_bytes);
     if (c->cors_origin[0]) {
         api_buf_string(&f, c->cors_origin, strlen(c->cors_origin));
     } else {
@@ -102,6 +104,122 @@ static int fail_start(svc_server *srv, const char *what, const char *path) {
     return 1;
 }
 
+/* The signals the server waits for: SIGTERM and SIGINT stop, SIGHUP and SIGUSR1 reopen. */
+static void wait_set(sigset_t *set) {
+    sigemptyset(set);
+    sigaddset(set, SIGTERM);
+    sigaddset(set, SIGINT);
+    sigaddset(set, SIGHUP);
+    sigaddset(set, SIGUSR1);
+}
+
+static const char *signal_name(int sig) {
+    return sig == SIGTERM  ? "SIGTERM"
+           : sig == SIGINT ? "SIGINT"
+           : sig == SIGHUP ? "SIGHUP"
+                           : "SIGUSR1";
+}
+
+/* SIGHUP (and SIGUSR1): the log file reopened (after rotation), and on SIGHUP the token file
+ * read again; what fails keeps what was there, and is logged. */
+static void reopen(svc_server *srv, int sig) {
+    api_buf f;
+    api_buf_init(&f);
+    api_buf_printf(&f, ",\"signal\":\"%s\"", signal_name(sig));
+    bool ok = true;
+    if (srv->cfg.log_file[0] != '\0') {
+        bool opened = svc_log_open(&srv->log, srv->cfg.log_file);
+        api_buf_printf(&f, ",\"log_file\":%s", opened ? "\"reopened\"" : "\"kept\"");
+        ok &= opened;
+    }
+    if (sig == SIGHUP && srv->cfg.token_file[0] != '\0') {
+        const char *why = svc_load_token(srv);
+        api_buf_puts(&f, ",\"token_file\":");
+        if (why == NULL) {
+            api_buf_puts(&f, "\"reread\"");
+        } else {
+            api_buf_puts(&f, "\"kept\",\"error\":");
+            api_buf_string(&f, why, strlen(why));
+        }
+        ok &= why == NULL;
+    }
+    svc_log_line(&srv->log, ok ? SVC_LOG_INFO : SVC_LOG_ERROR, "reopened", f.data ? f.data : "");
+    api_buf_free(&f);
+}
+
+/* Waits up to `seconds` for a signal of the set, handling SIGHUP and SIGUSR1 on the way;
+ * returns SIGTERM or SIGINT when one came, else 0. */
+static int next_stop(svc_server *srv, const sigset_t *set, double seconds) {
+    struct timespec tick = {(time_t)seconds, (long)((seconds - (double)(time_t)seconds) * 1e9)};
+    int sig = sigtimedwait(set, NULL, &tick);
+    if (sig == SIGHUP || sig == SIGUSR1) {
+        reopen(srv, sig);
+        return 0;
+    }
+    return sig == SIGTERM || sig == SIGINT ? sig : 0;
+}
+
+/* A second SIGTERM or SIGINT during the drain: out at once. */
+static _Noreturn void exit_now(svc_server *srv, int sig) {
+    char f[64];
+    snprintf(f, sizeof f, ",\"signal\":\"%s\",\"in_flight\":%lld", signal_name(sig),
+             (long long)atomic_load(&srv->metrics.in_flight));
+    svc_log_line(&srv->log, SVC_LOG_WARN, "second signal: exiting at once", f);
+    _exit(1);
+}
+
+/* Ticks of the waits below: the reaper's period. */
+static int tick(svc_server *srv, const sigset_t *set) {
+    svc_conns_reap(srv);
+    return next_stop(srv, set, SVC_REAP_PERIOD_S);
+}
+
+/*
+ * The drain. Requests in flight finish: stop when no connection is open, or when nothing has
+ * been in flight for SVC_DRAIN_QUIET s (a connection accepted while every worker was busy has
+ * not started its request yet, so in_flight alone can read 0 too early), at the latest after
+ * --drain-timeout. Then whatever work is left is cancelled and answered 503 with Connection:
+ * close, with SVC_DRAIN_FLUSH s for those answers to leave. Returns the requests left unfinished.
+ */
+static long long drain(svc_server *srv, struct MHD_Daemon *d, const sigset_t *set) {
+    double deadline = api_monotonic_s() + srv->cfg.drain_timeout, quiet_since = -1.0;
+    for (;;) {
+        double t = api_monotonic_s();
+        const union MHD_DaemonInfo *ci =
+            MHD_get_daemon_info(d, MHD_DAEMON_INFO_CURRENT_CONNECTIONS);
+        bool busy = atomic_load(&srv->metrics.in_flight) > 0;
+        if (busy) {
+            quiet_since = -1.0;
+        } else if (quiet_since < 0.0) {
+            quiet_since = t;
+        }
+        if ((ci != NULL && ci->num_connections == 0) || t >= deadline ||
+            (!busy && t - quiet_since >= SVC_DRAIN_QUIET)) {
+            break;
+        }
+        int sig = tick(srv, set);
+        if (sig != 0) {
+            exit_now(srv, sig);
+        }
+    }
+    long long left = (long long)atomic_load(&srv->metrics.queued);
+    if (left > 0) {
+        char f[64];
+        snprintf(f, sizeof f, ",\"cancelled\":%lld", left);
+        svc_log_line(&srv->log, SVC_LOG_WARN, "drain timeout: cancelling the work left", f);
+    }
+    atomic_store(&srv->cancel_all, true); /* every checkpoint says stop from now on */
+    svc_pool_stop(&srv->pool);            /* the work left stops at its next checkpoint */
+    double flush = api_monotonic_s() + SVC_DRAIN_FLUSH;
+    while (atomic_load(&srv->metrics.queued) > 0 && api_monotonic_s() < flush) {
+        int sig = next_stop(srv, set, 0.01); /* the 503s leave */
+        if (sig != 0) {
+            exit_now(srv, sig);
+        }
+    }
+    return left;
+}
+
 int svc_serve_main(int argc, char **argv) {
     static svc_server srv; /* lives as long as the daemon's threads */
     srv.cfg = svc_config_default();
@@ -110,6 +228,9 @@ int svc_serve_main(int argc, char **argv) {
         return rc == 1 ? 0 : 2;
     }
     srv.log.level = srv.cfg.log_level;
+    if (srv.cfg.log_file[0] != '\0' && !svc_log_open(&srv.log, srv.cfg.log_file)) {
+        return fail_start(&srv, strerror(errno), srv.cfg.log_file);
+    }
     srv.limits = srv.cfg.limits;
     /* Blocks of 256 kB and more (bodies, answers with trajectories) always come from mmap and go
      * back to the OS when freed. Left dynamic, glibc raises the threshold to the largest block
@@ -117,6 +238,11 @@ int svc_serve_main(int argc, char **argv) {
     mallopt(M_MMAP_THRESHOLD, 256 * 1024);
     svc_metrics_init(&srv.metrics);
     atomic_init(&srv.draining, false);
+    atomic_init(&srv.cancel_all, false);
+    atomic_init(&srv.bytes_in_flight, 0);
+    if (pthread_rwlock_init(&srv.token_lock, NULL) != 0 || !svc_conns_init(&srv.conns)) {
+        return fail_start(&srv, "cannot make a lock", "-");
+    }
     if (srv.cfg.token_file[0] != '\0') {
         const char *why = svc_load_token(&srv);
         if (why != NULL) {
@@ -137,13 +263,15 @@ int svc_serve_main(int argc, char **argv) {
         if (tls_key == NULL) {
             return fail_start(&srv, "cannot read the private key", srv.cfg.tls_key);
         }
+        srv.tls = true;
     }
 
     struct sockaddr_storage addr;
     memset(&addr, 0, sizeof addr);
     struct sockaddr_in *a4 = (struct sockaddr_in *)(void *)&addr;
     struct sockaddr_in6 *a6 = (struct sockaddr_in6 *)(void *)&addr;
-    unsigned flags = MHD_USE_EPOLL_INTERNAL_THREAD | MHD_USE_ITC | MHD_USE_ERROR_LOG;
+    unsigned flags =
+        MHD_USE_EPOLL_INTERNAL_THREAD | MHD_USE_ITC | MHD_ALLOW_SUSPEND_RESUME | MHD_USE_ERROR_LOG;
     if (tls_cert != NULL) {
         flags |= MHD_USE_TLS;
     }
@@ -158,21 +286,22 @@ int svc_serve_main(int argc, char **argv) {
     }
     long cores = sysconf(_SC_NPROCESSORS_ONLN);
     unsigned threads = srv.cfg.threads ? srv.cfg.threads : (unsigned)(cores > 0 ? cores : 1);
-    /* SIGTERM and SIGINT go to this thread's sigwait: block them before any thread starts (a
-     * thread that left them unblocked would take them, and their default action ends the process
-     * without the drain). */
-    sigset_t stop;
-    sigemptyset(&stop);
-    sigaddset(&stop, SIGTERM);
-    sigaddset(&stop, SIGINT);
-    pthread_sigmask(SIG_BLOCK, &stop, NULL);
+    /* The signals go to this thread's sigwait: block them before any thread starts (a thread
+     * that left them unblocked would take them, and their default action ends the process
+     * without the drain); the pool's workers block every signal themselves. */
+    sigset_t set;
+    wait_set(&set);
+    if (pthread_sigmask(SIG_BLOCK, &set, NULL) != 0) {
+        return fail_start(&srv, "cannot block the signals", "-");
+    }
     signal(SIGPIPE, SIG_IGN);
 
-    /* a sweep, batch or study shares its items over `threads` threads: its own and the pool's */
-    if (!svc_pool_start(&srv.pool, threads)) {
-        svc_log_line(&srv.log, SVC_LOG_WARN, "fewer pool threads than asked", "");
+    /* every request's work: --threads slots, at most --max-queue requests at once, and large
+     * answers built at most --threads at a time (threads x --max-answer-bytes) */
+    if (!svc_pool_start_with(&srv.pool, threads, srv.cfg.max_queue,
+                             (size_t)threads * srv.cfg.limits.max_answer_bytes)) {
+        return fail_start(&srv, "cannot make the compute pool's locks", "-");
     }
-    srv.limits.executor = &srv.pool.executor;
 
     struct MHD_Daemon *d = MHD_start_daemon(
         flags, (uint16_t)srv.cfg.port, NULL, NULL, svc_handle, &srv, MHD_OPTION_EXTERNAL_LOGGER,
@@ -180,7 +309,8 @@ int svc_serve_main(int argc, char **argv) {
         MHD_OPTION_THREAD_POOL_SIZE, threads, MHD_OPTION_CONNECTION_TIMEOUT, srv.cfg.timeout,
         MHD_OPTION_CONNECTION_LIMIT, srv.cfg.max_connections, MHD_OPTION_PER_IP_CONNECTION_LIMIT,
         srv.cfg.max_per_ip, MHD_OPTION_NOTIFY_COMPLETED, svc_completed, &srv,
-        MHD_OPTION_STRICT_FOR_CLIENT, 1, /* e.g. HTTP/1.1 without Host is a 400 */
+        MHD_OPTION_NOTIFY_CONNECTION, svc_conn_notify, &srv, MHD_OPTION_UNESCAPE_CALLBACK,
+        svc_unescape, &srv, MHD_OPTION_STRICT_FOR_CLIENT, 1, /* HTTP/1.1 without Host: 400 */
         MHD_OPTION_CONNECTION_MEMORY_LIMIT, (size_t)SVC_CONNECTION_MEMORY,
         /* the TLS files; without TLS the list ends here instead */
         tls_cert != NULL ? MHD_OPTION_HTTPS_MEM_CERT : MHD_OPTION_END, tls_cert,
@@ -190,6 +320,7 @@ int svc_serve_main(int argc, char **argv) {
         snprintf(f, sizeof f, ",\"bind\":\"%s\",\"port\":%u,\"error\":\"%s\"", srv.cfg.bind,
                  srv.cfg.port, strerror(errno));
         svc_log_line(&srv.log, SVC_LOG_ERROR, "cannot start the server", f);
+        svc_pool_stop(&srv.pool);
         return 1;
     }
     const union MHD_DaemonInfo *info = MHD_get_daemon_info(d, MHD_DAEMON_INFO_BIND_PORT);
@@ -200,22 +331,22 @@ int svc_serve_main(int argc, char **argv) {
            port);
     fflush(stdout);
 
-    /* Wait for SIGTERM or SIGINT; once a second, hand memory that connections and requests
-     * freed back to the OS, so that resident memory follows the load down again. */
+    /* Serve until SIGTERM or SIGINT: reap slow connections every tick; once a second, hand
+     * memory that connections and requests freed back to the OS, so that resident memory
+     * follows the load down again. */
     int sig = 0;
-    for (;;) {
-        struct timespec tick = {1, 0};
-        sig = sigtimedwait(&stop, NULL, &tick);
-        if (sig == SIGTERM || sig == SIGINT) {
-            break;
+    double next_trim = api_monotonic_s() + 1.0;
+    while ((sig = tick(&srv, &set)) == 0) {
+        if (api_monotonic_s() >= next_trim) {
+            malloc_trim(0);
+            next_trim = api_monotonic_s() + 1.0;
         }
-        malloc_trim(0);
     }
     /* Drain: /readyz turns 503, no new connections, requests in flight finish. */
     atomic_store(&srv.draining, true);
     char f[96];
-    snprintf(f, sizeof f, ",\"signal\":\"%s\",\"in_flight\":%lld",
-             sig == SIGTERM ? "SIGTERM" : "SIGINT", (long long)atomic_load(&srv.metrics.in_flight));
+    snprintf(f, sizeof f, ",\"signal\":\"%s\",\"in_flight\":%lld", signal_name(sig),
+             (long long)atomic_load(&srv.metrics.in_flight));
     svc_log_line(&srv.log, SVC_LOG_INFO, "draining", f);
     MHD_socket listen_fd = MHD_quiesce_daemon(d);
     if (listen_fd != MHD_INVALID_SOCKET) {
@@ -229,33 +360,8 @@ int svc_serve_main(int argc, char **argv) {
             svc_log_line(&srv.log, SVC_LOG_DEBUG, "backlog served", f);
         }
     }
-    /*
-     * Requests in flight finish. A connection accepted while every worker was busy has not
-     * started its request yet, so in_flight alone can read 0 too early: stop when no connection
-     * is open, or when nothing has been in flight for SVC_DRAIN_QUIET s (idle workers would have
-     * started any waiting request by then), and at the latest after --drain-timeout.
-     */
-    double deadline = api_monotonic_s() + srv.cfg.drain_timeout, quiet_since = -1.0;
-    for (;;) {
-        double t = api_monotonic_s();
-        const union MHD_DaemonInfo *ci =
-            MHD_get_daemon_info(d, MHD_DAEMON_INFO_CURRENT_CONNECTIONS);
-        bool busy = atomic_load(&srv.metrics.in_flight) > 0;
-        if (busy) {
-            quiet_since = -1.0;
-        } else if (quiet_since < 0.0) {
-            quiet_since = t;
-        }
-        if ((ci != NULL && ci->num_connections == 0) || t >= deadline ||
-            (!busy && t - quiet_since >= SVC_DRAIN_QUIET)) {
-            break;
-        }
-        struct timespec ts = {0, 10 * 1000 * 1000};
-        nanosleep(&ts, NULL);
-    }
-    long long left = (long long)atomic_load(&srv.metrics.in_flight);
-    MHD_stop_daemon(d);
-    svc_pool_stop(&srv.pool); /* no request is left that could use it */
+    long long left = drain(&srv, d, &set);
+    MHD_stop_daemon(d); /* after the pool: no work is left that could resume a connection */
     if (listen_fd != MHD_INVALID_SOCKET) {
         close(listen_fd);
     }

@@ -24,14 +24,33 @@ const browser = await chromium.launch({
 });
 const page = await browser.newPage({ viewport: { width: 1400, height: 1050 } });
 const statusOf = () => page.$eval("#status", (e) => e.textContent);
+// the figure is an <img> of the SVG answer: the test reads that answer as the page got it
+let lastSvg = "";
+const cspViolations = [];
+page.on("response", async (r) => { if (r.url().includes("format=svg")) lastSvg = await r.text().catch(() => ""); });
+page.on("console", (m) => { if (/Content Security Policy|Refused to/.test(m.text())) cspViolations.push(m.text()); });
 async function solveAndWait() {
   await page.$eval("#status", (e) => { e.textContent = ""; });
   await page.click("#solve");
   await page.waitForFunction(() => /^\d{3}/.test(document.querySelector("#status").textContent), null, { timeout: 20000 });
 }
+/* the series of the figure shown, parsed from the SVG answer as XML (never as the page) */
+async function figureSeries() {
+  await page.waitForSelector("#figure img", { timeout: 20000 });
+  return page.evaluate((text) => {
+    const svg = new DOMParser().parseFromString(text, "image/svg+xml").documentElement;
+    return { series: [...svg.querySelectorAll("g[data-series]")].map((g) => g.getAttribute("data-series")),
+             plot: !!svg.querySelector("g.plot") };
+  }, lastSvg);
+}
 
-await page.goto(base + "/");
+const first = await page.goto(base + "/");
 await page.waitForSelector("body[data-ready='1']");
+const csp = first.headers()["content-security-policy"] || "";
+check("the playground's CSP pins its script by hash and forbids framing",
+      /script-src 'sha256-[A-Za-z0-9+/=]+'/.test(csp) && csp.includes("frame-ancestors 'none'") &&
+      !csp.includes("unsafe-inline") && first.headers()["x-content-type-options"] === "nosniff", csp);
+check("the playground is revalidated by its ETag", /^"[0-9a-f]{16}"$/.test(first.headers()["etag"] || ""), first.headers());
 const unlabelled = await page.evaluate(() => [...document.querySelectorAll("input, select, textarea, button")]
   .filter((e) => !(e.labels && e.labels.length) && !e.getAttribute("aria-label") &&
                  !(e.tagName === "BUTTON" && e.textContent.trim()))
@@ -49,10 +68,9 @@ for (const name of names) {
   await solveAndWait();
   const st = await statusOf();
   check(`${name}: 200 through the page`, st.startsWith("200"), st);
-  await page.waitForSelector("#figure svg", { timeout: 20000 });
-  const series = await page.$$eval("#figure svg g[data-series]", (gs) => gs.map((g) => g.dataset.series));
+  const { series, plot } = await figureSeries();
   const plan = ep === "plan" || ep === "inverse";
-  const noTrajectory = plan && (await page.$eval("#figure svg", (s) => !s.querySelector("g.plot")));
+  const noTrajectory = plan && !plot;
   check(`${name}: the figure has its series`, series.length > 0 || noTrajectory, series);
   const api = JSON.parse(execFileSync(bin, ["solve", ep], { input: JSON.stringify(examples[name]) }));
   if (plan) {
@@ -83,6 +101,12 @@ check("and marks it in the list", await page.$eval('#problems li.highlighted but
 await page.click('#problems li button[data-pointer="/inertia/sleeve"]');
 check("another pointer, another member", await page.$eval("#editor", (e) => e.value.slice(e.selectionStart, e.selectionEnd)) === "-1");
 await page.screenshot({ path: path.join(shots, "playground-problems.png") });
+// a server text that looks like markup stays text: a member named as an element
+await page.fill("#editor", JSON.stringify({ "<img src=x id=injected>": 1, "<b id=bold>": 2 }));
+await solveAndWait();
+const injected = await page.evaluate(() => !!document.getElementById("injected") || !!document.getElementById("bold"));
+const listed = await page.$$eval("#problems li button", (bs) => bs.map((b) => b.textContent).join(" "));
+check("no text of the server is inserted as HTML", !injected && listed.includes("<img src=x id=injected>"), listed);
 
 // the slider sweeps the vibration's phase live and the figure changes
 await page.selectOption("#example", "vibration-phase0.json");
@@ -139,6 +163,7 @@ for (const [ep, name] of kinds) {
   await fig.screenshot({ path: path.join(shots, `figure-${name}.png`) });
 }
 
+check("no Content-Security-Policy violation in the page", cspViolations.length === 0, cspViolations);
 await browser.close();
 console.log(`browser: ${passed} passed, ${failed} failed`);
 process.exit(failed ? 1 : 0);

@@ -17,6 +17,7 @@ if [ ! -d "$modules/node_modules/playwright-core" ] || [ "$here/package.json" -n
 fi
 token=$(head -c 24 /dev/urandom | od -An -tx1 | tr -d ' \n')
 printf '%s\n' "$token" >"$TMP/token"
+chmod 600 "$TMP/token" # the server refuses a token file others may read
 start_server || exit 1
 # a second server that asks for a token
 "$BIN" serve --port 0 --token-file "$TMP/token" >"$TMP/auth.out" 2>"$TMP/auth.log" &

@@ -9,6 +9,12 @@ BIN=${1:?usage: auth.sh path/to/syncplan}
 
 token=$(head -c 24 /dev/urandom | od -An -tx1 | tr -d ' \n')
 printf '%s\n' "$token" >"$TMP/token"
+chmod 644 "$TMP/token"
+readable_refused() { # as ssh refuses a key others may read
+    ! "$BIN" serve --port 0 --token-file "$TMP/token" >/dev/null 2>"$TMP/e" && grep -q "group or others" "$TMP/e"
+}
+check "a token file readable by others is refused at start" readable_refused
+chmod 600 "$TMP/token"
 start_server --token-file "$TMP/token" || exit 1
 code() { curl -s -o "$TMP/b" -D "$TMP/h" -w '%{http_code}' "$@"; }
 J=(-H 'Content-Type: application/json' --data-binary @"$EXAMPLES/plan.json")
@@ -38,6 +44,38 @@ open_probes() {
     done
 }
 check "probes, /metrics and /openapi.yaml stay open" open_probes
+open_pages() { # and the pages a browser needs to reach the playground at all
+    [ "$(code "$BASE/")" = 200 ] && [ "$(code "$BASE/examples.json")" = 200 ] &&
+        [ "$(code "$BASE/problems/unauthorized")" = 200 ]
+}
+check "the playground, /examples.json and the problem pages stay open (the README's list)" open_pages
+unknown_is_401() { # no route can be listed without the token: known or not, 401
+    for p in /v2/plan /nope /v1/plans /problems/nonsense /.env; do
+        [ "$(code "$BASE$p")" = 401 ] || { echo "$p: $(cat "$TMP/b")"; return 1; }
+    done
+    [ "$(code -H "Authorization: Bearer $token" "$BASE/nope")" = 404 ]
+}
+check "every path that is not open is 401 without the token, unknown ones too" unknown_is_401
+no_continue_before_401() { # the client that waits for 100 Continue is told 401 instead
+    curl -sv -o "$TMP/b" -w '%{http_code}' -H 'Expect: 100-continue' "${J[@]}" "$BASE/v1/plan" >"$TMP/code" 2>"$TMP/v"
+    [ "$(cat "$TMP/code")" = 401 ] && ! grep -q "100 Continue" "$TMP/v"
+}
+check "401 comes before any 100 Continue" no_continue_before_401
+reread_on_hup() { # SIGHUP rereads the token file: the new token works, the old one no longer
+    local new
+    new=$(head -c 24 /dev/urandom | od -An -tx1 | tr -d ' \n')
+    printf '%s\n' "$new" >"$TMP/token.new" && chmod 600 "$TMP/token.new" && mv "$TMP/token.new" "$TMP/token"
+    kill -HUP "$SERVER_PID"
+    local i
+    for i in $(seq 1 50); do
+        grep -q '"token_file":"reread"' "$TMP/server.log" && break
+        sleep 0.1
+    done
+    [ "$(code "${J[@]}" -H "Authorization: Bearer $new" "$BASE/v1/plan")" = 200 ] &&
+        [ "$(code "${J[@]}" -H "Authorization: Bearer $token" "$BASE/v1/plan")" = 401 ] &&
+        kill -0 "$SERVER_PID"
+}
+check "SIGHUP rereads the token file, and the server goes on" reread_on_hup
 keepalive_after_401() {
     curl -sv -o /dev/null "${J[@]}" "$BASE/v1/plan" --next -o /dev/null "$BASE/healthz" 2>"$TMP/v"
     grep -q 'Re-using existing connection' "$TMP/v"
@@ -45,7 +83,7 @@ keepalive_after_401() {
 check "a 401 keeps the connection" keepalive_after_401
 stop_server
 short_token() {
-    printf 'short\n' >"$TMP/short"
+    printf 'short\n' >"$TMP/short" && chmod 600 "$TMP/short"
     ! "$BIN" serve --port 0 --token-file "$TMP/short" >/dev/null 2>"$TMP/e" && grep -q "at least 16" "$TMP/e"
 }
 check "a token under 16 characters is refused at start" short_token

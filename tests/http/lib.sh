@@ -47,6 +47,22 @@ stop_server() {
     SERVER_PID=
 }
 
+# wait_server: waits for a server that was already signalled (a second SIGTERM would make it
+# exit at once); sets SERVER_RC. Bounded: SIGKILL after 30 s.
+wait_server() {
+    SERVER_RC=0
+    [ -n "$SERVER_PID" ] || return 0
+    local i
+    for i in $(seq 1 300); do
+        kill -0 "$SERVER_PID" 2>/dev/null || break
+        sleep 0.1
+    done
+    kill -KILL "$SERVER_PID" 2>/dev/null
+    wait "$SERVER_PID"
+    SERVER_RC=$?
+    SERVER_PID=
+}
+
 finish() { suite_end "$1"; } # suite name
 
 # post PATH FILE [curl args...]: the body to stdout, "status content-type" to $TMP/meta

@@ -29,7 +29,7 @@ WATCH=$!
 wait "$WATCH"
 start=$(date +%s)
 wait "$CURL"
-stop_server
+wait_server # signalled once already: a second SIGTERM would end the drain at once
 elapsed=$(( $(date +%s) - start ))
 check "readyz is 200 before the signal" grep -qx "before 200" "$TMP/drain.txt"
 check "readyz is 503 while draining" grep -qx "during 503" "$TMP/drain.txt"
@@ -59,7 +59,10 @@ check "requests waiting behind a busy worker are answered too" queued_ok
 check "exit status 0 after the queued requests" test "$SERVER_RC" -eq 0
 # Every thread but the one waiting for the signal blocks SIGTERM (the pool's threads included): a
 # thread that did not would take the signal, and its default action ends the process undrained.
+# The pool's workers start with the first work that needs them: a sweep shared over three.
 start_server --threads 3 || exit 1
+jq '.sweep = {"parameter": "/loads/control", "from": 40, "to": 90, "count": 2000}' "$EXAMPLES/plan.json" >"$TMP/sweep.json"
+curl -s -o /dev/null -H 'Content-Type: application/json' --data-binary @"$TMP/sweep.json" "$BASE/v1/sweep"
 blocked_everywhere() {
     local open=0 blocked=0 t mask
     for t in /proc/"$SERVER_PID"/task/*; do
