@@ -2,14 +2,12 @@
 #include "api.h"
 #include "endpoints/api_endpoints.h"
 #include "json/api_json.h"
-#include "render/api_render.h"
 
 #include <stdalign.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <string.h>
 
-static const char *const json_type = "application/json";
 static const char *const problem_type = "application/problem+json";
 
 static void out_of_memory(api_response *resp) {
@@ -44,13 +42,32 @@ static void syntax_problem(api_response *resp, const api_syntax_error *err) {
     api_buf_putc(&resp->body, '\n');
 }
 
-static void finish(api_response *resp, int status);
+static void finish(api_response *resp, int status, api_format fmt);
 
-void api_handle(api_endpoint ep, const char *body, size_t len, const api_limits *lim,
-                api_response *resp) {
-    api_limits defaults = api_limits_default();
-    if (lim == NULL) {
-        lim = &defaults;
+/* What decides before the work: the answer's size against max-answer-bytes, then the
+ * executor's say on memory for it. 0 when the work may go on, else the status written. */
+static int before_work(api_endpoint ep, api_format fmt, const cJSON *root, const api_limits *lim,
+                       api_buf *out) {
+    char why[160];
+    size_t bytes = api_answer_bound(ep, fmt, root, lim, why, sizeof why);
+    if (lim->max_answer_bytes > 0 && bytes > lim->max_answer_bytes) {
+        api_problem_answer_size(out, lim, bytes, why);
+        return 422;
+    }
+    const api_executor *ex = lim->executor;
+    if (ex != NULL && ex->reserve != NULL && !ex->reserve(ex->pool, bytes)) {
+        api_problem_deadline(out, lim, "waiting for memory for its answer");
+        return 422;
+    }
+    return 0;
+}
+
+/* Every request: syntax, parse, the answer's bound, dispatch, its form, memory failures. */
+static void handle(api_endpoint ep, api_format fmt, const char *body, size_t len,
+                   const api_limits *given, api_response *resp) {
+    api_limits lim = given != NULL ? *given : api_limits_default();
+    if (lim.deadline <= 0.0 && lim.max_request_seconds > 0.0) { /* from now */
+        lim.deadline = api_monotonic_s() + lim.max_request_seconds;
     }
     api_buf_init(&resp->body);
     api_buf_reserve(&resp->body, 2048); /* a small plan's answer in one allocation */
@@ -62,7 +79,6 @@ void api_handle(api_endpoint ep, const char *body, size_t len, const api_limits 
         }
         return;
     }
-    int status = 200;
     /* the tree's nodes come from this block (and more only for large requests) */
     alignas(max_align_t) unsigned char first_block[8192];
     api_json_pool pool;
@@ -83,35 +99,49 @@ void api_handle(api_endpoint ep, const char *body, size_t len, const api_limits 
         api_json_pool_end(&pool);
         return;
     }
-    switch (ep) {
+    int status = before_work(ep, fmt, root, &lim, &resp->body);
+    switch (status != 0 ? API_ENDPOINTS : (int)ep) {
         case API_PLAN:
-            status = api_plan_node(root, "", lim, &resp->body);
+            status = api_plan_node(root, "", &lim, fmt, &resp->body);
             break;
         case API_PARETO:
-            status = api_pareto_endpoint(root, lim, &resp->body);
+            status = api_pareto_endpoint(root, &lim, fmt, &resp->body);
             break;
         case API_SWEEP:
-            status = api_sweep_endpoint(root, lim, &resp->body);
+            status = api_sweep_endpoint(root, &lim, fmt, &resp->body);
             break;
         case API_BATCH:
-            status = api_batch_endpoint(root, lim, &resp->body);
+            status = api_batch_endpoint(root, &lim, fmt, &resp->body);
             break;
         case API_INVERSE:
-            status = api_inverse_endpoint(root, lim, &resp->body);
+            status = api_inverse_endpoint(root, &lim, fmt, &resp->body);
             break;
         case API_TOLERANCE:
-            status = api_tolerance_endpoint(root, lim, &resp->body);
+            status = api_tolerance_endpoint(root, &lim, fmt, &resp->body);
+            break;
+        default: /* refused before the work */
             break;
     }
     api_json_delete(&pool, root);
     api_json_pool_end(&pool);
-    finish(resp, status);
+    finish(resp, status, fmt);
+}
+
+void api_handle(api_endpoint ep, const char *body, size_t len, const api_limits *lim,
+                api_response *resp) {
+    handle(ep, API_FORMAT_JSON, body, len, lim, resp);
+}
+
+void api_handle_format(api_endpoint ep, api_format fmt, const char *body, size_t len,
+                       const api_limits *lim, api_response *resp) {
+    handle(ep, fmt, body, len, lim, resp);
 }
 
 /* The common end of an answer: a non-finite number never leaves in a 200, memory failures are
- * 503, and the body ends with a newline. */
-static void finish(api_response *resp, int status) {
-    if (status == 200 && resp->body.nonfinite > 0) {
+ * 503, and a JSON body ends with a newline (CSV and SVG end with their own line ends). */
+static void finish(api_response *resp, int status, api_format fmt) {
+    bool json = status != 200 || fmt == API_FORMAT_JSON;
+    if (status == 200 && json && resp->body.nonfinite > 0) {
         /* every encoder checks its own numbers; this is the last line, never a null in a 200 */
         api_arena arena;
         api_arena_init(&arena);
@@ -125,46 +155,13 @@ static void finish(api_response *resp, int status) {
         out_of_memory(resp);
         return;
     }
-    api_buf_putc(&resp->body, '\n');
+    if (json) {
+        api_buf_putc(&resp->body, '\n');
+    }
     resp->status = status;
-    resp->content_type = status == 200 ? json_type : problem_type;
+    resp->content_type = status != 200 ? problem_type : api_format_media_type(fmt);
 }
 
 void api_init(void) {
     api_json_pool_install();
-}
-
-void api_handle_format(api_endpoint ep, api_format fmt, const char *body, size_t len,
-                       const api_limits *lim, api_response *resp) {
-    api_handle(ep, body, len, lim, resp);
-    if (fmt == API_FORMAT_JSON || resp->status != 200) {
-        return; /* problem documents stay JSON */
-    }
-    api_limits defaults = api_limits_default();
-    alignas(max_align_t) unsigned char first_block[8192];
-    api_json_pool pool;
-    api_json_pool_begin(&pool, first_block, sizeof first_block);
-    /* both texts are valid JSON: the answer is syncplan's, the request passed api_json_check */
-    cJSON *answer = api_json_parse(resp->body.data, resp->body.len);
-    cJSON *request = api_json_parse(body, len);
-    api_buf out;
-    api_buf_init(&out);
-    api_render_input in = {
-        .ep = ep, .request = request, .answer = answer, .lim = lim ? lim : &defaults};
-    bool ok = answer != NULL && request != NULL &&
-              (fmt == API_FORMAT_CSV ? api_render_csv(&in, &out) : api_render_svg(&in, &out)) &&
-              !out.failed;
-    api_json_delete(&pool, answer);
-    api_json_delete(&pool, request);
-    api_json_pool_end(&pool);
-    api_buf_free(&resp->body);
-    if (!ok) {
-        api_buf_free(&out);
-        api_problem_response(resp, 503, "/problems/out-of-memory", "Out of memory",
-                             "the server ran out of memory for this request; try again or ask "
-                             "for less");
-        return;
-    }
-    resp->body = out;
-    resp->content_type = api_format_media_type(fmt);
 }

@@ -16,4 +16,18 @@ void api_design_warnings(api_buf *b, bool *first, const sync_actuation *a, const
 void api_encode_plan(api_buf *b, const api_request *req, const sync_plan *p,
                      const sync_design *design);
 
+/* ---- A plan's trajectory, by rows: the same doubles for JSON, CSV and SVG ------------------- */
+
+#define API_TRAJECTORY_COLUMNS 9  /* t, three angles, three speeds, the two internal torques */
+#define API_TRAJECTORY_BLOCK   64 /* rows whose loads are evaluated together */
+
+/* Rows begin .. begin + m - 1 (m <= API_TRAJECTORY_BLOCK) of the trajectory at n instants
+ * evenly spaced over [0, t_s], both ends included: API_TRAJECTORY_COLUMNS doubles a row into
+ * rows, in the JSON's order (t; angle sleeve, ring, gear; speed ...; torque sleeve_ring,
+ * ring_gear). */
+void api_trajectory_rows(const sync_plan *plan, size_t n, size_t begin, size_t m, double *rows);
+/* Whether every value of the n-instant trajectory is finite, scanned a block at a time (nothing
+ * kept): what a JSON trajectory would show as null. */
+bool api_trajectory_finite(const sync_plan *plan, size_t n);
+
 #endif

@@ -1,6 +1,7 @@
 /* api_encode_plan.c - a solved plan as the JSON /v1/plan answers: every number exact. */
 #include "api_encode.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -14,51 +15,69 @@ static void stats(api_buf *b, const char *k, const sync_stats *s) {
     api_buf_putc(b, '}');
 }
 
-#define TRAJECTORY_COLUMNS 8  /* three angles, three speeds, two torques */
-#define TRAJECTORY_BLOCK   64 /* instants whose loads are evaluated together */
+#define TRAJECTORY_COLUMNS 8 /* three angles, three speeds, two torques */
 
 static double instant(const sync_plan *plan, size_t i, size_t n) {
     return (i + 1 == n) ? plan->t_s : plan->t_s * (double)i / (double)(n - 1);
 }
 
-/* The trajectory at n evenly spaced instants of [0, t_s]: the loads are evaluated once per instant
- * (sync_loads_sample) and every column combines them; 8 n doubles are held while encoding. */
-static void trajectory(api_buf *b, const sync_plan *plan, size_t n) {
-    static const char *const keys[TRAJECTORY_COLUMNS] = {
-        ",\"angle\":{\"sleeve\":",        ",\"ring\":",     ",\"gear\":",
-        "},\"speed\":{\"sleeve\":",       ",\"ring\":",     ",\"gear\":",
-        "},\"torque\":{\"sleeve_ring\":", ",\"ring_gear\":"};
+void api_trajectory_rows(const sync_plan *plan, size_t n, size_t begin, size_t m, double *rows) {
     sync_combo combos[TRAJECTORY_COLUMNS];
     for (int q = 0; q < 6; q++) {
         combos[q] = sync_plan_combo(plan, (sync_quantity)(SYNC_Q_ANGLE_SLEEVE + q));
     }
     combos[6] = plan->m_s;
     combos[7] = plan->m_r;
-    double *values = malloc(n * (TRAJECTORY_COLUMNS + 1) * sizeof *values);
+    double t[API_TRAJECTORY_BLOCK], loads[9 * API_TRAJECTORY_BLOCK];
+    for (size_t i = 0; i < m; i++) {
+        t[i] = instant(plan, begin + i, n);
+    }
+    sync_loads_sample(plan->sys, t, m, loads);
+    for (size_t i = 0; i < m; i++) {
+        double *row = rows + i * API_TRAJECTORY_COLUMNS;
+        row[0] = t[i];
+        for (int q = 0; q < TRAJECTORY_COLUMNS; q++) {
+            row[q + 1] = sync_combo_from_loads(&combos[q], t[i], loads + 9 * i);
+        }
+    }
+}
+
+bool api_trajectory_finite(const sync_plan *plan, size_t n) {
+    double rows[API_TRAJECTORY_BLOCK * API_TRAJECTORY_COLUMNS];
+    for (size_t start = 0; start < n; start += API_TRAJECTORY_BLOCK) {
+        size_t m = n - start < API_TRAJECTORY_BLOCK ? n - start : API_TRAJECTORY_BLOCK;
+        api_trajectory_rows(plan, n, start, m, rows);
+        for (size_t k = 0; k < m * API_TRAJECTORY_COLUMNS; k++) {
+            if (!isfinite(rows[k])) {
+                return false;
+            }
+        }
+    }
+    return true;
+}
+
+/* The trajectory at n evenly spaced instants of [0, t_s]: the loads are evaluated once per instant
+ * (sync_loads_sample) and every column combines them; 9 n doubles are held while encoding (the
+ * JSON is by column, the rows come by instant). */
+static void trajectory(api_buf *b, const sync_plan *plan, size_t n) {
+    static const char *const keys[TRAJECTORY_COLUMNS] = {
+        ",\"angle\":{\"sleeve\":",        ",\"ring\":",     ",\"gear\":",
+        "},\"speed\":{\"sleeve\":",       ",\"ring\":",     ",\"gear\":",
+        "},\"torque\":{\"sleeve_ring\":", ",\"ring_gear\":"};
+    double *values = malloc(n * API_TRAJECTORY_COLUMNS * sizeof *values);
     if (values == NULL) {
         b->failed = true; /* answered 503 like any buffer that runs out of memory */
         return;
     }
-    for (size_t start = 0; start < n; start += TRAJECTORY_BLOCK) {
-        size_t m = n - start < TRAJECTORY_BLOCK ? n - start : TRAJECTORY_BLOCK;
-        double t[TRAJECTORY_BLOCK], loads[9 * TRAJECTORY_BLOCK];
-        for (size_t i = 0; i < m; i++) {
-            t[i] = instant(plan, start + i, n);
-        }
-        sync_loads_sample(plan->sys, t, m, loads);
-        for (size_t i = 0; i < m; i++) {
-            double *row = values + (start + i) * (TRAJECTORY_COLUMNS + 1);
-            row[0] = t[i];
-            for (int q = 0; q < TRAJECTORY_COLUMNS; q++) {
-                row[q + 1] = sync_combo_from_loads(&combos[q], t[i], loads + 9 * i);
-            }
-        }
+    for (size_t start = 0; start < n; start += API_TRAJECTORY_BLOCK) {
+        size_t m = n - start < API_TRAJECTORY_BLOCK ? n - start : API_TRAJECTORY_BLOCK;
+        api_trajectory_rows(plan, n, start, m, values + start * API_TRAJECTORY_COLUMNS);
     }
     api_buf_puts(b, ",\"trajectory\":{\"t\":");
-    api_buf_number_array(b, values, TRAJECTORY_COLUMNS + 1, n);
+    api_buf_number_array(b, values, API_TRAJECTORY_COLUMNS, n);
     for (int q = 0; q < TRAJECTORY_COLUMNS; q++) {
         api_buf_puts(b, keys[q]);
-        api_buf_number_array(b, values + q + 1, TRAJECTORY_COLUMNS + 1, n);
+        api_buf_number_array(b, values + q + 1, API_TRAJECTORY_COLUMNS, n);
     }
     api_buf_puts(b, "}}");
     free(values);

@@ -23,8 +23,9 @@ static size_t plan_samples(const cJSON *plan) {
 typedef struct {
     const api_limits *lim;
     const cJSON **items;
-    api_buf *results; /* the plan or its problem document */
-    int *status;      /* its status, or BATCH_SKIPPED */
+    api_buf *results;    /* the plan or its problem document */
+    api_batch_row *rows; /* for CSV and SVG: each plan's row instead (NULL for JSON) */
+    int *status;         /* its status, or BATCH_SKIPPED */
     size_t n;
     api_share share;
 } batch_job;
@@ -43,10 +44,20 @@ static void result_head(api_buf *r, size_t i, int status) {
 static void solve_one(batch_job *job, size_t i) {
     char prefix[32];
     snprintf(prefix, sizeof prefix, "/plans/%zu", i);
+    if (job->rows != NULL) { /* its row; its problem document is not kept */
+        api_buf scratch;
+        api_buf_init(&scratch);
+        job->status[i] = api_plan_row(job->items[i], prefix, job->lim, &scratch, &job->rows[i]);
+        if (scratch.failed) {
+            job->status[i] = 503;
+        }
+        api_buf_free(&scratch);
+        return;
+    }
     api_buf *r = &job->results[i];
     result_head(r, i, 200);
     size_t head = r->len;
-    int st = api_plan_node(job->items[i], prefix, job->lim, r);
+    int st = api_plan_node(job->items[i], prefix, job->lim, API_FORMAT_JSON, r);
     job->status[i] = st;
     if (st != 200 && st != 503) { /* a problem document: rewrite the head */
         api_buf doc;
@@ -90,7 +101,21 @@ static void copy_worker(void *ctx, size_t w) {
     }
 }
 
-int api_batch_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
+/* A batch as CSV or SVG: a row per plan, the skipped ones refused for the time budget. */
+static int render_batch(batch_job *job, api_format fmt, api_buf *out) {
+    for (size_t i = 0; i < job->n; i++) {
+        if (job->status[i] == 503) {
+            return 503;
+        }
+        if (job->status[i] == BATCH_SKIPPED) {
+            job->rows[i] = (api_batch_row){.status = 422, .type = "/problems/work-limit"};
+        }
+    }
+    return api_render_answer(api_render_batch(out, fmt, job->lim, job->rows, job->n), out, out->len,
+                             job->lim, "writing its answer");
+}
+
+int api_batch_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out) {
     api_request_ctx c;
     api_ctx_init(&c, lim, "");
     const cJSON *plans = NULL, *m;
@@ -140,6 +165,13 @@ int api_batch_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
         api_ctx_free(&c);
         return 503;
     }
+    if (fmt != API_FORMAT_JSON) {
+        job.rows = api_arena_alloc(&c.arena, (total ? total : 1) * sizeof *job.rows);
+        if (job.rows == NULL) {
+            api_ctx_free(&c);
+            return 503;
+        }
+    }
     size_t i = 0;
     cJSON_ArrayForEach(m, plans) {
         job.items[i] = m;
@@ -153,6 +185,11 @@ int api_batch_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
     for (i = 0; i < total; i++) {
         solved += job.status[i] != BATCH_SKIPPED;
         status = job.status[i] == 503 || job.results[i].failed ? 503 : status;
+    }
+    if (fmt != API_FORMAT_JSON) {
+        status = status == 200 ? render_batch(&job, fmt, out) : status;
+        api_ctx_free(&c);
+        return status;
     }
     for (i = 0; i < total && status == 200; i++) {
         if (job.status[i] == BATCH_SKIPPED) { /* out of time: the plans solved are kept */

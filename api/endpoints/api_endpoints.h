@@ -2,7 +2,7 @@
 #ifndef API_ENDPOINTS_H
 #define API_ENDPOINTS_H
 
-#include "../encode/api_encode.h"
+#include "../render/api_render.h"
 
 #include <stdatomic.h>
 
@@ -44,12 +44,31 @@ bool api_share_decode(const api_request_ctx *main, const cJSON *root, api_reques
 /* ---- Endpoints ------------------------------------------------------------------------------- */
 
 /*
- * Each solves one request object and writes its answer (or problem document) to out; returns the
- * HTTP status (200, 422, or 503 when memory ran out). api_plan_node also serves each plan of a
- * batch, its pointers under prefix.
+ * Each solves one request object and writes its answer in the form fmt (JSON, or CSV or SVG
+ * made from its results by the renderers), or its problem document (always JSON), to out;
+ * returns the HTTP status (200, 422, or 503 when memory ran out). api_plan_node also serves each
+ * plan of a batch, its pointers under prefix.
  */
-int api_plan_node(const cJSON *node, const char *prefix, const api_limits *lim, api_buf *out);
-int api_pareto_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
+int api_plan_node(const cJSON *node, const char *prefix, const api_limits *lim, api_format fmt,
+                  api_buf *out);
+/* A plan of a batch as its CSV row and figure need it: solved, checked as its JSON would be
+ * (a 422 for a number that would not be finite), *row filled; its problem document, if any,
+ * goes to scratch. Returns the status. */
+int api_plan_row(const cJSON *node, const char *prefix, const api_limits *lim, api_buf *scratch,
+                 api_batch_row *row);
+/* Whether every number of /v1/plan's JSON of this solved plan would be finite (the trajectory
+ * scanned, not kept): what decides between a 200 and a 422 when the answer is CSV or SVG. */
+bool api_plan_numbers_finite(const api_request *req, const sync_plan *plan,
+                             const sync_design *design);
+/* The status of a rendered answer: 200; 422 (what was written from `start` on replaced by the
+ * budget's problem, `what` saying where it ran out) when it was stopped; 503 out of memory. */
+int api_render_answer(api_render_status st, api_buf *out, size_t start, const api_limits *lim,
+                      const char *what);
+/* An upper bound on the bytes of the answer a request asks for, in form fmt, from its members
+ * (samples, plans, points, axes, count) before any work; `why` gets what makes it up. */
+size_t api_answer_bound(api_endpoint ep, api_format fmt, const cJSON *root, const api_limits *lim,
+                        char *why, size_t why_size);
+int api_pareto_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
 /* One axis of a sweep. */
 typedef struct {
     const char *parameter;
@@ -66,9 +85,9 @@ typedef struct {
  */
 bool api_sweep_axes(api_request_ctx *c, const cJSON *root, const cJSON *sweep, sweep_axis *axes,
                     size_t *n_axes);
-int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
-int api_batch_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
-int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
-int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
+int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
+int api_batch_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
+int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
+int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
 
 #endif

@@ -61,7 +61,12 @@ static void unreachable(api_buf *out, const sync_inverse *inv, double target) {
                       extra);
 }
 
-int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
+/* The search's budget: the request's deadline and its executor's checkpoints. */
+static bool search_stops(void *lim) {
+    return api_stop_requested(lim);
+}
+
+int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out) {
     api_request_ctx c;
     api_ctx_init(&c, lim, "");
     static const char *const extra[] = {"target"};
@@ -92,7 +97,9 @@ int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_buf *out)
         has_cap = true;
     }
     sync_inverse inv;
-    sync_status st = sync_inverse_solve(&req.sys, target, req.opt.horizon, has_cap, cap, &inv);
+    sync_budget budget = {.stop = search_stops, .ctx = (void *)lim};
+    sync_status st =
+        sync_inverse_solve_budget(&req.sys, target, req.opt.horizon, has_cap, cap, &budget, &inv);
     int status = 422;
     switch (st) {
         case SYNC_OK:
@@ -117,6 +124,9 @@ int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_buf *out)
             break;
         case SYNC_ERR_WORK_LIMIT:
             api_problem_work_limit(out);
+            break;
+        case SYNC_ERR_STOPPED:
+            api_problem_deadline(out, lim, "searching for the least scale");
             break;
         default:
             api_problem_range(out, &c.arena, "", "the scale or its t_s");
@@ -159,6 +169,16 @@ int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_buf *out)
         api_ctx_free(&c);
         return 422;
     }
+    /* CSV and SVG are made from the plan; the JSON is written aside then without the
+     * trajectory, for its numbers' check */
+    api_buf aside;
+    api_buf_init(&aside);
+    api_buf *answer = out;
+    size_t samples = req.samples;
+    if (fmt != API_FORMAT_JSON) {
+        out = &aside;
+        req.samples = 0;
+    }
     size_t start = out->len, nonfinite = out->nonfinite;
     api_buf_puts(out, "{\"target\":{");
     api_buf_member_number(out, "t_s", target, false);
@@ -179,14 +199,29 @@ int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_buf *out)
         api_buf_putc(out, '}');
     }
     api_buf_puts(out, ",\"plan\":");
-    api_encode_plan(out, &req, &plan, req.act.present ? &design : NULL);
+    const sync_design *d = req.act.present ? &design : NULL;
+    api_encode_plan(out, &req, &plan, d);
     api_buf_putc(out, '}');
     status = 200;
-    if (out->nonfinite != nonfinite) {
+    bool finite = out->nonfinite == nonfinite;
+    if (out == &aside) {
+        req.samples = samples;
+        finite = finite && api_trajectory_finite(&plan, samples);
+        status = aside.failed ? 503 : 200;
+        api_buf_free(&aside);
+        out = answer;
+        start = out->len;
+        nonfinite = out->nonfinite;
+    }
+    if (!finite) {
         out->len = start;
         out->nonfinite = nonfinite;
         api_problem_range(out, &c.arena, "", "a value of the plan at the least scale");
         status = 422;
+    } else if (status == 200 && fmt != API_FORMAT_JSON) {
+        api_plan_view v = {.req = &req, .plan = &plan, .design = d, .target = target};
+        status = api_render_answer(api_render_plan(out, fmt, lim, &v), out, start, lim,
+                                   "writing its answer");
     }
     api_ctx_free(&c);
     return status;

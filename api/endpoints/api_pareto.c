@@ -2,7 +2,7 @@
  */
 #include "api_endpoints.h"
 
-int api_pareto_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
+int api_pareto_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out) {
     api_request_ctx c;
     api_ctx_init(&c, lim, "");
     api_request req;
@@ -19,6 +19,13 @@ int api_pareto_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) 
         api_problem_range(out, &c.arena, "", "t_s_min or an optimum");
         api_ctx_free(&c);
         return 422;
+    }
+    /* CSV and SVG are made from p; the JSON is written aside then, for its numbers' check */
+    api_buf aside;
+    api_buf_init(&aside);
+    api_buf *answer = out;
+    if (fmt != API_FORMAT_JSON) {
+        out = &aside;
     }
     size_t start = out->len, nonfinite = out->nonfinite;
     api_buf_puts(out, "{\"admissible\":{");
@@ -59,11 +66,21 @@ int api_pareto_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) 
     }
     api_buf_puts(out, "}}");
     int status = 200;
-    if (out->nonfinite != nonfinite) { /* a point of the front overflows */
+    bool finite = out->nonfinite == nonfinite;
+    if (out == &aside) {
+        status = aside.failed ? 503 : 200;
+        api_buf_free(&aside);
+        out = answer;
+        start = out->len;
+    }
+    if (!finite) { /* a point of the front overflows */
         out->len = start;
         out->nonfinite = nonfinite;
         api_problem_range(out, &c.arena, "", "a point of the front");
         status = 422;
+    } else if (status == 200 && fmt != API_FORMAT_JSON) {
+        status = api_render_answer(api_render_pareto(out, fmt, lim, &p, req.points), out, start,
+                                   lim, "writing its answer");
     }
     api_ctx_free(&c);
     return status;

@@ -1,64 +1,157 @@
-/* api_plan.c - POST /v1/plan: a request decoded, solved and encoded (also each plan of a batch). */
+/* api_plan.c - POST /v1/plan: a request decoded, solved and answered (also each plan of a batch).
+ */
 #include "api_endpoints.h"
 
 #include <stdalign.h>
 #include <stddef.h>
+#include <string.h>
 
-int api_plan_node(const cJSON *node, const char *prefix, const api_limits *lim, api_buf *out) {
-    alignas(max_align_t) unsigned char first_chunk[4096]; /* a small plan's whole arena */
+/* A plan decoded and solved, with what its answer is made of. */
+typedef struct {
     api_request_ctx c;
-    api_ctx_init_buffer(&c, lim, prefix, first_chunk, sizeof first_chunk);
     api_request req;
-    int status = 422;
-    if (!api_decode_request(&c.dec, node, API_KIND_PLAN, &req)) {
-        if (c.arena.failed) {
-            status = 503;
-        } else {
-            api_problem_invalid(out, &c.probs);
-        }
-        api_ctx_free(&c);
-        return status;
-    }
     sync_plan plan;
-    double mean_net = 0.0;
-    sync_status st = sync_plan_solve(&req.sys, &req.opt, &plan, &mean_net);
-    size_t start = out->len, nonfinite = out->nonfinite;
-    switch (st) {
-        case SYNC_OK: {
-            sync_design design;
-            bool has_design = req.act.present;
-            if (has_design && sync_design_solve(&plan, &req.act.a, &design) != SYNC_OK) {
-                api_problem_range(out, &c.arena, prefix, "a thermal or blocking figure");
-                break;
-            }
-            api_encode_plan(out, &req, &plan, has_design ? &design : NULL);
-            status = 200;
-            if (out->nonfinite != nonfinite) { /* a trajectory value overflowed */
-                out->len = start;
-                out->nonfinite = nonfinite;
-                api_problem_range(out, &c.arena, prefix, "a value of the trajectory");
-                status = 422;
-            }
-            break;
+    sync_design design;
+    bool has_design;
+} plan_state;
+
+/* Decodes and solves the plan at node: 200 with *s ready, else the problem document written to
+ * out and its status (422, or 503 when memory ran out). Free s->c with api_ctx_free either way. */
+static int plan_solve(const cJSON *node, const char *prefix, plan_state *s, api_buf *out) {
+    s->has_design = false;
+    if (!api_decode_request(&s->c.dec, node, API_KIND_PLAN, &s->req)) {
+        if (s->c.arena.failed) {
+            return 503;
         }
+        api_problem_invalid(out, &s->c.probs);
+        return 422;
+    }
+    double mean_net = 0.0;
+    sync_status st = sync_plan_solve(&s->req.sys, &s->req.opt, &s->plan, &mean_net);
+    switch (st) {
+        case SYNC_OK:
+            s->has_design = s->req.act.present;
+            if (s->has_design &&
+                sync_design_solve(&s->plan, &s->req.act.a, &s->design) != SYNC_OK) {
+                api_problem_range(out, &s->c.arena, prefix, "a thermal or blocking figure");
+                return 422;
+            }
+            return 200;
         case SYNC_ERR_NO_ROOT:
-            api_problem_no_root(out, req.opt.horizon, mean_net);
-            break;
+            api_problem_no_root(out, s->req.opt.horizon, mean_net);
+            return 422;
         case SYNC_ERR_WORK_LIMIT:
             api_problem_work_limit(out);
-            break;
+            return 422;
         case SYNC_ERR_CONTROL_ABOVE_MAX:
-            api_problem_control_above(out, &c.arena, prefix, plan.control_peak,
-                                      plan.control_peak_time, req.opt.control_max);
-            break;
+            api_problem_control_above(out, &s->c.arena, prefix, s->plan.control_peak,
+                                      s->plan.control_peak_time, s->req.opt.control_max);
+            return 422;
         case SYNC_ERR_RANGE:
-            api_problem_range(out, &c.arena, prefix, "t_s or a statistic of the plan");
-            break;
+            api_problem_range(out, &s->c.arena, prefix, "t_s or a statistic of the plan");
+            return 422;
         default: /* validated above: cannot happen, but never 500 */
             api_write_problem(out, 422, "/problems/invalid-request", "Invalid request",
                               sync_status_name(st), NULL, NULL);
-            break;
+            return 422;
     }
-    api_ctx_free(&c);
+}
+
+bool api_plan_numbers_finite(const api_request *req, const sync_plan *plan,
+                             const sync_design *design) {
+    api_buf head; /* the answer without its trajectory, for the count of non-finite numbers */
+    api_buf_init(&head);
+    api_request summary = *req;
+    summary.samples = 0;
+    api_encode_plan(&head, &summary, plan, design);
+    bool finite = head.nonfinite == 0 && !head.failed;
+    api_buf_free(&head);
+    return finite && api_trajectory_finite(plan, req->samples);
+}
+
+int api_render_answer(api_render_status st, api_buf *out, size_t start, const api_limits *lim,
+                      const char *what) {
+    if (st == API_RENDER_DONE && !out->failed) {
+        return 200;
+    }
+    out->len = start; /* what was written is dropped */
+    if (st == API_RENDER_STOPPED) {
+        api_problem_deadline(out, lim, what);
+        return 422;
+    }
+    return 503;
+}
+
+int api_plan_node(const cJSON *node, const char *prefix, const api_limits *lim, api_format fmt,
+                  api_buf *out) {
+    alignas(max_align_t) unsigned char first_chunk[4096]; /* a small plan's whole arena */
+    plan_state s;
+    api_ctx_init_buffer(&s.c, lim, prefix, first_chunk, sizeof first_chunk);
+    int status = plan_solve(node, prefix, &s, out);
+    const sync_design *design = s.has_design ? &s.design : NULL;
+    size_t start = out->len, nonfinite = out->nonfinite;
+    if (status == 200 && fmt == API_FORMAT_JSON) {
+        api_encode_plan(out, &s.req, &s.plan, design);
+        if (out->nonfinite != nonfinite) { /* a trajectory value overflowed */
+            out->len = start;
+            out->nonfinite = nonfinite;
+            api_problem_range(out, &s.c.arena, prefix, "a value of the trajectory");
+            status = 422;
+        }
+    } else if (status == 200) { /* CSV or SVG, from the plan itself */
+        if (!api_plan_numbers_finite(&s.req, &s.plan, design)) {
+            api_problem_range(out, &s.c.arena, prefix, "a value of the trajectory");
+            status = 422;
+        } else {
+            api_plan_view v = {.req = &s.req, .plan = &s.plan, .design = design};
+            status = api_render_answer(api_render_plan(out, fmt, lim, &v), out, start, lim,
+                                       "writing its answer");
+        }
+    }
+    api_ctx_free(&s.c);
+    return status;
+}
+
+/* The type of the problem document at doc (written by api_write_problem: type comes first). */
+static void problem_type(const api_buf *doc, size_t start, char *type, size_t size) {
+    static const char key[] = "{\"type\":\"";
+    type[0] = '\0';
+    if (doc->data == NULL || doc->len - start < sizeof key ||
+        memcmp(doc->data + start, key, sizeof key - 1) != 0) {
+        return;
+    }
+    const char *t = doc->data + start + sizeof key - 1;
+    const char *end = memchr(t, '"', doc->len - start - (sizeof key - 1));
+    size_t n = end != NULL ? (size_t)(end - t) : 0;
+    n = n < size - 1 ? n : size - 1;
+    memcpy(type, t, n);
+    type[n] = '\0';
+}
+
+int api_plan_row(const cJSON *node, const char *prefix, const api_limits *lim, api_buf *scratch,
+                 api_batch_row *row) {
+    alignas(max_align_t) unsigned char first_chunk[4096];
+    plan_state s;
+    api_ctx_init_buffer(&s.c, lim, prefix, first_chunk, sizeof first_chunk);
+    size_t start = scratch->len;
+    int status = plan_solve(node, prefix, &s, scratch);
+    const sync_design *design = s.has_design ? &s.design : NULL;
+    if (status == 200 && !api_plan_numbers_finite(&s.req, &s.plan, design)) {
+        api_problem_range(scratch, &s.c.arena, prefix, "a value of the trajectory");
+        status = 422;
+    }
+    *row = (api_batch_row){.status = status};
+    if (status == 200) {
+        row->t_s = s.plan.t_s;
+        row->comfort_mean = s.plan.comfort_mean;
+        row->comfort_max = s.plan.comfort_max;
+        row->rms_sleeve_ring = s.plan.torque_sr.rms;
+        row->rms_ring_gear = s.plan.torque_rg.rms;
+        row->has_residual = s.plan.has_residual;
+        row->speed_residual = s.plan.speed_residual;
+    } else {
+        problem_type(scratch, start, row->type, sizeof row->type);
+    }
+    api_ctx_free(&s.c);
     return status;
 }

@@ -1,6 +1,7 @@
 /* api_sweep.c - POST /v1/sweep: t_s over one or two axes, every point kept with its reason. */
 #include "api_endpoints.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -299,7 +300,29 @@ static int by_index(const void *x, const void *y) {
     return p->i != q->i ? (p->i > q->i) - (p->i < q->i) : (p->j > q->j) - (p->j < q->j);
 }
 
-int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
+/* A sweep as CSV or SVG, from its points: 422 where the JSON would hold a non-finite t_s. */
+static int render_sweep(const sweep_axis *axes, size_t n_axes, const double *t_s,
+                        const unsigned char *reason, api_request_ctx *c, api_format fmt,
+                        api_buf *out) {
+    api_sweep_view v = {.n_axes = n_axes, .t_s = t_s, .reason = reason, .codes = reason_codes};
+    size_t n = 1;
+    for (size_t a = 0; a < n_axes; a++) {
+        v.parameter[a] = axes[a].parameter;
+        v.values[a] = axes[a].values;
+        v.count[a] = axes[a].count;
+        n *= axes[a].count;
+    }
+    for (size_t k = 0; k < n; k++) {
+        if (reason[k] == POINT_OK && !isfinite(t_s[k])) {
+            api_problem_range(out, &c->arena, "", "a number of the answer");
+            return 422;
+        }
+    }
+    return api_render_answer(api_render_sweep(out, fmt, c->lim, &v), out, out->len, c->lim,
+                             "writing its answer");
+}
+
+int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out) {
     api_request_ctx c;
     api_ctx_init(&c, lim, "");
     api_watch watch[2] = {{NULL, NULL}, {NULL, NULL}};
@@ -405,8 +428,12 @@ int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
     for (size_t w = 1; w < workers; w++) {
         c.arena.failed |= wks[w].own.arena.failed;
     }
-    encode_sweep(out, axes, n_axes, t_s, reason, counts, &pp);
     int status = c.arena.failed ? 503 : 200;
+    if (fmt == API_FORMAT_JSON) {
+        encode_sweep(out, axes, n_axes, t_s, reason, counts, &pp);
+    } else if (status == 200) {
+        status = render_sweep(axes, n_axes, t_s, reason, &c, fmt, out);
+    }
     for (size_t w = 1; w < workers; w++) {
         api_ctx_free(&wks[w].own);
     }

@@ -397,7 +397,7 @@ static void tol_work(void *ctx, size_t w) {
     }
 }
 
-int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
+int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out) {
     api_request_ctx c;
     api_ctx_init(&c, lim, "");
     api_watch watch[TOL_MAX_PARAMETERS];
@@ -501,7 +501,14 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
         }
         failed += any;
     }
-    size_t start = out->len;
+    /* CSV and SVG are made from the samples; the JSON's other members are written aside then,
+     * for their numbers' check */
+    api_buf aside;
+    api_buf_init(&aside);
+    api_buf *answer = out;
+    if (fmt != API_FORMAT_JSON) {
+        out = &aside;
+    }
     api_buf_puts(out, "{\"nominal\":{");
     api_buf_member_number(out, "t_s", nominal.t_s, false);
     api_buf_printf(out, "},\"method\":\"%s\",\"count\":%zu",
@@ -531,6 +538,23 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
     for (int k = 0; k < FAIL_KINDS; k++) {
         api_buf_printf(out, ",\"%s\":%zu", fail_names[k], fails[k]);
     }
+    int status = c.arena.failed ? 503 : 200;
+    if (out == &aside) {
+        bool finite = aside.nonfinite == 0;
+        status = aside.failed ? 503 : status;
+        api_buf_free(&aside);
+        out = answer;
+        if (status == 200 && !finite) {
+            api_problem_range(out, &c.arena, "", "a number of the answer");
+            status = 422;
+        } else if (status == 200) {
+            status = api_render_answer(api_render_tolerance(out, fmt, lim, ts, n, TOL_BINS), out,
+                                       out->len, lim, "writing its answer");
+        }
+        cJSON_Delete(grad);
+        api_ctx_free(&c);
+        return status;
+    }
     api_buf_puts(out, "},\"samples\":{\"t_s\":[");
     for (size_t i = 0; i < n; i++) {
         if (i) {
@@ -544,8 +568,6 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
     }
     api_buf_puts(out, "]}}");
     cJSON_Delete(grad);
-    int status = c.arena.failed ? 503 : 200;
-    (void)start;
     api_ctx_free(&c);
     return status;
 }

@@ -60,6 +60,27 @@ void api_problem_budget(api_buf *out, const api_limits *lim, size_t done, size_t
     api_write_problem(out, 422, "/problems/work-limit", "Work limit reached", detail, NULL, NULL);
 }
 
+void api_problem_deadline(api_buf *out, const api_limits *lim, const char *what) {
+    char detail[256];
+    snprintf(detail, sizeof detail,
+             "the request took more than its %g s (max-request-seconds) while %s; ask for less "
+             "or split it into smaller requests",
+             lim->max_request_seconds, what);
+    api_write_problem(out, 422, "/problems/work-limit", "Work limit reached", detail, NULL, NULL);
+}
+
+void api_problem_answer_size(api_buf *out, const api_limits *lim, size_t bytes, const char *why) {
+    char detail[320], extra[96];
+    snprintf(detail, sizeof detail,
+             "the answer could take up to %zu bytes (%s), more than the server's %zu "
+             "(max-answer-bytes); ask for less or split the request",
+             bytes, why, lim->max_answer_bytes);
+    snprintf(extra, sizeof extra, "\"answer_bytes\":%zu,\"max_answer_bytes\":%zu", bytes,
+             lim->max_answer_bytes);
+    api_write_problem(out, 422, "/problems/answer-too-large", "Answer too large", detail, NULL,
+                      extra);
+}
+
 void api_problem_range(api_buf *out, api_arena *arena, const char *prefix, const char *what) {
     static const char *const members[] = {"/inertia", "/speed", "/loads"};
     api_problems probs;

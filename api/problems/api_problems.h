@@ -44,6 +44,12 @@ void api_problem_control_above(api_buf *out, api_arena *arena, const char *prefi
 /* 422 work-limit: the request's time budget ran out after `done` of `total` `what`. */
 void api_problem_budget(api_buf *out, const api_limits *lim, size_t done, size_t total,
                         const char *what);
+/* 422 work-limit: the request's time budget ran out while doing `what` (its t_s searches,
+ * writing its answer). */
+void api_problem_deadline(api_buf *out, const api_limits *lim, const char *what);
+/* 422 answer-too-large: the answer could take `bytes`, more than max-answer-bytes; `why` says
+ * what makes it that large. */
+void api_problem_answer_size(api_buf *out, const api_limits *lim, size_t bytes, const char *why);
 /* 422 out-of-range: a result over- or underflows double precision; names the members under
  * prefix that set the scales (inertia, speed, loads). */
 void api_problem_range(api_buf *out, api_arena *arena, const char *prefix, const char *what);

@@ -1,20 +1,14 @@
 /* api_csv.c - RFC 4180 CSV of every answer: a header row with units, numbers as in the JSON. */
 #include "api_render.h"
 
+#include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
-static const cJSON *get(const cJSON *n, const char *k) {
-    return cJSON_GetObjectItemCaseSensitive(n, k);
-}
+/* Rows between two looks at the request's deadline. */
+#define CHECK_ROWS 1024
 
-/* A field: a number exactly as the JSON has it, empty for null or absent. */
-static void field_number(api_buf *b, const cJSON *n) {
-    if (cJSON_IsNumber(n)) {
-        char t[API_DOUBLE_MAX];
-        api_buf_put(b, t, api_format_double(n->valuedouble, t));
-    }
-}
-
+/* A field: the double exactly as the JSON prints it. */
 static void field_double(api_buf *b, double v) {
     char t[API_DOUBLE_MAX];
     api_buf_put(b, t, api_format_double(v, t));
@@ -46,9 +40,17 @@ static void header(api_buf *b, const char *const *names, size_t n) {
     api_buf_puts(b, "\r\n");
 }
 
+/* Whether the request must stop before row k (every CHECK_ROWS rows). */
+static bool stop_at(const api_limits *lim, size_t k) {
+    return k > 0 && k % CHECK_ROWS == 0 && api_stop_requested(lim);
+}
+
+static api_render_status ended(const api_buf *b) {
+    return b->failed ? API_RENDER_NO_MEMORY : API_RENDER_DONE;
+}
+
 /* One row per trajectory instant; with actuation the slip power and the blocking safety. */
-static bool plan_csv(const api_render_input *in, const cJSON *plan, const cJSON *request,
-                     double scale, api_buf *b) {
+api_render_status api_csv_plan(api_buf *b, const api_limits *lim, const api_plan_view *v) {
     static const char *const cols[] = {"t (s)",
                                        "angle_sleeve (rad)",
                                        "angle_ring (rad)",
@@ -62,116 +64,100 @@ static bool plan_csv(const api_render_input *in, const cJSON *plan, const cJSON 
                                        "comfort_Q_c (N*m)",
                                        "slip_power (W)",
                                        "blocking_safety (1)"};
-    const cJSON *design = get(plan, "actuation");
-    header(b, cols, design ? 13 : 11);
-    const cJSON *tr = get(plan, "trajectory");
-    if (tr == NULL) {
-        return true; /* samples 0: the header alone */
-    }
-    api_arena arena;
-    api_arena_init(&arena);
-    double *mf = NULL, *qc = NULL;
-    size_t n = 0;
-    api_render_loads(in, plan, request, scale, &arena, &mf, &qc, &n);
-    const cJSON *col[9] = {get(tr, "t"),
-                           get(get(tr, "angle"), "sleeve"),
-                           get(get(tr, "angle"), "ring"),
-                           get(get(tr, "angle"), "gear"),
-                           get(get(tr, "speed"), "sleeve"),
-                           get(get(tr, "speed"), "ring"),
-                           get(get(tr, "speed"), "gear"),
-                           get(get(tr, "torque"), "sleeve_ring"),
-                           get(get(tr, "torque"), "ring_gear")};
-    const cJSON *cell[9];
-    for (int j = 0; j < 9; j++) {
-        cell[j] = col[j] ? col[j]->child : NULL;
-    }
-    const cJSON *safety = get(get(design, "blocking"), "safety_min");
-    for (size_t i = 0; cell[0] != NULL; i++) {
-        for (int j = 0; j < 9; j++) {
-            if (j) {
+    const sync_design *d = v->design;
+    header(b, cols, d ? 13 : 11);
+    size_t n = v->req->samples; /* 0: the header alone */
+    double rows[API_TRAJECTORY_BLOCK * API_TRAJECTORY_COLUMNS];
+    for (size_t start = 0; start < n; start += API_TRAJECTORY_BLOCK) {
+        if (stop_at(lim, start)) {
+            return API_RENDER_STOPPED;
+        }
+        size_t m = n - start < API_TRAJECTORY_BLOCK ? n - start : API_TRAJECTORY_BLOCK;
+        api_trajectory_rows(v->plan, n, start, m, rows);
+        for (size_t i = 0; i < m; i++) {
+            const double *r = rows + i * API_TRAJECTORY_COLUMNS;
+            for (int j = 0; j < API_TRAJECTORY_COLUMNS; j++) {
+                if (j) {
+                    api_buf_putc(b, ',');
+                }
+                field_double(b, r[j]);
+            }
+            double mf, qc;
+            api_render_loads_at(v->req, r[0], &mf, &qc);
+            api_buf_putc(b, ',');
+            field_double(b, mf);
+            api_buf_putc(b, ',');
+            field_double(b, qc);
+            if (d != NULL) {
                 api_buf_putc(b, ',');
+                field_double(b, mf * (r[6] - r[4])); /* M_F (omega_gear - omega_sleeve) */
+                api_buf_putc(b, ',');
+                if (d->has_blocker && d->has_safety) {
+                    field_double(b, d->safety_min);
+                }
             }
-            field_number(b, cell[j]);
-        }
-        api_buf_putc(b, ',');
-        if (mf != NULL && i < n) {
-            field_double(b, mf[i]);
-        }
-        api_buf_putc(b, ',');
-        if (qc != NULL && i < n) {
-            field_double(b, qc[i]);
-        }
-        if (design != NULL) {
-            api_buf_putc(b, ',');
-            if (mf != NULL && i < n && cell[6] && cell[4]) {
-                field_double(b, mf[i] * (cell[6]->valuedouble - cell[4]->valuedouble));
-            }
-            api_buf_putc(b, ',');
-            field_number(b, safety);
-        }
-        api_buf_puts(b, "\r\n");
-        for (int j = 0; j < 9; j++) {
-            cell[j] = cell[j] ? cell[j]->next : NULL;
+            api_buf_puts(b, "\r\n");
         }
     }
-    api_arena_free(&arena);
-    return true;
+    return ended(b);
 }
 
-static void sweep_csv(const cJSON *a, api_buf *b) {
-    const cJSON *axes = get(a, "axes"), *ax0 = cJSON_GetArrayItem(axes, 0);
-    const cJSON *ax1 = cJSON_GetArrayItem(axes, 1);
-    field_text(b, get(ax0, "parameter")->valuestring);
+api_render_status api_csv_sweep(api_buf *b, const api_limits *lim, const api_sweep_view *v) {
+    field_text(b, v->parameter[0]);
     api_buf_putc(b, ',');
-    if (ax1 != NULL) {
-        field_text(b, get(ax1, "parameter")->valuestring);
+    if (v->n_axes == 2) {
+        field_text(b, v->parameter[1]);
         api_buf_putc(b, ',');
     }
     api_buf_puts(b, "t_s (s),reason\r\n");
-    const cJSON *v0, *row = get(a, "t_s")->child, *rrow = get(a, "reasons")->child;
-    cJSON_ArrayForEach(v0, get(ax0, "values")) {
-        const cJSON *cells = ax1 ? row->child : row, *rcells = ax1 ? rrow->child : rrow;
-        const cJSON *v1 = ax1 ? get(ax1, "values")->child : NULL;
-        do {
-            field_number(b, v0);
+    size_t n1 = v->n_axes == 2 ? v->count[1] : 1;
+    for (size_t i = 0; i < v->count[0]; i++) {
+        for (size_t j = 0; j < n1; j++) {
+            size_t k = i * n1 + j;
+            if (stop_at(lim, k)) {
+                return API_RENDER_STOPPED;
+            }
+            field_double(b, v->values[0][i]);
             api_buf_putc(b, ',');
-            if (ax1 != NULL) {
-                field_number(b, v1);
+            if (v->n_axes == 2) {
+                field_double(b, v->values[1][j]);
                 api_buf_putc(b, ',');
             }
-            field_number(b, cells);
+            if (v->reason[k] == 0) {
+                field_double(b, v->t_s[k]);
+            }
             api_buf_putc(b, ',');
-            if (cJSON_IsString(rcells)) {
-                field_text(b, rcells->valuestring);
+            if (v->reason[k] != 0) {
+                field_text(b, v->codes[v->reason[k]]);
             }
             api_buf_puts(b, "\r\n");
-            cells = cells->next;
-            rcells = rcells->next;
-            v1 = v1 ? v1->next : NULL;
-        } while (ax1 != NULL && cells != NULL);
-        row = row->next;
-        rrow = rrow->next;
+        }
     }
+    return ended(b);
 }
 
-static void pareto_csv(const cJSON *a, api_buf *b) {
+api_render_status api_csv_pareto(api_buf *b, const api_limits *lim, const sync_pareto *p,
+                                 size_t points) {
     static const char *const cols[] = {"control (N*m)", "t_s (s)", "comfort (N*m)"};
     header(b, cols, 3);
-    const cJSON *f = get(a, "front");
-    const cJSON *c = get(f, "control")->child, *t = get(f, "t_s")->child;
-    const cJSON *q = get(f, "comfort")->child;
-    for (; c && t && q; c = c->next, t = t->next, q = q->next) {
-        field_number(b, c);
+    for (size_t k = 0; k < points; k++) {
+        if (stop_at(lim, k)) {
+            return API_RENDER_STOPPED;
+        }
+        double c, t, q;
+        sync_pareto_front_point(p, k, points, &c, &t, &q);
+        field_double(b, c);
         api_buf_putc(b, ',');
-        field_number(b, t);
+        field_double(b, t);
         api_buf_putc(b, ',');
-        field_number(b, q);
+        field_double(b, q);
         api_buf_puts(b, "\r\n");
     }
+    return ended(b);
 }
 
-static void batch_csv(const cJSON *a, api_buf *b) {
+api_render_status api_csv_batch(api_buf *b, const api_limits *lim, const api_batch_row *rows,
+                                size_t n) {
     static const char *const cols[] = {"index",
                                        "status",
                                        "t_s (s)",
@@ -182,61 +168,44 @@ static void batch_csv(const cJSON *a, api_buf *b) {
                                        "speed_residual (1)",
                                        "problem_type"};
     header(b, cols, 9);
-    size_t i = 0;
-    const cJSON *r;
-    cJSON_ArrayForEach(r, get(a, "results")) {
-        const cJSON *p = get(r, "plan");
-        api_buf_printf(b, "%zu,%d,", i++, get(r, "status")->valueint);
-        field_number(b, get(p, "t_s"));
-        api_buf_putc(b, ',');
-        field_number(b, get(get(p, "comfort"), "mean"));
-        api_buf_putc(b, ',');
-        field_number(b, get(get(p, "comfort"), "max"));
-        api_buf_putc(b, ',');
-        field_number(b, get(get(get(p, "torques"), "sleeve_ring"), "rms"));
-        api_buf_putc(b, ',');
-        field_number(b, get(get(get(p, "torques"), "ring_gear"), "rms"));
-        api_buf_putc(b, ',');
-        field_number(b, get(get(p, "check"), "speed_residual"));
-        api_buf_putc(b, ',');
-        const cJSON *type = get(get(r, "error"), "type");
-        if (cJSON_IsString(type)) {
-            field_text(b, type->valuestring);
+    for (size_t i = 0; i < n; i++) {
+        if (stop_at(lim, i)) {
+            return API_RENDER_STOPPED;
+        }
+        const api_batch_row *r = &rows[i];
+        api_buf_printf(b, "%zu,%d,", i, r->status);
+        if (r->status == 200) {
+            const double f[5] = {r->t_s, r->comfort_mean, r->comfort_max, r->rms_sleeve_ring,
+                                 r->rms_ring_gear};
+            for (int k = 0; k < 5; k++) {
+                field_double(b, f[k]);
+                api_buf_putc(b, ',');
+            }
+            if (r->has_residual) {
+                field_double(b, r->speed_residual);
+            }
+            api_buf_putc(b, ',');
+        } else {
+            api_buf_puts(b, ",,,,,,");
+            field_text(b, r->type);
         }
         api_buf_puts(b, "\r\n");
     }
+    return ended(b);
 }
 
-static void tolerance_csv(const cJSON *a, api_buf *b) {
+api_render_status api_csv_tolerance(api_buf *b, const api_limits *lim, const double *t_s,
+                                    size_t n) {
     api_buf_puts(b, "sample,t_s (s)\r\n");
-    size_t i = 0;
-    const cJSON *x;
-    cJSON_ArrayForEach(x, get(get(a, "samples"), "t_s")) {
-        api_buf_printf(b, "%zu,", i++);
-        field_number(b, x);
+    for (size_t i = 0; i < n; i++) {
+        if (stop_at(lim, i)) {
+            return API_RENDER_STOPPED;
+        }
+        api_buf_printf(b, "%zu,", i);
+        if (!isnan(t_s[i])) {
+            field_double(b, t_s[i]);
+        }
         api_buf_puts(b, "\r\n");
     }
-}
-
-bool api_render_csv(const api_render_input *in, api_buf *out) {
-    switch (in->ep) {
-        case API_PLAN:
-            return plan_csv(in, in->answer, in->request, 1.0, out);
-        case API_INVERSE:
-            return plan_csv(in, get(in->answer, "plan"), in->request,
-                            get(in->answer, "scale")->valuedouble, out);
-        case API_SWEEP:
-            sweep_csv(in->answer, out);
-            return true;
-        case API_PARETO:
-            pareto_csv(in->answer, out);
-            return true;
-        case API_BATCH:
-            batch_csv(in->answer, out);
-            return true;
-        case API_TOLERANCE:
-            tolerance_csv(in->answer, out);
-            return true;
-    }
-    return false;
+    return ended(b);
 }

@@ -8,10 +8,6 @@
 #define FIG_W 800
 #define FIG_H 500
 
-static const cJSON *get(const cJSON *n, const char *k) {
-    return cJSON_GetObjectItemCaseSensitive(n, k);
-}
-
 /* A plot area: its pixels and the data range they show. */
 typedef struct {
     double left, top, width, height;
@@ -223,40 +219,53 @@ static void end(api_buf *b) {
     api_buf_puts(b, "</svg>\n");
 }
 
-/* The numbers of a JSON array into arena memory (NaN for null); *n its length. */
-static double *numbers(const cJSON *arr, api_arena *a, size_t *n) {
-    *n = (size_t)cJSON_GetArraySize(arr);
-    double *v = api_arena_alloc(a, (*n ? *n : 1) * sizeof *v);
-    size_t i = 0;
-    const cJSON *x;
-    cJSON_ArrayForEach(x, arr) {
-        if (v != NULL) {
-            v[i++] = cJSON_IsNumber(x) ? x->valuedouble : (double)NAN;
-        }
-    }
-    return v;
+/* n doubles of arena memory (NULL, and the arena failed, when it ran out). */
+static double *doubles(api_arena *a, size_t n) {
+    return api_arena_alloc(a, (n ? n : 1) * sizeof(double));
 }
 
 static const char *const palette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"};
 
 /* Plan: speeds against time with t_s, and the internal torques with M_F below. */
-static void plan_svg(const api_render_input *in, const cJSON *plan, const cJSON *request,
-                     double scale, double target, api_buf *b, api_arena *a) {
+static api_render_status plan_svg(const api_plan_view *v, const api_limits *lim, api_buf *b,
+                                  api_arena *a) {
     begin(b, "Synchronization: speeds and torques");
-    const cJSON *tr = get(plan, "trajectory");
-    double t_s = get(plan, "t_s")->valuedouble;
-    if (tr == NULL) {
+    double t_s = v->plan->t_s, target = v->target;
+    size_t n = v->req->samples;
+    if (n == 0) {
         api_buf_printf(b,
                        "<text x=\"400\" y=\"250\" text-anchor=\"middle\">t_s = %.6g s (no "
                        "trajectory: ask for samples to see it)</text>\n",
                        t_s);
         end(b);
-        return;
+        return API_RENDER_DONE;
     }
-    size_t n, m;
-    double *t = numbers(get(tr, "t"), a, &n);
-    static const char *const bodies[3] = {"sleeve", "ring", "gear"};
-    double *w[3], *trq[3];
+    /* the trajectory's columns as the figure draws them: t, three speeds, two torques, M_F */
+    double *t = doubles(a, n), *w[3] = {doubles(a, n), doubles(a, n), doubles(a, n)};
+    double *trq[3] = {doubles(a, n), doubles(a, n), doubles(a, n)};
+    if (a->failed) {
+        return API_RENDER_NO_MEMORY;
+    }
+    double rows[API_TRAJECTORY_BLOCK * API_TRAJECTORY_COLUMNS];
+    for (size_t start = 0; start < n; start += API_TRAJECTORY_BLOCK) {
+        if (start > 0 && start % 1024 == 0 && api_stop_requested(lim)) {
+            return API_RENDER_STOPPED;
+        }
+        size_t m = n - start < API_TRAJECTORY_BLOCK ? n - start : API_TRAJECTORY_BLOCK;
+        api_trajectory_rows(v->plan, n, start, m, rows);
+        for (size_t i = 0; i < m; i++) {
+            const double *r = rows + i * API_TRAJECTORY_COLUMNS;
+            size_t k = start + i;
+            double qc;
+            t[k] = r[0];
+            for (int q = 0; q < 3; q++) {
+                w[q][k] = r[4 + q];
+            }
+            trq[0][k] = r[7];
+            trq[1][k] = r[8];
+            api_render_loads_at(v->req, r[0], &trq[2][k], &qc);
+        }
+    }
     panel top = {.left = 80,
                  .top = 40,
                  .width = 690,
@@ -270,14 +279,9 @@ static void plan_svg(const api_render_input *in, const cJSON *plan, const cJSON 
     top.xmin = bot.xmin = 0.0;
     top.xmax = bot.xmax = t_s * 1.04;
     for (int i = 0; i < 3; i++) {
-        w[i] = numbers(get(get(tr, "speed"), bodies[i]), a, &m);
-        range_of(w[i], m, &top.ymin, &top.ymax);
+        range_of(w[i], n, &top.ymin, &top.ymax);
     }
-    trq[0] = numbers(get(get(tr, "torque"), "sleeve_ring"), a, &m);
-    trq[1] = numbers(get(get(tr, "torque"), "ring_gear"), a, &m);
-    double *qc;
-    api_render_loads(in, plan, request, scale, a, &trq[2], &qc, &m);
-    size_t series_n = trq[2] != NULL ? 3 : 2;
+    size_t series_n = 3;
     for (size_t i = 0; i < series_n; i++) {
         range_of(trq[i], n, &bot.ymin, &bot.ymax);
     }
@@ -285,6 +289,9 @@ static void plan_svg(const api_render_input *in, const cJSON *plan, const cJSON 
     static const char *const speed_names[3] = {"speed sleeve", "speed ring", "speed gear"};
     for (int i = 0; i < 3; i++) {
         series(b, &top, t, w[i], n, speed_names[i], palette[i], false);
+    }
+    if (api_stop_requested(lim)) {
+        return API_RENDER_STOPPED;
     }
     char lab[64];
     snprintf(lab, sizeof lab, "t_s = %.6g s", t_s);
@@ -303,6 +310,7 @@ static void plan_svg(const api_render_input *in, const cJSON *plan, const cJSON 
     vline(b, &bot, t_s, "#000", "t_s", 0);
     legend(b, &bot, torque_names, torque_colours, series_n);
     end(b);
+    return API_RENDER_DONE;
 }
 
 /* A colour of the heat map's scale for u in [0, 1] (dark blue to yellow). */
@@ -330,39 +338,37 @@ static void cell_edges(const double *v, size_t n, size_t i, double *lo, double *
     *hi = v[i] + right;
 }
 
-static void sweep_svg(const cJSON *ans, api_buf *b, api_arena *a) {
-    const cJSON *axes_j = get(ans, "axes"), *ax0 = cJSON_GetArrayItem(axes_j, 0);
-    const cJSON *ax1 = cJSON_GetArrayItem(axes_j, 1);
-    size_t n0, n1 = 0;
-    double *v0 = numbers(get(ax0, "values"), a, &n0);
-    const char *p0 = get(ax0, "parameter")->valuestring;
-    if (ax1 == NULL) {
+static void sweep_svg(const api_sweep_view *v, api_buf *b, api_arena *a) {
+    size_t n0 = v->count[0], n1 = v->n_axes == 2 ? v->count[1] : 0;
+    const double *v0 = v->values[0];
+    const char *p0 = v->parameter[0];
+    if (v->n_axes == 1) {
         begin(b, "Sweep: t_s against the parameter");
-        size_t n;
-        double *ts = numbers(get(ans, "t_s"), a, &n);
+        double *ts = doubles(a, n0);
+        if (ts == NULL) {
+            return;
+        }
+        for (size_t k = 0; k < n0; k++) {
+            ts[k] = v->reason[k] == 0 ? v->t_s[k] : (double)NAN;
+        }
         panel p = plot_area(690);
         range_of(v0, n0, &p.xmin, &p.xmax);
-        range_of(ts, n, &p.ymin, &p.ymax);
+        range_of(ts, n0, &p.ymin, &p.ymax);
         axes(b, &p, p0, "t_s (s)");
-        series(b, &p, v0, ts, n, "t_s", palette[0], true);
+        series(b, &p, v0, ts, n0, "t_s", palette[0], true);
         static const char *const names[1] = {"t_s (null points: no t_s)"};
         legend(b, &p, names, palette, 1);
         end(b);
         return;
     }
     begin(b, "Sweep: t_s over two parameters");
-    double *v1 = numbers(get(ax1, "values"), a, &n1);
+    const double *v1 = v->values[1];
     panel p = plot_area(600);
     double lo = HUGE_VAL, hi = -HUGE_VAL;
-    const cJSON *row;
-    cJSON_ArrayForEach(row, get(ans, "t_s")) {
-        size_t k;
-        double *r = numbers(row, a, &k);
-        for (size_t j = 0; r && j < k; j++) {
-            if (isfinite(r[j])) {
-                lo = fmin(lo, r[j]);
-                hi = fmax(hi, r[j]);
-            }
+    for (size_t k = 0; k < n0 * n1; k++) {
+        if (v->reason[k] == 0 && isfinite(v->t_s[k])) {
+            lo = fmin(lo, v->t_s[k]);
+            hi = fmax(hi, v->t_s[k]);
         }
     }
     /* cells tile the plot: edges halfway between neighbouring values */
@@ -379,16 +385,15 @@ static void sweep_svg(const cJSON *ans, api_buf *b, api_arena *a) {
         double t = p.ymin;
         p.ymin = p.ymax, p.ymax = t;
     }
-    axes(b, &p, p0, get(ax1, "parameter")->valuestring);
+    axes(b, &p, p0, v->parameter[1]);
     api_buf_puts(b, "<g class=\"series\" data-series=\"t_s heat map\">");
-    size_t i = 0;
-    cJSON_ArrayForEach(row, get(ans, "t_s")) {
-        size_t j = 0;
-        const cJSON *x;
-        cJSON_ArrayForEach(x, row) {
+    for (size_t i = 0; i < n0; i++) {
+        for (size_t j = 0; j < n1; j++) {
+            size_t k = i * n1 + j;
+            bool has = v->reason[k] == 0;
             char colour[8] = "#cccccc";
-            if (cJSON_IsNumber(x)) {
-                heat_colour(hi > lo ? (x->valuedouble - lo) / (hi - lo) : 0.5, colour);
+            if (has) {
+                heat_colour(hi > lo ? (v->t_s[k] - lo) / (hi - lo) : 0.5, colour);
             }
             double x0, x1, y0, y1;
             cell_edges(v0, n0, i, &x0, &x1);
@@ -398,10 +403,8 @@ static void sweep_svg(const cJSON *ans, api_buf *b, api_arena *a) {
                            "fill=\"%s\"><title>%.6g s</title></rect>",
                            fmin(px(&p, x0), px(&p, x1)), fmin(py(&p, y0), py(&p, y1)),
                            fabs(px(&p, x1) - px(&p, x0)), fabs(py(&p, y1) - py(&p, y0)), colour,
-                           cJSON_IsNumber(x) ? x->valuedouble : 0.0);
-            j++;
+                           has ? v->t_s[k] : 0.0);
         }
-        i++;
     }
     api_buf_puts(b, "</g>\n<g class=\"colour-scale\">");
     for (int k = 0; k < 50; k++) {
@@ -417,16 +420,20 @@ static void sweep_svg(const cJSON *ans, api_buf *b, api_arena *a) {
     end(b);
 }
 
-static void pareto_svg(const cJSON *ans, api_buf *b, api_arena *a) {
+static void pareto_svg(const sync_pareto *sp, size_t points, api_buf *b, api_arena *a) {
     begin(b, "Pareto front: synchronization time against comfort");
-    const cJSON *f = get(ans, "front");
-    size_t n;
-    double *q = numbers(get(f, "comfort"), a, &n), *t = numbers(get(f, "t_s"), a, &n);
-    const cJSON *paper = get(ans, "paper_optimum"), *opt = get(ans, "optimum");
-    const cJSON *adm = get(ans, "admissible");
-    double bound = get(adm, "max")->valuedouble - get(adm, "min_exclusive")->valuedouble;
-    double pq = get(paper, "comfort")->valuedouble, pt = get(paper, "t_s")->valuedouble;
-    double oq = get(opt, "comfort")->valuedouble, ot = get(opt, "t_s")->valuedouble;
+    size_t n = points;
+    double *q = doubles(a, n), *t = doubles(a, n);
+    if (q == NULL || t == NULL) {
+        return;
+    }
+    for (size_t k = 0; k < n; k++) {
+        double c;
+        sync_pareto_front_point(sp, k, points, &c, &t[k], &q[k]);
+    }
+    double bound = sp->control_max - sp->load;
+    double pq = sp->paper_comfort, pt = sp->paper_t_s;
+    double oq = sp->optimum_comfort, ot = sp->optimum_t_s;
     panel p = plot_area(690);
     double xs[3] = {pq, oq, bound}, ys[2] = {pt, ot};
     range_of(q, n, &p.xmin, &p.xmax);
@@ -437,7 +444,7 @@ static void pareto_svg(const cJSON *ans, api_buf *b, api_arena *a) {
     axes(b, &p, "comfort Q_c (N*m)", "t_s (s)");
     series(b, &p, q, t, n, "front", palette[0], false);
     vline(b, &p, bound, "#d62728", "bound of U_F", 0);
-    bool ok = cJSON_IsTrue(get(paper, "admissible"));
+    bool ok = sp->paper_admissible;
     api_buf_printf(b,
                    "<g class=\"marker\" data-series=\"paper optimum\"><circle cx=\"%.3f\" "
                    "cy=\"%.3f\" r=\"6\" fill=\"none\" stroke=\"#d62728\" stroke-width=\"2\"/>"
@@ -455,18 +462,32 @@ static void pareto_svg(const cJSON *ans, api_buf *b, api_arena *a) {
     end(b);
 }
 
-static void tolerance_svg(const cJSON *ans, api_buf *b, api_arena *a) {
+static void tolerance_svg(const double *t_s, size_t n, size_t bins, api_buf *b, api_arena *a) {
     begin(b, "Tolerance study: distribution of t_s");
-    const cJSON *s = get(ans, "t_s");
-    if (!cJSON_IsObject(s)) {
+    /* the JSON's t_s summary: the samples that have one, sorted, and their histogram */
+    double *sorted = doubles(a, n), *e = doubles(a, bins + 1), *c = doubles(a, bins);
+    size_t *counts = api_arena_alloc(a, (bins ? bins : 1) * sizeof *counts), m = 0;
+    if (sorted == NULL || e == NULL || c == NULL || counts == NULL) {
+        return;
+    }
+    for (size_t i = 0; i < n; i++) {
+        if (!isnan(t_s[i])) {
+            sorted[m++] = t_s[i];
+        }
+    }
+    if (m == 0) {
         api_buf_puts(b, "<text x=\"400\" y=\"250\" text-anchor=\"middle\">no sample "
                         "synchronized</text>\n");
         end(b);
         return;
     }
-    size_t ne, nc;
-    double *e = numbers(get(get(s, "histogram"), "edges"), a, &ne);
-    double *c = numbers(get(get(s, "histogram"), "counts"), a, &nc);
+    sync_summary s;
+    sync_summarize(sorted, m, &s);
+    sync_histogram(sorted, m, bins, e, counts);
+    size_t ne = bins + 1, nc = bins;
+    for (size_t i = 0; i < nc; i++) {
+        c[i] = (double)counts[i];
+    }
     panel p = plot_area(690);
     p.ymin = p.ymax = 0.0;
     range_of(e, ne, &p.xmin, &p.xmax);
@@ -486,30 +507,24 @@ static void tolerance_svg(const cJSON *ans, api_buf *b, api_arena *a) {
                        py(&p, 0) - py(&p, c[i]));
     }
     api_buf_puts(b, "</g>\n");
-    const cJSON *pc = get(s, "percentiles");
-    vline(b, &p, get(pc, "p5")->valuedouble, "#d62728", "p5", 0);
-    vline(b, &p, get(pc, "p50")->valuedouble, "#000", "p50", 0);
-    vline(b, &p, get(pc, "p95")->valuedouble, "#d62728", "p95", 0);
+    vline(b, &p, s.p5, "#d62728", "p5", 0);
+    vline(b, &p, s.p50, "#000", "p50", 0);
+    vline(b, &p, s.p95, "#d62728", "p95", 0);
     static const char *const names[1] = {"samples per bin"};
     legend(b, &p, names, palette, 1);
     end(b);
 }
 
-static void batch_svg(const cJSON *ans, api_buf *b, api_arena *a) {
+static void batch_svg(const api_batch_row *rows, size_t n, api_buf *b, api_arena *a) {
     begin(b, "Batch: t_s of each plan");
-    size_t n = (size_t)cJSON_GetArraySize(get(ans, "results"));
-    double *idx = api_arena_alloc(a, (n ? n : 1) * sizeof *idx);
-    double *ts = api_arena_alloc(a, (n ? n : 1) * sizeof *ts);
+    double *idx = doubles(a, n), *ts = doubles(a, n);
     if (idx == NULL || ts == NULL) {
         end(b);
         return;
     }
-    size_t i = 0;
-    const cJSON *r;
-    cJSON_ArrayForEach(r, get(ans, "results")) {
-        const cJSON *t = get(get(r, "plan"), "t_s");
+    for (size_t i = 0; i < n; i++) {
         idx[i] = (double)i;
-        ts[i++] = cJSON_IsNumber(t) ? t->valuedouble : (double)NAN;
+        ts[i] = rows[i].status == 200 ? rows[i].t_s : (double)NAN;
     }
     panel p = plot_area(690);
     p.xmin = -0.5;
@@ -524,32 +539,49 @@ static void batch_svg(const cJSON *ans, api_buf *b, api_arena *a) {
     end(b);
 }
 
-bool api_render_svg(const api_render_input *in, api_buf *out) {
+/* The end of a figure: its arena freed, and how it went. */
+static api_render_status finished(api_arena *a, const api_buf *out) {
+    bool ok = !a->failed && !out->failed;
+    api_arena_free(a);
+    return ok ? API_RENDER_DONE : API_RENDER_NO_MEMORY;
+}
+
+api_render_status api_svg_plan(api_buf *out, const api_limits *lim, const api_plan_view *v) {
     api_arena a;
     api_arena_init(&a);
-    switch (in->ep) {
-        case API_PLAN:
-            plan_svg(in, in->answer, in->request, 1.0, 0.0, out, &a);
-            break;
-        case API_INVERSE:
-            plan_svg(in, get(in->answer, "plan"), in->request,
-                     get(in->answer, "scale")->valuedouble,
-                     get(get(in->answer, "target"), "t_s")->valuedouble, out, &a);
-            break;
-        case API_SWEEP:
-            sweep_svg(in->answer, out, &a);
-            break;
-        case API_PARETO:
-            pareto_svg(in->answer, out, &a);
-            break;
-        case API_BATCH:
-            batch_svg(in->answer, out, &a);
-            break;
-        case API_TOLERANCE:
-            tolerance_svg(in->answer, out, &a);
-            break;
+    api_render_status st = plan_svg(v, lim, out, &a);
+    if (st != API_RENDER_DONE) {
+        api_arena_free(&a);
+        return st;
     }
-    bool ok = !a.failed;
-    api_arena_free(&a);
-    return ok;
+    return finished(&a, out);
+}
+
+api_render_status api_svg_sweep(api_buf *out, const api_limits *lim, const api_sweep_view *v) {
+    api_arena a;
+    api_arena_init(&a);
+    sweep_svg(v, out, &a);
+    (void)lim; /* one row of cells per first-axis value, at most max-sweep-points in all */
+    return finished(&a, out);
+}
+
+api_render_status api_svg_pareto(api_buf *out, const sync_pareto *p, size_t points) {
+    api_arena a;
+    api_arena_init(&a);
+    pareto_svg(p, points, out, &a);
+    return finished(&a, out);
+}
+
+api_render_status api_svg_batch(api_buf *out, const api_batch_row *rows, size_t n) {
+    api_arena a;
+    api_arena_init(&a);
+    batch_svg(rows, n, out, &a);
+    return finished(&a, out);
+}
+
+api_render_status api_svg_tolerance(api_buf *out, const double *t_s, size_t n, size_t bins) {
+    api_arena a;
+    api_arena_init(&a);
+    tolerance_svg(t_s, n, bins, out, &a);
+    return finished(&a, out);
 }

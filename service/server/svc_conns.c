@@ -12,9 +12,9 @@
 /* The registry entry's extra state, kept beside the public fields. */
 typedef struct {
     svc_conn c;
-    bool baseline_due;      /* an answer was sent: read the bytes received so far next pass */
-    uint64_t baseline;      /* bytes the client had sent when its last answer went out */
-    double header_start;    /* when bytes of a new request were first seen (0: none yet) */
+    bool baseline_due;   /* an answer was sent: read the bytes received so far next pass */
+    uint64_t baseline;   /* bytes the client had sent when its last answer went out */
+    double header_start; /* when bytes of a new request were first seen (0: none yet) */
 } conn_entry;
 
 bool svc_conns_init(svc_conns *cs) {

@@ -30,8 +30,7 @@ static _Thread_local struct {
 
 static void steps_flush(void) {
     if (steps.n > 0 && steps.m != NULL) {
-        atomic_fetch_add_explicit(&steps.m->work_steps[steps.route], steps.n,
-                                  memory_order_relaxed);
+        atomic_fetch_add_explicit(&steps.m->work_steps[steps.route], steps.n, memory_order_relaxed);
     }
     steps.n = 0;
 }
@@ -63,8 +62,7 @@ static bool request_stop(svc_task *t) {
     double now = api_monotonic_s();
     double last = atomic_load_explicit(&rq->last_peer_check, memory_order_relaxed);
     if (now - last >= SVC_PEER_CHECK_S &&
-        atomic_compare_exchange_strong(&rq->last_peer_check, &last, now) &&
-        client_gone(rq->fd)) {
+        atomic_compare_exchange_strong(&rq->last_peer_check, &last, now) && client_gone(rq->fd)) {
         int none = SVC_CANCEL_NONE;
         atomic_compare_exchange_strong(&rq->cancel, &none, SVC_CANCEL_CLIENT);
         return true;
@@ -101,7 +99,7 @@ enum MHD_Result svc_work_start(svc_server *srv, struct MHD_Connection *conn, svc
     rq->srv = srv;
     rq->conn = conn;
     rq->limits = srv->limits;
-    rq->limits.executor = &rq->task.executor; /* filled by svc_pool_submit */
+    rq->limits.executor = &rq->task.executor;   /* filled by svc_pool_submit */
     if (rq->limits.max_request_seconds > 0.0) { /* from now, the body's arrival */
         rq->limits.deadline = api_monotonic_s() + rq->limits.max_request_seconds;
     }
@@ -121,8 +119,7 @@ enum MHD_Result svc_work_answer(svc_server *srv, struct MHD_Connection *conn, sv
     atomic_fetch_sub_explicit(&srv->metrics.queued, 1, memory_order_relaxed);
     int why = atomic_load(&rq->cancel);
     if (why != SVC_CANCEL_NONE) {
-        atomic_fetch_add_explicit(&srv->metrics.cancelled[rq->route][why], 1,
-                                  memory_order_relaxed);
+        atomic_fetch_add_explicit(&srv->metrics.cancelled[rq->route][why], 1, memory_order_relaxed);
         api_response_free(&rq->resp);
         if (why == SVC_CANCEL_CLIENT) {
             rq->status = 499; /* nobody to answer: close (nginx's code for it in the log) */

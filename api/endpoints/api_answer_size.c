@@ -1,0 +1,167 @@
+/* api_answer_size.c - how large an answer can be, from what its request asks, before any work. */
+#include "api_endpoints.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+/*
+ * Bytes of the widest number syncplan prints (-2.2250738585072014e-308, 24 characters) and its
+ * separator; of a point of an SVG polyline ("x,y "), and of a dot or a heat map cell; and what
+ * an answer has besides its arrays (members, warnings, design figures, an SVG's axes, ticks and
+ * legends). Upper bounds: an answer is never larger than its bound.
+ */
+#define NUMBER      25
+#define SVG_POINT   (2 * NUMBER + 1)
+#define SVG_DOT     80
+#define SVG_CELL    140
+#define PLAN_FIXED  8192
+#define SVG_FIXED   24576
+#define GRADIENT    96 /* a gradient member: its pointer and its number, per number of the plan */
+#define PROBLEM     1024 /* a listed point problem of a sweep: index, reason, pointer, detail */
+#define CSV_PLAN    (13 * NUMBER + 2)
+#define CSV_POINT   (3 * NUMBER + 24)
+#define BATCH_ROW   256
+#define PARAMETER   320 /* a toleranced parameter's linear estimate */
+
+static const cJSON *member(const cJSON *o, const char *k) {
+    return cJSON_IsObject(o) ? cJSON_GetObjectItemCaseSensitive(o, k) : NULL;
+}
+
+/* A count a request gives (samples, points, count): its value when it is a plausible one, else
+ * the default the decoder would use (a bad value is refused there, after this bound). */
+static size_t count_of(const cJSON *n, size_t fallback) {
+    if (!cJSON_IsNumber(n) || !(n->valuedouble >= 0.0) || n->valuedouble > 1e15) {
+        return fallback;
+    }
+    return (size_t)n->valuedouble;
+}
+
+/* Numbers in a JSON value: what a gradient can have a member for. */
+static size_t numbers_in(const cJSON *n) {
+    if (cJSON_IsNumber(n)) {
+        return 1;
+    }
+    size_t k = 0;
+    const cJSON *c;
+    cJSON_ArrayForEach(c, n) {
+        k += numbers_in(c);
+    }
+    return k;
+}
+
+/* a + b, or SIZE_MAX when it overflows (so that the limit refuses it) */
+static size_t add(size_t a, size_t b) {
+    return a > SIZE_MAX - b ? SIZE_MAX : a + b;
+}
+static size_t mul(size_t a, size_t b) {
+    return b != 0 && a > SIZE_MAX / b ? SIZE_MAX : a * b;
+}
+
+/* One plan object's answer; *samples gets its trajectory's samples. */
+static size_t plan_bound(const cJSON *plan, api_format fmt, size_t *samples) {
+    *samples = count_of(member(plan, "samples"), 101);
+    switch (fmt) {
+        case API_FORMAT_CSV:
+            return add(512, mul(*samples, CSV_PLAN));
+        case API_FORMAT_SVG:
+            return add(SVG_FIXED, mul(*samples, 5 * SVG_POINT));
+        default:
+            break;
+    }
+    size_t b = add(PLAN_FIXED, mul(*samples, 9 * NUMBER));
+    if (cJSON_IsTrue(member(plan, "gradient"))) {
+        b = add(b, mul(numbers_in(plan), GRADIENT));
+    }
+    return b;
+}
+
+/* A sweep axis's values: given as values, or by count. */
+static size_t axis_count(const cJSON *axis) {
+    const cJSON *values = member(axis, "values");
+    if (cJSON_IsArray(values)) {
+        return (size_t)cJSON_GetArraySize(values);
+    }
+    return count_of(member(axis, "count"), 0);
+}
+
+static size_t sweep_bound(const cJSON *root, api_format fmt, const api_limits *lim, char *why,
+                          size_t size) {
+    const cJSON *sw = member(root, "sweep");
+    size_t n0 = 0, n1 = 0, axes = cJSON_IsArray(sw) ? (size_t)cJSON_GetArraySize(sw) : 1;
+    if (cJSON_IsArray(sw)) {
+        n0 = axis_count(cJSON_GetArrayItem(sw, 0));
+        n1 = axes > 1 ? axis_count(cJSON_GetArrayItem(sw, 1)) : 0;
+    } else {
+        n0 = axis_count(sw);
+    }
+    size_t points = axes > 1 ? mul(n0, n1) : n0;
+    snprintf(why, size, "%zu points", points);
+    switch (fmt) {
+        case API_FORMAT_CSV:
+            return add(256, mul(points, CSV_POINT));
+        case API_FORMAT_SVG:
+            return add(SVG_FIXED, mul(points, axes > 1 ? SVG_CELL : SVG_POINT + SVG_DOT));
+        default:
+            return add(add(2048 + PROBLEM * lim->max_problems, mul(n0 + n1, NUMBER)),
+                       mul(points, 2 * NUMBER));
+    }
+}
+
+size_t api_answer_bound(api_endpoint ep, api_format fmt, const cJSON *root,
+                        const api_limits *lim, char *why, size_t size) {
+    size_t samples;
+    switch (ep) {
+        case API_PLAN:
+        case API_INVERSE: {
+            size_t b = plan_bound(root, fmt, &samples);
+            snprintf(why, size, "%zu samples x %d columns", samples,
+                     fmt == API_FORMAT_JSON  ? 9
+                     : fmt == API_FORMAT_CSV ? 13
+                                             : 5);
+            return ep == API_INVERSE ? add(b, 1024) : b;
+        }
+        case API_PARETO: {
+            size_t points = count_of(member(root, "points"), 51);
+            snprintf(why, size, "%zu points of the front", points);
+            return fmt == API_FORMAT_JSON  ? add(1024, mul(points, 3 * NUMBER))
+                   : fmt == API_FORMAT_CSV ? add(64, mul(points, 3 * NUMBER + 3))
+                                           : add(SVG_FIXED, mul(points, SVG_POINT));
+        }
+        case API_SWEEP:
+            return sweep_bound(root, fmt, lim, why, size);
+        case API_BATCH: {
+            const cJSON *plans = member(root, "plans"), *p;
+            size_t n = 0, all = 0, b = 64;
+            if (!cJSON_IsArray(plans)) {
+                plans = NULL;
+            }
+            cJSON_ArrayForEach(p, plans) {
+                n++;
+                size_t one = plan_bound(p, API_FORMAT_JSON, &samples);
+                all = add(all, samples);
+                b = fmt == API_FORMAT_JSON ? add(b, add(one, 32)) : b;
+            }
+            if (fmt == API_FORMAT_JSON) {
+                snprintf(why, size, "%zu plans, %zu trajectory samples in all x 9 columns", n, all);
+            } else {
+                snprintf(why, size, "%zu plans, a row each", n);
+            }
+            return fmt == API_FORMAT_JSON  ? b
+                   : fmt == API_FORMAT_CSV ? add(256, mul(n, BATCH_ROW))
+                                           : add(SVG_FIXED, mul(n, SVG_POINT + SVG_DOT));
+        }
+        case API_TOLERANCE: {
+            const cJSON *tols = member(root, "tolerances"), *method = member(root, "method");
+            size_t m = cJSON_IsArray(tols) ? (size_t)cJSON_GetArraySize(tols) : 0;
+            bool corners = cJSON_IsString(method) && strcmp(method->valuestring, "corners") == 0;
+            size_t count = corners ? (m < 30 ? (size_t)1 << m : SIZE_MAX)
+                                   : count_of(member(root, "count"), 1000);
+            snprintf(why, size, "%zu samples", count);
+            return fmt == API_FORMAT_JSON  ? add(add(8192, mul(m, PARAMETER)), mul(count, NUMBER))
+                   : fmt == API_FORMAT_CSV ? add(32, mul(count, NUMBER + 8))
+                                           : (size_t)SVG_FIXED;
+        }
+    }
+    return 0;
+}
