@@ -98,12 +98,13 @@ layers: $(B)/syncplan
 unit: $(UNIT_BIN)
 	@tests/run-unit.sh $(UNIT_BIN)
 # The thread pool and the shared-out endpoints under ThreadSanitizer: no data race.
-$(B)/tsan/test_parallel: tests/unit/test_parallel.c $(UNIT_HELPER) service/base/svc_pool.c $(CORE_SRC) $(API_SRC) | deps
+$(B)/tsan/test_%: tests/unit/test_%.c $(UNIT_HELPER) service/base/svc_pool.c $(CORE_SRC) $(API_SRC) | deps
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTD) $(WARN) -Wno-missing-prototypes $(CPPFLAGS) -O1 -g -fsanitize=thread -o $@ \
 	    $< $(UNIT_HELPER) service/base/svc_pool.c $(CORE_SRC) $(API_SRC) -lcmocka $(LIBS) -lpthread
-unit-tsan: $(B)/tsan/test_parallel
+unit-tsan: $(B)/tsan/test_parallel $(B)/tsan/test_pool
 	@TSAN_OPTIONS=halt_on_error=1:exitcode=66 $(B)/tsan/test_parallel
+	@TSAN_OPTIONS=halt_on_error=1:exitcode=66 $(B)/tsan/test_pool
 unit-san: $(SAN_UNIT_BIN)
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	    tests/run-unit.sh $(SAN_UNIT_BIN)

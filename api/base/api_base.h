@@ -192,4 +192,13 @@ double api_monotonic_s(void);
  * stopped by its executor (which may run other work first). Cheap when nothing waits. */
 bool api_stop_requested(const api_limits *lim);
 
+/* The share of max_request_seconds kept for writing the answer: items, searches and samples
+ * stop at the work deadline, API_WRITE_SHARE of the budget before lim->deadline, by which the
+ * answer must be written. */
+#define API_WRITE_SHARE 0.1
+/* The work deadline of lim (0: none). */
+double api_work_deadline(const api_limits *lim);
+/* api_stop_requested for the work: past the work deadline, or stopped by the executor. */
+bool api_work_stop_requested(const api_limits *lim);
+
 #endif

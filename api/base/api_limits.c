@@ -28,3 +28,16 @@ bool api_stop_requested(const api_limits *lim) {
     const api_executor *ex = lim->executor;
     return ex != NULL && ex->stop != NULL && ex->stop(ex->pool);
 }
+
+double api_work_deadline(const api_limits *lim) {
+    return lim->deadline > 0.0 ? lim->deadline - API_WRITE_SHARE * lim->max_request_seconds : 0.0;
+}
+
+bool api_work_stop_requested(const api_limits *lim) {
+    double d = api_work_deadline(lim);
+    if (d > 0.0 && api_monotonic_s() > d) {
+        return true;
+    }
+    const api_executor *ex = lim->executor;
+    return ex != NULL && ex->stop != NULL && ex->stop(ex->pool);
+}

@@ -11,18 +11,18 @@
  * an answer has besides its arrays (members, warnings, design figures, an SVG's axes, ticks and
  * legends). Upper bounds: an answer is never larger than its bound.
  */
-#define NUMBER      25
-#define SVG_POINT   (2 * NUMBER + 1)
-#define SVG_DOT     80
-#define SVG_CELL    140
-#define PLAN_FIXED  8192
-#define SVG_FIXED   24576
-#define GRADIENT    96 /* a gradient member: its pointer and its number, per number of the plan */
-#define PROBLEM     1024 /* a listed point problem of a sweep: index, reason, pointer, detail */
-#define CSV_PLAN    (13 * NUMBER + 2)
-#define CSV_POINT   (3 * NUMBER + 24)
-#define BATCH_ROW   256
-#define PARAMETER   320 /* a toleranced parameter's linear estimate */
+#define NUMBER     25
+#define SVG_POINT  (2 * NUMBER + 1)
+#define SVG_DOT    80
+#define SVG_CELL   140
+#define PLAN_FIXED 8192
+#define SVG_FIXED  24576
+#define GRADIENT   96   /* a gradient member: its pointer and its number, per number of the plan */
+#define PROBLEM    1024 /* a listed point problem of a sweep: index, reason, pointer, detail */
+#define CSV_PLAN   (13 * NUMBER + 2)
+#define CSV_POINT  (3 * NUMBER + 24)
+#define BATCH_ROW  256
+#define PARAMETER  320 /* a toleranced parameter's linear estimate */
 
 static const cJSON *member(const cJSON *o, const char *k) {
     return cJSON_IsObject(o) ? cJSON_GetObjectItemCaseSensitive(o, k) : NULL;
@@ -108,8 +108,8 @@ static size_t sweep_bound(const cJSON *root, api_format fmt, const api_limits *l
     }
 }
 
-size_t api_answer_bound(api_endpoint ep, api_format fmt, const cJSON *root,
-                        const api_limits *lim, char *why, size_t size) {
+size_t api_answer_bound(api_endpoint ep, api_format fmt, const cJSON *root, const api_limits *lim,
+                        char *why, size_t size) {
     size_t samples;
     switch (ep) {
         case API_PLAN:

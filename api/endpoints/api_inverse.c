@@ -61,9 +61,9 @@ static void unreachable(api_buf *out, const sync_inverse *inv, double target) {
                       extra);
 }
 
-/* The search's budget: the request's deadline and its executor's checkpoints. */
+/* The search's budget: the request's work deadline and its executor's checkpoints. */
 static bool search_stops(void *lim) {
-    return api_stop_requested(lim);
+    return api_work_stop_requested(lim);
 }
 
 int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out) {

@@ -147,7 +147,7 @@ bool api_sweep_axes(api_request_ctx *c, const cJSON *root, const cJSON *sweep, s
             continue;
         }
         double cnt = count->valuedouble;
-        if (cnt != floor(cnt) || cnt < 1 || cnt > (double)c->lim->max_sweep_points) {
+        if (!api_json_integral(count) || cnt < 1 || cnt > (double)c->lim->max_sweep_points) {
             snprintf(p, sizeof p, "%s/count", ax->pointer);
             api_problem_add(d->problems, p, "must be an integer from 1 to %zu (max-sweep-points)",
                             c->lim->max_sweep_points);

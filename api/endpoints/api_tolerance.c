@@ -69,7 +69,7 @@ static bool decode_study(api_request_ctx *c, const cJSON *root, study *s) {
             api_problem_add(d->problems, "/count",
                             "must be left out with corners (all 2^m vertices are solved)");
             ok = false;
-        } else if (!cJSON_IsNumber(count) || n != floor(n) || n < 1 ||
+        } else if (!api_json_integral(count) || n < 1 ||
                    n > (double)c->lim->max_tolerance_samples) {
             api_problem_add(d->problems, "/count",
                             "must be an integer from 1 to %zu (max-tolerance-samples)",
@@ -81,7 +81,7 @@ static bool decode_study(api_request_ctx *c, const cJSON *root, study *s) {
     }
     if (seed != NULL) {
         double x = seed->valuedouble;
-        if (!cJSON_IsNumber(seed) || x != floor(x) || x < 0 || x > 9007199254740992.0) {
+        if (!api_json_integral(seed) || x < 0 || x > 9007199254740992.0) {
             api_problem_add(d->problems, "/seed", "must be an integer from 0 to 2^53");
             ok = false;
         } else {

@@ -34,6 +34,19 @@ bool api_json_check(const char *s, size_t len, api_syntax_error *err);
  */
 cJSON *api_json_parse(const char *s, size_t len);
 
+/*
+ * What the parser knows of a number's literal that its double cannot say, kept in bits of the
+ * node's type above cJSON's own (cJSON masks them off): the literal has a fraction
+ * (10000.0000000000001, whose double is 10000; 10000.0 and 1e4 have none), or is an integer
+ * above 2^53 (9007199254740993, whose double is 2^53).
+ */
+#define API_JSON_FRACTION   (1 << 12)
+#define API_JSON_ABOVE_2_53 (1 << 13)
+
+/* Whether a number node was written as an integer of at most 2^53 (trees from api_json_parse;
+ * for other trees, whether its double is an integer). */
+bool api_json_integral(const cJSON *n);
+
 /* ---- cJSON's allocations of one request (api_json_pool.c) ---------------------------------- */
 
 /*

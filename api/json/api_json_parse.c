@@ -5,6 +5,7 @@
 #include <limits.h>
 #include <stdint.h>
 #include <stdlib.h>
+#include <math.h>
 #include <string.h>
 
 /*
@@ -133,15 +134,40 @@ static const double exact_pow10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6, 
                                        1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
                                        1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 
-/* The number at pos, as strtod reads it (correctly rounded). */
-static double read_number(builder *b) {
+/* Whether the 16 significant digits of an integer (sig, nsig of them, the rest zeros) exceed
+ * 2^53 = 9007199254740992. */
+static bool above_2_53(const char *sig, int nsig) {
+    static const char two53[] = "9007199254740992";
+    for (int i = 0; i < 16; i++) {
+        char c = i < nsig ? sig[i] : '0';
+        if (c != two53[i]) {
+            return c > two53[i];
+        }
+    }
+    return false;
+}
+
+/* The number at pos, as strtod reads it (correctly rounded); *flags gets API_JSON_FRACTION and
+ * API_JSON_ABOVE_2_53 as its literal has them. */
+static double read_number(builder *b, int *flags) {
     const char *p = b->s + b->pos, *end = b->s + b->len;
     const char *start = p;
     bool negative = *p == '-';
     p += negative;
     uint64_t m = 0;
     int digits = 0, exp10 = 0; /* significant digits in m; value = m * 10^exp10 */
-    for (; p < end && *p >= '0' && *p <= '9'; p++) {
+    /* the literal's exact shape: where its first and last nonzero digits are, in powers of ten
+     * before the exponent, and its first 16 significant digits */
+    int n_int = 0, pos = 0, first_nz = -1, last_nz = -1, nsig = 0;
+    char sig[16];
+    for (; p < end && *p >= '0' && *p <= '9'; p++, pos++, n_int++) {
+        if (*p != '0') {
+            first_nz = first_nz < 0 ? pos : first_nz;
+            last_nz = pos;
+        }
+        if (first_nz >= 0 && nsig < 16) {
+            sig[nsig++] = *p;
+        }
         if (digits < 19) {
             m = m * 10 + (uint64_t)(*p - '0');
             digits += m != 0;
@@ -151,7 +177,14 @@ static double read_number(builder *b) {
         }
     }
     if (p < end && *p == '.') {
-        for (p++; p < end && *p >= '0' && *p <= '9'; p++) {
+        for (p++; p < end && *p >= '0' && *p <= '9'; p++, pos++) {
+            if (*p != '0') {
+                first_nz = first_nz < 0 ? pos : first_nz;
+                last_nz = pos;
+            }
+            if (first_nz >= 0 && nsig < 16) {
+                sig[nsig++] = *p;
+            }
             if (digits < 19) {
                 m = m * 10 + (uint64_t)(*p - '0');
                 digits += m != 0;
@@ -172,6 +205,18 @@ static double read_number(builder *b) {
         e = eneg ? -e : e;
     }
     b->pos = (size_t)(p - b->s);
+    *flags = 0;
+    if (last_nz >= 0) {
+        /* the least significant nonzero digit stands for 10^(n_int - 1 - last_nz + e) */
+        if (n_int - 1 - last_nz + e < 0) {
+            *flags |= API_JSON_FRACTION;
+        } else {
+            int int_digits = n_int - first_nz + e; /* of the integer's value */
+            if (int_digits > 16 || (int_digits == 16 && above_2_53(sig, nsig))) {
+                *flags |= API_JSON_ABOVE_2_53;
+            }
+        }
+    }
     if (m == 0) {
         return negative ? -0.0 : 0.0;
     }
@@ -186,6 +231,11 @@ static double read_number(builder *b) {
     memcpy(buf, start, n);
     buf[n] = '\0';
     return strtod(buf, NULL);
+}
+
+bool api_json_integral(const cJSON *n) {
+    return cJSON_IsNumber(n) && (n->type & (API_JSON_FRACTION | API_JSON_ABOVE_2_53)) == 0 &&
+           n->valuedouble == floor(n->valuedouble) && fabs(n->valuedouble) <= 9007199254740992.0;
 }
 
 static void append(cJSON *parent, cJSON *item) {
@@ -270,9 +320,14 @@ static cJSON *read_value(builder *b) {
             b->pos += 4;
             node = cJSON_CreateNull();
             break;
-        default:
-            node = cJSON_CreateNumber(read_number(b));
+        default: {
+            int flags;
+            node = cJSON_CreateNumber(read_number(b, &flags));
+            if (node != NULL) {
+                node->type |= flags;
+            }
             break;
+        }
     }
     if (node == NULL) {
         b->failed = true;

@@ -115,6 +115,15 @@ void api_decode_actuation(api_decoder *d, const cJSON *node, api_request *req, a
                                   "friction and, for the per-area figures, width)");
         }
         a->has_width = given[4];
+        /* a count of 2.0000000000000001 has the double 2: refused by its literal */
+        const cJSON *count =
+            cJSON_IsObject(f[2]) ? cJSON_GetObjectItemCaseSensitive(f[2], "count") : NULL;
+        if (cJSON_IsNumber(count) && !api_json_integral(count)) {
+            size_t at = d->path.len;
+            api_path_push_key(&d->path, "cones");
+            api_decode_problem_at(d, "count", "must be an integer from 1 to 6");
+            api_path_pop(&d->path, at);
+        }
     }
     {
         static const char *const n[] = {"chamfer_angle", "pitch_radius", "friction"};

@@ -142,7 +142,7 @@ void api_decode_count(api_decoder *d, const cJSON *node, const char *key, size_t
     double x = node->valuedouble;
     size_t saved;
     const char *p = path_with(d, key, &saved);
-    if (!isfinite(x) || x != floor(x)) {
+    if (!isfinite(x) || x != floor(x) || (node->type & API_JSON_FRACTION) != 0) {
         api_problem_add(d->problems, p, "must be an integer");
     } else if (x < (double)min) {
         api_problem_add(d->problems, p, "must be at least %zu", min);

@@ -18,7 +18,7 @@ static bool same_tree(const cJSON *a, const cJSON *b, char *where, size_t n) {
             snprintf(where, n, "one list is longer");
             return false;
         }
-        if (a->type != b->type || (a->string == NULL) != (b->string == NULL) ||
+        if ((a->type & 0xFF) != (b->type & 0xFF) || (a->string == NULL) != (b->string == NULL) ||
             (a->string != NULL && strcmp(a->string, b->string) != 0)) {
             snprintf(where, n, "type %d/%d or key %s/%s", a->type, b->type,
                      a->string ? a->string : "-", b->string ? b->string : "-");
