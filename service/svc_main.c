@@ -14,10 +14,11 @@ static void help(FILE *out) {
             "  syncplan serve [FLAGS]\n"
             "      Serves the HTTP API on 127.0.0.1:8080 until SIGTERM or SIGINT\n"
             "      (syncplan serve --help lists the flags and their SYNCPLAN_* variables).\n"
-            "  syncplan solve plan|pareto|sweep|batch|inverse|tolerance [FILE]\n"
+            "  syncplan solve [--format json|csv|svg] ENDPOINT [FILE]\n"
             "      Reads one request (FILE, or standard input when FILE is absent or -) and\n"
-            "      prints the response JSON, exactly as the HTTP API answers it. Exit status:\n"
-            "      0 answered, 1 refused (the problem document is printed), 2 usage or I/O.\n"
+            "      prints the answer exactly as the HTTP API gives it, as JSON (the default),\n"
+            "      CSV or SVG. Exit status: 0 answered, 1 refused (the problem document is\n"
+            "      printed), 2 usage or I/O (syncplan solve --help lists the endpoints).\n"
             "  syncplan health [--port PORT]\n"
             "      Exits 0 when GET /healthz on 127.0.0.1 answers 200 (for container health\n"
             "      checks; the port defaults to SYNCPLAN_PORT, else 8080).\n"
@@ -50,7 +51,6 @@ int main(int argc, char **argv) {
     if (argc >= 2) {
         fprintf(stderr, "syncplan: unknown command '%s'\n", argv[1]);
     }
-    fprintf(stderr, "usage: syncplan solve plan|pareto|sweep|batch|inverse|tolerance [FILE]  (see "
-                    "syncplan --help)\n");
+    fprintf(stderr, "usage: syncplan serve|solve|health ...  (see syncplan --help)\n");
     return 2;
 }

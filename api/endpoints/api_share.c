@@ -8,8 +8,8 @@ void api_share_init(api_share *s, const api_limits *lim, size_t n, size_t chunk)
     s->chunk = chunk > 0 ? chunk : 1;
     s->started = api_monotonic_s();
     s->lim = lim;
-    /* from the request's own deadline, else (an endpoint called directly) from now */
-    s->deadline = lim->deadline > 0.0              ? lim->deadline
+    /* the request's work deadline, else (an endpoint called directly) its budget from now */
+    s->deadline = lim->deadline > 0.0              ? api_work_deadline(lim)
                   : lim->max_request_seconds > 0.0 ? s->started + lim->max_request_seconds
                                                    : 0.0;
 }

@@ -66,7 +66,7 @@ static const opt_spec specs[] = {
     {"max-tolerance-samples", "SYNCPLAN_MAX_TOLERANCE_SAMPLES", "samples of one tolerance study",
      OPT_SIZE, 1, 1000000},
     {"header-timeout", "SYNCPLAN_HEADER_TIMEOUT",
-     "s for a request's headers from accept or the last answer (408 and close)", OPT_UINT, 1, 3600},
+     "s for a request's headers from its first byte (408 and close)", OPT_UINT, 1, 3600},
     {"min-body-rate", "SYNCPLAN_MIN_BODY_RATE",
      "bytes/s a body must average after header-timeout s of grace (408)", OPT_SIZE, 1, 1ull << 30},
     {"max-queue", "SYNCPLAN_MAX_QUEUE", "requests computing or waiting to; beyond: 503", OPT_UINT,
@@ -167,7 +167,7 @@ void svc_config_help(void) {
     for (size_t i = 0; i < N_SPECS; i++) {
         char buf[32], flag[40];
         snprintf(flag, sizeof flag, "--%s", specs[i].flag);
-        printf("  %-22s %-30s %s (default %s)\n", flag, specs[i].env, specs[i].help,
+        printf("  %-24s %-31s %s (default %s)\n", flag, specs[i].env, specs[i].help,
                default_text(&d, i, buf, sizeof buf));
     }
 }

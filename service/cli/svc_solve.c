@@ -46,11 +46,56 @@ static char *read_all(FILE *f, size_t max, size_t *len, bool *too_big) {
     return buf;
 }
 
+/* The peak resident memory of this process image, kB (VmHWM: since its exec, unlike getrusage's
+ * ru_maxrss, which keeps the peak of the process that exec'd it); -1 when unknown. */
+static long peak_kb(void) {
+    FILE *f = fopen("/proc/self/status", "r");
+    char line[128];
+    long kb = -1;
+    while (f != NULL && fgets(line, sizeof line, f) != NULL) {
+        if (strncmp(line, "VmHWM:", 6) == 0) {
+            kb = strtol(line + 6, NULL, 10);
+        }
+    }
+    if (f != NULL) {
+        fclose(f);
+    }
+    return kb;
+}
+
+static void solve_help(void) {
+    printf("usage: syncplan solve [--format json|csv|svg] ENDPOINT [FILE]\n\n"
+           "Answers one request (FILE, or standard input when FILE is absent or -) exactly as\n"
+           "POST /v1/ENDPOINT would, with the server's limits from the same SYNCPLAN_*\n"
+           "variables (syncplan serve --help) and SYNCPLAN_THREADS threads:\n"
+           "  plan       the synchronization plan: t_s, torques, comfort, trajectory, gradient\n"
+           "  pareto     the time-comfort front, the paper's optimum (eq. 36), the weighted one\n"
+           "  sweep      t_s over one or two swept members, every point with its reason\n"
+           "  batch      many plans, each answered in order\n"
+           "  inverse    the least control (or shift force) for a target t_s\n"
+           "  tolerance  t_s and the design checks under parameter scatter\n"
+           "--format csv or svg prints the answer as RFC 4180 CSV or an SVG figure (problem\n"
+           "documents stay JSON). --peak-memory (before ENDPOINT) prints the peak resident\n"
+           "memory to standard error afterwards. Exit status: 0 answered, 1 refused (the\n"
+           "problem document is printed), 2 bad usage, I/O or a bad SYNCPLAN_* value.\n");
+}
+
 int svc_solve_main(int argc, char **argv) {
     const char *usage =
         "usage: syncplan solve [--format json|csv|svg] plan|pareto|sweep|batch|inverse|tolerance "
         "[FILE]";
+    if (argc == 2 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0)) {
+        solve_help();
+        return 0;
+    }
     api_format fmt = API_FORMAT_JSON;
+    bool report_peak = false;
+    if (argc >= 2 && strcmp(argv[1], "--peak-memory") == 0) {
+        report_peak = true;
+        argv[1] = argv[0];
+        argv++;
+        argc--;
+    }
     if (argc >= 3 && strcmp(argv[1], "--format") == 0) { /* solve --format F ENDPOINT [FILE] */
         if (!api_format_parse(argv[2], &fmt)) {
             fprintf(stderr, "syncplan solve: unknown format '%s' (json, csv or svg)\n%s\n", argv[2],
@@ -120,6 +165,9 @@ int svc_solve_main(int argc, char **argv) {
     api_response_free(&resp);
     if (fflush(stdout) != 0) {
         return 2;
+    }
+    if (report_peak) {
+        fprintf(stderr, "peak resident memory: %ld kB\n", peak_kb());
     }
     return rc;
 }

@@ -129,6 +129,30 @@ missing_file() {
 }
 check "missing file: exit 2" missing_file
 check "--help exits 0" bash -c "'$bin' --help | grep -q 'syncplan solve'"
+# Each help is complete: every endpoint, --format, and every flag the server takes (those of the
+# README's configuration table, which routes.sh holds to the server's log of its settings).
+ENDPOINTS="plan pareto sweep batch inverse tolerance"
+help_names_every_endpoint() {
+    local ep
+    "$bin" --help >"$tmp/h1" && "$bin" solve --help >"$tmp/h2" && "$bin" serve --help >"$tmp/h3" || return 1
+    grep -q -- "--format json|csv|svg" "$tmp/h1" && grep -q -- "--format" "$tmp/h2" || { echo "no --format"; return 1; }
+    for ep in $ENDPOINTS; do
+        grep -qw "$ep" "$tmp/h2" || { echo "solve --help: no $ep"; return 1; }
+        grep -q "/v1/$ep" "$tmp/h3" || { echo "serve --help: no /v1/$ep"; return 1; }
+    done
+}
+check "syncplan --help, solve --help and serve --help name every endpoint and --format" help_names_every_endpoint
+serve_help_has_every_flag() {
+    local flag
+    "$bin" serve --help >"$tmp/h3" || return 1
+    for flag in $(sed -n 's/^| `\(--[a-z-]*\)`.*/\1/p' "$here/../../README.md"); do
+        grep -q -- "$flag " "$tmp/h3" || { echo "serve --help lacks $flag"; return 1; }
+    done
+    for flag in $(sed -n 's/^  \(--[a-z-]*\) .*/\1/p' "$tmp/h3"); do
+        grep -q "^| \`$flag\`" "$here/../../README.md" || { echo "the README's table lacks $flag"; return 1; }
+    done
+}
+check "serve --help and the README's configuration table list the same flags" serve_help_has_every_flag
 check "--version exits 0" bash -c "'$bin' --version | grep -Eq '^syncplan [0-9]+\.[0-9]+\.[0-9]+$'"
 
 suite_end cli

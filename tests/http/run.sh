@@ -8,4 +8,6 @@ for suite in routes cors shutdown auth openapi formats; do
     "$here/$suite.sh" "$bin" || rc=1
 done
 /usr/bin/python3 "$here/hostile.py" "$bin" || rc=1
+# the serving layer's own promises; against an external server there is nothing to start
+[ -n "${SYNCPLAN_URL:-}" ] || /usr/bin/python3 "$here/serving.py" "$bin" || rc=1
 exit $rc

@@ -10,7 +10,7 @@
 #include <string.h>
 
 #define BASE                                                                                       \
-    "\"inertia\":{\"sleeve\":0.05,\"ring\":0.001,\"gear\":0.01},"                                 \
+    "\"inertia\":{\"sleeve\":0.05,\"ring\":0.001,\"gear\":0.01},"                                  \
     "\"speed\":{\"omega\":100,\"ring_ratio\":1.2,\"gear_step\":1.5}"
 
 static char *slurp(const char *path, size_t *len) {
@@ -94,8 +94,7 @@ static void the_bound_holds_every_answer(void **state) {
         snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
         size_t len;
         char *body = slurp(path, &len);
-        static const char *const prefixes[] = {"pareto", "sweep", "batch", "inverse",
-                                               "tolerance"};
+        static const char *const prefixes[] = {"pareto", "sweep", "batch", "inverse", "tolerance"};
         static const api_endpoint eps[] = {API_PARETO, API_SWEEP, API_BATCH, API_INVERSE,
                                            API_TOLERANCE};
         api_endpoint ep = API_PLAN;
@@ -136,7 +135,8 @@ static void an_answer_too_large_is_refused_with_its_size(void **state) {
     api_handle(API_PLAN, plan, strlen(plan), &lim, &r);
     assert_int_equal(r.status, 422);
     cJSON *doc = cJSON_ParseWithLength(r.body.data, r.body.len);
-    assert_string_equal(cJSON_GetObjectItem(doc, "type")->valuestring, "/problems/answer-too-large");
+    assert_string_equal(cJSON_GetObjectItem(doc, "type")->valuestring,
+                        "/problems/answer-too-large");
     double need = test_num(doc, "answer_bytes");
     assert_true(need >= 100000.0 * 9 * 17); /* at least the trajectory's digits */
     assert_int_equal((int)test_num(doc, "max_answer_bytes"), 1 << 20);

@@ -7,8 +7,8 @@
 #include <string.h>
 
 #define BASE                                                                                       \
-    "\"inertia\":{\"sleeve\":0.05,\"ring\":0.001,\"gear\":0.01},"                                 \
-    "\"speed\":{\"omega\":100,\"ring_ratio\":1.2,\"gear_step\":1.5},"                             \
+    "\"inertia\":{\"sleeve\":0.05,\"ring\":0.001,\"gear\":0.01},"                                  \
+    "\"speed\":{\"omega\":100,\"ring_ratio\":1.2,\"gear_step\":1.5},"                              \
     "\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60}"
 
 /* The flags the parser leaves on the number literal text. */

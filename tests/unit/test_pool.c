@@ -164,10 +164,13 @@ static void large_answers_wait_for_the_budget(void **state) {
     atomic_int clock, trying;
     atomic_init(&clock, 0);
     atomic_init(&trying, 0);
-    budget_task a = {.task = {.run = budget_run}, .clock = &clock, .bytes = 10 * mib,
-                     .other_trying = &trying, .first = true};
-    budget_task b = {.task = {.run = budget_run}, .clock = &clock, .bytes = 10 * mib,
-                     .other_trying = &trying};
+    budget_task a = {.task = {.run = budget_run},
+                     .clock = &clock,
+                     .bytes = 10 * mib,
+                     .other_trying = &trying,
+                     .first = true};
+    budget_task b = {
+        .task = {.run = budget_run}, .clock = &clock, .bytes = 10 * mib, .other_trying = &trying};
     assert_true(svc_pool_admit(&pool));
     svc_pool_submit(&pool, &a.task);
     wait_for(&clock, 1); /* a holds its 10 MiB */
