@@ -36,4 +36,14 @@ void api_handle(api_endpoint ep, const char *body, size_t len, const api_limits 
 void api_handle_format(api_endpoint ep, api_format fmt, const char *body, size_t len,
                        const api_limits *lim, api_response *resp);
 
+/*
+ * api_handle_format for a request that costs about what handing it to another thread would: a
+ * body of at most API_SMALL_BODY bytes that is malformed, refused by its decoding, or a
+ * /v1/plan in JSON or CSV whose work is a closed form of bounded size (constant loads, no
+ * actuation, at most 1000 samples). Returns false, with *resp untouched, for anything else.
+ */
+#define API_SMALL_BODY 4096
+bool api_handle_small(api_endpoint ep, api_format fmt, const char *body, size_t len,
+                      const api_limits *lim, api_response *resp);
+
 #endif

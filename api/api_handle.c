@@ -49,8 +49,9 @@ static void finish(api_response *resp, int status, api_format fmt);
 static int before_work(api_endpoint ep, api_format fmt, const cJSON *root, const api_limits *lim,
                        api_buf *out) {
     char why[160];
-    size_t bytes = api_answer_bound(ep, fmt, root, lim, why, sizeof why);
+    size_t bytes = api_answer_bound(ep, fmt, root, lim, NULL, 0);
     if (lim->max_answer_bytes > 0 && bytes > lim->max_answer_bytes) {
+        api_answer_bound(ep, fmt, root, lim, why, sizeof why);
         api_problem_answer_size(out, lim, bytes, why);
         return 422;
     }
@@ -125,6 +126,44 @@ static void handle(api_endpoint ep, api_format fmt, const char *body, size_t len
     api_json_delete(&pool, root);
     api_json_pool_end(&pool);
     finish(resp, status, fmt);
+}
+
+bool api_handle_small(api_endpoint ep, api_format fmt, const char *body, size_t len,
+                      const api_limits *given, api_response *resp) {
+    if (ep != API_PLAN || fmt == API_FORMAT_SVG || len > API_SMALL_BODY) {
+        return false;
+    }
+    api_syntax_error err;
+    if (!api_json_check(body, len, &err)) {
+        api_buf_init(&resp->body);
+        syntax_problem(resp, &err);
+        if (resp->body.failed) {
+            out_of_memory(resp);
+        }
+        return true;
+    }
+    api_limits lim = given != NULL ? *given : api_limits_default();
+    alignas(max_align_t) unsigned char first_block[8192];
+    api_json_pool pool;
+    api_json_pool_begin(&pool, first_block, sizeof first_block);
+    cJSON *root = api_json_parse(body, len);
+    int status = 0;
+    api_buf out;
+    api_buf_init(&out);
+    api_buf_reserve(&out, 2048);
+    if (root != NULL && cJSON_IsObject(root)) {
+        status = before_work(ep, fmt, root, &lim, &out);
+        status = status != 0 ? status : api_plan_closed_form(root, &lim, fmt, &out);
+    }
+    api_json_delete(&pool, root);
+    api_json_pool_end(&pool);
+    if (status == 0) { /* for the pool, as any request */
+        api_buf_free(&out);
+        return false;
+    }
+    resp->body = out;
+    finish(resp, status, fmt);
+    return true;
 }
 
 void api_handle(api_endpoint ep, const char *body, size_t len, const api_limits *lim,

@@ -50,6 +50,14 @@ static size_t numbers_in(const cJSON *n) {
     return k;
 }
 
+/* What makes the bound up, for the refusal's detail: written only when asked for (why set). */
+#define SAY(...)                                                                                   \
+    do {                                                                                           \
+        if (why != NULL) {                                                                         \
+            snprintf(why, size, __VA_ARGS__);                                                      \
+        }                                                                                          \
+    } while (0)
+
 /* a + b, or SIZE_MAX when it overflows (so that the limit refuses it) */
 static size_t add(size_t a, size_t b) {
     return a > SIZE_MAX - b ? SIZE_MAX : a + b;
@@ -96,7 +104,7 @@ static size_t sweep_bound(const cJSON *root, api_format fmt, const api_limits *l
         n0 = axis_count(sw);
     }
     size_t points = axes > 1 ? mul(n0, n1) : n0;
-    snprintf(why, size, "%zu points", points);
+    SAY("%zu points", points);
     switch (fmt) {
         case API_FORMAT_CSV:
             return add(256, mul(points, CSV_POINT));
@@ -115,15 +123,15 @@ size_t api_answer_bound(api_endpoint ep, api_format fmt, const cJSON *root, cons
         case API_PLAN:
         case API_INVERSE: {
             size_t b = plan_bound(root, fmt, &samples);
-            snprintf(why, size, "%zu samples x %d columns", samples,
-                     fmt == API_FORMAT_JSON  ? 9
-                     : fmt == API_FORMAT_CSV ? 13
-                                             : 5);
+            SAY("%zu samples x %d columns", samples,
+                fmt == API_FORMAT_JSON  ? 9
+                : fmt == API_FORMAT_CSV ? 13
+                                        : 5);
             return ep == API_INVERSE ? add(b, 1024) : b;
         }
         case API_PARETO: {
             size_t points = count_of(member(root, "points"), 51);
-            snprintf(why, size, "%zu points of the front", points);
+            SAY("%zu points of the front", points);
             return fmt == API_FORMAT_JSON  ? add(1024, mul(points, 3 * NUMBER))
                    : fmt == API_FORMAT_CSV ? add(64, mul(points, 3 * NUMBER + 3))
                                            : add(SVG_FIXED, mul(points, SVG_POINT));
@@ -143,9 +151,9 @@ size_t api_answer_bound(api_endpoint ep, api_format fmt, const cJSON *root, cons
                 b = fmt == API_FORMAT_JSON ? add(b, add(one, 32)) : b;
             }
             if (fmt == API_FORMAT_JSON) {
-                snprintf(why, size, "%zu plans, %zu trajectory samples in all x 9 columns", n, all);
+                SAY("%zu plans, %zu trajectory samples in all x 9 columns", n, all);
             } else {
-                snprintf(why, size, "%zu plans, a row each", n);
+                SAY("%zu plans, a row each", n);
             }
             return fmt == API_FORMAT_JSON  ? b
                    : fmt == API_FORMAT_CSV ? add(256, mul(n, BATCH_ROW))
@@ -157,7 +165,7 @@ size_t api_answer_bound(api_endpoint ep, api_format fmt, const cJSON *root, cons
             bool corners = cJSON_IsString(method) && strcmp(method->valuestring, "corners") == 0;
             size_t count = corners ? (m < 30 ? (size_t)1 << m : SIZE_MAX)
                                    : count_of(member(root, "count"), 1000);
-            snprintf(why, size, "%zu samples", count);
+            SAY("%zu samples", count);
             return fmt == API_FORMAT_JSON  ? add(add(8192, mul(m, PARAMETER)), mul(count, NUMBER))
                    : fmt == API_FORMAT_CSV ? add(32, mul(count, NUMBER + 8))
                                            : (size_t)SVG_FIXED;

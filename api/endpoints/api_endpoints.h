@@ -51,6 +51,12 @@ bool api_share_decode(const api_request_ctx *main, const cJSON *root, api_reques
  */
 int api_plan_node(const cJSON *node, const char *prefix, const api_limits *lim, api_format fmt,
                   api_buf *out);
+/* A plan whose whole work is a closed form of bounded size - constant loads, no actuation, at
+ * most API_CLOSED_FORM_SAMPLES samples: microseconds, less than handing it to another thread -
+ * answered as api_plan_node would; or a request refused by its decoding (its 422). Returns 0,
+ * writing nothing, for every other (valid) plan. */
+#define API_CLOSED_FORM_SAMPLES 1000
+int api_plan_closed_form(const cJSON *node, const api_limits *lim, api_format fmt, api_buf *out);
 /* A plan of a batch as its CSV row and figure need it: solved, checked as its JSON would be
  * (a 422 for a number that would not be finite), *row filled; its problem document, if any,
  * goes to scratch. Returns the status. */
@@ -65,7 +71,8 @@ bool api_plan_numbers_finite(const api_request *req, const sync_plan *plan,
 int api_render_answer(api_render_status st, api_buf *out, size_t start, const api_limits *lim,
                       const char *what);
 /* An upper bound on the bytes of the answer a request asks for, in form fmt, from its members
- * (samples, plans, points, axes, count) before any work; `why` gets what makes it up. */
+ * (samples, plans, points, axes, count) before any work; `why` (unless NULL) gets what makes it
+ * up. */
 size_t api_answer_bound(api_endpoint ep, api_format fmt, const cJSON *root, const api_limits *lim,
                         char *why, size_t why_size);
 int api_pareto_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);

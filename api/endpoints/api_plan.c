@@ -15,9 +15,9 @@ typedef struct {
     bool has_design;
 } plan_state;
 
-/* Decodes and solves the plan at node: 200 with *s ready, else the problem document written to
- * out and its status (422, or 503 when memory ran out). Free s->c with api_ctx_free either way. */
-static int plan_solve(const cJSON *node, const char *prefix, plan_state *s, api_buf *out) {
+/* Decodes the plan at node: 0 with s->req ready, else the problem document written to out and
+ * its status (422, or 503 when memory ran out). */
+static int plan_decode(const cJSON *node, plan_state *s, api_buf *out) {
     s->has_design = false;
     if (!api_decode_request(&s->c.dec, node, API_KIND_PLAN, &s->req)) {
         if (s->c.arena.failed) {
@@ -26,6 +26,11 @@ static int plan_solve(const cJSON *node, const char *prefix, plan_state *s, api_
         api_problem_invalid(out, &s->c.probs);
         return 422;
     }
+    return 0;
+}
+
+/* Solves a decoded plan: 200 with *s ready, else the problem written to out and its status. */
+static int plan_solved(const char *prefix, plan_state *s, api_buf *out) {
     double mean_net = 0.0;
     sync_status st = sync_plan_solve(&s->req.sys, &s->req.opt, &s->plan, &mean_net);
     switch (st) {
@@ -57,6 +62,51 @@ static int plan_solve(const cJSON *node, const char *prefix, plan_state *s, api_
     }
 }
 
+/* Decodes and solves the plan at node: 200 with *s ready, else the problem document written to
+ * out and its status (422, or 503 when memory ran out). Free s->c with api_ctx_free either way. */
+static int plan_solve(const cJSON *node, const char *prefix, plan_state *s, api_buf *out) {
+    int status = plan_decode(node, s, out);
+    return status != 0 ? status : plan_solved(prefix, s, out);
+}
+
+/* Whether a profile is constant terms only: its integrals are polynomials of degree 2 or less,
+ * t_s is eq. (20) and every statistic a closed form. */
+static bool constant(const sync_profile *p) {
+    for (size_t i = 0; i < p->count; i++) {
+        if (p->terms[i].kind != SYNC_TERM_CONSTANT) {
+            return false;
+        }
+    }
+    return true;
+}
+
+/* A plan whose work is a closed form of bounded size: constant loads, no actuation, at most
+ * API_CLOSED_FORM_SAMPLES samples. */
+static bool closed_form(const api_request *req) {
+    return !req->act.present && req->samples <= API_CLOSED_FORM_SAMPLES &&
+           constant(&req->sys.vehicle) && constant(&req->sys.drag) && constant(&req->sys.control);
+}
+
+/* The answer of a JSON or CSV plan from its state (encoded, or written by the renderer). */
+static int plan_answer(plan_state *s, const char *prefix, const api_limits *lim, api_format fmt,
+                       int status, api_buf *out);
+
+int api_plan_closed_form(const cJSON *node, const api_limits *lim, api_format fmt, api_buf *out) {
+    alignas(max_align_t) unsigned char first_chunk[4096];
+    plan_state s;
+    api_ctx_init_buffer(&s.c, lim, "", first_chunk, sizeof first_chunk);
+    int status = plan_decode(node, &s, out);
+    if (status == 0 && !closed_form(&s.req)) { /* valid, but not for here */
+        api_ctx_free(&s.c);
+        return 0;
+    }
+    if (status == 0) {
+        status = plan_answer(&s, "", lim, fmt, plan_solved("", &s, out), out);
+    }
+    api_ctx_free(&s.c);
+    return status;
+}
+
 bool api_plan_numbers_finite(const api_request *req, const sync_plan *plan,
                              const sync_design *design) {
     api_buf head; /* the answer without its trajectory, for the count of non-finite numbers */
@@ -82,32 +132,37 @@ int api_render_answer(api_render_status st, api_buf *out, size_t start, const ap
     return 503;
 }
 
+static int plan_answer(plan_state *s, const char *prefix, const api_limits *lim, api_format fmt,
+                       int status, api_buf *out) {
+    const sync_design *design = s->has_design ? &s->design : NULL;
+    size_t start = out->len, nonfinite = out->nonfinite;
+    if (status == 200 && fmt == API_FORMAT_JSON) {
+        api_encode_plan(out, &s->req, &s->plan, design);
+        if (out->nonfinite != nonfinite) { /* a trajectory value overflowed */
+            out->len = start;
+            out->nonfinite = nonfinite;
+            api_problem_range(out, &s->c.arena, prefix, "a value of the trajectory");
+            status = 422;
+        }
+    } else if (status == 200) { /* CSV or SVG, from the plan itself */
+        if (!api_plan_numbers_finite(&s->req, &s->plan, design)) {
+            api_problem_range(out, &s->c.arena, prefix, "a value of the trajectory");
+            status = 422;
+        } else {
+            api_plan_view v = {.req = &s->req, .plan = &s->plan, .design = design};
+            status = api_render_answer(api_render_plan(out, fmt, lim, &v), out, start, lim,
+                                       "writing its answer");
+        }
+    }
+    return status;
+}
+
 int api_plan_node(const cJSON *node, const char *prefix, const api_limits *lim, api_format fmt,
                   api_buf *out) {
     alignas(max_align_t) unsigned char first_chunk[4096]; /* a small plan's whole arena */
     plan_state s;
     api_ctx_init_buffer(&s.c, lim, prefix, first_chunk, sizeof first_chunk);
-    int status = plan_solve(node, prefix, &s, out);
-    const sync_design *design = s.has_design ? &s.design : NULL;
-    size_t start = out->len, nonfinite = out->nonfinite;
-    if (status == 200 && fmt == API_FORMAT_JSON) {
-        api_encode_plan(out, &s.req, &s.plan, design);
-        if (out->nonfinite != nonfinite) { /* a trajectory value overflowed */
-            out->len = start;
-            out->nonfinite = nonfinite;
-            api_problem_range(out, &s.c.arena, prefix, "a value of the trajectory");
-            status = 422;
-        }
-    } else if (status == 200) { /* CSV or SVG, from the plan itself */
-        if (!api_plan_numbers_finite(&s.req, &s.plan, design)) {
-            api_problem_range(out, &s.c.arena, prefix, "a value of the trajectory");
-            status = 422;
-        } else {
-            api_plan_view v = {.req = &s.req, .plan = &s.plan, .design = design};
-            status = api_render_answer(api_render_plan(out, fmt, lim, &v), out, start, lim,
-                                       "writing its answer");
-        }
-    }
+    int status = plan_answer(&s, prefix, lim, fmt, plan_solve(node, prefix, &s, out), out);
     api_ctx_free(&s.c);
     return status;
 }

@@ -68,8 +68,8 @@ bool svc_conn_request_begins(svc_server *srv, svc_conn *cc, bool has_body) {
     pthread_mutex_lock(&srv->conns.lock);
     bool open = cc->closed_why < 0;
     cc->in_request = true;
-    cc->receiving = has_body;
-    cc->received = 0;
+    atomic_store_explicit(&cc->receiving, has_body, memory_order_relaxed);
+    atomic_store_explicit(&cc->received, 0, memory_order_relaxed);
     cc->body_since = api_monotonic_s();
     pthread_mutex_unlock(&srv->conns.lock);
     return open;
@@ -79,10 +79,12 @@ void svc_conn_body(svc_server *srv, svc_conn *cc, size_t received) {
     if (cc == NULL) {
         return;
     }
-    pthread_mutex_lock(&srv->conns.lock);
-    cc->received = received;
-    cc->receiving = received != SIZE_MAX;
-    pthread_mutex_unlock(&srv->conns.lock);
+    (void)srv; /* the reaper reads both without the lock: it needs them only roughly */
+    if (received == SIZE_MAX) {
+        atomic_store_explicit(&cc->receiving, false, memory_order_relaxed);
+    } else {
+        atomic_store_explicit(&cc->received, received, memory_order_relaxed);
+    }
 }
 
 int svc_conn_request_ends(svc_server *srv, svc_conn *cc, bool completed) {
@@ -92,7 +94,7 @@ int svc_conn_request_ends(svc_server *srv, svc_conn *cc, bool completed) {
     conn_entry *e = (conn_entry *)cc;
     pthread_mutex_lock(&srv->conns.lock);
     cc->in_request = false;
-    cc->receiving = false;
+    atomic_store_explicit(&cc->receiving, false, memory_order_relaxed);
     cc->ready_since = api_monotonic_s();
     e->header_start = 0.0;
     e->baseline_due = completed;
@@ -155,8 +157,10 @@ void svc_conns_reap(svc_server *srv) {
             continue;
         }
         if (c->in_request) {
-            double allowed = limit + (double)c->received / rate;
-            if (c->receiving && now - c->body_since > allowed) {
+            double allowed =
+                limit + (double)atomic_load_explicit(&c->received, memory_order_relaxed) / rate;
+            if (atomic_load_explicit(&c->receiving, memory_order_relaxed) &&
+                now - c->body_since > allowed) {
                 close_slow(srv, e, SVC_CLOSE_BODY_RATE, true, now - c->body_since);
             }
             continue;

@@ -98,5 +98,12 @@ enum MHD_Result svc_handle(void *cls, struct MHD_Connection *conn, const char *u
         return svc_send_problem(srv, conn, rq, 413, "/problems/payload-too-large",
                                 "Payload too large", detail, NULL);
     }
+    if (rq->body.len <= API_SMALL_BODY &&
+        api_handle_small(rq->endpoint, rq->format, rq->body.data ? rq->body.data : "", rq->body.len,
+                         &srv->limits, &rq->resp)) {
+        /* a closed form of bounded size, or a refusal: cheaper here than handed over */
+        return svc_send_body(srv, conn, rq, rq->resp.status, rq->resp.content_type, &rq->resp.body,
+                             NULL);
+    }
     return svc_work_start(srv, conn, rq); /* off this thread: it only reads and writes */
 }

@@ -40,12 +40,12 @@ static void free_sent(void *cls) {
     free(b);
 }
 
-/* The headers every answer carries: no sniffing, no framing by other sites, and no caching of
- * answers and problems (static pages carry their ETag instead, added by their sender). */
+/* The headers every answer carries: no sniffing and no caching of answers and problems (static
+ * pages carry their ETag instead, added by their sender); what a browser renders (pages, SVG)
+ * a Content-Security-Policy that also forbids framing it. */
 static void common_headers(const svc_server *srv, const svc_request *rq, int status,
-                           struct MHD_Response *resp) {
+                           const char *type, struct MHD_Response *resp) {
     MHD_add_response_header(resp, "X-Content-Type-Options", "nosniff");
-    MHD_add_response_header(resp, "X-Frame-Options", "DENY");
     bool page = svc_is_static_route(rq->route) && (status == 200 || status == 304);
     if (rq->route == SVC_ROUTE_PLAYGROUND && page) {
         MHD_add_response_header(resp, "Content-Security-Policy", svc_playground_csp);
@@ -53,9 +53,10 @@ static void common_headers(const svc_server *srv, const svc_request *rq, int sta
         MHD_add_response_header(resp, "Content-Security-Policy",
                                 "default-src 'none'; style-src 'unsafe-inline'; "
                                 "frame-ancestors 'none'; base-uri 'none'; form-action 'none'");
-    } else {
+    } else if (type != NULL && strncmp(type, "image/svg", 9) == 0) { /* a browser renders it */
         MHD_add_response_header(resp, "Content-Security-Policy",
-                                "default-src 'none'; frame-ancestors 'none'");
+                                "default-src 'none'; style-src 'unsafe-inline'; "
+                                "frame-ancestors 'none'");
     }
     MHD_add_response_header(resp, MHD_HTTP_HEADER_CACHE_CONTROL, page ? "no-cache" : "no-store");
     if (svc_is_post_route(rq->route)) {
@@ -68,8 +69,11 @@ static void common_headers(const svc_server *srv, const svc_request *rq, int sta
 
 /* Queues resp with its status; one place for every answer. */
 static enum MHD_Result queue(svc_server *srv, struct MHD_Connection *conn, svc_request *rq,
-                             int status, struct MHD_Response *resp, size_t len) {
-    common_headers(srv, rq, status, resp);
+                             int status, const char *type, struct MHD_Response *resp, size_t len) {
+    if (type != NULL) {
+        MHD_add_response_header(resp, MHD_HTTP_HEADER_CONTENT_TYPE, type);
+    }
+    common_headers(srv, rq, status, type, resp);
     if (status == 401) {
         MHD_add_response_header(resp, MHD_HTTP_HEADER_WWW_AUTHENTICATE,
                                 rq->bad_token ? "Bearer realm=\"syncplan\", error=\"invalid_token\""
@@ -107,13 +111,10 @@ enum MHD_Result svc_send_body(svc_server *srv, struct MHD_Connection *conn, svc_
     if (resp == NULL) {
         return MHD_NO;
     }
-    if (type != NULL) {
-        MHD_add_response_header(resp, MHD_HTTP_HEADER_CONTENT_TYPE, type);
-    }
     if (allow != NULL) {
         MHD_add_response_header(resp, MHD_HTTP_HEADER_ALLOW, allow);
     }
-    return queue(srv, conn, rq, status, resp, len);
+    return queue(srv, conn, rq, status, type, resp, len);
 }
 
 enum MHD_Result svc_send_problem(svc_server *srv, struct MHD_Connection *conn, svc_request *rq,
@@ -171,16 +172,15 @@ enum MHD_Result svc_send_static(svc_server *srv, struct MHD_Connection *conn, sv
             return MHD_NO;
         }
         MHD_add_response_header(resp, MHD_HTTP_HEADER_ETAG, etag);
-        return queue(srv, conn, rq, 304, resp, 0);
+        return queue(srv, conn, rq, 304, type, resp, 0);
     }
     struct MHD_Response *resp = MHD_create_response_from_buffer(
         len, (void *)text, copy ? MHD_RESPMEM_MUST_COPY : MHD_RESPMEM_PERSISTENT);
     if (resp == NULL) {
         return MHD_NO;
     }
-    MHD_add_response_header(resp, MHD_HTTP_HEADER_CONTENT_TYPE, type);
     MHD_add_response_header(resp, MHD_HTTP_HEADER_ETAG, etag);
-    return queue(srv, conn, rq, 200, resp, len);
+    return queue(srv, conn, rq, 200, type, resp, len);
 }
 
 enum MHD_Result svc_preflight(svc_server *srv, struct MHD_Connection *conn, svc_request *rq) {
@@ -192,7 +192,7 @@ enum MHD_Result svc_preflight(svc_server *srv, struct MHD_Connection *conn, svc_
     MHD_add_response_header(resp, "Access-Control-Allow-Methods", "POST, OPTIONS");
     MHD_add_response_header(resp, "Access-Control-Allow-Headers", "Content-Type, Authorization");
     MHD_add_response_header(resp, "Access-Control-Max-Age", "600");
-    return queue(srv, conn, rq, 204, resp, 0);
+    return queue(srv, conn, rq, 204, NULL, resp, 0);
 }
 
 enum MHD_Result svc_send_busy(svc_server *srv, struct MHD_Connection *conn, svc_request *rq,
@@ -220,7 +220,6 @@ enum MHD_Result svc_send_busy(svc_server *srv, struct MHD_Connection *conn, svc_
     if (resp == NULL) {
         return MHD_NO;
     }
-    MHD_add_response_header(resp, MHD_HTTP_HEADER_CONTENT_TYPE, "application/problem+json");
     MHD_add_response_header(resp, MHD_HTTP_HEADER_RETRY_AFTER, "1");
-    return queue(srv, conn, rq, 503, resp, len);
+    return queue(srv, conn, rq, 503, "application/problem+json", resp, len);
 }

@@ -236,6 +236,10 @@ int svc_serve_main(int argc, char **argv) {
      * back to the OS when freed. Left dynamic, glibc raises the threshold to the largest block
      * freed so far, and later answers of that size stay resident in the heap. */
     mallopt(M_MMAP_THRESHOLD, 256 * 1024);
+    /* An answer is made on a worker and freed by the connection thread that sent it: without a
+     * pad, each such free can shrink the worker's heap and the next answer fault its pages in
+     * again (a page fault for every third small plan, measured). */
+    mallopt(M_TOP_PAD, 1024 * 1024);
     svc_metrics_init(&srv.metrics);
     atomic_init(&srv.draining, false);
     atomic_init(&srv.cancel_all, false);

@@ -118,11 +118,11 @@ typedef struct svc_conn {
     int fd;
     double ready_since; /* accepted, or its last answer sent: headers due header-timeout later */
     double body_since;  /* the request's first call: the body's allowance counts from here */
-    size_t received;    /* body bytes of the current request */
-    bool in_request;    /* between the first call and the completion of a request */
-    bool receiving;     /* its body is still arriving */
-    bool nul_in_target; /* %00 in the path or query of the request being parsed */
-    int closed_why;     /* -1, or the svc_close reason the reaper closed it for */
+    atomic_size_t received; /* body bytes of the current request (no lock: the reaper reads it) */
+    bool in_request;        /* between the first call and the completion of a request */
+    atomic_bool receiving;  /* its body is still arriving (no lock either) */
+    bool nul_in_target;     /* %00 in the path or query of the request being parsed */
+    int closed_why;         /* -1, or the svc_close reason the reaper closed it for */
 } svc_conn;
 
 /* The open connections. */

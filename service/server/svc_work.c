@@ -74,8 +74,7 @@ static bool request_stop(svc_task *t) {
  * waited; the body goes back to the bytes in flight either way. */
 static void request_run(svc_task *t) {
     svc_request *rq = request_of(t);
-    atomic_store_explicit(&rq->last_peer_check, 0.0, memory_order_relaxed); /* look now */
-    if (!request_stop(t)) {
+    if (!request_stop(t)) { /* a look at the client when it waited SVC_PEER_CHECK_S or more */
         api_handle_format(rq->endpoint, rq->format, rq->body.data ? rq->body.data : "",
                           rq->body.len, &rq->limits, &rq->resp);
     }
@@ -99,13 +98,15 @@ enum MHD_Result svc_work_start(svc_server *srv, struct MHD_Connection *conn, svc
     rq->srv = srv;
     rq->conn = conn;
     rq->limits = srv->limits;
-    rq->limits.executor = &rq->task.executor;   /* filled by svc_pool_submit */
+    rq->limits.executor = &rq->task.executor; /* filled by svc_pool_submit */
+    double now = api_monotonic_s();
     if (rq->limits.max_request_seconds > 0.0) { /* from now, the body's arrival */
-        rq->limits.deadline = api_monotonic_s() + rq->limits.max_request_seconds;
+        rq->limits.deadline = now + rq->limits.max_request_seconds;
     }
     const union MHD_ConnectionInfo *ci =
         MHD_get_connection_info(conn, MHD_CONNECTION_INFO_CONNECTION_FD);
     rq->fd = ci != NULL ? ci->connect_fd : -1;
+    atomic_store_explicit(&rq->last_peer_check, now, memory_order_relaxed);
     rq->task.run = request_run;
     rq->task.stop = request_stop;
     rq->task.done = request_done;
