@@ -33,7 +33,7 @@ FUZZ_SECONDS ?= 60
 
 .PHONY: fuzz fuzz-build fuzz-replay valgrind browser clients figures figures-check
 .PHONY: all deps run test layers numbers unit unit-tsan unit-san cli cli-san http http-san scale k8s scipy openapi format \
-        format-check container-test bench bench-http load clean
+        format-check container-test bench bench-http bench-isolation load clean
 .DEFAULT_GOAL := all
 
 all: $(B)/syncplan
@@ -179,6 +179,9 @@ bench: $(B)/syncplan $(B)/bench_core
 	@tests/bench/run.sh
 bench-http: $(B)/syncplan $(B)/ceiling
 	@tests/bench/http.sh
+# A small plan's latency from a second client under each kind of load, beside the idle figure.
+bench-isolation: $(B)/syncplan
+	@$(PY) tests/bench/isolation.py $(B)/syncplan
 $(B)/ceiling: tests/bench/ceiling.c | deps
 	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) -O2 -o $@ $< -lmicrohttpd -lpthread
 $(B)/bench_core: tests/bench/bench_core.c $(B)/service/base/svc_pool.o $(B)/libsyncapi.a $(B)/libsynccore.a

@@ -96,6 +96,9 @@ paths:
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
         '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
+        '408': {$ref: '#/components/responses/RequestTimeout'}
+        '501': {$ref: '#/components/responses/NotImplemented'}
+        '503': {$ref: '#/components/responses/Unavailable'}
   /v1/pareto:
     post:
       tags: [plans]
@@ -134,6 +137,9 @@ paths:
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
         '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
+        '408': {$ref: '#/components/responses/RequestTimeout'}
+        '501': {$ref: '#/components/responses/NotImplemented'}
+        '503': {$ref: '#/components/responses/Unavailable'}
   /v1/sweep:
     post:
       tags: [plans]
@@ -176,6 +182,9 @@ paths:
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
         '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
+        '408': {$ref: '#/components/responses/RequestTimeout'}
+        '501': {$ref: '#/components/responses/NotImplemented'}
+        '503': {$ref: '#/components/responses/Unavailable'}
   /v1/inverse:
     post:
       tags: [plans]
@@ -210,6 +219,9 @@ paths:
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
         '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
+        '408': {$ref: '#/components/responses/RequestTimeout'}
+        '501': {$ref: '#/components/responses/NotImplemented'}
+        '503': {$ref: '#/components/responses/Unavailable'}
   /v1/tolerance:
     post:
       tags: [plans]
@@ -243,6 +255,9 @@ paths:
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
         '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
+        '408': {$ref: '#/components/responses/RequestTimeout'}
+        '501': {$ref: '#/components/responses/NotImplemented'}
+        '503': {$ref: '#/components/responses/Unavailable'}
   /v1/batch:
     post:
       tags: [plans]
@@ -270,6 +285,9 @@ paths:
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
         '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
+        '408': {$ref: '#/components/responses/RequestTimeout'}
+        '501': {$ref: '#/components/responses/NotImplemented'}
+        '503': {$ref: '#/components/responses/Unavailable'}
   /healthz:
     get:
       security: []
@@ -410,7 +428,11 @@ components:
         application/problem+json:
           schema: {$ref: '#/components/schemas/Problem'}
     MalformedJson:
-      description: The body is not one JSON object (trailing bytes, invalid UTF-8 and the like)
+      description: |
+        The body is not one JSON object (trailing bytes, invalid UTF-8 and the like), or the
+        message's framing is unsound (bad-request, answered at once with Connection: close):
+        Content-Length with Transfer-Encoding, two different Content-Lengths, a folded header
+        line, or %00 in the path or query.
       content:
         application/problem+json:
           schema: {$ref: '#/components/schemas/Problem'}
@@ -434,12 +456,39 @@ components:
       content:
         application/problem+json:
           schema: {$ref: '#/components/schemas/Problem'}
+    RequestTimeout:
+      description: |
+        The request's headers did not arrive within --header-timeout, or its body came slower
+        than --min-body-rate (written on plain HTTP, then the connection is closed).
+      content:
+        application/problem+json:
+          schema: {$ref: '#/components/schemas/Problem'}
+    NotImplemented:
+      description: The body uses a transfer coding other than chunked (Connection: close).
+      content:
+        application/problem+json:
+          schema: {$ref: '#/components/schemas/Problem'}
+    Unavailable:
+      description: |
+        overloaded: the queue (--max-queue) or the bytes of bodies and answers in flight
+        (--max-inflight-bytes) are full; shutting-down: the drain ran out before the request
+        was answered (Connection: close); out-of-memory. Nothing is wrong with the request:
+        send it again after Retry-After seconds.
+      headers:
+        Retry-After:
+          description: seconds to wait before sending it again (overloaded and shutting-down)
+          schema: {type: integer}
+      content:
+        application/problem+json:
+          schema: {$ref: '#/components/schemas/Problem'}
     Unprocessable:
       description: |
         Valid JSON that breaks the contract (every problem, each with its JSON Pointer), a plan
         with no synchronization within the horizon, a control torque above control_max, a t_s
-        search over its work limit, or a result out of the range of double precision
-        (out-of-range, naming the members that set the scales).
+        search over its work limit or the request over --max-request-seconds (work-limit), an
+        answer larger than --max-answer-bytes (answer-too-large, with answer_bytes, refused
+        before any work), or a result out of the range of double precision (out-of-range,
+        naming the members that set the scales).
       content:
         application/problem+json:
           schema: {$ref: '#/components/schemas/Problem'}
@@ -1191,7 +1240,9 @@ components:
                  /problems/unauthorized, /problems/out-of-range, /problems/target-unreachable,
                  /problems/control-above-max, /problems/work-limit, /problems/not-found,
                  /problems/method-not-allowed, /problems/payload-too-large,
-                 /problems/unsupported-media-type, /problems/out-of-memory, /problems/not-acceptable]
+                 /problems/unsupported-media-type, /problems/out-of-memory, /problems/not-acceptable,
+                 /problems/answer-too-large, /problems/bad-request, /problems/not-implemented,
+                 /problems/request-timeout, /problems/overloaded, /problems/shutting-down]
         title: {type: string}
         status: {type: integer}
         detail: {type: string}
@@ -1207,3 +1258,5 @@ components:
         errors_omitted: {type: integer, description: 'problems found beyond the first 100 listed'}
         horizon: {type: number}
         mean_net_torque: {type: number, description: 'mean of M_F - M_v - M_d over the horizon, N*m'}
+        answer_bytes: {type: integer, description: 'answer-too-large: the bytes the answer could take'}
+        max_answer_bytes: {type: integer, description: 'answer-too-large: the server''s --max-answer-bytes'}

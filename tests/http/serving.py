@@ -24,6 +24,9 @@ BASE = {"inertia": {"sleeve": 0.05, "ring": 0.001, "gear": 0.01},
         "speed": {"omega": 100, "ring_ratio": 1.2, "gear_step": 1.5},
         "loads": {"vehicle": 5, "drag": 1, "control": 60}}
 PLAN = json.dumps(dict(BASE, samples=0)).encode()
+# a plan that is no closed form (a harmonic load): always computed on the pool
+HARMONIC = json.dumps(dict(BASE, samples=0, loads=dict(BASE["loads"], vehicle=[
+    5, {"type": "harmonic", "amplitude": 8, "angular_frequency": 150}]))).encode()
 results = []
 
 
@@ -426,13 +429,14 @@ def queue_full():
         s.sendall(post_bytes("/v1/tolerance", study()))
         if not started(srv, "/v1/tolerance"):
             return "the work never started"
-        code, body, headers = post(srv, "/v1/plan", PLAN)
+        code, body, headers = post(srv, "/v1/plan", HARMONIC)
+        small = post(srv, "/v1/plan", PLAN)[0]  # a closed form needs no place in the queue
         s.close()  # the study is cancelled: room again
         until(lambda: srv.metric("syncplan_requests_queued") == 0)
-        again = post(srv, "/v1/plan", PLAN)[0]
+        again = post(srv, "/v1/plan", HARMONIC)[0]
         ok = code == 503 and headers.get("retry-after") == "1" and json.loads(body)["type"] == "/problems/overloaded" \
-            and again == 200 and srv.metric("syncplan_requests_refused_busy_total") == 1
-        return True if ok else (code, headers, again)
+            and again == 200 and small == 200 and srv.metric("syncplan_requests_refused_busy_total") == 1
+        return True if ok else (code, headers, small, again)
     finally:
         srv.stop()
 
@@ -564,7 +568,8 @@ def headers_everywhere():
                     return "%s: ETag %r, revalidated %s" % (name, etag, again[0])
             elif h.get("cache-control") != "no-store":
                 return "%s: Cache-Control %r" % (name, h.get("cache-control"))
-            if "frame-ancestors 'none'" not in h.get("content-security-policy", ""):
+            rendered = h.get("content-type", "").startswith(("text/html", "image/svg"))
+            if rendered and "frame-ancestors 'none'" not in h.get("content-security-policy", ""):
                 return "%s: CSP %r" % (name, h.get("content-security-policy"))
         csp = answers["/"][2]["content-security-policy"]
         m = re.search(r"script-src ([^;]*)", csp)
@@ -575,7 +580,8 @@ def headers_everywhere():
         srv.stop()
 
 
-case("nosniff everywhere, no-store on answers and problems, ETags on pages, CSP", headers_everywhere)
+case("nosniff everywhere, no-store on answers and problems, ETags on pages, CSP on what browsers render",
+     headers_everywhere)
 
 
 def open_routes_as_the_readme_lists():
