@@ -464,7 +464,7 @@ components:
         application/problem+json:
           schema: {$ref: '#/components/schemas/Problem'}
     NotImplemented:
-      description: The body uses a transfer coding other than chunked (Connection: close).
+      description: 'The body uses a transfer coding other than chunked (answered with Connection: close).'
       content:
         application/problem+json:
           schema: {$ref: '#/components/schemas/Problem'}

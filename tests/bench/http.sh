@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # http.sh - `make bench-http`: wrk against syncplan serve and against the ceiling program, the
 # servers pinned to core 0 and wrk to core 1, 64 connections, BENCH_SECONDS (10) per scenario.
+# BASELINE_BIN=path/to/an/older/syncplan adds that build's figures, measured in the same run
+# (alternating with this one), and the ratio of the two.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
 bin="$top/build/syncplan"
@@ -49,7 +51,9 @@ run_wrk() { # port path body -> "req/s p50 p99 MB/s"
 . "$top/tests/lib.sh"
 wait_port() { wait_http "http://127.0.0.1:$1/"; }
 
+baseline=${BASELINE_BIN:-}
 echo "HTTP benchmark: wrk 1 thread, 64 connections, ${secs} s per run; servers on core 0 (1 thread), wrk on core 1"
+[ -z "$baseline" ] || echo "baseline: $baseline, run right after each scenario's own run"
 printf '%-36s %10s %9s %9s %9s | %10s %9s | %6s  %s\n' scenario "req/s" p50 p99 "MB/s" "ceiling" "p99" ratio target
 for k in a b c d e; do
     ep=$(cat "$tmp/$k.ep")
@@ -59,6 +63,13 @@ for k in a b c d e; do
     wait_port 18481
     read -r rps p50 p99 mbs bad < <(run_wrk 18481 "/v1/$ep" "$tmp/$k.json")
     kill -TERM $spid; wait $spid || true
+    if [ -n "$baseline" ]; then
+        $pin_server "$baseline" serve --port 18483 --threads 1 --log-level warn >/dev/null 2>&1 &
+        bpid=$!
+        wait_port 18483
+        read -r brps bp50 bp99 bmbs bbad < <(run_wrk 18483 "/v1/$ep" "$tmp/$k.json")
+        kill -TERM $bpid; wait $bpid || true
+    fi
     $pin_server "$ceiling" 18482 1 "$tmp/$k.answer" &
     cpid=$!
     wait_port 18482
@@ -67,4 +78,8 @@ for k in a b c d e; do
     ratio=$(awk -v a="$rps" -v b="$crps" 'BEGIN {printf "%.2f", a / b}')
     printf '%-36s %10s %9s %9s %9s | %10s %9s | %6s  %s%s\n' "${names[$k]}" "$rps" "$p50" "$p99" "$mbs" "$crps" "$cp99" "$ratio" \
         "${targets[$k]}" "$([ "$bad" = 0 ] || echo "  ($bad non-2xx!)")"
+    if [ -n "$baseline" ]; then
+        printf '%-36s %10s %9s %9s %9s | %21s | %6s  %s\n' "  baseline" "$brps" "$bp50" "$bp99" "$bmbs" "this / baseline" \
+            "$(awk -v a="$rps" -v b="$brps" 'BEGIN {printf "%.2f", a / b}')" "(ceiling ratio $(awk -v a="$brps" -v b="$crps" 'BEGIN {printf "%.2f", a / b}'))"
+    fi
 done

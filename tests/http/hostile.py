@@ -317,7 +317,16 @@ IR = "/problems/invalid-request"
 case("samples over the limit", lambda: expect(post("/v1/plan", json.dumps(dict(BASE, samples=100001))), 422, IR))
 case("sweep points over the limit", lambda: expect(post("/v1/sweep", json.dumps(dict(BASE, sweep=[{"parameter": "/loads/control", "from": 60, "to": 90, "count": 200}, {"parameter": "/speed/omega", "from": 50, "to": 150, "count": 200}]))), 422, IR))
 case("batch size over the limit", lambda: expect(post("/v1/batch", json.dumps({"plans": [BASE] * 1001})), 422, IR))
-case("batch samples over the limit", lambda: expect(post("/v1/batch", json.dumps({"plans": [dict(BASE, samples=100000)] * 11})), 422, IR))
+def batch_samples_over():
+    # 1.1 million samples: over the batch's samples and, as JSON, over the answer's size; either
+    # refusal names its limit
+    r = post("/v1/batch", json.dumps({"plans": [dict(BASE, samples=100000)] * 11}))
+    got = expect(r, 422)
+    if got is not True:
+        return got
+    doc = json.loads(r.partition(b"\r\n\r\n")[2])
+    return True if doc["type"] in (IR, "/problems/answer-too-large") else doc
+case("batch samples over the limit", batch_samples_over)
 def fast_long():
     # the longest horizon allowed (1e6 s) with a mean net torque that needs 2530 s, under a
     # harmonic whose period is 63 us: the search's step cap (20 000) stops it

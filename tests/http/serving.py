@@ -589,7 +589,7 @@ def open_routes_as_the_readme_lists():
     m = re.search(r"Open without the token: (.*)", readme)
     if not m:
         return "the README has no 'Open without the token:' line"
-    listed = re.findall(r"`([^`]+)`", m.group(1))
+    listed = re.findall(r"`(/[^`]*)`", m.group(1).split(" (")[0])
     d = tempfile.mkdtemp()
     tok = os.path.join(d, "token")
     with open(tok, "w") as f:
