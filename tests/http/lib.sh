@@ -36,15 +36,7 @@ stop_server() {
     SERVER_RC=0
     [ -n "$SERVER_PID" ] || return 0
     kill -TERM "$SERVER_PID" 2>/dev/null
-    local i
-    for i in $(seq 1 300); do
-        kill -0 "$SERVER_PID" 2>/dev/null || break
-        sleep 0.1
-    done
-    kill -KILL "$SERVER_PID" 2>/dev/null
-    wait "$SERVER_PID"
-    SERVER_RC=$?
-    SERVER_PID=
+    wait_server
 }
 
 # wait_server: waits for a server that was already signalled (a second SIGTERM would make it

@@ -181,35 +181,58 @@ def started(srv, route):
     return until(lambda: srv.metric("syncplan_work_steps_total", route=route) > 0)
 
 
-# ---- cancellation --------------------------------------------------------------------------
+def working(srv, route="/v1/tolerance", body=None):
+    """A connection whose long request is under way (its work has passed checkpoints), or None."""
+    s = srv.connect()
+    s.sendall(post_bytes(route, body if body is not None else study()))
+    return s if started(srv, route) else None
 
-def cancelled_when_the_client_leaves(route, body):
+
+def with_server(flags, check):
+    """A case: check(srv) on a server started with flags, stopped afterwards whatever happened."""
     def run():
-        srv = Server("--threads", "2", "--max-request-seconds", "120")
+        srv = Server(*flags)
         try:
-            s = srv.connect()
-            s.sendall(post_bytes(route, body))
-            if not started(srv, route):
-                return "the work never started"
-            s.close()  # the client goes away mid-work
-            logged = until(lambda: '"cancelled":"client_gone"' in srv.log_text())
-            if not logged:
-                return "no log line says cancelled"
-            line = [l for l in srv.log_text().splitlines() if '"cancelled"' in l][0]
-            if '"status":499' not in line or '"path":"%s"' % route not in line:
-                return "the log line: " + line
-            if srv.metric("syncplan_requests_cancelled_total", route=route, reason="client_gone") != 1:
-                return "/metrics does not count it as cancelled"
-            if srv.metric("syncplan_requests_total", route=route, status="200") != 0:
-                return "/metrics counts it as a 200"
-            # the work stopped: its checkpoints counter stands still from now on
-            a = srv.metric("syncplan_work_steps_total", route=route)
-            time.sleep(1.0)
-            b = srv.metric("syncplan_work_steps_total", route=route)
-            return True if a == b else "the work went on: %d then %d checkpoints" % (a, b)
+            return check(srv)
         finally:
             srv.stop()
     return run
+
+
+def with_work(flags, check, route="/v1/tolerance", body=None):
+    """A case: check(srv, s) on a server started with flags once a long request is under way on
+    s; the server stopped afterwards whatever happened."""
+    def run():
+        srv = Server(*flags)
+        try:
+            s = working(srv, route, body)
+            return check(srv, s) if s is not None else "the work never started"
+        finally:
+            srv.stop()
+    return run
+
+
+# ---- cancellation --------------------------------------------------------------------------
+
+def cancelled_when_the_client_leaves(route, body):
+    def check(srv, s):
+        s.close()  # the client goes away mid-work
+        logged = until(lambda: '"cancelled":"client_gone"' in srv.log_text())
+        if not logged:
+            return "no log line says cancelled"
+        line = [l for l in srv.log_text().splitlines() if '"cancelled"' in l][0]
+        if '"status":499' not in line or '"path":"%s"' % route not in line:
+            return "the log line: " + line
+        if srv.metric("syncplan_requests_cancelled_total", route=route, reason="client_gone") != 1:
+            return "/metrics does not count it as cancelled"
+        if srv.metric("syncplan_requests_total", route=route, status="200") != 0:
+            return "/metrics counts it as a 200"
+        # the work stopped: its checkpoints counter stands still from now on
+        a = srv.metric("syncplan_work_steps_total", route=route)
+        time.sleep(1.0)
+        b = srv.metric("syncplan_work_steps_total", route=route)
+        return True if a == b else "the work went on: %d then %d checkpoints" % (a, b)
+    return with_work(("--threads", "2", "--max-request-seconds", "120"), check, route, body)
 
 
 case("a study stops when its client disconnects: logged 499, counted, work stops",
@@ -220,18 +243,14 @@ case("an inverse search stops when its client disconnects",
 
 # ---- deadlines -----------------------------------------------------------------------------
 
-def inverse_keeps_the_deadline():
-    srv = Server("--max-request-seconds", "1")
-    try:
-        code, body, _ = post(srv, "/v1/inverse", slow_inverse())
-        doc = json.loads(body)
-        ok = code == 422 and doc["type"] == "/problems/work-limit" and "max-request-seconds" in doc["detail"]
-        return True if ok else (code, doc)
-    finally:
-        srv.stop()
+def inverse_keeps_the_deadline(srv):
+    code, body, _ = post(srv, "/v1/inverse", slow_inverse())
+    doc = json.loads(body)
+    ok = code == 422 and doc["type"] == "/problems/work-limit" and "max-request-seconds" in doc["detail"]
+    return True if ok else (code, doc)
 
 
-case("/v1/inverse stops its search at --max-request-seconds (a 422 that says so)", inverse_keeps_the_deadline)
+case("/v1/inverse stops its search at --max-request-seconds (a 422 that says so)", with_server(("--max-request-seconds", "1"), inverse_keeps_the_deadline))
 
 
 def renderers_keep_the_deadline():
@@ -256,51 +275,39 @@ case("a study past its budget is still written as CSV within it (unsolved sample
 
 # ---- the drain and signals -----------------------------------------------------------------
 
-def drain_is_enforced():
-    srv = Server("--threads", "1", "--drain-timeout", "1", "--max-request-seconds", "120")
-    try:
-        s1, s2 = srv.connect(), srv.connect()
-        s1.sendall(post_bytes("/v1/tolerance", study()))
-        if not started(srv, "/v1/tolerance"):
-            return "the work never started"
-        s2.sendall(post_bytes("/v1/tolerance", study()))  # a second one, sharing the one slot
-        until(lambda: srv.metric("syncplan_requests_queued") >= 2)
-        srv.p.send_signal(signal.SIGTERM)
-        answers = [split(read_response(x)) for x in (s1, s2)]
-        rc = srv.p.wait(timeout=60)
-        for code, body, headers in answers:
-            if code != 503 or headers.get("connection", "").lower() != "close" or \
-                    json.loads(body)["type"] != "/problems/shutting-down":
-                return (code, headers, body[:200])
-        log = srv.log_text()
-        if "drain timeout: cancelling" not in log or rc != 0:
-            return "exit %s; log: %s" % (rc, log[-300:])
-        return True
-    finally:
-        srv.stop()
+def drain_is_enforced(srv, s1):
+    s2 = srv.connect()
+    s2.sendall(post_bytes("/v1/tolerance", study()))  # a second one, sharing the one slot
+    until(lambda: srv.metric("syncplan_requests_queued") >= 2)
+    srv.p.send_signal(signal.SIGTERM)
+    answers = [split(read_response(x)) for x in (s1, s2)]
+    rc = srv.p.wait(timeout=60)
+    for code, body, headers in answers:
+        if code != 503 or headers.get("connection", "").lower() != "close" or \
+                json.loads(body)["type"] != "/problems/shutting-down":
+            return (code, headers, body[:200])
+    log = srv.log_text()
+    if "drain timeout: cancelling" not in log or rc != 0:
+        return "exit %s; log: %s" % (rc, log[-300:])
+    return True
 
 
-case("at the drain's end work in flight is cancelled: 503, Connection: close, exit 0", drain_is_enforced)
+case("at the drain's end work in flight is cancelled: 503, Connection: close, exit 0",
+     with_work(("--threads", "1", "--drain-timeout", "1", "--max-request-seconds", "120"), drain_is_enforced))
 
 
-def second_signal_exits_at_once():
-    srv = Server("--threads", "1", "--drain-timeout", "600", "--max-request-seconds", "120")
-    try:
-        s = srv.connect()
-        s.sendall(post_bytes("/v1/tolerance", study()))
-        if not started(srv, "/v1/tolerance"):
-            return "the work never started"
-        srv.p.send_signal(signal.SIGTERM)
-        if not until(lambda: '"msg":"draining"' in srv.log_text()):
-            return "no drain"
-        srv.p.send_signal(signal.SIGINT)
-        rc = srv.p.wait(timeout=60)  # a 600 s drain with 10 s of work would not end in 60
-        return True if rc == 1 and "second signal" in srv.log_text() else "exit %s" % rc
-    finally:
-        srv.stop()
+def second_signal_exits_at_once(srv, s):
+    srv.p.send_signal(signal.SIGTERM)
+    if not until(lambda: '"msg":"draining"' in srv.log_text()):
+        return "no drain"
+    srv.p.send_signal(signal.SIGINT)
+    rc = srv.p.wait(timeout=60)  # a 600 s drain with 10 s of work would not end in 60
+    return True if rc == 1 and "second signal" in srv.log_text() else "exit %s" % rc
 
 
-case("a second SIGTERM/SIGINT during the drain exits at once (status 1)", second_signal_exits_at_once)
+case("a second SIGTERM/SIGINT during the drain exits at once (status 1)",
+     with_work(("--threads", "1", "--drain-timeout", "600", "--max-request-seconds", "120"),
+               second_signal_exits_at_once))
 
 
 def sighup_reopens_the_log():
@@ -330,141 +337,109 @@ case("SIGHUP (and SIGUSR1) reopen --log-file, and the server goes on", sighup_re
 
 # ---- slow clients ----------------------------------------------------------------------------
 
-def header_deadline():
-    srv = Server("--header-timeout", "1")
-    try:
-        idle = srv.connect()  # a keep-alive connection between requests is not held to it
-        idle.sendall(b"GET /healthz HTTP/1.1\r\nHost: x\r\n\r\n")
-        read_response(idle)
-        s = srv.connect()
-        req = b"POST /v1/plan HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
-        got, end = bytearray(), time.monotonic() + 30
-        s.setblocking(False)
-        i = 0
-        while time.monotonic() < end:  # one byte every 0.2 s: never a complete header
-            try:
-                s.send(req[i % len(req):i % len(req) + 1])
-                i += 1
-                chunk = s.recv(4096)
-                if not chunk:
-                    break
-                got += chunk
-            except BlockingIOError:
-                pass
-            except (ConnectionResetError, BrokenPipeError):
+def trickle(s, pieces, pause):
+    """Sends pieces() on a non-blocking socket every `pause` s until the server closes it (at
+    most 30 s); returns what the server wrote."""
+    got, end = bytearray(), time.monotonic() + 30
+    s.setblocking(False)
+    while time.monotonic() < end:
+        try:
+            s.send(pieces())
+            chunk = s.recv(4096)
+            if not chunk:
                 break
-            time.sleep(0.2)
+            got += chunk
+        except BlockingIOError:
+            pass
+        except (ConnectionResetError, BrokenPipeError):
+            break
+        time.sleep(pause)
+    s.close()
+    return bytes(got)
+
+
+def header_deadline(srv):
+    idle = srv.connect()  # a keep-alive connection between requests is not held to it
+    idle.sendall(b"GET /healthz HTTP/1.1\r\nHost: x\r\n\r\n")
+    read_response(idle)
+    req = b"POST /v1/plan HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+    sent = iter(req[i:i + 1] for i in range(len(req)))
+    got = trickle(srv.connect(), lambda: next(sent, b"x"), 0.2)  # a byte every 0.2 s
+    if not got.startswith(b"HTTP/1.1 408"):
+        return "got %r" % got[:100]
+    idle.sendall(b"GET /healthz HTTP/1.1\r\nHost: x\r\n\r\n")
+    still = split(read_response(idle))[0]
+    n = srv.metric("syncplan_connections_closed_total", reason="header_timeout")
+    return True if n >= 1 and still == 200 else (n, still)
+
+
+case("headers trickled a byte at a time: 408 and closed at --header-timeout", with_server(("--header-timeout", "1"), header_deadline))
+
+
+def body_rate(srv):
+    s = srv.connect()
+    s.sendall(b"POST /v1/plan HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+              b"Content-Length: 500000\r\n\r\n")
+    got = trickle(s, lambda: b" " * 200, 0.1)  # 2 kB/s, half the minimum
+    n = srv.metric("syncplan_connections_closed_total", reason="body_rate")
+    logged = until(lambda: '"status":408' in srv.log_text())
+    return True if got.startswith(b"HTTP/1.1 408") and n >= 1 and logged else (got[:80], n)
+
+
+case("a body slower than --min-body-rate: 408 and closed", with_server(("--header-timeout", "1", "--min-body-rate", "4096"), body_rate))
+
+
+def per_address_limit(srv):
+    socks, served = [srv.connect(source="127.0.0.7") for _ in range(4)], 0
+    for s in socks:
+        try:
+            s.sendall(b"GET /healthz HTTP/1.1\r\nHost: x\r\n\r\n")
+            served += split(read_response(s, 5))[0] == 200
+        except OSError:
+            pass
+    for s in socks:
         s.close()
-        if not got.startswith(b"HTTP/1.1 408"):
-            return "got %r" % bytes(got[:100])
-        idle.sendall(b"GET /healthz HTTP/1.1\r\nHost: x\r\n\r\n")
-        still = split(read_response(idle))[0]
-        n = srv.metric("syncplan_connections_closed_total", reason="header_timeout")
-        return True if n >= 1 and still == 200 else (n, still)
-    finally:
-        srv.stop()
+    code = srv.get("/healthz")[0]  # another address still gets in
+    return True if served == 3 and code == 200 else (served, code)
 
 
-case("headers trickled a byte at a time: 408 and closed at --header-timeout", header_deadline)
-
-
-def body_rate():
-    srv = Server("--header-timeout", "1", "--min-body-rate", "4096")
-    try:
-        s = srv.connect()
-        s.sendall(b"POST /v1/plan HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
-                  b"Content-Length: 500000\r\n\r\n")
-        s.setblocking(False)
-        got, end = bytearray(), time.monotonic() + 30
-        while time.monotonic() < end:  # 200 bytes every 0.1 s: 2 kB/s, half the minimum
-            try:
-                s.send(b" " * 200)
-                chunk = s.recv(4096)
-                if not chunk:
-                    break
-                got += chunk
-            except BlockingIOError:
-                pass
-            except (ConnectionResetError, BrokenPipeError):
-                break
-            time.sleep(0.1)
-        s.close()
-        n = srv.metric("syncplan_connections_closed_total", reason="body_rate")
-        logged = until(lambda: '"status":408' in srv.log_text())
-        return True if got.startswith(b"HTTP/1.1 408") and n >= 1 and logged else (bytes(got[:80]), n)
-    finally:
-        srv.stop()
-
-
-case("a body slower than --min-body-rate: 408 and closed", body_rate)
-
-
-def per_address_limit():
-    srv = Server("--max-per-ip", "3")
-    try:
-        socks, served = [srv.connect(source="127.0.0.7") for _ in range(4)], 0
-        for s in socks:
-            try:
-                s.sendall(b"GET /healthz HTTP/1.1\r\nHost: x\r\n\r\n")
-                served += split(read_response(s, 5))[0] == 200
-            except OSError:
-                pass
-        for s in socks:
-            s.close()
-        code = srv.get("/healthz")[0]  # another address still gets in
-        return True if served == 3 and code == 200 else (served, code)
-    finally:
-        srv.stop()
-
-
-case("--max-per-ip is the per-address limit (4 from one address: 3 served)", per_address_limit)
+case("--max-per-ip is the per-address limit (4 from one address: 3 served)", with_server(("--max-per-ip", "3"), per_address_limit))
 
 
 # ---- the queue and the bytes in flight -------------------------------------------------------
 
-def queue_full():
-    srv = Server("--threads", "1", "--max-queue", "1", "--max-request-seconds", "120")
-    try:
-        s = srv.connect()
-        s.sendall(post_bytes("/v1/tolerance", study()))
-        if not started(srv, "/v1/tolerance"):
-            return "the work never started"
-        code, body, headers = post(srv, "/v1/plan", HARMONIC)
-        small = post(srv, "/v1/plan", PLAN)[0]  # a closed form needs no place in the queue
-        s.close()  # the study is cancelled: room again
-        until(lambda: srv.metric("syncplan_requests_queued") == 0)
-        again = post(srv, "/v1/plan", HARMONIC)[0]
-        ok = code == 503 and headers.get("retry-after") == "1" and json.loads(body)["type"] == "/problems/overloaded" \
-            and again == 200 and small == 200 and srv.metric("syncplan_requests_refused_busy_total") == 1
-        return True if ok else (code, headers, small, again)
-    finally:
-        srv.stop()
+def queue_full(srv, s):
+    code, body, headers = post(srv, "/v1/plan", HARMONIC)
+    small = post(srv, "/v1/plan", PLAN)[0]  # a closed form needs no place in the queue
+    s.close()  # the study is cancelled: room again
+    until(lambda: srv.metric("syncplan_requests_queued") == 0)
+    again = post(srv, "/v1/plan", HARMONIC)[0]
+    ok = code == 503 and headers.get("retry-after") == "1" and json.loads(body)["type"] == "/problems/overloaded" \
+        and again == 200 and small == 200 and srv.metric("syncplan_requests_refused_busy_total") == 1
+    return True if ok else (code, headers, small, again)
 
 
-case("a full queue answers 503 with Retry-After, and takes work again once it has room", queue_full)
+case("a full queue answers 503 with Retry-After, and takes work again once it has room",
+     with_work(("--threads", "1", "--max-queue", "1", "--max-request-seconds", "120"), queue_full))
 
 
-def inflight_budget():
-    srv = Server("--max-inflight-bytes", str(1 << 20))
-    try:
-        a = srv.connect()  # 700 kB declared and on its way: holds its bytes
-        a.sendall(b"POST /v1/plan HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
-                  b"Content-Length: 700000\r\n\r\n" + b" " * 1000)
-        time.sleep(0.2)
-        b = srv.connect()
-        b.sendall(b"POST /v1/plan HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
-                  b"Content-Length: 700000\r\nExpect: 100-continue\r\n\r\n")
-        code, body, headers = split(read_response(b, 10))
-        small = post(srv, "/v1/plan", PLAN)[0]  # a small body still has its room
-        a.close()
-        b.close()
-        ok = code == 503 and json.loads(body)["type"] == "/problems/overloaded" and small == 200
-        return True if ok else (code, body[:120], small)
-    finally:
-        srv.stop()
+def inflight_budget(srv):
+    a = srv.connect()  # 700 kB declared and on its way: holds its bytes
+    a.sendall(b"POST /v1/plan HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+              b"Content-Length: 700000\r\n\r\n" + b" " * 1000)
+    time.sleep(0.2)
+    b = srv.connect()
+    b.sendall(b"POST /v1/plan HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+              b"Content-Length: 700000\r\nExpect: 100-continue\r\n\r\n")
+    code, body, headers = split(read_response(b, 10))
+    small = post(srv, "/v1/plan", PLAN)[0]  # a small body still has its room
+    a.close()
+    b.close()
+    ok = code == 503 and json.loads(body)["type"] == "/problems/overloaded" and small == 200
+    return True if ok else (code, body[:120], small)
 
 
-case("bodies beyond --max-inflight-bytes: 503 before 100 Continue; small bodies still served", inflight_budget)
+case("bodies beyond --max-inflight-bytes: 503 before 100 Continue; small bodies still served", with_server(("--max-inflight-bytes", str(1 << 20)), inflight_budget))
 
 
 def rss_kb(pid):
@@ -549,39 +524,35 @@ case("%00 in the query: 400 (never the SVG)",
 
 # ---- headers and open routes -----------------------------------------------------------------
 
-def headers_everywhere():
-    srv = Server()
-    try:
-        answers = {p: srv.get(p) for p in ["/healthz", "/readyz", "/metrics", "/openapi.yaml", "/",
-                                           "/examples.json", "/problems/invalid-request", "/nope"]}
-        answers["POST /v1/plan"] = post(srv, "/v1/plan", PLAN)
-        answers["POST /v1/plan 422"] = post(srv, "/v1/plan", b"{}")
-        answers["POST /v1/plan?format=svg"] = post(srv, "/v1/plan?format=svg", PLAN)
-        for name, (code, _, h) in answers.items():
-            if h.get("x-content-type-options") != "nosniff":
-                return "%s: no nosniff" % name
-            static = name in ("/openapi.yaml", "/", "/examples.json", "/problems/invalid-request")
-            if static:
-                etag = h.get("etag", "")
-                again = srv.get(name, b"If-None-Match: " + etag.encode() + b"\r\n")
-                if not etag or again[0] != 304 or again[1] != b"" or "no-store" in h.get("cache-control", ""):
-                    return "%s: ETag %r, revalidated %s" % (name, etag, again[0])
-            elif h.get("cache-control") != "no-store":
-                return "%s: Cache-Control %r" % (name, h.get("cache-control"))
-            rendered = h.get("content-type", "").startswith(("text/html", "image/svg"))
-            if rendered and "frame-ancestors 'none'" not in h.get("content-security-policy", ""):
-                return "%s: CSP %r" % (name, h.get("content-security-policy"))
-        csp = answers["/"][2]["content-security-policy"]
-        m = re.search(r"script-src ([^;]*)", csp)
-        if not m or not re.fullmatch(r"'sha256-[A-Za-z0-9+/=]+'", m.group(1).strip()):
-            return "the playground's script-src: %r" % csp
-        return True
-    finally:
-        srv.stop()
+def headers_everywhere(srv):
+    answers = {p: srv.get(p) for p in ["/healthz", "/readyz", "/metrics", "/openapi.yaml", "/",
+                                       "/examples.json", "/problems/invalid-request", "/nope"]}
+    answers["POST /v1/plan"] = post(srv, "/v1/plan", PLAN)
+    answers["POST /v1/plan 422"] = post(srv, "/v1/plan", b"{}")
+    answers["POST /v1/plan?format=svg"] = post(srv, "/v1/plan?format=svg", PLAN)
+    for name, (code, _, h) in answers.items():
+        if h.get("x-content-type-options") != "nosniff":
+            return "%s: no nosniff" % name
+        static = name in ("/openapi.yaml", "/", "/examples.json", "/problems/invalid-request")
+        if static:
+            etag = h.get("etag", "")
+            again = srv.get(name, b"If-None-Match: " + etag.encode() + b"\r\n")
+            if not etag or again[0] != 304 or again[1] != b"" or "no-store" in h.get("cache-control", ""):
+                return "%s: ETag %r, revalidated %s" % (name, etag, again[0])
+        elif h.get("cache-control") != "no-store":
+            return "%s: Cache-Control %r" % (name, h.get("cache-control"))
+        rendered = h.get("content-type", "").startswith(("text/html", "image/svg"))
+        if rendered and "frame-ancestors 'none'" not in h.get("content-security-policy", ""):
+            return "%s: CSP %r" % (name, h.get("content-security-policy"))
+    csp = answers["/"][2]["content-security-policy"]
+    m = re.search(r"script-src ([^;]*)", csp)
+    if not m or not re.fullmatch(r"'sha256-[A-Za-z0-9+/=]+'", m.group(1).strip()):
+        return "the playground's script-src: %r" % csp
+    return True
 
 
 case("nosniff everywhere, no-store on answers and problems, ETags on pages, CSP on what browsers render",
-     headers_everywhere)
+     with_server((), headers_everywhere))
 
 
 def open_routes_as_the_readme_lists():
@@ -613,6 +584,24 @@ def open_routes_as_the_readme_lists():
 
 
 case("with a token: exactly the README's open routes answer without it, all else 401", open_routes_as_the_readme_lists)
+
+
+def metrics_count_every_route(srv):
+    text = srv.get("/metrics")[1].decode()
+    routes = ["/v1/plan", "/v1/pareto", "/v1/sweep", "/v1/batch", "/v1/inverse", "/v1/tolerance", "/healthz",
+              "/readyz", "/metrics", "/openapi.yaml", "/problems/*", "/", "/examples.json"]
+    for r in routes:  # a fresh server shows every route, at 0
+        if 'syncplan_requests_total{route="%s",status="200"}' % r not in text:
+            return "no 200 line for %s" % r
+    for ep, f in (("inverse", "inverse-constant.json"), ("tolerance", "tolerance-corners.json")):
+        if post(srv, "/v1/" + ep, open(os.path.join(EX, f), "rb").read())[0] != 200:
+            return "%s did not answer" % ep
+        if srv.metric("syncplan_requests_total", route="/v1/" + ep, status="200") != 1:
+            return "/v1/%s is not counted" % ep
+    return True
+
+
+case("/metrics counts every route, /v1/inverse and /v1/tolerance included", with_server((), metrics_count_every_route))
 
 
 # ---- memory of CSV and SVG answers -----------------------------------------------------------
