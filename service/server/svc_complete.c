@@ -21,6 +21,7 @@ void svc_completed(void *cls, struct MHD_Connection *conn, void **con_cls,
     double seconds = api_monotonic_s() - rq->start;
     svc_metrics_record(&srv->metrics, rq->route, rq->status, seconds);
     atomic_fetch_sub(&srv->metrics.in_flight, 1);
+    svc_work_unqueue(srv, rq);
     int why = atomic_load(&rq->cancel);
     svc_log_level level = rq->status >= 500 || rq->status == 0 ? SVC_LOG_WARN : SVC_LOG_INFO;
     if (level >= srv->log.level) { /* the line is formatted only when it is written */

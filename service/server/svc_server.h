@@ -171,6 +171,7 @@ typedef struct {
     api_limits limits; /* the server's, with this request's executor and deadline */
     api_response resp; /* what the work answered */
     atomic_int done;   /* the work has finished and the connection was resumed */
+    bool queued;       /* counted in the queued gauge (until answered, or completed without it) */
     atomic_int cancel; /* svc_cancel */
     int fd;            /* the connection's socket, watched for a client that went away */
     _Atomic double last_peer_check;
@@ -287,6 +288,9 @@ enum MHD_Result svc_first_call(svc_server *srv, struct MHD_Connection *conn, svc
 enum MHD_Result svc_work_start(svc_server *srv, struct MHD_Connection *conn, svc_request *rq);
 /* The answer of a request whose work is done (after the connection was resumed). */
 enum MHD_Result svc_work_answer(svc_server *srv, struct MHD_Connection *conn, svc_request *rq);
+/* Counts a request out of the queued gauge (once; the completion callback calls it too, for a
+ * connection that ended before its answer). */
+void svc_work_unqueue(svc_server *srv, svc_request *rq);
 
 /* ---- The access handler (svc_handle.c) and the completion callback (svc_complete.c) --------- */
 

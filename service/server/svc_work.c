@@ -111,13 +111,21 @@ enum MHD_Result svc_work_start(svc_server *srv, struct MHD_Connection *conn, svc
     rq->task.stop = request_stop;
     rq->task.done = request_done;
     atomic_fetch_add_explicit(&srv->metrics.queued, 1, memory_order_relaxed);
+    rq->queued = true;
     MHD_suspend_connection(conn); /* before the work can end and resume it */
     svc_pool_submit(&srv->pool, &rq->task);
     return MHD_YES;
 }
 
+void svc_work_unqueue(svc_server *srv, svc_request *rq) {
+    if (rq->queued) {
+        rq->queued = false;
+        atomic_fetch_sub_explicit(&srv->metrics.queued, 1, memory_order_relaxed);
+    }
+}
+
 enum MHD_Result svc_work_answer(svc_server *srv, struct MHD_Connection *conn, svc_request *rq) {
-    atomic_fetch_sub_explicit(&srv->metrics.queued, 1, memory_order_relaxed);
+    svc_work_unqueue(srv, rq);
     int why = atomic_load(&rq->cancel);
     if (why != SVC_CANCEL_NONE) {
         atomic_fetch_add_explicit(&srv->metrics.cancelled[rq->route][why], 1, memory_order_relaxed);
