@@ -122,9 +122,10 @@ struct svc_pool {
     size_t reserved, answer_budget; /* bytes of large answers being built, and their ceiling */
     svc_waiter memory;              /* tasks waiting for answer_budget */
     bool stopping, started;
-    pthread_cond_t quiet;  /* no task left (svc_pool_stop waits on it) */
-    api_executor executor; /* for a caller that is not a task (tests, benchmarks) */
-    size_t stack_size;     /* SVC_POOL_STACK unless a test sets it before svc_pool_start */
+    pthread_cond_t quiet;        /* no task left (svc_pool_stop waits on it) */
+    api_executor executor;       /* for a caller that is not a task (tests, benchmarks) */
+    size_t stack_size;           /* SVC_POOL_STACK unless a test sets it before svc_pool_start */
+    atomic_size_t mask_failures; /* workers whose pthread_sigmask failed (none expected) */
 };
 
 /*

@@ -69,18 +69,23 @@ static void q_remove(svc_pool *p, svc_waiter *w, bool counted) {
 
 /* ---- Workers -------------------------------------------------------------------------------- */
 
-/* Blocks every asynchronous signal in the calling thread (the synchronous ones stay: blocking
- * them is undefined when they occur): a worker never takes a signal meant for the server. */
-static bool block_signals(void) {
-    sigset_t set;
-    if (sigfillset(&set) != 0) {
+/* Every signal but the synchronous ones (blocking those is undefined when they occur). */
+static bool asynchronous_signals(sigset_t *set) {
+    if (sigfillset(set) != 0) {
         return false;
     }
     static const int synchronous[] = {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGTRAP, SIGSYS, SIGABRT};
     for (size_t i = 0; i < sizeof synchronous / sizeof synchronous[0]; i++) {
-        sigdelset(&set, synchronous[i]);
+        sigdelset(set, synchronous[i]);
     }
-    return pthread_sigmask(SIG_BLOCK, &set, NULL) == 0;
+    return true;
+}
+
+/* Sets the calling thread's mask to block every asynchronous signal: a worker never takes a
+ * signal meant for the server, whatever the thread that started it blocked. */
+static bool block_signals(void) {
+    sigset_t set;
+    return asynchronous_signals(&set) && pthread_sigmask(SIG_SETMASK, &set, NULL) == 0;
 }
 
 static void *worker_main(void *arg);
@@ -101,8 +106,15 @@ static svc_worker *spawn(svc_pool *p, svc_waiter *w) {
     pthread_attr_t attr;
     bool cond_ok = pthread_cond_init(&k->wake, NULL) == 0;
     bool attr_ok = cond_ok && pthread_attr_init(&attr) == 0;
+    /* the new thread is born with every asynchronous signal blocked (it sets the same mask
+     * itself, first thing): no signal can reach it in between */
+    sigset_t quiet, saved;
+    bool masked = asynchronous_signals(&quiet) && pthread_sigmask(SIG_SETMASK, &quiet, &saved) == 0;
     bool ok = attr_ok && pthread_attr_setstacksize(&attr, p->stack_size) == 0 &&
               pthread_create(&k->thread, &attr, worker_main, k) == 0;
+    if (masked) {
+        pthread_sigmask(SIG_SETMASK, &saved, NULL);
+    }
     if (attr_ok) {
         pthread_attr_destroy(&attr);
     }
@@ -229,7 +241,9 @@ static void finished_helper(svc_pool *p, svc_waiter *w) {
 static void *worker_main(void *arg) {
     svc_worker *k = arg;
     svc_pool *p = k->pool;
-    block_signals(); /* set here, not inherited: whoever started the pool may take signals */
+    if (!block_signals()) { /* it was born with them blocked: that mask stays */
+        atomic_fetch_add_explicit(&p->mask_failures, 1, memory_order_relaxed);
+    }
     current = k;
     pthread_mutex_lock(&p->lock);
     for (;;) {
@@ -457,6 +471,7 @@ bool svc_pool_start_with(svc_pool *p, unsigned threads, size_t max_tasks, size_t
     q_init(&p->resumed);
     q_init(&p->memory);
     atomic_init(&p->waiting, 0);
+    atomic_init(&p->mask_failures, 0);
     p->executor = (api_executor){.run = pool_run, .pool = p, .workers = slots};
     if (pthread_mutex_init(&p->lock, NULL) != 0) {
         return false;

@@ -109,7 +109,7 @@ extern const char svc_examples_json_etag[];
 #define SVC_PEER_CHECK_S 0.01
 
 /* Seconds between two passes of the connection reaper (header deadline, body rate). */
-#define SVC_REAP_PERIOD_S 0.1
+#define SVC_REAP_PERIOD_S 0.25
 
 /* One open connection, from accept to close: the header deadline and the body rate are judged
  * on it (svc_conns.c); `lock` of the registry guards its fields. */

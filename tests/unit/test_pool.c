@@ -19,7 +19,7 @@ typedef struct {
     bool on_caller;
     pthread_t caller;
     size_t stack;
-    bool term_blocked, int_blocked, hup_blocked;
+    bool term_blocked, int_blocked, hup_blocked, segv_open;
 } seen;
 
 static void look(void *ctx, size_t i) {
@@ -42,6 +42,7 @@ static void look(void *ctx, size_t i) {
     s->term_blocked = sigismember(&mask, SIGTERM) == 1;
     s->int_blocked = sigismember(&mask, SIGINT) == 1;
     s->hup_blocked = sigismember(&mask, SIGHUP) == 1;
+    s->segv_open = sigismember(&mask, SIGSEGV) == 0; /* a fault still reaches its handler */
     atomic_store(&s->done, 1);
 }
 
@@ -60,7 +61,7 @@ static void workers_block_signals_and_have_their_stack(void **state) {
     pthread_sigmask(SIG_SETMASK, &saved, NULL);
     assert_true(atomic_load(&s.done));
     assert_false(s.on_caller);
-    assert_true(s.term_blocked && s.int_blocked && s.hup_blocked);
+    assert_true(s.term_blocked && s.int_blocked && s.hup_blocked && s.segv_open);
     assert_int_equal(s.stack, SVC_POOL_STACK);
 }
 
