@@ -211,7 +211,9 @@ static long long drain(svc_server *srv, struct MHD_Daemon *d, const sigset_t *se
     atomic_store(&srv->cancel_all, true); /* every checkpoint says stop from now on */
     svc_pool_stop(&srv->pool);            /* the work left stops at its next checkpoint */
     double flush = api_monotonic_s() + SVC_DRAIN_FLUSH;
-    while (atomic_load(&srv->metrics.queued) > 0 && api_monotonic_s() < flush) {
+    /* until every request is complete (its answer sent): counting them out of the queue is not
+     * enough, that happens just before their answers are queued */
+    while (atomic_load(&srv->metrics.in_flight) > 0 && api_monotonic_s() < flush) {
         int sig = next_stop(srv, set, 0.01); /* the 503s leave */
         if (sig != 0) {
             exit_now(srv, sig);
