@@ -517,6 +517,12 @@ case("Transfer-Encoding: xchunked: 501 at once",
 case("an obs-folded Transfer-Encoding: 400 and close",
      framing(b"POST /v1/plan HTTP/1.1\r\n" + H + b"Transfer-Encoding:\r\n chunked\r\n\r\n2\r\n{}\r\n0\r\n\r\n",
              400, "/problems/bad-request"))
+case("two Transfer-Encoding headers: 400 and close",
+     framing(b"POST /v1/plan HTTP/1.1\r\n" + H + b"Transfer-Encoding: chunked\r\nTransfer-Encoding: chunked\r\n\r\n"
+             b"2\r\n{}\r\n0\r\n\r\n", 400, "/problems/bad-request"))
+case("Transfer-Encoding in an HTTP/1.0 request: 400 and close",
+     framing(b"POST /v1/plan HTTP/1.0\r\nContent-Type: application/json\r\nTransfer-Encoding: chunked\r\n\r\n"
+             b"2\r\n{}\r\n0\r\n\r\n", 400, "/problems/bad-request"))
 case("%00 in the path: 400", framing(b"GET /healthz%00.txt HTTP/1.1\r\nHost: x\r\n\r\n", 400, "/problems/bad-request"))
 case("%00 in the query: 400 (never the SVG)",
      framing(post_bytes("/v1/plan?format=svg%00", PLAN), 400, "/problems/bad-request"))
