@@ -39,7 +39,7 @@ FUZZ_SECONDS ?= 60
 
 .PHONY: fuzz fuzz-build fuzz-replay valgrind browser clients figures figures-check
 .PHONY: all deps run test layers limits numbers unit unit-tsan unit-san cli cli-san http http-san scale k8s scipy openapi format \
-        format-check container-test bench bench-http bench-promises load clean
+        format-check container-test bench bench-http bench-promises bench-isolation load clean
 .DEFAULT_GOAL := all
 
 all: $(B)/syncplan
@@ -71,17 +71,17 @@ $(B)/gen/svc_openapi.o: $(B)/gen/svc_openapi.c service/server/svc_server.h
 	$(CC) $(CSTD) $(CPPFLAGS) -O2 -c $< -o $@
 
 $(B)/libsynccore.a: $(CORE_OBJ)
-	ar rcs $@ $^
+	rm -f $@ && ar rcs $@ $^
 $(B)/libsyncapi.a: $(API_OBJ)
-	ar rcs $@ $^
+	rm -f $@ && ar rcs $@ $^
 $(B)/chk/libsynccore.a: $(CHK_CORE_OBJ)
-	ar rcs $@ $^
+	rm -f $@ && ar rcs $@ $^
 $(B)/chk/libsyncapi.a: $(CHK_API_OBJ)
-	ar rcs $@ $^
+	rm -f $@ && ar rcs $@ $^
 $(B)/san/libsynccore.a: $(SAN_CORE_OBJ)
-	ar rcs $@ $^
+	rm -f $@ && ar rcs $@ $^
 $(B)/san/libsyncapi.a: $(SAN_API_OBJ)
-	ar rcs $@ $^
+	rm -f $@ && ar rcs $@ $^
 
 $(B)/syncplan: $(SVC_OBJ) $(B)/libsyncapi.a $(B)/libsynccore.a
 	$(CC) $(CFLAGS) -o $@ $(SVC_OBJ) $(B)/libsyncapi.a $(B)/libsynccore.a $(LIBS) $(SVC_LIBS)
@@ -119,12 +119,13 @@ limits:
 unit: $(UNIT_BIN)
 	@tests/run-unit.sh $(UNIT_BIN)
 # The thread pool and the shared-out endpoints under ThreadSanitizer: no data race.
-$(B)/tsan/test_parallel: tests/unit/test_parallel.c $(UNIT_HELPER) service/base/svc_pool.c $(CORE_SRC) $(API_SRC) | deps
+$(B)/tsan/test_%: tests/unit/test_%.c $(UNIT_HELPER) service/base/svc_pool.c $(CORE_SRC) $(API_SRC) | deps
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTD) $(WARN) -Wno-missing-prototypes $(CPPFLAGS) $(CHECKS) -O1 -g -fsanitize=thread -o $@ \
 	    $< $(UNIT_HELPER) service/base/svc_pool.c $(CORE_SRC) $(API_SRC) -lcmocka $(LIBS) -lpthread
-unit-tsan: $(B)/tsan/test_parallel
+unit-tsan: $(B)/tsan/test_parallel $(B)/tsan/test_pool
 	@TSAN_OPTIONS=halt_on_error=1:exitcode=66 $(B)/tsan/test_parallel
+	@TSAN_OPTIONS=halt_on_error=1:exitcode=66 $(B)/tsan/test_pool
 unit-san: $(SAN_UNIT_BIN)
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	    tests/run-unit.sh $(SAN_UNIT_BIN)
@@ -209,6 +210,9 @@ $(B)/chk/syncplan: $(SVC_OBJ) $(B)/chk/libsyncapi.a $(B)/chk/libsynccore.a
 $(B)/chk/bench_core: tests/bench/bench_core.c $(B)/chk/service/base/svc_pool.o $(B)/chk/libsyncapi.a $(B)/chk/libsynccore.a
 	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) $(CHECKS) -O2 -g -o $@ $< $(B)/chk/service/base/svc_pool.o \
 	    $(B)/chk/libsyncapi.a $(B)/chk/libsynccore.a $(LIBS) -lpthread
+# A small plan's latency from a second client under each kind of load, beside the idle figure.
+bench-isolation: $(B)/syncplan
+	@$(PY) tests/bench/isolation.py $(B)/syncplan
 $(B)/ceiling: tests/bench/ceiling.c | deps
 	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) -O2 -o $@ $< -lmicrohttpd -lpthread
 $(B)/bench_core: tests/bench/bench_core.c $(B)/service/base/svc_pool.o $(B)/libsyncapi.a $(B)/libsynccore.a

@@ -27,13 +27,26 @@ typedef struct {
     const sync_system *sys;
     sync_target mf; /* M_F, for its peaks */
     bool approx;
+    const sync_budget *budget; /* NULL: none */
+    bool stopped;              /* the budget ended the search */
 } inverse_ctx;
+
+/* t_s(k) searched up to `horizon` (sync_solve_time_scaled), unless the caller's budget ends the
+ * search first: then SYNC_ERR_STOPPED, remembered in x->stopped. */
+static sync_status scaled(inverse_ctx *x, double horizon, double k, double *t_s) {
+    if (x->stopped ||
+        (x->budget != NULL && x->budget->stop != NULL && x->budget->stop(x->budget->ctx))) {
+        x->stopped = true;
+        return SYNC_ERR_STOPPED;
+    }
+    return sync_solve_time_scaled(x->sys, horizon, false, k, t_s, NULL);
+}
 
 /* Whether t_s(k) <= target: the t_s search itself, with its first-root guarantee; *t_s gets the
  * root when it does. */
 static sync_status reaches(inverse_ctx *x, double target, double k, bool *yes, double *t_s) {
     double t = 0.0;
-    sync_status st = sync_solve_time_scaled(x->sys, target, false, k, &t, NULL);
+    sync_status st = scaled(x, target, k, &t);
     *yes = st == SYNC_OK;
     if (*yes) {
         if (t_s != NULL) {
@@ -126,7 +139,7 @@ static sync_status least_scale(inverse_ctx *x, double target, double *scale, dou
     /* t_s at k*, by the very search that decided the predicate (horizon = target): near k* the
      * root can be a touch within rounding, which a search with other steps could pass for a
      * later root */
-    st = sync_solve_time_scaled(sys, target, false, hi, t_s, NULL);
+    st = scaled(x, target, hi, t_s);
     if (st != SYNC_OK) {
         return st == SYNC_ERR_NO_ROOT ? SYNC_ERR_RANGE : st;
     }
@@ -167,7 +180,7 @@ static bool least_admissible(inverse_ctx *x, double cap, double k_in, double t_i
         }
         if (!(k_next > k * (1.0 + STALL))) { /* stalled: the rounds approach a limit */
             k_next = k * (1.0 + STALL);
-            if (sync_solve_time_scaled(x->sys, t, false, k_next, &t_next, NULL) != SYNC_OK) {
+            if (scaled(x, t, k_next, &t_next) != SYNC_OK) {
                 x->approx = true; /* a larger scale that does not reach t: rounding decided */
                 return false;
             }
@@ -200,7 +213,7 @@ static bool largest_admissible(inverse_ctx *x, double horizon, double cap, doubl
     double k = k_top;
     for (int round = 0; round < CAP_ROUNDS; round++) {
         double t;
-        if (sync_solve_time_scaled(x->sys, horizon, false, k, &t, NULL) != SYNC_OK) {
+        if (scaled(x, horizon, k, &t) != SYNC_OK) {
             return false; /* k and every smaller scale do not synchronize within the horizon */
         }
         double p = peak(x, t);
@@ -225,12 +238,19 @@ static bool largest_admissible(inverse_ctx *x, double horizon, double cap, doubl
 
 sync_status sync_inverse_solve(const sync_system *sys, double target, double horizon, bool has_cap,
                                double cap, sync_inverse *out) {
+    return sync_inverse_solve_budget(sys, target, horizon, has_cap, cap, NULL, out);
+}
+
+sync_status sync_inverse_solve_budget(const sync_system *sys, double target, double horizon,
+                                      bool has_cap, double cap, const sync_budget *budget,
+                                      sync_inverse *out) {
     if (sys == NULL || out == NULL || !(target > 0.0 && target <= horizon) ||
         (has_cap && !(cap >= 0.0))) {
         return SYNC_ERR_ARGUMENT;
     }
     *out = (sync_inverse){0};
-    inverse_ctx x = {.sys = sys, .mf = {.sys = sys, .f = {.level = 0, .k_control = 1.0}}};
+    inverse_ctx x = {
+        .sys = sys, .mf = {.sys = sys, .f = {.level = 0, .k_control = 1.0}}, .budget = budget};
     out->control_min = sync_extremum(&x.mf, 0.0, target, -1.0, &out->control_min_time, &x.approx);
     if (out->control_min < 0.0) {
         out->approximate = x.approx;
@@ -258,13 +278,16 @@ sync_status sync_inverse_solve(const sync_system *sys, double target, double hor
             out->has_max = isfinite(window);
             out->scale_max = window;
             double k_s, t_short;
+            if (x.stopped) {
+                return SYNC_ERR_STOPPED;
+            }
             if (largest_admissible(&x, horizon, cap, window, &k_s, &t_short)) {
                 out->has_t_s_at_max = true;
                 out->t_s_at_max = t_short;
                 out->scale_at_max = k_s;
             }
             out->approximate = x.approx;
-            return SYNC_ERR_TARGET_UNREACHABLE;
+            return x.stopped ? SYNC_ERR_STOPPED : SYNC_ERR_TARGET_UNREACHABLE;
         }
         out->scale = k_a;
         out->t_s = t_a;

@@ -195,15 +195,23 @@
 #define API_MAX_COMPONENTS 64
 
 /*
- * Time one sweep, batch or tolerance study may take, s (--max-request-seconds), checked before
- * each point, plan or sample but the first (each solve is bounded by the core's limits above).
- * Protects: a connection thread's time, so that no client can hold a thread longer. Cost: one
- * read of the monotonic clock an item.
- * Docs: api/README.md | time of one sweep, batch or tolerance study
+ * Time one request may take from its body's arrival, s (--max-request-seconds), rendering
+ * included; checked before each point, plan, sample or t_s search of the inverse but the first
+ * (each solve is bounded by the core's limits above). Protects: a worker's time, so that no
+ * client can hold one longer. Cost: one read of the monotonic clock an item.
+ * Docs: api/README.md | time of one request #2
  * Docs: README.md | --max-request-seconds
  */
 #define API_DEFAULT_MAX_REQUEST_SECONDS 10.0
 #define API_CEILING_MAX_REQUEST_SECONDS 3600
+
+/*
+ * Bytes of one answer (--max-answer-bytes), bounded before the work from what the request asks
+ * (samples x plans x columns); a 422 answer-too-large beyond it, which says the size needed.
+ * Protects: memory: an answer is held whole until sent, CSV and SVG included. Cost: 64 MiB.
+ */
+#define API_DEFAULT_MAX_ANSWER_BYTES (64u * 1024u * 1024u)
+#define API_CEILING_MAX_ANSWER_BYTES (1ull << 34)
 
 /* ==== The service: one server (defaults of `syncplan serve`) ============================== */
 
@@ -247,6 +255,22 @@
  * Docs: README.md | --drain-timeout
  */
 #define SVC_DEFAULT_DRAIN_TIMEOUT 20
+
+/*
+ * Seconds for a request's headers from its first byte (--header-timeout, 408 and close), and
+ * the bytes/s its body must average after that grace (--min-body-rate). Protects: connection
+ * slots and memory from slow clients. Cost: a slow client holds its slot that long.
+ */
+#define SVC_DEFAULT_HEADER_TIMEOUT 10
+#define SVC_DEFAULT_MIN_BODY_RATE  16384
+
+/*
+ * Requests computing or waiting to (--max-queue; 503 with Retry-After beyond), and bytes of
+ * request bodies and unsent answers in all (--max-inflight-bytes; 503 beyond). Protects: memory
+ * and the time a queued request waits. Cost: 256 decoded requests; 64 MiB.
+ */
+#define SVC_DEFAULT_MAX_QUEUE    256
+#define SVC_DEFAULT_MAX_INFLIGHT (64u * 1024u * 1024u)
 
 /* ==== The limits against one another ======================================================== */
 

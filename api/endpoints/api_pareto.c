@@ -2,7 +2,7 @@
  */
 #include "api_endpoints.h"
 
-int api_pareto_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
+int api_pareto_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out) {
     api_request_ctx c;
     api_ctx_init(&c, lim, "");
     api_request req;
@@ -15,7 +15,14 @@ int api_pareto_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) 
         api_ctx_free(&c);
         return 422;
     }
-    api_answer_start start = api_answer_begin(out);
+    /* CSV and SVG are made from p; the JSON is written aside then, for its numbers' check */
+    api_buf aside;
+    api_buf_init(&aside);
+    api_buf *answer = out;
+    if (fmt != API_FORMAT_JSON) {
+        out = &aside;
+    }
+    size_t start = out->len, nonfinite = out->nonfinite;
     api_buf_puts(out, "{\"admissible\":{");
     api_buf_member_number(out, "min_exclusive", p.load, false);
     api_buf_member_number(out, "max", p.control_max, true);
@@ -53,7 +60,23 @@ int api_pareto_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) 
         api_buf_putc(out, ']');
     }
     api_buf_puts(out, "}}");
-    int status = api_answer_end(out, start, &c.arena, "", "a point of the front");
+    int status = 200;
+    bool finite = out->nonfinite == nonfinite;
+    if (out == &aside) {
+        status = aside.failed ? 503 : 200;
+        api_buf_free(&aside);
+        out = answer;
+        start = out->len;
+    }
+    if (!finite) { /* a point of the front overflows */
+        out->len = start;
+        out->nonfinite = nonfinite;
+        api_problem_range(out, &c.arena, "", "a point of the front");
+        status = 422;
+    } else if (status == 200 && fmt != API_FORMAT_JSON) {
+        status = api_render_answer(api_render_pareto(out, fmt, lim, &p, req.points), out, start,
+                                   lim, "writing its answer");
+    }
     api_ctx_free(&c);
     return status;
 }

@@ -67,7 +67,7 @@ static bool decode_study(api_request_ctx *c, const cJSON *root, study *s) {
             api_problem_add(d->problems, "/count",
                             "must be left out with corners (all 2^m vertices are solved)");
             ok = false;
-        } else if (!cJSON_IsNumber(count) || n != floor(n) || n < 1 ||
+        } else if (!api_json_integral(count) || n < 1 ||
                    n > (double)c->lim->max_tolerance_samples) {
             api_problem_add(d->problems, "/count",
                             "must be an integer from 1 to %zu (max-tolerance-samples)",
@@ -79,7 +79,7 @@ static bool decode_study(api_request_ctx *c, const cJSON *root, study *s) {
     }
     if (seed != NULL) {
         double x = seed->valuedouble;
-        if (!cJSON_IsNumber(seed) || x != floor(x) || x < 0 || x > 9007199254740992.0) {
+        if (!api_json_integral(seed) || x < 0 || x > 9007199254740992.0) {
             api_problem_add(d->problems, "/seed", "must be an integer from 0 to 2^53");
             ok = false;
         } else {
@@ -372,7 +372,7 @@ static void tol_sample(api_study *run, api_study_worker *w, size_t i, bool out_o
     }
 }
 
-int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
+int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out) {
     api_request_ctx c;
     api_ctx_init(&c, lim, "");
     api_watch watch[API_MAX_TOLERANCES];
@@ -451,6 +451,14 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
         }
         failed += any;
     }
+    /* CSV and SVG are made from the samples; the JSON's other members are written aside then,
+     * for their numbers' check */
+    api_buf aside;
+    api_buf_init(&aside);
+    api_buf *answer = out;
+    if (fmt != API_FORMAT_JSON) {
+        out = &aside;
+    }
     api_answer_start start = api_answer_begin(out);
     api_buf_puts(out, "{\"nominal\":{");
     api_buf_member_number(out, "t_s", nominal.t_s, false);
@@ -480,6 +488,23 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
     api_buf_printf(out, ",\"failures\":{\"samples\":%zu", failed);
     for (int k = 0; k < FAIL_KINDS; k++) {
         api_buf_printf(out, ",\"%s\":%zu", fail_names[k], fails[k]);
+    }
+    if (out == &aside) {
+        int status = c.arena.failed ? 503 : 200;
+        bool finite = aside.nonfinite == 0;
+        status = aside.failed ? 503 : status;
+        api_buf_free(&aside);
+        out = answer;
+        if (status == 200 && !finite) {
+            api_problem_range(out, &c.arena, "", "a number of the answer");
+            status = 422;
+        } else if (status == 200) {
+            status = api_render_answer(api_render_tolerance(out, fmt, lim, ts, n, TOL_BINS), out,
+                                       out->len, lim, "writing its answer");
+        }
+        cJSON_Delete(grad);
+        api_ctx_free(&c);
+        return status;
     }
     api_buf_puts(out, "},\"samples\":{\"t_s\":[");
     for (size_t i = 0; i < n; i++) {
