@@ -3,15 +3,19 @@
 #define SYNC_H
 
 /*
- * The core is one floor of pure C11 (no I/O, no allocation, no globals, no aborts; reentrant).
- * Its contract is three headers, each including only sync_model.h below it:
+ * The core is one floor of pure C11 (no I/O, no globals, no aborts; reentrant; no allocation
+ * except inside the coupled model's solves, which free all of it before they return).
+ * Its contract is four headers:
  * - sync_model.h: profiles, the synchronizer, validation, plans, gradients, the Pareto optimum;
  * - sync_design.h: shift force and cones to control torque, cone heat, blocking;
- * - sync_study.h: the inverse problem and tolerance sampling.
+ * - sync_study.h: the inverse problem and tolerance sampling;
+ * - sync_coupled.h: the coupled model (friction laws, cone temperatures, CVODE), built on the
+ *   other three.
  */
 
 #include "sync_model.h"
 #include "sync_design.h"
 #include "sync_study.h"
+#include "sync_coupled.h"
 
 #endif

@@ -64,18 +64,23 @@ typedef enum {
     SYNC_ERR_ANGLE_RANGE = 19,         /* an angle must lie in (0, pi/2) */
     SYNC_ERR_EFFICIENCY_RANGE = 20,    /* an efficiency must lie in (0, 1] */
     SYNC_ERR_COUNT_RANGE = 21,         /* an integer from 1 to bound */
+    SYNC_ERR_NEEDS_THERMAL = 22,       /* the friction depends on T, but no thermal model */
+    SYNC_ERR_NEEDS_WIDTH = 23,         /* a thermal model or a pressure axis needs cones.width */
+    SYNC_ERR_SHARE_RANGE = 24,         /* a heat share outside [0, 1] */
+    SYNC_ERR_BELOW_ABSOLUTE_ZERO = 25, /* a temperature below -273.15 degC */
     /* Solve results. */
-    SYNC_ERR_NO_ROOT = 32,           /* eq. (17) has no root in (0, horizon] */
-    SYNC_ERR_WORK_LIMIT = 33,        /* the t_s search needed more than SYNC_ROOT_MAX_STEPS */
-    SYNC_ERR_CONTROL_ABOVE_MAX = 34, /* the control profile exceeds control_max on [0, t_s] */
-    SYNC_ERR_INVALID = 35,           /* the input did not pass sync_validate */
-    SYNC_ERR_ARGUMENT = 36,          /* a NULL or inconsistent argument: a caller bug */
-    SYNC_ERR_TANGENT_ROOT = 37,      /* G only touches 0 at t_s: t_s has no derivative */
-    SYNC_ERR_RANGE = 38,             /* a result over- or underflows double precision (t_s below
-                                        DBL_MIN, a statistic infinite): the input's scales are
-                                        too far apart for this plan */
-    SYNC_ERR_CONTROL_NEGATIVE = 39,  /* the inverse problem needs M_F >= 0 on [0, target] */
-    SYNC_ERR_TARGET_UNREACHABLE = 40 /* the target needs a scale above the largest admissible */
+    SYNC_ERR_NO_ROOT = 32,            /* eq. (17) has no root in (0, horizon] */
+    SYNC_ERR_WORK_LIMIT = 33,         /* the t_s search needed more than SYNC_ROOT_MAX_STEPS */
+    SYNC_ERR_CONTROL_ABOVE_MAX = 34,  /* the control profile exceeds control_max on [0, t_s] */
+    SYNC_ERR_INVALID = 35,            /* the input did not pass sync_validate */
+    SYNC_ERR_ARGUMENT = 36,           /* a NULL or inconsistent argument: a caller bug */
+    SYNC_ERR_TANGENT_ROOT = 37,       /* G only touches 0 at t_s: t_s has no derivative */
+    SYNC_ERR_RANGE = 38,              /* a result over- or underflows double precision (t_s below
+                                         DBL_MIN, a statistic infinite): the input's scales are
+                                         too far apart for this plan */
+    SYNC_ERR_CONTROL_NEGATIVE = 39,   /* the inverse problem needs M_F >= 0 on [0, target] */
+    SYNC_ERR_TARGET_UNREACHABLE = 40, /* the target needs a scale above the largest admissible */
+    SYNC_ERR_NO_MEMORY = 41           /* the coupled solver could not allocate its memory */
 } sync_status;
 
 /* A short English name of a status ("no root in horizon"); never NULL, static storage. */
@@ -226,7 +231,30 @@ typedef enum {
     SYNC_FIELD_BLOCKER_FRICTION,
     SYNC_FIELD_LIMIT_ENERGY,
     SYNC_FIELD_LIMIT_POWER,
-    SYNC_FIELD_LIMIT_PRESSURE
+    SYNC_FIELD_LIMIT_PRESSURE,
+    /* sync_friction (sync_validate_friction): index is the array element or SIZE_MAX */
+    SYNC_FIELD_FRICTION_MU,
+    SYNC_FIELD_FRICTION_STATIC,
+    SYNC_FIELD_FRICTION_DYNAMIC,
+    SYNC_FIELD_FRICTION_STRIBECK_SPEED,
+    SYNC_FIELD_FRICTION_EXPONENT,
+    SYNC_FIELD_FRICTION_SPEED,       /* the table's speed axis */
+    SYNC_FIELD_FRICTION_TEMPERATURE, /* its temperature axis */
+    SYNC_FIELD_FRICTION_PRESSURE,    /* its pressure axis */
+    SYNC_FIELD_FRICTION_VALUE,       /* its values (index: the flat index, speed fastest) */
+    SYNC_FIELD_FRICTION_COEFFICIENT, /* the temperature factor's k_T */
+    SYNC_FIELD_FRICTION_REFERENCE,   /* its T_ref */
+    /* sync_thermal (sync_validate_thermal) */
+    SYNC_FIELD_THERMAL_OIL,
+    SYNC_FIELD_THERMAL_INITIAL,
+    SYNC_FIELD_THERMAL_RING_MASS,
+    SYNC_FIELD_THERMAL_RING_SPECIFIC_HEAT,
+    SYNC_FIELD_THERMAL_RING_EFFUSIVITY,
+    SYNC_FIELD_THERMAL_GEAR_EFFUSIVITY,
+    SYNC_FIELD_THERMAL_SHARE,
+    SYNC_FIELD_THERMAL_COOLING_COEFFICIENT,
+    SYNC_FIELD_THERMAL_COOLING_AREA,
+    SYNC_FIELD_LIMIT_SURFACE_TEMPERATURE
 } sync_field;
 
 typedef enum { SYNC_LOAD_VEHICLE = 0, SYNC_LOAD_DRAG = 1, SYNC_LOAD_CONTROL = 2 } sync_load;

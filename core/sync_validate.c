@@ -288,6 +288,14 @@ const char *sync_status_name(sync_status status) {
             return "efficiency outside (0, 1]";
         case SYNC_ERR_COUNT_RANGE:
             return "count out of range";
+        case SYNC_ERR_NEEDS_THERMAL:
+            return "friction depends on temperature without a thermal model";
+        case SYNC_ERR_NEEDS_WIDTH:
+            return "needs the cones' width";
+        case SYNC_ERR_SHARE_RANGE:
+            return "share outside [0, 1]";
+        case SYNC_ERR_BELOW_ABSOLUTE_ZERO:
+            return "below absolute zero";
         case SYNC_ERR_NO_ROOT:
             return "no root in horizon";
         case SYNC_ERR_WORK_LIMIT:
@@ -306,6 +314,8 @@ const char *sync_status_name(sync_status status) {
             return "control negative before the target";
         case SYNC_ERR_TARGET_UNREACHABLE:
             return "target unreachable";
+        case SYNC_ERR_NO_MEMORY:
+            return "out of memory";
     }
     return "unknown status";
 }

@@ -1,0 +1,543 @@
+/* sync_coupled_ode.c - the coupled cone phase by CVODES: set-up, the step loop, the history. */
+#include "sync_coupled_ode.h"
+
+#include <cvodes/cvodes.h>
+
+#include <float.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void silent(int code, const char *module, const char *function, char *msg, void *data) {
+    (void)code;
+    (void)module;
+    (void)function;
+    (void)msg;
+    (void)data; /* the core prints nothing; failures come back as statuses */
+}
+
+/* ---- The step history: each step's interpolating polynomial, for trajectories --------------- */
+
+#define HISTORY_COMPONENTS 6 /* w_1, w_3, T_b, sum of flash, angle_1, angle_3 */
+#define HISTORY_ORDER      6 /* BDF orders up to 5: 6 Taylor coefficients */
+
+typedef struct {
+    double tn;
+    int q;
+    double coef[HISTORY_COMPONENTS][HISTORY_ORDER]; /* y^(k)(tn)/k! */
+} history_step;
+
+typedef struct {
+    history_step *steps;
+    size_t n, cap;
+    bool failed;
+} history;
+
+static void history_add(history *h, void *mem, const ode_ctx *c, N_Vector dky, N_Vector dkq) {
+    realtype tn;
+    int q;
+    CVodeGetCurrentTime(mem, &tn);
+    CVodeGetCurrentOrder(mem, &q);
+    if (h->failed || (h->n > 0 && h->steps[h->n - 1].tn == tn)) {
+        return;
+    }
+    if (h->n == h->cap) {
+        size_t cap = h->cap ? 2 * h->cap : 64;
+        history_step *s = realloc(h->steps, cap * sizeof *s);
+        if (s == NULL) {
+            h->failed = true;
+            return;
+        }
+        h->steps = s;
+        h->cap = cap;
+    }
+    history_step *st = &h->steps[h->n++];
+    memset(st, 0, sizeof *st);
+    st->tn = tn;
+    st->q = q < HISTORY_ORDER ? q : HISTORY_ORDER - 1;
+    double fact = 1.0;
+    for (int k = 0; k <= st->q; k++) {
+        if (k > 0) {
+            fact *= k;
+        }
+        if (CVodeGetDky(mem, tn, k, dky) != CV_SUCCESS ||
+            CVodeGetQuadDky(mem, tn, k, dkq) != CV_SUCCESS) {
+            st->q = k - 1;
+            break;
+        }
+        const double *y = N_VGetArrayPointer(dky), *qv = N_VGetArrayPointer(dkq);
+        st->coef[0][k] = y[Y_W1] / fact;
+        st->coef[1][k] = y[Y_W3] / fact;
+        double tb = c->thermal ? y[Y_TB] : (k == 0 ? c->toil : 0.0), z = 0.0;
+        for (size_t j = 0; j < c->nz; j++) {
+            z += y[Y_Z + j];
+        }
+        st->coef[2][k] = tb / fact;
+        st->coef[3][k] = z / fact;
+        st->coef[4][k] = qv[Q_A1] / fact;
+        st->coef[5][k] = qv[Q_A3] / fact;
+    }
+}
+
+/* The history's components at t (in [t0, last tn]). */
+static void history_eval(const history *h, double t, double out[HISTORY_COMPONENTS]) {
+    size_t lo = 0, hi = h->n - 1; /* the first step whose tn >= t */
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (h->steps[mid].tn >= t) {
+            hi = mid;
+        } else {
+            lo = mid + 1;
+        }
+    }
+    const history_step *st = &h->steps[lo];
+    double x = t - st->tn;
+    for (int i = 0; i < HISTORY_COMPONENTS; i++) {
+        double v = 0.0;
+        for (int k = st->q; k >= 0; k--) {
+            v = v * x + st->coef[i][k];
+        }
+        out[i] = v;
+    }
+}
+
+static void trajectory_rows(const ode_ctx *c, const history *h, double t0, double t1, size_t n,
+                            double *rows) {
+    for (size_t i = 0; i < n; i++) {
+        double t = (i + 1 == n) ? t1 : t0 + (t1 - t0) * (double)i / (double)(n - 1);
+        double x[HISTORY_COMPONENTS];
+        history_eval(h, t, x);
+        double ts = c->thermal ? x[2] + x[3] : 0.0;
+        ode_point pt;
+        sync_ode_point(c, t, x[0], x[1], ts, &pt);
+        double *r = rows + i * SYNC_COLUMNS;
+        r[SYNC_COL_T] = t;
+        r[SYNC_COL_ANGLE_1] = x[4];
+        r[SYNC_COL_ANGLE_3] = x[5];
+        r[SYNC_COL_OMEGA_1] = x[0];
+        r[SYNC_COL_OMEGA_3] = x[1];
+        r[SYNC_COL_SLIP] = pt.slip;
+        r[SYNC_COL_MU] = pt.mu.mu;
+        r[SYNC_COL_CONE_TORQUE] = pt.mc;
+        r[SYNC_COL_TORQUE_SR] = pt.mc - c->jr * pt.d_w1;
+        r[SYNC_COL_POWER] = pt.power;
+        r[SYNC_COL_BULK] = x[2];
+        r[SYNC_COL_SURFACE] = c->thermal ? ts : x[2];
+    }
+}
+
+/* ---- Profiles' rates ------------------------------------------------------------------------- */
+
+double sync_profile_rate(const sync_profile *p, double t) {
+    double sum = 0.0;
+    for (size_t i = 0; i < p->count; i++) {
+        const sync_term *tm = &p->terms[i];
+        switch (tm->kind) {
+            case SYNC_TERM_CONSTANT:
+                break;
+            case SYNC_TERM_HARMONIC: {
+                double w = tm->u.harmonic.angular_frequency;
+                sum += tm->u.harmonic.amplitude * w * cos(w * t + tm->u.harmonic.phase);
+                break;
+            }
+            case SYNC_TERM_POLYNOMIAL: {
+                const double *c = tm->u.polynomial.coef;
+                double d = 0.0;
+                for (size_t k = tm->u.polynomial.count; k-- > 1;) {
+                    d = d * t + (double)k * c[k];
+                }
+                sum += d;
+                break;
+            }
+            case SYNC_TERM_TABLE: {
+                const double *ts = tm->u.table.t, *vs = tm->u.table.value;
+                size_t n = tm->u.table.n;
+                if (n < 2 || t < ts[0] || t >= ts[n - 1]) {
+                    break;
+                }
+                size_t lo = 0, hi = n - 1; /* ts[lo] <= t < ts[hi] */
+                while (hi - lo > 1) {
+                    size_t mid = lo + (hi - lo) / 2;
+                    if (ts[mid] <= t) {
+                        lo = mid;
+                    } else {
+                        hi = mid;
+                    }
+                }
+                sum += (vs[lo + 1] - vs[lo]) / (ts[lo + 1] - ts[lo]);
+                break;
+            }
+        }
+    }
+    return sum;
+}
+
+double sync_coupled_axial_force(const sync_coupled *m, double t) {
+    return m->act->ratio * m->act->efficiency * sync_profile_level(m->shift_force, 0, t, false);
+}
+
+static double fastest_period(const sync_profile *p, double period) {
+    for (size_t i = 0; i < p->count; i++) {
+        if (p->terms[i].kind == SYNC_TERM_HARMONIC) {
+            period = fmin(period, 2.0 * SYNC_PI / p->terms[i].u.harmonic.angular_frequency);
+        }
+    }
+    return period;
+}
+
+/* ---- One phase ------------------------------------------------------------------------------- */
+
+/* What the phase saw, updated at every step end and every root of a rate. */
+static void track(sync_phase_result *out, const ode_ctx *c, double t, const double *y) {
+    ode_rates r;
+    sync_ode_rates(c, t, y, &r);
+    const ode_point *pt = &r.pt;
+    if (pt->power > out->power_peak) {
+        out->power_peak = pt->power;
+        out->power_peak_time = t;
+    }
+    out->mu_min = fmin(out->mu_min, pt->mu.mu);
+    out->mu_max = fmax(out->mu_max, pt->mu.mu);
+    if (pt->ts > out->surface_peak) {
+        out->surface_peak = pt->ts;
+        out->surface_peak_time = t;
+    }
+    out->surface_min = fmin(out->surface_min, pt->ts);
+    out->speed_max = fmax(out->speed_max, pt->v);
+    out->clamped |= pt->mu.clamped;
+    out->cone_open |= pt->fa < 0.0;
+}
+
+typedef struct {
+    SUNContext ctx;
+    void *mem;
+    N_Vector y, q, atol, atolq, dky, dkq, *ys;
+    SUNLinearSolver ls;
+    int ns;
+} cvode_objects;
+
+static void cvode_free(cvode_objects *o) {
+    if (o->mem != NULL) {
+        CVodeFree(&o->mem);
+    }
+    if (o->ls != NULL) {
+        SUNLinSolFree(o->ls);
+    }
+    N_Vector *v[] = {&o->y, &o->q, &o->atol, &o->atolq, &o->dky, &o->dkq};
+    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) {
+        if (*v[i] != NULL) {
+            N_VDestroy(*v[i]);
+        }
+    }
+    if (o->ys != NULL) {
+        N_VDestroyVectorArray(o->ys, o->ns);
+    }
+    if (o->ctx != NULL) {
+        SUNContext_Free(&o->ctx);
+    }
+}
+
+/* The initial states from the copy (for the sensitivities' initial values). */
+static void initial_y(const ode_ctx *c, double *y) {
+    y[Y_W1] = c->sys.omega;
+    y[Y_W3] = c->sys.gear_step * c->sys.omega;
+    if (c->thermal) {
+        y[Y_TB] = c->th.initial_temperature;
+        for (size_t j = 0; j < c->nz; j++) {
+            y[Y_Z + j] = 0.0;
+        }
+    }
+}
+
+static sync_status setup_sensitivities(ode_ctx *c, cvode_objects *o, const sync_coupled *m,
+                                       double *const *params, size_t np) {
+    realtype pbar[SYNC_COUPLED_MAX_PARAMS];
+    for (size_t i = 0; i < np; i++) {
+        c->slot[i] = sync_ode_slot(c, m, params[i]);
+        if (c->slot[i] == NULL) {
+            return SYNC_ERR_ARGUMENT;
+        }
+        c->p[i] = *c->slot[i];
+        pbar[i] = c->p[i] != 0.0 ? fabs(c->p[i]) : 1.0;
+    }
+    o->ns = (int)np;
+    o->ys = N_VCloneVectorArray(o->ns, o->y);
+    if (o->ys == NULL) {
+        return SYNC_ERR_NO_MEMORY;
+    }
+    double lo[SYNC_FLASH_TERMS + 3], hi[SYNC_FLASH_TERMS + 3];
+    for (size_t i = 0; i < np; i++) { /* d y0 / dp: the initial state is linear in p */
+        double keep = *c->slot[i], h = pbar[i] * 1e-6;
+        *c->slot[i] = keep - h;
+        initial_y(c, lo);
+        *c->slot[i] = keep + h;
+        initial_y(c, hi);
+        *c->slot[i] = keep;
+        double *s = N_VGetArrayPointer(o->ys[i]);
+        for (size_t k = 0; k < c->ny; k++) {
+            s[k] = (hi[k] - lo[k]) / (2.0 * h);
+        }
+    }
+    c->np = np;
+    bool ok = CVodeSensInit(o->mem, o->ns, CV_STAGGERED, NULL, o->ys) == CV_SUCCESS &&
+              CVodeSetSensParams(o->mem, c->p, pbar, NULL) == CV_SUCCESS &&
+              CVodeSensEEtolerances(o->mem) == CV_SUCCESS &&
+              CVodeSetSensErrCon(o->mem, SUNTRUE) == CV_SUCCESS &&
+              CVodeSetSensDQMethod(o->mem, CV_CENTERED, 0.0) == CV_SUCCESS;
+    return ok ? SYNC_OK : SYNC_ERR_NO_MEMORY;
+}
+
+static void add_root(ode_ctx *c, int *dirs, root_kind k, int dir) {
+    c->roots[c->nroots] = k;
+    dirs[c->nroots] = dir;
+    c->nroots++;
+}
+
+/* CVODE set up for the phase: the copy in c, the state s0 at t0. */
+static sync_status setup(ode_ctx *c, cvode_objects *o, const sync_coupled_state *s0, double t0,
+                         double t_end) {
+    if (SUNContext_Create(NULL, &o->ctx) != 0) {
+        return SYNC_ERR_NO_MEMORY;
+    }
+    sunindextype ny = (sunindextype)c->ny;
+    o->y = N_VNew_Serial(ny, o->ctx);
+    o->atol = N_VNew_Serial(ny, o->ctx);
+    o->q = N_VNew_Serial(NQ, o->ctx);
+    o->atolq = N_VNew_Serial(NQ, o->ctx);
+    o->dky = N_VNew_Serial(ny, o->ctx);
+    o->dkq = N_VNew_Serial(NQ, o->ctx);
+    o->mem = CVodeCreate(CV_BDF, o->ctx);
+    if (o->y == NULL || o->atol == NULL || o->q == NULL || o->atolq == NULL || o->dky == NULL ||
+        o->dkq == NULL || o->mem == NULL) {
+        return SYNC_ERR_NO_MEMORY;
+    }
+    N_Vector fast[] = {o->y, o->atol, o->q, o->atolq, o->dky, o->dkq};
+    for (size_t i = 0; i < sizeof fast / sizeof fast[0]; i++) {
+        sync_ode_fast_vector(fast[i]);
+    }
+    o->ls = sync_ode_solver(o->ctx, c, &o->mem);
+    if (o->ls == NULL) {
+        return SYNC_ERR_NO_MEMORY;
+    }
+    double *y = N_VGetArrayPointer(o->y), *at = N_VGetArrayPointer(o->atol);
+    double speed = fmax(fabs(s0->omega_1), fabs(s0->omega_3));
+    speed = speed > 0.0 ? speed : 1.0;
+    y[Y_W1] = s0->omega_1;
+    y[Y_W3] = s0->omega_3;
+    at[Y_W1] = at[Y_W3] = SYNC_COUPLED_ATOL_SPEED * speed;
+    if (c->thermal) {
+        y[Y_TB] = s0->bulk_temperature;
+        at[Y_TB] = SYNC_COUPLED_ATOL_TEMPERATURE;
+        for (size_t j = 0; j < c->nz; j++) {
+            y[Y_Z + j] = s0->flash[j];
+            at[Y_Z + j] = SYNC_COUPLED_ATOL_TEMPERATURE;
+        }
+    }
+    double *q = N_VGetArrayPointer(o->q), *aq = N_VGetArrayPointer(o->atolq);
+    double energy = 0.5 * (c->j1 * s0->omega_1 * s0->omega_1 + c->j3 * s0->omega_3 * s0->omega_3);
+    energy = energy > 0.0 ? energy : 1.0;
+    q[Q_A1] = s0->angle_1;
+    q[Q_A3] = s0->angle_3;
+    q[Q_WORK] = s0->work;
+    q[Q_LOADS] = 0.0;
+    aq[Q_A1] = aq[Q_A3] = SYNC_COUPLED_ATOL_SPEED * speed;
+    aq[Q_WORK] = aq[Q_LOADS] = 1e-3 * SYNC_COUPLED_RTOL * energy;
+    double hmax = fastest_period(&c->vehicle, HUGE_VAL);
+    hmax = fastest_period(&c->drag, hmax);
+    hmax = fastest_period(&c->force, hmax) / 8.0;
+    hmax = fmin(hmax, t_end - t0);
+    bool ok = CVodeInit(o->mem, sync_ode_rhs, t0, o->y) == CV_SUCCESS &&
+              CVodeSVtolerances(o->mem, SYNC_COUPLED_RTOL, o->atol) == CV_SUCCESS &&
+              CVodeSetUserData(o->mem, c) == CV_SUCCESS &&
+              CVodeSetErrHandlerFn(o->mem, silent, NULL) == CV_SUCCESS &&
+              CVodeSetMaxNumSteps(o->mem, SYNC_COUPLED_MAX_STEPS) == CV_SUCCESS &&
+              CVodeSetStopTime(o->mem, t_end) == CV_SUCCESS &&
+              CVodeSetMaxStep(o->mem, hmax) == CV_SUCCESS &&
+              CVodeSetLinearSolver(o->mem, o->ls, NULL) == CV_SUCCESS &&
+              CVodeQuadInit(o->mem, sync_ode_quad, o->q) == CV_SUCCESS &&
+              CVodeQuadSVtolerances(o->mem, SYNC_COUPLED_RTOL, o->atolq) == CV_SUCCESS &&
+              CVodeSetQuadErrCon(o->mem, SUNTRUE) == CV_SUCCESS;
+    if (!ok) {
+        return SYNC_ERR_NO_MEMORY;
+    }
+    int dirs[R_KINDS];
+    c->nroots = 0;
+    if (c->opt->stop_at_lock) {
+        add_root(c, dirs, R_SLIP, -1);
+    }
+    add_root(c, dirs, R_SLIP_RATE, 0);
+    add_root(c, dirs, R_POWER_RATE, -1);
+    if (!sync_friction_is_constant(&c->fr)) {
+        add_root(c, dirs, R_MU_RATE, 0);
+    }
+    if (c->thermal) {
+        add_root(c, dirs, R_SURFACE_RATE, 0);
+    }
+    double flo, fhi;
+    sync_profile_range(&c->force, t0, t_end, false, &flo, &fhi);
+    if (!(flo > 0.0)) {
+        add_root(c, dirs, R_FORCE, 0);
+    }
+    if (c->opt->event != NULL) {
+        add_root(c, dirs, R_EVENT, 0);
+    }
+    ok = CVodeRootInit(o->mem, c->nroots, sync_ode_roots) == CV_SUCCESS &&
+         CVodeSetRootDirection(o->mem, dirs) == CV_SUCCESS &&
+         CVodeSetNoInactiveRootWarn(o->mem) == CV_SUCCESS;
+    return ok ? SYNC_OK : SYNC_ERR_NO_MEMORY;
+}
+
+/* Handles the roots CVODE reported at t; returns how the phase ends there (T_END: it goes on). */
+static sync_phase_end on_roots(ode_ctx *c, void *mem, double t, const double *y,
+                               sync_phase_result *out) {
+    int found[R_KINDS] = {0};
+    CVodeGetRootInfo(mem, found);
+    sync_phase_end end = SYNC_PHASE_T_END;
+    track(out, c, t, y);
+    for (int i = 0; i < c->nroots; i++) {
+        if (found[i] == 0) {
+            continue;
+        }
+        switch (c->roots[i]) {
+            case R_SLIP:
+                end = SYNC_PHASE_CROSSING;
+                break;
+            case R_SLIP_RATE: {
+                /* a minimum of the slip within the tolerance of zero is a lock-up too */
+                double slip = y[Y_W3] - y[Y_W1];
+                double tol = SYNC_COUPLED_TOUCH *
+                             (2.0 * SYNC_COUPLED_ATOL_SPEED * fmax(fabs(y[Y_W1]), fabs(y[Y_W3])) +
+                              SYNC_COUPLED_RTOL * (fabs(y[Y_W1]) + fabs(y[Y_W3])));
+                if (c->opt->stop_at_lock && found[i] > 0 && slip <= tol &&
+                    end != SYNC_PHASE_CROSSING) {
+                    end = SYNC_PHASE_TOUCH;
+                }
+                break;
+            }
+            case R_FORCE:
+                out->cone_open = true;
+                break;
+            case R_EVENT:
+                if (end == SYNC_PHASE_T_END) {
+                    end = SYNC_PHASE_EVENT;
+                }
+                break;
+            default:
+                break;
+        }
+    }
+    return end;
+}
+
+sync_status sync_coupled_run(const sync_coupled *m, double t0, const sync_coupled_state *s0,
+                             double t_end, const sync_phase_options *opt, sync_coupled_state *s1,
+                             sync_phase_result *out, double *const *params, size_t np,
+                             double *ds_dp) {
+    if (m == NULL || m->sys == NULL || m->act == NULL || m->shift_force == NULL ||
+        m->friction == NULL || s0 == NULL || opt == NULL || s1 == NULL || out == NULL ||
+        !(t_end > t0) || np > SYNC_COUPLED_MAX_PARAMS || (np > 0 && ds_dp == NULL) ||
+        !(s0->flash_span > 0.0) || (opt->samples > 0 && opt->samples < 2)) {
+        return SYNC_ERR_ARGUMENT;
+    }
+    if (!sync_coupled_valid(m)) {
+        return SYNC_ERR_INVALID;
+    }
+    ode_ctx c = {.opt = opt};
+    cvode_objects o = {0};
+    history h = {0};
+    sync_status st = sync_ode_copy(&c, m, s0->flash_span);
+    if (st == SYNC_OK) {
+        st = setup(&c, &o, s0, t0, t_end);
+    }
+    if (st == SYNC_OK && np > 0) {
+        st = setup_sensitivities(&c, &o, m, params, np);
+    }
+    *out = (sync_phase_result){.mu_min = HUGE_VAL,
+                               .mu_max = -HUGE_VAL,
+                               .surface_peak = -HUGE_VAL,
+                               .surface_min = HUGE_VAL};
+    double t = t0;
+    sync_phase_end end = SYNC_PHASE_T_END;
+    if (st == SYNC_OK) {
+        double *y = N_VGetArrayPointer(o.y);
+        track(out, &c, t0, y);
+        ode_rates r0;
+        sync_ode_rates(&c, t0, y, &r0);
+        out->mu_start = r0.pt.mu.mu;
+        for (long steps = 0;;) {
+            int flag = CVode(o.mem, t_end, o.y, &t, CV_ONE_STEP);
+            if (flag < 0) {
+                st = flag == CV_TOO_MUCH_WORK ? SYNC_ERR_WORK_LIMIT
+                     : flag == CV_MEM_FAIL    ? SYNC_ERR_NO_MEMORY
+                                              : SYNC_ERR_RANGE;
+                break;
+            }
+            if (opt->trajectory != NULL && opt->samples > 0) {
+                history_add(&h, o.mem, &c, o.dky, o.dkq);
+            }
+            if (flag == CV_ROOT_RETURN) {
+                end = on_roots(&c, o.mem, t, y, out);
+                if (end != SYNC_PHASE_T_END) {
+                    break;
+                }
+                continue;
+            }
+            track(out, &c, t, y);
+            if (flag == CV_TSTOP_RETURN || t >= t_end) {
+                break;
+            }
+            if (++steps >= SYNC_COUPLED_MAX_STEPS) {
+                st = SYNC_ERR_WORK_LIMIT;
+                break;
+            }
+        }
+    }
+    if (st == SYNC_OK && h.failed) {
+        st = SYNC_ERR_NO_MEMORY;
+    }
+    if (st == SYNC_OK) {
+        realtype tq;
+        const double *y = N_VGetArrayPointer(o.y);
+        CVodeGetQuad(o.mem, &tq, o.q);
+        const double *q = N_VGetArrayPointer(o.q);
+        sync_ode_state(&c, y, q, s1);
+        ode_point pt;
+        sync_ode_point(&c, t, y[Y_W1], y[Y_W3], sync_ode_surface(&c, y), &pt);
+        out->t_stop = t;
+        out->end = end;
+        out->slip_rate = pt.d_slip;
+        out->mu_stop = pt.mu.mu;
+        out->energy_loads = q[Q_LOADS];
+        long nst = 0;
+        CVodeGetNumSteps(o.mem, &nst);
+        out->steps = nst;
+        if (!c.thermal) {
+            out->surface_peak = out->surface_min = c.toil;
+            out->surface_peak_time = t0;
+        }
+        if (opt->trajectory != NULL && opt->samples > 0) {
+            trajectory_rows(&c, &h, t0, t, opt->samples, opt->trajectory);
+        }
+        if (np > 0) {
+            realtype ts;
+            st = CVodeGetSens(o.mem, &ts, o.ys) == CV_SUCCESS ? SYNC_OK : SYNC_ERR_RANGE;
+            for (size_t i = 0; i < np && st == SYNC_OK; i++) {
+                const double *s = N_VGetArrayPointer(o.ys[i]);
+                ds_dp[i] = s[Y_W3] - s[Y_W1];
+            }
+        }
+    }
+    if (c.failed && st == SYNC_OK) {
+        st = SYNC_ERR_RANGE;
+    }
+    cvode_free(&o);
+    free(h.steps);
+    free(c.terms);
+    return st;
+}
+
+sync_status sync_coupled_phase(const sync_coupled *m, double t0, const sync_coupled_state *s0,
+                               double t_end, const sync_phase_options *opt, sync_coupled_state *s1,
+                               sync_phase_result *out) {
+    return sync_coupled_run(m, t0, s0, t_end, opt, s1, out, NULL, 0, NULL);
+}

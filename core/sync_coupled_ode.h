@@ -1,0 +1,124 @@
+/* sync_coupled_ode.h - the coupled phase's model and integration, private to the core's files. */
+#ifndef SYNC_COUPLED_ODE_H
+#define SYNC_COUPLED_ODE_H
+
+#include "sync_internal.h"
+
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_linearsolver.h>
+
+/*
+ * sync_coupled_phase with forward sensitivities: params (np addresses inside the model's objects,
+ * as sync_coupled_gradient takes them) and, when np > 0, ds_dp[np] gets the derivative of the
+ * slip w_3 - w_1 at t_stop with respect to each (the initial state's own dependence included:
+ * s0 must be sync_coupled_initial_state's). Everything else as sync_coupled_phase.
+ */
+sync_status sync_coupled_run(const sync_coupled *m, double t0, const sync_coupled_state *s0,
+                             double t_end, const sync_phase_options *opt, sync_coupled_state *s1,
+                             sync_phase_result *out, double *const *params, size_t np,
+                             double *ds_dp);
+
+/* The kernel's rates (1/s) and weights (1/sqrt(s)) for a span (s). */
+void sync_flash_kernel(double span, double *rate, double *weight);
+
+/* The value's rate of change dp/dt of a profile at t (N*m/s, or the profile's unit per s); a
+ * table's slope is the segment's to the right of t (0 outside the table). */
+double sync_profile_rate(const sync_profile *p, double t);
+
+/* The axial force on the cones at t (N): shift_force * ratio * efficiency, before clamping. */
+double sync_coupled_axial_force(const sync_coupled *m, double t);
+
+/* ---- The model as the integrator sees it (sync_coupled_model.c) ------------------------------ */
+
+enum { Y_W1, Y_W3, Y_TB, Y_Z };           /* states: speeds, bulk temperature, flash (Y_Z + j) */
+enum { Q_A1, Q_A3, Q_WORK, Q_LOADS, NQ }; /* quadratures: angles, heat, the loads' work */
+
+/* Root functions, in the order they are set up (only those that apply). */
+typedef enum {
+    R_SLIP,         /* s = w_3 - w_1, falling: a crossing */
+    R_SLIP_RATE,    /* s': its minima (touch) and maxima */
+    R_POWER_RATE,   /* P': the peak power */
+    R_MU_RATE,      /* mu': its extremes */
+    R_SURFACE_RATE, /* T_s': the peak surface temperature */
+    R_FORCE,        /* F_a: the cone opening */
+    R_EVENT,        /* the caller's */
+    R_KINDS
+} root_kind;
+
+typedef struct {
+    sync_system sys;
+    sync_actuation act;
+    sync_friction fr;
+    sync_thermal th;
+    sync_term *terms; /* vehicle, drag and force terms (heap) */
+    sync_profile vehicle, drag, force;
+    bool thermal;
+    size_t nz, ny; /* flash states; all states */
+    /* derived by derive() */
+    double j1, j3, jr, scale, cone, radius, face, area, share, mc, ha, cf, toil;
+    double rate[SYNC_FLASH_TERMS], weight[SYNC_FLASH_TERMS], span;
+    /* sensitivities: slots in the copy and the parameter vector CVODES perturbs */
+    double *slot[SYNC_COUPLED_MAX_PARAMS];
+    realtype p[SYNC_COUPLED_MAX_PARAMS];
+    size_t np;
+    /* roots */
+    root_kind roots[R_KINDS];
+    int nroots;
+    const sync_phase_options *opt;
+    int failed; /* a callback met a non-finite number */
+} ode_ctx;
+
+/* The private copy of the model (its terms on the heap: free c->terms), flash kernel of span. */
+sync_status sync_ode_copy(ode_ctx *c, const sync_coupled *m, double span);
+/* Where an address of the caller's model lies in the copy (NULL: outside it). */
+double *sync_ode_slot(ode_ctx *c, const sync_coupled *m, double *addr);
+/* Writes the parameters CVODES perturbs into their slots and derives again (when there are any). */
+void sync_ode_unpack(ode_ctx *c);
+
+typedef struct {
+    double fa, fplus, mv, md, slip, ts, v, pressure, k, mc, power;
+    sync_mu mu;
+    double d_w1, d_w3, d_slip; /* time derivatives */
+} ode_point;
+
+/* Loads, force, friction, torques and the speeds' rates at (t, w_1, w_3, T_s). */
+void sync_ode_point(const ode_ctx *c, double t, double w1, double w3, double ts, ode_point *pt);
+/* T_s of a state vector (0 without a thermal model). */
+double sync_ode_surface(const ode_ctx *c, const double *y);
+
+typedef struct {
+    ode_point pt;
+    double d_ts, d_mu, d_power, fa_rate;
+} ode_rates;
+
+/* The point and the time derivatives of T_s, mu and P along the flow at (t, y). */
+void sync_ode_rates(const ode_ctx *c, double t, const double *y, ode_rates *r);
+
+/* The structure of the Jacobian of the right side at (t, y): J = diag(d) + u1 a1^T + u2 a2^T,
+ * each vector c->ny long (u1, u2 fixed by the model; a1 = grad M_c, a2 = grad P). */
+void sync_ode_jacobian(const ode_ctx *c, double t, const double *y, double *d, double *u1,
+                       double *a1, double *u2, double *a2);
+
+/* CVODE's callbacks: the right side, the quadratures, the root functions. */
+int sync_ode_rhs(realtype t, N_Vector y, N_Vector ydot, void *data);
+int sync_ode_quad(realtype t, N_Vector y, N_Vector qdot, void *data);
+int sync_ode_roots(realtype t, N_Vector y, realtype *g, void *data);
+
+/* The state of the phase from the flow's states y and quadratures q. */
+void sync_ode_state(const ode_ctx *c, const double *y, const double *q, sync_coupled_state *s);
+
+/* Gives a serial vector (and every clone of it) the vector operations of sync_coupled_vector.c,
+ * the same operations compiled with optimisation. */
+void sync_ode_fast_vector(N_Vector v);
+
+/* ---- The linear solver (sync_coupled_solver.c) ----------------------------------------------- */
+
+/*
+ * CVODE's Newton systems (I - gamma J) x = b for this model's Jacobian, a diagonal plus two
+ * rank-one terms: by Woodbury's identity in O(n) with the Jacobian at the current iterate (a
+ * matrix-embedded SUNLinearSolver: CVODE hands it no matrix; it reads gamma, t and y from the
+ * integrator). NULL when memory runs out; SUNLinSolFree frees it.
+ */
+SUNLinearSolver sync_ode_solver(SUNContext sunctx, ode_ctx *c, void **mem);
+
+#endif

@@ -1,0 +1,87 @@
+/* sync_flash.c - the thermal model: the ring's heat share, its checks, the flash kernel scaled. */
+#include "sync_coupled_ode.h"
+#include "sync_flash_kernel.h"
+
+#include <math.h>
+#include <stdint.h>
+
+_Static_assert(SYNC_FLASH_TERMS == SYNC_FLASH_KERNEL_TERMS, "the kernel's size is the header's");
+
+double sync_thermal_share(const sync_thermal *th) {
+    return th->has_share ? th->share
+                         : th->ring_effusivity / (th->ring_effusivity + th->gear_effusivity);
+}
+
+void sync_flash_kernel(double span, double *rate, double *weight) {
+    double root = sqrt(span);
+    for (size_t j = 0; j < SYNC_FLASH_TERMS; j++) {
+        rate[j] = sync_flash_rate[j] / span;
+        weight[j] = sync_flash_weight[j] / root;
+    }
+}
+
+typedef struct {
+    sync_issue *out;
+    size_t cap, count;
+} issue_list;
+
+static void add(issue_list *l, sync_field field, sync_status reason, double bound) {
+    if (l->count < l->cap) {
+        l->out[l->count] =
+            (sync_issue){.field = field, .reason = reason, .index = SIZE_MAX, .bound = bound};
+    }
+    l->count++;
+}
+
+static void finite(issue_list *l, sync_field field, double x) {
+    if (!isfinite(x)) {
+        add(l, field, SYNC_ERR_NOT_FINITE, 0.0);
+    }
+}
+
+static void positive(issue_list *l, sync_field field, double x) {
+    if (!isfinite(x)) {
+        add(l, field, SYNC_ERR_NOT_FINITE, 0.0);
+    } else if (!(x > 0.0)) {
+        add(l, field, SYNC_ERR_NOT_POSITIVE, 0.0);
+    }
+}
+
+static void non_negative(issue_list *l, sync_field field, double x) {
+    if (!isfinite(x)) {
+        add(l, field, SYNC_ERR_NOT_FINITE, 0.0);
+    } else if (!(x >= 0.0)) {
+        add(l, field, SYNC_ERR_NEGATIVE, 0.0);
+    }
+}
+
+size_t sync_validate_thermal(const sync_thermal *th, sync_issue *out, size_t cap) {
+    issue_list l = {.out = out, .cap = out == NULL ? 0 : cap};
+    if (th == NULL) {
+        return 1;
+    }
+    /* temperatures in degC: at least absolute zero */
+    finite(&l, SYNC_FIELD_THERMAL_OIL, th->oil_temperature);
+    finite(&l, SYNC_FIELD_THERMAL_INITIAL, th->initial_temperature);
+    if (isfinite(th->oil_temperature) && th->oil_temperature < -273.15) {
+        add(&l, SYNC_FIELD_THERMAL_OIL, SYNC_ERR_BELOW_ABSOLUTE_ZERO, -273.15);
+    }
+    if (isfinite(th->initial_temperature) && th->initial_temperature < -273.15) {
+        add(&l, SYNC_FIELD_THERMAL_INITIAL, SYNC_ERR_BELOW_ABSOLUTE_ZERO, -273.15);
+    }
+    positive(&l, SYNC_FIELD_THERMAL_RING_MASS, th->ring_mass);
+    positive(&l, SYNC_FIELD_THERMAL_RING_SPECIFIC_HEAT, th->ring_specific_heat);
+    positive(&l, SYNC_FIELD_THERMAL_RING_EFFUSIVITY, th->ring_effusivity);
+    if (th->has_share) {
+        if (!isfinite(th->share)) {
+            add(&l, SYNC_FIELD_THERMAL_SHARE, SYNC_ERR_NOT_FINITE, 0.0);
+        } else if (!(th->share >= 0.0 && th->share <= 1.0)) {
+            add(&l, SYNC_FIELD_THERMAL_SHARE, SYNC_ERR_SHARE_RANGE, 1.0);
+        }
+    } else {
+        positive(&l, SYNC_FIELD_THERMAL_GEAR_EFFUSIVITY, th->gear_effusivity);
+    }
+    non_negative(&l, SYNC_FIELD_THERMAL_COOLING_COEFFICIENT, th->cooling_coefficient);
+    non_negative(&l, SYNC_FIELD_THERMAL_COOLING_AREA, th->cooling_area);
+    return l.count;
+}
