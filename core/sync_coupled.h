@@ -237,10 +237,12 @@ typedef struct {
     double surface_peak, surface_peak_time;   /* max of T_s, degC, s */
     double surface_min;                       /* min of T_s, degC */
     double speed_max;                         /* max of v, m/s */
-    double energy_loads; /* J: integral of M_v w_1 + M_d w_3 (the energy check's) */
-    bool cone_open;      /* F_a <= 0 somewhere: the cone was open there */
-    unsigned clamped;    /* sync_clamp bits of the friction along the accepted steps */
-    long steps;          /* integrator steps */
+    double energy_loads;   /* J: integral of M_v w_1 + M_d w_3 (the energy check's) */
+    double force_integral; /* N*s: integral of F_a^+ */
+    double torque_max;     /* max of M_c, N*m */
+    bool cone_open;        /* F_a <= 0 somewhere: the cone was open there */
+    unsigned clamped;      /* sync_clamp bits of the friction along the accepted steps */
+    long steps;            /* integrator steps */
 } sync_phase_result;
 
 /*
@@ -289,9 +291,12 @@ typedef struct {
     bool touch;                         /* lock-up by a touch rather than a crossing */
     double speed_final;                 /* w_1(t_s) = w_3(t_s), rad/s */
     double slip_rate;                   /* s'(t_s), rad/s^2 (0 at a touch) */
+    double slip_end;                    /* s at t_s (~0), or at the horizon for SYNC_ERR_NO_ROOT */
     double work;                        /* W, J */
     double share;                       /* gamma (1 without a thermal model) */
     double cone_torque_mean;            /* (1/t_s) integral of M_c, N*m */
+    double cone_torque_max;             /* N*m */
+    double force_mean, force_max;       /* F_a^+ over [0, t_s], N */
     double power_peak, power_peak_time; /* W, s */
     double mu_min, mu_max, mu_start, mu_sync;
     double hold_torque;   /* (J_3 M_v - J_1 M_d)/(J_1 + J_3) at t_s, N*m: what keeps one speed */
@@ -318,12 +323,23 @@ typedef struct {
  * carried from the shift before, cooled over the interval: T_oil + (T_b - T_oil)
  * exp(-h A_h interval / (m c)); the flash of a shift is taken to have spread into the ring by the
  * next), to lock-up within the horizon. shifts: the caller's array of opt->repeat entries (or
- * NULL). The flash kernel spans min(horizon, SYNC_FLASH_SPAN); a shift that outlasts it is solved
+ * NULL). The flash kernel spans SYNC_FLASH_SPAN; a shift that outlasts it is solved
  * again with the span 2 t_s (warning SYNC_COUPLED_WARN_SPAN). Errors: those of
- * sync_coupled_phase, SYNC_ERR_NO_ROOT (a shift does not lock within the horizon).
+ * sync_coupled_phase, SYNC_ERR_NO_ROOT (a shift does not lock within the horizon: plan->t_s is
+ * then the horizon and plan->slip_end the slip there, rad/s).
  */
 sync_status sync_coupled_solve(const sync_coupled *m, const sync_coupled_options *opt,
                                sync_coupled_plan *plan, sync_coupled_shift *shifts);
+
+/*
+ * The design figures of a solved coupled plan in the paper's model's terms (control = the cone's
+ * torque M_c; friction work, area, energy and power per area, pressure from F_a^+, the limits,
+ * the surface temperature limit against the hottest shift, and the blocking safety
+ * min mu (n R_m / sin alpha) / (R_b (1 - mu_b tan beta) / (mu_b + tan beta))). Errors:
+ * SYNC_ERR_ARGUMENT, SYNC_ERR_RANGE.
+ */
+sync_status sync_coupled_design(const sync_coupled *m, const sync_coupled_plan *p,
+                                sync_design *out);
 
 /* Only t_s of the first shift (s): what sweeps and inverse steps need. Errors as
  * sync_coupled_solve. */

@@ -165,6 +165,7 @@ int sync_ode_quad(realtype t, N_Vector yv, N_Vector qdot, void *data) {
     q[Q_A3] = y[Y_W3];
     q[Q_WORK] = pt.power;
     q[Q_LOADS] = pt.mv * y[Y_W1] + pt.md * y[Y_W3];
+    q[Q_FORCE] = pt.fplus;
     return isfinite(q[Q_WORK]) && isfinite(q[Q_LOADS]) ? 0 : -1;
 }
 
@@ -220,8 +221,8 @@ void sync_ode_rates(const ode_ctx *c, double t, const double *y, ode_rates *r) {
     double d_v = c->radius * (pt->slip >= 0.0 ? 1.0 : -1.0) * pt->d_slip;
     double d_p = c->face > 0.0 ? d_fplus / c->face : 0.0;
     r->d_mu = pt->mu.d_speed * d_v + pt->mu.d_temperature * r->d_ts + pt->mu.d_pressure * d_p;
-    double d_mc = c->cone * (d_fplus * pt->mu.mu + pt->fplus * r->d_mu);
-    r->d_power = d_mc * pt->slip + pt->mc * pt->d_slip;
+    r->d_mc = c->cone * (d_fplus * pt->mu.mu + pt->fplus * r->d_mu);
+    r->d_power = r->d_mc * pt->slip + pt->mc * pt->d_slip;
 }
 
 void sync_ode_state(const ode_ctx *c, const double *y, const double *q, sync_coupled_state *s) {
@@ -253,6 +254,9 @@ int sync_ode_roots(realtype t, N_Vector yv, realtype *g, void *data) {
                 break;
             case R_POWER_RATE:
                 g[i] = r.d_power;
+                break;
+            case R_TORQUE_RATE:
+                g[i] = r.d_mc;
                 break;
             case R_MU_RATE:
                 g[i] = r.d_mu;

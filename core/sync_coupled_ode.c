@@ -192,6 +192,7 @@ static void track(sync_phase_result *out, const ode_ctx *c, double t, const doub
     ode_rates r;
     sync_ode_rates(c, t, y, &r);
     const ode_point *pt = &r.pt;
+    out->torque_max = fmax(out->torque_max, pt->mc);
     if (pt->power > out->power_peak) {
         out->power_peak = pt->power;
         out->power_peak_time = t;
@@ -342,6 +343,8 @@ static sync_status setup(ode_ctx *c, cvode_objects *o, const sync_coupled_state 
     q[Q_LOADS] = 0.0;
     aq[Q_A1] = aq[Q_A3] = SYNC_COUPLED_ATOL_SPEED * speed;
     aq[Q_WORK] = aq[Q_LOADS] = 1e-3 * SYNC_COUPLED_RTOL * energy;
+    q[Q_FORCE] = 0.0;
+    aq[Q_FORCE] = 1e-12; /* N*s: relative control on the force's integral */
     double hmax = fastest_period(&c->vehicle, HUGE_VAL);
     hmax = fastest_period(&c->drag, hmax);
     hmax = fastest_period(&c->force, hmax) / 8.0;
@@ -367,6 +370,7 @@ static sync_status setup(ode_ctx *c, cvode_objects *o, const sync_coupled_state 
     }
     add_root(c, dirs, R_SLIP_RATE, 0);
     add_root(c, dirs, R_POWER_RATE, -1);
+    add_root(c, dirs, R_TORQUE_RATE, -1);
     if (!sync_friction_is_constant(&c->fr)) {
         add_root(c, dirs, R_MU_RATE, 0);
     }
@@ -508,6 +512,7 @@ sync_status sync_coupled_run(const sync_coupled *m, double t0, const sync_couple
         out->slip_rate = pt.d_slip;
         out->mu_stop = pt.mu.mu;
         out->energy_loads = q[Q_LOADS];
+        out->force_integral = q[Q_FORCE];
         long nst = 0;
         CVodeGetNumSteps(o.mem, &nst);
         out->steps = nst;

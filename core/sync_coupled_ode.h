@@ -30,14 +30,15 @@ double sync_coupled_axial_force(const sync_coupled *m, double t);
 
 /* ---- The model as the integrator sees it (sync_coupled_model.c) ------------------------------ */
 
-enum { Y_W1, Y_W3, Y_TB, Y_Z };           /* states: speeds, bulk temperature, flash (Y_Z + j) */
-enum { Q_A1, Q_A3, Q_WORK, Q_LOADS, NQ }; /* quadratures: angles, heat, the loads' work */
+enum { Y_W1, Y_W3, Y_TB, Y_Z }; /* states: speeds, bulk temperature, flash (Y_Z + j) */
+enum { Q_A1, Q_A3, Q_WORK, Q_LOADS, Q_FORCE, NQ }; /* quadratures: angles, heat, loads' work, F+ */
 
 /* Root functions, in the order they are set up (only those that apply). */
 typedef enum {
     R_SLIP,         /* s = w_3 - w_1, falling: a crossing */
     R_SLIP_RATE,    /* s': its minima (touch) and maxima */
     R_POWER_RATE,   /* P': the peak power */
+    R_TORQUE_RATE,  /* M_c': the peak cone torque */
     R_MU_RATE,      /* mu': its extremes */
     R_SURFACE_RATE, /* T_s': the peak surface temperature */
     R_FORCE,        /* F_a: the cone opening */
@@ -88,7 +89,7 @@ double sync_ode_surface(const ode_ctx *c, const double *y);
 
 typedef struct {
     ode_point pt;
-    double d_ts, d_mu, d_power, fa_rate;
+    double d_ts, d_mu, d_mc, d_power, fa_rate;
 } ode_rates;
 
 /* The point and the time derivatives of T_s, mu and P along the flow at (t, y). */

@@ -107,13 +107,13 @@ static sync_status first_shift(const sync_coupled *m, double horizon, size_t sam
                                double *trajectory, sync_coupled_state *s1, sync_phase_result *r,
                                double *span, bool *regrown, double *const *params, size_t np,
                                double *ds_dp) {
-    *span = fmin(horizon, SYNC_FLASH_SPAN);
+    *span = SYNC_FLASH_SPAN; /* not the horizon's: a plan's figures do not depend on it */
     *regrown = false;
     double tb0 = m->thermal != NULL ? m->thermal->initial_temperature : 0.0;
     sync_status st =
         one_shift(m, *span, tb0, horizon, samples, trajectory, s1, r, params, np, ds_dp);
     if (st == SYNC_OK && m->thermal != NULL && r->t_stop > *span) {
-        *span = fmin(horizon, 2.0 * r->t_stop);
+        *span = 2.0 * r->t_stop;
         *regrown = true;
         st = one_shift(m, *span, tb0, horizon, samples, trajectory, s1, r, params, np, ds_dp);
     }
@@ -175,11 +175,14 @@ static void first_figures(const sync_coupled *m, const sync_coupled_state *s1,
     p->touch = r->end == SYNC_PHASE_TOUCH;
     p->speed_final = 0.5 * (s1->omega_1 + s1->omega_3);
     p->slip_rate = p->touch ? 0.0 : r->slip_rate;
+    p->slip_end = s1->omega_3 - s1->omega_1;
     p->work = s1->work;
     p->share = m->thermal != NULL ? sync_thermal_share(m->thermal) : 1.0;
     double v1 = sync_profile_level(&s->vehicle, 1, t_s, false);
     double d1 = sync_profile_level(&s->drag, 1, t_s, false);
     p->cone_torque_mean = (j3 * (w3 - s1->omega_3) - d1) / t_s;
+    p->cone_torque_max = r->torque_max;
+    p->force_mean = r->force_integral / t_s;
     p->power_peak = r->power_peak;
     p->power_peak_time = r->power_peak_time;
     p->mu_min = r->mu_min;
@@ -194,6 +197,7 @@ static void first_figures(const sync_coupled *m, const sync_coupled_state *s1,
     p->bulk_end = s1->bulk_temperature;
     double fmin_, fmax_;
     force_extremes(m, t_s, &fmin_, &fmax_);
+    p->force_max = fmax(fmax_, 0.0);
     const sync_actuation *a = m->act;
     if (a->has_width) {
         double face = sin(a->half_angle) * 2.0 * SYNC_PI * a->mean_radius * a->width;
@@ -236,6 +240,10 @@ sync_status sync_coupled_solve(const sync_coupled *m, const sync_coupled_options
     double span;
     sync_status st = first_shift(m, opt->horizon, opt->samples, opt->trajectory, &s1, &r, &span,
                                  &regrown, NULL, 0, NULL);
+    if (st == SYNC_ERR_NO_ROOT) {
+        plan->t_s = r.t_stop;
+        plan->slip_end = s1.omega_3 - s1.omega_1;
+    }
     if (st != SYNC_OK) {
         return st;
     }
@@ -318,6 +326,82 @@ sync_status sync_coupled_time(const sync_coupled *m, double horizon, double *t_s
         *t_s = r.t_stop;
     }
     return st == SYNC_OK && !(*t_s >= DBL_MIN) ? SYNC_ERR_RANGE : st;
+}
+
+sync_status sync_coupled_design(const sync_coupled *m, const sync_coupled_plan *p,
+                                sync_design *out) {
+    if (m == NULL || m->act == NULL || p == NULL || out == NULL) {
+        return SYNC_ERR_ARGUMENT;
+    }
+    const sync_actuation *a = m->act;
+    double cone = a->cone_count * a->mean_radius / sin(a->half_angle), T = p->t_s;
+    *out = (sync_design){.torque_per_newton = cone * p->mu_start,
+                         .control_mean = p->cone_torque_mean,
+                         .control_max = p->cone_torque_max,
+                         .force_mean = p->force_mean,
+                         .force_max = p->force_max,
+                         .friction_work = p->work,
+                         .power_peak = p->power_peak,
+                         .power_peak_time = p->power_peak_time,
+                         .within_energy = true,
+                         .within_power = true,
+                         .within_pressure = true,
+                         .within_surface = true};
+    if (a->has_width) {
+        double face = sin(a->half_angle) * 2.0 * SYNC_PI * a->mean_radius * a->width;
+        out->has_area = true;
+        out->area = a->cone_count * 2.0 * SYNC_PI * a->mean_radius * a->width;
+        out->energy_per_area = p->work / out->area;
+        out->power_per_area_mean = out->energy_per_area / T;
+        out->power_per_area_peak = p->power_peak / out->area;
+        out->pressure_mean = p->force_mean / face;
+        out->pressure_max = p->force_max / face;
+        const struct {
+            bool has;
+            double value, limit;
+            bool *within;
+            unsigned bit;
+        } checks[] = {{a->has_energy_limit, out->energy_per_area, a->energy_limit,
+                       &out->within_energy, SYNC_DESIGN_OVER_ENERGY},
+                      {a->has_power_limit, out->power_per_area_peak, a->power_limit,
+                       &out->within_power, SYNC_DESIGN_OVER_POWER},
+                      {a->has_pressure_limit, out->pressure_max, a->pressure_limit,
+                       &out->within_pressure, SYNC_DESIGN_OVER_PRESSURE},
+                      {a->has_surface_limit && m->thermal != NULL, p->surface_peak_all,
+                       a->surface_limit, &out->within_surface, SYNC_DESIGN_OVER_SURFACE}};
+        for (size_t i = 0; i < sizeof checks / sizeof checks[0]; i++) {
+            if (checks[i].has && checks[i].value > checks[i].limit) {
+                *checks[i].within = false;
+                out->warnings |= checks[i].bit;
+            }
+        }
+    }
+    if (a->has_blocker) {
+        double kb = sync_index_torque_per_newton(a);
+        out->has_blocker = true;
+        out->index_per_newton = kb;
+        out->index_mean = kb * p->force_mean;
+        out->index_max = kb >= 0.0 ? kb * p->force_max : 0.0;
+        if (kb > 0.0) {
+            out->has_safety = true;
+            out->safety_min = p->mu_min * cone / kb;
+            out->blocks = out->safety_min >= 1.0;
+            if (!out->blocks) {
+                out->warnings |= SYNC_DESIGN_INDEXES_EARLY;
+            }
+        } else {
+            out->blocks = true;
+            out->warnings |= SYNC_DESIGN_SELF_LOCKING;
+        }
+    }
+    const double v[] = {out->energy_per_area, out->power_per_area_peak, out->pressure_max,
+                        out->index_max, out->has_safety ? out->safety_min : 0.0};
+    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) {
+        if (!isfinite(v[i])) {
+            return SYNC_ERR_RANGE;
+        }
+    }
+    return SYNC_OK;
 }
 
 /* ---- Gradient -------------------------------------------------------------------------------- */
@@ -410,7 +494,8 @@ sync_status sync_coupled_inverse(const sync_coupled *m, double target, double ho
     }
     out->scale = hi;
     out->t_s = t_s;
-    out->reached_early = t_s < target * (1.0 - 1e-9);
+    /* t_s(k) is continuous; within the integration's accuracy of the target it is the target */
+    out->reached_early = t_s < target * (1.0 - 1e-6);
     if (has_cap) {
         double flo, fhi;
         force_extremes(m, target, &flo, &fhi);

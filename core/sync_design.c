@@ -73,6 +73,13 @@ size_t sync_validate_actuation(const sync_actuation *a, sync_issue *out, size_t 
     if (a->has_pressure_limit) {
         positive(&l, SYNC_FIELD_LIMIT_PRESSURE, a->pressure_limit);
     }
+    if (a->has_surface_limit) {
+        if (!isfinite(a->surface_limit)) {
+            add(&l, SYNC_FIELD_LIMIT_SURFACE_TEMPERATURE, SYNC_ERR_NOT_FINITE, 0.0);
+        } else if (a->surface_limit < -273.15) {
+            add(&l, SYNC_FIELD_LIMIT_SURFACE_TEMPERATURE, SYNC_ERR_BELOW_ABSOLUTE_ZERO, -273.15);
+        }
+    }
     return l.count;
 }
 
@@ -120,6 +127,7 @@ static bool design_finite(const sync_design *d) {
                         d->friction_work,
                         d->power_peak,
                         d->power_peak_time,
+                        d->slip_min,
                         d->area,
                         d->energy_per_area,
                         d->power_per_area_mean,
@@ -150,17 +158,41 @@ sync_status sync_design_solve(const sync_plan *plan, const sync_actuation *a, sy
     *out = (sync_design){.torque_per_newton = kc,
                          .within_energy = true,
                          .within_power = true,
-                         .within_pressure = true};
+                         .within_pressure = true,
+                         .within_surface = true};
     bool approx = false;
     sync_target mf = {.sys = sys, .f = {.level = 0, .k_control = 1.0}};
     out->control_mean = sync_profile_level(&sys->control, 1, T, false) / T;
     out->control_max = sync_extremum(&mf, 0.0, T, 1.0, NULL, &approx);
-    out->control_min = sync_extremum(&mf, 0.0, T, -1.0, NULL, &approx);
+    out->control_min = sync_extremum(&mf, 0.0, T, -1.0, &out->control_min_time, &approx);
     out->force_mean = out->control_mean / kc;
     out->force_max = out->control_max / kc;
-    sync_target heat = {.sys = sys, .f = mf.f, .g = cone_slip(plan), .has_g = true};
+    /* heat is dissipation: M_F |slip|. A split may make the slip reverse (the uniform split
+     * with a ramped force: the gear dips below the sleeve); then the power is integrated with
+     * its magnitude and the design says so */
+    sync_combo slip = cone_slip(plan);
+    sync_target heat = {.sys = sys, .f = mf.f, .g = slip, .has_g = true};
+    sync_target st = {.sys = sys, .f = slip};
+    out->slip_min = sync_extremum(&st, 0.0, T, -1.0, &out->slip_min_time, &approx);
+    double dw0 = (sys->gear_step - 1.0) * sys->omega;
+    bool reverses = out->slip_min < -1e-9 * dw0;
+    heat.abs_g = reverses;
     out->friction_work = sync_integrate(&heat, 0.0, T, &approx);
+    heat.abs_g = false;
     out->power_peak = sync_extremum(&heat, 0.0, T, 1.0, &out->power_peak_time, &approx);
+    if (reverses || out->control_min < 0.0) { /* |M_F slip| may peak where M_F slip is least */
+        double at, low = sync_extremum(&heat, 0.0, T, -1.0, &at, &approx);
+        if (-low > out->power_peak) {
+            out->power_peak = -low;
+            out->power_peak_time = at;
+        }
+    }
+    if (reverses) {
+        out->warnings |= SYNC_DESIGN_SLIP_REVERSES;
+    }
+    if (out->control_min < 0.0) {
+        out->warnings |= SYNC_DESIGN_FORCE_NEGATIVE;
+    }
     if (a->has_width) {
         out->has_area = true;
         out->area = a->cone_count * 2.0 * SYNC_PI * a->mean_radius * a->width;

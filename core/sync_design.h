@@ -34,6 +34,8 @@ typedef struct {
     double energy_limit;   /* J/m^2, > 0: allowed cone energy per area */
     double power_limit;    /* W/m^2, > 0: allowed peak friction power per area */
     double pressure_limit; /* Pa, > 0: allowed contact pressure */
+    bool has_surface_limit;
+    double surface_limit; /* degC, >= -273.15: allowed peak surface temperature (coupled model) */
 } sync_actuation;
 
 /* Checks the members of an actuation (ranges above); issues as sync_validate, fields
@@ -53,29 +55,35 @@ double sync_reflected_inertia(const double *inertia, const double *ratio, size_t
 
 /* Warnings of a design, as bits of sync_design.warnings. */
 typedef enum {
-    SYNC_DESIGN_OVER_ENERGY = 1u << 0,   /* energy per area above its limit */
-    SYNC_DESIGN_OVER_POWER = 1u << 1,    /* peak power per area above its limit */
-    SYNC_DESIGN_OVER_PRESSURE = 1u << 2, /* peak pressure above its limit */
-    SYNC_DESIGN_INDEXES_EARLY = 1u << 3, /* S < 1: the sleeve passes before sync: a clash */
-    SYNC_DESIGN_SELF_LOCKING = 1u << 4,  /* 1 - mu_b tan beta <= 0 */
-    SYNC_DESIGN_APPROXIMATE = 1u << 5    /* an integral or extremum hit its work limit */
+    SYNC_DESIGN_OVER_ENERGY = 1u << 0,    /* energy per area above its limit */
+    SYNC_DESIGN_OVER_POWER = 1u << 1,     /* peak power per area above its limit */
+    SYNC_DESIGN_OVER_PRESSURE = 1u << 2,  /* peak pressure above its limit */
+    SYNC_DESIGN_INDEXES_EARLY = 1u << 3,  /* S < 1: the sleeve passes before sync: a clash */
+    SYNC_DESIGN_SELF_LOCKING = 1u << 4,   /* 1 - mu_b tan beta <= 0 */
+    SYNC_DESIGN_APPROXIMATE = 1u << 5,    /* an integral or extremum hit its work limit */
+    SYNC_DESIGN_OVER_SURFACE = 1u << 6,   /* peak surface temperature above its limit (coupled) */
+    SYNC_DESIGN_FORCE_NEGATIVE = 1u << 7, /* F < 0 somewhere on [0, t_s]: the cone cannot pull */
+    SYNC_DESIGN_SLIP_REVERSES = 1u << 8   /* the split's w_g - w_s turns negative before t_s */
 } sync_design_warning;
 
 /* What the cones and the blocker ring see over [0, t_s] of a solved plan. */
 typedef struct {
     double torque_per_newton;                      /* n mu R_m / sin(alpha), N*m/N */
     double control_mean, control_max, control_min; /* M_F over [0, t_s], N*m */
+    double control_min_time;                       /* where M_F is least, s */
     double force_mean, force_max;                  /* axial force F, N */
-    double friction_work;               /* W_c = integral of M_F (w_g - w_s) over [0, t_s], J */
-    double power_peak, power_peak_time; /* max of M_F (w_g - w_s), W, and where, s */
-    bool has_area;                      /* with a width: */
-    double area;                        /* n 2 pi R_m b, m^2 */
-    double energy_per_area;             /* W_c / A, J/m^2 */
-    double power_per_area_mean;         /* W_c / (A t_s), W/m^2 */
-    double power_per_area_peak;         /* power_peak / A, W/m^2 */
-    double pressure_mean, pressure_max; /* F / (sin(alpha) 2 pi R_m b), Pa */
+    double friction_work; /* W_c = integral of M_F |w_g - w_s| over [0, t_s], J >= 0 */
+    double power_peak, power_peak_time; /* max of M_F |w_g - w_s|, W, and where, s */
+    double slip_min, slip_min_time; /* the least w_g - w_s, rad/s, and where (< 0: it reverses) */
+    bool has_area;                  /* with a width: */
+    double area;                    /* n 2 pi R_m b, m^2 */
+    double energy_per_area;         /* W_c / A, J/m^2 */
+    double power_per_area_mean;     /* W_c / (A t_s), W/m^2 */
+    double power_per_area_peak;     /* power_peak / A, W/m^2 */
+    double pressure_mean, pressure_max;                /* F / (sin(alpha) 2 pi R_m b), Pa */
     bool within_energy, within_power, within_pressure; /* true where no limit was given */
-    bool has_blocker;                                  /* with a blocker: */
+    bool within_surface;          /* coupled model: peak surface temperature within its limit */
+    bool has_blocker;             /* with a blocker: */
     double index_per_newton;      /* R_b (1 - mu_b tan beta)/(mu_b + tan beta) */
     double index_mean, index_max; /* T_i over [0, t_s], N*m */
     bool has_safety;              /* false when self-locking (no index torque to hold) */

@@ -201,7 +201,9 @@ size_t sync_validate_friction(const sync_friction *f, sync_issue *out, size_t ca
     switch (f->law) {
         case SYNC_FRICTION_CONSTANT:
             positive(&l, SYNC_FIELD_FRICTION_MU, f->mu);
-            positive(&l, SYNC_FIELD_FRICTION_STATIC, f->mu_static);
+            if (!(f->mu_static == f->mu)) { /* else named once, as mu */
+                positive(&l, SYNC_FIELD_FRICTION_STATIC, f->mu_static);
+            }
             break;
         case SYNC_FRICTION_STRIBECK:
             positive(&l, SYNC_FIELD_FRICTION_DYNAMIC, f->mu_dynamic);

@@ -66,6 +66,7 @@ typedef struct {
     const sync_system *sys;
     sync_combo f, g;
     bool has_g;
+    bool abs_g;  /* the product is f |g| (heat on a slip that may reverse): sync_integrate only */
     bool linear; /* known to be linear in t (constant loads, levels <= 1): ends suffice */
 } sync_target;
 

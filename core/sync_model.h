@@ -367,6 +367,9 @@ sync_status sync_solve_time(const sync_system *sys, double horizon, bool static_
  * SYNC_EXTREMUM_RTOL; *approx is set when the work limit stopped the search early.
  */
 void sync_control_peak(const sync_system *sys, double t_s, double *peak, double *at, bool *approx);
+/* The least control torque on [0, t_s] and where, the same way. */
+void sync_control_least(const sync_system *sys, double t_s, double *least, double *at,
+                        bool *approx);
 
 /* What sync_plan_value evaluates (eqs. 12-13 and the internal torques). */
 typedef enum {

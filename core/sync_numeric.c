@@ -87,7 +87,11 @@ double sync_combo_bound(const sync_system *sys, const sync_combo *c, int order, 
 
 double sync_target_eval(const sync_target *tg, double t) {
     double f = sync_combo_eval(tg->sys, &tg->f, t);
-    return tg->has_g ? f * sync_combo_eval(tg->sys, &tg->g, t) : f;
+    if (!tg->has_g) {
+        return f;
+    }
+    double g = sync_combo_eval(tg->sys, &tg->g, t);
+    return f * (tg->abs_g ? fabs(g) : g);
 }
 
 static double safe_mul(double x, double y) {

@@ -183,6 +183,12 @@ void sync_control_peak(const sync_system *sys, double t_s, double *peak, double 
     *peak = sync_extremum(&tf, 0.0, t_s, 1.0, at, approx);
 }
 
+void sync_control_least(const sync_system *sys, double t_s, double *least, double *at,
+                        bool *approx) {
+    sync_target tf = {.sys = sys, .f = {.level = 0, .k_control = 1.0}};
+    *least = sync_extremum(&tf, 0.0, t_s, -1.0, at, approx);
+}
+
 /* Whether every number of a solved plan is finite (the contract of SYNC_OK). */
 static bool plan_in_range(const sync_plan *p) {
     const double v[] = {p->t_s,

@@ -6,10 +6,25 @@
 
 /* ---- Design figures (api_design.c) ----------------------------------------------------------- */
 
-/* ,"actuation":{control, thermal, blocking} of a plan's design. */
-void api_encode_design(api_buf *b, const sync_actuation *a, const sync_design *d);
-/* The design's warnings (over_limit, blocker_indexes_early, chamfer_self_locking, approximate). */
-void api_design_warnings(api_buf *b, bool *first, const sync_actuation *a, const sync_design *d);
+/* ,"actuation":{control, thermal, blocking} of a plan's design; with a coupled plan (and a
+ * thermal model) the thermal member adds the ring's share, heat and temperatures. */
+void api_encode_design(api_buf *b, const sync_actuation *a, const sync_design *d,
+                       const sync_coupled_plan *coupled, bool thermal);
+/* The design's warnings (over_limit, blocker_indexes_early, chamfer_self_locking,
+ * slip_reverses, approximate); surface_peak: the coupled plan's hottest T_s, for over_limit. */
+void api_design_warnings(api_buf *b, bool *first, const sync_actuation *a, const sync_design *d,
+                         double surface_peak);
+
+/* dt_s/dJ of one body's inertia (0 sleeve, 1 ring, 2 gear) as gradient members: its own key, or
+ * one per component given (J_k and ratio_k); comma: whether a member comes before. */
+void api_encode_inertia_gradient(api_buf *b, const api_request *req, int body, double dj,
+                                 bool comma);
+
+/* A coupled plan's answer (api_encode_coupled.c): rows, its first shift's trajectory
+ * (req->samples rows of SYNC_COLUMNS, or NULL); shifts, req->cp.repeat of them. */
+void api_encode_coupled(api_buf *b, api_request *req, const sync_coupled_plan *p,
+                        const double *rows, const sync_coupled_shift *shifts,
+                        const sync_design *design);
 
 /* A plan's answer object (api_encode_plan.c): what /v1/plan returns for a solved plan, with its
  * design figures when design is not NULL. */

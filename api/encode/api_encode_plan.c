@@ -64,8 +64,8 @@ static void trajectory(api_buf *b, const sync_plan *plan, size_t n) {
     free(values);
 }
 
-/* dt_s/dJ of one body's inertia: its own key, or one per component given (J_k and ratio_k). */
-static void inertia_gradient(api_buf *b, const api_request *req, int body, double dj, bool comma) {
+void api_encode_inertia_gradient(api_buf *b, const api_request *req, int body, double dj,
+                                 bool comma) {
     static const char *const names[3] = {"sleeve", "ring", "gear"};
     const api_components *c = &req->components[body];
     if (c->n == 0) {
@@ -94,8 +94,8 @@ static sync_status gradient(api_buf *b, const api_request *req, const sync_plan 
     size_t start = b->len;
     if (st == SYNC_OK) {
         api_buf_putc(b, '{');
-        inertia_gradient(b, req, 0, g.inertia_sleeve, false);
-        inertia_gradient(b, req, 1, g.inertia_ring, true);
+        api_encode_inertia_gradient(b, req, 0, g.inertia_sleeve, false);
+        api_encode_inertia_gradient(b, req, 1, g.inertia_ring, true);
         api_buf_member_number(b, "/speed/omega", g.omega, true);
         api_buf_member_number(b, "/speed/ring_ratio", g.ring_ratio, true);
         api_buf_member_number(b, "/speed/gear_step", g.gear_step, true);
@@ -190,7 +190,7 @@ static void warnings(api_buf *b, const sync_plan *p, sync_status gradient_status
                         "check.speed_residual is null");
     }
     if (design != NULL) {
-        api_design_warnings(b, &first, &req->act.a, design);
+        api_design_warnings(b, &first, &req->act.a, design, 0.0);
     }
     if (msg.failed) {
         b->failed = true;
@@ -248,7 +248,7 @@ void api_encode_plan(api_buf *b, const api_request *req, const sync_plan *p,
     }
     api_buf_putc(b, '}');
     if (design != NULL) {
-        api_encode_design(b, &req->act.a, design);
+        api_encode_design(b, &req->act.a, design, NULL, false);
     }
     if (req->components[0].n || req->components[1].n || req->components[2].n) {
         api_buf_puts(b, ",\"reflected_inertia\":{");

@@ -48,6 +48,10 @@ bool api_share_decode(const api_request_ctx *main, const cJSON *root, api_reques
  * batch, its pointers under prefix.
  */
 int api_plan_node(const cJSON *node, const char *prefix, const api_limits *lim, api_buf *out);
+/* A decoded coupled plan request solved and answered (api_plan_coupled.c); status as above;
+ * *t_s (when not NULL) the plan's t_s. */
+int api_plan_coupled(api_request_ctx *c, api_request *req, const char *prefix, api_buf *out,
+                     double *t_s);
 int api_pareto_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
 /* One axis of a sweep. */
 typedef struct {
@@ -68,6 +72,8 @@ bool api_sweep_axes(api_request_ctx *c, const cJSON *root, const cJSON *sweep, s
 int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
 int api_batch_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
 int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
+/* The inverse problem of a decoded coupled request (api_inverse_coupled.c). */
+int api_inverse_coupled(api_request_ctx *c, api_request *req, double target, api_buf *out);
 int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
 
 #endif

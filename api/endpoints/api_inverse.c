@@ -80,6 +80,11 @@ int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_buf *out)
         api_ctx_free(&c);
         return status;
     }
+    if (req.cp.coupled) {
+        int status = api_inverse_coupled(&c, &req, target, out);
+        api_ctx_free(&c);
+        return status;
+    }
     /* the cap: control_max, and the force the pressure limit allows through the cones */
     bool has_cap = req.opt.has_control_max;
     double cap = req.opt.control_max;

@@ -3,6 +3,24 @@
 
 #include <stdalign.h>
 #include <stddef.h>
+#include <stdio.h>
+
+/* The paper's model takes M_F = k F as given, so a shift force below 0 would pull the cone:
+ * refused, naming the force, where and how far it is negative. */
+static void api_problem_force_negative(api_buf *out, api_arena *arena, const char *prefix,
+                                       const api_request *req, const sync_design *d) {
+    api_problems probs;
+    api_problems_init(&probs, arena, 1);
+    char ptr[512];
+    snprintf(ptr, sizeof ptr, "%s/actuation/shift_force", prefix);
+    api_problem_add(&probs, ptr,
+                    "is negative on [0, t_s] (down to %.17g N at t = %.17g s): the cone cannot "
+                    "pull, and the paper's model takes the cone's torque n mu F R_m / sin(alpha) "
+                    "as given; keep the force at or above 0, or use \"dynamics\": \"coupled\", "
+                    "in which the cone is open wherever the force is not positive",
+                    d->control_min / req->act.k, d->control_min_time);
+    api_problem_invalid(out, &probs);
+}
 
 int api_plan_node(const cJSON *node, const char *prefix, const api_limits *lim, api_buf *out) {
     alignas(max_align_t) unsigned char first_chunk[4096]; /* a small plan's whole arena */
@@ -19,6 +37,11 @@ int api_plan_node(const cJSON *node, const char *prefix, const api_limits *lim, 
         api_ctx_free(&c);
         return status;
     }
+    if (req.cp.coupled) {
+        status = api_plan_coupled(&c, &req, prefix, out, NULL);
+        api_ctx_free(&c);
+        return status;
+    }
     sync_plan plan;
     double mean_net = 0.0;
     sync_status st = sync_plan_solve(&req.sys, &req.opt, &plan, &mean_net);
@@ -29,6 +52,10 @@ int api_plan_node(const cJSON *node, const char *prefix, const api_limits *lim, 
             bool has_design = req.act.present;
             if (has_design && sync_design_solve(&plan, &req.act.a, &design) != SYNC_OK) {
                 api_problem_range(out, &c.arena, prefix, "a thermal or blocking figure");
+                break;
+            }
+            if (has_design && (design.warnings & SYNC_DESIGN_FORCE_NEGATIVE)) {
+                api_problem_force_negative(out, &c.arena, prefix, &req, &design);
                 break;
             }
             api_encode_plan(out, &req, &plan, has_design ? &design : NULL);

@@ -115,6 +115,27 @@ static void blame(point_problems *pp, api_request *req, size_t i, size_t j) {
     api_buf_free(&first);
 }
 
+/* Whether the paper's model's shift force is negative before t_s (the cone cannot pull: the
+ * point is invalid, named at the force). */
+static bool force_negative(const api_request *req, double t_s, point_problems *pp, size_t i,
+                           size_t j) {
+    double least, at;
+    bool approx = false;
+    sync_control_least(&req->sys, t_s, &least, &at, &approx);
+    if (!(least < 0.0)) {
+        return false;
+    }
+    char detail[200], f[API_DOUBLE_MAX + 1], a[API_DOUBLE_MAX + 1];
+    f[api_format_double(least / req->act.k, f)] = '\0';
+    a[api_format_double(at, a)] = '\0';
+    snprintf(detail, sizeof detail,
+             "is %s N at t = %s s, below 0: the cone cannot pull (the paper's model; dynamics "
+             "coupled opens the cone there)",
+             f, a);
+    point_problem_add(pp, i, j, POINT_INVALID, "/actuation/shift_force", detail);
+    return true;
+}
+
 /* t_s of the request as it stands, or why not. */
 static point_reason solve_point(api_request_ctx *c, api_request *req, bool prepare, size_t i,
                                 size_t j, point_problems *pp, double *t_s) {
@@ -124,7 +145,16 @@ static point_reason solve_point(api_request_ctx *c, api_request *req, bool prepa
         return POINT_INVALID;
     }
     double mean;
-    sync_status st = sync_solve_time(&req->sys, req->opt.horizon, false, t_s, &mean);
+    sync_status st;
+    if (req->cp.coupled) {
+        sync_coupled m = api_coupled_model(req);
+        st = sync_coupled_time(&m, req->opt.horizon, t_s);
+        if (st == SYNC_ERR_NO_MEMORY) {
+            c->arena.failed = true; /* answered 503 */
+        }
+    } else {
+        st = sync_solve_time(&req->sys, req->opt.horizon, false, t_s, &mean);
+    }
     switch (st) {
         case SYNC_OK:
             break;
@@ -136,6 +166,9 @@ static point_reason solve_point(api_request_ctx *c, api_request *req, bool prepa
             return POINT_OUT_OF_RANGE;
         default:
             return POINT_INVALID;
+    }
+    if (req->act.present && !req->cp.coupled && force_negative(req, *t_s, pp, i, j)) {
+        return POINT_INVALID;
     }
     if (req->opt.has_control_max) {
         double peak, at;

@@ -30,13 +30,14 @@ enum {
     FAIL_POWER,
     FAIL_PRESSURE,
     FAIL_TIME_BUDGET,
+    FAIL_SURFACE, /* the coupled model's: over the surface temperature limit */
+    FAIL_SLIPS,   /* the coupled model's: the cone cannot hold after t_s */
     FAIL_KINDS
 };
-static const char *const fail_names[FAIL_KINDS] = {"no_root",         "control_above_max",
-                                                   "work_limit",      "invalid",
-                                                   "out_of_range",    "blocker_indexes_early",
-                                                   "energy_per_area", "power_per_area",
-                                                   "pressure",        "time_budget"};
+static const char *const fail_names[FAIL_KINDS] = {
+    "no_root",      "control_above_max",     "work_limit",          "invalid",
+    "out_of_range", "blocker_indexes_early", "energy_per_area",     "power_per_area",
+    "pressure",     "time_budget",           "surface_temperature", "cone_slips_after_sync"};
 
 typedef struct {
     tolerance tol[TOL_MAX_PARAMETERS];
@@ -204,14 +205,19 @@ static void summary(api_buf *out, const char *name, double *x, size_t n, api_are
 }
 
 /* The nominal plan's gradient, as /v1/plan would key it, parsed for lookups. */
-static cJSON *nominal_gradient(api_request *req, const sync_plan *plan) {
+static cJSON *nominal_gradient(api_request *req, const sync_plan *plan,
+                               const sync_coupled_plan *coupled) {
     api_buf b;
     api_buf_init(&b);
     bool was = req->gradient;
     req->gradient = true;
     size_t keep = req->samples;
     req->samples = 0;
-    api_encode_plan(&b, req, plan, NULL);
+    if (coupled != NULL) {
+        api_encode_coupled(&b, req, coupled, NULL, NULL, NULL);
+    } else {
+        api_encode_plan(&b, req, plan, NULL);
+    }
     req->gradient = was;
     req->samples = keep;
     cJSON *doc = b.failed ? NULL : cJSON_ParseWithLength(b.data, b.len);
@@ -227,7 +233,8 @@ static double tol_sd(const tolerance *t) {
     return t->normal ? w / 6.0 * sync_truncated_normal_sd() : w / sqrt(12.0);
 }
 
-static void linear_estimate(api_buf *out, const study *s, const cJSON *g, double t_nom) {
+static void linear_estimate(api_buf *out, const study *s, const cJSON *g, double t_nom,
+                            bool coupled) {
     double lo = t_nom, hi = t_nom, var = 0.0;
     double der[TOL_MAX_PARAMETERS];
     bool known[TOL_MAX_PARAMETERS], complete = g != NULL;
@@ -237,9 +244,16 @@ static void linear_estimate(api_buf *out, const study *s, const cJSON *g, double
          * the cones' width (they change the design checks, not the synchronization) */
         static const char *const none[] = {"/inertia/gear", "/angle0", "/actuation/blocker",
                                            "/actuation/limits", "/actuation/cones/width"};
+        /* the coupled model's t_s depends on the gear and the width, not on the ring ratio, the
+         * blocker, the limits, the angles, or the sequence of shifts after the first */
+        static const char *const none_coupled[] = {
+            "/speed/ring_ratio", "/angle0", "/actuation/blocker", "/actuation/limits", "/repeat"};
+        const char *const *list = coupled ? none_coupled : none;
+        size_t nlist =
+            coupled ? sizeof none_coupled / sizeof none_coupled[0] : sizeof none / sizeof none[0];
         bool independent = false;
-        for (size_t k = 0; k < sizeof none / sizeof none[0]; k++) {
-            independent |= strncmp(s->tol[j].parameter, none[k], strlen(none[k])) == 0;
+        for (size_t k = 0; k < nlist; k++) {
+            independent |= strncmp(s->tol[j].parameter, list[k], strlen(list[k])) == 0;
         }
         known[j] = cJSON_IsNumber(d) || independent;
         der[j] = cJSON_IsNumber(d) ? d->valuedouble : 0.0;
@@ -284,16 +298,49 @@ static void linear_estimate(api_buf *out, const study *s, const cJSON *g, double
 }
 
 /* Solves one sample as it stands in req; fills t_s (or NAN) and the design figures. */
+/* A coupled sample: t_s, the design figures and the peak surface temperature. */
+static sync_status coupled_sample(api_request *req, double *t_s, double *epa, double *safety,
+                                  double *surface, bool fails[FAIL_KINDS]) {
+    sync_coupled m = api_coupled_model(req);
+    sync_coupled_options o = {
+        .horizon = req->opt.horizon, .repeat = req->cp.repeat, .interval = req->cp.interval};
+    sync_coupled_plan p;
+    sync_status st = sync_coupled_solve(&m, &o, &p, NULL);
+    sync_design d;
+    if (st != SYNC_OK) {
+        return st;
+    }
+    if (sync_coupled_design(&m, &p, &d) != SYNC_OK) {
+        return SYNC_ERR_RANGE;
+    }
+    *t_s = p.t_s;
+    *epa = d.has_area ? d.energy_per_area : (double)NAN;
+    *safety = d.has_safety ? d.safety_min : (double)NAN;
+    *surface = req->cp.has_thermal ? p.surface_peak_all : (double)NAN;
+    fails[FAIL_BLOCKER] = d.has_blocker && !d.blocks;
+    fails[FAIL_ENERGY] = !d.within_energy;
+    fails[FAIL_POWER] = !d.within_power;
+    fails[FAIL_PRESSURE] = !d.within_pressure;
+    fails[FAIL_SURFACE] = !d.within_surface;
+    fails[FAIL_SLIPS] = !p.holds_all;
+    return SYNC_OK;
+}
+
 static void solve_sample(api_request_ctx *c, api_request *req, bool prepare, double *t_s,
-                         double *epa, double *safety, bool fails[FAIL_KINDS]) {
-    *t_s = *epa = *safety = NAN;
+                         double *epa, double *safety, double *surface, bool fails[FAIL_KINDS]) {
+    *t_s = *epa = *safety = *surface = NAN;
     if (!api_revalidate(&c->dec, req, API_KIND_PLAN, prepare)) {
         c->probs.count = 0;
         fails[FAIL_INVALID] = true;
         return;
     }
     sync_status st;
-    if (req->act.present) {
+    if (req->cp.coupled) {
+        st = coupled_sample(req, t_s, epa, safety, surface, fails);
+        if (st == SYNC_ERR_NO_MEMORY) {
+            c->arena.failed = true;
+        }
+    } else if (req->act.present) {
         sync_plan plan;
         double mean;
         st = sync_plan_solve(&req->sys, &req->opt, &plan, &mean);
@@ -314,6 +361,10 @@ static void solve_sample(api_request_ctx *c, api_request *req, bool prepare, dou
             fails[FAIL_ENERGY] = !d.within_energy;
             fails[FAIL_POWER] = !d.within_power;
             fails[FAIL_PRESSURE] = !d.within_pressure;
+            if (d.warnings & SYNC_DESIGN_FORCE_NEGATIVE) { /* the cone cannot pull */
+                *t_s = *epa = *safety = NAN;
+                fails[FAIL_INVALID] = true;
+            }
         }
     } else {
         double t, mean;
@@ -349,7 +400,7 @@ typedef struct {
     const study *s;
     const double *u; /* the hypercube's unit coordinates, m per sample */
     bool prepare;
-    double *ts, *epa, *safety;
+    double *ts, *epa, *safety, *surface;
     bool (*fails)[FAIL_KINDS]; /* per sample */
     tol_worker *workers;
     api_share share;
@@ -387,11 +438,11 @@ static void tol_work(void *ctx, size_t w) {
                 *wk->c->dec.watch[j].slot = sample_value(job->s, job->u, i, j);
             }
             if (api_share_out_of_time(&job->share, i)) {
-                job->ts[i] = job->epa[i] = job->safety[i] = NAN;
+                job->ts[i] = job->epa[i] = job->safety[i] = job->surface[i] = NAN;
                 job->fails[i][FAIL_TIME_BUDGET] = true;
             } else {
                 solve_sample(wk->c, wk->req, job->prepare, &job->ts[i], &job->epa[i],
-                             &job->safety[i], job->fails[i]);
+                             &job->safety[i], &job->surface[i], job->fails[i]);
             }
         }
     }
@@ -428,8 +479,33 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
     }
     /* the nominal plan: its t_s and the gradient of the linear estimate */
     sync_plan nominal;
-    double mean_net = 0.0;
-    sync_status st = sync_plan_solve(&req.sys, &req.opt, &nominal, &mean_net);
+    sync_coupled_plan cnominal;
+    double mean_net = 0.0, t_nominal = 0.0;
+    sync_status st;
+    if (req.cp.coupled) {
+        sync_coupled m = api_coupled_model(&req);
+        sync_coupled_options o = {.horizon = req.opt.horizon};
+        st = sync_coupled_solve(&m, &o, &cnominal, NULL);
+        t_nominal = cnominal.t_s;
+        if (st == SYNC_ERR_NO_ROOT) {
+            api_problem_no_lock(out, req.opt.horizon, (req.sys.gear_step - 1.0) * req.sys.omega,
+                                cnominal.slip_end);
+            api_ctx_free(&c);
+            return 422;
+        }
+        if (st == SYNC_ERR_WORK_LIMIT) {
+            api_problem_coupled_work_limit(out);
+            api_ctx_free(&c);
+            return 422;
+        }
+        if (st == SYNC_ERR_NO_MEMORY) {
+            api_ctx_free(&c);
+            return 503;
+        }
+    } else {
+        st = sync_plan_solve(&req.sys, &req.opt, &nominal, &mean_net);
+        t_nominal = nominal.t_s;
+    }
     if (st != SYNC_OK) {
         if (st == SYNC_ERR_NO_ROOT) {
             api_problem_no_root(out, req.opt.horizon, mean_net);
@@ -444,7 +520,7 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
         api_ctx_free(&c);
         return 422;
     }
-    cJSON *grad = nominal_gradient(&req, &nominal);
+    cJSON *grad = nominal_gradient(&req, &nominal, req.cp.coupled ? &cnominal : NULL);
     bool prepare = false;
     for (size_t j = 0; j < s.m; j++) {
         s.tol[j].nominal = *watch[j].slot;
@@ -453,14 +529,14 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
     size_t n = s.count;
     double *u = api_arena_alloc(&c.arena, n * s.m * sizeof *u);
     size_t *perm = api_arena_alloc(&c.arena, n * sizeof *perm);
-    double *ts = api_arena_alloc(&c.arena, 3 * n * sizeof *ts);
+    double *ts = api_arena_alloc(&c.arena, 4 * n * sizeof *ts);
     double *sorted = api_arena_alloc(&c.arena, n * sizeof *sorted);
     if (u == NULL || perm == NULL || ts == NULL || sorted == NULL) {
         cJSON_Delete(grad);
         api_ctx_free(&c);
         return 503;
     }
-    double *epa = ts + n, *safety = ts + 2 * n;
+    double *epa = ts + n, *safety = ts + 2 * n, *surface = ts + 3 * n;
     sync_rng rng;
     sync_rng_seed(&rng, s.seed);
     if (!s.corners) {
@@ -484,6 +560,7 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
                    .ts = ts,
                    .epa = epa,
                    .safety = safety,
+                   .surface = surface,
                    .fails = sample_fails,
                    .workers = wks};
     api_share_init(&job.share, lim, n, 4);
@@ -503,7 +580,7 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
     }
     size_t start = out->len;
     api_buf_puts(out, "{\"nominal\":{");
-    api_buf_member_number(out, "t_s", nominal.t_s, false);
+    api_buf_member_number(out, "t_s", t_nominal, false);
     api_buf_printf(out, "},\"method\":\"%s\",\"count\":%zu",
                    s.corners ? "corners" : "latin_hypercube", n);
     api_buf_printf(out, ",\"seed\":%llu", (unsigned long long)s.seed);
@@ -511,10 +588,11 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
         const char *name;
         const double *x;
         bool shown;
-    } figs[3] = {{"t_s", ts, true},
+    } figs[4] = {{"t_s", ts, true},
                  {"energy_per_area", epa, req.act.present && req.act.a.has_width},
-                 {"safety_min", safety, req.act.present && req.act.a.has_blocker}};
-    for (int k = 0; k < 3; k++) {
+                 {"safety_min", safety, req.act.present && req.act.a.has_blocker},
+                 {"surface_temperature_peak", surface, req.cp.coupled && req.cp.has_thermal}};
+    for (int k = 0; k < 4; k++) {
         if (!figs[k].shown) {
             continue;
         }
@@ -526,10 +604,12 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
         }
         summary(out, figs[k].name, sorted, m, &c.arena);
     }
-    linear_estimate(out, &s, grad, nominal.t_s);
+    linear_estimate(out, &s, grad, t_nominal, req.cp.coupled);
     api_buf_printf(out, ",\"failures\":{\"samples\":%zu", failed);
     for (int k = 0; k < FAIL_KINDS; k++) {
-        api_buf_printf(out, ",\"%s\":%zu", fail_names[k], fails[k]);
+        if (k < FAIL_SURFACE || req.cp.coupled) { /* the coupled model's own failures */
+            api_buf_printf(out, ",\"%s\":%zu", fail_names[k], fails[k]);
+        }
     }
     api_buf_puts(out, "},\"samples\":{\"t_s\":[");
     for (size_t i = 0; i < n; i++) {

@@ -37,6 +37,28 @@ void api_problem_work_limit(api_buf *out) {
     api_write_problem(out, 422, "/problems/work-limit", "Work limit reached", detail, NULL, NULL);
 }
 
+void api_problem_no_lock(api_buf *out, double horizon, double slip0, double slip) {
+    char detail[320], extra[160], h[API_DOUBLE_MAX + 1], m[API_DOUBLE_MAX + 1];
+    h[api_format_double(horizon, h)] = '\0';
+    m[api_format_double(slip, m)] = '\0';
+    snprintf(detail, sizeof detail,
+             "the cone's slip w_3 - w_1 does not reach zero in (0, %s] s: it is %.6g rad/s at "
+             "the horizon (from %.6g at the start); raise the shift force or the horizon",
+             h, slip, slip0);
+    snprintf(extra, sizeof extra, "\"horizon\":%s,\"slip_at_horizon\":%s", h, m);
+    api_write_problem(out, 422, "/problems/no-synchronization",
+                      "No synchronization within the horizon", detail, NULL, extra);
+}
+
+void api_problem_coupled_work_limit(api_buf *out) {
+    char detail[256];
+    snprintf(detail, sizeof detail,
+             "the coupled model's integration needed more than %d steps in one shift (or %d in "
+             "all): the loads or the force vary fast over a long horizon; shorten the horizon",
+             SYNC_COUPLED_MAX_STEPS, SYNC_COUPLED_MAX_TOTAL);
+    api_write_problem(out, 422, "/problems/work-limit", "Work limit reached", detail, NULL, NULL);
+}
+
 void api_problem_control_above(api_buf *out, api_arena *arena, const char *prefix, double peak,
                                double at, double max) {
     api_problems probs;

@@ -38,6 +38,10 @@ void api_problem_invalid(api_buf *out, const api_problems *probs);
 void api_problem_no_root(api_buf *out, double horizon, double mean_net);
 /* 422 work-limit: the t_s search ran out of steps. */
 void api_problem_work_limit(api_buf *out);
+/* The coupled model's: the slip does not reach zero within the horizon (slip0 at the start, slip
+ * at the horizon, rad/s), and its integration's work limit. */
+void api_problem_no_lock(api_buf *out, double horizon, double slip0, double slip);
+void api_problem_coupled_work_limit(api_buf *out);
 /* 422 control-above-max: the control reaches peak (N*m) at `at` (s), above max. */
 void api_problem_control_above(api_buf *out, api_arena *arena, const char *prefix, double peak,
                                double at, double max);

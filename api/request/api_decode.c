@@ -30,9 +30,9 @@ static void number_triple(api_decoder *d, const cJSON *node, const char *key,
 }
 
 bool api_decode_request(api_decoder *d, const cJSON *node, api_kind kind, api_request *req) {
-    static const char *const plan_names[] = {"inertia",  "speed",    "angle0",  "loads",
-                                             "split",    "samples",  "horizon", "control_max",
-                                             "gradient", "actuation"};
+    static const char *const plan_names[] = {"inertia",  "speed",     "angle0",   "loads",
+                                             "split",    "samples",   "horizon",  "control_max",
+                                             "gradient", "actuation", "dynamics", "repeat"};
     static const char *const pareto_names[] = {"inertia",     "speed",  "angle0",      "loads",
                                                "control_max", "points", "time_weight", "actuation"};
     static const char *const inertia_names[] = {"sleeve", "ring", "gear"};
@@ -43,13 +43,13 @@ bool api_decode_request(api_decoder *d, const cJSON *node, api_kind kind, api_re
     req->samples = 101;
     req->points = 51;
     req->time_weight = 0.5;
-    const cJSON *f[10 + API_MAX_EXTRA];
+    const cJSON *f[12 + API_MAX_EXTRA];
     const cJSON *actuation = NULL;
     if (kind == API_KIND_PLAN) {
         /* the plan's members and those the endpoint handles itself (sweep, target, ...) */
-        const char *names[10 + API_MAX_EXTRA];
+        const char *names[12 + API_MAX_EXTRA];
         size_t n = 0;
-        for (; n < 10; n++) {
+        for (; n < 12; n++) {
             names[n] = plan_names[n];
         }
         for (size_t i = 0; i < d->n_extra && i < API_MAX_EXTRA; i++) {
@@ -155,6 +155,7 @@ bool api_decode_request(api_decoder *d, const cJSON *node, api_kind kind, api_re
                 api_decode_type_problem(d, "gradient", f[8], "a boolean");
             }
         }
+        api_decode_dynamics(d, f[10], f[11], req);
     } else {
         if (f[4] == NULL) {
             api_decode_problem_at(d, "control_max", "is required");
@@ -165,6 +166,7 @@ bool api_decode_request(api_decoder *d, const cJSON *node, api_kind kind, api_re
         api_decode_count(d, f[5], "points", &req->points, 51, 1, d->limits->max_sweep_points,
                          "the server's max-sweep-points");
         api_decode_number(d, f[6], "time_weight", &req->time_weight, false, 0.5);
+        api_decode_dynamics(d, NULL, NULL, req); /* Pareto is the paper's closed form */
     }
     if (d->arena->failed) {
         return false;

@@ -80,12 +80,13 @@ static bool number_object(api_decoder *d, const cJSON *node, const char *key,
 }
 
 void api_decode_actuation(api_decoder *d, const cJSON *node, api_request *req, api_kind kind) {
-    static const char *const names[] = {"shift_force", "linkage", "cones", "blocker", "limits"};
+    static const char *const names[] = {"shift_force", "linkage", "cones",
+                                        "blocker",     "limits",  "thermal"};
     api_actuation *act = &req->act;
     sync_actuation *a = &act->a;
     *act = (api_actuation){.present = true};
-    const cJSON *f[5];
-    if (!api_decode_members(d, node, "actuation", names, 5, f)) {
+    const cJSON *f[6];
+    if (!api_decode_members(d, node, "actuation", names, 6, f)) {
         return;
     }
     size_t saved = d->path.len;
@@ -104,17 +105,26 @@ void api_decode_actuation(api_decoder *d, const cJSON *node, api_request *req, a
         act->efficiency_given = given[1];
     }
     {
+        /* friction is a number or a law object (api_decode_friction); the rest are numbers */
         static const char *const n[] = {"count", "mean_radius", "half_angle", "friction", "width"};
-        double *dst[] = {&a->cone_count, &a->mean_radius, &a->half_angle, &a->friction, &a->width};
-        const double fb[] = {NAN, NAN, NAN, NAN, 0.0};
-        const bool req_[] = {true, true, true, true, false};
-        bool given[5];
-        if (!number_object(d, f[2], "cones", n, 5, dst, fb, req_, given)) {
+        double *dst[] = {&a->cone_count, &a->mean_radius, &a->half_angle, &a->width};
+        const cJSON *c[5];
+        a->cone_count = a->mean_radius = a->half_angle = a->friction = NAN;
+        if (f[2] == NULL) {
             api_decode_problem_at(d, "cones",
                                   "is required (count, mean_radius, half_angle, "
                                   "friction and, for the per-area figures, width)");
+        } else if (api_decode_members(d, f[2], "cones", n, 5, c)) {
+            size_t inner = d->path.len;
+            api_path_push_key(&d->path, "cones");
+            for (int i = 0; i < 3; i++) {
+                api_decode_number(d, c[i], n[i], dst[i], true, 0.0);
+            }
+            api_decode_friction(d, c[3], req);
+            api_decode_number(d, c[4], "width", &a->width, false, 0.0);
+            a->has_width = c[4] != NULL;
+            api_path_pop(&d->path, inner);
         }
-        a->has_width = given[4];
     }
     {
         static const char *const n[] = {"chamfer_angle", "pitch_radius", "friction"};
@@ -124,15 +134,21 @@ void api_decode_actuation(api_decoder *d, const cJSON *node, api_request *req, a
         a->has_blocker = number_object(d, f[3], "blocker", n, 3, dst, fb, req_, NULL);
     }
     {
-        static const char *const n[] = {"energy_per_area", "power_per_area", "pressure"};
-        double *dst[] = {&a->energy_limit, &a->power_limit, &a->pressure_limit};
-        const double fb[] = {0.0, 0.0, 0.0};
-        const bool req_[] = {false, false, false};
-        bool given[3];
-        number_object(d, f[4], "limits", n, 3, dst, fb, req_, given);
+        static const char *const n[] = {"energy_per_area", "power_per_area", "pressure",
+                                        "surface_temperature"};
+        double *dst[] = {&a->energy_limit, &a->power_limit, &a->pressure_limit, &a->surface_limit};
+        const double fb[] = {0.0, 0.0, 0.0, 0.0};
+        const bool req_[] = {false, false, false, false};
+        bool given[4];
+        number_object(d, f[4], "limits", n, 4, dst, fb, req_, given);
         a->has_energy_limit = given[0];
         a->has_power_limit = given[1];
         a->has_pressure_limit = given[2];
+        a->has_surface_limit = given[3];
+    }
+    req->cp.has_thermal = false;
+    if (f[5] != NULL) {
+        api_decode_thermal(d, f[5], req);
     }
     api_path_pop(&d->path, saved);
     /* room for the control terms derived from the force (api_derive fills them) */

@@ -54,18 +54,28 @@ static const char *reason_text(const sync_issue *is, const api_request *req, cha
             return "must have 1 to 9 coefficients (degree at most 8)";
         case SYNC_ERR_TABLE_EMPTY:
             return "must have at least one point";
-        case SYNC_ERR_TABLE_LENGTH: {
-            const sync_profile *p = is->load == SYNC_LOAD_VEHICLE ? &req->sys.vehicle
-                                    : is->load == SYNC_LOAD_DRAG  ? &req->sys.drag
-                                                                  : &req->sys.control;
-            const sync_term *t = &p->terms[is->term];
-            snprintf(buf, n, "must have as many values as t has times (%zu values, %zu times)",
-                     t->u.table.n_value, t->u.table.n);
-            return buf;
-        }
+        case SYNC_ERR_TABLE_LENGTH:
+            if (is->field == SYNC_FIELD_FRICTION_VALUE) {
+                snprintf(buf, n, "must have one value per point of the axes (%g in all)",
+                         is->bound);
+                return buf;
+            } else {
+                const sync_profile *p = is->load == SYNC_LOAD_VEHICLE ? &req->sys.vehicle
+                                        : is->load == SYNC_LOAD_DRAG  ? &req->sys.drag
+                                                                      : &req->sys.control;
+                const sync_term *t = &p->terms[is->term];
+                snprintf(buf, n, "must have as many values as t has times (%zu values, %zu times)",
+                         t->u.table.n_value, t->u.table.n);
+                return buf;
+            }
         case SYNC_ERR_TABLE_NEGATIVE_TIME:
             return "must be at least 0";
         case SYNC_ERR_TABLE_NOT_INCREASING:
+            if (is->field == SYNC_FIELD_FRICTION_SPEED ||
+                is->field == SYNC_FIELD_FRICTION_TEMPERATURE ||
+                is->field == SYNC_FIELD_FRICTION_PRESSURE) {
+                return "must be greater than the point before it (an axis strictly increases)";
+            }
             return "must be greater than the time before it (times strictly increase)";
         case SYNC_ERR_NOT_CONSTANT:
             return "must be a constant term: /v1/pareto needs constant vehicle and drag torques";
@@ -82,6 +92,10 @@ static const char *reason_text(const sync_issue *is, const api_request *req, cha
         case SYNC_ERR_BAD_SPLIT:
             return "must be one of: constant, uniform, gear_steady";
         case SYNC_ERR_ABOVE_LIMIT:
+            if (is->field != SYNC_FIELD_HORIZON) {
+                snprintf(buf, n, "must have at most %g points", is->bound);
+                return buf;
+            }
             snprintf(buf, n,
                      "must be at most %g s, the longest horizon searched (it keeps the search's "
                      "derivative bounds finite; a synchronization takes well under a second)",
@@ -108,8 +122,57 @@ static const char *reason_text(const sync_issue *is, const api_request *req, cha
         case SYNC_ERR_COUNT_RANGE:
             snprintf(buf, n, "must be an integer from 1 to %g", is->bound);
             return buf;
+        case SYNC_ERR_NEEDS_THERMAL:
+            return "makes the friction depend on the temperature: needs actuation.thermal "
+                   "(the ring's mass, heat and effusivity give the surface temperature)";
+        case SYNC_ERR_NEEDS_WIDTH:
+            return "is required with actuation.thermal or a pressure axis (the contact area "
+                   "n 2 pi R_m b and the pressure need it)";
+        case SYNC_ERR_SHARE_RANGE:
+            return "must be from 0 to 1 (the part of the cone's heat the ring takes)";
+        case SYNC_ERR_BELOW_ABSOLUTE_ZERO:
+            return "must be at least -273.15 degC";
         default:
             return sync_status_name(is->reason);
+    }
+}
+
+/* The pointer of a friction law's member: a number's own, or the object's members; a table's
+ * element by its nesting (speed outermost). */
+static void friction_pointer(api_buf *out, const sync_issue *is, const api_request *req) {
+    api_buf_puts(out, "/actuation/cones/friction");
+    const api_coupled *cp = &req->cp;
+    if (!cp->friction_object) {
+        return; /* a plain number: the member itself */
+    }
+    static const char *const names[] = {"/value",
+                                        "/static",
+                                        "/dynamic",
+                                        "/stribeck_speed",
+                                        "/exponent",
+                                        "/speed",
+                                        "/temperature",
+                                        "/pressure",
+                                        "/value",
+                                        "/temperature_factor/coefficient",
+                                        "/temperature_factor/reference"};
+    api_buf_puts(out, names[is->field - SYNC_FIELD_FRICTION_MU]);
+    if (is->index == SIZE_MAX) {
+        return;
+    }
+    if (is->field != SYNC_FIELD_FRICTION_VALUE) {
+        api_buf_printf(out, "/%zu", is->index);
+        return;
+    }
+    const sync_friction *f = &cp->friction;
+    size_t nv = f->n_speed ? f->n_speed : 1, nt = f->n_temperature ? f->n_temperature : 1;
+    size_t iv = is->index % nv, it = (is->index / nv) % nt, ip = is->index / nv / nt;
+    api_buf_printf(out, "/%zu", iv);
+    if (f->n_temperature) {
+        api_buf_printf(out, "/%zu", it);
+    }
+    if (f->n_pressure) {
+        api_buf_printf(out, "/%zu", ip);
     }
 }
 
@@ -171,9 +234,29 @@ static void issue_pointer(api_buf *out, const sync_issue *is, const api_request 
             api_buf_puts(out, act[is->field - SYNC_FIELD_LINKAGE_RATIO]);
             return;
         }
-        default:
-            api_buf_puts(out, fields[is->field]);
+        case SYNC_FIELD_LIMIT_SURFACE_TEMPERATURE:
+            api_buf_puts(out, "/actuation/limits/surface_temperature");
             return;
+        default:
+            break;
+    }
+    if (is->field >= SYNC_FIELD_FRICTION_MU && is->field <= SYNC_FIELD_FRICTION_REFERENCE) {
+        friction_pointer(out, is, req);
+    } else if (is->field >= SYNC_FIELD_THERMAL_OIL &&
+               is->field <= SYNC_FIELD_THERMAL_COOLING_AREA) {
+        static const char *const th[] = {"/oil",
+                                         "/initial",
+                                         "/ring/mass",
+                                         "/ring/specific_heat",
+                                         "/ring/effusivity",
+                                         "/gear/effusivity",
+                                         "/share",
+                                         "/cooling/coefficient",
+                                         "/cooling/area"};
+        api_buf_puts(out, "/actuation/thermal");
+        api_buf_puts(out, th[is->field - SYNC_FIELD_THERMAL_OIL]);
+    } else if (is->field <= SYNC_FIELD_ANGLE0_GEAR) {
+        api_buf_puts(out, fields[is->field]);
     }
 }
 

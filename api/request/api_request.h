@@ -29,11 +29,28 @@ typedef struct {
     double **table_values; /* per control term: its scaled table values (arena), or NULL */
 } api_actuation;
 
+/* The coupled model's members (api_decode_coupled.c): "dynamics", the friction law of
+ * actuation.cones.friction, actuation.thermal and "repeat". */
+typedef struct {
+    bool coupled;         /* "dynamics": "coupled" */
+    bool friction_object; /* cones.friction was an object (its members have their own pointers) */
+    sync_friction friction;
+    size_t value_dims[3]; /* the table's axes given, in the nesting of "value" (speed first) */
+    bool static_given;    /* constant law: "static" given */
+    bool has_thermal;
+    sync_thermal thermal;
+    bool initial_given, cooling_given;
+    bool repeat_given;
+    size_t repeat; /* shifts (1 without "repeat") */
+    double interval;
+} api_coupled;
+
 typedef struct {
     sync_system sys;
     sync_options opt;
     api_components components[3]; /* sleeve, ring, gear */
     api_actuation act;
+    api_coupled cp;
     size_t samples;
     bool gradient;
     bool profile_was_number[3];        /* by sync_load: the profile was one number */
@@ -99,8 +116,26 @@ void api_decode_issues(api_decoder *d, const api_request *req, const sync_issue 
 /* An inertia at member key: a number, or an array of {inertia, ratio} components. */
 void api_decode_inertia(api_decoder *d, const cJSON *node, const char *key, double *dst,
                         api_components *comp);
-/* The actuation member: shift force, linkage, cones, blocker, limits. */
+/* The actuation member: shift force, linkage, cones, blocker, limits, thermal. */
 void api_decode_actuation(api_decoder *d, const cJSON *node, api_request *req, api_kind kind);
+
+/* ---- The coupled model's members (api_decode_coupled.c) ------------------------------------- */
+
+/* An array of finite numbers at member key into arena memory (each bound to a sweep's watch);
+ * *n its length; NULL with a problem when it is not one or longer than max. */
+double *api_decode_number_array(api_decoder *d, const cJSON *node, const char *key, size_t *n,
+                                size_t max);
+/* actuation.cones.friction: a number (a constant law) or a law object, into req->cp.friction
+ * and the nominal coefficient into req->act.a.friction. */
+void api_decode_friction(api_decoder *d, const cJSON *node, api_request *req);
+/* actuation.thermal into req->cp. */
+void api_decode_thermal(api_decoder *d, const cJSON *node, api_request *req);
+/* "dynamics" and "repeat" of a plan request, and what the paper's model cannot take (a friction
+ * that changes, a thermal model, control_max with the coupled one), each a problem. */
+void api_decode_dynamics(api_decoder *d, const cJSON *dynamics, const cJSON *repeat,
+                         api_request *req);
+/* The request's coupled model (pointers into req). */
+sync_coupled api_coupled_model(const api_request *req);
 /* What is derived before validation: inertias from their components, the control profile from
  * the shift force (scaled by n mu R_m ratio efficiency / sin alpha). False with problems added
  * when a component or the actuation is invalid. */
@@ -154,5 +189,8 @@ bool api_slot_in_table(const api_request *req, const double *p);
 /* Multiplies the control profile's terms by k in place (tables: their values; prepared again
  * by the caller); with actuation the shift force's scale follows. */
 void api_scale_control(api_request *req, double k);
+/* Multiplies the shift force's terms by k in place (the coupled model's inverse problem; tables
+ * prepared again). */
+void api_scale_force(api_request *req, double k);
 
 #endif

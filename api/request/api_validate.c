@@ -77,6 +77,26 @@ bool api_derive(api_decoder *d, api_request *req) {
         }
     }
     api_actuation *act = &req->act;
+    if (req->cp.has_thermal && !req->cp.initial_given) { /* the ring starts at the oil's */
+        req->cp.thermal.initial_temperature = req->cp.thermal.oil_temperature;
+    }
+    if (act->present) { /* the friction law and the coefficient of the paper's model */
+        sync_friction *f = &req->cp.friction;
+        if (!req->cp.friction_object) {
+            *f = (sync_friction){
+                .law = SYNC_FRICTION_CONSTANT, .mu = act->a.friction, .mu_static = act->a.friction};
+        } else {
+            double mu = f->law == SYNC_FRICTION_CONSTANT   ? f->mu
+                        : f->law == SYNC_FRICTION_STRIBECK ? f->mu_dynamic
+                        : f->n_value > 0                   ? f->value[0]
+                                                           : 1.0;
+            if (f->law == SYNC_FRICTION_CONSTANT && !req->cp.static_given) {
+                f->mu_static = f->mu;
+            }
+            /* the law's own checks name its members; a placeholder keeps the actuation's quiet */
+            act->a.friction = isfinite(mu) && mu > 0.0 ? mu : 1.0;
+        }
+    }
     if (act->present && act->control != NULL) {
         sync_issue is[16];
         size_t n = sync_validate_actuation(&act->a, is, 16);
@@ -111,6 +131,13 @@ bool api_revalidate(api_decoder *d, api_request *req, api_kind kind, bool prepar
         api_problem_add(d->problems, d->path.data ? d->path.data : "",
                         "%zu more problems of the same kinds", n - 64);
     }
+    if (req->act.present && (req->cp.coupled || req->cp.friction_object)) {
+        sync_coupled m = api_coupled_model(req);
+        size_t k = kind == API_KIND_PLAN && req->cp.coupled
+                       ? sync_validate_coupled(&m, issues, 64)
+                       : sync_validate_friction(&req->cp.friction, issues, 64);
+        api_decode_issues(d, req, issues, k < 64 ? k : 64, d->problems->count);
+    }
     (void)decoded;
     if (d->problems->count == 0) {
         if (prepare) {
@@ -142,8 +169,8 @@ bool api_slot_in_table(const api_request *req, const double *p) {
     return false;
 }
 
-void api_scale_control(api_request *req, double k) {
-    sync_profile *p = &req->sys.control;
+/* Multiplies a profile's terms by k in place (tables: their values). */
+static void scale_profile(sync_profile *p, double k) {
     for (size_t i = 0; i < p->count; i++) {
         sync_term *t = (sync_term *)&p->terms[i];
         switch (t->kind) {
@@ -165,7 +192,16 @@ void api_scale_control(api_request *req, double k) {
                 break;
         }
     }
+}
+
+void api_scale_control(api_request *req, double k) {
+    scale_profile(&req->sys.control, k);
     if (req->act.present) {
         req->act.k *= k;
     }
+}
+
+void api_scale_force(api_request *req, double k) {
+    scale_profile(&req->act.force, k);
+    prepare_tables(&req->act.force);
 }
