@@ -2,6 +2,7 @@
  * events. */
 #include "sync_coupled_ode.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -283,6 +284,13 @@ int sync_ode_roots(realtype t, N_Vector yv, realtype *g, void *data) {
         if (!isfinite(g[i])) {
             c->failed = 1;
             return -1;
+        }
+        /* a function that is exactly 0 on an interval (P' and M_c' while the cone is open, mu'
+         * where a table is flat, s' with no torque at all) would stop CVODE ("root at and very near
+         * t"): an exact zero counts as positive, so a sign change is found where the zero begins or
+         * ends, never inside it */
+        if (g[i] == 0.0) {
+            g[i] = DBL_MIN;
         }
     }
     return 0;

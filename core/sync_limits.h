@@ -22,8 +22,9 @@
 
 /* ---- The coupled model (sync_coupled.h) ------------------------------------------------------ */
 
-#define SYNC_COUPLED_MAX_STEPS 20000 /* integrator steps of one shift before SYNC_ERR_WORK_LIMIT   \
-                                      */
+#define SYNC_COUPLED_MAX_STEPS                                                                     \
+    20000 /* integrator steps of one shift before SYNC_ERR_WORK_LIMIT                              \
+           */
 #define SYNC_COUPLED_MAX_TOTAL   200000 /* integrator steps of all the shifts of one plan */
 #define SYNC_REPEAT_MAX          1000   /* shifts of one repeated sequence */
 #define SYNC_COUPLED_MAX_PARAMS  64     /* parameters of one coupled gradient */
