@@ -47,8 +47,14 @@
  *   SYNC_ERR_WORK_LIMIT), SYNC_REPEAT_MAX shifts, SYNC_COUPLED_MAX_PARAMS gradient parameters.
  *
  * Tolerances: relative SYNC_COUPLED_RTOL on every state; absolute SYNC_COUPLED_ATOL_SPEED times
- * r omega on the speeds, SYNC_COUPLED_ATOL_TEMPERATURE (K) on the temperatures, and the relative
- * tolerance times the scale of each quadrature (angles, heat).
+ * the initial gear speed on the speeds and SYNC_COUPLED_ATOL_TEMPERATURE (K) on the bulk and each
+ * flash state. BDF (orders 1-5) with a thermal model (its fast exponentials are stiff), Adams-
+ * Moulton (1-12) without; CVODE begins again at every kink of the right side (a knot of a table
+ * of the loads or the force, the cone opening, a knot of the friction table crossed when it has
+ * at most 16 interior knots). Measured against SciPy (tests/scipy/coupled_check.py): t_s within a
+ * few 1e-7 relative, the heat within 1e-7, the surface temperature within 1e-4 K. The angles,
+ * the heat and the force's integral are integrals of the flow over its accepted points (cubic
+ * Hermite pieces, 5-point Gauss-Legendre), not states of the integrator.
  *
  * What is guaranteed about "first": t_s is the first zero of the slip s = w_3 - w_1 that the
  * integrator resolves: a sign change of s (CVODE's root finding, located to about 1e-14 of t), or
@@ -64,7 +70,7 @@
 
 /* ---- Tolerances ------------------------------------------------------------------------------ */
 
-#define SYNC_COUPLED_RTOL             1e-9   /* relative, every state and quadrature */
+#define SYNC_COUPLED_RTOL             1e-9   /* relative, every state */
 #define SYNC_COUPLED_ATOL_SPEED       1e-12  /* absolute on w_1, w_3, times r omega */
 #define SYNC_COUPLED_ATOL_TEMPERATURE 1e-5   /* absolute on T_b and each flash state, K */
 #define SYNC_COUPLED_TOUCH            10.0   /* a slip minimum below this many tolerances locks */

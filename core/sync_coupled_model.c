@@ -90,7 +90,8 @@ sync_status sync_ode_copy(ode_ctx *c, const sync_coupled *m, double span) {
     c->drag = (sync_profile){c->terms + nv, nd};
     c->force = (sync_profile){c->terms + nv + nd, nf};
     c->nz = c->thermal ? SYNC_FLASH_TERMS : 0;
-    c->ny = c->thermal ? Y_Z + c->nz : 2;
+    c->iq = c->thermal ? Y_Z + c->nz : 2;
+    c->ny = c->iq;
     c->span = span;
     sync_flash_kernel(span, c->rate, c->weight);
     derive(c);
@@ -100,6 +101,11 @@ sync_status sync_ode_copy(ode_ctx *c, const sync_coupled *m, double span) {
 /* ---- The right side ------------------------------------------------------------------------- */
 
 void sync_ode_point(const ode_ctx *c, double t, double w1, double w3, double ts, ode_point *pt) {
+    if (c->cached && c->np == 0 && c->cache_at[0] == t && c->cache_at[1] == w1 &&
+        c->cache_at[2] == w3 && c->cache_at[3] == ts) {
+        *pt = c->cache;
+        return;
+    }
     pt->fa = c->scale * sync_profile_level(&c->force, 0, t, false);
     pt->fplus = pt->fa > 0.0 ? pt->fa : 0.0;
     pt->mv = sync_profile_level(&c->vehicle, 0, t, false);
@@ -117,6 +123,13 @@ void sync_ode_point(const ode_ctx *c, double t, double w1, double w3, double ts,
     pt->d_w1 = (pt->mc - pt->mv) / c->j1;
     pt->d_w3 = (-pt->mc - pt->md) / c->j3;
     pt->d_slip = pt->d_w3 - pt->d_w1;
+    ode_ctx *m = (ode_ctx *)c; /* the cache is the context's own scratch, not the model */
+    m->cached = true;
+    m->cache_at[0] = t;
+    m->cache_at[1] = w1;
+    m->cache_at[2] = w3;
+    m->cache_at[3] = ts;
+    m->cache = *pt;
 }
 
 double sync_ode_surface(const ode_ctx *c, const double *y) {
@@ -155,21 +168,6 @@ int sync_ode_rhs(realtype t, N_Vector yv, N_Vector ydot, void *data) {
     return 0;
 }
 
-int sync_ode_quad(realtype t, N_Vector yv, N_Vector qdot, void *data) {
-    ode_ctx *c = data;
-    sync_ode_unpack(c);
-    const double *y = N_VGetArrayPointer(yv);
-    double *q = N_VGetArrayPointer(qdot);
-    ode_point pt;
-    sync_ode_point(c, t, y[Y_W1], y[Y_W3], sync_ode_surface(c, y), &pt);
-    q[Q_A1] = y[Y_W1];
-    q[Q_A3] = y[Y_W3];
-    q[Q_WORK] = pt.power;
-    q[Q_LOADS] = pt.mv * y[Y_W1] + pt.md * y[Y_W3];
-    q[Q_FORCE] = pt.fplus;
-    return isfinite(q[Q_WORK]) && isfinite(q[Q_LOADS]) ? 0 : -1;
-}
-
 /*
  * M_c depends on w_1, w_3 (through v) and on T_s = T_b + sum z; P = M_c s. The speeds' rows are
  * grad M_c / J_1 and -grad M_c / J_3, the temperatures' rows multiples of grad P, plus the
@@ -182,7 +180,7 @@ void sync_ode_jacobian(const ode_ctx *c, double t, const double *y, double *d, d
     double sg = pt.slip >= 0.0 ? 1.0 : -1.0;
     double dmc_dw3 = pt.k * pt.mu.d_speed * c->radius * sg, dmc_dw1 = -dmc_dw3;
     double dmc_dt = c->thermal ? pt.k * pt.mu.d_temperature : 0.0;
-    for (size_t k = 0; k < c->ny; k++) {
+    for (size_t k = 0; k < c->iq; k++) {
         d[k] = u1[k] = u2[k] = 0.0;
         a1[k] = dmc_dt;
         a2[k] = dmc_dt * pt.slip;
@@ -226,12 +224,13 @@ void sync_ode_rates(const ode_ctx *c, double t, const double *y, ode_rates *r) {
     r->d_power = r->d_mc * pt->slip + pt->mc * pt->d_slip;
 }
 
-void sync_ode_state(const ode_ctx *c, const double *y, const double *q, sync_coupled_state *s) {
+void sync_ode_state(const ode_ctx *c, const double *y, const double *q,
+                    const sync_coupled_state *s0, sync_coupled_state *s) {
     s->omega_1 = y[Y_W1];
     s->omega_3 = y[Y_W3];
-    s->angle_1 = q[Q_A1];
-    s->angle_3 = q[Q_A3];
-    s->work = q[Q_WORK];
+    s->angle_1 = s0->angle_1 + q[Q_A1];
+    s->angle_3 = s0->angle_3 + q[Q_A3];
+    s->work = s0->work + q[Q_WORK];
     s->bulk_temperature = c->thermal ? y[Y_TB] : 0.0;
     s->flash_span = c->span;
     for (size_t j = 0; j < SYNC_FLASH_TERMS; j++) {
@@ -268,12 +267,17 @@ int sync_ode_roots(realtype t, N_Vector yv, realtype *g, void *data) {
             case R_FORCE:
                 g[i] = r.pt.fa;
                 break;
+            case R_KNOT: {
+                const double at[3] = {r.pt.v, r.pt.ts, r.pt.pressure};
+                g[i] = at[c->knot_axis[i]] - c->knot[i];
+                break;
+            }
             case R_EVENT: {
-                /* the event sees the flow's states; angles and heat are quadratures, which CVODE
-                 * does not hand to root functions (they read 0 here) */
-                sync_coupled_state s;
+                /* the event sees the flow; the integrals (angles, heat) are known only after
+                 * the phase, and read 0 here */
+                sync_coupled_state s, s0 = {0};
                 const double q[NQ] = {0};
-                sync_ode_state(c, y, q, &s);
+                sync_ode_state(c, y, q, &s0, &s);
                 g[i] = c->opt->event(c->opt->event_ctx, t, &s);
                 break;
             }

@@ -16,116 +16,6 @@ static void silent(int code, const char *module, const char *function, char *msg
     (void)data; /* the core prints nothing; failures come back as statuses */
 }
 
-/* ---- The step history: each step's interpolating polynomial, for trajectories --------------- */
-
-#define HISTORY_COMPONENTS 6 /* w_1, w_3, T_b, sum of flash, angle_1, angle_3 */
-#define HISTORY_ORDER      6 /* BDF orders up to 5: 6 Taylor coefficients */
-
-typedef struct {
-    double tn;
-    int q;
-    double coef[HISTORY_COMPONENTS][HISTORY_ORDER]; /* y^(k)(tn)/k! */
-} history_step;
-
-typedef struct {
-    history_step *steps;
-    size_t n, cap;
-    bool failed;
-} history;
-
-static void history_add(history *h, void *mem, const ode_ctx *c, N_Vector dky, N_Vector dkq) {
-    realtype tn;
-    int q;
-    CVodeGetCurrentTime(mem, &tn);
-    CVodeGetCurrentOrder(mem, &q);
-    if (h->failed || (h->n > 0 && h->steps[h->n - 1].tn == tn)) {
-        return;
-    }
-    if (h->n == h->cap) {
-        size_t cap = h->cap ? 2 * h->cap : 64;
-        history_step *s = realloc(h->steps, cap * sizeof *s);
-        if (s == NULL) {
-            h->failed = true;
-            return;
-        }
-        h->steps = s;
-        h->cap = cap;
-    }
-    history_step *st = &h->steps[h->n++];
-    memset(st, 0, sizeof *st);
-    st->tn = tn;
-    st->q = q < HISTORY_ORDER ? q : HISTORY_ORDER - 1;
-    double fact = 1.0;
-    for (int k = 0; k <= st->q; k++) {
-        if (k > 0) {
-            fact *= k;
-        }
-        if (CVodeGetDky(mem, tn, k, dky) != CV_SUCCESS ||
-            CVodeGetQuadDky(mem, tn, k, dkq) != CV_SUCCESS) {
-            st->q = k - 1;
-            break;
-        }
-        const double *y = N_VGetArrayPointer(dky), *qv = N_VGetArrayPointer(dkq);
-        st->coef[0][k] = y[Y_W1] / fact;
-        st->coef[1][k] = y[Y_W3] / fact;
-        double tb = c->thermal ? y[Y_TB] : (k == 0 ? c->toil : 0.0), z = 0.0;
-        for (size_t j = 0; j < c->nz; j++) {
-            z += y[Y_Z + j];
-        }
-        st->coef[2][k] = tb / fact;
-        st->coef[3][k] = z / fact;
-        st->coef[4][k] = qv[Q_A1] / fact;
-        st->coef[5][k] = qv[Q_A3] / fact;
-    }
-}
-
-/* The history's components at t (in [t0, last tn]). */
-static void history_eval(const history *h, double t, double out[HISTORY_COMPONENTS]) {
-    size_t lo = 0, hi = h->n - 1; /* the first step whose tn >= t */
-    while (lo < hi) {
-        size_t mid = lo + (hi - lo) / 2;
-        if (h->steps[mid].tn >= t) {
-            hi = mid;
-        } else {
-            lo = mid + 1;
-        }
-    }
-    const history_step *st = &h->steps[lo];
-    double x = t - st->tn;
-    for (int i = 0; i < HISTORY_COMPONENTS; i++) {
-        double v = 0.0;
-        for (int k = st->q; k >= 0; k--) {
-            v = v * x + st->coef[i][k];
-        }
-        out[i] = v;
-    }
-}
-
-static void trajectory_rows(const ode_ctx *c, const history *h, double t0, double t1, size_t n,
-                            double *rows) {
-    for (size_t i = 0; i < n; i++) {
-        double t = (i + 1 == n) ? t1 : t0 + (t1 - t0) * (double)i / (double)(n - 1);
-        double x[HISTORY_COMPONENTS];
-        history_eval(h, t, x);
-        double ts = c->thermal ? x[2] + x[3] : 0.0;
-        ode_point pt;
-        sync_ode_point(c, t, x[0], x[1], ts, &pt);
-        double *r = rows + i * SYNC_COLUMNS;
-        r[SYNC_COL_T] = t;
-        r[SYNC_COL_ANGLE_1] = x[4];
-        r[SYNC_COL_ANGLE_3] = x[5];
-        r[SYNC_COL_OMEGA_1] = x[0];
-        r[SYNC_COL_OMEGA_3] = x[1];
-        r[SYNC_COL_SLIP] = pt.slip;
-        r[SYNC_COL_MU] = pt.mu.mu;
-        r[SYNC_COL_CONE_TORQUE] = pt.mc;
-        r[SYNC_COL_TORQUE_SR] = pt.mc - c->jr * pt.d_w1;
-        r[SYNC_COL_POWER] = pt.power;
-        r[SYNC_COL_BULK] = x[2];
-        r[SYNC_COL_SURFACE] = c->thermal ? ts : x[2];
-    }
-}
-
 /* ---- Profiles' rates ------------------------------------------------------------------------- */
 
 double sync_profile_rate(const sync_profile *p, double t) {
@@ -188,9 +78,11 @@ static double fastest_period(const sync_profile *p, double period) {
 /* ---- One phase ------------------------------------------------------------------------------- */
 
 /* What the phase saw, updated at every step end and every root of a rate. */
-static void track(sync_phase_result *out, const ode_ctx *c, double t, const double *y) {
+static void track(sync_phase_result *out, const ode_ctx *c, double t, const double *y,
+                  ode_history *h) {
     ode_rates r;
     sync_ode_rates(c, t, y, &r);
+    sync_history_add(h, c, t, y, &r);
     const ode_point *pt = &r.pt;
     out->torque_max = fmax(out->torque_max, pt->mc);
     if (pt->power > out->power_peak) {
@@ -212,7 +104,7 @@ static void track(sync_phase_result *out, const ode_ctx *c, double t, const doub
 typedef struct {
     SUNContext ctx;
     void *mem;
-    N_Vector y, q, atol, atolq, dky, dkq, *ys;
+    N_Vector y, atol, *ys;
     SUNLinearSolver ls;
     int ns;
 } cvode_objects;
@@ -224,7 +116,7 @@ static void cvode_free(cvode_objects *o) {
     if (o->ls != NULL) {
         SUNLinSolFree(o->ls);
     }
-    N_Vector *v[] = {&o->y, &o->q, &o->atol, &o->atolq, &o->dky, &o->dkq};
+    N_Vector *v[] = {&o->y, &o->atol};
     for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) {
         if (*v[i] != NULL) {
             N_VDestroy(*v[i]);
@@ -266,7 +158,7 @@ static sync_status setup_sensitivities(ode_ctx *c, cvode_objects *o, const sync_
     if (o->ys == NULL) {
         return SYNC_ERR_NO_MEMORY;
     }
-    double lo[SYNC_FLASH_TERMS + 3], hi[SYNC_FLASH_TERMS + 3];
+    double lo[Y_Z + SYNC_FLASH_TERMS], hi[Y_Z + SYNC_FLASH_TERMS];
     for (size_t i = 0; i < np; i++) { /* d y0 / dp: the initial state is linear in p */
         double keep = *c->slot[i], h = pbar[i] * 1e-6;
         *c->slot[i] = keep - h;
@@ -294,6 +186,41 @@ static void add_root(ode_ctx *c, int *dirs, root_kind k, int dir) {
     c->nroots++;
 }
 
+/* The friction table's interior knots as root functions, when there are few: where v, T_s or p
+ * crosses one, mu kinks, and the integration restarts there instead of stepping across. */
+static void add_knot_roots(ode_ctx *c, int *dirs) {
+    const sync_friction *f = &c->fr;
+    if (f->law != SYNC_FRICTION_TABLE) {
+        return;
+    }
+    const double *axes[3] = {f->speed, f->temperature, f->pressure};
+    size_t lens[3] = {f->n_speed, c->thermal ? f->n_temperature : 0,
+                      c->face > 0.0 ? f->n_pressure : 0};
+    size_t interior = 0;
+    for (int a = 0; a < 3; a++) {
+        interior += lens[a] > 2 ? lens[a] - 2 : 0;
+    }
+    if (interior > ODE_MAX_KNOT_ROOTS) {
+        return;
+    }
+    for (int a = 0; a < 3; a++) {
+        for (size_t k = 1; k + 1 < lens[a]; k++) {
+            c->knot_axis[c->nroots] = a;
+            c->knot[c->nroots] = axes[a][k];
+            add_root(c, dirs, R_KNOT, 0);
+        }
+    }
+}
+
+/* The next knot of the loads' and the force's tables after t (a kink of the right side in t),
+ * or t_end. */
+static double next_time_knot(const ode_ctx *c, double t, double t_end) {
+    double k = sync_profile_next_knot(&c->force, t);
+    k = fmin(k, sync_profile_next_knot(&c->vehicle, t));
+    k = fmin(k, sync_profile_next_knot(&c->drag, t));
+    return k < t_end ? k : t_end;
+}
+
 /* CVODE set up for the phase: the copy in c, the state s0 at t0. */
 static sync_status setup(ode_ctx *c, cvode_objects *o, const sync_coupled_state *s0, double t0,
                          double t_end) {
@@ -303,16 +230,13 @@ static sync_status setup(ode_ctx *c, cvode_objects *o, const sync_coupled_state 
     sunindextype ny = (sunindextype)c->ny;
     o->y = N_VNew_Serial(ny, o->ctx);
     o->atol = N_VNew_Serial(ny, o->ctx);
-    o->q = N_VNew_Serial(NQ, o->ctx);
-    o->atolq = N_VNew_Serial(NQ, o->ctx);
-    o->dky = N_VNew_Serial(ny, o->ctx);
-    o->dkq = N_VNew_Serial(NQ, o->ctx);
-    o->mem = CVodeCreate(CV_BDF, o->ctx);
-    if (o->y == NULL || o->atol == NULL || o->q == NULL || o->atolq == NULL || o->dky == NULL ||
-        o->dkq == NULL || o->mem == NULL) {
+    /* the flash's fast exponentials make the thermal model stiff (BDF); without them the two
+     * speeds are not, and Adams-Moulton takes far fewer steps */
+    o->mem = CVodeCreate(c->thermal ? CV_BDF : CV_ADAMS, o->ctx);
+    if (o->y == NULL || o->atol == NULL || o->mem == NULL) {
         return SYNC_ERR_NO_MEMORY;
     }
-    N_Vector fast[] = {o->y, o->atol, o->q, o->atolq, o->dky, o->dkq};
+    N_Vector fast[] = {o->y, o->atol};
     for (size_t i = 0; i < sizeof fast / sizeof fast[0]; i++) {
         sync_ode_fast_vector(fast[i]);
     }
@@ -334,17 +258,6 @@ static sync_status setup(ode_ctx *c, cvode_objects *o, const sync_coupled_state 
             at[Y_Z + j] = SYNC_COUPLED_ATOL_TEMPERATURE;
         }
     }
-    double *q = N_VGetArrayPointer(o->q), *aq = N_VGetArrayPointer(o->atolq);
-    double energy = 0.5 * (c->j1 * s0->omega_1 * s0->omega_1 + c->j3 * s0->omega_3 * s0->omega_3);
-    energy = energy > 0.0 ? energy : 1.0;
-    q[Q_A1] = s0->angle_1;
-    q[Q_A3] = s0->angle_3;
-    q[Q_WORK] = s0->work;
-    q[Q_LOADS] = 0.0;
-    aq[Q_A1] = aq[Q_A3] = SYNC_COUPLED_ATOL_SPEED * speed;
-    aq[Q_WORK] = aq[Q_LOADS] = 1e-3 * SYNC_COUPLED_RTOL * energy;
-    q[Q_FORCE] = 0.0;
-    aq[Q_FORCE] = 1e-12; /* N*s: relative control on the force's integral */
     double hmax = fastest_period(&c->vehicle, HUGE_VAL);
     hmax = fastest_period(&c->drag, hmax);
     hmax = fastest_period(&c->force, hmax) / 8.0;
@@ -354,16 +267,13 @@ static sync_status setup(ode_ctx *c, cvode_objects *o, const sync_coupled_state 
               CVodeSetUserData(o->mem, c) == CV_SUCCESS &&
               CVodeSetErrHandlerFn(o->mem, silent, NULL) == CV_SUCCESS &&
               CVodeSetMaxNumSteps(o->mem, SYNC_COUPLED_MAX_STEPS) == CV_SUCCESS &&
-              CVodeSetStopTime(o->mem, t_end) == CV_SUCCESS &&
+              CVodeSetStopTime(o->mem, next_time_knot(c, t0, t_end)) == CV_SUCCESS &&
               CVodeSetMaxStep(o->mem, hmax) == CV_SUCCESS &&
-              CVodeSetLinearSolver(o->mem, o->ls, NULL) == CV_SUCCESS &&
-              CVodeQuadInit(o->mem, sync_ode_quad, o->q) == CV_SUCCESS &&
-              CVodeQuadSVtolerances(o->mem, SYNC_COUPLED_RTOL, o->atolq) == CV_SUCCESS &&
-              CVodeSetQuadErrCon(o->mem, SUNTRUE) == CV_SUCCESS;
+              CVodeSetLinearSolver(o->mem, o->ls, NULL) == CV_SUCCESS && true;
     if (!ok) {
         return SYNC_ERR_NO_MEMORY;
     }
-    int dirs[R_KINDS];
+    int dirs[ODE_MAX_ROOTS];
     c->nroots = 0;
     if (c->opt->stop_at_lock) {
         add_root(c, dirs, R_SLIP, -1);
@@ -385,19 +295,34 @@ static sync_status setup(ode_ctx *c, cvode_objects *o, const sync_coupled_state 
     if (c->opt->event != NULL) {
         add_root(c, dirs, R_EVENT, 0);
     }
+    add_knot_roots(c, dirs);
     ok = CVodeRootInit(o->mem, c->nroots, sync_ode_roots) == CV_SUCCESS &&
          CVodeSetRootDirection(o->mem, dirs) == CV_SUCCESS &&
          CVodeSetNoInactiveRootWarn(o->mem) == CV_SUCCESS;
     return ok ? SYNC_OK : SYNC_ERR_NO_MEMORY;
 }
 
+/* CVODE begun again at t from the state it returned (a kink of the right side lies there). */
+static sync_status restart(ode_ctx *c, cvode_objects *o, double t, size_t np) {
+    (void)c;
+    realtype ts;
+    if (np > 0 && CVodeGetSens(o->mem, &ts, o->ys) != CV_SUCCESS) {
+        return SYNC_ERR_RANGE;
+    }
+    if (CVodeReInit(o->mem, t, o->y) != CV_SUCCESS ||
+        (np > 0 && CVodeSensReInit(o->mem, CV_STAGGERED, o->ys) != CV_SUCCESS)) {
+        return SYNC_ERR_RANGE;
+    }
+    return SYNC_OK;
+}
+
 /* Handles the roots CVODE reported at t; returns how the phase ends there (T_END: it goes on). */
 static sync_phase_end on_roots(ode_ctx *c, void *mem, double t, const double *y,
-                               sync_phase_result *out) {
-    int found[R_KINDS] = {0};
+                               sync_phase_result *out, ode_history *h, bool *kink) {
+    int found[ODE_MAX_ROOTS] = {0};
     CVodeGetRootInfo(mem, found);
     sync_phase_end end = SYNC_PHASE_T_END;
-    track(out, c, t, y);
+    track(out, c, t, y, h);
     for (int i = 0; i < c->nroots; i++) {
         if (found[i] == 0) {
             continue;
@@ -420,6 +345,10 @@ static sync_phase_end on_roots(ode_ctx *c, void *mem, double t, const double *y,
             }
             case R_FORCE:
                 out->cone_open = true;
+                *kink = true;
+                break;
+            case R_KNOT:
+                *kink = true;
                 break;
             case R_EVENT:
                 if (end == SYNC_PHASE_T_END) {
@@ -448,7 +377,7 @@ sync_status sync_coupled_run(const sync_coupled *m, double t0, const sync_couple
     }
     ode_ctx c = {.opt = opt};
     cvode_objects o = {0};
-    history h = {0};
+    ode_history h = {0};
     sync_status st = sync_ode_copy(&c, m, s0->flash_span);
     if (st == SYNC_OK) {
         st = setup(&c, &o, s0, t0, t_end);
@@ -464,11 +393,12 @@ sync_status sync_coupled_run(const sync_coupled *m, double t0, const sync_couple
     sync_phase_end end = SYNC_PHASE_T_END;
     if (st == SYNC_OK) {
         double *y = N_VGetArrayPointer(o.y);
-        track(out, &c, t0, y);
+        track(out, &c, t0, y, &h);
         ode_rates r0;
         sync_ode_rates(&c, t0, y, &r0);
         out->mu_start = r0.pt.mu.mu;
-        for (long steps = 0;;) {
+        double restarted = t0; /* where the integration last began */
+        for (;;) {
             int flag = CVode(o.mem, t_end, o.y, &t, CV_ONE_STEP);
             if (flag < 0) {
                 st = flag == CV_TOO_MUCH_WORK ? SYNC_ERR_WORK_LIMIT
@@ -476,23 +406,33 @@ sync_status sync_coupled_run(const sync_coupled *m, double t0, const sync_couple
                                               : SYNC_ERR_RANGE;
                 break;
             }
-            if (opt->trajectory != NULL && opt->samples > 0) {
-                history_add(&h, o.mem, &c, o.dky, o.dkq);
-            }
+            bool kink = false;
             if (flag == CV_ROOT_RETURN) {
-                end = on_roots(&c, o.mem, t, y, out);
+                end = on_roots(&c, o.mem, t, y, out, &h, &kink);
                 if (end != SYNC_PHASE_T_END) {
                     break;
                 }
-                continue;
+                /* a root just after a restart is the kink itself seen again */
+                kink &= t - restarted > 64.0 * DBL_EPSILON * (fabs(t) + fabs(t - t0));
+            } else {
+                track(out, &c, t, y, &h);
+                if (t >= t_end) {
+                    break;
+                }
+                if (++out->steps >= SYNC_COUPLED_MAX_STEPS) {
+                    st = SYNC_ERR_WORK_LIMIT;
+                    break;
+                }
+                kink = flag == CV_TSTOP_RETURN; /* a knot of a table in t */
             }
-            track(out, &c, t, y);
-            if (flag == CV_TSTOP_RETURN || t >= t_end) {
-                break;
-            }
-            if (++steps >= SYNC_COUPLED_MAX_STEPS) {
-                st = SYNC_ERR_WORK_LIMIT;
-                break;
+            if (kink) { /* begin again from here, the history's polynomials kept */
+                st = restart(&c, &o, t, np);
+                restarted = t;
+                if (st != SYNC_OK ||
+                    CVodeSetStopTime(o.mem, next_time_knot(&c, t, t_end)) != CV_SUCCESS) {
+                    st = st != SYNC_OK ? st : SYNC_ERR_RANGE;
+                    break;
+                }
             }
         }
     }
@@ -500,11 +440,10 @@ sync_status sync_coupled_run(const sync_coupled *m, double t0, const sync_couple
         st = SYNC_ERR_NO_MEMORY;
     }
     if (st == SYNC_OK) {
-        realtype tq;
         const double *y = N_VGetArrayPointer(o.y);
-        CVodeGetQuad(o.mem, &tq, o.q);
-        const double *q = N_VGetArrayPointer(o.q);
-        sync_ode_state(&c, y, q, s1);
+        double q[NQ];
+        sync_history_integrals(&h, &c, t0, t, q);
+        sync_ode_state(&c, y, q, s0, s1);
         ode_point pt;
         sync_ode_point(&c, t, y[Y_W1], y[Y_W3], sync_ode_surface(&c, y), &pt);
         out->t_stop = t;
@@ -513,15 +452,12 @@ sync_status sync_coupled_run(const sync_coupled *m, double t0, const sync_couple
         out->mu_stop = pt.mu.mu;
         out->energy_loads = q[Q_LOADS];
         out->force_integral = q[Q_FORCE];
-        long nst = 0;
-        CVodeGetNumSteps(o.mem, &nst);
-        out->steps = nst;
         if (!c.thermal) {
             out->surface_peak = out->surface_min = c.toil;
             out->surface_peak_time = t0;
         }
         if (opt->trajectory != NULL && opt->samples > 0) {
-            trajectory_rows(&c, &h, t0, t, opt->samples, opt->trajectory);
+            sync_history_rows(&h, &c, s0, t0, t, opt->samples, opt->trajectory);
         }
         if (np > 0) {
             realtype ts;
@@ -536,7 +472,7 @@ sync_status sync_coupled_run(const sync_coupled *m, double t0, const sync_couple
         st = SYNC_ERR_RANGE;
     }
     cvode_free(&o);
-    free(h.steps);
+    free(h.p);
     free(c.terms);
     return st;
 }

@@ -30,8 +30,11 @@ double sync_coupled_axial_force(const sync_coupled *m, double t);
 
 /* ---- The model as the integrator sees it (sync_coupled_model.c) ------------------------------ */
 
-enum { Y_W1, Y_W3, Y_TB, Y_Z }; /* states: speeds, bulk temperature, flash (Y_Z + j) */
-enum { Q_A1, Q_A3, Q_WORK, Q_LOADS, Q_FORCE, NQ }; /* quadratures: angles, heat, loads' work, F+ */
+/* States: the speeds, the bulk temperature and the flash (Y_Z + j, with a thermal model). The
+ * integrals of the flow (angles, heat, the loads' work, the force's) come from the steps'
+ * polynomials afterwards (sync_history_integrals), indexed by Q_*. */
+enum { Y_W1, Y_W3, Y_TB, Y_Z };
+enum { Q_A1, Q_A3, Q_WORK, Q_LOADS, Q_FORCE, NQ };
 
 /* Root functions, in the order they are set up (only those that apply). */
 typedef enum {
@@ -43,8 +46,18 @@ typedef enum {
     R_SURFACE_RATE, /* T_s': the peak surface temperature */
     R_FORCE,        /* F_a: the cone opening */
     R_EVENT,        /* the caller's */
+    R_KNOT,         /* v, T_s or p at a knot of the friction table: a kink, restarted at */
     R_KINDS
 } root_kind;
+
+#define ODE_MAX_KNOT_ROOTS 16 /* table knots watched (more: error control alone) */
+#define ODE_MAX_ROOTS      (R_KINDS + ODE_MAX_KNOT_ROOTS)
+
+typedef struct {
+    double fa, fplus, mv, md, slip, ts, v, pressure, k, mc, power;
+    sync_mu mu;
+    double d_w1, d_w3, d_slip; /* time derivatives */
+} ode_point;
 
 typedef struct {
     sync_system sys;
@@ -54,7 +67,7 @@ typedef struct {
     sync_term *terms; /* vehicle, drag and force terms (heap) */
     sync_profile vehicle, drag, force;
     bool thermal;
-    size_t nz, ny; /* flash states; all states */
+    size_t nz, iq, ny; /* flash states; the flow's states (iq = ny) */
     /* derived by derive() */
     double j1, j3, jr, scale, cone, radius, face, area, share, mc, ha, cf, toil;
     double rate[SYNC_FLASH_TERMS], weight[SYNC_FLASH_TERMS], span;
@@ -62,11 +75,18 @@ typedef struct {
     double *slot[SYNC_COUPLED_MAX_PARAMS];
     realtype p[SYNC_COUPLED_MAX_PARAMS];
     size_t np;
-    /* roots */
-    root_kind roots[R_KINDS];
+    /* roots: their kinds, and for R_KNOT the axis (0 speed, 1 temperature, 2 pressure) and knot */
+    root_kind roots[ODE_MAX_ROOTS];
+    int knot_axis[ODE_MAX_ROOTS];
+    double knot[ODE_MAX_ROOTS];
     int nroots;
     const sync_phase_options *opt;
     int failed; /* a callback met a non-finite number */
+    /* the last point evaluated (CVODE asks for the same one of the right side and then of the
+     * linear solver): reused while no parameter is perturbed */
+    bool cached;
+    double cache_at[4];
+    ode_point cache;
 } ode_ctx;
 
 /* The private copy of the model (its terms on the heap: free c->terms), flash kernel of span. */
@@ -75,12 +95,6 @@ sync_status sync_ode_copy(ode_ctx *c, const sync_coupled *m, double span);
 double *sync_ode_slot(ode_ctx *c, const sync_coupled *m, double *addr);
 /* Writes the parameters CVODES perturbs into their slots and derives again (when there are any). */
 void sync_ode_unpack(ode_ctx *c);
-
-typedef struct {
-    double fa, fplus, mv, md, slip, ts, v, pressure, k, mc, power;
-    sync_mu mu;
-    double d_w1, d_w3, d_slip; /* time derivatives */
-} ode_point;
 
 /* Loads, force, friction, torques and the speeds' rates at (t, w_1, w_3, T_s). */
 void sync_ode_point(const ode_ctx *c, double t, double w1, double w3, double ts, ode_point *pt);
@@ -95,18 +109,45 @@ typedef struct {
 /* The point and the time derivatives of T_s, mu and P along the flow at (t, y). */
 void sync_ode_rates(const ode_ctx *c, double t, const double *y, ode_rates *r);
 
-/* The structure of the Jacobian of the right side at (t, y): J = diag(d) + u1 a1^T + u2 a2^T,
- * each vector c->ny long (u1, u2 fixed by the model; a1 = grad M_c, a2 = grad P). */
+/* The structure of the Jacobian of the right side at (t, y): J = diag(d) + u1 a1^T + u2 a2^T
+ * (u1, u2 fixed by the model; a1 = grad M_c, a2 = grad P), each c->ny long. */
 void sync_ode_jacobian(const ode_ctx *c, double t, const double *y, double *d, double *u1,
                        double *a1, double *u2, double *a2);
 
-/* CVODE's callbacks: the right side, the quadratures, the root functions. */
+/* CVODE's callbacks: the right side and the root functions. */
 int sync_ode_rhs(realtype t, N_Vector y, N_Vector ydot, void *data);
-int sync_ode_quad(realtype t, N_Vector y, N_Vector qdot, void *data);
 int sync_ode_roots(realtype t, N_Vector y, realtype *g, void *data);
 
-/* The state of the phase from the flow's states y and quadratures q. */
-void sync_ode_state(const ode_ctx *c, const double *y, const double *q, sync_coupled_state *s);
+/* The state of the phase from the flow's states y and the integrals q[NQ] from its start s0. */
+void sync_ode_state(const ode_ctx *c, const double *y, const double *q,
+                    const sync_coupled_state *s0, sync_coupled_state *s);
+
+/* ---- The accepted points (sync_coupled_history.c) ---------------------------------------------
+ */
+
+#define ODE_HISTORY_COMPONENTS 4 /* w_1, w_3, T_b, T_s */
+
+typedef struct {
+    double t;
+    double y[ODE_HISTORY_COMPONENTS], dy[ODE_HISTORY_COMPONENTS]; /* values and time derivatives */
+} ode_history_point;
+
+typedef struct {
+    ode_history_point *p; /* heap: free p */
+    size_t n, cap;
+    bool failed; /* out of memory */
+} ode_history;
+
+/* Keeps the flow at an accepted point (a step's end or a root) with its rates r; points must come
+ * in increasing t (one at a repeated t is ignored). */
+void sync_history_add(ode_history *h, const ode_ctx *c, double t, const double *y,
+                      const ode_rates *r);
+/* The integrals over [t0, t1] (Q_*) of w_1, w_3, P, M_v w_1 + M_d w_3 and F_a^+. */
+void sync_history_integrals(const ode_history *h, const ode_ctx *c, double t0, double t1,
+                            double out[NQ]);
+/* n trajectory rows (SYNC_COLUMNS each) at evenly spaced instants of [t0, t1], from state s0. */
+void sync_history_rows(const ode_history *h, const ode_ctx *c, const sync_coupled_state *s0,
+                       double t0, double t1, size_t n, double *rows);
 
 /* Gives a serial vector (and every clone of it) the vector operations of sync_coupled_vector.c,
  * the same operations compiled with optimisation. */

@@ -41,7 +41,7 @@ static int solver_solve(SUNLinearSolver s, SUNMatrix a, N_Vector xv, N_Vector bv
         return SUNLS_MEM_FAIL;
     }
     sync_ode_unpack(c);
-    size_t n = c->ny;
+    size_t n = c->iq;
     double d[MAX_STATES], u1[MAX_STATES], a1[MAX_STATES], u2[MAX_STATES], a2[MAX_STATES];
     sync_ode_jacobian(c, t, N_VGetArrayPointer(yv), d, u1, a1, u2, a2);
     const double *b = N_VGetArrayPointer(bv);
