@@ -512,8 +512,12 @@ components:
             count: {type: integer, minimum: 1, maximum: 6, description: 'n identical cones in series'}
             mean_radius: {type: number, exclusiveMinimum: 0, description: 'R_m, m'}
             half_angle: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1.5707963267948966, description: 'alpha, rad'}
-            friction: {type: number, exclusiveMinimum: 0, description: 'mu, dynamic'}
-            width: {type: number, exclusiveMinimum: 0, description: 'b, m, face width along the cone; for the per-area figures'}
+            friction:
+              description: 'mu: a number (the paper''s constant, dynamic), or a friction law (the law other than constant, and a temperature factor, need dynamics coupled)'
+              oneOf:
+                - {type: number, exclusiveMinimum: 0}
+                - {$ref: '#/components/schemas/FrictionLaw'}
+            width: {type: number, exclusiveMinimum: 0, description: 'b, m, face width along the cone; for the per-area figures, and needed with thermal or a pressure axis'}
         blocker:
           type: object
           additionalProperties: false
@@ -530,6 +534,88 @@ components:
             energy_per_area: {type: number, exclusiveMinimum: 0, description: 'J/m^2'}
             power_per_area: {type: number, exclusiveMinimum: 0, description: 'W/m^2, peak'}
             pressure: {type: number, exclusiveMinimum: 0, description: 'Pa, peak'}
+            surface_temperature: {type: number, minimum: -273.15, description: 'degC: the peak surface temperature of the hottest shift (dynamics coupled with thermal)'}
+        thermal: {$ref: '#/components/schemas/Thermal'}
+    FrictionLaw:
+      description: |
+        The cone's friction coefficient. constant: mu (static: at rest, for the hold check after
+        t_s, default mu). stribeck: mu(v) = dynamic + (static - dynamic) exp(-(v/stribeck_speed)^exponent),
+        v the sliding speed R_m |w_3 - w_1| in m/s. table: multilinear over speed (m/s), optionally
+        temperature (degC, the surface's) and pressure (Pa), held at the ends of each axis outside
+        its range (warning friction_table_clamped); value nests as the axes given, speed
+        outermost (value[i_v], value[i_v][i_T], value[i_v][i_p] or value[i_v][i_T][i_p]). Any law
+        may be multiplied by the temperature factor max(0, 1 + coefficient (T_s - reference)).
+      oneOf:
+        - type: object
+          additionalProperties: false
+          required: [law, value]
+          properties:
+            law: {const: constant}
+            value: {type: number, exclusiveMinimum: 0}
+            static: {type: number, exclusiveMinimum: 0}
+            temperature_factor: {$ref: '#/components/schemas/TemperatureFactor'}
+        - type: object
+          additionalProperties: false
+          required: [law, dynamic, static, stribeck_speed]
+          properties:
+            law: {const: stribeck}
+            dynamic: {type: number, exclusiveMinimum: 0, description: 'mu_d'}
+            static: {type: number, exclusiveMinimum: 0, description: 'mu_s'}
+            stribeck_speed: {type: number, exclusiveMinimum: 0, description: 'v_s, m/s'}
+            exponent: {type: number, exclusiveMinimum: 0, default: 2, description: 'delta'}
+            temperature_factor: {$ref: '#/components/schemas/TemperatureFactor'}
+        - type: object
+          additionalProperties: false
+          required: [law, speed, value]
+          properties:
+            law: {const: table}
+            speed: {type: array, minItems: 1, maxItems: 1000, items: {type: number, minimum: 0}, description: 'm/s, strictly increasing'}
+            temperature: {type: array, minItems: 1, maxItems: 1000, items: {type: number}, description: 'degC, strictly increasing'}
+            pressure: {type: array, minItems: 1, maxItems: 1000, items: {type: number, minimum: 0}, description: 'Pa, strictly increasing'}
+            value: {type: array, description: 'mu > 0, nested as the axes (at most 100000 values)'}
+            temperature_factor: {$ref: '#/components/schemas/TemperatureFactor'}
+    TemperatureFactor:
+      type: object
+      additionalProperties: false
+      required: [coefficient, reference]
+      properties:
+        coefficient: {type: number, description: 'k_T, 1/K'}
+        reference: {type: number, description: 'T_ref, degC'}
+    Thermal:
+      type: object
+      additionalProperties: false
+      required: [oil, ring]
+      description: |
+        The ring's temperatures (dynamics coupled): bulk m c T_b' = share P - h A_h (T_b - T_oil);
+        surface T_s = T_b + Duhamel's flash of the flux share P / (n 2 pi R_m b) into a semi-infinite
+        body of effusivity e_r. share is given, or e_r / (e_r + e_g) from gear.effusivity (one of
+        the two). Effusivity e = sqrt(k rho c), W s^0.5/(m^2 K): brass about 18 800, steel 13 000,
+        sintered bronze 9 000, a carbon lining 1 000-3 000.
+      properties:
+        oil: {type: number, minimum: -273.15, description: 'T_oil, degC'}
+        initial: {type: number, minimum: -273.15, description: 'T_b at the start of the first shift, degC (default oil)'}
+        ring:
+          type: object
+          additionalProperties: false
+          required: [mass, specific_heat, effusivity]
+          properties:
+            mass: {type: number, exclusiveMinimum: 0, description: 'm, kg'}
+            specific_heat: {type: number, exclusiveMinimum: 0, description: 'c, J/(kg K)'}
+            effusivity: {type: number, exclusiveMinimum: 0, description: 'e_r of the friction surface'}
+        gear:
+          type: object
+          additionalProperties: false
+          required: [effusivity]
+          properties:
+            effusivity: {type: number, exclusiveMinimum: 0, description: 'e_g of the gear cone'}
+        share: {type: number, minimum: 0, maximum: 1, description: 'gamma: the part of the heat the ring takes'}
+        cooling:
+          type: object
+          additionalProperties: false
+          required: [coefficient, area]
+          properties:
+            coefficient: {type: number, minimum: 0, description: 'h, W/(m^2 K)'}
+            area: {type: number, minimum: 0, description: 'A_h, m^2'}
     Speed:
       type: object
       additionalProperties: false
@@ -643,6 +729,22 @@ components:
         control_max: {type: number, description: 'M_F^max, N*m: the control must stay at or below it on [0, t_s]'}
         gradient: {type: boolean, default: false, description: 'add dt_s/dp'}
         actuation: {$ref: '#/components/schemas/Actuation'}
+        dynamics:
+          type: string
+          enum: [triple_body, coupled]
+          default: triple_body
+          description: |
+            triple_body: the paper's model (given control torque, free internal torques, eq. 17).
+            coupled: the cone's friction torque between ring and gear, the ring indexed to the
+            sleeve, integrated by CVODE; needs actuation; takes friction laws, thermal and repeat.
+        repeat:
+          type: object
+          additionalProperties: false
+          required: [count, interval]
+          description: 'dynamics coupled with thermal: shifts in a row, the bulk temperature carried over'
+          properties:
+            count: {type: integer, minimum: 1, maximum: 1000}
+            interval: {type: number, minimum: 0, description: 's from one shift''s t_s to the next shift''s start (cooling)'}
     PlanRequest:
       allOf:
         - {$ref: '#/components/schemas/PlanFields'}
@@ -817,6 +919,7 @@ components:
         t_s: {$ref: '#/components/schemas/Summary'}
         energy_per_area: {$ref: '#/components/schemas/Summary'}
         safety_min: {$ref: '#/components/schemas/Summary'}
+        surface_temperature_peak: {$ref: '#/components/schemas/Summary'}
         linear:
           type: object
           additionalProperties: false
@@ -863,6 +966,8 @@ components:
             power_per_area: {type: integer, minimum: 0}
             pressure: {type: integer, minimum: 0}
             time_budget: {type: integer, minimum: 0}
+            surface_temperature: {type: integer, minimum: 0, description: 'dynamics coupled'}
+            cone_slips_after_sync: {type: integer, minimum: 0, description: 'dynamics coupled'}
         samples:
           type: object
           additionalProperties: false
@@ -911,9 +1016,16 @@ components:
         code:
           type: string
           enum: [tangent_root, gradient_out_of_range, no_static_root, approximate, check_incomplete,
-                 over_limit, blocker_indexes_early, chamfer_self_locking]
+                 over_limit, blocker_indexes_early, chamfer_self_locking, slip_reverses,
+                 touch_lock_up, cone_slips_after_sync, friction_table_clamped,
+                 temperature_factor_clamped, cone_open, flash_span_grown, gradient_too_large]
         message: {type: string}
     Plan:
+      description: The paper's model's plan, or (with dynamics coupled) the coupled model's
+      oneOf:
+        - {$ref: '#/components/schemas/PaperPlan'}
+        - {$ref: '#/components/schemas/CoupledPlan'}
+    PaperPlan:
       type: object
       additionalProperties: false
       required: [t_s, t_s_static, impulse, speed_final, split, torques, comfort, friction_work,
@@ -991,6 +1103,146 @@ components:
         warnings:
           type: array
           items: {$ref: '#/components/schemas/Warning'}
+    CoupledPlan:
+      type: object
+      additionalProperties: false
+      required: [dynamics, t_s, lock_up, speed_final, torques, cone, check, actuation, warnings]
+      description: |
+        The coupled model's plan ("dynamics": "coupled"): the cone's friction torque M_c between
+        ring and gear, the ring indexed to the sleeve (J_1 = J_v + J_r), integrated by CVODE.
+      properties:
+        dynamics: {const: coupled}
+        t_s: {type: number, exclusiveMinimum: 0, description: 'the first zero of the slip w_3 - w_1 in (0, horizon], s (a crossing, or a touch)'}
+        lock_up: {type: string, enum: [crossing, touch], description: 'touch: the slip reached a minimum within the integrator''s tolerance of zero without crossing it'}
+        speed_final: {type: number, description: 'w_1(t_s) = w_3(t_s), rad/s: what the dynamics give'}
+        torques:
+          type: object
+          additionalProperties: false
+          required: [sleeve_ring, ring_gear]
+          properties:
+            sleeve_ring:
+              type: object
+              additionalProperties: false
+              required: [mean]
+              description: 'M_s = M_c - J_r w_1'', N*m'
+              properties:
+                mean: {type: number}
+            ring_gear:
+              type: object
+              additionalProperties: false
+              required: [mean, max]
+              description: 'M_r = M_c, the cone''s torque, N*m'
+              properties:
+                mean: {type: number}
+                max: {type: number}
+        cone:
+          type: object
+          additionalProperties: false
+          required: [friction, sliding_speed_max, hold]
+          properties:
+            friction:
+              type: object
+              additionalProperties: false
+              required: [start, at_sync, min, max]
+              description: mu along the way
+              properties:
+                start: {type: number}
+                at_sync: {type: number}
+                min: {type: number}
+                max: {type: number}
+            sliding_speed_max: {type: number, description: 'max of R_m |w_3 - w_1|, m/s'}
+            hold:
+              type: object
+              additionalProperties: false
+              required: [torque, capacity, holds]
+              description: 'after t_s: the torque (J_3 M_v - J_1 M_d)/(J_1 + J_3) that keeps one speed, against n mu_static F_a R_m / sin(alpha)'
+              properties:
+                torque: {type: number}
+                capacity: {type: number}
+                holds: {type: boolean}
+        trajectory:
+          type: object
+          additionalProperties: false
+          required: [t, angle, speed, torque, slip, friction, power]
+          description: Columnar over [0, t_s] of the first shift (absent when samples is 0)
+          properties:
+            t: {type: array, items: {type: number}}
+            angle: {$ref: '#/components/schemas/Bodies'}
+            speed: {$ref: '#/components/schemas/Bodies'}
+            torque:
+              type: object
+              additionalProperties: false
+              required: [sleeve_ring, ring_gear]
+              properties:
+                sleeve_ring: {type: array, items: {type: number}}
+                ring_gear: {type: array, items: {type: number}}
+            slip: {type: array, items: {type: number}, description: 'w_3 - w_1, rad/s'}
+            friction: {type: array, items: {type: number}, description: 'mu'}
+            power: {type: array, items: {type: number}, description: 'P = M_c (w_3 - w_1), W'}
+            temperature:
+              type: object
+              additionalProperties: false
+              required: [bulk, surface]
+              description: 'with thermal, degC'
+              properties:
+                bulk: {type: array, items: {type: number}}
+                surface: {type: array, items: {type: number}}
+        repeat:
+          type: object
+          additionalProperties: false
+          required: [count, interval, shifts, surface_peak, surface_peak_shift]
+          properties:
+            count: {type: integer}
+            interval: {type: number}
+            shifts:
+              type: array
+              items:
+                type: object
+                additionalProperties: false
+                required: [t_s, friction_work, bulk_start, bulk_end, surface_peak, surface_peak_time, holds]
+                properties:
+                  t_s: {type: number}
+                  friction_work: {type: number}
+                  bulk_start: {type: number}
+                  bulk_end: {type: number}
+                  surface_peak: {type: number}
+                  surface_peak_time: {type: number}
+                  holds: {type: boolean}
+            surface_peak: {type: number, description: 'the hottest shift''s peak, degC'}
+            surface_peak_shift: {type: integer, description: 'which shift (0-based)'}
+        gradient:
+          type: [object, 'null']
+          description: |
+            dt_s/dp of the first shift by forward sensitivities (CVODES), keyed by JSON Pointer;
+            null at a touch. Table values and times are left out.
+          additionalProperties: {type: number}
+        check:
+          type: object
+          additionalProperties: false
+          required: [momentum_residual, energy_residual]
+          properties:
+            momentum_residual: {type: number, description: '|w(t_s) - (J_1 w + J_3 r w - V_1 - D_1)/(J_1 + J_3)| / (r w): the loads'' closed-form impulse'}
+            energy_residual: {type: number, description: 'the kinetic energy lost against the loads'' work and the heat, relative'}
+            flash_kernel:
+              type: object
+              additionalProperties: false
+              required: [terms, span, error]
+              properties:
+                terms: {type: integer}
+                span: {type: number, description: 's'}
+                error: {type: number, description: 'the step response''s relative error bound'}
+        actuation: {$ref: '#/components/schemas/Design'}
+        reflected_inertia:
+          type: object
+          additionalProperties: false
+          required: [sleeve, ring, gear]
+          properties:
+            sleeve: {type: number}
+            ring: {type: number}
+            gear: {type: number}
+        warnings:
+          type: array
+          items: {$ref: '#/components/schemas/Warning'}
     Design:
       type: object
       additionalProperties: false
@@ -1010,7 +1262,25 @@ components:
           additionalProperties: false
           required: [friction_work]
           properties:
-            friction_work: {type: number, description: 'W_c = integral of M_F (w_g - w_s) over [0, t_s], J: the heat the cones take'}
+            friction_work: {type: number, minimum: 0, description: 'W_c = integral of M_F |w_g - w_s| over [0, t_s], J: the heat the cones take (coupled: of M_c (w_3 - w_1))'}
+            share: {type: number, description: 'coupled: gamma, the ring''s part of the heat'}
+            ring_heat: {type: number, description: 'coupled: gamma W_c, J'}
+            bulk_temperature:
+              type: object
+              additionalProperties: false
+              required: [start, end]
+              description: 'coupled with thermal: T_b at the start and at t_s, degC'
+              properties:
+                start: {type: number}
+                end: {type: number}
+            surface_temperature:
+              type: object
+              additionalProperties: false
+              required: [peak, peak_time]
+              description: 'coupled with thermal: the peak of T_s over [0, t_s], degC, and when'
+              properties:
+                peak: {type: number}
+                peak_time: {type: number}
             area: {type: number, description: 'n 2 pi R_m b, m^2 (with a width)'}
             energy_per_area: {type: number, description: 'W_c / area, J/m^2'}
             power_per_area_mean: {type: number, description: 'W_c / (area t_s), W/m^2'}
@@ -1032,6 +1302,7 @@ components:
                 energy_per_area: {type: boolean}
                 power_per_area: {type: boolean}
                 pressure: {type: boolean}
+                surface_temperature: {type: boolean}
         blocking:
           type: object
           additionalProperties: false
@@ -1207,3 +1478,4 @@ components:
         errors_omitted: {type: integer, description: 'problems found beyond the first 100 listed'}
         horizon: {type: number}
         mean_net_torque: {type: number, description: 'mean of M_F - M_v - M_d over the horizon, N*m'}
+        slip_at_horizon: {type: number, description: 'dynamics coupled: w_3 - w_1 at the horizon, rad/s'}

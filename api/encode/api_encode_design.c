@@ -11,7 +11,6 @@ static void coupled_thermal(api_buf *b, const sync_coupled_plan *p) {
     api_buf_puts(b, "},\"surface_temperature\":{");
     api_buf_member_number(b, "peak", p->surface_peak, false);
     api_buf_member_number(b, "peak_time", p->surface_peak_time, true);
-    api_buf_member_number(b, "min", p->surface_min, true);
     api_buf_putc(b, '}');
 }
 

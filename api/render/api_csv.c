@@ -46,9 +46,62 @@ static void header(api_buf *b, const char *const *names, size_t n) {
     api_buf_puts(b, "\r\n");
 }
 
+/* A coupled plan: one row per trajectory instant, every column of its trajectory. */
+static void coupled_csv(const cJSON *plan, api_buf *b) {
+    static const char *const cols[] = {"t (s)",
+                                       "angle_sleeve (rad)",
+                                       "angle_ring (rad)",
+                                       "angle_gear (rad)",
+                                       "speed_sleeve (rad/s)",
+                                       "speed_ring (rad/s)",
+                                       "speed_gear (rad/s)",
+                                       "torque_sleeve_ring (N*m)",
+                                       "cone_torque_ring_gear (N*m)",
+                                       "slip (rad/s)",
+                                       "friction (1)",
+                                       "power (W)",
+                                       "bulk_temperature (degC)",
+                                       "surface_temperature (degC)"};
+    const cJSON *tr = get(plan, "trajectory"), *temp = get(tr, "temperature");
+    size_t n = temp != NULL ? 14 : 12;
+    header(b, cols, n);
+    const cJSON *col[14] = {get(tr, "t"),
+                            get(get(tr, "angle"), "sleeve"),
+                            get(get(tr, "angle"), "ring"),
+                            get(get(tr, "angle"), "gear"),
+                            get(get(tr, "speed"), "sleeve"),
+                            get(get(tr, "speed"), "ring"),
+                            get(get(tr, "speed"), "gear"),
+                            get(get(tr, "torque"), "sleeve_ring"),
+                            get(get(tr, "torque"), "ring_gear"),
+                            get(tr, "slip"),
+                            get(tr, "friction"),
+                            get(tr, "power"),
+                            get(temp, "bulk"),
+                            get(temp, "surface")};
+    const cJSON *cell[14];
+    for (size_t j = 0; j < n; j++) {
+        cell[j] = col[j] ? col[j]->child : NULL;
+    }
+    while (cell[0] != NULL) {
+        for (size_t j = 0; j < n; j++) {
+            if (j) {
+                api_buf_putc(b, ',');
+            }
+            field_number(b, cell[j]);
+            cell[j] = cell[j] ? cell[j]->next : NULL;
+        }
+        api_buf_puts(b, "\r\n");
+    }
+}
+
 /* One row per trajectory instant; with actuation the slip power and the blocking safety. */
 static bool plan_csv(const api_render_input *in, const cJSON *plan, const cJSON *request,
                      double scale, api_buf *b) {
+    if (get(plan, "dynamics") != NULL) {
+        coupled_csv(plan, b);
+        return true;
+    }
     static const char *const cols[] = {"t (s)",
                                        "angle_sleeve (rad)",
                                        "angle_ring (rad)",

@@ -276,7 +276,11 @@ static void plan_svg(const api_render_input *in, const cJSON *plan, const cJSON 
     trq[0] = numbers(get(get(tr, "torque"), "sleeve_ring"), a, &m);
     trq[1] = numbers(get(get(tr, "torque"), "ring_gear"), a, &m);
     double *qc;
-    api_render_loads(in, plan, request, scale, a, &trq[2], &qc, &m);
+    bool coupled = get(plan, "dynamics") != NULL; /* M_r is the cone's torque: no M_F profile */
+    trq[2] = NULL;
+    if (!coupled) {
+        api_render_loads(in, plan, request, scale, a, &trq[2], &qc, &m);
+    }
     size_t series_n = trq[2] != NULL ? 3 : 2;
     for (size_t i = 0; i < series_n; i++) {
         range_of(trq[i], n, &bot.ymin, &bot.ymax);
@@ -295,6 +299,7 @@ static void plan_svg(const api_render_input *in, const cJSON *plan, const cJSON 
     }
     legend(b, &top, speed_names, palette, 3);
     axes(b, &bot, "time t (s)", "torque (N*m)");
+    /* with the coupled model M_r is the cone's own torque M_c, and there is no M_F to draw */
     static const char *const torque_names[3] = {"M_s sleeve_ring", "M_r ring_gear", "M_F control"};
     static const char *const torque_colours[3] = {"#9467bd", "#8c564b", "#e377c2"};
     for (size_t i = 0; i < series_n; i++) {

@@ -76,10 +76,27 @@ def control_of(req):
     return lambda t: profile(req["loads"]["control"], t)
 
 
+def check_coupled_csv(name, rows, tr):
+    """A coupled plan: every column is the trajectory's own, exactly."""
+    cols = [tr["t"], tr["angle"]["sleeve"], tr["angle"]["ring"], tr["angle"]["gear"],
+            tr["speed"]["sleeve"], tr["speed"]["ring"], tr["speed"]["gear"],
+            tr["torque"]["sleeve_ring"], tr["torque"]["ring_gear"], tr["slip"], tr["friction"],
+            tr["power"]]
+    if "temperature" in tr:
+        cols += [tr["temperature"]["bulk"], tr["temperature"]["surface"]]
+    ok(len(rows) == len(tr["t"]) and all(len(r) == len(cols) for r in rows),
+       name + ": one row per instant, one column per series")
+    ok(all(num(r[j]) == cols[j][i] for i, r in enumerate(rows) for j in range(len(cols))),
+       name + ": CSV numbers are the JSON's")
+
+
 def check_plan_csv(name, rows, plan, req, scale):
     tr = plan.get("trajectory")
     if tr is None:
         ok(len(rows) == 0, name + ": rows without a trajectory")
+        return
+    if plan.get("dynamics") == "coupled":
+        check_coupled_csv(name, rows, tr)
         return
     cols = [tr["t"], tr["angle"]["sleeve"], tr["angle"]["ring"], tr["angle"]["gear"],
             tr["speed"]["sleeve"], tr["speed"]["ring"], tr["speed"]["gear"],

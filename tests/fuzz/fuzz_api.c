@@ -81,8 +81,62 @@ static double g_of(const sync_system *s, double t, double *magnitude) {
     return g;
 }
 
+/* The array at a dotted path of a plan ("trajectory.slip"), or NULL. */
+static const cJSON *path_of(const cJSON *n, const char *a, const char *b, const char *c) {
+    n = cJSON_GetObjectItemCaseSensitive(n, a);
+    n = b ? cJSON_GetObjectItemCaseSensitive(n, b) : n;
+    return c ? cJSON_GetObjectItemCaseSensitive(n, c) : n;
+}
+
+/* What a coupled plan promises: t_s in (0, horizon], the slip positive before it and zero at it,
+ * the cone never pulling, mu never negative, heat never negative, momentum kept to the loads'
+ * impulse. */
+static void check_coupled_plan(const cJSON *plan, const api_request *req) {
+    static const char *const nullable[] = {"gradient", NULL};
+    no_stray_null(plan, nullable, false, false);
+    const sync_system *s = &req->sys;
+    double t_s = cJSON_GetObjectItemCaseSensitive(plan, "t_s")->valuedouble;
+    if (!(t_s >= DBL_MIN && t_s <= req->opt.horizon)) {
+        fail_oracle("coupled: t_s outside (0, horizon]", t_s, req->opt.horizon);
+    }
+    double w3 = s->gear_step * s->omega, tol = 1e-6 * w3;
+    double work = path_of(plan, "actuation", "thermal", "friction_work")->valuedouble;
+    if (work < -1e-9 * s->inertia_gear * w3 * w3) {
+        fail_oracle("coupled: negative heat", work, 0);
+    }
+    double mres = path_of(plan, "check", "momentum_residual", NULL)->valuedouble;
+    if (!(mres <= 1e-6)) {
+        fail_oracle("coupled: momentum not kept to the loads' impulse", mres, 1e-6);
+    }
+    const cJSON *slip = path_of(plan, "trajectory", "slip", NULL);
+    const cJSON *mc = path_of(plan, "trajectory", "torque", "ring_gear");
+    const cJSON *mu = path_of(plan, "trajectory", "friction", NULL), *x;
+    int n = cJSON_GetArraySize(slip), i = 0;
+    cJSON_ArrayForEach(x, slip) {
+        if ((i + 1 < n && x->valuedouble < -tol) || (i + 1 == n && fabs(x->valuedouble) > tol)) {
+            fail_oracle("coupled: the slip is not positive before t_s and zero at it",
+                        x->valuedouble, (double)i);
+        }
+        i++;
+    }
+    cJSON_ArrayForEach(x, mc) {
+        if (x->valuedouble < 0.0) {
+            fail_oracle("coupled: the cone pulls", x->valuedouble, 0);
+        }
+    }
+    cJSON_ArrayForEach(x, mu) {
+        if (x->valuedouble < 0.0) {
+            fail_oracle("coupled: negative friction", x->valuedouble, 0);
+        }
+    }
+}
+
 /* The oracle for one plan answer of a request that decodes to req. */
 static void check_plan(const cJSON *plan, const api_request *req) {
+    if (req->cp.coupled) {
+        check_coupled_plan(plan, req);
+        return;
+    }
     /* the members the contract makes nullable (safety_min: a self-locking chamfer) */
     static const char *const nullable[] = {"t_s_static", "speed_residual", "gradient", "safety_min",
                                            NULL};
@@ -255,6 +309,7 @@ static void oracle_inverse(const cJSON *answer, const cJSON *request, const api_
     for (size_t i = 0; i < req.sys.control.count; i++) {
         sync_term_prepare((sync_term *)&req.sys.control.terms[i]);
     }
+    req.opt.horizon = req.cp.coupled ? target : req.opt.horizon; /* its plan's horizon */
     check_plan(cJSON_GetObjectItemCaseSensitive(answer, "plan"), &req);
     api_ctx_free(&c);
 }
