@@ -1,17 +1,20 @@
 /* sync_coupled_history.c - the accepted points of a phase: trajectories, heat and angles. */
 #include "sync_coupled_ode.h"
 
+#include <cvodes/cvodes.h>
+
 #include <stdlib.h>
 
 /*
  * Every accepted point of the integrator (each step's end, each root) is kept with the flow's
- * values and rates there, so that after the phase the flow is known everywhere by piecewise cubic
- * Hermite interpolation: its error h^4 |y''''| / 384 stays far below the integrator's tolerance
- * at the step sizes that tolerance gives, and it needs none of CVODE's interpolation calls. The
- * heat, the loads' work, the force's integral and the angles are integrals of functions of the
- * flow, taken from these pieces by 5-point Gauss-Legendre quadrature (exact for the speeds'
- * cubics) rather than integrated as states whose tolerances would drive the step size. Kinks of
- * the right side lie on points (the integration begins again there), never inside a piece.
+ * values and rates there, so that after the phase the flow is known everywhere by piecewise
+ * Hermite interpolation: quintic for the speeds (values, rates and their rates, which the model
+ * gives in closed form), cubic for the temperatures; it needs none of CVODE's interpolation calls
+ * but at kinks. The heat, the loads' work, the force's integral and the angles are integrals of
+ * functions of the flow, taken from these pieces by 5-point Gauss-Legendre quadrature (exact for
+ * the speeds' quintics) rather than integrated as states whose tolerances would drive the step
+ * size. Kinks of the right side lie on points (the integration begins again there), never inside
+ * a piece, and a kink's point is kept twice: with its left and its right derivatives.
  */
 
 static const double gl_x[5] = {
@@ -24,9 +27,11 @@ static const double gl_w[5] = {
 
 void sync_history_add(ode_history *h, const ode_ctx *c, double t, const double *y,
                       const ode_rates *r) {
-    if (h->failed || (h->n > 0 && !(t > h->p[h->n - 1].t))) {
+    bool right_of_kink = h->kink && h->n > 0 && t == h->p[h->n - 1].t;
+    if (h->failed || (h->n > 0 && !(t > h->p[h->n - 1].t) && !right_of_kink)) {
         return;
     }
+    h->kink = false;
     if (h->n == h->cap) {
         size_t cap = h->cap ? 2 * h->cap : 128;
         ode_history_point *p = realloc(h->p, cap * sizeof *p);
@@ -40,9 +45,37 @@ void sync_history_add(ode_history *h, const ode_ctx *c, double t, const double *
     ode_history_point *p = &h->p[h->n++];
     double tb = c->thermal ? y[Y_TB] : 0.0;
     double d_tb = c->thermal ? (c->share * r->pt.power - c->ha * (tb - c->toil)) / c->mc : 0.0;
+    double dmv = sync_profile_rate(&c->vehicle, t), dmd = sync_profile_rate(&c->drag, t);
     *p = (ode_history_point){.t = t,
                              .y = {y[Y_W1], y[Y_W3], tb, r->pt.ts},
-                             .dy = {r->pt.d_w1, r->pt.d_w3, d_tb, r->d_ts}};
+                             .dy = {r->pt.d_w1, r->pt.d_w3, d_tb, r->d_ts},
+                             .ddy = {(r->d_mc - dmv) / c->j1, (-r->d_mc - dmd) / c->j3}};
+}
+
+void sync_history_kink(ode_history *h, const ode_ctx *c, void *mem, N_Vector dky) {
+    if (h->failed || h->n == 0) {
+        return;
+    }
+    ode_history_point *p = &h->p[h->n - 1];
+    if (CVodeGetDky(mem, p->t, 1, dky) == CV_SUCCESS) {
+        const double *d = N_VGetArrayPointer(dky);
+        p->dy[0] = d[Y_W1];
+        p->dy[1] = d[Y_W3];
+        if (c->thermal) {
+            double z = 0.0;
+            for (size_t j = 0; j < c->nz; j++) {
+                z += d[Y_Z + j];
+            }
+            p->dy[2] = d[Y_TB];
+            p->dy[3] = d[Y_TB] + z;
+        }
+    }
+    if (CVodeGetDky(mem, p->t, 2, dky) == CV_SUCCESS) { /* at order 1 the closed form stays */
+        const double *d = N_VGetArrayPointer(dky);
+        p->ddy[0] = d[Y_W1];
+        p->ddy[1] = d[Y_W3];
+    }
+    h->kink = true;
 }
 
 /* The piece that holds t: the last point at or before t (so [p[k].t, p[k + 1].t]). */
@@ -68,10 +101,19 @@ static void eval_piece(const ode_history *h, size_t k, double t, double x[ODE_HI
         }
         return;
     }
-    double s = (t - a->t) / len, s2 = s * s, s3 = s2 * s;
+    double s = (t - a->t) / len, s2 = s * s, s3 = s2 * s, s4 = s3 * s, s5 = s4 * s;
+    /* cubic Hermite for the temperatures */
     double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
-    for (int i = 0; i < ODE_HISTORY_COMPONENTS; i++) {
+    for (int i = 2; i < ODE_HISTORY_COMPONENTS; i++) {
         x[i] = h00 * a->y[i] + h10 * len * a->dy[i] + h01 * b->y[i] + h11 * len * b->dy[i];
+    }
+    /* quintic Hermite for the speeds */
+    double q0 = 1 - 10 * s3 + 15 * s4 - 6 * s5, q1 = s - 6 * s3 + 8 * s4 - 3 * s5;
+    double q2 = 0.5 * (s2 - 3 * s3 + 3 * s4 - s5), q3 = 10 * s3 - 15 * s4 + 6 * s5;
+    double q4 = -4 * s3 + 7 * s4 - 3 * s5, q5 = 0.5 * (s3 - 2 * s4 + s5), l2 = len * len;
+    for (int i = 0; i < 2; i++) {
+        x[i] = q0 * a->y[i] + q1 * len * a->dy[i] + q2 * l2 * a->ddy[i] + q3 * b->y[i] +
+               q4 * len * b->dy[i] + q5 * l2 * b->ddy[i];
     }
 }
 

@@ -299,3 +299,53 @@ int sync_ode_roots(realtype t, N_Vector yv, realtype *g, void *data) {
     }
     return 0;
 }
+
+/* ---- Profiles' rates ------------------------------------------------------------------------- */
+
+double sync_profile_rate(const sync_profile *p, double t) {
+    double sum = 0.0;
+    for (size_t i = 0; i < p->count; i++) {
+        const sync_term *tm = &p->terms[i];
+        switch (tm->kind) {
+            case SYNC_TERM_CONSTANT:
+                break;
+            case SYNC_TERM_HARMONIC: {
+                double w = tm->u.harmonic.angular_frequency;
+                sum += tm->u.harmonic.amplitude * w * cos(w * t + tm->u.harmonic.phase);
+                break;
+            }
+            case SYNC_TERM_POLYNOMIAL: {
+                const double *c = tm->u.polynomial.coef;
+                double d = 0.0;
+                for (size_t k = tm->u.polynomial.count; k-- > 1;) {
+                    d = d * t + (double)k * c[k];
+                }
+                sum += d;
+                break;
+            }
+            case SYNC_TERM_TABLE: {
+                const double *ts = tm->u.table.t, *vs = tm->u.table.value;
+                size_t n = tm->u.table.n;
+                if (n < 2 || t < ts[0] || t >= ts[n - 1]) {
+                    break;
+                }
+                size_t lo = 0, hi = n - 1; /* ts[lo] <= t < ts[hi] */
+                while (hi - lo > 1) {
+                    size_t mid = lo + (hi - lo) / 2;
+                    if (ts[mid] <= t) {
+                        lo = mid;
+                    } else {
+                        hi = mid;
+                    }
+                }
+                sum += (vs[lo + 1] - vs[lo]) / (ts[lo + 1] - ts[lo]);
+                break;
+            }
+        }
+    }
+    return sum;
+}
+
+double sync_coupled_axial_force(const sync_coupled *m, double t) {
+    return m->act->ratio * m->act->efficiency * sync_profile_level(m->shift_force, 0, t, false);
+}

@@ -16,56 +16,6 @@ static void silent(int code, const char *module, const char *function, char *msg
     (void)data; /* the core prints nothing; failures come back as statuses */
 }
 
-/* ---- Profiles' rates ------------------------------------------------------------------------- */
-
-double sync_profile_rate(const sync_profile *p, double t) {
-    double sum = 0.0;
-    for (size_t i = 0; i < p->count; i++) {
-        const sync_term *tm = &p->terms[i];
-        switch (tm->kind) {
-            case SYNC_TERM_CONSTANT:
-                break;
-            case SYNC_TERM_HARMONIC: {
-                double w = tm->u.harmonic.angular_frequency;
-                sum += tm->u.harmonic.amplitude * w * cos(w * t + tm->u.harmonic.phase);
-                break;
-            }
-            case SYNC_TERM_POLYNOMIAL: {
-                const double *c = tm->u.polynomial.coef;
-                double d = 0.0;
-                for (size_t k = tm->u.polynomial.count; k-- > 1;) {
-                    d = d * t + (double)k * c[k];
-                }
-                sum += d;
-                break;
-            }
-            case SYNC_TERM_TABLE: {
-                const double *ts = tm->u.table.t, *vs = tm->u.table.value;
-                size_t n = tm->u.table.n;
-                if (n < 2 || t < ts[0] || t >= ts[n - 1]) {
-                    break;
-                }
-                size_t lo = 0, hi = n - 1; /* ts[lo] <= t < ts[hi] */
-                while (hi - lo > 1) {
-                    size_t mid = lo + (hi - lo) / 2;
-                    if (ts[mid] <= t) {
-                        lo = mid;
-                    } else {
-                        hi = mid;
-                    }
-                }
-                sum += (vs[lo + 1] - vs[lo]) / (ts[lo + 1] - ts[lo]);
-                break;
-            }
-        }
-    }
-    return sum;
-}
-
-double sync_coupled_axial_force(const sync_coupled *m, double t) {
-    return m->act->ratio * m->act->efficiency * sync_profile_level(m->shift_force, 0, t, false);
-}
-
 static double fastest_period(const sync_profile *p, double period) {
     for (size_t i = 0; i < p->count; i++) {
         if (p->terms[i].kind == SYNC_TERM_HARMONIC) {
@@ -104,7 +54,7 @@ static void track(sync_phase_result *out, const ode_ctx *c, double t, const doub
 typedef struct {
     SUNContext ctx;
     void *mem;
-    N_Vector y, atol, *ys;
+    N_Vector y, atol, dky, *ys;
     SUNLinearSolver ls;
     int ns;
 } cvode_objects;
@@ -116,7 +66,7 @@ static void cvode_free(cvode_objects *o) {
     if (o->ls != NULL) {
         SUNLinSolFree(o->ls);
     }
-    N_Vector *v[] = {&o->y, &o->atol};
+    N_Vector *v[] = {&o->y, &o->atol, &o->dky};
     for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) {
         if (*v[i] != NULL) {
             N_VDestroy(*v[i]);
@@ -233,10 +183,11 @@ static sync_status setup(ode_ctx *c, cvode_objects *o, const sync_coupled_state 
     /* the flash's fast exponentials make the thermal model stiff (BDF); without them the two
      * speeds are not, and Adams-Moulton takes far fewer steps */
     o->mem = CVodeCreate(c->thermal ? CV_BDF : CV_ADAMS, o->ctx);
-    if (o->y == NULL || o->atol == NULL || o->mem == NULL) {
+    o->dky = N_VNew_Serial(ny, o->ctx);
+    if (o->y == NULL || o->atol == NULL || o->dky == NULL || o->mem == NULL) {
         return SYNC_ERR_NO_MEMORY;
     }
-    N_Vector fast[] = {o->y, o->atol};
+    N_Vector fast[] = {o->y, o->atol, o->dky};
     for (size_t i = 0; i < sizeof fast / sizeof fast[0]; i++) {
         sync_ode_fast_vector(fast[i]);
     }
@@ -309,8 +260,13 @@ static sync_status restart(ode_ctx *c, cvode_objects *o, double t, size_t np) {
     if (np > 0 && CVodeGetSens(o->mem, &ts, o->ys) != CV_SUCCESS) {
         return SYNC_ERR_RANGE;
     }
+    /* the step the integrator had reached, a quarter of it: beyond the kink the flow is as
+     * smooth as before it, and CVODE's own first guess (for a start from rest) is far smaller */
+    realtype h = 0.0;
+    CVodeGetCurrentStep(o->mem, &h);
     if (CVodeReInit(o->mem, t, o->y) != CV_SUCCESS ||
-        (np > 0 && CVodeSensReInit(o->mem, CV_STAGGERED, o->ys) != CV_SUCCESS)) {
+        (np > 0 && CVodeSensReInit(o->mem, CV_STAGGERED, o->ys) != CV_SUCCESS) ||
+        CVodeSetInitStep(o->mem, 0.25 * h) != CV_SUCCESS) {
         return SYNC_ERR_RANGE;
     }
     return SYNC_OK;
@@ -425,8 +381,12 @@ sync_status sync_coupled_run(const sync_coupled *m, double t0, const sync_couple
                 }
                 kink = flag == CV_TSTOP_RETURN; /* a knot of a table in t */
             }
-            if (kink) { /* begin again from here, the history's polynomials kept */
+            if (kink) { /* begin again from here; the point is kept with both sides' rates */
+                sync_history_kink(&h, &c, o.mem, o.dky);
                 st = restart(&c, &o, t, np);
+                if (st == SYNC_OK) {
+                    track(out, &c, t, y, &h);
+                }
                 restarted = t;
                 if (st != SYNC_OK ||
                     CVodeSetStopTime(o.mem, next_time_knot(&c, t, t_end)) != CV_SUCCESS) {

@@ -130,18 +130,24 @@ void sync_ode_state(const ode_ctx *c, const double *y, const double *q,
 typedef struct {
     double t;
     double y[ODE_HISTORY_COMPONENTS], dy[ODE_HISTORY_COMPONENTS]; /* values and time derivatives */
+    double ddy[2]; /* the speeds' second derivatives: their pieces are quintic */
 } ode_history_point;
 
 typedef struct {
     ode_history_point *p; /* heap: free p */
     size_t n, cap;
     bool failed; /* out of memory */
+    bool kink;   /* the last point is a kink's left side */
 } ode_history;
 
 /* Keeps the flow at an accepted point (a step's end or a root) with its rates r; points must come
- * in increasing t (one at a repeated t is ignored). */
+ * in increasing t (one at a repeated t is ignored, unless after sync_history_kink). */
 void sync_history_add(ode_history *h, const ode_ctx *c, double t, const double *y,
                       const ode_rates *r);
+/* A kink of the right side at the last point: its derivatives become the left limits, those of
+ * the integrator's own interpolant over the step that ended there (mem: CVODE's memory, dky a
+ * work vector), and the next point added at the same t holds the right limits. */
+void sync_history_kink(ode_history *h, const ode_ctx *c, void *mem, N_Vector dky);
 /* The integrals over [t0, t1] (Q_*) of w_1, w_3, P, M_v w_1 + M_d w_3 and F_a^+. */
 void sync_history_integrals(const ode_history *h, const ode_ctx *c, double t0, double t1,
                             double out[NQ]);

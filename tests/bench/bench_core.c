@@ -1,6 +1,7 @@
 /* bench_core.c - ns per solve, per trajectory sample and per encoded number; prints, asserts
  * nothing. */
 #include "../../api/api.h"
+#include "../../api/request/api_request.h"
 #include "../../core/sync.h"
 #include "../../service/base/svc_base.h"
 
@@ -172,6 +173,88 @@ static int threads_section(const char *dir) {
     return rc;
 }
 
+/* The coupled model's bench: the brass example (a 20-point mu(v, T) table, the thermal model),
+ * the core's solve alone and the whole request with a 101-instant trajectory; then a 1000-sample
+ * tolerance study of it on one thread and on two. */
+static const char coupled_plan[] =
+    "{\"dynamics\":\"coupled\",\"inertia\":{\"sleeve\":4.0,\"ring\":0.004,\"gear\":0.35},"
+    "\"speed\":{\"omega\":160.0,\"ring_ratio\":1.0,\"gear_step\":1.5},\"loads\":{\"vehicle\":"
+    "20.0,\"drag\":4.0},\"actuation\":{\"shift_force\":[{\"type\":\"table\",\"t\":[0,0.015,2],"
+    "\"value\":[0,2500,2500]}],\"cones\":{\"count\":1,\"mean_radius\":0.080,\"half_angle\":"
+    "0.1222,\"width\":0.015,\"friction\":{\"law\":\"table\",\"speed\":[0,1,2,4,8],"
+    "\"temperature\":[40,100,200,300],\"value\":[[0.118,0.114,0.104,0.090],[0.112,0.109,0.100,"
+    "0.087],[0.107,0.104,0.096,0.084],[0.101,0.099,0.092,0.081],[0.095,0.093,0.087,0.077]]}},"
+    "\"blocker\":{\"chamfer_angle\":1.0472,\"pitch_radius\":0.085,\"friction\":0.08},"
+    "\"thermal\":{\"oil\":80.0,\"ring\":{\"mass\":0.30,\"specific_heat\":380.0,\"effusivity\":"
+    "18850.0},\"gear\":{\"effusivity\":12880.0}}},\"samples\":%d%s}";
+
+static int coupled_section(void) {
+    char body[4096];
+    printf("coupled\tscenario\tus\n");
+    snprintf(body, sizeof body, coupled_plan, 0, "");
+    api_request_ctx c;
+    api_limits lim = api_limits_default();
+    api_ctx_init(&c, &lim, "");
+    api_request req;
+    cJSON *root = cJSON_Parse(body);
+    if (root == NULL || !api_decode_request(&c.dec, root, API_KIND_PLAN, &req)) {
+        fprintf(stderr, "coupled: the request does not decode\n");
+        return 1;
+    }
+    sync_coupled m = api_coupled_model(&req);
+    sync_coupled_options o = {.horizon = 60.0};
+    sync_coupled_plan p;
+    double us;
+    MEASURE(us, 200, {
+        sync_coupled_solve(&m, &o, &p, NULL);
+        sink = p.t_s;
+    });
+    printf("coupled\t20-point mu(v,T) table + temperature: the solve\t%.1f\n", us / 1000.0);
+    printf("coupled\tits integrator steps\t%ld\n", p.steps);
+    api_ctx_free(&c);
+    cJSON_Delete(root);
+    snprintf(body, sizeof body, coupled_plan, 101, "");
+    api_response r;
+    MEASURE(us, 200, {
+        api_handle(API_PLAN, body, strlen(body), NULL, &r);
+        sink = (double)r.body.len;
+        api_response_free(&r);
+    });
+    printf("coupled\tthe same, decode + solve + 101 instants + encode\t%.1f\n", us / 1000.0);
+    /* 1000 samples: mean radius, oil temperature and the gear's inertia scattered */
+    snprintf(body, sizeof body, coupled_plan, 0,
+             ",\"tolerances\":[{\"parameter\":\"/actuation/cones/mean_radius\",\"minus\":0.001,"
+             "\"plus\":0.001},{\"parameter\":\"/actuation/thermal/oil\",\"minus\":20,\"plus\":20},"
+             "{\"parameter\":\"/inertia/gear\",\"minus\":0.02,\"plus\":0.02}],\"count\":1000");
+    svc_pool pool;
+    svc_pool_start(&pool, 2);
+    api_limits one = api_limits_default(), two = one;
+    one.max_request_seconds = two.max_request_seconds = 0.0;
+    two.executor = &pool.executor;
+    double t1 = INFINITY, t2 = INFINITY;
+    bool same = true;
+    for (int round = 0; round < 3; round++) { /* alternate, so that both see the same load */
+        api_response a, b;
+        double t0 = now_ns();
+        api_handle(API_TOLERANCE, body, strlen(body), &one, &a);
+        t1 = fmin(t1, now_ns() - t0);
+        t0 = now_ns();
+        api_handle(API_TOLERANCE, body, strlen(body), &two, &b);
+        t2 = fmin(t2, now_ns() - t0);
+        if (a.status != 200) {
+            fprintf(stderr, "coupled tolerance: %d %.300s\n", a.status, a.body.data);
+        }
+        same &= a.status == 200 && b.status == 200 && a.body.len == b.body.len &&
+                memcmp(a.body.data, b.body.data, a.body.len) == 0;
+        api_response_free(&a);
+        api_response_free(&b);
+    }
+    svc_pool_stop(&pool);
+    printf("threads\tcoupled tolerance, 1000 samples\t%.1f\t%.1f\t%.2f\t%s\n", t1 / 1e6, t2 / 1e6,
+           t1 / t2, same ? "yes" : "NO");
+    return same ? 0 : 1;
+}
+
 int main(int argc, char **argv) {
     printf("solve\tscenario\tns_per_plan\tns_per_ts_only\n");
     sync_options opt = {.split = SYNC_SPLIT_CONSTANT, .horizon = 60.0};
@@ -309,5 +392,6 @@ int main(int argc, char **argv) {
         }
         printf("tolerance\t%s\t%.2f\n", tol[k][0], us);
     }
-    return argc > 1 ? threads_section(argv[1]) : 0;
+    int rc = coupled_section();
+    return (argc > 1 ? threads_section(argv[1]) : 0) | rc;
 }
