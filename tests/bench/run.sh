@@ -18,3 +18,7 @@ awk -F'\t' '$1 == "solve" { plan[$2] = $3; ts[$2] = $4 } $1 == "scipy" && $3 ~ /
           for (i = 1; i <= n; i++) { k = order[i]
               if (k in sp && k in plan)
                   printf "  %-18s %12.0f x %12.0f x\n", k, st[k] * 1000 / ts[k], sp[k] * 1000 / plan[k] } }' "$out"
+awk -F'\t' '$1 == "coupled" && $2 ~ /the solve$/ { ours = $3 } $1 == "scipy" && $2 == "coupled" { sp = $3 }
+    END { if (ours > 0 && sp > 0)
+              printf "  %-18s %12.0f x   (coupled, 20-point mu(v, T) table + temperature; target"\
+                     " >= 100 x, <= 200 us: %.0f us)\n", "coupled", sp / ours, ours }' "$out"

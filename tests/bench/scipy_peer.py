@@ -1,8 +1,12 @@
 #!/usr/bin/python3
 """scipy_peer.py - the same plans solved the way a user would without syncplan: SciPy's quad and
-brentq for t_s (eq. 17), the constant split's torques, and solve_ivp for the speeds. Prints
+brentq for t_s (eq. 17), the constant split's torques, and solve_ivp for the speeds; and the
+coupled model of the brass example (a 20-point mu(v, T) table, the bulk and the flash by the same
+25 exponentials) by solve_ivp's BDF with the slip's event, at syncplan's tolerances. Prints
 microseconds per plan and for t_s alone, for each scenario, as tab-separated lines."""
 import math
+import os
+import re
 import time
 import warnings
 
@@ -52,6 +56,52 @@ def solve(kind):
     return ts, sol.y[:, -1]
 
 
+def flash_kernel():
+    """The 25 rates and weights of core/sync_flash_kernel.h (unit span), scaled to 4 s."""
+    top = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
+    text = open(os.path.join(top, "core", "sync_flash_kernel.h")).read()
+    arrays = re.findall(r"\{([^}]*)\}", text)
+    rate, weight = (np.array([float(x) for x in a.replace("\n", " ").split(",") if x.strip()])
+                    for a in arrays[:2])
+    return rate / 4.0, weight / 2.0
+
+
+def coupled(_kind=None):
+    """The brass example's first shift: t_s, the heat and the peak surface temperature."""
+    j1, j3, w0, r = 4.004, 0.35, 160.0, 1.5
+    rm, alpha, b, ftab = 0.08, 0.1222, 0.015, ([0, 0.015, 2], [0, 2500, 2500])
+    cone, area = rm / math.sin(alpha), 2 * math.pi * rm * b
+    sp, tp = np.array([0, 1, 2, 4, 8.0]), np.array([40, 100, 200, 300.0])
+    mu_tab = np.array([[0.118, 0.114, 0.104, 0.090], [0.112, 0.109, 0.100, 0.087],
+                       [0.107, 0.104, 0.096, 0.084], [0.101, 0.099, 0.092, 0.081],
+                       [0.095, 0.093, 0.087, 0.077]])
+    er, eg, mc, oil = 18850.0, 12880.0, 0.30 * 380.0, 80.0
+    share = er / (er + eg)
+    lam, w = KERNEL
+    cf = share / (area * er * math.sqrt(math.pi))
+
+    def mu(v, temp):
+        per_speed = [np.interp(temp, tp, row) for row in mu_tab]
+        return np.interp(v, sp, per_speed)
+
+    def rhs(t, y):
+        slip = y[1] - y[0]
+        ts = y[2] + y[3:].sum()
+        mcone = cone * np.interp(t, *ftab) * mu(rm * abs(slip), ts)
+        p = mcone * slip
+        return np.concatenate(([(mcone - 20.0) / j1, (-mcone - 4.0) / j3, share * p / mc],
+                               -lam * y[3:] + w * cf * p))
+
+    def lock(t, y):
+        return y[1] - y[0]
+    lock.terminal, lock.direction = True, -1
+    y0 = np.concatenate(([w0, r * w0, oil], np.zeros(len(lam))))
+    sol = solve_ivp(rhs, (0, 60), y0, method="BDF", rtol=1e-9,
+                    atol=np.concatenate(([1e-12 * r * w0] * 2, [1e-5] * (1 + len(lam)))),
+                    events=lock, dense_output=True)
+    return sol.t_events[0][0]
+
+
 def best_us(f, kind, reps):
     f(kind)
     best = math.inf
@@ -63,12 +113,19 @@ def best_us(f, kind, reps):
     return best * 1e6
 
 
+KERNEL = None
+
+
 def main():
+    global KERNEL
     print("scipy\tscenario\tus_per_plan\tus_per_ts_only")
     for kind in ("constant", "3-harmonic", "1000-point table"):
         reps = 5 if kind != "constant" else 20
         print("scipy\t%s\t%.0f\t%.0f" % (kind, best_us(solve, kind, reps),
                                           best_us(first_root, kind, reps)))
+    KERNEL = flash_kernel()
+    us = best_us(coupled, None, 2)
+    print("scipy\tcoupled\t%.0f\t%.0f" % (us, us))
 
 
 if __name__ == "__main__":
