@@ -31,7 +31,7 @@ SAN_UNIT_BIN = $(UNIT_SRC:tests/unit/%.c=$(B)/san/tests/%)
 PY = /usr/bin/python3
 FUZZ_SECONDS ?= 60
 
-.PHONY: fuzz fuzz-build fuzz-replay valgrind browser clients figures figures-check
+.PHONY: fuzz fuzz-build fuzz-replay valgrind browser clients figures figures-check bytes
 .PHONY: all deps run test layers numbers unit unit-tsan unit-san cli cli-san http http-san scale k8s scipy openapi format \
         format-check container-test bench bench-http load clean
 .DEFAULT_GOAL := all
@@ -174,6 +174,11 @@ format:
 # the SciPy cross-check and the OpenAPI lint. The summary line counts the suites.
 test: deps
 	@tests/run-all.sh
+
+# every example of BASE answered by this build byte for byte as BASE's build answers it
+BASE ?= main
+bytes: $(B)/syncplan
+	@tests/bytes/same_as.sh $(BASE)
 
 bench: $(B)/syncplan $(B)/bench_core
 	@tests/bench/run.sh

@@ -34,8 +34,9 @@
  *
  * Units are SI, temperatures in degrees Celsius (differences in K).
  *
- * The integrator is SUNDIALS CVODES (BDF, a dense direct linear solver with this model's own
- * Jacobian, root finding for the events; forward sensitivities for gradients), SUNDIALS 6.4.
+ * The integrator is SUNDIALS CVODES 6.4 (BDF or Adams, root finding for the events, forward
+ * sensitivities for gradients); its Newton systems are solved by a linear solver of this model's
+ * own, in O(n) (the exact Jacobian is diagonal plus two rank-one terms: sync_coupled_solver.c).
  * Contract of every function here, as the rest of the core, except for allocation:
  * - No I/O (CVODE's error handler is replaced by one that prints nothing), no globals (a
  *   SUNContext per call), no aborts; reentrant: any thread may call any function at any time,
@@ -52,9 +53,11 @@
  * Moulton (1-12) without; CVODE begins again at every kink of the right side (a knot of a table
  * of the loads or the force, the cone opening, a knot of the friction table crossed when it has
  * at most 16 interior knots). Measured against SciPy (tests/scipy/coupled_check.py): t_s within a
- * few 1e-7 relative, the heat within 1e-7, the surface temperature within 1e-4 K. The angles,
- * the heat and the force's integral are integrals of the flow over its accepted points (cubic
- * Hermite pieces, 5-point Gauss-Legendre), not states of the integrator.
+ * few 1e-7 relative (3.4e-7 at most over 16 random cases), the heat within 7e-7 relative, the
+ * peak surface temperature within 1e-4 K. The angles, the heat and the force's integral are
+ * integrals of the flow over its accepted points (quintic Hermite pieces for the speeds from
+ * their first and second derivatives, cubic for the temperatures; 5-point Gauss-Legendre), not
+ * states of the integrator; a trajectory's instants are the same pieces.
  *
  * What is guaranteed about "first": t_s is the first zero of the slip s = w_3 - w_1 that the
  * integrator resolves: a sign change of s (CVODE's root finding, located to about 1e-14 of t), or

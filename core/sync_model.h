@@ -12,7 +12,9 @@
  *
  * Contract of every function here:
  * - No I/O, no allocation, no globals, no aborts. Every function is reentrant: any thread may call
- *   any function at any time, provided no two threads write the same object.
+ *   any function at any time, provided no two threads write the same object. (The one exception
+ *   to "no allocation" is the coupled model's solves in sync_coupled.h: they allocate CVODE's
+ *   memory and free all of it before they return.)
  * - Memory is the caller's: the core never frees or keeps a pointer beyond what a function
  *   documents (a solved plan keeps a pointer to its system, and a system to its terms).
  * - Failures are reported through sync_status; the core never returns a non-finite number where
