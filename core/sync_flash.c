@@ -60,13 +60,17 @@ size_t sync_validate_thermal(const sync_thermal *th, sync_issue *out, size_t cap
     if (th == NULL) {
         return 1;
     }
-    /* temperatures in degC: at least absolute zero */
+    /* temperatures in degC: at least absolute zero; an initial temperature that is the oil's (its
+     * default) is the oil's problem alone */
+    bool own_initial = !(th->initial_temperature == th->oil_temperature);
     finite(&l, SYNC_FIELD_THERMAL_OIL, th->oil_temperature);
-    finite(&l, SYNC_FIELD_THERMAL_INITIAL, th->initial_temperature);
+    if (own_initial) {
+        finite(&l, SYNC_FIELD_THERMAL_INITIAL, th->initial_temperature);
+    }
     if (isfinite(th->oil_temperature) && th->oil_temperature < -273.15) {
         add(&l, SYNC_FIELD_THERMAL_OIL, SYNC_ERR_BELOW_ABSOLUTE_ZERO, -273.15);
     }
-    if (isfinite(th->initial_temperature) && th->initial_temperature < -273.15) {
+    if (own_initial && isfinite(th->initial_temperature) && th->initial_temperature < -273.15) {
         add(&l, SYNC_FIELD_THERMAL_INITIAL, SYNC_ERR_BELOW_ABSOLUTE_ZERO, -273.15);
     }
     positive(&l, SYNC_FIELD_THERMAL_RING_MASS, th->ring_mass);

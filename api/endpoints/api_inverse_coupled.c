@@ -52,7 +52,9 @@ int api_inverse_coupled(api_request_ctx *c, api_request *req, double target, api
             api_problem_range(out, &c->arena, "", "the scale or its t_s");
             return 422;
     }
-    /* the plan at k*, as /v1/plan gives it (horizon = target: t_s(k*) <= target) */
+    /* the plan at k*, as /v1/plan gives it, with the request's horizon: the force scaled in the
+     * profile rounds apart from the scaled linkage the bisection used, and t_s(k*) lies within
+     * those roundings of the target, so the target as horizon could just miss the lock-up */
     double f0 = 0.0;
     bool constant = req->act.force.count > 0;
     for (size_t i = 0; i < req->act.force.count; i++) {
@@ -60,7 +62,6 @@ int api_inverse_coupled(api_request_ctx *c, api_request *req, double target, api
         f0 += req->act.force.terms[i].u.constant.value;
     }
     api_scale_force(req, inv.scale);
-    req->opt.horizon = target;
     api_buf plan;
     api_buf_init(&plan);
     double t_plan = inv.t_s;
