@@ -1,6 +1,7 @@
 /* sync_flash.c - the thermal model: the ring's heat share, its checks, the flash kernel scaled. */
 #include "sync_coupled_ode.h"
 #include "sync_flash_kernel.h"
+#include "sync_issue_list.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -20,72 +21,38 @@ void sync_flash_kernel(double span, double *rate, double *weight) {
     }
 }
 
-typedef struct {
-    sync_issue *out;
-    size_t cap, count;
-} issue_list;
-
-static void add(issue_list *l, sync_field field, sync_status reason, double bound) {
-    if (l->count < l->cap) {
-        l->out[l->count] =
-            (sync_issue){.field = field, .reason = reason, .index = SIZE_MAX, .bound = bound};
-    }
-    l->count++;
-}
-
-static void finite(issue_list *l, sync_field field, double x) {
-    if (!isfinite(x)) {
-        add(l, field, SYNC_ERR_NOT_FINITE, 0.0);
-    }
-}
-
-static void positive(issue_list *l, sync_field field, double x) {
-    if (!isfinite(x)) {
-        add(l, field, SYNC_ERR_NOT_FINITE, 0.0);
-    } else if (!(x > 0.0)) {
-        add(l, field, SYNC_ERR_NOT_POSITIVE, 0.0);
-    }
-}
-
-static void non_negative(issue_list *l, sync_field field, double x) {
-    if (!isfinite(x)) {
-        add(l, field, SYNC_ERR_NOT_FINITE, 0.0);
-    } else if (!(x >= 0.0)) {
-        add(l, field, SYNC_ERR_NEGATIVE, 0.0);
-    }
-}
-
 size_t sync_validate_thermal(const sync_thermal *th, sync_issue *out, size_t cap) {
-    issue_list l = {.out = out, .cap = out == NULL ? 0 : cap};
+    sync_issue_list l = {.out = out, .cap = out == NULL ? 0 : cap};
     if (th == NULL) {
         return 1;
     }
     /* temperatures in degC: at least absolute zero; an initial temperature that is the oil's (its
      * default) is the oil's problem alone */
     bool own_initial = !(th->initial_temperature == th->oil_temperature);
-    finite(&l, SYNC_FIELD_THERMAL_OIL, th->oil_temperature);
+    sync_issue_finite(&l, SYNC_FIELD_THERMAL_OIL, th->oil_temperature);
     if (own_initial) {
-        finite(&l, SYNC_FIELD_THERMAL_INITIAL, th->initial_temperature);
+        sync_issue_finite(&l, SYNC_FIELD_THERMAL_INITIAL, th->initial_temperature);
     }
     if (isfinite(th->oil_temperature) && th->oil_temperature < -273.15) {
-        add(&l, SYNC_FIELD_THERMAL_OIL, SYNC_ERR_BELOW_ABSOLUTE_ZERO, -273.15);
+        sync_issue_add(&l, SYNC_FIELD_THERMAL_OIL, SYNC_ERR_BELOW_ABSOLUTE_ZERO, SIZE_MAX, -273.15);
     }
     if (own_initial && isfinite(th->initial_temperature) && th->initial_temperature < -273.15) {
-        add(&l, SYNC_FIELD_THERMAL_INITIAL, SYNC_ERR_BELOW_ABSOLUTE_ZERO, -273.15);
+        sync_issue_add(&l, SYNC_FIELD_THERMAL_INITIAL, SYNC_ERR_BELOW_ABSOLUTE_ZERO, SIZE_MAX,
+                       -273.15);
     }
-    positive(&l, SYNC_FIELD_THERMAL_RING_MASS, th->ring_mass);
-    positive(&l, SYNC_FIELD_THERMAL_RING_SPECIFIC_HEAT, th->ring_specific_heat);
-    positive(&l, SYNC_FIELD_THERMAL_RING_EFFUSIVITY, th->ring_effusivity);
+    sync_issue_positive(&l, SYNC_FIELD_THERMAL_RING_MASS, th->ring_mass);
+    sync_issue_positive(&l, SYNC_FIELD_THERMAL_RING_SPECIFIC_HEAT, th->ring_specific_heat);
+    sync_issue_positive(&l, SYNC_FIELD_THERMAL_RING_EFFUSIVITY, th->ring_effusivity);
     if (th->has_share) {
         if (!isfinite(th->share)) {
-            add(&l, SYNC_FIELD_THERMAL_SHARE, SYNC_ERR_NOT_FINITE, 0.0);
+            sync_issue_add(&l, SYNC_FIELD_THERMAL_SHARE, SYNC_ERR_NOT_FINITE, SIZE_MAX, 0.0);
         } else if (!(th->share >= 0.0 && th->share <= 1.0)) {
-            add(&l, SYNC_FIELD_THERMAL_SHARE, SYNC_ERR_SHARE_RANGE, 1.0);
+            sync_issue_add(&l, SYNC_FIELD_THERMAL_SHARE, SYNC_ERR_SHARE_RANGE, SIZE_MAX, 1.0);
         }
     } else {
-        positive(&l, SYNC_FIELD_THERMAL_GEAR_EFFUSIVITY, th->gear_effusivity);
+        sync_issue_positive(&l, SYNC_FIELD_THERMAL_GEAR_EFFUSIVITY, th->gear_effusivity);
     }
-    non_negative(&l, SYNC_FIELD_THERMAL_COOLING_COEFFICIENT, th->cooling_coefficient);
-    non_negative(&l, SYNC_FIELD_THERMAL_COOLING_AREA, th->cooling_area);
+    sync_issue_non_negative(&l, SYNC_FIELD_THERMAL_COOLING_COEFFICIENT, th->cooling_coefficient);
+    sync_issue_non_negative(&l, SYNC_FIELD_THERMAL_COOLING_AREA, th->cooling_area);
     return l.count;
 }

@@ -1,5 +1,6 @@
 /* sync_friction.c - cone friction laws: constant, Stribeck, tables over v, T and p; validation. */
 #include "sync_internal.h"
+#include "sync_issue_list.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -151,65 +152,45 @@ bool sync_friction_is_constant(const sync_friction *f) {
 
 /* ---- Validation ------------------------------------------------------------------------------ */
 
-typedef struct {
-    sync_issue *out;
-    size_t cap, count;
-} issue_list;
-
-static void add(issue_list *l, sync_field field, sync_status reason, size_t index, double bound) {
-    if (l->count < l->cap) {
-        l->out[l->count] =
-            (sync_issue){.field = field, .reason = reason, .index = index, .bound = bound};
-    }
-    l->count++;
-}
-
-static void positive(issue_list *l, sync_field field, double x) {
-    if (!isfinite(x)) {
-        add(l, field, SYNC_ERR_NOT_FINITE, SIZE_MAX, 0.0);
-    } else if (!(x > 0.0)) {
-        add(l, field, SYNC_ERR_NOT_POSITIVE, SIZE_MAX, 0.0);
-    }
-}
-
 /* An axis: 1 to SYNC_FRICTION_MAX_AXIS finite points, strictly increasing. */
-static void axis(issue_list *l, sync_field field, const double *x, size_t n, bool non_negative) {
+static void axis(sync_issue_list *l, sync_field field, const double *x, size_t n,
+                 bool non_negative) {
     if (n == 0 || x == NULL) {
-        add(l, field, SYNC_ERR_TABLE_EMPTY, SIZE_MAX, 0.0);
+        sync_issue_add(l, field, SYNC_ERR_TABLE_EMPTY, SIZE_MAX, 0.0);
         return;
     }
     if (n > SYNC_FRICTION_MAX_AXIS) {
-        add(l, field, SYNC_ERR_ABOVE_LIMIT, SIZE_MAX, SYNC_FRICTION_MAX_AXIS);
+        sync_issue_add(l, field, SYNC_ERR_ABOVE_LIMIT, SIZE_MAX, SYNC_FRICTION_MAX_AXIS);
         return;
     }
     for (size_t i = 0; i < n; i++) {
         if (!isfinite(x[i])) {
-            add(l, field, SYNC_ERR_NOT_FINITE, i, 0.0);
+            sync_issue_add(l, field, SYNC_ERR_NOT_FINITE, i, 0.0);
         } else if (i == 0 && non_negative && x[0] < 0.0) {
-            add(l, field, SYNC_ERR_NEGATIVE, 0, 0.0);
+            sync_issue_add(l, field, SYNC_ERR_NEGATIVE, 0, 0.0);
         } else if (i > 0 && isfinite(x[i - 1]) && !(x[i] > x[i - 1])) {
-            add(l, field, SYNC_ERR_TABLE_NOT_INCREASING, i, 0.0);
+            sync_issue_add(l, field, SYNC_ERR_TABLE_NOT_INCREASING, i, 0.0);
         }
     }
 }
 
 size_t sync_validate_friction(const sync_friction *f, sync_issue *out, size_t cap) {
-    issue_list l = {.out = out, .cap = out == NULL ? 0 : cap};
+    sync_issue_list l = {.out = out, .cap = out == NULL ? 0 : cap};
     if (f == NULL) {
         return 1;
     }
     switch (f->law) {
         case SYNC_FRICTION_CONSTANT:
-            positive(&l, SYNC_FIELD_FRICTION_MU, f->mu);
+            sync_issue_positive(&l, SYNC_FIELD_FRICTION_MU, f->mu);
             if (!(f->mu_static == f->mu)) { /* else named once, as mu */
-                positive(&l, SYNC_FIELD_FRICTION_STATIC, f->mu_static);
+                sync_issue_positive(&l, SYNC_FIELD_FRICTION_STATIC, f->mu_static);
             }
             break;
         case SYNC_FRICTION_STRIBECK:
-            positive(&l, SYNC_FIELD_FRICTION_DYNAMIC, f->mu_dynamic);
-            positive(&l, SYNC_FIELD_FRICTION_STATIC, f->mu_static);
-            positive(&l, SYNC_FIELD_FRICTION_STRIBECK_SPEED, f->stribeck_speed);
-            positive(&l, SYNC_FIELD_FRICTION_EXPONENT, f->exponent);
+            sync_issue_positive(&l, SYNC_FIELD_FRICTION_DYNAMIC, f->mu_dynamic);
+            sync_issue_positive(&l, SYNC_FIELD_FRICTION_STATIC, f->mu_static);
+            sync_issue_positive(&l, SYNC_FIELD_FRICTION_STRIBECK_SPEED, f->stribeck_speed);
+            sync_issue_positive(&l, SYNC_FIELD_FRICTION_EXPONENT, f->exponent);
             break;
         case SYNC_FRICTION_TABLE: {
             axis(&l, SYNC_FIELD_FRICTION_SPEED, f->speed, f->n_speed, true);
@@ -222,31 +203,33 @@ size_t sync_validate_friction(const sync_friction *f, sync_issue *out, size_t ca
             size_t n = f->n_speed * (f->n_temperature ? f->n_temperature : 1) *
                        (f->n_pressure ? f->n_pressure : 1);
             if (f->n_value != n || f->value == NULL) {
-                add(&l, SYNC_FIELD_FRICTION_VALUE, SYNC_ERR_TABLE_LENGTH, SIZE_MAX, (double)n);
+                sync_issue_add(&l, SYNC_FIELD_FRICTION_VALUE, SYNC_ERR_TABLE_LENGTH, SIZE_MAX,
+                               (double)n);
             } else if (n > SYNC_FRICTION_MAX_VALUES) {
-                add(&l, SYNC_FIELD_FRICTION_VALUE, SYNC_ERR_ABOVE_LIMIT, SIZE_MAX,
-                    SYNC_FRICTION_MAX_VALUES);
+                sync_issue_add(&l, SYNC_FIELD_FRICTION_VALUE, SYNC_ERR_ABOVE_LIMIT, SIZE_MAX,
+                               SYNC_FRICTION_MAX_VALUES);
             } else {
                 for (size_t i = 0; i < n; i++) {
                     if (!isfinite(f->value[i])) {
-                        add(&l, SYNC_FIELD_FRICTION_VALUE, SYNC_ERR_NOT_FINITE, i, 0.0);
+                        sync_issue_add(&l, SYNC_FIELD_FRICTION_VALUE, SYNC_ERR_NOT_FINITE, i, 0.0);
                     } else if (!(f->value[i] > 0.0)) {
-                        add(&l, SYNC_FIELD_FRICTION_VALUE, SYNC_ERR_NOT_POSITIVE, i, 0.0);
+                        sync_issue_add(&l, SYNC_FIELD_FRICTION_VALUE, SYNC_ERR_NOT_POSITIVE, i,
+                                       0.0);
                     }
                 }
             }
             break;
         }
         default:
-            add(&l, SYNC_FIELD_FRICTION_MU, SYNC_ERR_ARGUMENT, SIZE_MAX, 0.0);
+            sync_issue_add(&l, SYNC_FIELD_FRICTION_MU, SYNC_ERR_ARGUMENT, SIZE_MAX, 0.0);
             break;
     }
     if (f->has_temperature_factor) {
         if (!isfinite(f->temperature_coefficient)) {
-            add(&l, SYNC_FIELD_FRICTION_COEFFICIENT, SYNC_ERR_NOT_FINITE, SIZE_MAX, 0.0);
+            sync_issue_add(&l, SYNC_FIELD_FRICTION_COEFFICIENT, SYNC_ERR_NOT_FINITE, SIZE_MAX, 0.0);
         }
         if (!isfinite(f->reference_temperature)) {
-            add(&l, SYNC_FIELD_FRICTION_REFERENCE, SYNC_ERR_NOT_FINITE, SIZE_MAX, 0.0);
+            sync_issue_add(&l, SYNC_FIELD_FRICTION_REFERENCE, SYNC_ERR_NOT_FINITE, SIZE_MAX, 0.0);
         }
     }
     return l.count;

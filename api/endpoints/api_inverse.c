@@ -61,6 +61,29 @@ static void unreachable(api_buf *out, const sync_inverse *inv, double target) {
                       extra);
 }
 
+void api_inverse_head(api_buf *out, double target, const sync_inverse *inv, double control,
+                      double shift_force, double t_s) {
+    api_buf_puts(out, "{\"target\":{");
+    api_buf_member_number(out, "t_s", target, false);
+    api_buf_putc(out, '}');
+    api_buf_member_number(out, "scale", inv->scale, true);
+    if (!isnan(control)) {
+        api_buf_member_number(out, "control", control, true);
+    }
+    if (!isnan(shift_force)) {
+        api_buf_member_number(out, "shift_force", shift_force, true);
+    }
+    api_buf_member_number(out, "t_s", t_s, true);
+    api_buf_printf(out, ",\"reached_early\":%s", inv->reached_early ? "true" : "false");
+    if (inv->has_max) {
+        api_buf_puts(out, ",\"window\":{");
+        api_buf_member_number(out, "min", inv->scale, false);
+        api_buf_member_number(out, "max", inv->scale_max, true);
+        api_buf_putc(out, '}');
+    }
+    api_buf_puts(out, ",\"plan\":");
+}
+
 int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
     api_request_ctx c;
     api_ctx_init(&c, lim, "");
@@ -165,25 +188,8 @@ int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_buf *out)
         return 422;
     }
     size_t start = out->len, nonfinite = out->nonfinite;
-    api_buf_puts(out, "{\"target\":{");
-    api_buf_member_number(out, "t_s", target, false);
-    api_buf_putc(out, '}');
-    api_buf_member_number(out, "scale", inv.scale, true);
-    if (control_constant) {
-        api_buf_member_number(out, "control", inv.scale * c0, true);
-    }
-    if (force_constant) {
-        api_buf_member_number(out, "shift_force", inv.scale * f0, true);
-    }
-    api_buf_member_number(out, "t_s", plan.t_s, true);
-    api_buf_printf(out, ",\"reached_early\":%s", inv.reached_early ? "true" : "false");
-    if (inv.has_max) {
-        api_buf_puts(out, ",\"window\":{");
-        api_buf_member_number(out, "min", inv.scale, false);
-        api_buf_member_number(out, "max", inv.scale_max, true);
-        api_buf_putc(out, '}');
-    }
-    api_buf_puts(out, ",\"plan\":");
+    api_inverse_head(out, target, &inv, control_constant ? inv.scale * c0 : (double)NAN,
+                     force_constant ? inv.scale * f0 : (double)NAN, plan.t_s);
     api_encode_plan(out, &req, &plan, req.act.present ? &design : NULL);
     api_buf_putc(out, '}');
     status = 200;

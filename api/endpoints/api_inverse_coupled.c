@@ -67,22 +67,8 @@ int api_inverse_coupled(api_request_ctx *c, api_request *req, double target, api
     double t_plan = inv.t_s;
     int status = api_plan_coupled(c, req, "", &plan, &t_plan);
     if (status == 200 && !plan.failed) {
-        api_buf_puts(out, "{\"target\":{");
-        api_buf_member_number(out, "t_s", target, false);
-        api_buf_putc(out, '}');
-        api_buf_member_number(out, "scale", inv.scale, true);
-        if (constant) {
-            api_buf_member_number(out, "shift_force", inv.scale * f0, true);
-        }
-        api_buf_member_number(out, "t_s", t_plan, true);
-        api_buf_printf(out, ",\"reached_early\":%s", inv.reached_early ? "true" : "false");
-        if (inv.has_max) {
-            api_buf_puts(out, ",\"window\":{");
-            api_buf_member_number(out, "min", inv.scale, false);
-            api_buf_member_number(out, "max", inv.scale_max, true);
-            api_buf_putc(out, '}');
-        }
-        api_buf_puts(out, ",\"plan\":");
+        api_inverse_head(out, target, &inv, (double)NAN, constant ? inv.scale * f0 : (double)NAN,
+                         t_plan);
         api_buf_put(out, plan.data, plan.len);
         api_buf_putc(out, '}');
     } else if (status == 200) {

@@ -46,6 +46,22 @@ static void header(api_buf *b, const char *const *names, size_t n) {
     api_buf_puts(b, "\r\n");
 }
 
+/* The first cells of a trajectory's nine columns both models share: t, angles, speeds, torques. */
+static void trajectory_cells(const cJSON *tr, const cJSON **cell) {
+    const cJSON *col[9] = {get(tr, "t"),
+                           get(get(tr, "angle"), "sleeve"),
+                           get(get(tr, "angle"), "ring"),
+                           get(get(tr, "angle"), "gear"),
+                           get(get(tr, "speed"), "sleeve"),
+                           get(get(tr, "speed"), "ring"),
+                           get(get(tr, "speed"), "gear"),
+                           get(get(tr, "torque"), "sleeve_ring"),
+                           get(get(tr, "torque"), "ring_gear")};
+    for (int j = 0; j < 9; j++) {
+        cell[j] = col[j] ? col[j]->child : NULL;
+    }
+}
+
 /* A coupled plan: one row per trajectory instant, every column of its trajectory. */
 static void coupled_csv(const cJSON *plan, api_buf *b) {
     static const char *const cols[] = {"t (s)",
@@ -65,23 +81,12 @@ static void coupled_csv(const cJSON *plan, api_buf *b) {
     const cJSON *tr = get(plan, "trajectory"), *temp = get(tr, "temperature");
     size_t n = temp != NULL ? 14 : 12;
     header(b, cols, n);
-    const cJSON *col[14] = {get(tr, "t"),
-                            get(get(tr, "angle"), "sleeve"),
-                            get(get(tr, "angle"), "ring"),
-                            get(get(tr, "angle"), "gear"),
-                            get(get(tr, "speed"), "sleeve"),
-                            get(get(tr, "speed"), "ring"),
-                            get(get(tr, "speed"), "gear"),
-                            get(get(tr, "torque"), "sleeve_ring"),
-                            get(get(tr, "torque"), "ring_gear"),
-                            get(tr, "slip"),
-                            get(tr, "friction"),
-                            get(tr, "power"),
-                            get(temp, "bulk"),
-                            get(temp, "surface")};
     const cJSON *cell[14];
-    for (size_t j = 0; j < n; j++) {
-        cell[j] = col[j] ? col[j]->child : NULL;
+    trajectory_cells(tr, cell);
+    const cJSON *more[5] = {get(tr, "slip"), get(tr, "friction"), get(tr, "power"),
+                            get(temp, "bulk"), get(temp, "surface")};
+    for (size_t j = 9; j < n; j++) {
+        cell[j] = more[j - 9] ? more[j - 9]->child : NULL;
     }
     while (cell[0] != NULL) {
         for (size_t j = 0; j < n; j++) {
@@ -126,19 +131,8 @@ static bool plan_csv(const api_render_input *in, const cJSON *plan, const cJSON 
     double *mf = NULL, *qc = NULL;
     size_t n = 0;
     api_render_loads(in, plan, request, scale, &arena, &mf, &qc, &n);
-    const cJSON *col[9] = {get(tr, "t"),
-                           get(get(tr, "angle"), "sleeve"),
-                           get(get(tr, "angle"), "ring"),
-                           get(get(tr, "angle"), "gear"),
-                           get(get(tr, "speed"), "sleeve"),
-                           get(get(tr, "speed"), "ring"),
-                           get(get(tr, "speed"), "gear"),
-                           get(get(tr, "torque"), "sleeve_ring"),
-                           get(get(tr, "torque"), "ring_gear")};
     const cJSON *cell[9];
-    for (int j = 0; j < 9; j++) {
-        cell[j] = col[j] ? col[j]->child : NULL;
-    }
+    trajectory_cells(tr, cell);
     const cJSON *safety = get(get(design, "blocking"), "safety_min");
     for (size_t i = 0; cell[0] != NULL; i++) {
         for (int j = 0; j < 9; j++) {

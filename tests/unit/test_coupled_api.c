@@ -84,13 +84,13 @@ static void the_coupled_model_s_problems_name_their_members(void **state) {
         {"/dynamics", "\"quantum\"", "/dynamics"},
         {"/dynamics", NULL, "/actuation/cones/friction/law"},
         {"/dynamics", NULL, "/actuation/thermal"},
-        {"/actuation/cones/friction",
-         "{\"law\":\"stribeck\",\"static\":0.12,\"stribeck_speed\":1}",
+        {"/actuation/cones/friction", "{\"law\":\"stribeck\",\"static\":0.12,\"stribeck_speed\":1}",
          "/actuation/cones/friction/dynamic"},
         {"/actuation/cones/friction/value", "[[0.1,0.1],[0.1]]", "/actuation/cones/friction/value"},
         {"/actuation/cones/friction/speed", "[0,2,1,4,8]", "/actuation/cones/friction/speed/2"},
-        {"/actuation/cones/friction", "{\"law\":\"constant\",\"value\":0.1,\"temperature_factor\":"
-                                      "{\"coefficient\":-0.001}}",
+        {"/actuation/cones/friction",
+         "{\"law\":\"constant\",\"value\":0.1,\"temperature_factor\":"
+         "{\"coefficient\":-0.001}}",
          "/actuation/cones/friction/temperature_factor/reference"},
         {"/actuation/thermal", NULL, "/actuation/cones/friction/temperature"},
         {"/actuation/cones/width", NULL, "/actuation/cones/width"},
