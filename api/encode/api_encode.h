@@ -26,6 +26,12 @@ void api_encode_coupled(api_buf *b, api_request *req, const sync_coupled_plan *p
                         const double *rows, const sync_coupled_shift *shifts,
                         const sync_design *design);
 
+/* An inverse answer up to its plan (api_encode_inverse.c): target, scale, the constant control or
+ * shift force it makes (NAN: not constant, left out), t_s, reached_early, the window; then
+ * `"plan":`, for the plan's object to follow. */
+void api_inverse_head(api_buf *out, double target, const sync_inverse *inv, double control,
+                      double shift_force, double t_s);
+
 /* A plan's answer object (api_encode_plan.c): what /v1/plan returns for a solved plan, with its
  * design figures when design is not NULL. */
 void api_encode_plan(api_buf *b, const api_request *req, const sync_plan *p,

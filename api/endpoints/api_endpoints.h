@@ -74,10 +74,6 @@ int api_batch_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
 int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
 /* The inverse problem of a decoded coupled request (api_inverse_coupled.c). */
 int api_inverse_coupled(api_request_ctx *c, api_request *req, double target, api_buf *out);
-/* An inverse answer up to its plan: target, scale, the constant control or shift force it makes
- * (NAN: not constant, left out), t_s, reached_early, the window; then `"plan":` (api_inverse.c). */
-void api_inverse_head(api_buf *out, double target, const sync_inverse *inv, double control,
-                      double shift_force, double t_s);
 int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
 
 #endif

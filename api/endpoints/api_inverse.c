@@ -61,29 +61,6 @@ static void unreachable(api_buf *out, const sync_inverse *inv, double target) {
                       extra);
 }
 
-void api_inverse_head(api_buf *out, double target, const sync_inverse *inv, double control,
-                      double shift_force, double t_s) {
-    api_buf_puts(out, "{\"target\":{");
-    api_buf_member_number(out, "t_s", target, false);
-    api_buf_putc(out, '}');
-    api_buf_member_number(out, "scale", inv->scale, true);
-    if (!isnan(control)) {
-        api_buf_member_number(out, "control", control, true);
-    }
-    if (!isnan(shift_force)) {
-        api_buf_member_number(out, "shift_force", shift_force, true);
-    }
-    api_buf_member_number(out, "t_s", t_s, true);
-    api_buf_printf(out, ",\"reached_early\":%s", inv->reached_early ? "true" : "false");
-    if (inv->has_max) {
-        api_buf_puts(out, ",\"window\":{");
-        api_buf_member_number(out, "min", inv->scale, false);
-        api_buf_member_number(out, "max", inv->scale_max, true);
-        api_buf_putc(out, '}');
-    }
-    api_buf_puts(out, ",\"plan\":");
-}
-
 int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
     api_request_ctx c;
     api_ctx_init(&c, lim, "");
