@@ -17,6 +17,13 @@ shape_plan='has("t_s") and has("t_s_static") and has("impulse") and has("speed_f
   and (.friction_work|has("sleeve_ring") and has("ring_gear"))
   and (.peak_friction_power|has("sleeve_ring") and has("ring_gear"))
   and (.check|has("speed_residual")) and (.warnings|type == "array")'
+# the coupled model's plan: its own members (api/README.md, "The coupled model")
+shape_coupled='has("t_s") and (.lock_up == "crossing" or .lock_up == "touch") and has("speed_final")
+  and (.torques.sleeve_ring|has("mean")) and (.torques.ring_gear|has("mean") and has("max"))
+  and (.cone.friction|has("start") and has("at_sync")) and (.cone.hold|has("holds"))
+  and (.check|has("momentum_residual") and has("energy_residual")) and (.warnings|type == "array")
+  and (.actuation.thermal.surface_temperature == null or (.actuation.thermal.surface_temperature.peak
+       >= .actuation.thermal.bulk_temperature.start))'
 solve_example() {
     local f=$1 ep
     ep=$(endpoint_of "$f")
@@ -24,7 +31,7 @@ solve_example() {
     [ "$(tail -c1 "$tmp/ans" | od -An -c | tr -d ' ')" = '\n' ] || { echo "no final newline"; return 1; }
     jq -e . "$tmp/ans" >/dev/null || return 1
     case $ep in
-        plan) jq -e "$shape_plan" "$tmp/ans" >/dev/null ;;
+        plan) jq -e "if .dynamics == \"coupled\" then $shape_coupled else $shape_plan end" "$tmp/ans" >/dev/null ;;
         pareto) jq -e 'has("admissible") and has("t_s_min") and (.paper_optimum|has("admissible"))
                        and (.optimum|has("on_bound")) and (.front.control|length) == (.front.t_s|length)' "$tmp/ans" >/dev/null ;;
         sweep) jq -e '(.axes|length) >= 1 and (.t_s|type == "array") and (.no_root|type == "number")' "$tmp/ans" >/dev/null ;;
