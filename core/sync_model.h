@@ -12,7 +12,9 @@
  *
  * Contract of every function here:
  * - No I/O, no allocation, no globals, no aborts. Every function is reentrant: any thread may call
- *   any function at any time, provided no two threads write the same object.
+ *   any function at any time, provided no two threads write the same object. (The one exception
+ *   to "no allocation" is the coupled model's solves in sync_coupled.h: they allocate CVODE's
+ *   memory and free all of it before they return.)
  * - Memory is the caller's: the core never frees or keeps a pointer beyond what a function
  *   documents (a solved plan keeps a pointer to its system, and a system to its terms).
  * - Failures are reported through sync_status; the core never returns a non-finite number where
@@ -64,6 +66,10 @@ typedef enum {
     SYNC_ERR_ANGLE_RANGE = 19,         /* an angle must lie in (0, pi/2) */
     SYNC_ERR_EFFICIENCY_RANGE = 20,    /* an efficiency must lie in (0, 1] */
     SYNC_ERR_COUNT_RANGE = 21,         /* an integer from 1 to bound */
+    SYNC_ERR_NEEDS_THERMAL = 22,       /* the friction depends on T, but no thermal model */
+    SYNC_ERR_NEEDS_WIDTH = 23,         /* a thermal model or a pressure axis needs cones.width */
+    SYNC_ERR_SHARE_RANGE = 24,         /* a heat share outside [0, 1] */
+    SYNC_ERR_BELOW_ABSOLUTE_ZERO = 25, /* a temperature below -273.15 degC */
     /* Solve results. */
     SYNC_ERR_NO_ROOT = 32,            /* eq. (17) has no root in (0, horizon] */
     SYNC_ERR_WORK_LIMIT = 33,         /* the t_s search needed more than SYNC_ROOT_MAX_STEPS */
@@ -76,7 +82,8 @@ typedef enum {
                                          too far apart for this plan */
     SYNC_ERR_CONTROL_NEGATIVE = 39,   /* the inverse problem needs M_F >= 0 on [0, target] */
     SYNC_ERR_TARGET_UNREACHABLE = 40, /* the target needs a scale above the largest admissible */
-    SYNC_ERR_STOPPED = 41             /* the caller's sync_budget asked a long search to stop */
+    SYNC_ERR_STOPPED = 41,            /* the caller's sync_budget asked a long search to stop */
+    SYNC_ERR_NO_MEMORY = 42           /* the coupled solver could not allocate its memory */
 } sync_status;
 
 /* A short English name of a status ("no root in horizon"); never NULL, static storage. */
@@ -234,7 +241,30 @@ typedef enum {
     SYNC_FIELD_BLOCKER_FRICTION,
     SYNC_FIELD_LIMIT_ENERGY,
     SYNC_FIELD_LIMIT_POWER,
-    SYNC_FIELD_LIMIT_PRESSURE
+    SYNC_FIELD_LIMIT_PRESSURE,
+    /* sync_friction (sync_validate_friction): index is the array element or SIZE_MAX */
+    SYNC_FIELD_FRICTION_MU,
+    SYNC_FIELD_FRICTION_STATIC,
+    SYNC_FIELD_FRICTION_DYNAMIC,
+    SYNC_FIELD_FRICTION_STRIBECK_SPEED,
+    SYNC_FIELD_FRICTION_EXPONENT,
+    SYNC_FIELD_FRICTION_SPEED,       /* the table's speed axis */
+    SYNC_FIELD_FRICTION_TEMPERATURE, /* its temperature axis */
+    SYNC_FIELD_FRICTION_PRESSURE,    /* its pressure axis */
+    SYNC_FIELD_FRICTION_VALUE,       /* its values (index: the flat index, speed fastest) */
+    SYNC_FIELD_FRICTION_COEFFICIENT, /* the temperature factor's k_T */
+    SYNC_FIELD_FRICTION_REFERENCE,   /* its T_ref */
+    /* sync_thermal (sync_validate_thermal) */
+    SYNC_FIELD_THERMAL_OIL,
+    SYNC_FIELD_THERMAL_INITIAL,
+    SYNC_FIELD_THERMAL_RING_MASS,
+    SYNC_FIELD_THERMAL_RING_SPECIFIC_HEAT,
+    SYNC_FIELD_THERMAL_RING_EFFUSIVITY,
+    SYNC_FIELD_THERMAL_GEAR_EFFUSIVITY,
+    SYNC_FIELD_THERMAL_SHARE,
+    SYNC_FIELD_THERMAL_COOLING_COEFFICIENT,
+    SYNC_FIELD_THERMAL_COOLING_AREA,
+    SYNC_FIELD_LIMIT_SURFACE_TEMPERATURE
 } sync_field;
 
 /* The member of a term an issue is about. */
@@ -345,6 +375,9 @@ sync_status sync_solve_time(const sync_system *sys, double horizon, bool static_
  * SYNC_EXTREMUM_RTOL; *approx is set when the work limit stopped the search early.
  */
 void sync_control_peak(const sync_system *sys, double t_s, double *peak, double *at, bool *approx);
+/* The least control torque on [0, t_s] and where, the same way. */
+void sync_control_least(const sync_system *sys, double t_s, double *least, double *at,
+                        bool *approx);
 
 /* What sync_plan_value evaluates (eqs. 12-13 and the internal torques). */
 typedef enum {

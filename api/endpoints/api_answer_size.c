@@ -69,15 +69,21 @@ static size_t mul(size_t a, size_t b) {
 /* One plan object's answer; *samples gets its trajectory's samples. */
 static size_t plan_bound(const cJSON *plan, api_format fmt, size_t *samples) {
     *samples = count_of(member(plan, "samples"), 101);
+    /* the coupled model's trajectory has 14 columns (slip, friction, power, two temperatures)
+     * and a summary per repeated shift */
+    const cJSON *dyn = member(plan, "dynamics");
+    bool coupled = cJSON_IsString(dyn) && strcmp(dyn->valuestring, "coupled") == 0;
+    size_t shifts = coupled ? count_of(member(plan, "repeat"), 1) : 0;
     switch (fmt) {
         case API_FORMAT_CSV:
-            return add(512, mul(*samples, CSV_PLAN));
+            return add(512, mul(*samples, coupled ? CSV_PLAN + CSV_PLAN / 13 + 1 : CSV_PLAN));
         case API_FORMAT_SVG:
             return add(SVG_FIXED, mul(*samples, 5 * SVG_POINT));
         default:
             break;
     }
-    size_t b = add(PLAN_FIXED, mul(*samples, 9 * NUMBER));
+    size_t b =
+        add(add(PLAN_FIXED, mul(shifts, 16 * NUMBER)), mul(*samples, (coupled ? 14 : 9) * NUMBER));
     if (cJSON_IsTrue(member(plan, "gradient"))) {
         b = add(b, mul(numbers_in(plan), GRADIENT));
     }

@@ -111,6 +111,11 @@ int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_format fm
     if (!ok || !target_ok) {
         return api_ctx_refuse(&c, out);
     }
+    if (req.cp.coupled) {
+        int status = api_inverse_coupled(&c, &req, target, lim, fmt, out);
+        api_ctx_free(&c);
+        return status;
+    }
     /* the cap: control_max, and the force the pressure limit allows through the cones */
     bool has_cap = req.opt.has_control_max;
     double cap = req.opt.control_max;
@@ -205,35 +210,8 @@ int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_format fm
         req.samples = 0;
     }
     api_answer_start start = api_answer_begin(out);
-    api_buf_puts(out, "{\"target\":{");
-    api_buf_member_number(out, "t_s", target, false);
-    api_buf_putc(out, '}');
-    api_buf_member_number(out, "scale", inv.scale, true);
-    if (control_constant) {
-        api_buf_member_number(out, "control", inv.scale * c0, true);
-    }
-    if (force_constant) {
-        api_buf_member_number(out, "shift_force", inv.scale * f0, true);
-    }
-    api_buf_member_number(out, "t_s", plan.t_s, true);
-    api_buf_printf(out, ",\"reached_early\":%s", inv.reached_early ? "true" : "false");
-    if (inv.capped) { /* no max where every scale keeps a zero control within the cap */
-        api_buf_puts(out, ",\"window\":{");
-        api_buf_member_number(out, "min", inv.scale, false);
-        if (inv.has_max) {
-            api_buf_member_number(out, "max", inv.scale_max, true);
-        }
-        api_buf_putc(out, '}');
-    }
-    bool first = true;
-    api_buf_puts(out, ",\"warnings\":[");
-    if (inv.approximate) {
-        api_buf_warning(out, &first, "approximate",
-                        "a peak search or bisection of the inverse reached its work limit; the "
-                        "scale and its window may be slightly inexact");
-    }
-    api_buf_putc(out, ']');
-    api_buf_puts(out, ",\"plan\":");
+    api_inverse_head(out, target, &inv, control_constant ? inv.scale * c0 : (double)NAN,
+                     force_constant ? inv.scale * f0 : (double)NAN, plan.t_s);
     const sync_design *d = req.act.present ? &design : NULL;
     api_encode_plan(out, &req, &plan, d);
     api_buf_putc(out, '}');

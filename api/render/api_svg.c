@@ -266,8 +266,9 @@ static const char *const palette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd"
 /* Plan: speeds against time with t_s, and the internal torques with M_F below. */
 static api_render_status plan_svg(const api_plan_view *v, const api_limits *lim, api_buf *b,
                                   api_arena *a) {
-    begin(b, "Synchronization: speeds and torques");
-    double t_s = v->plan->t_s, target = v->target;
+    begin(b, v->coupled ? "Synchronization (coupled model): speeds and torques"
+                        : "Synchronization: speeds and torques");
+    double t_s = v->coupled ? v->coupled_t_s : v->plan->t_s, target = v->target;
     size_t n = v->req->samples;
     if (n == 0) {
         api_buf_printf(b,
@@ -284,7 +285,15 @@ static api_render_status plan_svg(const api_plan_view *v, const api_limits *lim,
         return API_RENDER_NO_MEMORY;
     }
     double rows[API_TRAJECTORY_BLOCK * API_TRAJECTORY_COLUMNS];
-    for (size_t start = 0; start < n; start += API_TRAJECTORY_BLOCK) {
+    for (size_t k = 0; v->coupled != NULL && k < n; k++) { /* the ring turns with the sleeve */
+        const double *r = v->coupled + k * SYNC_COLUMNS;
+        t[k] = r[SYNC_COL_T];
+        w[0][k] = w[1][k] = r[SYNC_COL_OMEGA_1];
+        w[2][k] = r[SYNC_COL_OMEGA_3];
+        trq[0][k] = r[SYNC_COL_TORQUE_SR];
+        trq[1][k] = r[SYNC_COL_CONE_TORQUE]; /* M_r is the cone's own torque M_c */
+    }
+    for (size_t start = 0; v->coupled == NULL && start < n; start += API_TRAJECTORY_BLOCK) {
         if (start > 0 && start % 1024 == 0 && api_stop_requested(lim)) {
             return API_RENDER_STOPPED;
         }
@@ -318,7 +327,7 @@ static api_render_status plan_svg(const api_plan_view *v, const api_limits *lim,
     for (int i = 0; i < 3; i++) {
         range_of(w[i], n, &top.ymin, &top.ymax);
     }
-    size_t series_n = 3;
+    size_t series_n = v->coupled ? 2 : 3; /* the coupled model has no M_F profile to draw */
     for (size_t i = 0; i < series_n; i++) {
         range_of(trq[i], n, &bot.ymin, &bot.ymax);
     }
