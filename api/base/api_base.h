@@ -27,6 +27,7 @@ typedef struct {
     size_t len, cap;
     bool failed;
     size_t nonfinite;
+    bool plain; /* api_buf_warning writes "code: message" lines (for a figure), not JSON */
 } api_buf;
 
 void api_buf_init(api_buf *b);
@@ -179,7 +180,8 @@ void api_buf_key(api_buf *b, const char *k);
 /* ,"k":v (no comma when !comma), v written by api_buf_number. */
 void api_buf_member_number(api_buf *b, const char *k, double v, bool comma);
 
-/* ,{"code":code,"message":message} into a warnings array (no comma before the first). */
+/* ,{"code":code,"message":message} into a warnings array (no comma before the first); into a
+ * plain buffer, the line "code: message". */
 void api_buf_warning(api_buf *b, bool *first, const char *code, const char *message);
 /* A number for a human-readable message: exact, and far cheaper than printf's %g. */
 void api_buf_message_number(api_buf *m, double v);

@@ -12,6 +12,7 @@ void api_buf_init(api_buf *b) {
     b->len = b->cap = 0;
     b->failed = false;
     b->nonfinite = 0;
+    b->plain = false;
 }
 
 void api_buf_free(api_buf *b) {
@@ -169,6 +170,11 @@ void api_buf_member_number(api_buf *b, const char *k, double v, bool comma) {
 }
 
 void api_buf_warning(api_buf *b, bool *first, const char *code, const char *message) {
+    if (b->plain) { /* one line a warning, for a figure to write out */
+        api_buf_printf(b, "%s: %s\n", code, message);
+        *first = false;
+        return;
+    }
     api_buf_puts(b, *first ? "{\"code\":" : ",{\"code\":");
     *first = false;
     api_buf_string(b, code, strlen(code));

@@ -36,6 +36,9 @@ void api_inverse_head(api_buf *out, double target, const sync_inverse *inv, doub
  * design figures when design is not NULL. */
 void api_encode_plan(api_buf *b, const api_request *req, const sync_plan *p,
                      const sync_design *design);
+/* The same plan's warnings as lines "code: message\n" (for a figure to write them out). */
+void api_plan_warning_lines(api_buf *b, const api_request *req, const sync_plan *p,
+                            const sync_design *design);
 
 /* ---- A plan's trajectory, by rows: the same doubles for JSON, CSV and SVG ------------------- */
 

@@ -172,12 +172,12 @@ static sync_status gradient(api_buf *b, const api_request *req, const sync_plan 
     return st;
 }
 
-static void warnings(api_buf *b, const sync_plan *p, sync_status gradient_status,
-                     const api_request *req, const sync_design *design) {
+/* The plan's warnings, one api_buf_warning each. */
+static void warning_list(api_buf *b, const sync_plan *p, sync_status gradient_status,
+                         const api_request *req, const sync_design *design) {
     bool first = true;
     api_buf msg;
     api_buf_init(&msg);
-    api_buf_puts(b, ",\"warnings\":[");
     if (p->warnings & SYNC_WARN_TANGENT_ROOT) {
         msg.len = 0;
         api_buf_puts(&msg, "eq. (17) only touches its root at t_s (Q_c(t_s) = ");
@@ -215,7 +215,28 @@ static void warnings(api_buf *b, const sync_plan *p, sync_status gradient_status
         b->failed = true;
     }
     api_buf_free(&msg);
+}
+
+static void warnings(api_buf *b, const sync_plan *p, sync_status gradient_status,
+                     const api_request *req, const sync_design *design) {
+    api_buf_puts(b, ",\"warnings\":[");
+    warning_list(b, p, gradient_status, req, design);
     api_buf_putc(b, ']');
+}
+
+void api_plan_warning_lines(api_buf *b, const api_request *req, const sync_plan *p,
+                            const sync_design *design) {
+    sync_status gst = SYNC_OK;
+    if (req->gradient) { /* its status alone: gradient_out_of_range */
+        api_buf scratch;
+        api_buf_init(&scratch);
+        gst = gradient(&scratch, req, p);
+        api_buf_free(&scratch);
+    }
+    bool plain = b->plain;
+    b->plain = true;
+    warning_list(b, p, gst, req, design);
+    b->plain = plain;
 }
 
 static const char *split_name(sync_split s) {

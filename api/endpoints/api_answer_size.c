@@ -15,6 +15,7 @@
 #define SVG_POINT  (2 * NUMBER + 1)
 #define SVG_DOT    80
 #define SVG_CELL   140
+#define SVG_CROSS  320 /* a refused plan's cross, its title and its name in the legend */
 #define PLAN_FIXED 8192
 #define SVG_FIXED  24576
 #define GRADIENT   96   /* a gradient member: its pointer and its number, per number of the plan */
@@ -78,7 +79,8 @@ static size_t plan_bound(const cJSON *plan, api_format fmt, size_t *samples) {
         case API_FORMAT_CSV:
             return add(512, mul(*samples, coupled ? CSV_PLAN + CSV_PLAN / 13 + 1 : CSV_PLAN));
         case API_FORMAT_SVG:
-            return add(SVG_FIXED, mul(*samples, 5 * SVG_POINT));
+            return add(SVG_FIXED, mul(*samples > API_FIGURE_SAMPLES ? *samples : API_FIGURE_SAMPLES,
+                                      API_FIGURE_SERIES * SVG_POINT));
         default:
             break;
     }
@@ -161,9 +163,10 @@ size_t api_answer_bound(api_endpoint ep, api_format fmt, const cJSON *root, cons
             } else {
                 SAY("%zu plans, a row each", n);
             }
-            return fmt == API_FORMAT_JSON  ? b
-                   : fmt == API_FORMAT_CSV ? add(256, mul(n, BATCH_ROW))
-                                           : add(SVG_FIXED, mul(n, SVG_POINT + SVG_DOT));
+            return fmt == API_FORMAT_JSON ? b
+                   : fmt == API_FORMAT_CSV
+                       ? add(256, mul(n, BATCH_ROW))
+                       : add(SVG_FIXED, mul(n, SVG_POINT + SVG_DOT + SVG_CROSS));
         }
         case API_TOLERANCE: {
             const cJSON *tols = member(root, "tolerances"), *method = member(root, "method");

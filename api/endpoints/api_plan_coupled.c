@@ -26,7 +26,11 @@ static int coupled_answer(api_request_ctx *c, api_request *req, const char *pref
         api_problem_range(out, &c->arena, prefix, "a value of the trajectory");
         return 422;
     }
-    api_plan_view v = {.req = req, .design = design, .coupled = rows, .coupled_t_s = p->t_s};
+    api_plan_view v = {.req = req,
+                       .design = design,
+                       .coupled = rows,
+                       .coupled_t_s = p->t_s,
+                       .coupled_surface_peak = p->surface_peak_all};
     return api_render_answer(api_render_plan(out, fmt, lim, &v), out, out->len, lim,
                              "writing its answer");
 }

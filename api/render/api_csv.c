@@ -61,10 +61,10 @@ static api_render_status coupled_csv(api_buf *b, const api_limits *lim, const ap
                                        "speed_sleeve (rad/s)",
                                        "speed_ring (rad/s)",
                                        "speed_gear (rad/s)",
-                                       "torque_sleeve_ring (N*m)",
-                                       "cone_torque_ring_gear (N*m)",
+                                       "torque_sleeve_ring (N·m)",
+                                       "cone_torque_ring_gear (N·m)",
                                        "slip (rad/s)",
-                                       "friction (1)",
+                                       "friction (-)",
                                        "power (W)",
                                        "bulk_temperature (degC)",
                                        "surface_temperature (degC)"};
@@ -105,12 +105,12 @@ api_render_status api_csv_plan(api_buf *b, const api_limits *lim, const api_plan
                                        "speed_sleeve (rad/s)",
                                        "speed_ring (rad/s)",
                                        "speed_gear (rad/s)",
-                                       "torque_sleeve_ring (N*m)",
-                                       "torque_ring_gear (N*m)",
-                                       "control_M_F (N*m)",
-                                       "comfort_Q_c (N*m)",
+                                       "torque_sleeve_ring (N·m)",
+                                       "torque_ring_gear (N·m)",
+                                       "control_M_F (N·m)",
+                                       "comfort_Q_c (N·m)",
                                        "slip_power (W)",
-                                       "blocking_safety (1)"};
+                                       "blocking_safety (-)"};
     const sync_design *d = v->design;
     header(b, cols, d ? 13 : 11);
     size_t n = v->req->samples; /* 0: the header alone */
@@ -185,7 +185,7 @@ api_render_status api_csv_sweep(api_buf *b, const api_limits *lim, const api_swe
 
 api_render_status api_csv_pareto(api_buf *b, const api_limits *lim, const sync_pareto *p,
                                  size_t points) {
-    static const char *const cols[] = {"control (N*m)", "t_s (s)", "comfort (N*m)"};
+    static const char *const cols[] = {"control (N·m)", "t_s (s)", "comfort (N·m)"};
     header(b, cols, 3);
     for (size_t k = 0; k < points; k++) {
         if (stop_at(lim, k)) {
@@ -208,11 +208,11 @@ api_render_status api_csv_batch(api_buf *b, const api_limits *lim, const api_bat
     static const char *const cols[] = {"index",
                                        "status",
                                        "t_s (s)",
-                                       "comfort_mean (N*m)",
-                                       "comfort_max (N*m)",
-                                       "torque_sleeve_ring_rms (N*m)",
-                                       "torque_ring_gear_rms (N*m)",
-                                       "speed_residual (1)",
+                                       "comfort_mean (N·m)",
+                                       "comfort_max (N·m)",
+                                       "torque_sleeve_ring_rms (N·m)",
+                                       "torque_ring_gear_rms (N·m)",
+                                       "speed_residual (-)",
                                        "problem_type"};
     header(b, cols, 9);
     for (size_t i = 0; i < n; i++) {

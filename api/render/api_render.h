@@ -29,6 +29,7 @@ typedef struct {
      * SYNC_COLUMNS (sync_coupled_solve), and its t_s (s). */
     const double *coupled;
     double coupled_t_s;
+    double coupled_surface_peak; /* its hottest T_s (degC), for the figure's over_limit */
 } api_plan_view;
 
 /* A sweep: one or two axes (parameter pointer and values), t_s of every point by the first
@@ -50,6 +51,12 @@ typedef struct {
     double t_s, comfort_mean, comfort_max, rms_sleeve_ring, rms_ring_gear, speed_residual;
     bool has_residual; /* check.speed_residual is a number (else null) */
 } api_batch_row;
+
+/* Instants a plan figure resolves when its request asked for no samples, and the most series
+ * (polylines of one point an instant) it draws: speeds 3, loads 3, internal torques 2, slip
+ * power, blocking safety and its clash line. */
+#define API_FIGURE_SAMPLES 201
+#define API_FIGURE_SERIES  11
 
 api_render_status api_render_plan(api_buf *out, api_format fmt, const api_limits *lim,
                                   const api_plan_view *v);

@@ -1,5 +1,5 @@
 /* api_svg.c - SVG figures of every answer, written here: axes, ticks, series, legend, heat map. */
-#include "api_render.h"
+#include "api_svg_kit.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -12,15 +12,16 @@
 typedef struct {
     double left, top, width, height;
     double xmin, xmax, ymin, ymax;
-    int clip; /* the id of its clipPath: series stay inside the frame */
+    int clip;                /* the id of its clipPath: series stay inside the frame */
+    bool x_counts, y_counts; /* an axis of whole numbers (plans, samples): integer ticks only */
 } panel;
 
 /* The plot area of a one-panel figure, width px wide, its ranges empty (range_of widens them). */
 static panel plot_area(double width) {
     return (panel){.left = 80,
-                   .top = 50,
+                   .top = 76, /* room above for three rows of marker labels */
                    .width = width,
-                   .height = 390,
+                   .height = 364,
                    .xmin = HUGE_VAL,
                    .xmax = -HUGE_VAL,
                    .ymin = HUGE_VAL,
@@ -44,24 +45,7 @@ static double py(const panel *p, double y) {
 }
 
 static void text(api_buf *b, const char *s) { /* XML-escaped */
-    for (; *s; s++) {
-        switch (*s) {
-            case '&':
-                api_buf_puts(b, "&amp;");
-                break;
-            case '<':
-                api_buf_puts(b, "&lt;");
-                break;
-            case '>':
-                api_buf_puts(b, "&gt;");
-                break;
-            case '"':
-                api_buf_puts(b, "&quot;");
-                break;
-            default:
-                api_buf_putc(b, *s);
-        }
-    }
+    api_svg_text(b, s);
 }
 
 /* A range with room around the data (and some width when the data is one value). */
@@ -98,8 +82,10 @@ static double tick_step(double lo, double hi) {
  * computed from k (so that a step below the values' ulp, as on an axis from 1e16 to 1e16 + 4,
  * cannot stall a loop), repeats dropped.
  */
-static size_t ticks(double lo, double hi, double v[TICKS_MAX]) {
-    double st = tick_step(lo, hi), first = ceil(lo / st) * st;
+static size_t ticks(double lo, double hi, bool counts, double v[TICKS_MAX]) {
+    double st = tick_step(lo, hi);
+    st = counts ? fmax(1.0, st) : st; /* 1, 2, 5 ... times a power of ten: whole from 1 up */
+    double first = ceil(lo / st) * st;
     if (!(isfinite(st) && st > 0.0 && isfinite(first))) {
         return 0;
     }
@@ -139,23 +125,27 @@ static void axes(api_buf *b, const panel *p, const char *xlabel, const char *yla
                    p->height);
     char lab[48];
     double tv[TICKS_MAX], st = tick_step(p->xmin, p->xmax);
-    size_t nt = ticks(p->xmin, p->xmax, tv);
+    st = p->x_counts ? fmax(1.0, st) : st;
+    size_t nt = ticks(p->xmin, p->xmax, p->x_counts, tv);
     for (size_t k = 0; k < nt; k++) {
         double v = tv[k], x = px(p, v);
         tick_label(lab, sizeof lab, v, st);
         api_buf_printf(b,
                        "<line x1=\"%.3f\" y1=\"%.3f\" x2=\"%.3f\" y2=\"%.3f\" stroke=\"#ddd\"/>"
-                       "<text x=\"%.3f\" y=\"%.3f\" text-anchor=\"middle\">%s</text>\n",
+                       "<text class=\"tick-x\" x=\"%.3f\" y=\"%.3f\" text-anchor=\"middle\">%s"
+                       "</text>\n",
                        x, p->top, x, p->top + p->height, x, p->top + p->height + 15, lab);
     }
     st = tick_step(p->ymin, p->ymax);
-    nt = ticks(p->ymin, p->ymax, tv);
+    st = p->y_counts ? fmax(1.0, st) : st;
+    nt = ticks(p->ymin, p->ymax, p->y_counts, tv);
     for (size_t k = 0; k < nt; k++) {
         double v = tv[k], y = py(p, v);
         tick_label(lab, sizeof lab, v, st);
         api_buf_printf(b,
                        "<line x1=\"%.3f\" y1=\"%.3f\" x2=\"%.3f\" y2=\"%.3f\" stroke=\"#ddd\"/>"
-                       "<text x=\"%.3f\" y=\"%.3f\" text-anchor=\"end\">%s</text>\n",
+                       "<text class=\"tick-y\" x=\"%.3f\" y=\"%.3f\" text-anchor=\"end\">%s"
+                       "</text>\n",
                        p->left, y, p->left + p->width, y, p->left - 6, y + 4, lab);
     }
     api_buf_printf(b, "<text x=\"%.3f\" y=\"%.3f\" text-anchor=\"middle\">", p->left + p->width / 2,
@@ -203,53 +193,50 @@ static void series(api_buf *b, const panel *p, const double *x, const double *y,
     api_buf_puts(b, "</g>\n");
 }
 
-/* A dashed vertical marker at x with its label in row `row` (0 the lowest) of the frame's foot. */
+/* A dashed vertical marker at x with its label in row `row` (0 the lowest) above the frame. */
 static void vline(api_buf *b, const panel *p, double x, const char *colour, const char *label,
                   int row) {
     if (!(x >= p->xmin && x <= p->xmax)) {
         return;
     }
-    /* the label left of the line, low in the frame, clear of the legend in the top right */
+    /* the label above the frame (row 0 the nearest), clear of the data */
     api_buf_printf(b,
                    "<g class=\"marker\"><line x1=\"%.3f\" y1=\"%.3f\" x2=\"%.3f\" y2=\"%.3f\" "
                    "stroke=\"%s\" stroke-dasharray=\"6 4\"/><text x=\"%.3f\" y=\"%.3f\" "
-                   "fill=\"%s\" text-anchor=\"end\">",
-                   px(p, x), p->top, px(p, x), p->top + p->height, colour, px(p, x) - 4,
-                   p->top + p->height - 8 - 16 * row, colour);
+                   "fill=\"%s\" text-anchor=\"middle\">",
+                   px(p, x), p->top, px(p, x), p->top + p->height, colour, px(p, x),
+                   p->top - 6 - 16 * row, colour);
     text(b, label);
     api_buf_puts(b, "</text></g>\n");
 }
 
-/* A legend in the panel's top right: name and colour of each series. */
+/* A legend right of the panel, outside its data: name and colour of each series (lines). */
 static void legend(api_buf *b, const panel *p, const char *const *names, const char *const *colours,
                    size_t n) {
-    double x = p->left + p->width - 190, y = p->top + 8;
-    api_buf_printf(b,
-                   "<g class=\"legend\"><rect x=\"%.1f\" y=\"%.1f\" width=\"182\" height=\"%zu\" "
-                   "fill=\"#fff\" fill-opacity=\"0.85\" stroke=\"#bbb\"/>",
-                   x, y, 8 + 18 * n);
+    api_legend_entry e[8];
+    n = n < 8 ? n : 8;
     for (size_t i = 0; i < n; i++) {
-        api_buf_printf(b,
-                       "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" "
-                       "stroke-width=\"3\"/><text x=\"%.1f\" y=\"%.1f\">",
-                       x + 8, y + 14 + 18 * (double)i, x + 30, y + 14 + 18 * (double)i, colours[i],
-                       x + 36, y + 18 + 18 * (double)i);
-        text(b, names[i]);
-        api_buf_puts(b, "</text>");
+        e[i] = (api_legend_entry){names[i], colours[i], API_SWATCH_LINE};
     }
-    api_buf_puts(b, "</g>\n");
+    double x = p->left + p->width + 14;
+    api_svg_legend(b, x, p->top, FIG_W - x - 6, e, n);
 }
 
-static void begin(api_buf *b, const char *title) {
+/* A figure h px high. */
+static void begin_sized(api_buf *b, const char *title, double h) {
     api_buf_printf(
         b,
         "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/"
         "svg\" width=\"%d\" height=\"%d\" viewBox=\"0 0 %d %d\" font-family=\"sans-serif\" "
         "font-size=\"12\">\n<rect width=\"100%%\" height=\"100%%\" fill=\"#fafafa\"/>\n"
         "<text x=\"%d\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">",
-        FIG_W, FIG_H, FIG_W, FIG_H, FIG_W / 2);
+        FIG_W, (int)h, FIG_W, (int)h, FIG_W / 2);
     text(b, title);
     api_buf_puts(b, "</text>\n");
+}
+
+static void begin(api_buf *b, const char *title) {
+    begin_sized(b, title, FIG_H);
 }
 
 static void end(api_buf *b) {
@@ -263,98 +250,123 @@ static double *doubles(api_arena *a, size_t n) {
 
 static const char *const palette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"};
 
-/* Plan: speeds against time with t_s, and the internal torques with M_F below. */
-static api_render_status plan_svg(const api_plan_view *v, const api_limits *lim, api_buf *b,
-                                  api_arena *a) {
-    begin(b, v->coupled ? "Synchronization (coupled model): speeds and torques"
-                        : "Synchronization: speeds and torques");
-    double t_s = v->coupled ? v->coupled_t_s : v->plan->t_s, target = v->target;
-    size_t n = v->req->samples;
-    if (n == 0) {
-        api_buf_printf(b,
-                       "<text x=\"400\" y=\"250\" text-anchor=\"middle\">t_s = %.6g s (no "
-                       "trajectory: ask for samples to see it)</text>\n",
-                       t_s);
-        end(b);
-        return API_RENDER_DONE;
+/* One panel of a plan figure: its series drawn, their legend right of it, t_s marked. */
+typedef struct {
+    const char *ylabel;
+    size_t n;           /* series */
+    const double *y[3]; /* each c.n values */
+    const char *names[3], *colours[3];
+    bool from_zero; /* the axis starts at 0 (a safety against its clash line 1) */
+} plan_panel;
+
+static void plan_panel_draw(api_buf *b, panel *p, const plan_panel *pp, const double *t, size_t n,
+                            double t_s, double target) {
+    for (size_t i = 0; i < pp->n; i++) {
+        range_of(pp->y[i], n, &p->ymin, &p->ymax);
     }
-    /* the trajectory's columns as the figure draws them: t, three speeds, two torques, M_F */
-    double *t = doubles(a, n), *w[3] = {doubles(a, n), doubles(a, n), doubles(a, n)};
-    double *trq[3] = {doubles(a, n), doubles(a, n), doubles(a, n)};
-    if (a->failed) {
-        return API_RENDER_NO_MEMORY;
+    if (pp->from_zero) {
+        p->ymin = 0.0;
     }
-    double rows[API_TRAJECTORY_BLOCK * API_TRAJECTORY_COLUMNS];
-    for (size_t k = 0; v->coupled != NULL && k < n; k++) { /* the ring turns with the sleeve */
-        const double *r = v->coupled + k * SYNC_COLUMNS;
-        t[k] = r[SYNC_COL_T];
-        w[0][k] = w[1][k] = r[SYNC_COL_OMEGA_1];
-        w[2][k] = r[SYNC_COL_OMEGA_3];
-        trq[0][k] = r[SYNC_COL_TORQUE_SR];
-        trq[1][k] = r[SYNC_COL_CONE_TORQUE]; /* M_r is the cone's own torque M_c */
-    }
-    for (size_t start = 0; v->coupled == NULL && start < n; start += API_TRAJECTORY_BLOCK) {
-        if (start > 0 && start % 1024 == 0 && api_stop_requested(lim)) {
-            return API_RENDER_STOPPED;
-        }
-        size_t m = n - start < API_TRAJECTORY_BLOCK ? n - start : API_TRAJECTORY_BLOCK;
-        api_trajectory_rows(v->plan, n, start, m, rows);
-        for (size_t i = 0; i < m; i++) {
-            const double *r = rows + i * API_TRAJECTORY_COLUMNS;
-            size_t k = start + i;
-            double qc;
-            t[k] = r[0];
-            for (int q = 0; q < 3; q++) {
-                w[q][k] = r[4 + q];
-            }
-            trq[0][k] = r[7];
-            trq[1][k] = r[8];
-            api_render_loads_at(v->req, r[0], &trq[2][k], &qc);
-        }
-    }
-    panel top = {.left = 80,
-                 .top = 40,
-                 .width = 690,
-                 .height = 180,
-                 .ymin = HUGE_VAL,
-                 .ymax = -HUGE_VAL,
-                 .clip = 1};
-    panel bot = top;
-    bot.top = 280;
-    bot.clip = 2;
-    top.xmin = bot.xmin = 0.0;
-    top.xmax = bot.xmax = t_s * 1.04;
-    for (int i = 0; i < 3; i++) {
-        range_of(w[i], n, &top.ymin, &top.ymax);
-    }
-    size_t series_n = v->coupled ? 2 : 3; /* the coupled model has no M_F profile to draw */
-    for (size_t i = 0; i < series_n; i++) {
-        range_of(trq[i], n, &bot.ymin, &bot.ymax);
-    }
-    axes(b, &top, "time t (s)", "speed (rad/s)");
-    static const char *const speed_names[3] = {"speed sleeve", "speed ring", "speed gear"};
-    for (int i = 0; i < 3; i++) {
-        series(b, &top, t, w[i], n, speed_names[i], palette[i], false);
-    }
-    if (api_stop_requested(lim)) {
-        return API_RENDER_STOPPED;
+    axes(b, p, "time t (s)", pp->ylabel);
+    for (size_t i = 0; i < pp->n; i++) {
+        series(b, p, t, pp->y[i], n, pp->names[i], pp->colours[i], false);
     }
     char lab[64];
     snprintf(lab, sizeof lab, "t_s = %.6g s", t_s);
-    vline(b, &top, t_s, "#000", lab, 0);
+    vline(b, p, t_s, "#000", lab, 0);
     if (target > 0) {
         snprintf(lab, sizeof lab, "target %.6g s", target);
-        vline(b, &top, target, "#ff7f0e", lab, 1);
+        vline(b, p, target, "#b35900", lab, 1);
     }
-    legend(b, &top, speed_names, palette, 3);
-    axes(b, &bot, "time t (s)", "torque (N*m)");
-    static const char *const torque_names[3] = {"M_s sleeve_ring", "M_r ring_gear", "M_F control"};
-    static const char *const torque_colours[3] = {"#9467bd", "#8c564b", "#e377c2"};
-    for (size_t i = 0; i < series_n; i++) {
-        series(b, &bot, t, trq[i], n, torque_names[i], torque_colours[i], false);
+    legend(b, p, pp->names, pp->colours, pp->n);
+}
+
+#define PLAN_PANEL_H   130.0
+#define PLAN_PANEL_GAP 84.0 /* x labels below a panel, marker labels above the next */
+
+/* Plan: speeds with t_s; the loads M_F, M_v, M_d; the internal torques M_s, M_r on their own
+ * axis; with an actuation the slip power and the blocking safety; warnings written above. */
+static api_render_status plan_svg(const api_plan_view *v, const api_limits *lim, api_buf *b,
+                                  api_arena *a) {
+    double t_s = v->plan == NULL ? v->coupled_t_s : v->plan->t_s, target = v->target;
+    api_plan_columns c;
+    api_render_status st = api_plan_columns_of(v, lim, a, &c);
+    if (st != API_RENDER_DONE) {
+        return st;
     }
-    vline(b, &bot, t_s, "#000", "t_s", 0);
-    legend(b, &bot, torque_names, torque_colours, series_n);
+    api_buf warn;
+    api_buf_init(&warn);
+    api_plan_warnings_of(&warn, v);
+    const sync_design *d = v->design;
+    bool blocking = d != NULL && d->has_blocker && d->has_safety;
+
+    plan_panel pp[5] = {
+        {"speed (rad/s)",
+         3,
+         {c.w[0], c.w[1], c.w[2]},
+         {"speed sleeve", "speed ring", "speed gear"},
+         {palette[0], palette[1], palette[2]},
+         false},
+        {"load torque (N\u00b7m)",
+         3,
+         {c.mf, c.mv, c.md},
+         {"M_F control", "M_v vehicle", "M_d drag"},
+         {"#e377c2", "#17becf", "#7f7f7f"},
+         false},
+        {"internal torque (N\u00b7m)",
+         2,
+         {c.ms, c.mr},
+         {"M_s sleeve_ring", v->plan == NULL ? "M_r ring_gear (cone)" : "M_r ring_gear"},
+         {"#9467bd", "#8c564b"},
+         false},
+        {"slip power (W)", 1, {c.power}, {"slip power"}, {"#d62728"}, false},
+        {"safety S (-)",
+         2,
+         {c.safety, c.clash},
+         {"blocking safety S = M_F/T_i", "S = 1: the sleeve clashes below"},
+         {"#2ca02c", "#b00020"},
+         true}};
+    if (v->plan == NULL) { /* the coupled model has no M_F profile: its cone torque is M_r */
+        pp[1] =
+            (plan_panel){"load torque (N\u00b7m)", 2,    {c.mv, c.md}, {"M_v vehicle", "M_d drag"},
+                         {"#17becf", "#7f7f7f"},   false};
+    }
+    size_t panels = c.n == 0 ? 0 : d == NULL ? 3 : blocking ? 5 : 4;
+    double wh = api_svg_warnings_height(warn.data, FIG_W - 40);
+    double top = 36 + wh + (c.resolved || c.n == 0 ? 20 : 0);
+    double height = top + (double)panels * (PLAN_PANEL_H + PLAN_PANEL_GAP) + (c.n ? 0 : 20);
+    begin_sized(b,
+                v->plan == NULL ? "Synchronization (coupled model): speeds and torques"
+                                : "Synchronization: speeds and torques",
+                height);
+    api_svg_warnings(b, 20, 34, FIG_W - 40, warn.data);
+    b->failed |= warn.failed;
+    api_buf_free(&warn);
+    if (c.resolved || c.n == 0) {
+        char note[160];
+        snprintf(note, sizeof note,
+                 c.n ? "t_s = %.6g s; the request asked for no samples: drawn at %d instants "
+                       "resolved from the plan"
+                     : "t_s = %.6g s; no trajectory to draw: the coupled model draws the samples "
+                       "it was asked for (%d: none)",
+                 t_s, c.n ? API_FIGURE_SAMPLES : 0);
+        api_svg_note(b, 80, 34 + wh, FIG_W - 100, note);
+    }
+    for (size_t k = 0; k < panels; k++) {
+        if (api_stop_requested(lim)) {
+            return API_RENDER_STOPPED;
+        }
+        panel p = {.left = 80,
+                   .top = top + PLAN_PANEL_GAP - 40 + (double)k * (PLAN_PANEL_H + PLAN_PANEL_GAP),
+                   .width = 520,
+                   .height = PLAN_PANEL_H,
+                   .xmin = 0.0,
+                   .xmax = t_s * 1.04,
+                   .ymin = HUGE_VAL,
+                   .ymax = -HUGE_VAL,
+                   .clip = (int)k + 1};
+        plan_panel_draw(b, &p, &pp[k], c.t, c.n, t_s, target);
+    }
     end(b);
     return API_RENDER_DONE;
 }
@@ -397,7 +409,7 @@ static void sweep_svg(const api_sweep_view *v, api_buf *b, api_arena *a) {
         for (size_t k = 0; k < n0; k++) {
             ts[k] = v->reason[k] == 0 ? v->t_s[k] : (double)NAN;
         }
-        panel p = plot_area(690);
+        panel p = plot_area(520);
         range_of(v0, n0, &p.xmin, &p.xmax);
         range_of(ts, n0, &p.ymin, &p.ymax);
         axes(b, &p, p0, "t_s (s)");
@@ -488,31 +500,43 @@ static void pareto_svg(const sync_pareto *sp, size_t points, api_buf *b, api_are
     double bound = sp->control_max - sp->load;
     double pq = sp->paper_comfort, pt = sp->paper_t_s;
     double oq = sp->optimum_comfort, ot = sp->optimum_t_s;
-    panel p = plot_area(690);
+    panel p = plot_area(520);
     double xs[3] = {pq, oq, bound}, ys[2] = {pt, ot};
     range_of(q, n, &p.xmin, &p.xmax);
     range_of(xs, 3, &p.xmin, &p.xmax);
     range_of(t, n, &p.ymin, &p.ymax);
     range_of(ys, 2, &p.ymin, &p.ymax);
     p.ymax = fmin(p.ymax, 4.0 * ot); /* the front's long tail near the open end */
-    axes(b, &p, "comfort Q_c (N*m)", "t_s (s)");
+    size_t above = 0;
+    for (size_t k = 0; k < n; k++) {
+        above += t[k] > p.ymax;
+    }
+    axes(b, &p, "comfort Q_c (N\u00b7m)", "t_s (s)");
     series(b, &p, q, t, n, "front", palette[0], false);
     vline(b, &p, bound, "#d62728", "bound of U_F", 0);
     bool ok = sp->paper_admissible;
+    /* the optima as marks in the data, named in the legend outside it */
     api_buf_printf(b,
-                   "<g class=\"marker\" data-series=\"paper optimum\"><circle cx=\"%.3f\" "
-                   "cy=\"%.3f\" r=\"6\" fill=\"none\" stroke=\"#d62728\" stroke-width=\"2\"/>"
-                   "<text x=\"%.3f\" y=\"%.3f\" fill=\"#d62728\" text-anchor=\"end\">paper "
-                   "optimum (36)%s</text></g>\n",
-                   px(&p, pq), py(&p, pt), px(&p, pq) - 10, py(&p, pt) - 14,
-                   ok ? "" : ": inadmissible");
-    api_buf_printf(b,
-                   "<g class=\"marker\" data-series=\"weighted optimum\"><circle cx=\"%.3f\" "
-                   "cy=\"%.3f\" r=\"6\" fill=\"#2ca02c\"/><text x=\"%.3f\" y=\"%.3f\" "
-                   "fill=\"#2ca02c\" text-anchor=\"end\">weighted optimum</text></g>\n",
-                   px(&p, oq), py(&p, ot), px(&p, oq) - 10, py(&p, ot) + 20);
-    static const char *const names[1] = {"front (t_s against Q_c)"};
-    legend(b, &p, names, palette, 1);
+                   "<g class=\"marker\" data-series=\"paper optimum\" clip-path=\"url(#clip0)\">"
+                   "<circle cx=\"%.3f\" cy=\"%.3f\" r=\"6\" fill=\"none\" stroke=\"#d62728\" "
+                   "stroke-width=\"2\"/></g>\n<g class=\"marker\" data-series=\"weighted "
+                   "optimum\" clip-path=\"url(#clip0)\"><circle cx=\"%.3f\" cy=\"%.3f\" r=\"6\" "
+                   "fill=\"#2ca02c\"/></g>\n",
+                   px(&p, pq), py(&p, pt), px(&p, oq), py(&p, ot));
+    const api_legend_entry e[4] = {{"front (t_s against Q_c)", palette[0], API_SWATCH_LINE},
+                                   {ok ? "paper optimum (36)" : "paper optimum (36): inadmissible",
+                                    "#d62728", API_SWATCH_RING},
+                                   {"weighted optimum", "#2ca02c", API_SWATCH_DOT},
+                                   {"bound of U_F", "#d62728", API_SWATCH_DASH}};
+    double x = p.left + p.width + 14, h = api_svg_legend(b, x, p.top, FIG_W - x - 6, e, 4);
+    if (above > 0) { /* what the axes leave out, said */
+        char note[256];
+        snprintf(note, sizeof note,
+                 "%zu of %zu front points lie above t_s = %.4g s (the front's open end, "
+                 "towards the bound of U_F), outside the axes; the CSV and JSON list them all",
+                 above, n, p.ymax);
+        api_svg_note(b, x, p.top + h + 10, FIG_W - x - 6, note);
+    }
     end(b);
 }
 
@@ -542,7 +566,7 @@ static void tolerance_svg(const double *t_s, size_t n, size_t bins, api_buf *b, 
     for (size_t i = 0; i < nc; i++) {
         c[i] = (double)counts[i];
     }
-    panel p = plot_area(690);
+    panel p = plot_area(520);
     p.ymin = p.ymax = 0.0;
     range_of(e, ne, &p.xmin, &p.xmax);
     for (size_t i = 0; i < nc; i++) {
@@ -551,7 +575,8 @@ static void tolerance_svg(const double *t_s, size_t n, size_t bins, api_buf *b, 
     if (p.ymax <= 0) {
         p.ymax = 1;
     }
-    axes(b, &p, "t_s (s)", "samples");
+    p.y_counts = true;
+    axes(b, &p, "t_s (s)", "samples per bin");
     api_buf_puts(b, "<g class=\"series\" data-series=\"histogram\">");
     for (size_t i = 0; i < nc && i + 1 < ne; i++) {
         api_buf_printf(b,
@@ -561,35 +586,74 @@ static void tolerance_svg(const double *t_s, size_t n, size_t bins, api_buf *b, 
                        py(&p, 0) - py(&p, c[i]));
     }
     api_buf_puts(b, "</g>\n");
-    vline(b, &p, s.p5, "#d62728", "p5", 0);
-    vline(b, &p, s.p50, "#000", "p50", 0);
-    vline(b, &p, s.p95, "#d62728", "p95", 0);
-    static const char *const names[1] = {"samples per bin"};
-    legend(b, &p, names, palette, 1);
+    vline(b, &p, s.p5, "#8b0016", "p5", 0); /* rows apart: the three can lie close */
+    vline(b, &p, s.p50, "#000", "p50", 1);
+    vline(b, &p, s.p95, "#8b0016", "p95", 2);
+    const api_legend_entry keys[3] = {{"samples per bin", "#1f77b4", API_SWATCH_BAR},
+                                      {"p50 (median)", "#000", API_SWATCH_DASH},
+                                      {"p5, p95", "#8b0016", API_SWATCH_DASH}};
+    double x = p.left + p.width + 14, h = api_svg_legend(b, x, p.top, FIG_W - x - 6, keys, 3);
+    char note[160];
+    snprintf(note, sizeof note, "%zu of %zu samples synchronized; %zu failed (no t_s: see the CSV)",
+             m, n, n - m);
+    api_svg_note(b, x, p.top + h + 10, FIG_W - x - 6, note);
     end(b);
 }
 
 static void batch_svg(const api_batch_row *rows, size_t n, api_buf *b, api_arena *a) {
     begin(b, "Batch: t_s of each plan");
-    double *idx = doubles(a, n), *ts = doubles(a, n);
-    if (idx == NULL || ts == NULL) {
+    double *ts = doubles(a, n);
+    if (ts == NULL) {
         end(b);
         return;
     }
+    size_t refused = 0;
     for (size_t i = 0; i < n; i++) {
-        idx[i] = (double)i;
         ts[i] = rows[i].status == 200 ? rows[i].t_s : (double)NAN;
+        refused += rows[i].status != 200;
     }
-    panel p = plot_area(690);
+    panel p = plot_area(520);
     p.xmin = -0.5;
     p.xmax = (double)n - 0.5;
+    p.x_counts = true;
     p.ymin = 0.0;
     range_of(ts, n, &p.ymin, &p.ymax);
     p.ymin = 0.0;
     axes(b, &p, "plan (index in the batch)", "t_s (s)");
-    series(b, &p, idx, ts, n, "t_s", palette[0], true);
-    static const char *const names[1] = {"t_s (refused plans: none)"};
-    legend(b, &p, names, palette, 1);
+    /* each plan a point of its own: plans are not a series in time */
+    api_buf_puts(b, "<g class=\"series\" clip-path=\"url(#clip0)\" data-series=\"t_s\">");
+    for (size_t i = 0; i < n; i++) {
+        if (isfinite(ts[i])) {
+            api_buf_printf(b, "<circle cx=\"%.3f\" cy=\"%.3f\" r=\"4\" fill=\"%s\"/>",
+                           px(&p, (double)i), py(&p, ts[i]), palette[0]);
+        }
+    }
+    api_buf_puts(b, "</g>\n<g class=\"series\" data-series=\"refused\">");
+    api_buf msg;
+    api_buf_init(&msg);
+    api_buf_puts(&msg, refused ? "refused:" : "refused: none");
+    for (size_t i = 0; i < n; i++) {
+        if (rows[i].status == 200) {
+            continue;
+        }
+        double x = px(&p, (double)i), y = py(&p, 0.0) - 8;
+        api_buf_printf(b,
+                       "<path d=\"M%.3f %.3fl8 8m0 -8l-8 8\" stroke=\"#b00020\" "
+                       "stroke-width=\"2\"><title>plan %zu: %d %s</title></path>",
+                       x - 4, y - 4, i, rows[i].status, rows[i].type);
+        const char *slash = strrchr(rows[i].type, '/');
+        if (msg.len < 160) {
+            api_buf_printf(&msg, "%s plan %zu (%d %s)", msg.len > 9 ? "," : "", i, rows[i].status,
+                           slash ? slash + 1 : rows[i].type);
+        }
+    }
+    api_buf_puts(b, "</g>\n");
+    const api_legend_entry e[2] = {{"t_s of a solved plan", palette[0], API_SWATCH_DOT},
+                                   {msg.data ? msg.data : "refused", "#b00020", API_SWATCH_CROSS}};
+    double x = p.left + p.width + 14;
+    api_svg_legend(b, x, p.top, FIG_W - x - 6, e, 2);
+    b->failed |= msg.failed;
+    api_buf_free(&msg);
     end(b);
 }
 

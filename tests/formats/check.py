@@ -116,6 +116,7 @@ def check_csv(f, ep, req, ans, text):
     head, body = rows[0], rows[1:]
     ok(all("(" in h or h in ("reason", "index", "status", "sample", "problem_type") or h.startswith("/") for h in head),
        name + ": units in the column names " + repr(head))
+    ok(all("N*m" not in h and "(1)" not in h for h in head), name + ": units spelt N\u00b7m and (-) " + repr(head))
     if ep == "plan":
         check_plan_csv(name, body, ans, req, 1.0)
     elif ep == "inverse":
@@ -163,20 +164,83 @@ def to_data(plot, x, y):
     return dx, dy, tol_x, tol_y
 
 
+def frames(root):
+    """The plot frames (x0, y0, x1, y1): each plot's first rect."""
+    out = []
+    for g in root.iter(SVG + "g"):
+        if g.get("class") == "plot":
+            r = g.find(SVG + "rect")
+            x, y, w, h = (float(r.get(k)) for k in ("x", "y", "width", "height"))
+            out.append((x, y, x + w, y + h))
+    return out
+
+
+def check_figure_text(name, ep, ans, plan, root):
+    """What a figure must say: the JSON's warnings, legends outside the data, units, whole-number
+    ticks where the axis counts, refused plans by index, clipped points noted."""
+    svg_text = "".join(root.itertext())
+    ok("N*m" not in svg_text and "(1)" not in svg_text, name + ": units spelt N\u00b7m, no (1)")
+    fr = frames(root)
+    for g in root.iter(SVG + "g"):
+        if g.get("class") == "legend":
+            r = g.find(SVG + "rect")
+            x, y, w = float(r.get("x")), float(r.get("y")), float(r.get("width"))
+            ok(all(x >= f[2] or x + w <= f[0] or y >= f[3] for f in fr), name + ": legend outside the data")
+    warns = (plan or {}).get("warnings", []) if ep in ("plan", "inverse") else []
+    drawn = {g.get("data-code"): g for g in root.iter(SVG + "g") if g.get("class") == "warning"}
+    for w in warns:
+        g = drawn.get(w["code"])
+        ok(g is not None and w["message"][:40] in " ".join(g.itertext()),
+           name + ": warning %s written on the figure" % w["code"])
+    ok(len(drawn) == len(warns), name + ": %d warnings drawn for %d" % (len(drawn), len(warns)))
+    if ep == "batch":
+        refused = [i for i, r in enumerate(ans["results"]) if r["status"] != 200]
+        legend = " ".join(t for g in root.iter(SVG + "g") if g.get("class") == "legend" for t in g.itertext())
+        ok(all(("plan %d " % i) in legend for i in refused) and (refused or "none" in legend),
+           name + ": legend names the refused plans %r: %r" % (refused, legend))
+        s = next(g for g in root.iter(SVG + "g") if g.get("data-series") == "t_s")
+        ok(s.find(SVG + "polyline") is None, name + ": plans as points, not joined")
+    if ep in ("batch", "tolerance"):
+        cls = "tick-x" if ep == "batch" else "tick-y"
+        ticks = [t.text for t in root.iter(SVG + "text") if t.get("class") == cls]
+        ok(ticks and all(float(t) == int(float(t)) for t in ticks), name + ": whole-number ticks %r" % ticks)
+    if ep == "pareto":
+        plot = next(g for g in root.iter(SVG + "g") if g.get("class") == "plot")
+        ymax = float(plot.get("data-y-max"))
+        above = sum(1 for t in ans["front"]["t_s"] if t > ymax)
+        notes = " ".join(t for e in root.iter(SVG + "text") if e.get("class") == "note" for t in e.itertext())
+        ok(above == 0 or ("%d of %d front points" % (above, len(ans["front"]["t_s"]))) in notes,
+           name + ": %d clipped front points noted: %r" % (above, notes))
+
+
 def check_svg(f, ep, ans, data):
     name = os.path.basename(f) + " svg"
     lint = subprocess.run(["xmllint", "--noout", "-"], input=data, capture_output=True)
     ok(lint.returncode == 0, name + ": xmllint: " + lint.stderr.decode()[:200])
     root = ET.fromstring(data)
-    ok(root.get("width") == "800" and root.get("height") == "500", name + ": 800 x 500")
+    tall = ep in ("plan", "inverse")  # a plan's figure grows with its panels and warnings
+    ok(root.get("width") == "800" and (tall or root.get("height") == "500"), name + ": 800 x 500")
     ok(b"<script" not in data and b"@import" not in data and b"href=\"http" not in data, name + ": nothing external")
-    want = {"plan": ["speed sleeve", "speed ring", "speed gear", "M_s sleeve_ring", "M_r ring_gear"],
-            "inverse": ["speed sleeve", "M_F control"], "pareto": ["front", "paper optimum", "weighted optimum"],
-            "tolerance": ["histogram"], "batch": ["t_s"]}
+    plan = ans.get("plan", ans) if ep in ("plan", "inverse") else None
+    coupled = plan is not None and plan.get("dynamics") == "coupled"
+    loads = ["M_v vehicle", "M_d drag"] + ([] if coupled else ["M_F control"])
+    want = {"plan": ["speed sleeve", "speed ring", "speed gear", "M_s sleeve_ring"] + loads,
+            "inverse": ["speed sleeve", "M_F control", "M_v vehicle", "M_d drag", "M_s sleeve_ring"],
+            "pareto": ["front", "paper optimum", "weighted optimum"],
+            "tolerance": ["histogram"], "batch": ["t_s", "refused"]}
+    if plan is not None and "actuation" in plan:
+        want[ep] = want[ep] + ["slip power"]
+        if plan["actuation"].get("blocking", {}).get("safety_min") is not None:
+            want[ep] = want[ep] + ["blocking safety S = M_F/T_i", "S = 1: the sleeve clashes below"]
     if ep == "sweep":
         want["sweep"] = ["t_s"] if len(ans["axes"]) == 1 else ["t_s heat map"]
-    plan = ans.get("plan", ans) if ep in ("plan", "inverse") else None
+    check_figure_text(name, ep, ans, plan, root)
     if plan is not None and "trajectory" not in plan:
+        if not coupled:  # samples 0: drawn anyway, from the plan resolved at the figure's instants
+            labels = {g.get("data-series") for g in root.iter(SVG + "g")}
+            ok(all(w in labels for w in want[ep]), name + ": samples 0 still drawn: %r" % want[ep])
+            pts = series_points(root, "speed sleeve")[1] or []
+            ok(len(pts) > 100, name + ": samples 0 drawn at many instants (%d)" % len(pts))
         return
     labels = {g.get("data-series") for g in root.iter(SVG + "g")}
     ok(all(w in labels for w in want[ep]), name + ": series %r in %r" % (want[ep], labels))
