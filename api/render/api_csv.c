@@ -30,15 +30,31 @@ static void field_text(api_buf *b, const char *s) {
     api_buf_putc(b, '"');
 }
 
-static void header(api_buf *b, const char *const *names, size_t n) {
-    for (size_t i = 0; i < n; i++) {
+/* A header row: names[0 .. n), then more[0 .. n_more) (NULL: none). */
+static void header_of(api_buf *b, const char *const *names, size_t n, const char *const *more,
+                      size_t n_more) {
+    for (size_t i = 0; i < n + n_more; i++) {
         if (i) {
             api_buf_putc(b, ',');
         }
-        field_text(b, names[i]);
+        field_text(b, i < n ? names[i] : more[i - n]);
     }
     api_buf_puts(b, "\r\n");
 }
+
+static void header(api_buf *b, const char *const *names, size_t n) {
+    header_of(b, names, n, NULL, 0);
+}
+
+/* The columns both models' trajectories begin with: time, angles, speeds, M_s. */
+static const char *const motion_cols[8] = {"t (s)",
+                                           "angle_sleeve (rad)",
+                                           "angle_ring (rad)",
+                                           "angle_gear (rad)",
+                                           "speed_sleeve (rad/s)",
+                                           "speed_ring (rad/s)",
+                                           "speed_gear (rad/s)",
+                                           "torque_sleeve_ring (N*m)"};
 
 /* Whether the request must stop before row k (every CHECK_ROWS rows). */
 static bool stop_at(const api_limits *lim, size_t k) {
@@ -49,20 +65,11 @@ static api_render_status ended(const api_buf *b) {
     return b->failed ? API_RENDER_NO_MEMORY : API_RENDER_DONE;
 }
 
-/* One row per trajectory instant; with actuation the slip power and the blocking safety. */
 /* A coupled plan: one row per trajectory instant, every column of its trajectory (the ring
  * turns with the sleeve, its angle keeping its own offset), the temperatures with a thermal
  * model. */
 static api_render_status coupled_csv(api_buf *b, const api_limits *lim, const api_plan_view *v) {
-    static const char *const cols[] = {"t (s)",
-                                       "angle_sleeve (rad)",
-                                       "angle_ring (rad)",
-                                       "angle_gear (rad)",
-                                       "speed_sleeve (rad/s)",
-                                       "speed_ring (rad/s)",
-                                       "speed_gear (rad/s)",
-                                       "torque_sleeve_ring (N*m)",
-                                       "cone_torque_ring_gear (N*m)",
+    static const char *const cols[] = {"cone_torque_ring_gear (N*m)",
                                        "slip (rad/s)",
                                        "friction (1)",
                                        "power (W)",
@@ -70,7 +77,7 @@ static api_render_status coupled_csv(api_buf *b, const api_limits *lim, const ap
                                        "surface_temperature (degC)"};
     const api_request *req = v->req;
     size_t n_cols = req->cp.has_thermal ? 14 : 12, n = req->samples;
-    header(b, cols, n_cols);
+    header_of(b, motion_cols, 8, cols, n_cols - 8);
     for (size_t i = 0; i < n; i++) {
         if (stop_at(lim, i)) {
             return API_RENDER_STOPPED;
@@ -98,21 +105,11 @@ api_render_status api_csv_plan(api_buf *b, const api_limits *lim, const api_plan
     if (v->coupled != NULL) {
         return coupled_csv(b, lim, v);
     }
-    static const char *const cols[] = {"t (s)",
-                                       "angle_sleeve (rad)",
-                                       "angle_ring (rad)",
-                                       "angle_gear (rad)",
-                                       "speed_sleeve (rad/s)",
-                                       "speed_ring (rad/s)",
-                                       "speed_gear (rad/s)",
-                                       "torque_sleeve_ring (N*m)",
-                                       "torque_ring_gear (N*m)",
-                                       "control_M_F (N*m)",
-                                       "comfort_Q_c (N*m)",
-                                       "slip_power (W)",
+    static const char *const cols[] = {"torque_ring_gear (N*m)", "control_M_F (N*m)",
+                                       "comfort_Q_c (N*m)", "slip_power (W)",
                                        "blocking_safety (1)"};
     const sync_design *d = v->design;
-    header(b, cols, d ? 13 : 11);
+    header_of(b, motion_cols, 8, cols, d ? 5 : 3);
     size_t n = v->req->samples; /* 0: the header alone */
     double rows[API_TRAJECTORY_BLOCK * API_TRAJECTORY_COLUMNS];
     for (size_t start = 0; start < n; start += API_TRAJECTORY_BLOCK) {
