@@ -92,10 +92,12 @@ static void swatch(api_buf *b, double x, double y, const char *c, api_swatch s) 
             api_buf_printf(b,
                            "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" "
                            "stroke-width=\"3\"%s/>",
-                           x, y, x + 22, y, c, s == API_SWATCH_DASH ? " stroke-dasharray=\"6 4\"" : "");
+                           x, y, x + 22, y, c,
+                           s == API_SWATCH_DASH ? " stroke-dasharray=\"6 4\"" : "");
             break;
         case API_SWATCH_DOT:
-            api_buf_printf(b, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"4\" fill=\"%s\"/>", x + 11, y, c);
+            api_buf_printf(b, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"4\" fill=\"%s\"/>", x + 11, y,
+                           c);
             break;
         case API_SWATCH_BAR:
             api_buf_printf(b,
@@ -109,9 +111,9 @@ static void swatch(api_buf *b, double x, double y, const char *c, api_swatch s) 
                            x + 11, y, c);
             break;
         case API_SWATCH_CROSS:
-            api_buf_printf(b,
-                           "<path d=\"M%.1f %.1fl8 8m0 -8l-8 8\" stroke=\"%s\" stroke-width=\"2\"/>",
-                           x + 7, y - 4, c);
+            api_buf_printf(
+                b, "<path d=\"M%.1f %.1fl8 8m0 -8l-8 8\" stroke=\"%s\" stroke-width=\"2\"/>", x + 7,
+                y - 4, c);
             break;
     }
 }

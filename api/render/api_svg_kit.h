@@ -37,7 +37,8 @@ double api_svg_warnings(api_buf *b, double x, double y, double w, const char *li
 /* A note in small grey text at (x, y), wrapped to w px, class "note". Returns its height, px. */
 double api_svg_note(api_buf *b, double x, double y, double w, const char *note);
 
-/* ---- A plan's figure (api_svg_plan_data.c) ---------------------------------------------------- */
+/* ---- A plan's figure (api_svg_plan_data.c) ----------------------------------------------------
+ */
 
 /* The series of a plan figure, n instants each (arena memory): time (s); speeds (rad/s) of
  * sleeve, ring, gear; M_s, M_r, M_F, M_v, M_d (N·m); slip power (W); blocking safety
@@ -50,8 +51,8 @@ typedef struct {
 } api_plan_columns;
 
 /* Fills c for v (a NO_MEMORY when the arena ran out, STOPPED when the request must stop). */
-api_render_status api_plan_columns_of(const api_plan_view *v, const api_limits *lim,
-                                      api_arena *a, api_plan_columns *c);
+api_render_status api_plan_columns_of(const api_plan_view *v, const api_limits *lim, api_arena *a,
+                                      api_plan_columns *c);
 /* The plan's warnings as lines "code: message\n" into lines, as its JSON lists them. */
 void api_plan_warnings_of(api_buf *lines, const api_plan_view *v);
 

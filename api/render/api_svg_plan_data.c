@@ -28,8 +28,8 @@ static void coupled_row(const api_plan_view *v, const double *r, size_t k, api_p
     loads_at(v->req, c->t[k], &c->mv[k], &c->md[k]);
 }
 
-api_render_status api_plan_columns_of(const api_plan_view *v, const api_limits *lim,
-                                      api_arena *a, api_plan_columns *c) {
+api_render_status api_plan_columns_of(const api_plan_view *v, const api_limits *lim, api_arena *a,
+                                      api_plan_columns *c) {
     size_t n = v->req->samples;
     c->resolved = n == 0 && v->plan != NULL; /* a coupled plan (plan NULL) has only its rows */
     if (c->resolved) {
@@ -39,7 +39,7 @@ api_render_status api_plan_columns_of(const api_plan_view *v, const api_limits *
     if (n == 0) {
         return API_RENDER_DONE;
     }
-    double **cols[] = {&c->t,  &c->w[0], &c->w[1], &c->w[2], &c->ms,    &c->mr,
+    double **cols[] = {&c->t,  &c->w[0], &c->w[1], &c->w[2],  &c->ms,     &c->mr,
                        &c->mf, &c->mv,   &c->md,   &c->power, &c->safety, &c->clash};
     for (size_t i = 0; i < sizeof cols / sizeof cols[0]; i++) {
         *cols[i] = column(a, n);
