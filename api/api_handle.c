@@ -130,7 +130,8 @@ static void handle(api_endpoint ep, api_format fmt, const char *body, size_t len
 
 bool api_handle_small(api_endpoint ep, api_format fmt, const char *body, size_t len,
                       const api_limits *given, api_response *resp) {
-    if (ep != API_PLAN || fmt == API_FORMAT_SVG || len > API_SMALL_BODY) {
+    if (ep != API_PLAN || fmt == API_FORMAT_SVG || fmt == API_FORMAT_BUNDLE ||
+        len > API_SMALL_BODY) {
         return false;
     }
     api_syntax_error err;
@@ -176,10 +177,25 @@ void api_handle_format(api_endpoint ep, api_format fmt, const char *body, size_t
     handle(ep, fmt, body, len, lim, resp);
 }
 
+/* A bundle's body, its JSON answer then ,"svg":…,"csv":…, made one object:
+ * {"answer":…,"svg":…,"csv":…}. False when memory ran out. */
+static bool bundle_wrap(api_buf *body) {
+    static const char head[] = "{\"answer\":";
+    size_t n = sizeof head - 1;
+    if (!api_buf_reserve(body, n + 2)) {
+        return false;
+    }
+    memmove(body->data + n, body->data, body->len);
+    memcpy(body->data, head, n);
+    body->len += n;
+    api_buf_putc(body, '}');
+    return !body->failed;
+}
+
 /* The common end of an answer: a non-finite number never leaves in a 200, memory failures are
  * 503, and a JSON body ends with a newline (CSV and SVG end with their own line ends). */
 static void finish(api_response *resp, int status, api_format fmt) {
-    bool json = status != 200 || fmt == API_FORMAT_JSON;
+    bool json = status != 200 || api_format_json(fmt);
     if (status == 200 && json && resp->body.nonfinite > 0) {
         /* every encoder checks its own numbers; this is the last line, never a null in a 200 */
         api_arena arena;
@@ -191,6 +207,10 @@ static void finish(api_response *resp, int status, api_format fmt) {
         status = 422;
     }
     if (status == 503 || resp->body.failed) {
+        out_of_memory(resp);
+        return;
+    }
+    if (status == 200 && fmt == API_FORMAT_BUNDLE && !bundle_wrap(&resp->body)) {
         out_of_memory(resp);
         return;
     }

@@ -414,8 +414,11 @@ components:
       name: format
       in: query
       required: false
-      description: The form of a 200 answer, instead of the Accept header (problems stay JSON)
-      schema: {type: string, enum: [json, csv, svg]}
+      description: |
+        The form of a 200 answer, instead of the Accept header (problems stay JSON). `bundle`
+        (what the playground asks for) is application/json {"answer": the JSON answer, "svg": the
+        SVG as a string, "csv": the CSV as a string}, all three from one computation.
+      schema: {type: string, enum: [json, csv, svg, bundle]}
   securitySchemes:
     bearer:
       type: http

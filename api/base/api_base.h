@@ -144,10 +144,19 @@ typedef struct {
 /* Frees the body. The response may be reused afterwards. NULL is allowed. */
 void api_response_free(api_response *resp);
 
-/* The forms an answer can take (content negotiation). */
-typedef enum { API_FORMAT_JSON, API_FORMAT_CSV, API_FORMAT_SVG } api_format;
+/* The forms an answer can take (content negotiation). BUNDLE, asked for only by ?format=bundle
+ * (the playground's), is one JSON object {"answer": the JSON, "svg": the SVG, "csv": the CSV}
+ * written from one computation. */
+typedef enum { API_FORMAT_JSON, API_FORMAT_CSV, API_FORMAT_SVG, API_FORMAT_BUNDLE } api_format;
+/* Whether the answer's JSON is written (JSON and BUNDLE), whether a figure and table are. */
+static inline bool api_format_json(api_format fmt) {
+    return fmt == API_FORMAT_JSON || fmt == API_FORMAT_BUNDLE;
+}
+static inline bool api_format_rendered(api_format fmt) {
+    return fmt != API_FORMAT_JSON;
+}
 
-/* "json", "csv", "svg" to a format; false for anything else. */
+/* "json", "csv", "svg", "bundle" to a format; false for anything else. */
 bool api_format_parse(const char *name, api_format *out);
 /* The media type of a format: "application/json", "text/csv; charset=utf-8" and so on. */
 const char *api_format_media_type(api_format fmt);

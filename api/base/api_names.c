@@ -21,8 +21,8 @@ const char *api_endpoint_name(api_endpoint ep) {
 }
 
 bool api_format_parse(const char *name, api_format *out) {
-    static const char *const names[] = {"json", "csv", "svg"};
-    for (int i = 0; i < 3; i++) {
+    static const char *const names[] = {"json", "csv", "svg", "bundle"};
+    for (int i = 0; i < 4; i++) {
         if (strcmp(name, names[i]) == 0) {
             *out = (api_format)i;
             return true;

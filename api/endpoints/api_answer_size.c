@@ -124,8 +124,22 @@ static size_t sweep_bound(const cJSON *root, api_format fmt, const api_limits *l
     }
 }
 
+static size_t form_bound(api_endpoint ep, api_format fmt, const cJSON *root, const api_limits *lim,
+                         char *why, size_t size);
+
 size_t api_answer_bound(api_endpoint ep, api_format fmt, const cJSON *root, const api_limits *lim,
                         char *why, size_t size) {
+    if (fmt != API_FORMAT_BUNDLE) {
+        return form_bound(ep, fmt, root, lim, why, size);
+    }
+    /* the JSON, and the SVG and CSV as JSON strings: at most six times their bytes (\u0001) */
+    size_t rendered = add(form_bound(ep, API_FORMAT_SVG, root, lim, NULL, 0),
+                          form_bound(ep, API_FORMAT_CSV, root, lim, NULL, 0));
+    return add(add(form_bound(ep, API_FORMAT_JSON, root, lim, why, size), mul(rendered, 6)), 64);
+}
+
+static size_t form_bound(api_endpoint ep, api_format fmt, const cJSON *root, const api_limits *lim,
+                         char *why, size_t size) {
     size_t samples;
     switch (ep) {
         case API_PLAN:

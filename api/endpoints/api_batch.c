@@ -27,6 +27,7 @@ typedef struct {
     api_batch_row *rows; /* for CSV and SVG: each plan's row instead (NULL for JSON) */
     int *status;         /* its status, or BATCH_SKIPPED */
     size_t n;
+    bool bundle; /* rows and results both */
     api_share share;
 } batch_job;
 
@@ -40,14 +41,25 @@ static void result_head(api_buf *r, size_t i, int status) {
     }
 }
 
+static void finish_result(batch_job *job, size_t i, size_t head);
+
 /* Solves plan i into its result: the whole element of the answer, comma included. */
 static void solve_one(batch_job *job, size_t i) {
     char prefix[32];
     snprintf(prefix, sizeof prefix, "/plans/%zu", i);
+    if (job->rows != NULL && job->bundle) { /* its row and its element of the JSON answer */
+        api_buf *r = &job->results[i];
+        result_head(r, i, 200);
+        size_t head = r->len;
+        job->status[i] = api_plan_row(job->items[i], prefix, job->lim, r, &job->rows[i], true);
+        finish_result(job, i, head);
+        return;
+    }
     if (job->rows != NULL) { /* its row; its problem document is not kept */
         api_buf scratch;
         api_buf_init(&scratch);
-        job->status[i] = api_plan_row(job->items[i], prefix, job->lim, &scratch, &job->rows[i]);
+        job->status[i] =
+            api_plan_row(job->items[i], prefix, job->lim, &scratch, &job->rows[i], false);
         if (scratch.failed) {
             job->status[i] = 503;
         }
@@ -57,8 +69,14 @@ static void solve_one(batch_job *job, size_t i) {
     api_buf *r = &job->results[i];
     result_head(r, i, 200);
     size_t head = r->len;
-    int st = api_plan_node(job->items[i], prefix, job->lim, API_FORMAT_JSON, r);
-    job->status[i] = st;
+    job->status[i] = api_plan_node(job->items[i], prefix, job->lim, API_FORMAT_JSON, r);
+    finish_result(job, i, head);
+}
+
+/* Result i's element closed, its head rewritten for a problem document. */
+static void finish_result(batch_job *job, size_t i, size_t head) {
+    api_buf *r = &job->results[i];
+    int st = job->status[i];
     if (st != 200 && st != 503) { /* a problem document: rewrite the head */
         api_buf doc;
         api_buf_init(&doc);
@@ -102,7 +120,7 @@ static void copy_worker(void *ctx, size_t w) {
 }
 
 /* A batch as CSV or SVG: a row per plan, the skipped ones refused for the time budget. */
-static int render_batch(batch_job *job, api_format fmt, api_buf *out) {
+static int render_batch(batch_job *job, api_format fmt, api_buf *out, size_t start) {
     for (size_t i = 0; i < job->n; i++) {
         if (job->status[i] == 503) {
             return 503;
@@ -111,7 +129,7 @@ static int render_batch(batch_job *job, api_format fmt, api_buf *out) {
             job->rows[i] = (api_batch_row){.status = 422, .type = "/problems/work-limit"};
         }
     }
-    return api_render_answer(api_render_batch(out, fmt, job->lim, job->rows, job->n), out, out->len,
+    return api_render_answer(api_render_batch(out, fmt, job->lim, job->rows, job->n), out, start,
                              job->lim, "writing its answer");
 }
 
@@ -157,7 +175,7 @@ int api_batch_endpoint(const cJSON *root, const api_limits *lim, api_format fmt,
         return 422;
     }
     size_t total = (size_t)cJSON_GetArraySize(plans);
-    batch_job job = {.lim = lim, .n = total};
+    batch_job job = {.lim = lim, .n = total, .bundle = fmt == API_FORMAT_BUNDLE};
     job.items = api_arena_alloc(&c.arena, (total ? total : 1) * sizeof *job.items);
     job.results = api_arena_alloc(&c.arena, (total ? total : 1) * sizeof *job.results);
     job.status = api_arena_alloc(&c.arena, (total ? total : 1) * sizeof *job.status);
@@ -186,8 +204,8 @@ int api_batch_endpoint(const cJSON *root, const api_limits *lim, api_format fmt,
         solved += job.status[i] != BATCH_SKIPPED;
         status = job.status[i] == 503 || job.results[i].failed ? 503 : status;
     }
-    if (fmt != API_FORMAT_JSON) {
-        status = status == 200 ? render_batch(&job, fmt, out) : status;
+    if (!api_format_json(fmt)) {
+        status = status == 200 ? render_batch(&job, fmt, out, out->len) : status;
         api_ctx_free(&c);
         return status;
     }
@@ -201,7 +219,7 @@ int api_batch_endpoint(const cJSON *root, const api_limits *lim, api_format fmt,
     }
     static const char open[] = "{\"results\":[";
     size_t *offset = api_arena_alloc(&c.arena, (total ? total : 1) * sizeof *offset);
-    size_t bytes = sizeof open - 1;
+    size_t bytes = sizeof open - 1, answer_start = out->len;
     for (i = 0; i < total && offset != NULL; i++) {
         offset[i] = out->len + bytes;
         bytes += job.results[i].len;
@@ -220,6 +238,9 @@ int api_batch_endpoint(const cJSON *root, const api_limits *lim, api_format fmt,
     out->len += bytes;
     out->data[out->len] = '\0';
     api_buf_puts(out, "]}");
+    if (job.bundle) {
+        status = render_batch(&job, fmt, out, answer_start);
+    }
     api_ctx_free(&c);
     return status;
 }

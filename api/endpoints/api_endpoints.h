@@ -119,9 +119,9 @@ int api_plan_node(const cJSON *node, const char *prefix, const api_limits *lim, 
 int api_plan_closed_form(const cJSON *node, const api_limits *lim, api_format fmt, api_buf *out);
 /* A plan of a batch as its CSV row and figure need it: solved, checked as its JSON would be
  * (a 422 for a number that would not be finite), *row filled; its problem document, if any,
- * goes to scratch. Returns the status. */
+ * goes to scratch, and with keep_json its plan's JSON answer too. Returns the status. */
 int api_plan_row(const cJSON *node, const char *prefix, const api_limits *lim, api_buf *scratch,
-                 api_batch_row *row);
+                 api_batch_row *row, bool keep_json);
 /* Whether every number of /v1/plan's JSON of this solved plan would be finite (the trajectory
  * scanned, not kept): what decides between a 200 and a 422 when the answer is CSV or SVG. */
 bool api_plan_numbers_finite(const api_request *req, const sync_plan *plan,

@@ -205,7 +205,7 @@ int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_format fm
     api_buf_init(&aside);
     api_buf *answer = out;
     size_t samples = req.samples;
-    if (fmt != API_FORMAT_JSON) {
+    if (!api_format_json(fmt)) {
         out = &aside;
         req.samples = 0;
     }
@@ -230,7 +230,7 @@ int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_format fm
         out->nonfinite = start.nonfinite;
         api_problem_range(out, &c.arena, "", "a value of the plan at the least scale");
         status = 422;
-    } else if (status == 200 && fmt != API_FORMAT_JSON) {
+    } else if (status == 200 && api_format_rendered(fmt)) {
         api_plan_view v = {.req = &req, .plan = &plan, .design = d, .target = target};
         status = api_render_answer(api_render_plan(out, fmt, lim, &v), out, start.len, lim,
                                    "writing its answer");

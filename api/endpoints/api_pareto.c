@@ -19,7 +19,7 @@ int api_pareto_endpoint(const cJSON *root, const api_limits *lim, api_format fmt
     api_buf aside;
     api_buf_init(&aside);
     api_buf *answer = out;
-    if (fmt != API_FORMAT_JSON) {
+    if (!api_format_json(fmt)) {
         out = &aside;
     }
     size_t start = out->len, nonfinite = out->nonfinite;
@@ -73,7 +73,7 @@ int api_pareto_endpoint(const cJSON *root, const api_limits *lim, api_format fmt
         out->nonfinite = nonfinite;
         api_problem_range(out, &c.arena, "", "a point of the front");
         status = 422;
-    } else if (status == 200 && fmt != API_FORMAT_JSON) {
+    } else if (status == 200 && api_format_rendered(fmt)) {
         status = api_render_answer(api_render_pareto(out, fmt, lim, &p, req.points), out, start,
                                    lim, "writing its answer");
     }

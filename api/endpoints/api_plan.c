@@ -143,11 +143,12 @@ static int plan_answer(plan_state *s, const char *prefix, const api_limits *lim,
                        int status, api_buf *out) {
     const sync_design *design = s->has_design ? &s->design : NULL;
     api_answer_start start = api_answer_begin(out);
-    if (status == 200 && fmt == API_FORMAT_JSON) {
+    if (status == 200 && api_format_json(fmt)) {
         api_encode_plan(out, &s->req, &s->plan, design);
         status = api_answer_end(out, start, &s->c.arena, prefix, "a value of the trajectory");
-    } else if (status == 200) { /* CSV or SVG, from the plan itself */
-        if (!api_plan_numbers_finite(&s->req, &s->plan, design)) {
+    }
+    if (status == 200 && api_format_rendered(fmt)) { /* CSV or SVG, from the plan itself */
+        if (!api_format_json(fmt) && !api_plan_numbers_finite(&s->req, &s->plan, design)) {
             api_problem_range(out, &s->c.arena, prefix, "a value of the trajectory");
             status = 422;
         } else {
@@ -191,7 +192,7 @@ static void problem_type(const api_buf *doc, size_t start, char *type, size_t si
 }
 
 int api_plan_row(const cJSON *node, const char *prefix, const api_limits *lim, api_buf *scratch,
-                 api_batch_row *row) {
+                 api_batch_row *row, bool keep_json) {
     alignas(max_align_t) unsigned char first_chunk[4096];
     plan_state s;
     api_ctx_init_buffer(&s.c, lim, prefix, first_chunk, sizeof first_chunk);
@@ -206,9 +207,9 @@ int api_plan_row(const cJSON *node, const char *prefix, const api_limits *lim, a
                                .comfort_max = NAN,
                                .rms_sleeve_ring = NAN,
                                .rms_ring_gear = NAN};
-        if (status == 200) {
+        if (status == 200 && !keep_json) {
             scratch->len = start; /* the row keeps its figures, not the plan's JSON */
-        } else {
+        } else if (status != 200) {
             problem_type(scratch, start, row->type, sizeof row->type);
         }
         api_ctx_free(&s.c);
@@ -231,6 +232,9 @@ int api_plan_row(const cJSON *node, const char *prefix, const api_limits *lim, a
         row->rms_ring_gear = s.plan.torque_rg.rms;
         row->has_residual = s.plan.has_residual;
         row->speed_residual = s.plan.speed_residual;
+        if (keep_json) {
+            status = row->status = plan_answer(&s, prefix, lim, API_FORMAT_JSON, 200, scratch);
+        }
     } else {
         problem_type(scratch, start, row->type, sizeof row->type);
     }

@@ -4,34 +4,39 @@
 #include <stdlib.h>
 
 /* The answer of a solved coupled plan in form fmt: JSON encoded, or CSV and SVG rendered from
- * its rows once its JSON (written aside) has proved every number finite. */
+ * its rows once its JSON (written aside, or the bundle's own) has proved every number finite. */
 static int coupled_answer(api_request_ctx *c, api_request *req, const char *prefix,
                           const api_limits *lim, api_format fmt, api_buf *out,
                           const sync_coupled_plan *p, const double *rows,
                           const sync_coupled_shift *shifts, const sync_design *design) {
-    if (fmt == API_FORMAT_JSON) {
-        api_answer_start start = api_answer_begin(out);
+    api_answer_start start = api_answer_begin(out);
+    if (api_format_json(fmt)) {
         api_encode_coupled(out, req, p, rows, shifts, design);
-        return api_answer_end(out, start, &c->arena, prefix, "a value of the trajectory");
+        int status = api_answer_end(out, start, &c->arena, prefix, "a value of the trajectory");
+        if (status != 200 || fmt == API_FORMAT_JSON) {
+            return status;
+        }
     }
-    api_buf aside;
-    api_buf_init(&aside);
-    api_encode_coupled(&aside, req, p, rows, shifts, design);
-    bool failed = aside.failed, finite = aside.nonfinite == 0;
-    api_buf_free(&aside);
-    if (failed) {
-        return 503;
-    }
-    if (!finite) {
-        api_problem_range(out, &c->arena, prefix, "a value of the trajectory");
-        return 422;
+    if (!api_format_json(fmt)) {
+        api_buf aside;
+        api_buf_init(&aside);
+        api_encode_coupled(&aside, req, p, rows, shifts, design);
+        bool failed = aside.failed, finite = aside.nonfinite == 0;
+        api_buf_free(&aside);
+        if (failed) {
+            return 503;
+        }
+        if (!finite) {
+            api_problem_range(out, &c->arena, prefix, "a value of the trajectory");
+            return 422;
+        }
     }
     api_plan_view v = {.req = req,
                        .design = design,
                        .coupled = rows,
                        .coupled_t_s = p->t_s,
                        .coupled_surface_peak = p->surface_peak_all};
-    return api_render_answer(api_render_plan(out, fmt, lim, &v), out, out->len, lim,
+    return api_render_answer(api_render_plan(out, fmt, lim, &v), out, start.len, lim,
                              "writing its answer");
 }
 

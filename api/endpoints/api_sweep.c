@@ -306,7 +306,7 @@ static int by_index(const void *x, const void *y) {
 /* A sweep as CSV or SVG, from its points: 422 where the JSON would hold a non-finite t_s. */
 static int render_sweep(const sweep_axis *axes, size_t n_axes, const double *t_s,
                         const unsigned char *reason, api_request_ctx *c, api_format fmt,
-                        api_buf *out) {
+                        api_buf *out, size_t start) {
     api_sweep_view v = {.n_axes = n_axes, .t_s = t_s, .reason = reason, .codes = reason_codes};
     size_t n = 1;
     for (size_t a = 0; a < n_axes; a++) {
@@ -317,11 +317,13 @@ static int render_sweep(const sweep_axis *axes, size_t n_axes, const double *t_s
     }
     for (size_t k = 0; k < n; k++) {
         if (reason[k] == POINT_OK && !isfinite(t_s[k])) {
+            out->len = start; /* a bundle's JSON is dropped */
+            out->nonfinite = 0;
             api_problem_range(out, &c->arena, "", "a number of the answer");
             return 422;
         }
     }
-    return api_render_answer(api_render_sweep(out, fmt, c->lim, &v), out, out->len, c->lim,
+    return api_render_answer(api_render_sweep(out, fmt, c->lim, &v), out, start, c->lim,
                              "writing its answer");
 }
 
@@ -410,13 +412,14 @@ int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_format fmt,
         SYNC_ASSERT(reason[k] < POINT_REASONS); /* every point was given its reason */
         counts[reason[k]]++;
     }
-    if (fmt == API_FORMAT_JSON) {
+    size_t start = out->len;
+    if (api_format_json(fmt)) {
         encode_sweep(out, axes, n_axes, t_s, reason, counts, &pp);
     }
     api_study_end(&study); /* the workers' point problems are encoded: their memory may go */
     int status = c.arena.failed ? 503 : 200;
-    if (status == 200 && fmt != API_FORMAT_JSON) {
-        status = render_sweep(axes, n_axes, t_s, reason, &c, fmt, out);
+    if (status == 200 && api_format_rendered(fmt)) {
+        status = render_sweep(axes, n_axes, t_s, reason, &c, fmt, out, start);
     }
     api_ctx_free(&c);
     return status;

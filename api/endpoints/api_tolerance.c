@@ -535,7 +535,7 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_format 
     api_buf aside;
     api_buf_init(&aside);
     api_buf *answer = out;
-    if (fmt != API_FORMAT_JSON) {
+    if (!api_format_json(fmt)) {
         out = &aside;
     }
     api_answer_start start = api_answer_begin(out);
@@ -603,6 +603,10 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_format 
     cJSON_Delete(grad);
     int status =
         c.arena.failed ? 503 : api_answer_end(out, start, &c.arena, "", "a figure of the study");
+    if (status == 200 && fmt == API_FORMAT_BUNDLE) {
+        status = api_render_answer(api_render_tolerance(out, fmt, lim, ts, n, TOL_BINS), out,
+                                   start.len, lim, "writing its answer");
+    }
     api_ctx_free(&c);
     return status;
 }

@@ -24,16 +24,56 @@ const browser = await chromium.launch({
 });
 const page = await browser.newPage({ viewport: { width: 1400, height: 1050 } });
 const statusOf = () => page.$eval("#status", (e) => e.textContent);
-// the figure is an <img> of the SVG answer: the test reads that answer as the page got it
-let lastSvg = "";
+// the figure is an <img> of the SVG of the bundle answer: the test reads it as the page got it
+let lastBundle = Promise.resolve({}), posts = 0;
 const cspViolations = [];
-page.on("response", async (r) => { if (r.url().includes("format=svg")) lastSvg = await r.text().catch(() => ""); });
+page.on("request", (r) => { if (r.method() === "POST") posts++; });
+page.on("response", (r) => {
+  if (r.url().includes("format=bundle") && r.status() === 200) lastBundle = r.json().catch(() => ({}));
+});
 page.on("console", (m) => { if (/Content Security Policy|Refused to/.test(m.text())) cspViolations.push(m.text()); });
+const answered = () => page.waitForFunction(() => /^\d{3}/.test(document.querySelector("#status").textContent), null, { timeout: 20000 });
 async function solveAndWait() {
   await page.$eval("#status", (e) => { e.textContent = ""; });
   await page.click("#solve");
-  await page.waitForFunction(() => /^\d{3}/.test(document.querySelector("#status").textContent), null, { timeout: 20000 });
+  await answered();
 }
+/* picks an example as a user does; what is on screen at once must not be the previous answer */
+async function pickAndWait(p, name) {
+  const before = posts;
+  await p.selectOption("#example", name);
+  const stale = await p.evaluate((n) => {
+    const f = document.querySelector("#figure");
+    return (f.querySelector("img") && f.dataset.example !== n) || document.querySelector("#headline").children.length > 0 &&
+      f.dataset.example !== n;
+  }, name);
+  await p.waitForFunction((n) => /^\d{3}/.test(document.querySelector("#status").textContent) &&
+    (!document.querySelector("#status").textContent.startsWith("200") || document.querySelector("#figure").dataset.example === n),
+    name, { timeout: 20000 });
+  return { stale, posts: posts - before };
+}
+/* the SVG's label boxes (legends, markers' labels, notes, warnings, axis titles) that overlap a
+ * plot frame or one another, from the SVG's own getBBox in the browser */
+async function overlaps(p, svgText) {
+  await p.setContent(`<body style="margin:0">${svgText}</body>`);
+  return p.evaluate(() => {
+    const svg = document.querySelector("svg");
+    const frames = [...svg.querySelectorAll("g.plot")].map((g) => ({
+      x: +g.dataset.left, y: +g.dataset.top, width: +g.dataset.width, height: +g.dataset.height }));
+    const labels = [];
+    const add = (what, e) => { const b = e.getBBox(); if (b.width > 0) labels.push({ what, x: b.x, y: b.y, width: b.width, height: b.height }); };
+    svg.querySelectorAll("g.legend, g.warning, text.note, g.colour-scale").forEach((e) => add(e.getAttribute("class") + ":" + (e.textContent || "").slice(0, 40), e));
+    svg.querySelectorAll("g.marker text").forEach((e) => add("marker:" + e.textContent, e));
+    const cut = (a, b) => a.x < b.x + b.width - 0.5 && b.x < a.x + a.width - 0.5 && a.y < b.y + b.height - 0.5 && b.y < a.y + a.height - 0.5;
+    const found = [];
+    labels.forEach((l, i) => {
+      frames.forEach((f, k) => { if (cut(l, f)) found.push(`${l.what} over plot ${k}`); });
+      labels.slice(i + 1).forEach((m) => { if (cut(l, m)) found.push(`${l.what} over ${m.what}`); });
+    });
+    return { found, labels: labels.length, frames: frames.length };
+  });
+}
+const sigDigits = (t) => t.replace(/^-/, "").replace(/e.*$/, "").replace(".", "").replace(/^0+/, "").length;
 /* the series of the figure shown, parsed from the SVG answer as XML (never as the page) */
 async function figureSeries() {
   await page.waitForSelector("#figure img", { timeout: 20000 });
@@ -41,11 +81,14 @@ async function figureSeries() {
     const svg = new DOMParser().parseFromString(text, "image/svg+xml").documentElement;
     return { series: [...svg.querySelectorAll("g[data-series]")].map((g) => g.getAttribute("data-series")),
              plot: !!svg.querySelector("g.plot") };
-  }, lastSvg);
+  }, (await lastBundle).svg || "");
 }
 
 const first = await page.goto(base + "/");
 await page.waitForSelector("body[data-ready='1']");
+await answered();
+check("the pane is not blank on first load: the first example is solved at once",
+      (await statusOf()).startsWith("200") && !!(await page.$("#figure img")) && posts === 1, { status: await statusOf(), posts });
 const csp = first.headers()["content-security-policy"] || "";
 check("the playground's CSP pins its script by hash and forbids framing",
       /script-src 'sha256-[A-Za-z0-9+/=]+'/.test(csp) && csp.includes("frame-ancestors 'none'") &&
@@ -62,10 +105,14 @@ check("nothing is loaded from elsewhere", !(await page.content()).match(/(src|hr
 const examples = JSON.parse(readFileSync(path.join(top, "build/browser/examples.json"), "utf8"));
 const names = await page.$$eval("#example option", (os) => os.map((o) => o.textContent));
 check("the picker offers every example", names.length === Object.keys(examples).length && names.length > 0, names);
-for (const name of names) {
-  await page.selectOption("#example", name);
+const labelPage = await browser.newPage({ viewport: { width: 800, height: 500 } });
+const exact = (o) => typeof o === "number" ? String(o) : undefined;
+for (const [k, name] of names.entries()) {
+  /* the previous example is another one: picking from the last to the first and onwards */
+  const picked = await pickAndWait(page, name);
   const ep = await page.$eval("#endpoint", (e) => e.value);
-  await solveAndWait();
+  check(`${name}: picking it leaves no answer of the previous example on screen`, !picked.stale || k === 0 && names.length === 1);
+  check(`${name}: one computation (one POST) per solve`, picked.posts === 1, picked.posts);
   const st = await statusOf();
   check(`${name}: 200 through the page`, st.startsWith("200"), st);
   const { series, plot } = await figureSeries();
@@ -74,19 +121,41 @@ for (const name of names) {
   check(`${name}: the figure has its series`, series.length > 0 || noTrajectory, series);
   const api = JSON.parse(execFileSync(bin, ["solve", ep], { input: JSON.stringify(examples[name]) }));
   if (plan) {
-    const shown = await page.$eval('#headline dd[data-key="t_s"]', (e) => e.textContent);
-    const want = String(ep === "inverse" ? api.plan.t_s : api.t_s);
-    check(`${name}: the t_s shown is the API's`, shown === want, { shown, want });
+    const { shown, title } = await page.$eval('#headline dd[data-key="t_s"]', (e) => ({ shown: e.textContent, title: e.title }));
+    const want = exact(ep === "inverse" ? api.plan.t_s : api.t_s);
+    check(`${name}: the t_s shown is the API's, shortened, the exact one on hover`,
+          title === want && Number(shown) === Number(Number(want).toPrecision(6)), { shown, title, want });
   }
+  const numbers = await page.$$eval("#headline dd", (ds) => ds.map((d) => ({ text: d.textContent, title: d.title,
+    lines: Math.round(d.getBoundingClientRect().height / parseFloat(getComputedStyle(d).lineHeight)) })));
+  check(`${name}: headline numbers in at most 6 significant digits on one line, exact in their title`,
+        numbers.every((n) => n.text === "—" || (sigDigits(n.text) <= 6 && Number(n.title) !== undefined &&
+                      Math.abs(Number(n.text) - Number(n.title)) <= 1e-5 * Math.abs(Number(n.title)) && n.lines <= 1)), numbers);
+  /* every warning of the answer in the banner, in its severity's colour */
+  const warned = [];
+  JSON.stringify(api, (key, v) => { if (key === "warnings" && Array.isArray(v)) warned.push(...v.map((w) => w.code)); return v; });
+  const banner = await page.$$eval("#warnings li", (ls) => ls.map((l) => ({ code: l.dataset.code, severity: l.className,
+    visible: l.getBoundingClientRect().height > 0, colour: getComputedStyle(l).backgroundColor })));
+  check(`${name}: every warning of the answer is in the banner`, warned.every((c) => banner.some((b) => b.code === c)), { warned, banner });
+  const svgSeverity = await page.evaluate((t) => Object.fromEntries([...new DOMParser().parseFromString(t, "image/svg+xml")
+    .querySelectorAll("g.warning")].map((g) => [g.getAttribute("data-code"), g.getAttribute("data-severity")])), (await lastBundle).svg || "");
+  check(`${name}: each warning coloured by its severity`, banner.every((b) => b.visible && (b.severity === "error"
+    ? b.colour === "rgb(253, 231, 233)" : b.colour === "rgb(255, 244, 214)") && (!svgSeverity[b.code] || svgSeverity[b.code] === b.severity)), banner);
+  if (["design-blocker-indexes-early.json", "design-over-energy-limit.json"].includes(name)) {
+    check(`${name}: its failing design is a red banner`, banner.some((b) => b.severity === "error" && b.visible), banner);
+  }
+  const lap = await overlaps(labelPage, (await lastBundle).svg || "");
+  check(`${name}: no legend or label box over the data region or another label`, lap.found.length === 0 && lap.frames + lap.labels > 0, lap);
   const csvShown = await page.$eval("#csv", (a) => !a.hidden);
   check(`${name}: a CSV to download`, csvShown);
-  if (["vibration-phase0.json", "design-single-cone.json", "sweep-grid.json", "tolerance-design-lhs.json"].includes(name)) {
+  if (["vibration-phase0.json", "design-single-cone.json", "sweep-grid.json", "tolerance-design-lhs.json",
+       "design-blocker-indexes-early.json"].includes(name)) {
     await page.screenshot({ path: path.join(shots, `playground-${name.replace(/\.json$/, "")}.png`) });
   }
 }
 
 // a bad request: every pointer listed, and the member highlighted in the editor
-await page.selectOption("#example", "plan.json");
+await pickAndWait(page, "plan.json");
 await page.fill("#editor", JSON.stringify({
   inertia: { sleeve: -1, ring: 0.001, gear: 0.01 }, speed: { omega: 100, ring_ratio: 2, gear_step: 1.5 },
   loads: { vehicle: 5, drag: 1, control: 60 }, colour: "red" }, null, 2));
@@ -109,8 +178,7 @@ const listed = await page.$$eval("#problems li button", (bs) => bs.map((b) => b.
 check("no text of the server is inserted as HTML", !injected && listed.includes("<img src=x id=injected>"), listed);
 
 // the slider sweeps the vibration's phase live and the figure changes
-await page.selectOption("#example", "vibration-phase0.json");
-await solveAndWait();
+await pickAndWait(page, "vibration-phase0.json");
 const before = await page.$eval("#figure", (f) => f.innerHTML);
 const t0 = await page.$eval('#headline dd[data-key="t_s"]', (e) => e.textContent);
 check("the slider follows a member", (await page.$eval("#slider-pointer", (e) => e.value)) === "/loads/vehicle/1/phase");
@@ -123,12 +191,50 @@ await page.keyboard.press("ArrowRight");
 check("the slider works from the keyboard", (await page.$eval("#slider", (e) => e.value)) === "801");
 await page.screenshot({ path: path.join(shots, "playground.png") });
 
+// the keyboard alone: every control reached by Tab, Enter solves (one computation), arrows pick
+await page.waitForFunction(() => /^\d{3}/.test(document.querySelector("#status").textContent) && document.querySelector("#status").textContent !== "solving…");
+await page.focus("#example");
+const reached = [];
+for (let i = 0; i < 8; i++) { reached.push(await page.evaluate(() => document.activeElement.id)); await page.keyboard.press("Tab"); }
+check("Tab reaches every control in order", ["example", "endpoint", "editor", "token", "solve", "slider-pointer", "slider"]
+  .every((id) => reached.includes(id)), reached);
+await page.focus("#token");
+let postsBefore = posts;
+await page.$eval("#status", (e) => { e.textContent = ""; });
+await page.keyboard.press("Enter");
+await answered();
+check("Enter in a field solves, with one computation", (await statusOf()).startsWith("200") && posts - postsBefore === 1, posts - postsBefore);
+await page.focus("#editor");
+postsBefore = posts;
+await page.$eval("#status", (e) => { e.textContent = ""; });
+await page.keyboard.press("Control+Enter");
+await answered();
+check("Ctrl+Enter in the editor solves, with one computation", (await statusOf()).startsWith("200") && posts - postsBefore === 1, posts - postsBefore);
+await page.focus("#example");
+const was = await page.$eval("#example", (e) => e.value);
+postsBefore = posts;
+await page.keyboard.press(was === names[0] ? "ArrowDown" : "ArrowUp");
+await page.waitForFunction((w) => document.querySelector("#figure").dataset.example && document.querySelector("#figure").dataset.example !== w, was, { timeout: 20000 });
+check("an arrow key on the picker picks and solves another example", posts - postsBefore === 1, posts - postsBefore);
+
+// 400 px wide: nothing to scroll sideways, for the widest answers
+const narrow = await browser.newPage({ viewport: { width: 400, height: 900 } });
+await narrow.goto(base + "/");
+await narrow.waitForSelector("body[data-ready='1']");
+for (const name of ["vibration-phase0.json", "design-blocker-indexes-early.json", "batch.json", "tolerance-design-lhs.json", "sweep-grid.json"]) {
+  await pickAndWait(narrow, name);
+  await narrow.$eval("details", (d) => { d.open = true; });
+  const w = await narrow.evaluate(() => ({ scroll: document.documentElement.scrollWidth, client: document.documentElement.clientWidth }));
+  check(`${name}: usable at 400 px without horizontal scrolling`, w.scroll <= w.client && w.client <= 400, w);
+  if (name === "design-blocker-indexes-early.json") await narrow.screenshot({ path: path.join(shots, "playground-400px.png"), fullPage: true });
+}
+
 // a server that asks for a token: 401 without it, 200 with it in the token field
 const auth = await browser.newPage({ viewport: { width: 1200, height: 900 } });
 await auth.goto(authBase + "/");
 await auth.waitForSelector("body[data-ready='1']");
+await auth.waitForFunction(() => /^\d{3}/.test(document.querySelector("#status").textContent));
 await auth.selectOption("#example", "plan.json");
-await auth.click("#solve");
 await auth.waitForFunction(() => /^\d{3}/.test(document.querySelector("#status").textContent));
 check("without the token: 401", (await auth.$eval("#status", (e) => e.textContent)).startsWith("401"));
 await auth.fill("#token", token);

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # formats.sh - content negotiation: Accept and ?format= give CSV and SVG of every example,
-# byte-identical to `syncplan solve --format`; anything else is a 406; problems stay JSON.
+# byte-identical to `syncplan solve --format`, and ?format=bundle all three at once; anything
+# else is a 406; problems stay JSON.
 BIN=${1:?usage: formats.sh path/to/syncplan}
 . "$(dirname "$0")/lib.sh"
 start_server || exit 1
@@ -22,6 +23,25 @@ every_example_in_every_form() {
     done
 }
 check "every example as CSV and SVG, by Accept and by ?format=, equal to solve --format" every_example_in_every_form
+# the playground's one request: its answer, figure and table from one computation, each the
+# bytes the three forms give on their own
+every_example_bundled() {
+    local f ep
+    for f in "$EXAMPLES"/*.json; do
+        ep=$(endpoint_of "$f")
+        [ "$(code --data-binary @"$f" "$BASE/v1/$ep?format=bundle")" = "200 application/json" ] ||
+            { echo "$(basename "$f"): not a 200"; return 1; }
+        cp "$TMP/b" "$TMP/bundle"
+        jq -j .svg "$TMP/bundle" | cmp -s - <("$BIN" solve --format svg "$ep" "$f") ||
+            { echo "$(basename "$f"): its svg differs"; return 1; }
+        jq -j .csv "$TMP/bundle" | cmp -s - <("$BIN" solve --format csv "$ep" "$f") ||
+            { echo "$(basename "$f"): its csv differs"; return 1; }
+        jq -S .answer "$TMP/bundle" | cmp -s - <("$BIN" solve "$ep" "$f" | jq -S .) ||
+            { echo "$(basename "$f"): its answer differs"; return 1; }
+    done
+    [ "$(code --data-binary '{"inertia":{}}' "$BASE/v1/plan?format=bundle")" = "422 application/problem+json" ]
+}
+check "?format=bundle: every example's JSON, SVG and CSV in one answer, each as on its own" every_example_bundled
 json_by_default() {
     [ "$(code --data-binary @"$EXAMPLES/plan.json" "$BASE/v1/plan")" = "200 application/json" ] &&
         [ "$(code -H 'Accept: */*' --data-binary @"$EXAMPLES/plan.json" "$BASE/v1/plan")" = "200 application/json" ] &&
