@@ -526,9 +526,9 @@ components:
         Each inertia is a number (kg*m^2) or an array of components reflected to the
         synchronizer's axis, sum of J_k ratio_k^2 (the answer's reflected_inertia says the value used).
       properties:
-        sleeve: {$ref: '#/components/schemas/InertiaValue', description: 'J_v, kg*m^2'}
-        ring: {$ref: '#/components/schemas/InertiaValue', description: 'J_r, kg*m^2'}
-        gear: {$ref: '#/components/schemas/InertiaValue', description: 'J_d, kg*m^2'}
+        sleeve: {$ref: '#/components/schemas/InertiaValue', description: 'J_v, kg*m^2', x-unit: 'kg·m²'}
+        ring: {$ref: '#/components/schemas/InertiaValue', description: 'J_r, kg*m^2', x-unit: 'kg·m²'}
+        gear: {$ref: '#/components/schemas/InertiaValue', description: 'J_d, kg*m^2', x-unit: 'kg·m²'}
     InertiaValue:
       oneOf:
         - {type: number, exclusiveMinimum: 0}
@@ -540,8 +540,8 @@ components:
             additionalProperties: false
             required: [inertia]
             properties:
-              inertia: {type: number, exclusiveMinimum: 0, description: 'J_k, kg*m^2, on its own shaft'}
-              ratio: {type: number, exclusiveMinimum: 0, default: 1, description: 'speed ratio of that shaft to the synchronizer axis'}
+              inertia: {type: number, exclusiveMinimum: 0, description: 'J_k, kg*m^2, on its own shaft', x-unit: 'kg·m²'}
+              ratio: {type: number, exclusiveMinimum: 0, default: 1, description: 'speed ratio of that shaft to the synchronizer axis', x-unit: '-'}
     Actuation:
       type: object
       additionalProperties: false
@@ -553,44 +553,45 @@ components:
         by /v1/plan, /v1/sweep and /v1/batch; /v1/pareto chooses the control and reports the
         shift force that produces its optima.
       properties:
-        shift_force: {$ref: '#/components/schemas/Profile', description: 'N, a profile like every load'}
+        shift_force: {$ref: '#/components/schemas/Profile', description: 'N, a profile like every load', x-unit: 'N'}
         linkage:
           type: object
           additionalProperties: false
           properties:
-            ratio: {type: number, exclusiveMinimum: 0, default: 1}
-            efficiency: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1}
+            ratio: {type: number, exclusiveMinimum: 0, default: 1, x-unit: '-'}
+            efficiency: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1, x-unit: '-'}
         cones:
           type: object
           additionalProperties: false
           required: [count, mean_radius, half_angle, friction]
           properties:
-            count: {type: integer, minimum: 1, maximum: 6, description: 'n identical cones in series'}
-            mean_radius: {type: number, exclusiveMinimum: 0, description: 'R_m, m'}
-            half_angle: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1.5707963267948966, description: 'alpha, rad'}
+            count: {type: integer, minimum: 1, maximum: 6, description: 'n identical cones in series', x-unit: '-'}
+            mean_radius: {type: number, exclusiveMinimum: 0, description: 'R_m, m', x-unit: 'm'}
+            half_angle: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1.5707963267948966, description: 'alpha, rad', x-unit: 'rad'}
             friction:
+              x-unit: '-'
               description: 'mu: a number (the paper''s constant, dynamic), or a friction law (the law other than constant, and a temperature factor, need dynamics coupled)'
               oneOf:
                 - {type: number, exclusiveMinimum: 0}
                 - {$ref: '#/components/schemas/FrictionLaw'}
-            width: {type: number, exclusiveMinimum: 0, description: 'b, m, face width along the cone; for the per-area figures, and needed with thermal or a pressure axis'}
+            width: {type: number, exclusiveMinimum: 0, description: 'b, m, face width along the cone; for the per-area figures, and needed with thermal or a pressure axis', x-unit: 'm'}
         blocker:
           type: object
           additionalProperties: false
           required: [chamfer_angle, pitch_radius, friction]
           properties:
-            chamfer_angle: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1.5707963267948966, description: 'beta, rad, from the axial direction'}
-            pitch_radius: {type: number, exclusiveMinimum: 0, description: 'R_b, m'}
-            friction: {type: number, minimum: 0, description: 'mu_b'}
+            chamfer_angle: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1.5707963267948966, description: 'beta, rad, from the axial direction', x-unit: 'rad'}
+            pitch_radius: {type: number, exclusiveMinimum: 0, description: 'R_b, m', x-unit: 'm'}
+            friction: {type: number, minimum: 0, description: 'mu_b', x-unit: '-'}
         limits:
           type: object
           additionalProperties: false
           description: The designer's allowed values (syncplan has no built-in material limits)
           properties:
-            energy_per_area: {type: number, exclusiveMinimum: 0, description: 'J/m^2'}
-            power_per_area: {type: number, exclusiveMinimum: 0, description: 'W/m^2, peak'}
-            pressure: {type: number, exclusiveMinimum: 0, description: 'Pa, peak'}
-            surface_temperature: {type: number, minimum: -273.15, description: 'degC: the peak surface temperature of the hottest shift (dynamics coupled with thermal)'}
+            energy_per_area: {type: number, exclusiveMinimum: 0, description: 'J/m^2', x-unit: 'J/m²'}
+            power_per_area: {type: number, exclusiveMinimum: 0, description: 'W/m^2, peak', x-unit: 'W/m²'}
+            pressure: {type: number, exclusiveMinimum: 0, description: 'Pa, peak', x-unit: 'Pa'}
+            surface_temperature: {type: number, minimum: -273.15, description: 'degC: the peak surface temperature of the hottest shift (dynamics coupled with thermal)', x-unit: 'degC'}
         thermal: {$ref: '#/components/schemas/Thermal'}
     FrictionLaw:
       description: |
@@ -607,36 +608,36 @@ components:
           required: [law, value]
           properties:
             law: {const: constant}
-            value: {type: number, exclusiveMinimum: 0}
-            static: {type: number, exclusiveMinimum: 0}
+            value: {type: number, exclusiveMinimum: 0, x-unit: '-'}
+            static: {type: number, exclusiveMinimum: 0, x-unit: '-'}
             temperature_factor: {$ref: '#/components/schemas/TemperatureFactor'}
         - type: object
           additionalProperties: false
           required: [law, dynamic, static, stribeck_speed]
           properties:
             law: {const: stribeck}
-            dynamic: {type: number, exclusiveMinimum: 0, description: 'mu_d'}
-            static: {type: number, exclusiveMinimum: 0, description: 'mu_s'}
-            stribeck_speed: {type: number, exclusiveMinimum: 0, description: 'v_s, m/s'}
-            exponent: {type: number, exclusiveMinimum: 0, default: 2, description: 'delta'}
+            dynamic: {type: number, exclusiveMinimum: 0, description: 'mu_d', x-unit: '-'}
+            static: {type: number, exclusiveMinimum: 0, description: 'mu_s', x-unit: '-'}
+            stribeck_speed: {type: number, exclusiveMinimum: 0, description: 'v_s, m/s', x-unit: 'm/s'}
+            exponent: {type: number, exclusiveMinimum: 0, default: 2, description: 'delta', x-unit: '-'}
             temperature_factor: {$ref: '#/components/schemas/TemperatureFactor'}
         - type: object
           additionalProperties: false
           required: [law, speed, value]
           properties:
             law: {const: table}
-            speed: {type: array, minItems: 1, maxItems: 1000, items: {type: number, minimum: 0}, description: 'm/s, strictly increasing'}
-            temperature: {type: array, minItems: 1, maxItems: 1000, items: {type: number}, description: 'degC, strictly increasing'}
-            pressure: {type: array, minItems: 1, maxItems: 1000, items: {type: number, minimum: 0}, description: 'Pa, strictly increasing'}
-            value: {type: array, description: 'mu > 0, nested as the axes (at most 100000 values)'}
+            speed: {type: array, minItems: 1, maxItems: 1000, items: {type: number, minimum: 0}, description: 'm/s, strictly increasing', x-unit: 'm/s'}
+            temperature: {type: array, minItems: 1, maxItems: 1000, items: {type: number}, description: 'degC, strictly increasing', x-unit: 'degC'}
+            pressure: {type: array, minItems: 1, maxItems: 1000, items: {type: number, minimum: 0}, description: 'Pa, strictly increasing', x-unit: 'Pa'}
+            value: {type: array, description: 'mu > 0, nested as the axes (at most 100000 values)', x-unit: '-'}
             temperature_factor: {$ref: '#/components/schemas/TemperatureFactor'}
     TemperatureFactor:
       type: object
       additionalProperties: false
       required: [coefficient, reference]
       properties:
-        coefficient: {type: number, description: 'k_T, 1/K'}
-        reference: {type: number, description: 'T_ref, degC'}
+        coefficient: {type: number, description: 'k_T, 1/K', x-unit: '1/K'}
+        reference: {type: number, description: 'T_ref, degC', x-unit: 'degC'}
     Thermal:
       type: object
       additionalProperties: false
@@ -648,54 +649,54 @@ components:
         the two). Effusivity e = sqrt(k rho c), W s^0.5/(m^2 K): brass about 18 800, steel 13 000,
         sintered bronze 9 000, a carbon lining 1 000-3 000.
       properties:
-        oil: {type: number, minimum: -273.15, description: 'T_oil, degC'}
-        initial: {type: number, minimum: -273.15, description: 'T_b at the start of the first shift, degC (default oil)'}
+        oil: {type: number, minimum: -273.15, description: 'T_oil, degC', x-unit: 'degC'}
+        initial: {type: number, minimum: -273.15, description: 'T_b at the start of the first shift, degC (default oil)', x-unit: 'degC'}
         ring:
           type: object
           additionalProperties: false
           required: [mass, specific_heat, effusivity]
           properties:
-            mass: {type: number, exclusiveMinimum: 0, description: 'm, kg'}
-            specific_heat: {type: number, exclusiveMinimum: 0, description: 'c, J/(kg K)'}
-            effusivity: {type: number, exclusiveMinimum: 0, description: 'e_r of the friction surface'}
+            mass: {type: number, exclusiveMinimum: 0, description: 'm, kg', x-unit: 'kg'}
+            specific_heat: {type: number, exclusiveMinimum: 0, description: 'c, J/(kg K)', x-unit: 'J/(kg·K)'}
+            effusivity: {type: number, exclusiveMinimum: 0, description: 'e_r of the friction surface', x-unit: 'W·s^0.5/(m²·K)'}
         gear:
           type: object
           additionalProperties: false
           required: [effusivity]
           properties:
-            effusivity: {type: number, exclusiveMinimum: 0, description: 'e_g of the gear cone'}
-        share: {type: number, minimum: 0, maximum: 1, description: 'gamma: the part of the heat the ring takes'}
+            effusivity: {type: number, exclusiveMinimum: 0, description: 'e_g of the gear cone', x-unit: 'W·s^0.5/(m²·K)'}
+        share: {type: number, minimum: 0, maximum: 1, description: 'gamma: the part of the heat the ring takes', x-unit: '-'}
         cooling:
           type: object
           additionalProperties: false
           required: [coefficient, area]
           properties:
-            coefficient: {type: number, minimum: 0, description: 'h, W/(m^2 K)'}
-            area: {type: number, minimum: 0, description: 'A_h, m^2'}
+            coefficient: {type: number, minimum: 0, description: 'h, W/(m^2 K)', x-unit: 'W/(m²·K)'}
+            area: {type: number, minimum: 0, description: 'A_h, m^2', x-unit: 'm²'}
     Speed:
       type: object
       additionalProperties: false
       required: [omega, ring_ratio, gear_step]
       description: Initial speeds omega, r1*omega, r*omega (eqs. 4-6), with r > 1 and r > r1.
       properties:
-        omega: {type: number, exclusiveMinimum: 0, description: 'initial sleeve speed, rad/s'}
-        ring_ratio: {type: number, exclusiveMinimum: 0, description: 'r1'}
-        gear_step: {type: number, exclusiveMinimum: 1, description: 'r (also > ring_ratio)'}
+        omega: {type: number, exclusiveMinimum: 0, description: 'initial sleeve speed, rad/s', x-unit: 'rad/s'}
+        ring_ratio: {type: number, exclusiveMinimum: 0, description: 'r1', x-unit: '-'}
+        gear_step: {type: number, exclusiveMinimum: 1, description: 'r (also > ring_ratio)', x-unit: '-'}
     Angles:
       type: object
       additionalProperties: false
       description: Initial angles in rad (each defaults to 0)
       properties:
-        sleeve: {type: number}
-        ring: {type: number}
-        gear: {type: number}
+        sleeve: {type: number, x-unit: 'rad'}
+        ring: {type: number, x-unit: 'rad'}
+        gear: {type: number, x-unit: 'rad'}
     ConstantTerm:
       type: object
       additionalProperties: false
       required: [type, value]
       properties:
         type: {const: constant}
-        value: {type: number, description: 'N*m'}
+        value: {type: number, description: 'N*m', x-unit: '{profile}'}
     HarmonicTerm:
       type: object
       additionalProperties: false
@@ -703,9 +704,9 @@ components:
       description: A sin(w t + phi)
       properties:
         type: {const: harmonic}
-        amplitude: {type: number, description: 'A, N*m'}
-        angular_frequency: {type: number, exclusiveMinimum: 0, description: 'w, rad/s'}
-        phase: {type: number, default: 0, description: 'phi, rad'}
+        amplitude: {type: number, description: 'A, N*m', x-unit: '{profile}'}
+        angular_frequency: {type: number, exclusiveMinimum: 0, description: 'w, rad/s', x-unit: 'rad/s'}
+        phase: {type: number, default: 0, description: 'phi, rad', x-unit: 'rad'}
     PolynomialTerm:
       type: object
       additionalProperties: false
@@ -714,6 +715,7 @@ components:
       properties:
         type: {const: polynomial}
         coefficients:
+          x-unit: '{profile}/s^k'
           type: array
           minItems: 1
           maxItems: 9
@@ -728,18 +730,20 @@ components:
       properties:
         type: {const: table}
         t:
+          x-unit: 's'
           type: array
           minItems: 1
           maxItems: 100000
           items: {type: number}
         value:
+          x-unit: '{profile}'
           type: array
           minItems: 1
           maxItems: 100000
           items: {type: number}
     Term:
       oneOf:
-        - {type: number, description: 'a constant'}
+        - {type: number, description: 'a constant', x-unit: '{profile}'}
         - {$ref: '#/components/schemas/ConstantTerm'}
         - {$ref: '#/components/schemas/HarmonicTerm'}
         - {$ref: '#/components/schemas/PolynomialTerm'}
@@ -747,7 +751,7 @@ components:
     Profile:
       description: A torque in N*m as a function of t in s, the sum of its terms.
       oneOf:
-        - {type: number}
+        - {type: number, x-unit: '{profile}'}
         - type: array
           maxItems: 64
           items: {$ref: '#/components/schemas/Term'}
@@ -757,9 +761,9 @@ components:
       required: [vehicle, drag]
       description: control is required unless actuation produces it
       properties:
-        vehicle: {$ref: '#/components/schemas/Profile'}
-        drag: {$ref: '#/components/schemas/Profile'}
-        control: {$ref: '#/components/schemas/Profile'}
+        vehicle: {$ref: '#/components/schemas/Profile', x-unit: 'N·m'}
+        drag: {$ref: '#/components/schemas/Profile', x-unit: 'N·m'}
+        control: {$ref: '#/components/schemas/Profile', x-unit: 'N·m'}
     Split:
       type: string
       enum: [constant, uniform, gear_steady]
@@ -776,13 +780,14 @@ components:
         loads: {$ref: '#/components/schemas/Loads'}
         split: {$ref: '#/components/schemas/Split'}
         samples:
+          x-unit: '-'
           type: integer
           minimum: 0
           maximum: 100000
           default: 101
           description: Trajectory instants over [0, t_s], both ends included; 0 for none, else at least 2.
-        horizon: {type: number, exclusiveMinimum: 0, maximum: 1000000, default: 60, description: 'latest t_s searched, s; at most 1e6 s, which keeps the search''s derivative bounds finite'}
-        control_max: {type: number, description: 'M_F^max, N*m: the control must stay at or below it on [0, t_s]'}
+        horizon: {type: number, exclusiveMinimum: 0, maximum: 1000000, default: 60, description: 'latest t_s searched, s; at most 1e6 s, which keeps the search''s derivative bounds finite', x-unit: 's'}
+        control_max: {type: number, description: 'M_F^max, N*m: the control must stay at or below it on [0, t_s]', x-unit: 'N·m'}
         gradient: {type: boolean, default: false, description: 'add dt_s/dp'}
         actuation: {$ref: '#/components/schemas/Actuation'}
         dynamics:
@@ -799,8 +804,8 @@ components:
           required: [count, interval]
           description: 'dynamics coupled with thermal: shifts in a row, the bulk temperature carried over'
           properties:
-            count: {type: integer, minimum: 1, maximum: 1000}
-            interval: {type: number, minimum: 0, description: 's from one shift''s t_s to the next shift''s start (cooling)'}
+            count: {type: integer, minimum: 1, maximum: 1000, x-unit: '-'}
+            interval: {type: number, minimum: 0, description: 's from one shift''s t_s to the next shift''s start (cooling)', x-unit: 's'}
     PlanRequest:
       allOf:
         - {$ref: '#/components/schemas/PlanFields'}
@@ -820,12 +825,12 @@ components:
           required: [vehicle, drag]
           description: Constant vehicle and drag torques (numbers or constant terms); control is ignored.
           properties:
-            vehicle: {$ref: '#/components/schemas/Profile'}
-            drag: {$ref: '#/components/schemas/Profile'}
-            control: {$ref: '#/components/schemas/Profile'}
-        control_max: {type: number, exclusiveMinimum: 0, description: 'M_F^max > M_v0 + M_d0, N*m'}
-        points: {type: integer, minimum: 1, maximum: 10000, default: 51}
-        time_weight: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.5}
+            vehicle: {$ref: '#/components/schemas/Profile', x-unit: 'N·m'}
+            drag: {$ref: '#/components/schemas/Profile', x-unit: 'N·m'}
+            control: {$ref: '#/components/schemas/Profile', x-unit: 'N·m'}
+        control_max: {type: number, exclusiveMinimum: 0, description: 'M_F^max > M_v0 + M_d0, N*m', x-unit: 'N·m'}
+        points: {type: integer, minimum: 1, maximum: 10000, default: 51, x-unit: '-'}
+        time_weight: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.5, x-unit: '-'}
         actuation: {$ref: '#/components/schemas/Actuation'}
     SweepAxis:
       description: One axis, by its values or by from, to and count (evenly spaced, both ends included)
@@ -836,6 +841,7 @@ components:
           properties:
             parameter: {$ref: '#/components/schemas/SweepParameter'}
             values:
+              x-unit: '{parameter}'
               type: array
               minItems: 1
               maxItems: 10000
@@ -845,9 +851,9 @@ components:
           required: [parameter, from, to, count]
           properties:
             parameter: {$ref: '#/components/schemas/SweepParameter'}
-            from: {type: number}
-            to: {type: number}
-            count: {type: integer, minimum: 1, maximum: 10000}
+            from: {type: number, x-unit: '{parameter}'}
+            to: {type: number, x-unit: '{parameter}'}
+            count: {type: integer, minimum: 1, maximum: 10000, x-unit: '-'}
     SweepParameter:
       type: string
       description: A JSON Pointer to a number of this request that t_s depends on, e.g. /loads/vehicle/1/phase
@@ -875,7 +881,7 @@ components:
           additionalProperties: false
           required: [t_s]
           properties:
-            t_s: {type: number, exclusiveMinimum: 0, description: 'the target synchronization time, s, at most the horizon'}
+            t_s: {type: number, exclusiveMinimum: 0, description: 'the target synchronization time, s, at most the horizon', x-unit: 's'}
       unevaluatedProperties: false
     Inverse:
       type: object
@@ -921,16 +927,16 @@ components:
             required: [parameter, minus, plus]
             properties:
               parameter: {type: string, description: 'a JSON Pointer to a number of this request'}
-              minus: {type: number, minimum: 0}
-              plus: {type: number, minimum: 0}
+              minus: {type: number, minimum: 0, x-unit: '{parameter}'}
+              plus: {type: number, minimum: 0, x-unit: '{parameter}'}
               distribution:
                 type: string
                 enum: [uniform, normal]
                 default: uniform
                 description: 'uniform on [nominal - minus, nominal + plus]; normal: centred on that interval, 3 sd = half its width, truncated to it'
         method: {type: string, enum: [latin_hypercube, corners], default: latin_hypercube}
-        count: {type: integer, minimum: 1, maximum: 10000, default: 1000, description: 'samples (latin_hypercube); at most the server''s max-tolerance-samples'}
-        seed: {type: integer, minimum: 0, maximum: 9007199254740992, default: 1}
+        count: {type: integer, minimum: 1, maximum: 10000, default: 1000, description: 'samples (latin_hypercube); at most the server''s max-tolerance-samples', x-unit: '-'}
+        seed: {type: integer, minimum: 0, maximum: 9007199254740992, default: 1, x-unit: '-'}
       unevaluatedProperties: false
     Summary:
       type: [object, 'null']

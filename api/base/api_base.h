@@ -161,6 +161,17 @@ bool api_format_parse(const char *name, api_format *out);
 /* The media type of a format: "application/json", "text/csv; charset=utf-8" and so on. */
 const char *api_format_media_type(api_format fmt);
 
+/* The unit of the number at a request's JSON Pointer (relative to a plan's request: /speed/omega
+ * "rad/s", /loads/vehicle/1/phase "rad", "-" dimensionless), as OpenAPI's x-unit gives it; a
+ * static string, or written to out (a polynomial coefficient's N·m/s^3). NULL for a pointer that
+ * names no number of the contract. */
+#define API_UNIT_BYTES 48
+const char *api_unit_of(const char *pointer, char *out, size_t size);
+/* A member's name for a column or an axis: "/speed/omega (rad/s)" written to out; the pointer
+ * itself when it has no unit or out is too small. */
+#define API_UNIT_LABEL_BYTES 1024
+const char *api_unit_label(const char *pointer, char *out, size_t size);
+
 /* ---- Arena: many small allocations freed together ------------------------------------------- */
 
 typedef struct api_arena_chunk api_arena_chunk;

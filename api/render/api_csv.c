@@ -146,11 +146,17 @@ api_render_status api_csv_plan(api_buf *b, const api_limits *lim, const api_plan
     return ended(b);
 }
 
+/* A request member's column name: its pointer and its unit, "/speed/omega (rad/s)". */
+static void field_pointer(api_buf *b, const char *pointer) {
+    char name[API_UNIT_LABEL_BYTES];
+    field_text(b, api_unit_label(pointer, name, sizeof name));
+}
+
 api_render_status api_csv_sweep(api_buf *b, const api_limits *lim, const api_sweep_view *v) {
-    field_text(b, v->parameter[0]);
+    field_pointer(b, v->parameter[0]);
     api_buf_putc(b, ',');
     if (v->n_axes == 2) {
-        field_text(b, v->parameter[1]);
+        field_pointer(b, v->parameter[1]);
         api_buf_putc(b, ',');
     }
     api_buf_puts(b, "t_s (s),reason\r\n");

@@ -412,7 +412,8 @@ static void sweep_svg(const api_sweep_view *v, api_buf *b, api_arena *a) {
         panel p = plot_area(520);
         range_of(v0, n0, &p.xmin, &p.xmax);
         range_of(ts, n0, &p.ymin, &p.ymax);
-        axes(b, &p, p0, "t_s (s)");
+        char x_name[API_UNIT_LABEL_BYTES];
+        axes(b, &p, api_unit_label(p0, x_name, sizeof x_name), "t_s (s)");
         series(b, &p, v0, ts, n0, "t_s", palette[0], true);
         static const char *const names[1] = {"t_s (null points: no t_s)"};
         legend(b, &p, names, palette, 1);
@@ -451,7 +452,9 @@ static void sweep_svg(const api_sweep_view *v, api_buf *b, api_arena *a) {
     if (!(p.ymax > p.ymin)) {
         range_of(v1, n1, &p.ymin, &p.ymax);
     }
-    axes(b, &p, p0, v->parameter[1]);
+    char x_name[API_UNIT_LABEL_BYTES], y_name[API_UNIT_LABEL_BYTES];
+    axes(b, &p, api_unit_label(p0, x_name, sizeof x_name),
+         api_unit_label(v->parameter[1], y_name, sizeof y_name));
     api_buf_puts(b, "<g class=\"series\" data-series=\"t_s heat map\">");
     for (size_t i = 0; i < n0; i++) {
         for (size_t j = 0; j < n1; j++) {

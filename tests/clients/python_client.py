@@ -31,7 +31,7 @@ sweep = dict(plan, sweep={"parameter": "/loads/vehicle/1/phase", "from": 0.0, "t
 r = requests.post(base + "/v1/sweep", json=sweep, headers={"Accept": "text/csv"}, timeout=10)
 r.raise_for_status()
 rows = list(csv.DictReader(io.StringIO(r.text)))
-phase = [float(row["/loads/vehicle/1/phase"]) for row in rows]
+phase = [float(row["/loads/vehicle/1/phase (rad)"]) for row in rows]
 t_s = [float(row["t_s (s)"]) * 1e3 for row in rows]
 plt.figure(figsize=(7, 4))
 plt.plot(phase, t_s, marker=".")
