@@ -15,7 +15,9 @@
 #define PROFILE_ROWS(p, u)                                                                         \
     {p, u}, {p "/*", u}, {p "/*/value", u}, {p "/*/amplitude", u},                                 \
         {p "/*/angular_frequency", "rad/s"}, {p "/*/phase", "rad"},                                \
-        {p "/*/coefficients/*", u "/s^k"}, {p "/*/t/*", "s"}, {p "/*/value/*", u}
+        {p "/*/coefficients/*", u "/s^k"}, {p "/*/t/*", "s"}, {                                    \
+        p "/*/value/*", u                                                                          \
+    }
 
 static const struct {
     const char *pattern, *unit;

@@ -24,6 +24,7 @@
 #define CSV_POINT  (3 * NUMBER + 24)
 #define BATCH_ROW  256
 #define PARAMETER  320 /* a toleranced parameter's linear estimate */
+#define REASONS    192 /* a tolerance sample's failure reasons, all of them joined by ; */
 
 static const cJSON *member(const cJSON *o, const char *k) {
     return cJSON_IsObject(o) ? cJSON_GetObjectItemCaseSensitive(o, k) : NULL;
@@ -155,7 +156,7 @@ static size_t form_bound(api_endpoint ep, api_format fmt, const cJSON *root, con
             size_t points = count_of(member(root, "points"), 51);
             SAY("%zu points of the front", points);
             return fmt == API_FORMAT_JSON  ? add(1024, mul(points, 3 * NUMBER))
-                   : fmt == API_FORMAT_CSV ? add(64, mul(points, 3 * NUMBER + 3))
+                   : fmt == API_FORMAT_CSV ? add(256, mul(add(points, 2), 3 * NUMBER + 24))
                                            : add(SVG_FIXED, mul(points, SVG_POINT));
         }
         case API_SWEEP:
@@ -189,9 +190,17 @@ static size_t form_bound(api_endpoint ep, api_format fmt, const cJSON *root, con
             size_t count = corners ? (m < 30 ? (size_t)1 << m : SIZE_MAX)
                                    : count_of(member(root, "count"), 1000);
             SAY("%zu samples", count);
-            return fmt == API_FORMAT_JSON  ? add(add(8192, mul(m, PARAMETER)), mul(count, NUMBER))
-                   : fmt == API_FORMAT_CSV ? add(32, mul(count, NUMBER + 8))
-                                           : (size_t)SVG_FIXED;
+            size_t names = 0; /* the CSV's header: each pointer, quoted at worst, and its unit */
+            const cJSON *t;
+            cJSON_ArrayForEach(t, tols) {
+                const cJSON *ptr = member(t, "parameter");
+                size_t len = cJSON_IsString(ptr) ? strlen(ptr->valuestring) : 0;
+                names = add(names, add(mul(len, 2), API_UNIT_BYTES + 8));
+            }
+            return fmt == API_FORMAT_JSON ? add(add(8192, mul(m, PARAMETER)), mul(count, NUMBER))
+                   : fmt == API_FORMAT_CSV
+                       ? add(add(64, names), mul(count, (m + 1) * NUMBER + 24 + REASONS))
+                       : (size_t)SVG_FIXED;
         }
     }
     return 0;

@@ -425,6 +425,33 @@ static void tol_sample(api_study *run, api_study_worker *w, size_t i, bool out_o
     }
 }
 
+/* The study's figure or table: the samples' values, t_s and reasons. */
+static api_render_status render_study(api_buf *out, api_format fmt, const api_limits *lim,
+                                      const tol_job *job, api_arena *arena, size_t n) {
+    const study *s = job->s;
+    const char *params[API_MAX_TOLERANCES];
+    size_t cells = n * s->m;
+    double *values = api_arena_alloc(arena, (cells > 0 ? cells : 1) * sizeof *values);
+    if (values == NULL) {
+        return API_RENDER_NO_MEMORY;
+    }
+    for (size_t j = 0; j < s->m; j++) {
+        params[j] = s->tol[j].parameter;
+        for (size_t i = 0; i < n; i++) {
+            values[i * s->m + j] = sample_value(s, job->u, i, j);
+        }
+    }
+    api_tolerance_view v = {.t_s = job->ts,
+                            .n = n,
+                            .m = s->m,
+                            .kinds = FAIL_KINDS,
+                            .parameter = params,
+                            .values = values,
+                            .fails = &job->fails[0][0],
+                            .reasons = fail_names};
+    return api_render_tolerance(out, fmt, lim, &v, TOL_BINS);
+}
+
 int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out) {
     api_request_ctx c;
     api_ctx_init(&c, lim, "");
@@ -581,7 +608,7 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_format 
             api_problem_range(out, &c.arena, "", "a number of the answer");
             status = 422;
         } else if (status == 200) {
-            status = api_render_answer(api_render_tolerance(out, fmt, lim, ts, n, TOL_BINS), out,
+            status = api_render_answer(render_study(out, fmt, lim, &job, &c.arena, n), out,
                                        out->len, lim, "writing its answer");
         }
         cJSON_Delete(grad);
@@ -604,8 +631,8 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_format 
     int status =
         c.arena.failed ? 503 : api_answer_end(out, start, &c.arena, "", "a figure of the study");
     if (status == 200 && fmt == API_FORMAT_BUNDLE) {
-        status = api_render_answer(api_render_tolerance(out, fmt, lim, ts, n, TOL_BINS), out,
-                                   start.len, lim, "writing its answer");
+        status = api_render_answer(render_study(out, fmt, lim, &job, &c.arena, n), out, start.len,
+                                   lim, "writing its answer");
     }
     api_ctx_free(&c);
     return status;

@@ -186,29 +186,41 @@ api_render_status api_csv_sweep(api_buf *b, const api_limits *lim, const api_swe
     return ended(b);
 }
 
+/* One row of the Pareto CSV: what the point is, its control, t_s and comfort, admissible. */
+static void pareto_row(api_buf *b, const char *point, double c, double t, double q, bool ok) {
+    api_buf_puts(b, point);
+    api_buf_putc(b, ',');
+    field_double(b, c);
+    api_buf_putc(b, ',');
+    field_double(b, t);
+    api_buf_putc(b, ',');
+    field_double(b, q);
+    api_buf_puts(b, ok ? ",true\r\n" : ",false\r\n");
+}
+
 api_render_status api_csv_pareto(api_buf *b, const api_limits *lim, const sync_pareto *p,
                                  size_t points) {
-    static const char *const cols[] = {"control (N·m)", "t_s (s)", "comfort (N·m)"};
-    header(b, cols, 3);
+    static const char *const cols[] = {"point", "control_M_F (N·m)", "t_s (s)",
+                                       "comfort_mean (N·m)", "admissible"};
+    header(b, cols, 5);
     for (size_t k = 0; k < points; k++) {
         if (stop_at(lim, k)) {
             return API_RENDER_STOPPED;
         }
         double c, t, q;
         sync_pareto_front_point(p, k, points, &c, &t, &q);
-        field_double(b, c);
-        api_buf_putc(b, ',');
-        field_double(b, t);
-        api_buf_putc(b, ',');
-        field_double(b, q);
-        api_buf_puts(b, "\r\n");
+        pareto_row(b, "front", c, t, q, true);
     }
+    /* the two optima after the front, as the JSON's paper_optimum and optimum */
+    pareto_row(b, "paper_optimum", p->paper_control, p->paper_t_s, p->paper_comfort,
+               p->paper_admissible);
+    pareto_row(b, "optimum", p->optimum_control, p->optimum_t_s, p->optimum_comfort, true);
     return ended(b);
 }
 
 api_render_status api_csv_batch(api_buf *b, const api_limits *lim, const api_batch_row *rows,
                                 size_t n) {
-    static const char *const cols[] = {"index",
+    static const char *const cols[] = {"plan",
                                        "status",
                                        "t_s (s)",
                                        "comfort_mean (N·m)",
@@ -244,16 +256,33 @@ api_render_status api_csv_batch(api_buf *b, const api_limits *lim, const api_bat
     return ended(b);
 }
 
-api_render_status api_csv_tolerance(api_buf *b, const api_limits *lim, const double *t_s,
-                                    size_t n) {
-    api_buf_puts(b, "sample,t_s (s)\r\n");
-    for (size_t i = 0; i < n; i++) {
+api_render_status api_csv_tolerance(api_buf *b, const api_limits *lim,
+                                    const api_tolerance_view *v) {
+    api_buf_puts(b, "sample,");
+    for (size_t j = 0; j < v->m; j++) {
+        field_pointer(b, v->parameter[j]);
+        api_buf_putc(b, ',');
+    }
+    api_buf_puts(b, "t_s (s),reason\r\n");
+    for (size_t i = 0; i < v->n; i++) {
         if (stop_at(lim, i)) {
             return API_RENDER_STOPPED;
         }
         api_buf_printf(b, "%zu,", i);
-        if (!isnan(t_s[i])) {
-            field_double(b, t_s[i]);
+        for (size_t j = 0; j < v->m; j++) {
+            field_double(b, v->values[i * v->m + j]);
+            api_buf_putc(b, ',');
+        }
+        if (!isnan(v->t_s[i])) {
+            field_double(b, v->t_s[i]);
+        }
+        api_buf_putc(b, ',');
+        const char *sep = ""; /* every reason the sample fails for, as the JSON's failures count */
+        for (size_t k = 0; k < v->kinds; k++) {
+            if (v->fails[i * v->kinds + k]) {
+                api_buf_printf(b, "%s%s", sep, v->reasons[k]);
+                sep = ";";
+            }
         }
         api_buf_puts(b, "\r\n");
     }

@@ -62,10 +62,10 @@ api_render_status api_render_batch(api_buf *out, api_format fmt, const api_limit
 }
 
 api_render_status api_render_tolerance(api_buf *out, api_format fmt, const api_limits *lim,
-                                       const double *t_s, size_t n, size_t bins) {
+                                       const api_tolerance_view *v, size_t bins) {
     if (fmt == API_FORMAT_BUNDLE) {
-        BUNDLE(out, api_svg_tolerance(&part, t_s, n, bins), api_csv_tolerance(&part, lim, t_s, n));
+        BUNDLE(out, api_svg_tolerance(&part, v->t_s, v->n, bins), api_csv_tolerance(&part, lim, v));
     }
-    return fmt == API_FORMAT_CSV ? api_csv_tolerance(out, lim, t_s, n)
-                                 : api_svg_tolerance(out, t_s, n, bins);
+    return fmt == API_FORMAT_CSV ? api_csv_tolerance(out, lim, v)
+                                 : api_svg_tolerance(out, v->t_s, v->n, bins);
 }

@@ -67,10 +67,20 @@ api_render_status api_render_pareto(api_buf *out, api_format fmt, const api_limi
                                     const sync_pareto *p, size_t points);
 api_render_status api_render_batch(api_buf *out, api_format fmt, const api_limits *lim,
                                    const api_batch_row *rows, size_t n);
-/* A study's n samples of t_s (NaN where a sample has none); the figure's histogram has `bins`
- * bins over the sorted ones, as the JSON's summary does. */
+/* A study's n samples: t_s (NaN where a sample has none); sample i's value of toleranced member
+ * j, values[i * m + j], named by its pointer parameter[j]; and whether it fails for reason k,
+ * fails[i * kinds + k], named reasons[k]. The figure's histogram has `bins` bins over the sorted
+ * t_s, as the JSON's summary does; the CSV has a row per sample. */
+typedef struct {
+    const double *t_s;
+    size_t n, m, kinds;
+    const char *const *parameter;
+    const double *values;
+    const bool *fails;
+    const char *const *reasons;
+} api_tolerance_view;
 api_render_status api_render_tolerance(api_buf *out, api_format fmt, const api_limits *lim,
-                                       const double *t_s, size_t n, size_t bins);
+                                       const api_tolerance_view *v, size_t bins);
 
 /* ---- The two writers (api_csv.c, api_svg.c), and what they share (api_render_loads.c) ---- */
 
@@ -80,8 +90,8 @@ api_render_status api_csv_pareto(api_buf *out, const api_limits *lim, const sync
                                  size_t points);
 api_render_status api_csv_batch(api_buf *out, const api_limits *lim, const api_batch_row *rows,
                                 size_t n);
-api_render_status api_csv_tolerance(api_buf *out, const api_limits *lim, const double *t_s,
-                                    size_t n);
+api_render_status api_csv_tolerance(api_buf *out, const api_limits *lim,
+                                    const api_tolerance_view *v);
 api_render_status api_svg_plan(api_buf *out, const api_limits *lim, const api_plan_view *v);
 api_render_status api_svg_sweep(api_buf *out, const api_limits *lim, const api_sweep_view *v);
 api_render_status api_svg_pareto(api_buf *out, const sync_pareto *p, size_t points);

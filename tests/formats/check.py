@@ -109,12 +109,20 @@ def check_plan_csv(name, rows, plan, req, scale):
        name + ": control column is the request's M_F")
 
 
+def pointer_value(doc, pointer):
+    """The value at a JSON Pointer of doc."""
+    for tok in pointer.split("/")[1:]:
+        tok = tok.replace("~1", "/").replace("~0", "~")
+        doc = doc[int(tok)] if isinstance(doc, list) else doc[tok]
+    return doc
+
+
 def check_csv(f, ep, req, ans, text):
     name = os.path.basename(f) + " csv"
     ok(text.endswith("\r\n") or text == "", name + ": RFC 4180 CRLF line ends")
     rows = list(csv.reader(io.StringIO(text, newline="")))
     head, body = rows[0], rows[1:]
-    ok(all("(" in h or h in ("reason", "index", "status", "sample", "problem_type") or h.startswith("/") for h in head),
+    ok(all("(" in h or h in ("reason", "plan", "status", "sample", "problem_type", "point", "admissible") or h.startswith("/") for h in head),
        name + ": units in the column names " + repr(head))
     ok(all("N*m" not in h and "(1)" not in h for h in head), name + ": units spelt N\u00b7m and (-) " + repr(head))
     if ep == "plan":
@@ -128,15 +136,33 @@ def check_csv(f, ep, req, ans, text):
         ok(all(same(num(r[-2]), flat[i]) and (r[-1] or None) == reasons[i] for i, r in enumerate(body)),
            name + ": t_s and reasons are the JSON's")
     elif ep == "pareto":
-        fr = ans["front"]
-        ok(all(num(r[0]) == fr["control"][i] and num(r[1]) == fr["t_s"][i] and num(r[2]) == fr["comfort"][i]
-               for i, r in enumerate(body)) and len(body) == len(fr["t_s"]), name + ": the front")
+        fr, n = ans["front"], len(ans["front"]["t_s"])
+        ok(all(r[0] == "front" and num(r[1]) == fr["control"][i] and num(r[2]) == fr["t_s"][i] and
+               num(r[3]) == fr["comfort"][i] and r[4] == "true" for i, r in enumerate(body[:n])) and len(body) == n + 2,
+           name + ": the front")
+        for r, key in zip(body[n:], ("paper_optimum", "optimum")):
+            o = ans[key]
+            ok(r[0] == key and [num(x) for x in r[1:4]] == [o["control"], o["t_s"], o["comfort"]] and
+               r[4] == ("true" if o.get("admissible", True) else "false"), name + ": its " + key + " row is the JSON's")
     elif ep == "batch":
         ok(all(same(num(r[2]), (res.get("plan") or {}).get("t_s")) and int(r[1]) == res["status"]
                for r, res in zip(body, ans["results"])) and len(body) == len(ans["results"]), name + ": one row per plan")
     elif ep == "tolerance":
-        ok(all(same(num(r[1]), x) for r, x in zip(body, ans["samples"]["t_s"])) and len(body) == ans["count"],
+        col = head.index("t_s (s)")
+        ok(all(same(num(r[col]), x) for r, x in zip(body, ans["samples"]["t_s"])) and len(body) == ans["count"],
            name + ": one row per sample")
+        tols = req["tolerances"]
+        ok(len(head) == col + 2 and all(h.startswith(t["parameter"] + " (") for h, t in zip(head[1:col], tols)) and
+           head[-1] == "reason", name + ": a column per toleranced member, with its unit " + repr(head))
+        for j, t in enumerate(tols):  # every sampled value within the member's tolerance
+            nominal = pointer_value(req, t["parameter"])
+            ok(all(nominal - t["minus"] - 1e-12 * abs(nominal) <= num(r[1 + j]) <= nominal + t["plus"] + 1e-12 * abs(nominal)
+                   for r in body), name + ": " + t["parameter"] + " sampled within its tolerance")
+        reasons = [r[-1].split(";") if r[-1] else [] for r in body]
+        fails = ans["failures"]
+        ok(sum(1 for x in reasons if x) == fails["samples"] and
+           all(sum(k in x for x in reasons) == v for k, v in fails.items() if k != "samples"),
+           name + ": each sample's failure reasons add up to the JSON's failures")
 
 
 def series_points(root, label):

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """units.py - every numeric request member of api/openapi.yaml has its x-unit; the api's unit table
-(api/base/api_units.c) says the same, member by member, both ways; sweep CSV headers and SVG axes
-carry those units. Usage: units.py SYNCPLAN OPENAPI.json (the document as JSON, which lint.sh
+(api/base/api_units.c) says the same, member by member, both ways; sweep and tolerance CSV headers
+and sweep SVG axes carry those units. Usage: units.py SYNCPLAN OPENAPI.json (the document as JSON, which lint.sh
 writes with npm's yaml, so that no YAML module of Python is needed)."""
 import json
 import re
@@ -99,6 +99,14 @@ for example in ("sweep-phase", "sweep-grid"):
             failures.append(f"{example}: CSV header {csv.splitlines()[0]!r} lacks {name!r}")
         if f">{name}</text>" not in svg:
             failures.append(f"{example}: no SVG axis titled {name!r}")
+for example in ("tolerance-design-lhs", "tolerance-corners"):
+    path = top / f"api/examples/{example}.json"
+    csv = subprocess.run([bin_, "solve", "--format", "csv", "tolerance", str(path)], check=True,
+                         capture_output=True, text=True).stdout
+    want = [f"{t['parameter']} ({unit_of(t['parameter'])})"
+            for t in json.loads(path.read_text())["tolerances"]]
+    if csv.split("\r\n")[0].split(",")[1:1 + len(want)] != want:
+        failures.append(f"{example}: CSV header {csv.splitlines()[0]!r}, not {want!r}")
 for f in failures:
     print("FAIL", f)
 print(f"units: {0 if failures else 1} passed, {len(failures)} failed")
