@@ -150,6 +150,9 @@ static size_t form_bound(api_endpoint ep, api_format fmt, const cJSON *root, con
                 fmt == API_FORMAT_JSON  ? 9
                 : fmt == API_FORMAT_CSV ? 13
                                         : 5);
+            if (ep == API_INVERSE && fmt != API_FORMAT_JSON) { /* its 5 figures on every row */
+                b = add(b, mul(samples, 5 * NUMBER + 5));
+            }
             return ep == API_INVERSE ? add(b, 1024) : b;
         }
         case API_PARETO: {

@@ -231,7 +231,16 @@ int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_format fm
         api_problem_range(out, &c.arena, "", "a value of the plan at the least scale");
         status = 422;
     } else if (status == 200 && api_format_rendered(fmt)) {
-        api_plan_view v = {.req = &req, .plan = &plan, .design = d, .target = target};
+        bool window = inv.capped || inv.has_max; /* as api_inverse_head writes it */
+        api_plan_view v = {.req = &req,
+                           .plan = &plan,
+                           .design = d,
+                           .target = target,
+                           .inverse = true,
+                           .scale = inv.scale,
+                           .required_force = force_constant ? inv.scale * f0 : (double)NAN,
+                           .window_min = window ? inv.scale : (double)NAN,
+                           .window_max = inv.has_max ? inv.scale_max : (double)NAN};
         status = api_render_answer(api_render_plan(out, fmt, lim, &v), out, start.len, lim,
                                    "writing its answer");
     }

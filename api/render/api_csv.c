@@ -101,6 +101,24 @@ static api_render_status coupled_csv(api_buf *b, const api_limits *lim, const ap
     return ended(b);
 }
 
+/* A number, or an empty field for NaN (a member the JSON answer leaves out). */
+static void field_or_empty(api_buf *b, double x) {
+    if (!isnan(x)) {
+        field_double(b, x);
+    }
+}
+
+/* An inverse's figures: target_t_s, scale, shift_force, window_min, window_max. */
+static void inverse_fields(api_buf *b, const api_plan_view *v) {
+    const double x[5] = {v->target, v->scale, v->required_force, v->window_min, v->window_max};
+    for (int k = 0; k < 5; k++) {
+        if (k) {
+            api_buf_putc(b, ',');
+        }
+        field_or_empty(b, x[k]);
+    }
+}
+
 api_render_status api_csv_plan(api_buf *b, const api_limits *lim, const api_plan_view *v) {
     if (v->coupled != NULL) {
         return coupled_csv(b, lim, v);
@@ -108,9 +126,26 @@ api_render_status api_csv_plan(api_buf *b, const api_limits *lim, const api_plan
     static const char *const cols[] = {"torque_ring_gear (N·m)", "control_M_F (N·m)",
                                        "comfort_Q_c (N·m)", "slip_power (W)",
                                        "blocking_safety (-)"};
+    static const char *const inverse_cols[] = {"target_t_s (s)", "scale (-)", "shift_force (N)",
+                                               "window_min (-)", "window_max (-)"};
     const sync_design *d = v->design;
-    header_of(b, motion_cols, 8, cols, d ? 5 : 3);
-    size_t n = v->req->samples; /* 0: the header alone */
+    size_t plan_cols = 8 + (d ? 5u : 3u);
+    if (v->inverse) { /* the inverse's figures after the plan's, on every row */
+        header_of(b, motion_cols, 8, cols, d ? 5 : 3);
+        b->len -= 2; /* its CRLF: the inverse's columns follow */
+        api_buf_putc(b, ',');
+        header(b, inverse_cols, 5);
+    } else {
+        header_of(b, motion_cols, 8, cols, d ? 5 : 3);
+    }
+    size_t n = v->req->samples; /* 0: the header alone (an inverse: one row of its figures) */
+    if (n == 0 && v->inverse) {
+        for (size_t j = 0; j < plan_cols; j++) {
+            api_buf_putc(b, ',');
+        }
+        inverse_fields(b, v);
+        api_buf_puts(b, "\r\n");
+    }
     double rows[API_TRAJECTORY_BLOCK * API_TRAJECTORY_COLUMNS];
     for (size_t start = 0; start < n; start += API_TRAJECTORY_BLOCK) {
         if (stop_at(lim, start)) {
@@ -139,6 +174,10 @@ api_render_status api_csv_plan(api_buf *b, const api_limits *lim, const api_plan
                 if (d->has_blocker && d->has_safety) {
                     field_double(b, d->safety_min);
                 }
+            }
+            if (v->inverse) {
+                api_buf_putc(b, ',');
+                inverse_fields(b, v);
             }
             api_buf_puts(b, "\r\n");
         }

@@ -25,6 +25,10 @@ typedef struct {
     const sync_plan *plan;
     const sync_design *design;
     double target;
+    /* An inverse's own figures (inverse true): its scale k*, the shift force it requires (N; NaN
+     * unless the force is a constant) and its window of scales (NaN where the answer has none). */
+    bool inverse;
+    double scale, required_force, window_min, window_max;
     /* A plan of the coupled model instead (plan NULL): its trajectory, req->samples rows of
      * SYNC_COLUMNS (sync_coupled_solve), and its t_s (s). */
     const double *coupled;

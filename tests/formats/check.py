@@ -128,7 +128,16 @@ def check_csv(f, ep, req, ans, text):
     if ep == "plan":
         check_plan_csv(name, body, ans, req, 1.0)
     elif ep == "inverse":
-        check_plan_csv(name, body, ans["plan"], req, ans["scale"])
+        inv = head.index("target_t_s (s)")
+        want = [ans["target"]["t_s"], ans["scale"], ans.get("shift_force"),
+                ans.get("window", {}).get("min"), ans.get("window", {}).get("max")]
+        ok(head[inv:] == ["target_t_s (s)", "scale (-)", "shift_force (N)", "window_min (-)", "window_max (-)"] and
+           len(body) >= 1 and all([num(x) if x else None for x in r[inv:]] == want for r in body),
+           name + ": the inverse's target, scale, force and window on every row " + repr(body[:1]))
+        if ans["plan"].get("trajectory") is None:
+            ok(len(body) == 1 and not any(body[0][:inv]), name + ": no trajectory, one row of the inverse's figures")
+        else:
+            check_plan_csv(name, [r[:inv] for r in body], ans["plan"], req, ans["scale"])
     elif ep == "sweep":
         flat = ans["t_s"] if len(ans["axes"]) == 1 else [x for row in ans["t_s"] for x in row]
         reasons = ans["reasons"] if len(ans["axes"]) == 1 else [x for row in ans["reasons"] for x in row]
