@@ -20,4 +20,28 @@
 
 #define SYNC_MAX_TERMS 64 /* terms per profile */
 
+/* ---- Limits of one gearbox (sync_gearbox.h, POST /v1/gearbox) ------------------------------- */
+
+/*
+ * A passenger-car or truck transmission has 2-5 shafts, 10-40 gears, 3-10 synchronizers; these
+ * bound the train's arrays (sync_gb_train is a fixed-size struct, about 6 kB) and the work of
+ * sync_gearbox_analyze, which is O(bodies * meshes) at worst.
+ */
+#define SYNC_GEARBOX_MAX_SHAFTS        16
+#define SYNC_GEARBOX_MAX_GEARS         64
+#define SYNC_GEARBOX_MAX_MESHES        64
+#define SYNC_GEARBOX_MAX_SYNCHRONIZERS 16
+#define SYNC_GEARBOX_MAX_SPEEDS        (2 * SYNC_GEARBOX_MAX_SYNCHRONIZERS) /* one per side */
+#define SYNC_GEARBOX_MAX_BODIES        (SYNC_GEARBOX_MAX_SHAFTS + SYNC_GEARBOX_MAX_GEARS)
+/* Points of one drag table per axis: the cost of one drag evaluation is O(speeds). */
+#define SYNC_DRAG_TABLE_MAX_POINTS 256
+/*
+ * The answer's matrix: at most this many shifts in a list (all 992 shifts of 32 speeds fit), oil
+ * temperatures, and rows (shifts x temperatures), each row a whole plan solved (tens of
+ * microseconds) and about 1 kB of answer: 4096 rows are about 0.1 s of work and 4 MB.
+ */
+#define SYNC_GEARBOX_MAX_SHIFTS       1024
+#define SYNC_GEARBOX_MAX_TEMPERATURES 16
+#define SYNC_GEARBOX_MAX_ROWS         4096
+
 #endif

@@ -14,7 +14,7 @@ static void help(FILE *out) {
             "  syncplan serve [FLAGS]\n"
             "      Serves the HTTP API on 127.0.0.1:8080 until SIGTERM or SIGINT\n"
             "      (syncplan serve --help lists the flags and their SYNCPLAN_* variables).\n"
-            "  syncplan solve plan|pareto|sweep|batch|inverse|tolerance [FILE]\n"
+            "  syncplan solve plan|pareto|sweep|batch|inverse|tolerance|gearbox [FILE]\n"
             "      Reads one request (FILE, or standard input when FILE is absent or -) and\n"
             "      prints the response JSON, exactly as the HTTP API answers it. Exit status:\n"
             "      0 answered, 1 refused (the problem document is printed), 2 usage or I/O.\n"
@@ -50,7 +50,8 @@ int main(int argc, char **argv) {
     if (argc >= 2) {
         fprintf(stderr, "syncplan: unknown command '%s'\n", argv[1]);
     }
-    fprintf(stderr, "usage: syncplan solve plan|pareto|sweep|batch|inverse|tolerance [FILE]  (see "
-                    "syncplan --help)\n");
+    fprintf(stderr,
+            "usage: syncplan solve plan|pareto|sweep|batch|inverse|tolerance|gearbox [FILE]  (see "
+            "syncplan --help)\n");
     return 2;
 }

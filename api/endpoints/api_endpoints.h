@@ -70,4 +70,53 @@ int api_batch_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
 int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
 int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
 
+/* ---- POST /v1/gearbox (api_gearbox.c solves the rows, api_gearbox_answer.c writes them) ------ */
+
+/* The figures of a row, each read from its plan's answer; the worst of each is reported. */
+typedef enum {
+    GB_T_S,      /* s */
+    GB_WORK,     /* friction work, J */
+    GB_ENERGY,   /* J/m^2 */
+    GB_POWER,    /* peak, W/m^2 */
+    GB_PRESSURE, /* peak, Pa */
+    GB_SAFETY,   /* blocking safety, 1: the worst is the least */
+    GB_FIGURES
+} gb_figure;
+
+#define GB_SKIPPED 0 /* a row not solved: the request's time budget was spent first */
+
+/* One row of the matrix: a shift at an oil temperature. */
+typedef struct {
+    size_t from, to;    /* speed indices (train order) */
+    size_t temperature; /* index into the oil's temperatures, SIZE_MAX without oil */
+    sync_gb_shift kin;
+    double drag; /* mean drag on the free member, N*m (sync_gearbox_drag) */
+    bool drag_clamped, blocker_early;
+    int status; /* its plan's: 200, 422, 503, or GB_SKIPPED */
+    double value[GB_FIGURES], share[GB_FIGURES];
+    bool has[GB_FIGURES], has_share[GB_FIGURES];
+    api_buf json; /* the row's element of the answer */
+} gb_row;
+
+typedef struct {
+    const api_limits *lim;
+    const api_gearbox *g;
+    sync_gb_train *train;
+    double viscosity[SYNC_GEARBOX_MAX_TEMPERATURES]; /* mm^2/s at each oil temperature */
+    gb_row *rows;
+    size_t n_rows;
+    api_share share;
+} gb_job;
+
+int api_gearbox_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
+/* The names of the figures, as the answer's members ("t_s", ..., "safety_min"). */
+extern const char *const api_gb_figure_name[GB_FIGURES];
+/* A row's element up to its status: shift, synchronizer, oil, speeds, inertia, drag. */
+void api_gb_row_head(api_buf *b, const gb_job *job, const gb_row *r);
+/* ,"t_s":...,"safety_min":...,"limit_share":{...} of a row (null where a figure is absent). */
+void api_gb_row_figures(api_buf *b, const gb_row *r);
+/* The answer of a solved gearbox into out: speeds, oil, counts, worst rows, warnings, rows (each
+ * row's element moved from its buffer). Returns 200, or 503 when memory ran out. */
+int api_gearbox_answer(gb_job *job, api_buf *out);
+
 #endif

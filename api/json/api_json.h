@@ -60,6 +60,12 @@ void api_json_pool_end(api_json_pool *p);
  * nodes from its pool (api_init calls it). Not thread-safe. */
 void api_json_pool_install(void);
 
+/* ---- Writing a tree (api_json_write.c) ---------------------------------------------------- */
+
+/* A tree as compact JSON text appended to b: numbers that read back exactly (api_buf_number),
+ * strings escaped, members in their order. References are written as what they refer to. */
+void api_json_write(api_buf *b, const cJSON *node);
+
 /* Pointer tokens (RFC 6901: '~' and '/' escaped) appended to, and removed from, a path. */
 void api_path_push_key(api_buf *path, const char *key);
 void api_path_push_index(api_buf *path, size_t index);

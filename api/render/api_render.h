@@ -19,6 +19,11 @@ bool api_render_loads(const api_render_input *in, const cJSON *plan, const cJSON
                       double scale, api_arena *arena, double **control, double **comfort,
                       size_t *n);
 
+/* A gearbox answer's matrix (api_render_gearbox.c): one CSV row per matrix row; an SVG of shifts
+ * by figures, each cell coloured by the share of its limit used. False when memory ran out. */
+bool api_gearbox_csv(const cJSON *answer, api_buf *out);
+bool api_gearbox_svg(const cJSON *answer, api_buf *out);
+
 /* CSV and SVG of a 200 answer into out; false (out untouched) when memory ran out. */
 bool api_render_csv(const api_render_input *in, api_buf *out);
 bool api_render_svg(const api_render_input *in, api_buf *out);

@@ -548,6 +548,9 @@ bool api_render_svg(const api_render_input *in, api_buf *out) {
         case API_TOLERANCE:
             tolerance_svg(in->answer, out, &a);
             break;
+        case API_GEARBOX:
+            a.failed |= !api_gearbox_svg(in->answer, out);
+            break;
     }
     bool ok = !a.failed;
     api_arena_free(&a);

@@ -154,9 +154,8 @@ void api_decode_count(api_decoder *d, const cJSON *node, const char *key, size_t
     api_path_pop(&d->path, saved);
 }
 
-/* An array of finite numbers into arena memory; *n gets its length. */
-static double *number_array(api_decoder *d, const cJSON *node, const char *key, size_t *n,
-                            size_t max) {
+double *api_decode_number_array(api_decoder *d, const cJSON *node, const char *key, size_t *n,
+                                size_t max) {
     *n = 0;
     if (!cJSON_IsArray(node)) {
         api_decode_type_problem(d, key, node, "an array of numbers");
@@ -175,7 +174,9 @@ static double *number_array(api_decoder *d, const cJSON *node, const char *key, 
         return NULL;
     }
     size_t saved = d->path.len;
-    api_path_push_key(&d->path, key);
+    if (key != NULL) {
+        api_path_push_key(&d->path, key);
+    }
     size_t i = 0;
     const cJSON *child;
     cJSON_ArrayForEach(child, node) {
@@ -248,7 +249,8 @@ static bool term(api_decoder *d, const cJSON *node, sync_term *t) {
                                   "must have 1 to 9 coefficients (degree at most 8)");
         } else {
             size_t n;
-            double *c = number_array(d, f[1], "coefficients", &n, SYNC_POLY_MAX_DEGREE + 1);
+            double *c =
+                api_decode_number_array(d, f[1], "coefficients", &n, SYNC_POLY_MAX_DEGREE + 1);
             if (c != NULL) {
                 /* The term keeps its own copy; a sweep must write into it, not into c. */
                 for (size_t k = 0; k < n; k++) {
@@ -272,12 +274,12 @@ static bool term(api_decoder *d, const cJSON *node, sync_term *t) {
         if (f[1] == NULL) {
             api_decode_problem_at(d, "t", "is required");
         } else {
-            ts = number_array(d, f[1], "t", &nt, d->limits->max_table_points);
+            ts = api_decode_number_array(d, f[1], "t", &nt, d->limits->max_table_points);
         }
         if (f[2] == NULL) {
             api_decode_problem_at(d, "value", "is required");
         } else {
-            vs = number_array(d, f[2], "value", &nv, d->limits->max_table_points);
+            vs = api_decode_number_array(d, f[2], "value", &nv, d->limits->max_table_points);
         }
         if (ts == NULL || vs == NULL) {
             *t = (sync_term){.kind = SYNC_TERM_CONSTANT};

@@ -84,6 +84,10 @@ bool api_decode_members(api_decoder *d, const cJSON *node, const char *key,
 /* A finite number at member key (bound to a sweep's watch); NaN and a problem otherwise. */
 void api_decode_number(api_decoder *d, const cJSON *node, const char *key, double *dst,
                        bool required, double fallback);
+/* An array of at most max finite numbers at member key (NULL: the current path itself) into
+ * arena memory, *n its length; NULL (with a problem) when it is not one. */
+double *api_decode_number_array(api_decoder *d, const cJSON *node, const char *key, size_t *n,
+                                size_t max);
 /* A non-negative integer from min to max at member key (fallback when absent); a problem naming
  * limit_name when it is above max. */
 void api_decode_count(api_decoder *d, const cJSON *node, const char *key, size_t *dst,
@@ -127,6 +131,46 @@ void api_term_param_pointer(api_buf *out, const api_request *req, sync_load load
                             size_t param);
 
 const char *api_load_name(sync_load load);
+
+/* ---- A gear train and its designs: POST /v1/gearbox (api_decode_gearbox.c) ------------------ */
+
+#define API_GEARBOX_NAME_MAX 64 /* bytes of one name (shafts, gears, synchronizers, speeds) */
+
+/* The gearbox member of a request: the core's train (arrays in the arena), every name, and each
+ * synchronizer side's design, kept as its JSON node for the plans built from it. */
+typedef struct {
+    sync_gearbox gb;
+    const char **shaft_name, **gear_name, **sync_name; /* arena, one per member */
+    bool *ratio_given;                                 /* per mesh: ratio given (else teeth) */
+    size_t n_speeds;                                   /* one per synchronizer side, in order */
+    const char *speed_name[SYNC_GEARBOX_MAX_SPEEDS];
+    const cJSON *actuation[SYNC_GEARBOX_MAX_SPEEDS];   /* the side's (or its synchronizer's) */
+    const char *actuation_at[SYNC_GEARBOX_MAX_SPEEDS]; /* the pointer above that actuation */
+    double ring_inertia[SYNC_GEARBOX_MAX_SPEEDS];      /* kg*m^2 */
+    double omega_out;                                  /* the output speed, rad/s */
+    bool has_oil;
+    double nu40, nu100; /* mm^2/s */
+    size_t n_temperatures;
+    double temperature[SYNC_GEARBOX_MAX_TEMPERATURES]; /* degC */
+    bool all_shifts;                                   /* "shifts": "all" (the default) */
+    size_t n_shifts;
+    size_t *shift_from, *shift_to; /* arena: speed indices of a listed shift */
+    bool has_t_s_limit, has_horizon, requests;
+    double t_s_limit, horizon; /* s */
+} api_gearbox;
+
+/*
+ * Decodes a /v1/gearbox request (every member but the designs, which api_gearbox_validate_designs
+ * checks as plans do) into *g, adding a problem at its pointer for everything wrong: types,
+ * ranges, unknown or duplicate names, names that name nothing. True when there was none.
+ */
+bool api_decode_gearbox(api_decoder *d, const cJSON *root, api_gearbox *g);
+/* The core's issues of the train (sync_gearbox_analyze) as problems at their members. */
+void api_gearbox_issues(api_decoder *d, const api_gearbox *g, const sync_gb_issue *issues,
+                        size_t n);
+/* Each side's design decoded as the actuation of a plan at its own pointer: its problems added
+ * (a shift force, cones and blocker out of range, an unknown member). True when there was none. */
+bool api_gearbox_validate_designs(api_decoder *d, const api_gearbox *g);
 
 /* ---- One request's working state (api_ctx.c) ------------------------------------------------- */
 
