@@ -54,8 +54,8 @@ static void check_part(issue_list *l, sync_gb_member m, size_t index, const sync
         check_number(l, m, index, SIZE_MAX, SYNC_GB_FIELD_DRAG_COEFFICIENT, SIZE_MAX,
                      d->coefficient, false);
     } else if (d->kind == SYNC_DRAG_TABLE) {
-        if (d->n_temperature < 1 || d->n_speed < 1 || d->temperature == NULL ||
-            d->speed == NULL || d->torque == NULL) {
+        if (d->n_temperature < 1 || d->n_speed < 1 || d->temperature == NULL || d->speed == NULL ||
+            d->torque == NULL) {
             add(l, m, index, SIZE_MAX, SYNC_GB_FIELD_DRAG_TORQUE, SIZE_MAX, SYNC_GB_TABLE_SIZE);
             return;
         }
@@ -111,12 +111,10 @@ static void check_ranges(const sync_gearbox *gb, issue_list *l) {
     for (size_t i = 0; i < gb->n_synchronizers; i++) {
         const sync_gb_synchronizer *y = &gb->synchronizers[i];
         if (y->shaft >= gb->n_shafts) {
-            add(l, SYNC_GB_SYNCHRONIZER, i, SIZE_MAX, SYNC_GB_FIELD_SHAFT, SIZE_MAX,
-                SYNC_GB_INDEX);
+            add(l, SYNC_GB_SYNCHRONIZER, i, SIZE_MAX, SYNC_GB_FIELD_SHAFT, SIZE_MAX, SYNC_GB_INDEX);
         }
         if (y->sides < 1 || y->sides > 2) {
-            add(l, SYNC_GB_SYNCHRONIZER, i, SIZE_MAX, SYNC_GB_FIELD_SIDES, SIZE_MAX,
-                SYNC_GB_INDEX);
+            add(l, SYNC_GB_SYNCHRONIZER, i, SIZE_MAX, SYNC_GB_FIELD_SIDES, SIZE_MAX, SYNC_GB_INDEX);
             continue;
         }
         for (size_t s = 0; s < y->sides; s++) {
@@ -324,6 +322,34 @@ static void solve_speeds(const sync_gearbox *gb, sync_gb_train *t, issue_list *l
     }
 }
 
+/* The forward speeds' sense from the first of them (or, with none, the reverse ones'); every
+ * speed's ratio signed by it, and a side whose sense disagrees with its kind named. */
+static void solve_sense(const sync_gearbox *gb, sync_gb_train *t, issue_list *l) {
+    const sync_gb_speed *first[2] = {NULL, NULL}; /* of forward, reverse speeds */
+    for (size_t k = 0; k < t->n_speeds; k++) {
+        const sync_gb_speed *sp = &t->speeds[k];
+        bool rev = gb->synchronizers[sp->synchronizer].reverse[sp->side];
+        first[rev] = first[rev] != NULL ? first[rev] : sp;
+    }
+    t->sense = first[0] != NULL   ? (first[0]->ratio > 0 ? 1.0 : -1.0)
+               : first[1] != NULL ? (first[1]->ratio > 0 ? -1.0 : 1.0)
+                                  : 1.0;
+    for (size_t k = 0; k < t->n_speeds; k++) {
+        sync_gb_speed *sp = &t->speeds[k];
+        bool rev = gb->synchronizers[sp->synchronizer].reverse[sp->side];
+        sp->ratio *= t->sense;
+        if ((sp->ratio > 0.0) == rev) {
+            add(l, SYNC_GB_SYNCHRONIZER, sp->synchronizer, sp->side, SYNC_GB_FIELD_GEAR, SIZE_MAX,
+                SYNC_GB_SENSE);
+            const sync_gb_speed *o = first[0] != NULL ? first[0] : first[1];
+            if (l->count <= l->cap) {
+                l->out[l->count - 1].other = o->synchronizer;
+                l->out[l->count - 1].other_side = o->side;
+            }
+        }
+    }
+}
+
 size_t sync_gearbox_analyze(const sync_gearbox *gb, sync_gb_train *train, sync_gb_issue *out,
                             size_t cap) {
     issue_list l = {.out = out, .cap = out == NULL ? 0 : cap};
@@ -339,6 +365,9 @@ size_t sync_gearbox_analyze(const sync_gearbox *gb, sync_gb_train *train, sync_g
         return l.count;
     }
     solve_speeds(gb, train, &l);
+    if (l.count == 0) {
+        solve_sense(gb, train, &l);
+    }
     return l.count;
 }
 
@@ -390,7 +419,7 @@ size_t sync_gearbox_path(const sync_gearbox *gb, size_t a, size_t b, size_t befo
 void sync_gearbox_shift(const sync_gb_train *train, size_t from, size_t to, double omega_out,
                         sync_gb_shift *out) {
     const sync_gb_speed *sp = &train->speeds[to];
-    out->omega_input = train->speeds[from].ratio * omega_out;
+    out->omega_input = train->sense * train->speeds[from].ratio * omega_out;
     out->speed_free = sp->rho_free * out->omega_input;
     out->speed_held = sp->rho_held * omega_out;
     out->speed_gear = sp->gear_is_free ? out->speed_free : out->speed_held;

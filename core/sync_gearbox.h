@@ -20,8 +20,9 @@
  *   be statically indeterminate); so is one that joins the input to the output.
  * - A synchronizer turns with its shaft (hub and sleeve); each of its one or two sides engages a
  *   gear, which makes one speed: the lock joins the gear's body to the shaft's, one of them on
- *   the input's side and the other on the output's. Its ratio is i = omega_in / omega_out
- *   (negative for a reverse).
+ *   the input's side and the other on the output's. Its ratio is i = omega_in / omega_out,
+ *   signed so that the forward speeds' ratios are positive (the input and output of a two-shaft
+ *   box turn opposite ways); a side marked reverse must turn the output the other way.
  * - Shifting from speed a to speed b at output speed omega_out: before the shift the input turns
  *   at i_a omega_out. The synchronizer of b finds its two members at different speeds; the one
  *   that turns with the input (the "free" member: the gear for a synchronizer on the output
@@ -86,9 +87,10 @@ typedef struct {
 } sync_gb_mesh;
 
 typedef struct {
-    size_t shaft;   /* its hub and sleeve turn with this shaft */
-    size_t gear[2]; /* the gear each side engages */
-    size_t sides;   /* 1 or 2 */
+    size_t shaft;    /* its hub and sleeve turn with this shaft */
+    size_t gear[2];  /* the gear each side engages */
+    bool reverse[2]; /* the side makes a reverse speed */
+    size_t sides;    /* 1 or 2 */
 } sync_gb_synchronizer;
 
 typedef struct {
@@ -100,10 +102,10 @@ typedef struct {
     size_t n_meshes;
     const sync_gb_synchronizer *synchronizers;
     size_t n_synchronizers;
-    size_t input;           /* the clutch side's shaft: with the clutch open it turns freely */
-    sync_part clutch_disc;  /* turns with the input shaft */
-    size_t output;          /* the output shaft */
-    double output_inertia;  /* the vehicle reflected to the output shaft, kg*m^2 >= 0 */
+    size_t input;          /* the clutch side's shaft: with the clutch open it turns freely */
+    sync_part clutch_disc; /* turns with the input shaft */
+    size_t output;         /* the output shaft */
+    double output_inertia; /* the vehicle reflected to the output shaft, kg*m^2 >= 0 */
 } sync_gearbox;
 
 /* ---- Problems of a gear train ---------------------------------------------------------------- */
@@ -133,26 +135,29 @@ typedef enum {
 } sync_gb_field;
 
 typedef enum {
-    SYNC_GB_NOT_FINITE = 1,     /* a number is NaN or infinite */
-    SYNC_GB_NEGATIVE,           /* must be >= 0 */
-    SYNC_GB_NOT_POSITIVE,       /* must be > 0 */
-    SYNC_GB_NOT_INCREASING,     /* a table axis must increase strictly */
-    SYNC_GB_TABLE_SIZE,         /* a table with no point, or torques not n_temperature * n_speed */
-    SYNC_GB_INDEX,              /* an index out of range (a caller bug: the api resolves names) */
-    SYNC_GB_TOO_MANY,           /* more members than SYNC_GEARBOX_MAX_* */
-    SYNC_GB_SAME_BODY,          /* a mesh between two gears that turn as one body */
-    SYNC_GB_LOOP,               /* the mesh closes a loop of the train (its gears already turn
-                                   together through the meshes before it) */
-    SYNC_GB_ENDS_JOINED,        /* in neutral this mesh makes the input turn with the output */
-    SYNC_GB_INPUT_IS_OUTPUT,    /* the clutch's shaft is the output shaft */
-    SYNC_GB_UNDETERMINED,       /* the body turns with neither the input nor the output */
-    SYNC_GB_SIDE_SAME_BODY,     /* the side's gear already turns with the synchronizer's shaft */
-    SYNC_GB_SIDE_SAME_END,      /* the side's gear and the shaft turn with the same end: engaging
-                                   it would lock the train (or transmit nothing) */
-    SYNC_GB_SAME_RATIO,         /* two speeds have the same ratio (other, other_side: the first) */
-    SYNC_GB_NO_FREE_INERTIA,    /* nothing with inertia turns with the side's free member */
-    SYNC_GB_NO_HELD_INERTIA,    /* nothing with inertia turns with the side's held member */
-    SYNC_GB_RANGE               /* the train's ratios make a speed ratio or an inertia overflow */
+    SYNC_GB_NOT_FINITE = 1,  /* a number is NaN or infinite */
+    SYNC_GB_NEGATIVE,        /* must be >= 0 */
+    SYNC_GB_NOT_POSITIVE,    /* must be > 0 */
+    SYNC_GB_NOT_INCREASING,  /* a table axis must increase strictly */
+    SYNC_GB_TABLE_SIZE,      /* a table with no point, or torques not n_temperature * n_speed */
+    SYNC_GB_INDEX,           /* an index out of range (a caller bug: the api resolves names) */
+    SYNC_GB_TOO_MANY,        /* more members than SYNC_GEARBOX_MAX_* */
+    SYNC_GB_SAME_BODY,       /* a mesh between two gears that turn as one body */
+    SYNC_GB_LOOP,            /* the mesh closes a loop of the train (its gears already turn
+                                together through the meshes before it) */
+    SYNC_GB_ENDS_JOINED,     /* in neutral this mesh makes the input turn with the output */
+    SYNC_GB_INPUT_IS_OUTPUT, /* the clutch's shaft is the output shaft */
+    SYNC_GB_UNDETERMINED,    /* the body turns with neither the input nor the output */
+    SYNC_GB_SIDE_SAME_BODY,  /* the side's gear already turns with the synchronizer's shaft */
+    SYNC_GB_SIDE_SAME_END,   /* the side's gear and the shaft turn with the same end: engaging
+                                it would lock the train (or transmit nothing) */
+    SYNC_GB_SAME_RATIO,      /* two speeds have the same ratio (other, other_side: the first) */
+    SYNC_GB_NO_FREE_INERTIA, /* nothing with inertia turns with the side's free member */
+    SYNC_GB_NO_HELD_INERTIA, /* nothing with inertia turns with the side's held member */
+    SYNC_GB_RANGE,           /* the train's ratios make a speed ratio or an inertia overflow */
+    SYNC_GB_SENSE            /* a forward side turns the output the other way than the first
+                                forward speed (other, other_side), or a reverse side the same
+                                way */
 } sync_gb_reason;
 
 /* Two speeds whose ratios agree to this relative difference are the same speed (refused). */
@@ -160,41 +165,43 @@ typedef enum {
 
 typedef struct {
     sync_gb_member member;
-    size_t index;       /* which shaft, gear, mesh or synchronizer (0 for clutch and output) */
-    size_t side;        /* a synchronizer's side, or a mesh's gear (0, 1); SIZE_MAX otherwise */
+    size_t index; /* which shaft, gear, mesh or synchronizer (0 for clutch and output) */
+    size_t side;  /* a synchronizer's side, or a mesh's gear (0, 1); SIZE_MAX otherwise */
     sync_gb_field field;
     size_t field_index; /* an element of a table, or SIZE_MAX */
     sync_gb_reason reason;
     size_t other, other_side; /* SYNC_GB_SAME_RATIO: the synchronizer and side with that ratio */
 } sync_gb_issue;
 
-/* ---- What the train is, solved ---------------------------------------------------------------- */
+/* ---- What the train is, solved ----------------------------------------------------------------
+ */
 
 typedef enum { SYNC_END_NONE = 0, SYNC_END_INPUT = 1, SYNC_END_OUTPUT = 2 } sync_gb_end;
 
 /* One speed: a synchronizer's side engaged. */
 typedef struct {
     size_t synchronizer, side;
-    double ratio;          /* i = omega_in / omega_out with it engaged (< 0: a reverse) */
-    bool gear_is_free;     /* the gear turns with the input (it is synchronized); else the sleeve's
-                              shaft does */
+    double ratio;      /* i = omega_in / omega_out with it engaged, times sense: > 0 forward */
+    bool gear_is_free; /* the gear turns with the input (it is synchronized); else the sleeve's
+                          shaft does */
     size_t free_body, held_body;
-    double rho_free;       /* omega_free / omega_in (signed) */
-    double rho_held;       /* omega_held / omega_out (signed) */
-    double inertia_free;   /* what turns with the free member, reflected to it, kg*m^2 */
-    double inertia_held;   /* the same for the held member, the vehicle included, kg*m^2 */
+    double rho_free;     /* omega_free / omega_in (signed) */
+    double rho_held;     /* omega_held / omega_out (signed) */
+    double inertia_free; /* what turns with the free member, reflected to it, kg*m^2 */
+    double inertia_held; /* the same for the held member, the vehicle included, kg*m^2 */
 } sync_gb_speed;
 
 /* A gear train analysed: its bodies, the end each turns with in neutral, its speeds. */
 typedef struct {
     size_t n_bodies; /* shafts first (body k is shaft k), then the free gears in order */
     size_t body_of_gear[SYNC_GEARBOX_MAX_GEARS];
-    unsigned char end[SYNC_GEARBOX_MAX_BODIES];   /* sync_gb_end */
-    double rho[SYNC_GEARBOX_MAX_BODIES];          /* omega_body / omega of its end (signed) */
-    double inertia[SYNC_GEARBOX_MAX_BODIES];      /* the body's own parts, kg*m^2 */
-    size_t parent_mesh[SYNC_GEARBOX_MAX_BODIES];  /* the mesh towards its end (SIZE_MAX at it) */
-    size_t n_speeds; /* one per synchronizer side, in order */
+    unsigned char end[SYNC_GEARBOX_MAX_BODIES];  /* sync_gb_end */
+    double rho[SYNC_GEARBOX_MAX_BODIES];         /* omega_body / omega of its end (signed) */
+    double inertia[SYNC_GEARBOX_MAX_BODIES];     /* the body's own parts, kg*m^2 */
+    size_t parent_mesh[SYNC_GEARBOX_MAX_BODIES]; /* the mesh towards its end (SIZE_MAX at it) */
+    size_t n_speeds;                             /* one per synchronizer side, in order */
     sync_gb_speed speeds[SYNC_GEARBOX_MAX_SPEEDS];
+    double sense; /* +1 or -1: the sign of omega_in / omega_out of the forward speeds */
 } sync_gb_train;
 
 /*

@@ -25,8 +25,7 @@ double sync_viscosity(double nu40, double nu100, double celsius) {
 
 /* The piecewise-linear row f(v) through (speed[k], row[k]), held beyond its ends: its integral
  * over [lo, hi], 0 <= lo <= hi. */
-static double row_integral(const double *speed, const double *row, size_t n, double lo,
-                           double hi) {
+static double row_integral(const double *speed, const double *row, size_t n, double lo, double hi) {
     double sum = 0.0;
     if (lo < speed[0]) { /* held at row[0] below the first speed */
         double e = fmin(hi, speed[0]);

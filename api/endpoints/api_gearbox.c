@@ -1,4 +1,5 @@
-/* api_gearbox.c - POST /v1/gearbox: every shift of a gear train at every oil temperature, solved. */
+/* api_gearbox.c - POST /v1/gearbox: every shift of a gear train at every oil temperature, solved.
+ */
 #include "api_endpoints.h"
 
 #include <math.h>
@@ -98,7 +99,9 @@ void api_gb_row_head(api_buf *b, const gb_job *job, const gb_row *r) {
     api_buf_member_number(b, "difference", r->kin.speed_gear - r->kin.speed_sleeve, true);
     api_buf_printf(b, "},\"synchronized\":\"%s\"", sp->gear_is_free ? "gear" : "sleeve");
     api_buf_member_number(b, "reflected_inertia", sp->inertia_free, true);
-    api_buf_member_number(b, "drag_torque", r->drag, true);
+    /* the mean drag, positive where it opposes the free member's rotation before the shift */
+    api_buf_member_number(b, "drag_torque", (r->kin.speed_free < 0.0 ? -r->drag : r->drag) + 0.0,
+                          true);
 }
 
 /* The figures of a plan answer into the row, and their shares of the designer's limits. */
@@ -172,8 +175,8 @@ static int solve_row(gb_job *job, size_t i, api_buf *answer) {
             api_json_write(b, x);
             first = false;
             const cJSON *code = cJSON_GetObjectItemCaseSensitive(x, "code");
-            r->blocker_early |= cJSON_IsString(code) &&
-                                strcmp(code->valuestring, "blocker_indexes_early") == 0;
+            r->blocker_early |=
+                cJSON_IsString(code) && strcmp(code->valuestring, "blocker_indexes_early") == 0;
         }
         if (r->drag_clamped) {
             api_buf_warning(b, &first, "drag_table_clamped",

@@ -168,8 +168,8 @@ static void warning_message(api_buf *m, const gb_job *job, warning w, size_t cou
 }
 
 static void warnings(api_buf *b, const gb_job *job) {
-    static const char *const codes[W_KINDS] = {"over_limit",          "not_synchronized",
-                                               "time_budget",         "blocker_indexes_early",
+    static const char *const codes[W_KINDS] = {"over_limit",         "not_synchronized",
+                                               "time_budget",        "blocker_indexes_early",
                                                "drag_table_clamped", "viscosity_low"};
     api_buf_puts(b, ",\"warnings\":[");
     bool first = true;

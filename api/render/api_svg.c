@@ -38,7 +38,7 @@ static double py(const panel *p, double y) {
     return p->top + p->height - (y - p->ymin) / (p->ymax - p->ymin) * p->height;
 }
 
-static void text(api_buf *b, const char *s) { /* XML-escaped */
+void api_svg_text(api_buf *b, const char *s) {
     for (; *s; s++) {
         switch (*s) {
             case '&':
@@ -127,12 +127,12 @@ static void axes(api_buf *b, const panel *p, const char *xlabel, const char *yla
     }
     api_buf_printf(b, "<text x=\"%.3f\" y=\"%.3f\" text-anchor=\"middle\">", p->left + p->width / 2,
                    p->top + p->height + 33);
-    text(b, xlabel);
+    api_svg_text(b, xlabel);
     api_buf_printf(b,
                    "</text><text transform=\"translate(%.3f,%.3f) rotate(-90)\" "
                    "text-anchor=\"middle\">",
                    p->left - 52, p->top + p->height / 2);
-    text(b, ylabel);
+    api_svg_text(b, ylabel);
     api_buf_puts(b, "</text>\n</g>\n");
 }
 
@@ -140,7 +140,7 @@ static void axes(api_buf *b, const panel *p, const char *xlabel, const char *yla
 static void series(api_buf *b, const panel *p, const double *x, const double *y, size_t n,
                    const char *name, const char *colour, bool dots) {
     api_buf_printf(b, "<g class=\"series\" clip-path=\"url(#clip%d)\" data-series=\"", p->clip);
-    text(b, name);
+    api_svg_text(b, name);
     api_buf_puts(b, "\">");
     bool open = false;
     for (size_t i = 0; i < n; i++) {
@@ -183,7 +183,7 @@ static void vline(api_buf *b, const panel *p, double x, const char *colour, cons
                    "fill=\"%s\" text-anchor=\"end\">",
                    px(p, x), p->top, px(p, x), p->top + p->height, colour, px(p, x) - 4,
                    p->top + p->height - 8 - 16 * row, colour);
-    text(b, label);
+    api_svg_text(b, label);
     api_buf_puts(b, "</text></g>\n");
 }
 
@@ -201,7 +201,7 @@ static void legend(api_buf *b, const panel *p, const char *const *names, const c
                        "stroke-width=\"3\"/><text x=\"%.1f\" y=\"%.1f\">",
                        x + 8, y + 14 + 18 * (double)i, x + 30, y + 14 + 18 * (double)i, colours[i],
                        x + 36, y + 18 + 18 * (double)i);
-        text(b, names[i]);
+        api_svg_text(b, names[i]);
         api_buf_puts(b, "</text>");
     }
     api_buf_puts(b, "</g>\n");
@@ -215,7 +215,7 @@ static void begin(api_buf *b, const char *title) {
         "font-size=\"12\">\n<rect width=\"100%%\" height=\"100%%\" fill=\"#fafafa\"/>\n"
         "<text x=\"%d\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">",
         FIG_W, FIG_H, FIG_W, FIG_H, FIG_W / 2);
-    text(b, title);
+    api_svg_text(b, title);
     api_buf_puts(b, "</text>\n");
 }
 

@@ -1,4 +1,5 @@
-/* api_decode_gearbox.c - a /v1/gearbox request decoded: shafts, gears, meshes, synchronizers, oil. */
+/* api_decode_gearbox.c - a /v1/gearbox request decoded: shafts, gears, meshes, synchronizers, oil.
+ */
 #include "api_request.h"
 
 #include <math.h>
@@ -62,8 +63,8 @@ static void unique(api_decoder *d, const char *const *names, size_t i, const cha
         if (names[j] != NULL && strcmp(names[j], names[i]) == 0) {
             size_t saved = d->path.len;
             api_path_push_key(&d->path, key);
-            api_problem_add(d->problems, d->path.data, "repeats the name of %s %zu: names are unique",
-                            what, j);
+            api_problem_add(d->problems, d->path.data,
+                            "repeats the name of %s %zu: names are unique", what, j);
             api_path_pop(&d->path, saved);
             return;
         }
@@ -127,7 +128,8 @@ static void decode_drag(api_decoder *d, const cJSON *node, sync_drag *out) {
             s = api_decode_number_array(d, f[2], "speed", &ns, SYNC_DRAG_TABLE_MAX_POINTS);
         }
         const cJSON *rows = array_at(d, f[3], "torque", 1, SYNC_DRAG_TABLE_MAX_POINTS, true);
-        double *torque = t && s && rows ? api_arena_alloc(d->arena, nt * ns * sizeof *torque) : NULL;
+        double *torque =
+            t && s && rows ? api_arena_alloc(d->arena, nt * ns * sizeof *torque) : NULL;
         if (torque != NULL && (size_t)cJSON_GetArraySize(rows) != nt) {
             api_decode_problem_at(d, "torque", "must have one row per temperature");
             torque = NULL;
@@ -251,8 +253,7 @@ static void decode_meshes(api_decoder *d, const cJSON *arr, api_gearbox *g, sync
             } else if (meshes[i].gear[0] != SIZE_MAX && meshes[i].gear[1] != SIZE_MAX) {
                 double z0 = teeth[meshes[i].gear[0]], z1 = teeth[meshes[i].gear[1]];
                 if (isnan(z0) || isnan(z1)) {
-                    api_decode_problem_at(d, NULL,
-                                          "needs a ratio, or teeth on both of its gears");
+                    api_decode_problem_at(d, NULL, "needs a ratio, or teeth on both of its gears");
                 }
                 meshes[i].ratio = z1 / z0; /* |omega_0 / omega_1| = z_1 / z_0 */
             }
@@ -294,7 +295,8 @@ static void decode_design(api_decoder *d, const cJSON *ring, const cJSON *actuat
 static void decode_synchronizers(api_decoder *d, const cJSON *arr, api_gearbox *g,
                                  sync_gb_synchronizer *syncs) {
     static const char *const names[] = {"name", "shaft", "ring_inertia", "actuation", "sides"};
-    static const char *const side_names[] = {"speed", "gear", "ring_inertia", "actuation"};
+    static const char *const side_names[] = {"speed", "gear", "reverse", "ring_inertia",
+                                             "actuation"};
     size_t i = 0, saved;
     const cJSON *s;
     g->n_speeds = 0;
@@ -310,22 +312,26 @@ static void decode_synchronizers(api_decoder *d, const cJSON *arr, api_gearbox *
             const cJSON *sides = array_at(d, f[4], "sides", 1, 2, true), *e;
             size_t k = 0, inner;
             cJSON_ArrayForEach(e, sides) {
-                const cJSON *h[4];
+                const cJSON *h[5];
                 size_t sp = g->n_speeds++;
                 syncs[i].sides = k + 1;
                 syncs[i].gear[k] = SIZE_MAX;
                 g->speed_name[sp] = NULL;
-                if (element(d, e, "sides", k, side_names, 4, h, &inner)) {
+                if (element(d, e, "sides", k, side_names, 5, h, &inner)) {
                     g->speed_name[sp] = name_at(d, h[0], "speed");
                     unique(d, g->speed_name, sp, "speed", "speed (synchronizer side)");
                     syncs[i].gear[k] =
                         resolve(d, h[1], "gear", g->gear_name, g->gb.n_gears, "gear");
+                    if (h[2] != NULL && !cJSON_IsBool(h[2])) {
+                        api_decode_type_problem(d, "reverse", h[2], "a boolean");
+                    }
+                    syncs[i].reverse[k] = cJSON_IsTrue(h[2]);
                     side_design own;
-                    decode_design(d, h[2], h[3], &common, &own);
-                    if (!isfinite(own.ring_inertia) && h[2] == NULL) {
-                        api_decode_problem_at(
-                            d, "ring_inertia",
-                            "is required (here or on the synchronizer): the blocker ring's inertia");
+                    decode_design(d, h[3], h[4], &common, &own);
+                    if (!isfinite(own.ring_inertia) && h[3] == NULL) {
+                        api_decode_problem_at(d, "ring_inertia",
+                                              "is required (here or on the synchronizer): the "
+                                              "blocker ring's inertia");
                     }
                     if (own.actuation == NULL) {
                         api_decode_problem_at(d, "actuation",
@@ -372,7 +378,8 @@ static void decode_output(api_decoder *d, const cJSON *node, api_gearbox *g) {
     g->gb.output = SIZE_MAX;
     g->omega_out = NAN;
     if (node == NULL) {
-        api_decode_problem_at(d, "output", "is required (its shaft, and its speed or the vehicle's)");
+        api_decode_problem_at(d, "output",
+                              "is required (its shaft, and its speed or the vehicle's)");
         return;
     }
     if (!api_decode_members(d, node, "output", names, 4, f)) {
@@ -432,8 +439,8 @@ static void decode_oil(api_decoder *d, const cJSON *node, api_gearbox *g) {
     }
     if (array_at(d, f[2], "temperatures", 1, SYNC_GEARBOX_MAX_TEMPERATURES, true)) {
         size_t n = 0;
-        const double *t = api_decode_number_array(d, f[2], "temperatures", &n,
-                                                  SYNC_GEARBOX_MAX_TEMPERATURES);
+        const double *t =
+            api_decode_number_array(d, f[2], "temperatures", &n, SYNC_GEARBOX_MAX_TEMPERATURES);
         size_t at = d->path.len;
         for (size_t k = 0; t != NULL && k < n; k++) {
             g->temperature[k] = t[k];
@@ -492,8 +499,8 @@ static void *members_of(api_decoder *d, const cJSON *arr, size_t size, size_t *n
 }
 
 bool api_decode_gearbox(api_decoder *d, const cJSON *root, api_gearbox *g) {
-    static const char *const names[] = {"shafts", "oil",    "gears",   "meshes",
-                                        "clutch", "output", "synchronizers", "shifts",
+    static const char *const names[] = {"shafts", "oil",     "gears",         "meshes",
+                                        "clutch", "output",  "synchronizers", "shifts",
                                         "limits", "horizon", "requests"};
     memset(g, 0, sizeof *g);
     const cJSON *f[11];
@@ -504,7 +511,8 @@ bool api_decode_gearbox(api_decoder *d, const cJSON *root, api_gearbox *g) {
     const cJSON *shafts = array_at(d, f[0], "shafts", 2, SYNC_GEARBOX_MAX_SHAFTS, true);
     const cJSON *gears = array_at(d, f[2], "gears", 1, SYNC_GEARBOX_MAX_GEARS, true);
     const cJSON *meshes = array_at(d, f[3], "meshes", 1, SYNC_GEARBOX_MAX_MESHES, true);
-    const cJSON *syncs = array_at(d, f[6], "synchronizers", 1, SYNC_GEARBOX_MAX_SYNCHRONIZERS, true);
+    const cJSON *syncs =
+        array_at(d, f[6], "synchronizers", 1, SYNC_GEARBOX_MAX_SYNCHRONIZERS, true);
     sync_part *shaft = members_of(d, shafts, sizeof *shaft, &g->gb.n_shafts);
     g->shaft_name = members_of(d, shafts, sizeof *g->shaft_name, &n);
     sync_gb_gear *gear = members_of(d, gears, sizeof *gear, &g->gb.n_gears);

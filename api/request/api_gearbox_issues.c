@@ -5,8 +5,8 @@
 #include <stdio.h>
 #include <string.h>
 
-static const char *const member_key[] = {"shafts", "gears", "meshes", "synchronizers", "clutch",
-                                         "output"};
+static const char *const member_key[] = {"shafts",        "gears",  "meshes",
+                                         "synchronizers", "clutch", "output"};
 
 /* The pointer of a part's field: /shafts/2/drag/torque/1/3 and the like. */
 static void field_pointer(api_buf *p, const api_gearbox *g, const sync_gb_issue *is) {
@@ -57,7 +57,8 @@ static void field_pointer(api_buf *p, const api_gearbox *g, const sync_gb_issue 
 
 static void pointer(api_buf *p, const api_gearbox *g, const sync_gb_issue *is) {
     api_buf_printf(p, "/%s", member_key[is->member]);
-    if (is->member != SYNC_GB_CLUTCH && is->member != SYNC_GB_OUTPUT && is->reason != SYNC_GB_TOO_MANY) {
+    if (is->member != SYNC_GB_CLUTCH && is->member != SYNC_GB_OUTPUT &&
+        is->reason != SYNC_GB_TOO_MANY) {
         api_buf_printf(p, "/%zu", is->index);
     }
     field_pointer(p, g, is);
@@ -84,11 +85,23 @@ static void loop_text(api_buf *m, const api_gearbox *g, size_t mesh) {
     api_buf_puts(m, " already turn together through mesh");
     for (size_t k = 0; k < n; k++) {
         const sync_gb_mesh *x = &g->gb.meshes[path[k]];
-        api_buf_printf(m, "%s %zu (%s-%s)", k ? "," : n > 1 ? "es" : "", path[k],
-                       g->gear_name[x->gear[0]], g->gear_name[x->gear[1]]);
+        api_buf_printf(m, "%s %zu (%s-%s)",
+                       k       ? ","
+                       : n > 1 ? "es"
+                               : "",
+                       path[k], g->gear_name[x->gear[0]], g->gear_name[x->gear[1]]);
     }
     api_buf_puts(m, "; a gear train must be a tree of shafts: leave one mesh out or mount a "
                     "gear free on its shaft");
+}
+
+/* The name of the speed a synchronizer's side makes. */
+static const char *speed_of(const api_gearbox *g, size_t sync, size_t side) {
+    size_t first = 0;
+    for (size_t k = 0; k < sync; k++) {
+        first += g->gb.synchronizers[k].sides;
+    }
+    return g->speed_name[first + side];
 }
 
 static void message(api_buf *m, const api_gearbox *g, const sync_gb_issue *is) {
@@ -161,17 +174,12 @@ static void message(api_buf *m, const api_gearbox *g, const sync_gb_issue *is) {
                            "output's",
                            g->shaft_name[y->shaft]);
             return;
-        case SYNC_GB_SAME_RATIO: {
-            size_t first = 0;
-            for (size_t k = 0; k < is->other; k++) {
-                first += g->gb.synchronizers[k].sides;
-            }
+        case SYNC_GB_SAME_RATIO:
             api_buf_printf(m,
                            "makes a speed with the same ratio as speed %s (to 1e-9): a shift "
                            "between them synchronizes nothing",
-                           g->speed_name[first + is->other_side]);
+                           speed_of(g, is->other, is->other_side));
             return;
-        }
         case SYNC_GB_NO_FREE_INERTIA:
             api_buf_puts(m, "makes a speed whose synchronized member has no inertia turning with "
                             "it: give the shafts and gears on the input's side their inertia");
@@ -180,6 +188,19 @@ static void message(api_buf *m, const api_gearbox *g, const sync_gb_issue *is) {
             api_buf_puts(m, "makes a speed whose held member has no inertia turning with it: give "
                             "the output shaft (or output.inertia) an inertia; the plan's gear "
                             "body needs one, though t_s does not depend on it");
+            return;
+        case SYNC_GB_SENSE:
+            if (y->reverse[is->side]) {
+                api_buf_printf(m,
+                               "makes a reverse speed that turns the output the same way as the "
+                               "forward speed %s: a reverse needs one more mesh (an idler)",
+                               speed_of(g, is->other, is->other_side));
+            } else {
+                api_buf_printf(m,
+                               "makes a speed that turns the output the other way than speed %s: "
+                               "mark it \"reverse\": true, or check its meshes",
+                               speed_of(g, is->other, is->other_side));
+            }
             return;
         case SYNC_GB_RANGE:
             api_buf_puts(m, "makes a speed whose ratio or reflected inertia overflows double "
