@@ -270,6 +270,42 @@ paths:
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
         '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
+  /v1/gearbox:
+    post:
+      tags: [plans]
+      operationId: gearbox
+      parameters: [{$ref: '#/components/parameters/Format'}]
+      summary: Every synchronizer of a gearbox for every shift at every oil temperature
+      description: |
+        A gear train (shafts, gears fixed or free, meshes by teeth or ratio, the clutch side and
+        the output side, synchronizers with each side's design) is checked as a tree of shafts
+        (a mesh that closes a loop is refused by its pointer) and solved for its speeds. Each
+        shift (all up, down and skip shifts, or a list) at each oil temperature is a row: the
+        synchronizer that engages the target speed, its sleeve and gear speeds, the inertia
+        reflected to the member it brings to speed, the drag (oil viscosity by Ubbelohde-Walther,
+        DIN 51563) and the figures of /v1/plan's answer to the plan request built for it (shown
+        with "requests": true). The worst row per synchronizer and figure, and warnings.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/GearboxRequest'}
+      responses:
+        '200':
+          description: The matrix of rows, the worst rows, warnings
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Gearbox'}
+            text/csv:
+              schema: {type: string, description: 'RFC 4180 CSV, one row per matrix row, units in the column names, numbers exactly as in the JSON'}
+            image/svg+xml:
+              schema: {type: string, description: 'an SVG 800 wide: shifts by figures and oil temperatures, each cell coloured by the share of its limit used'}
+        '400': {$ref: '#/components/responses/MalformedJson'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '406': {$ref: '#/components/responses/NotAcceptable'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
   /healthz:
     get:
       security: []
@@ -1207,3 +1243,289 @@ components:
         errors_omitted: {type: integer, description: 'problems found beyond the first 100 listed'}
         horizon: {type: number}
         mean_net_torque: {type: number, description: 'mean of M_F - M_v - M_d over the horizon, N*m'}
+    Name:
+      type: string
+      minLength: 1
+      maxLength: 64
+      description: A member's name, unique among its kind, by which others refer to it
+    Drag:
+      description: A part's oil drag, opposing its rotation
+      oneOf:
+        - type: object
+          additionalProperties: false
+          required: [type, coefficient]
+          properties:
+            type: {const: viscous}
+            coefficient: {type: number, minimum: 0, description: '|M| = coefficient * nu * |omega|: N*m per (mm^2/s * rad/s)'}
+        - type: object
+          additionalProperties: false
+          required: [type, temperature, speed, torque]
+          description: Bilinear over (temperature, |omega|), held at its edges (warning drag_table_clamped)
+          properties:
+            type: {const: table}
+            temperature: {type: array, minItems: 1, maxItems: 256, items: {type: number}, description: 'degC, strictly increasing'}
+            speed: {type: array, minItems: 1, maxItems: 256, items: {type: number, minimum: 0}, description: 'rad/s, strictly increasing'}
+            torque:
+              type: array
+              minItems: 1
+              maxItems: 256
+              description: N*m >= 0, one row per temperature, one value per speed
+              items: {type: array, items: {type: number, minimum: 0}}
+    GearboxSide:
+      type: object
+      additionalProperties: false
+      required: [speed, gear]
+      properties:
+        speed: {$ref: '#/components/schemas/Name', description: 'the speed (gear ratio) this side engages, named for the shifts'}
+        gear: {$ref: '#/components/schemas/Name', description: 'the gear it locks to the synchronizer''s shaft'}
+        reverse: {type: boolean, default: false, description: 'a reverse speed: it must turn the output against the forward speeds'}
+        ring_inertia: {type: number, exclusiveMinimum: 0, description: 'the blocker ring, kg*m^2 (else the synchronizer''s)'}
+        actuation: {$ref: '#/components/schemas/Actuation', description: 'this side''s design (else the synchronizer''s)'}
+    GearboxRequest:
+      type: object
+      additionalProperties: false
+      required: [shafts, gears, meshes, clutch, output, synchronizers]
+      properties:
+        shafts:
+          type: array
+          minItems: 2
+          maxItems: 16
+          items:
+            type: object
+            additionalProperties: false
+            required: [name, inertia]
+            properties:
+              name: {$ref: '#/components/schemas/Name'}
+              inertia: {type: number, minimum: 0, description: 'kg*m^2, the shaft alone'}
+              drag: {$ref: '#/components/schemas/Drag'}
+        gears:
+          type: array
+          minItems: 1
+          maxItems: 64
+          items:
+            type: object
+            additionalProperties: false
+            required: [name, shaft]
+            properties:
+              name: {$ref: '#/components/schemas/Name'}
+              shaft: {$ref: '#/components/schemas/Name', description: 'the shaft it sits on'}
+              mounting: {type: string, enum: [fixed, free], default: fixed, description: 'fixed turns with the shaft; free turns on it until a synchronizer locks it'}
+              teeth: {type: integer, minimum: 1, maximum: 10000}
+              inertia: {type: number, minimum: 0, default: 0, description: 'kg*m^2'}
+              drag: {$ref: '#/components/schemas/Drag'}
+        meshes:
+          type: array
+          minItems: 1
+          maxItems: 64
+          items:
+            type: object
+            additionalProperties: false
+            required: [gears]
+            properties:
+              gears: {type: array, minItems: 2, maxItems: 2, items: {$ref: '#/components/schemas/Name'}}
+              ratio: {type: number, exclusiveMinimum: 0, description: '|omega of the first / omega of the second|; else teeth of the second over teeth of the first'}
+              internal: {type: boolean, default: false, description: 'an internal (ring) gear pair: both turn the same way'}
+        clutch:
+          type: object
+          additionalProperties: false
+          required: [shaft]
+          description: The clutch side, open during a shift; its disc turns with the input shaft
+          properties:
+            shaft: {$ref: '#/components/schemas/Name'}
+            disc_inertia: {type: number, minimum: 0, default: 0, description: 'kg*m^2'}
+            drag: {$ref: '#/components/schemas/Drag'}
+        output:
+          type: object
+          additionalProperties: false
+          required: [shaft]
+          description: The output shaft and its speed (given, or the vehicle's speed times the final drive over the tyre radius), held by the vehicle during a shift
+          properties:
+            shaft: {$ref: '#/components/schemas/Name'}
+            speed: {type: number, exclusiveMinimum: 0, description: 'rad/s'}
+            vehicle:
+              type: object
+              additionalProperties: false
+              required: [speed, tyre_radius]
+              properties:
+                speed: {type: number, exclusiveMinimum: 0, description: 'm/s'}
+                tyre_radius: {type: number, exclusiveMinimum: 0, description: 'm'}
+                final_drive: {type: number, exclusiveMinimum: 0, default: 1}
+            inertia: {type: number, minimum: 0, default: 0, description: 'the vehicle reflected to the output shaft, kg*m^2'}
+        synchronizers:
+          type: array
+          minItems: 1
+          maxItems: 16
+          items:
+            type: object
+            additionalProperties: false
+            required: [name, shaft, sides]
+            properties:
+              name: {$ref: '#/components/schemas/Name'}
+              shaft: {$ref: '#/components/schemas/Name', description: 'its hub and sleeve turn with this shaft'}
+              ring_inertia: {type: number, exclusiveMinimum: 0, description: 'kg*m^2, for sides that give none'}
+              actuation: {$ref: '#/components/schemas/Actuation', description: 'the design of sides that give none'}
+              sides: {type: array, minItems: 1, maxItems: 2, items: {$ref: '#/components/schemas/GearboxSide'}}
+        oil:
+          type: object
+          additionalProperties: false
+          required: [viscosity_40, viscosity_100, temperatures]
+          description: Required when any part has a drag law
+          properties:
+            viscosity_40: {type: number, description: 'mm^2/s at 40 degC, above viscosity_100'}
+            viscosity_100: {type: number, exclusiveMinimum: 0.2, description: 'mm^2/s at 100 degC'}
+            temperatures: {type: array, minItems: 1, maxItems: 16, items: {type: number, minimum: -100, maximum: 300}, description: 'degC: each shift is a row at each'}
+        shifts:
+          description: all up, down and skip shifts between the forward speeds (the default), or a list
+          oneOf:
+            - {const: all}
+            - type: array
+              minItems: 1
+              maxItems: 1024
+              items:
+                type: object
+                additionalProperties: false
+                required: [from, to]
+                properties:
+                  from: {$ref: '#/components/schemas/Name'}
+                  to: {$ref: '#/components/schemas/Name'}
+        limits:
+          type: object
+          additionalProperties: false
+          properties:
+            t_s: {type: number, exclusiveMinimum: 0, description: 'the designer''s longest synchronization time, s'}
+        horizon: {type: number, exclusiveMinimum: 0, maximum: 1000000, description: 'passed to every plan, s'}
+        requests: {type: boolean, default: false, description: 'each row also gives the /v1/plan request it answers'}
+    GearboxFigure:
+      type: [object, 'null']
+      additionalProperties: false
+      required: [row, value]
+      properties:
+        row: {type: integer, minimum: 0}
+        value: {type: number}
+    GearboxWorst:
+      type: object
+      additionalProperties: false
+      required: [t_s, friction_work, energy_per_area, power_per_area_peak, pressure_max, safety_min]
+      description: The row with each figure's worst value (the least blocking safety, the largest of the others); null when no row has it
+      properties:
+        synchronizer: {$ref: '#/components/schemas/Name'}
+        t_s: {$ref: '#/components/schemas/GearboxFigure'}
+        friction_work: {$ref: '#/components/schemas/GearboxFigure'}
+        energy_per_area: {$ref: '#/components/schemas/GearboxFigure'}
+        power_per_area_peak: {$ref: '#/components/schemas/GearboxFigure'}
+        pressure_max: {$ref: '#/components/schemas/GearboxFigure'}
+        safety_min: {$ref: '#/components/schemas/GearboxFigure'}
+    GearboxRow:
+      type: object
+      additionalProperties: false
+      required: [from, to, kind, skip, synchronizer, gear, oil_temperature, viscosity, speed, synchronized,
+                 reflected_inertia, drag_torque, status, t_s, friction_work, energy_per_area,
+                 power_per_area_peak, pressure_max, safety_min, limit_share, warnings]
+      properties:
+        from: {$ref: '#/components/schemas/Name'}
+        to: {$ref: '#/components/schemas/Name'}
+        kind: {type: string, enum: [up, down]}
+        skip: {type: integer, minimum: 0, description: 'forward speeds passed over'}
+        synchronizer: {$ref: '#/components/schemas/Name'}
+        gear: {$ref: '#/components/schemas/Name'}
+        oil_temperature: {type: [number, 'null'], description: 'degC; null without oil'}
+        viscosity: {type: [number, 'null'], description: 'mm^2/s (DIN 51563)'}
+        speed:
+          type: object
+          additionalProperties: false
+          required: [sleeve, gear, difference]
+          description: Before the shift, rad/s (signed)
+          properties:
+            sleeve: {type: number}
+            gear: {type: number}
+            difference: {type: number, description: 'gear - sleeve'}
+        synchronized: {type: string, enum: [gear, sleeve], description: 'the member that turns with the input, which the synchronizer brings to speed'}
+        reflected_inertia: {type: number, exclusiveMinimum: 0, description: 'sum J_k (omega_k / omega_member)^2 over what turns with it, clutch open, kg*m^2'}
+        drag_torque: {type: number, description: 'mean drag on that member over the synchronization, N*m, positive against its rotation before the shift'}
+        status: {type: integer, enum: [200, 422]}
+        t_s: {type: [number, 'null']}
+        friction_work: {type: [number, 'null']}
+        energy_per_area: {type: [number, 'null']}
+        power_per_area_peak: {type: [number, 'null']}
+        pressure_max: {type: [number, 'null']}
+        safety_min: {type: [number, 'null']}
+        limit_share:
+          type: object
+          additionalProperties: false
+          description: Each figure over the designer's limit (the blocking safety 1/S, its limit being 1); above 1 is over
+          properties:
+            t_s: {type: number}
+            energy_per_area: {type: number}
+            power_per_area_peak: {type: number}
+            pressure_max: {type: number}
+            safety_min: {type: number}
+        warnings:
+          type: array
+          description: The plan's warnings, and drag_table_clamped
+          items:
+            type: object
+            additionalProperties: false
+            required: [code, message]
+            properties:
+              code: {type: string}
+              message: {type: string}
+        error: {$ref: '#/components/schemas/Problem'}
+        request: {$ref: '#/components/schemas/PlanRequest'}
+    Gearbox:
+      type: object
+      additionalProperties: false
+      required: [output_speed, speeds, counts, worst, warnings, rows]
+      properties:
+        output_speed: {type: number, description: 'rad/s'}
+        speeds:
+          type: array
+          description: Forward speeds from the lowest gear up, then the reverse ones
+          items:
+            type: object
+            additionalProperties: false
+            required: [name, ratio, synchronizer, gear, synchronized, reflected_inertia, held_inertia]
+            properties:
+              name: {$ref: '#/components/schemas/Name'}
+              ratio: {type: number, description: 'omega_in / omega_out; negative for a reverse'}
+              synchronizer: {$ref: '#/components/schemas/Name'}
+              gear: {$ref: '#/components/schemas/Name'}
+              synchronized: {type: string, enum: [gear, sleeve]}
+              reflected_inertia: {type: number}
+              held_inertia: {type: number, description: 'what turns with the held member, the vehicle included, kg*m^2'}
+        oil:
+          type: object
+          additionalProperties: false
+          required: [viscosity_40, viscosity_100, temperatures, viscosity]
+          properties:
+            viscosity_40: {type: number}
+            viscosity_100: {type: number}
+            temperatures: {type: array, items: {type: number}}
+            viscosity: {type: array, items: {type: number}, description: 'mm^2/s at each temperature'}
+        counts:
+          type: object
+          additionalProperties: false
+          required: [rows, ok, not_synchronized, time_budget, over_limit]
+          properties:
+            rows: {type: integer}
+            ok: {type: integer}
+            not_synchronized: {type: integer}
+            time_budget: {type: integer}
+            over_limit: {type: integer}
+        worst:
+          type: object
+          additionalProperties: false
+          required: [overall, by_synchronizer]
+          properties:
+            overall: {$ref: '#/components/schemas/GearboxWorst'}
+            by_synchronizer: {type: array, items: {$ref: '#/components/schemas/GearboxWorst'}}
+        warnings:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [code, message, rows]
+            properties:
+              code: {type: string, enum: [over_limit, not_synchronized, time_budget, blocker_indexes_early, drag_table_clamped, viscosity_low]}
+              message: {type: string}
+              rows: {type: array, items: {type: integer, minimum: 0}}
+        rows: {type: array, items: {$ref: '#/components/schemas/GearboxRow'}}

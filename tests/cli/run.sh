@@ -35,12 +35,20 @@ solve_example() {
         tolerance) jq -e '(.t_s.min <= .t_s.percentiles.p50) and (.t_s.percentiles.p50 <= .t_s.max)
                        and ((.samples.t_s|length) == .count) and (.linear.parameters|length) >= 1
                        and ((.t_s.histogram.counts|add) == .t_s.samples)' "$tmp/ans" >/dev/null ;;
+        gearbox) jq -e '(.rows|length) == .counts.rows and (.rows|length) > 0 and (.speeds|length) > 1
+                       and all(.rows[]; (.status == 200 and (.t_s > 0)) or (.status == 422 and (.error|has("type"))))
+                       and (.worst.overall|has("t_s")) and (.warnings|type == "array")' "$tmp/ans" >/dev/null ;;
         *) echo "no shape check for endpoint $ep"; false ;;
     esac
 }
 for f in "$examples"/*.json; do
     check "example $(basename "$f")" solve_example "$f"
 done
+
+# Every row of a gearbox's matrix is /v1/plan's answer to the request built by hand for it: the
+# train's kinematics, inertias, viscosity and drag computed independently (SciPy's quad).
+check "gearbox rows equal /v1/plan of the requests built by hand" \
+    /usr/bin/python3 "$here/gearbox_rows.py" "$bin" "$examples"/gearbox-*.json
 
 # Standard input gives the same bytes as the file.
 same_stdin() { cmp <("$bin" solve plan "$examples/plan.json") <("$bin" solve plan <"$examples/plan.json"); }

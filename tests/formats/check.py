@@ -18,7 +18,10 @@ BIN = sys.argv[1]
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 EX = os.path.join(TOP, "api", "examples")
 SVG = "{http://www.w3.org/2000/svg}"
-PREFIXES = ["pareto", "sweep", "batch", "inverse", "tolerance"]
+PREFIXES = ["pareto", "sweep", "batch", "inverse", "tolerance", "gearbox"]
+# a gearbox row's text columns (names, kinds), which have no unit
+GEARBOX_TEXT = ("row", "from", "to", "kind", "synchronizer", "gear", "synchronized")
+GEARBOX_FIGURES = ["t_s", "friction_work", "energy_per_area", "power_per_area_peak", "pressure_max", "safety_min"]
 passed = failed = 0
 
 
@@ -97,7 +100,8 @@ def check_csv(f, ep, req, ans, text):
     ok(text.endswith("\r\n") or text == "", name + ": RFC 4180 CRLF line ends")
     rows = list(csv.reader(io.StringIO(text, newline="")))
     head, body = rows[0], rows[1:]
-    ok(all("(" in h or h in ("reason", "index", "status", "sample", "problem_type") or h.startswith("/") for h in head),
+    ok(all("(" in h or h in ("reason", "index", "status", "sample", "problem_type") + GEARBOX_TEXT or h.startswith("/")
+           for h in head),
        name + ": units in the column names " + repr(head))
     if ep == "plan":
         check_plan_csv(name, body, ans, req, 1.0)
@@ -119,6 +123,24 @@ def check_csv(f, ep, req, ans, text):
     elif ep == "tolerance":
         ok(all(same(num(r[1]), x) for r, x in zip(body, ans["samples"]["t_s"])) and len(body) == ans["count"],
            name + ": one row per sample")
+    elif ep == "gearbox":
+        check_gearbox_csv(name, head, body, ans)
+
+
+def check_gearbox_csv(name, head, body, ans):
+    ok(len(body) == len(ans["rows"]), name + ": one CSV row per matrix row")
+    col = {h.split(" (")[0]: i for i, h in enumerate(head)}
+    for i, (r, a) in enumerate(zip(body, ans["rows"])):
+        want = {"row": str(i), "from": a["from"], "to": a["to"], "kind": a["kind"], "synchronizer": a["synchronizer"],
+                "gear": a["gear"], "synchronized": a["synchronized"],
+                "problem_type": a["error"]["type"] if "error" in a else ""}
+        nums = {"skip": a["skip"], "oil_temperature": a["oil_temperature"], "viscosity": a["viscosity"],
+                "speed_sleeve": a["speed"]["sleeve"], "speed_gear": a["speed"]["gear"],
+                "speed_difference": a["speed"]["difference"], "reflected_inertia": a["reflected_inertia"],
+                "drag_torque": a["drag_torque"], "status": a["status"]}
+        nums.update({k: a[k] for k in GEARBOX_FIGURES})
+        ok(all(r[col[k]] == v for k, v in want.items()), "%s row %d: its text columns" % (name, i))
+        ok(all(same(num(r[col[k]]), v) for k, v in nums.items()), "%s row %d: numbers exactly the JSON's" % (name, i))
 
 
 def series_points(root, label):
@@ -151,6 +173,10 @@ def check_svg(f, ep, ans, data):
     lint = subprocess.run(["xmllint", "--noout", "-"], input=data, capture_output=True)
     ok(lint.returncode == 0, name + ": xmllint: " + lint.stderr.decode()[:200])
     root = ET.fromstring(data)
+    if ep == "gearbox":  # a matrix: 800 wide, as tall as its shifts need
+        ok(root.get("width") == "800" and int(root.get("height")) >= 150, name + ": 800 wide")
+        check_gearbox_svg(name, root, ans)
+        return
     ok(root.get("width") == "800" and root.get("height") == "500", name + ": 800 x 500")
     ok(b"<script" not in data and b"@import" not in data and b"href=\"http" not in data, name + ": nothing external")
     want = {"plan": ["speed sleeve", "speed ring", "speed gear", "M_s sleeve_ring", "M_r ring_gear"],
@@ -182,6 +208,35 @@ def check_svg(f, ep, ans, data):
     ok(len(back) == len(inside), name + ": one point per value (%d vs %d)" % (len(back), len(inside)))
     ok(all(abs(bx - x) <= tx and abs(by - y) <= ty for (bx, by, tx, ty), (x, y) in zip(back, inside)),
        name + ": plotted points map back to the JSON")
+
+
+def check_gearbox_svg(name, root, ans):
+    """Every row's every figure is a cell of the matrix whose data-* hold the JSON's value and
+    share of its limit, marked over exactly when the share is above 1; heads name the units and
+    the oil temperatures; the colour scale is there."""
+    cells = {}
+    for r in root.iter(SVG + "rect"):
+        if r.get("data-row") is not None:
+            cells[(int(r.get("data-row")), r.get("data-figure"))] = r
+    ok(len(cells) == len(ans["rows"]) * len(GEARBOX_FIGURES), name + ": one cell per row and figure")
+    for i, a in enumerate(ans["rows"]):
+        for f in GEARBOX_FIGURES:
+            c = cells.get((i, f))
+            if c is None:
+                ok(False, "%s: no cell for row %d %s" % (name, i, f))
+                continue
+            share = a["limit_share"].get(f)
+            value = None if c.get("data-value") is None else float(c.get("data-value"))
+            ok(same(value, a[f]), "%s: row %d %s value %r vs %r" % (name, i, f, value, a[f]))
+            got = None if c.get("data-share") is None else float(c.get("data-share"))
+            ok(same(got, share), "%s: row %d %s share" % (name, i, f))
+            want = "no-plan" if a["status"] != 200 else "no-limit" if share is None else "over" if share > 1 else "within"
+            ok(c.get("class") == want, "%s: row %d %s is %s, not %s" % (name, i, f, c.get("class"), want))
+    text = " ".join("".join(t.itertext()) for t in root.iter(SVG + "text"))
+    temps = (ans.get("oil") or {}).get("temperatures", [])
+    ok(all(("%g \u00b0C" % t) in text for t in temps), name + ": the oil temperatures in the heads")
+    ok(all(u in text for u in ("t_s (s)", "heat (J)", "kJ/m\u00b2", "MPa", "blocking safety (1)")), name + ": units in the heads")
+    ok(any(g.get("class") == "colour-scale" for g in root.iter(SVG + "g")), name + ": the colour scale")
 
 
 def main():
