@@ -127,7 +127,7 @@ container-test: $(B)/syncplan
 # libFuzzer harnesses (clang), one per endpoint, over decode -> solve -> encode.
 FUZZ_CC    = clang
 FUZZ_FLAGS = $(CSTD) $(CPPFLAGS) -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
-FUZZ_EPS   = plan pareto sweep batch inverse tolerance
+FUZZ_EPS   = plan pareto sweep batch inverse tolerance gearbox
 FUZZ_SRC   = $(CORE_SRC) $(API_SRC)
 ep_enum    = API_$(shell echo $1 | tr a-z A-Z)
 $(B)/fuzz/fuzz_%: tests/fuzz/fuzz_api.c $(FUZZ_SRC) $(HEADERS) | deps
@@ -148,7 +148,8 @@ valgrind: $(B)/syncplan
 	@tests/valgrind.sh $(B)/syncplan
 # The README's figures, one per kind, written by syncplan itself from the examples.
 FIGURES = plan:vibration-phase0 sweep:sweep-phase sweep:sweep-grid pareto:pareto \
-          tolerance:tolerance-design-lhs inverse:inverse-vibration-window batch:batch
+          tolerance:tolerance-design-lhs inverse:inverse-vibration-window batch:batch \
+          gearbox:gearbox-layshaft
 figures: $(B)/syncplan
 	@mkdir -p api/figures; for f in $(FIGURES); do \
 	    $(B)/syncplan solve --format svg $${f%%:*} api/examples/$${f#*:}.json > api/figures/$${f#*:}.svg; done

@@ -6,6 +6,7 @@
 #include <stdalign.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <string.h>
 
 /*
@@ -256,6 +257,46 @@ static bool make_rows(api_request_ctx *c, gb_job *job) {
     return true;
 }
 
+/* A row whose speeds or drag over- or underflow has no plan request: the whole request is a 422
+ * out-of-range naming what sets those scales (the output's speed and every drag law). */
+static bool rows_in_range(const gb_job *job, api_arena *arena, api_buf *out) {
+    for (size_t i = 0; i < job->n_rows; i++) {
+        const gb_row *r = &job->rows[i];
+        if (isfinite(r->kin.speed_free) && isfinite(r->kin.speed_held) && isfinite(r->drag) &&
+            r->kin.speed_free != r->kin.speed_held) {
+            continue;
+        }
+        const sync_gearbox *gb = &job->g->gb;
+        api_problems probs;
+        api_problems_init(&probs, arena, 1 + gb->n_shafts + gb->n_gears + 1);
+        api_problem_add(&probs, "/output", "sets the speeds, which with the ratios overflow");
+        char ptr[64];
+        for (size_t k = 0; k < gb->n_shafts + gb->n_gears + 1; k++) {
+            const sync_drag *d = k < gb->n_shafts ? &gb->shafts[k].drag
+                                 : k < gb->n_shafts + gb->n_gears
+                                     ? &gb->gears[k - gb->n_shafts].part.drag
+                                     : &gb->clutch_disc.drag;
+            if (d->kind != SYNC_DRAG_NONE) {
+                snprintf(ptr, sizeof ptr,
+                         k < gb->n_shafts                 ? "/shafts/%zu/drag"
+                         : k < gb->n_shafts + gb->n_gears ? "/gears/%zu/drag"
+                                                          : "/clutch/drag",
+                         k < gb->n_shafts ? k : k - gb->n_shafts);
+                api_problem_add(&probs, ptr, "sets the drag, whose mean over- or underflows");
+            }
+        }
+        char detail[200];
+        snprintf(detail, sizeof detail,
+                 "the speeds or the drag of row %zu over- or underflow double precision: state "
+                 "the speeds and drag laws in units closer together",
+                 i);
+        api_write_problem(out, 422, "/problems/out-of-range", "Result out of range", detail, &probs,
+                          NULL);
+        return false;
+    }
+    return true;
+}
+
 int api_gearbox_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
     api_request_ctx c;
     api_ctx_init(&c, lim, "");
@@ -278,6 +319,10 @@ int api_gearbox_endpoint(const cJSON *root, const api_limits *lim, api_buf *out)
         job.viscosity[t] = sync_viscosity(g.nu40, g.nu100, g.temperature[t]);
     }
     ok = ok && make_rows(&c, &job);
+    if (ok && !rows_in_range(&job, &c.arena, out)) {
+        api_ctx_free(&c);
+        return 422;
+    }
     if (!ok) {
         if (c.arena.failed) {
             status = 503;

@@ -123,9 +123,10 @@ static int threads_section(const char *dir) {
     static const struct {
         const char *file;
         api_endpoint ep;
-    } large[3] = {{"large-sweep.json", API_SWEEP},
+    } large[4] = {{"large-sweep.json", API_SWEEP},
                   {"large-batch.json", API_BATCH},
-                  {"large-tolerance.json", API_TOLERANCE}};
+                  {"large-tolerance.json", API_TOLERANCE},
+                  {"large-gearbox.json", API_GEARBOX}}; /* 6 speeds, 30 shifts, 3 oils */
     svc_pool pool;
     svc_pool_start(&pool, 2);
     api_limits one = api_limits_default(), two = one;
@@ -134,7 +135,7 @@ static int threads_section(const char *dir) {
     printf("threads\trequest\tms_1_thread\tms_%zu_threads\tspeedup\tidentical\n",
            pool.executor.workers);
     int rc = 0;
-    for (int k = 0; k < 3; k++) {
+    for (int k = 0; k < 4; k++) {
         char path[1024];
         snprintf(path, sizeof path, "%s/%s", dir, large[k].file);
         size_t len;

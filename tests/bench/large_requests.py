@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """large_requests.py - writes the large requests that the pool shares out: a 10 000-point sweep,
-a 1000-plan batch and a 2000-sample tolerance study, into the directory given."""
+a 1000-plan batch, a 2000-sample tolerance study and a 6-speed gearbox (the layshaft example: all
+30 shifts at 3 oil temperatures, 90 plans), into the directory given."""
 import json
 import os
 import sys
@@ -34,8 +35,10 @@ def main():
     tolerance = dict(BASE, samples=0, count=2000, seed=7, tolerances=[
         {"parameter": "/loads/control", "minus": 5.0, "plus": 5.0},
         {"parameter": "/inertia/sleeve", "minus": 0.002, "plus": 0.002, "distribution": "normal"}])
+    top = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    gearbox = json.load(open(os.path.join(top, "api", "examples", "gearbox-layshaft.json")))
     for name, body in (("sweep", sweep), ("batch", {"plans": plans}),
-                       ("tolerance", tolerance)):
+                       ("tolerance", tolerance), ("gearbox", gearbox)):
         with open(os.path.join(out, "large-%s.json" % name), "w") as f:
             json.dump(body, f)
 

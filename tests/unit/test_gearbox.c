@@ -29,7 +29,8 @@ static cJSON *layshaft4(double j_in, double ring, bool inertias) {
     char body[4096];
     snprintf(
         body, sizeof body,
-        "{\"shafts\":[{\"name\":\"input\",\"inertia\":%.17g},{\"name\":\"layshaft\",\"inertia\":%g},"
+        "{\"shafts\":[{\"name\":\"input\",\"inertia\":%.17g},{\"name\":\"layshaft\",\"inertia\":%g}"
+        ","
         "{\"name\":\"output\",\"inertia\":0.005}],"
         "\"gears\":[{\"name\":\"c_in\",\"shaft\":\"input\",\"inertia\":%g},"
         "{\"name\":\"c_lay\",\"shaft\":\"layshaft\",\"inertia\":%g},"
@@ -97,8 +98,8 @@ static void one_to_two_needs_77_102_rad_s_and_121_52_j(void **state) {
     double energy = 0.5 * 0.01 * ratio4[1] * ratio4[1] * dw * dw;
     assert_within(energy, 121.52, 0.005);
     assert_close(test_num(r, "friction_work"), energy, 1e-9);
-    assert_close(test_num(r, "friction_work"), 0.5 * (0.01 * ratio4[1] * ratio4[1] + ring) * dw * dw,
-                 1e-12);
+    assert_close(test_num(r, "friction_work"),
+                 0.5 * (0.01 * ratio4[1] * ratio4[1] + ring) * dw * dw, 1e-12);
     /* and t_s = J dw / M_c, M_c = n mu F R_m / sin(alpha) (eq. 20 without loads) */
     double mc = 0.1 * 400 * 0.04 / sin(0.1134);
     assert_close(test_num(r, "t_s"), (0.01 * ratio4[1] * ratio4[1] + ring) * dw / mc, 1e-13);
@@ -154,8 +155,8 @@ static void with_oil(cJSON *g, double coefficient, const char *temperatures) {
     cJSON_AddStringToObject(drag, "type", "viscous");
     cJSON_AddNumberToObject(drag, "coefficient", coefficient);
     char oil[256];
-    snprintf(oil, sizeof oil,
-             "{\"viscosity_40\":30.8,\"viscosity_100\":5.9,\"temperatures\":%s}", temperatures);
+    snprintf(oil, sizeof oil, "{\"viscosity_40\":30.8,\"viscosity_100\":5.9,\"temperatures\":%s}",
+             temperatures);
     cJSON_AddItemToObject(g, "oil", cJSON_Parse(oil));
 }
 
@@ -216,7 +217,8 @@ static void small(small_train *s) {
     s->shafts[1] = (sync_part){.inertia = 0.02};
     s->gears[0] = (sync_gb_gear){.shaft = 0};
     s->gears[1] = (sync_gb_gear){
-        .shaft = 1, .free = true,
+        .shaft = 1,
+        .free = true,
         .part = {.inertia = 0.003, .drag = {.kind = SYNC_DRAG_VISCOUS, .coefficient = 1e-5}}};
     s->mesh = (sync_gb_mesh){.gear = {0, 1}, .ratio = 2.5};
     s->sync = (sync_gb_synchronizer){.shaft = 1, .gear = {1}, .sides = 1};
@@ -243,8 +245,8 @@ typedef struct {
 static double drag_at(void *p, double w) {
     const drag_ctx *c = p;
     double rho_in = -2.5; /* the input turns at -2.5 times the gear (an external mesh) */
-    double in = rho_in * w, m_in = sync_drag_torque(&c->s->shafts[0].drag, c->celsius, c->nu,
-                                                    fabs(in));
+    double in = rho_in * w,
+           m_in = sync_drag_torque(&c->s->shafts[0].drag, c->celsius, c->nu, fabs(in));
     double m_gear = sync_drag_torque(&c->s->gears[1].part.drag, c->celsius, c->nu, fabs(w));
     return (in > 0 ? 1 : -1) * m_in * rho_in + (w > 0 ? 1 : -1) * m_gear;
 }
@@ -261,8 +263,8 @@ static void drag_over_the_ramp_equals_a_quadrature_of_the_laws(void **state) {
     for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
         drag_ctx c = {&s, cases[k][0], sync_viscosity(30.8, 5.9, cases[k][0])};
         bool clamped;
-        double d = sync_gearbox_drag(&s.gb, &s.train, 0, c.celsius, c.nu, cases[k][1],
-                                     cases[k][2], &clamped);
+        double d = sync_gearbox_drag(&s.gb, &s.train, 0, c.celsius, c.nu, cases[k][1], cases[k][2],
+                                     &clamped);
         double q = test_integrate(drag_at, &c, cases[k][1], cases[k][2], 1e-13) /
                    (cases[k][2] - cases[k][1]);
         assert_close(d, q, 1e-10);
@@ -431,10 +433,11 @@ static void every_row_is_the_plan_of_its_request(void **state) {
     int st;
     cJSON *a = ask_gearbox(g, &st);
     assert_int_equal(st, 200);
-    static const char *const figures[][2] = {{"t_s", "t_s"},
-                                             {"friction_work", "actuation.thermal.friction_work"},
-                                             {"energy_per_area", "actuation.thermal.energy_per_area"},
-                                             {"safety_min", "actuation.blocking.safety_min"}};
+    static const char *const figures[][2] = {
+        {"t_s", "t_s"},
+        {"friction_work", "actuation.thermal.friction_work"},
+        {"energy_per_area", "actuation.thermal.energy_per_area"},
+        {"safety_min", "actuation.blocking.safety_min"}};
     const cJSON *r;
     size_t refused = 0, solved = 0;
     cJSON_ArrayForEach(r, cJSON_GetObjectItemCaseSensitive(a, "rows")) {
