@@ -377,19 +377,23 @@ size_t sync_gearbox_path(const sync_gearbox *gb, size_t a, size_t b, size_t befo
     for (size_t j = 0; j < gb->n_gears; j++) {
         n += gb->gears[j].free;
     }
-    if (a >= n || b >= n || n > SYNC_GEARBOX_MAX_BODIES || before > gb->n_meshes) {
+    if (a >= n || b >= n || n > SYNC_GEARBOX_MAX_BODIES || before > gb->n_meshes ||
+        before > SYNC_GEARBOX_MAX_MESHES) {
         return 0;
     }
     size_t via[SYNC_GEARBOX_MAX_BODIES], from[SYNC_GEARBOX_MAX_BODIES];
-    size_t queue[SYNC_GEARBOX_MAX_BODIES], head = 0, tail = 0;
+    size_t queue[SYNC_GEARBOX_MAX_BODIES], head = 0, tail = 0, ends[SYNC_GEARBOX_MAX_MESHES][2];
     bool seen[SYNC_GEARBOX_MAX_BODIES] = {false};
+    for (size_t m = 0; m < before; m++) {
+        ends[m][0] = sync_gearbox_body_of_gear(gb, gb->meshes[m].gear[0]);
+        ends[m][1] = sync_gearbox_body_of_gear(gb, gb->meshes[m].gear[1]);
+    }
     seen[a] = true;
     queue[tail++] = a;
     while (head < tail && !seen[b]) {
         size_t x = queue[head++];
         for (size_t m = 0; m < before; m++) {
-            size_t p = sync_gearbox_body_of_gear(gb, gb->meshes[m].gear[0]);
-            size_t q = sync_gearbox_body_of_gear(gb, gb->meshes[m].gear[1]);
+            size_t p = ends[m][0], q = ends[m][1];
             size_t y = p == x ? q : q == x ? p : SIZE_MAX;
             if (y != SIZE_MAX && !seen[y]) {
                 seen[y] = true;

@@ -11,6 +11,66 @@ static void name(api_buf *b, const char *s) {
     api_buf_string(b, s, strlen(s));
 }
 
+const char *const api_gb_figure_name[GB_FIGURES] = {
+    "t_s", "friction_work", "energy_per_area", "power_per_area_peak", "pressure_max", "safety_min"};
+
+void api_gb_row_head(api_buf *b, const gb_job *job, const gb_row *r) {
+    const api_gearbox *g = job->g;
+    const sync_gb_speed *sp = &job->train->speeds[r->to];
+    api_buf_puts(b, "{\"from\":");
+    api_buf_string(b, g->speed_name[r->from], strlen(g->speed_name[r->from]));
+    api_buf_puts(b, ",\"to\":");
+    api_buf_string(b, g->speed_name[r->to], strlen(g->speed_name[r->to]));
+    api_buf_printf(b, ",\"kind\":\"%s\",\"skip\":%zu,\"synchronizer\":",
+                   fabs(job->train->speeds[r->to].ratio) < fabs(job->train->speeds[r->from].ratio)
+                       ? "up"
+                       : "down",
+                   sync_gearbox_skipped(job->train, r->from, r->to));
+    const char *sync = g->sync_name[sp->synchronizer];
+    api_buf_string(b, sync, strlen(sync));
+    const char *gear = g->gear_name[g->gb.synchronizers[sp->synchronizer].gear[sp->side]];
+    api_buf_puts(b, ",\"gear\":");
+    api_buf_string(b, gear, strlen(gear));
+    api_buf_puts(b, ",\"oil_temperature\":");
+    if (r->temperature != SIZE_MAX) {
+        api_buf_number(b, g->temperature[r->temperature]);
+        api_buf_puts(b, ",\"viscosity\":");
+        api_buf_number(b, job->viscosity[r->temperature]);
+    } else {
+        api_buf_puts(b, "null,\"viscosity\":null");
+    }
+    api_buf_puts(b, ",\"speed\":{");
+    api_buf_member_number(b, "sleeve", r->kin.speed_sleeve, false);
+    api_buf_member_number(b, "gear", r->kin.speed_gear, true);
+    api_buf_member_number(b, "difference", r->kin.speed_gear - r->kin.speed_sleeve, true);
+    api_buf_printf(b, "},\"synchronized\":\"%s\"", sp->gear_is_free ? "gear" : "sleeve");
+    api_buf_member_number(b, "reflected_inertia", sp->inertia_free, true);
+    /* the mean drag, positive where it opposes the free member's rotation before the shift */
+    api_buf_member_number(b, "drag_torque", (r->kin.speed_free < 0.0 ? -r->drag : r->drag) + 0.0,
+                          true);
+}
+
+void api_gb_row_figures(api_buf *b, const gb_row *r) {
+    for (int f = 0; f < GB_FIGURES; f++) {
+        api_buf_printf(b, ",\"%s\":", api_gb_figure_name[f]);
+        if (r->has[f]) {
+            api_buf_number(b, r->value[f]);
+        } else {
+            api_buf_puts(b, "null");
+        }
+    }
+    api_buf_puts(b, ",\"limit_share\":{");
+    bool first = true;
+    for (int f = 0; f < GB_FIGURES; f++) {
+        if (r->has_share[f]) {
+            api_buf_printf(b, "%s\"%s\":", first ? "" : ",", api_gb_figure_name[f]);
+            api_buf_number(b, r->share[f]);
+            first = false;
+        }
+    }
+    api_buf_putc(b, '}');
+}
+
 static void speeds(api_buf *b, const gb_job *job) {
     const api_gearbox *g = job->g;
     size_t order[SYNC_GEARBOX_MAX_SPEEDS], n = sync_gearbox_forward_order(job->train, order);

@@ -20,28 +20,12 @@ static void field_double(api_buf *b, double v) {
     api_buf_put(b, t, api_format_double(v, t));
 }
 
-/* A text field, quoted (quotes doubled) when it holds a comma, quote or line break. */
-static void field_text(api_buf *b, const char *s) {
-    if (strpbrk(s, ",\"\r\n") == NULL) {
-        api_buf_puts(b, s);
-        return;
-    }
-    api_buf_putc(b, '"');
-    for (; *s; s++) {
-        if (*s == '"') {
-            api_buf_putc(b, '"');
-        }
-        api_buf_putc(b, *s);
-    }
-    api_buf_putc(b, '"');
-}
-
 static void header(api_buf *b, const char *const *names, size_t n) {
     for (size_t i = 0; i < n; i++) {
         if (i) {
             api_buf_putc(b, ',');
         }
-        field_text(b, names[i]);
+        api_csv_text(b, names[i]);
     }
     api_buf_puts(b, "\r\n");
 }
@@ -122,10 +106,10 @@ static bool plan_csv(const api_render_input *in, const cJSON *plan, const cJSON 
 static void sweep_csv(const cJSON *a, api_buf *b) {
     const cJSON *axes = get(a, "axes"), *ax0 = cJSON_GetArrayItem(axes, 0);
     const cJSON *ax1 = cJSON_GetArrayItem(axes, 1);
-    field_text(b, get(ax0, "parameter")->valuestring);
+    api_csv_text(b, get(ax0, "parameter")->valuestring);
     api_buf_putc(b, ',');
     if (ax1 != NULL) {
-        field_text(b, get(ax1, "parameter")->valuestring);
+        api_csv_text(b, get(ax1, "parameter")->valuestring);
         api_buf_putc(b, ',');
     }
     api_buf_puts(b, "t_s (s),reason\r\n");
@@ -143,7 +127,7 @@ static void sweep_csv(const cJSON *a, api_buf *b) {
             field_number(b, cells);
             api_buf_putc(b, ',');
             if (cJSON_IsString(rcells)) {
-                field_text(b, rcells->valuestring);
+                api_csv_text(b, rcells->valuestring);
             }
             api_buf_puts(b, "\r\n");
             cells = cells->next;
@@ -201,7 +185,7 @@ static void batch_csv(const cJSON *a, api_buf *b) {
         api_buf_putc(b, ',');
         const cJSON *type = get(get(r, "error"), "type");
         if (cJSON_IsString(type)) {
-            field_text(b, type->valuestring);
+            api_csv_text(b, type->valuestring);
         }
         api_buf_puts(b, "\r\n");
     }

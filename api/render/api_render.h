@@ -19,8 +19,10 @@ bool api_render_loads(const api_render_input *in, const cJSON *plan, const cJSON
                       double scale, api_arena *arena, double **control, double **comfort,
                       size_t *n);
 
-/* s as XML character data or attribute text (& < > " escaped), appended to b. */
+/* s as XML character data or attribute text (& < > " escaped), appended to b; as an RFC 4180
+ * field, quoted (quotes doubled) when it holds a comma, quote or line break (api_render_text.c). */
 void api_svg_text(api_buf *b, const char *s);
+void api_csv_text(api_buf *b, const char *s);
 
 /* A gearbox answer's matrix (api_render_gearbox.c): one CSV row per matrix row; an SVG of shifts
  * by figures, each cell coloured by the share of its limit used. False when memory ran out. */

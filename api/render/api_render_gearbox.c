@@ -24,21 +24,6 @@ static const struct {
 
 /* ---- CSV ------------------------------------------------------------------------------------- */
 
-static void csv_text(api_buf *b, const char *s) {
-    if (strpbrk(s, ",\"\r\n") == NULL) {
-        api_buf_puts(b, s);
-        return;
-    }
-    api_buf_putc(b, '"');
-    for (; *s; s++) {
-        if (*s == '"') {
-            api_buf_putc(b, '"');
-        }
-        api_buf_putc(b, *s);
-    }
-    api_buf_putc(b, '"');
-}
-
 static void csv_number(api_buf *b, const cJSON *n) {
     api_buf_putc(b, ',');
     if (cJSON_IsNumber(n)) {
@@ -50,7 +35,7 @@ static void csv_number(api_buf *b, const cJSON *n) {
 static void csv_string(api_buf *b, const cJSON *n) {
     api_buf_putc(b, ',');
     if (cJSON_IsString(n)) {
-        csv_text(b, n->valuestring);
+        api_csv_text(b, n->valuestring);
     }
 }
 

@@ -38,27 +38,6 @@ static double py(const panel *p, double y) {
     return p->top + p->height - (y - p->ymin) / (p->ymax - p->ymin) * p->height;
 }
 
-void api_svg_text(api_buf *b, const char *s) {
-    for (; *s; s++) {
-        switch (*s) {
-            case '&':
-                api_buf_puts(b, "&amp;");
-                break;
-            case '<':
-                api_buf_puts(b, "&lt;");
-                break;
-            case '>':
-                api_buf_puts(b, "&gt;");
-                break;
-            case '"':
-                api_buf_puts(b, "&quot;");
-                break;
-            default:
-                api_buf_putc(b, *s);
-        }
-    }
-}
-
 /* A range with room around the data (and some width when the data is one value). */
 static void range_of(const double *v, size_t n, double *lo, double *hi) {
     double a = HUGE_VAL, z = -HUGE_VAL;
