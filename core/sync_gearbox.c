@@ -385,6 +385,9 @@ size_t sync_gearbox_path(const sync_gearbox *gb, size_t a, size_t b, size_t befo
     size_t queue[SYNC_GEARBOX_MAX_BODIES], head = 0, tail = 0, ends[SYNC_GEARBOX_MAX_MESHES][2];
     bool seen[SYNC_GEARBOX_MAX_BODIES] = {false};
     for (size_t m = 0; m < before; m++) {
+        if (gb->meshes[m].gear[0] >= gb->n_gears || gb->meshes[m].gear[1] >= gb->n_gears) {
+            return 0; /* not a train sync_gearbox_analyze checked */
+        }
         ends[m][0] = sync_gearbox_body_of_gear(gb, gb->meshes[m].gear[0]);
         ends[m][1] = sync_gearbox_body_of_gear(gb, gb->meshes[m].gear[1]);
     }
