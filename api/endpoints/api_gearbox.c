@@ -99,6 +99,7 @@ static int solve_row(gb_job *job, size_t i, api_buf *answer) {
         status = api_plan_node(req, "", job->lim, answer);
     }
     api_buf *b = &r->json;
+    api_buf_reserve(b, 1024 + (job->g->requests ? 1024 : 0)); /* a row's element, about 800 B */
     if (status == 200 || status == 422) {
         plan = status == 200 ? api_json_parse(answer->data, answer->len) : NULL;
         api_gb_row_head(b, job, r);

@@ -306,6 +306,11 @@ int api_gearbox_answer(gb_job *job, api_buf *out) {
     worst_rows(out, job);
     warnings(out, job);
     api_buf_puts(out, ",\"rows\":[");
+    size_t bytes = 0;
+    for (size_t i = 0; i < job->n_rows; i++) {
+        bytes += job->rows[i].json.len + 1;
+    }
+    api_buf_reserve(out, bytes + 4);
     for (size_t i = 0; i < job->n_rows; i++) {
         if (i) {
             api_buf_putc(out, ',');

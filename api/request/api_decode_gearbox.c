@@ -27,11 +27,12 @@ static const char *name_at(api_decoder *d, const cJSON *node, const char *key) {
     return node->valuestring; /* the tree outlives the request's decoding and solving */
 }
 
-/* Which of names[0..n) node names; SIZE_MAX with a problem listing them. */
+/* Which of names[0..n) node names; SIZE_MAX with a problem listing them. names NULL: the list
+ * itself was refused, and what a name names is not known (no second problem for it). */
 static size_t resolve(api_decoder *d, const cJSON *node, const char *key, const char *const *names,
                       size_t n, const char *what) {
     const char *s = name_at(d, node, key);
-    if (s == NULL) {
+    if (s == NULL || names == NULL) {
         return SIZE_MAX;
     }
     for (size_t i = 0; i < n; i++) {
@@ -458,8 +459,9 @@ static void decode_oil(api_decoder *d, const cJSON *node, api_gearbox *g) {
     api_path_pop(&d->path, saved);
 }
 
-/* "all" or a list of {from, to} speed names. */
-static void decode_shifts(api_decoder *d, const cJSON *node, api_gearbox *g) {
+/* "all" or a list of {from, to} speed names (not checked when the synchronizers were refused). */
+static void decode_shifts(api_decoder *d, const cJSON *node, api_gearbox *g, bool speeds_known) {
+    const char *const *speeds = speeds_known ? g->speed_name : NULL;
     g->all_shifts = node == NULL || (cJSON_IsString(node) && strcmp(node->valuestring, "all") == 0);
     if (g->all_shifts) {
         return;
@@ -480,8 +482,8 @@ static void decode_shifts(api_decoder *d, const cJSON *node, api_gearbox *g) {
         const cJSON *f[2];
         g->shift_from[i] = g->shift_to[i] = SIZE_MAX;
         if (element(d, e, "shifts", i, names, 2, f, &saved)) {
-            g->shift_from[i] = resolve(d, f[0], "from", g->speed_name, g->n_speeds, "speed");
-            g->shift_to[i] = resolve(d, f[1], "to", g->speed_name, g->n_speeds, "speed");
+            g->shift_from[i] = resolve(d, f[0], "from", speeds, g->n_speeds, "speed");
+            g->shift_to[i] = resolve(d, f[1], "to", speeds, g->n_speeds, "speed");
             if (g->shift_from[i] != SIZE_MAX && g->shift_from[i] == g->shift_to[i]) {
                 api_decode_problem_at(d, "to", "must differ from from: a shift changes the speed");
             }
@@ -525,6 +527,9 @@ bool api_decode_gearbox(api_decoder *d, const cJSON *root, api_gearbox *g) {
     if (d->arena->failed) {
         return false;
     }
+    /* a list that was refused names nothing: names into it are not checked */
+    g->shaft_name = shafts != NULL ? g->shaft_name : NULL;
+    g->gear_name = gears != NULL ? g->gear_name : NULL;
     g->gb.shafts = shaft;
     g->gb.gears = gear;
     g->gb.meshes = mesh;
@@ -539,7 +544,7 @@ bool api_decode_gearbox(api_decoder *d, const cJSON *root, api_gearbox *g) {
     if (!g->has_oil && sync_gearbox_has_drag(&g->gb, SYNC_DRAG_NONE)) {
         api_decode_problem_at(d, "oil", "is required: the parts' drag laws need its temperatures");
     }
-    decode_shifts(d, f[7], g);
+    decode_shifts(d, f[7], g, syncs != NULL);
     if (f[8] != NULL) {
         static const char *const limit_names[] = {"t_s"};
         const cJSON *l[1];

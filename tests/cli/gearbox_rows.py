@@ -3,9 +3,11 @@
 hand for it. The gear train's kinematics, reflected inertias, oil viscosity (DIN 51563) and the
 drag's mean over the synchronization (SciPy's quad of the laws' point values) are computed here
 independently of syncplan, from the documented mapping (api/README.md, "POST /v1/gearbox"); the
-plan request built from them must match the row's own request to 1e-9, and `syncplan solve plan`
-must answer it with the row's figures (to 1e-9; bit for bit for the row's own request). Random
-layshaft and two-shaft gearboxes join the examples."""
+plan request built from them must match the row's own request to 1e-9, and /v1/plan must answer
+it with the row's figures (to 1e-9; bit for bit for the row's own request). All rows go through
+`syncplan solve batch` (each plan of a batch is answered by the plan endpoint itself, a refused
+one with the problem it would have on its own); every refused row and every seventh row also
+through `syncplan solve plan`, one by one. Random layshaft gearboxes join the examples."""
 import json
 import math
 import random
@@ -191,10 +193,18 @@ def dig(doc, path):
     return doc
 
 
+def plans(requests):
+    """/v1/plan's answer to each request, through one batch: the plan, or the problem document."""
+    out = solve("batch", {"plans": requests})
+    return [r["plan"] if r["status"] == 200 else r["error"] for r in out["results"]]
+
+
 def check(name, g):
     g = dict(g, requests=True)
     ans = solve("gearbox", g)
     mine = hand_rows(g)
+    by_hands = plans([h["request"] for h in mine])
+    owns = plans([r["request"] for r in ans.get("rows", [])])
     ok(len(ans.get("rows", [])) == len(mine), "%s: %d rows, %d by hand" % (name, len(ans.get("rows", [])), len(mine)))
     for i, (r, h) in enumerate(zip(ans.get("rows", []), mine)):
         at = "%s row %d (%s -> %s at %s degC)" % (name, i, h["from"], h["to"], h["oil_temperature"])
@@ -207,7 +217,12 @@ def check(name, g):
         ok(close(r["viscosity"], h["viscosity"], 1e-12), at + ": viscosity")
         ok(same_request(h["request"], r["request"]), at + ": the request built by hand\n  %s\n  %s" %
            (json.dumps(h["request"]), json.dumps(r["request"])))
-        by_hand, own = solve("plan", h["request"]), solve("plan", r["request"])
+        by_hand, own = by_hands[i], owns[i]
+        if i % 7 == 0 or r["status"] != 200:  # the plan endpoint itself, one request at a time
+            one_hand, one_own = solve("plan", h["request"]), solve("plan", r["request"])
+            ok(one_own == own if r["status"] == 200 else one_own.get("type") == own.get("type"),
+               at + ": /v1/plan and the batch answer alike")
+            by_hand, own = one_hand, one_own
         status = 200 if "t_s" in by_hand else by_hand.get("status")
         ok(status == r["status"], at + ": status %r vs the row's %r" % (status, r["status"]))
         if r["status"] == 200:

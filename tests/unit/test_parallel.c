@@ -61,6 +61,40 @@ static char *large_study(void) {
     return b;
 }
 
+/* A 5-speed layshaft gearbox, all 20 shifts at 4 oil temperatures, the coldest of which leaves
+ * some downshifts without a plan (the drag beats the cones). */
+static char *large_gearbox(void) {
+    char *b = malloc(4096), *o = b;
+    o += sprintf(o, "{\"shafts\":[{\"name\":\"in\",\"inertia\":0.01,\"drag\":{\"type\":"
+                    "\"viscous\",\"coefficient\":2e-4}},{\"name\":\"lay\",\"inertia\":0.002},"
+                    "{\"name\":\"out\",\"inertia\":0.005}],\"gears\":[{\"name\":\"c\","
+                    "\"shaft\":\"in\"},{\"name\":\"cl\",\"shaft\":\"lay\"}");
+    for (int k = 0; k < 4; k++) {
+        o += sprintf(o,
+                     ",{\"name\":\"l%d\",\"shaft\":\"lay\"},{\"name\":\"g%d\",\"shaft\":"
+                     "\"out\",\"mounting\":\"free\",\"inertia\":0.002}",
+                     k, k);
+    }
+    o += sprintf(o, "],\"meshes\":[{\"gears\":[\"c\",\"cl\"],\"ratio\":2}");
+    for (int k = 0; k < 4; k++) {
+        o += sprintf(o, ",{\"gears\":[\"l%d\",\"g%d\"],\"ratio\":%g}", k, k, (4.0 - 0.8 * k) / 2.0);
+    }
+    sprintf(o, "],\"clutch\":{\"shaft\":\"in\"},\"output\":{\"shaft\":\"out\",\"speed\":"
+               "100},\"synchronizers\":[{\"name\":\"A\",\"shaft\":\"out\",\"ring_inertia\":"
+               "1e-4,\"actuation\":{\"shift_force\":400,\"cones\":{\"count\":1,\"mean_radius\":"
+               "0.04,\"half_angle\":0.1134,\"friction\":0.1,\"width\":0.008}},\"sides\":[{"
+               "\"speed\":\"1\",\"gear\":\"g0\"},{\"speed\":\"2\",\"gear\":\"g1\"}]},{"
+               "\"name\":\"B\",\"shaft\":\"out\",\"ring_inertia\":1e-4,\"actuation\":{"
+               "\"shift_force\":300,\"cones\":{\"count\":1,\"mean_radius\":0.04,"
+               "\"half_angle\":0.1134,\"friction\":0.1}},\"sides\":[{\"speed\":\"3\","
+               "\"gear\":\"g2\"},{\"speed\":\"4\",\"gear\":\"g3\"}]},{\"name\":\"C\","
+               "\"shaft\":\"out\",\"ring_inertia\":1e-4,\"actuation\":{\"shift_force\":300,"
+               "\"cones\":{\"count\":1,\"mean_radius\":0.04,\"half_angle\":0.1134,"
+               "\"friction\":0.1}},\"sides\":[{\"speed\":\"5\",\"gear\":\"c\"}]}],\"oil\":{"
+               "\"viscosity_40\":30.8,\"viscosity_100\":5.9,\"temperatures\":[-40,0,40,90]}}");
+    return b;
+}
+
 static void answer(api_endpoint ep, const char *body, const api_limits *lim, api_response *r) {
     api_handle(ep, body, strlen(body), lim, r);
     assert_int_equal(r->status, 200);
@@ -68,15 +102,15 @@ static void answer(api_endpoint ep, const char *body, const api_limits *lim, api
 
 static void shared_out_answers_are_byte_identical(void **state) {
     (void)state;
-    char *bodies[3] = {large_sweep(), large_batch(), large_study()};
-    const api_endpoint eps[3] = {API_SWEEP, API_BATCH, API_TOLERANCE};
+    char *bodies[4] = {large_sweep(), large_batch(), large_study(), large_gearbox()};
+    const api_endpoint eps[4] = {API_SWEEP, API_BATCH, API_TOLERANCE, API_GEARBOX};
     api_limits serial = api_limits_default();
     serial.max_request_seconds = 0.0;
     serial.max_problems = 7;
     svc_pool pools[3];
     const unsigned sizes[3] = {2, 3, 8};
     api_executor reverse = {.run = backwards, .workers = 5};
-    for (int e = 0; e < 3; e++) {
+    for (int e = 0; e < 4; e++) {
         api_response ref;
         answer(eps[e], bodies[e], &serial, &ref);
         for (int p = 0; p < 4; p++) {
@@ -110,9 +144,13 @@ static void shared_out_answers_are_byte_identical(void **state) {
             assert_int_equal((int)test_num(d, "results.3.status"), 422);
             assert_int_equal((int)test_num(d, "results.5.status"), 422);
             assert_int_equal((int)test_num(d, "results.4.status"), 200);
-        } else {
+        } else if (eps[e] == API_TOLERANCE) {
             assert_true(test_num(d, "failures.control_above_max") > 100);
             assert_true(test_num(d, "t_s.samples") > 1000);
+        } else {
+            assert_int_equal((int)test_num(d, "counts.rows"), 80);
+            assert_true(test_num(d, "counts.not_synchronized") > 0);
+            assert_true(test_num(d, "counts.ok") > 40);
         }
         cJSON_Delete(d);
         api_response_free(&ref);
@@ -149,6 +187,16 @@ static void the_budget_holds_on_every_thread(void **state) {
     cJSON_Delete(d);
     api_response_free(&r);
     free(batch);
+    char *gearbox =
+        large_gearbox(); /* rows not started by then: 422s naming how many were solved */
+    answer(API_GEARBOX, gearbox, &lim, &r);
+    d = cJSON_ParseWithLength(r.body.data, r.body.len);
+    double skipped = test_num(d, "counts.time_budget");
+    assert_true(skipped >= 76 && skipped <= 79);
+    assert_int_equal((int)test_num(d, "rows.79.status"), 422);
+    cJSON_Delete(d);
+    api_response_free(&r);
+    free(gearbox);
     svc_pool_stop(&pool);
 }
 
