@@ -18,3 +18,5 @@ awk -F'\t' '$1 == "solve" { plan[$2] = $3; ts[$2] = $4 } $1 == "scipy" && $3 ~ /
           for (i = 1; i <= n; i++) { k = order[i]
               if (k in sp && k in plan)
                   printf "  %-18s %12.0f x %12.0f x\n", k, st[k] * 1000 / ts[k], sp[k] * 1000 / plan[k] } }' "$out"
+awk -F'\t' '$1 == "threads" && $2 == "large-gearbox.json" {
+    printf "\ngearbox, 6 speeds, all 30 shifts at 3 oil temperatures (90 plans): %s ms on 1 thread, %s ms on 2 (target <= 20 ms), speed-up %s x\n", $3, $4, $5 }' "$out"
