@@ -18,19 +18,17 @@ void api_gb_row_head(api_buf *b, const gb_job *job, const gb_row *r) {
     const api_gearbox *g = job->g;
     const sync_gb_speed *sp = &job->train->speeds[r->to];
     api_buf_puts(b, "{\"from\":");
-    api_buf_string(b, g->speed_name[r->from], strlen(g->speed_name[r->from]));
+    name(b, g->speed_name[r->from]);
     api_buf_puts(b, ",\"to\":");
-    api_buf_string(b, g->speed_name[r->to], strlen(g->speed_name[r->to]));
+    name(b, g->speed_name[r->to]);
     api_buf_printf(b, ",\"kind\":\"%s\",\"skip\":%zu,\"synchronizer\":",
                    fabs(job->train->speeds[r->to].ratio) < fabs(job->train->speeds[r->from].ratio)
                        ? "up"
                        : "down",
                    sync_gearbox_skipped(job->train, r->from, r->to));
-    const char *sync = g->sync_name[sp->synchronizer];
-    api_buf_string(b, sync, strlen(sync));
-    const char *gear = g->gear_name[g->gb.synchronizers[sp->synchronizer].gear[sp->side]];
+    name(b, g->sync_name[sp->synchronizer]);
     api_buf_puts(b, ",\"gear\":");
-    api_buf_string(b, gear, strlen(gear));
+    name(b, g->gear_name[g->gb.synchronizers[sp->synchronizer].gear[sp->side]]);
     api_buf_puts(b, ",\"oil_temperature\":");
     if (r->temperature != SIZE_MAX) {
         api_buf_number(b, g->temperature[r->temperature]);
