@@ -131,10 +131,12 @@ static void cell(api_buf *b, const cJSON *row, size_t index, size_t f, double x,
         share_colour(share->valuedouble, fill);
         cls = share->valuedouble > 1.0 ? "over" : "within";
     }
+    /* thin rows (a matrix of many shifts) go without the white grid, which would hide them */
     api_buf_printf(b,
                    "<rect class=\"%s\" x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" "
-                   "fill=\"%s\" stroke=\"#fff\" data-row=\"%zu\" data-figure=\"%s\"",
-                   cls, x, y, w, h, fill, index, figures[f].key);
+                   "fill=\"%s\"%s data-row=\"%zu\" data-figure=\"%s\"",
+                   cls, x, y, w, h, fill, write ? " stroke=\"#fff\"" : "", index,
+                   figures[f].key);
     if (cJSON_IsNumber(v)) {
         api_buf_printf(b, " data-value=\"%.17g\"", v->valuedouble);
     }
@@ -239,10 +241,11 @@ bool api_gearbox_svg(const cJSON *answer, api_buf *b) {
         const cJSON *temp;
         for (temp = temps ? temps->child : NULL; t < n_t; t++, temp = temp ? temp->next : NULL) {
             char lab[32] = "\u2014";
-            if (cJSON_IsNumber(temp)) {
-                snprintf(lab, sizeof lab, "%g \u00b0C", temp->valuedouble);
+            if (cJSON_IsNumber(temp)) { /* "40 °C", or "40°" where the columns are narrow */
+                snprintf(lab, sizeof lab, col_w >= 40.0 ? "%g \u00b0C" : "%g\u00b0",
+                         temp->valuedouble);
             }
-            if (col_w >= 24.0) {
+            if (col_w >= 18.0) {
                 cell_text(b, x + ((double)t + 0.5) * col_w, 60, "#333", lab);
             }
         }
@@ -250,27 +253,43 @@ bool api_gearbox_svg(const cJSON *answer, api_buf *b) {
     cell_text(b, LEFT / 2, 60, "#333", "shift");
     api_buf_puts(b, "</g>\n<g class=\"series\" data-series=\"matrix\" font-size=\"9\">\n");
     size_t i = 0;
-    const cJSON *r;
+    const cJSON *r, *prev_from = NULL;
     cJSON_ArrayForEach(r, rows) {
         size_t s = i / n_t, t = i % n_t;
         double y = HEAD + (double)s * row_h;
-        if (t == 0) {
+        const cJSON *from = get(r, "from"), *to = get(r, "to");
+        const char *f_name = cJSON_IsString(from) ? from->valuestring : "?";
+        bool new_from = prev_from == NULL || !cJSON_IsString(prev_from) ||
+                        strcmp(prev_from->valuestring, f_name) != 0;
+        if (t == 0 && (row_h >= ROW_H || new_from)) {
+            /* each shift named; in a thin matrix, where each from-speed's shifts begin */
             char lab[160];
-            const cJSON *from = get(r, "from"), *to = get(r, "to");
-            snprintf(lab, sizeof lab, "%s \u2192 %s",
-                     cJSON_IsString(from) ? from->valuestring : "?",
+            snprintf(lab, sizeof lab, row_h >= ROW_H ? "%s \u2192 %s" : "%s \u2192 \u2026", f_name,
                      cJSON_IsString(to) ? to->valuestring : "?");
-            if (row_h >= ROW_H) {
-                api_buf_printf(b, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"end\">", LEFT - 6,
-                               y + row_h - 3.5);
-                api_svg_text(b, lab);
-                api_buf_puts(b, "</text>");
+            api_buf_printf(b, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"end\">", LEFT - 6,
+                           row_h >= ROW_H ? y + row_h - 3.5 : y + 7.0);
+            api_svg_text(b, lab);
+            api_buf_puts(b, "</text>");
+            if (row_h < ROW_H && s > 0) {
+                api_buf_printf(b,
+                               "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" "
+                               "stroke=\"#444\" stroke-width=\"0.6\"/>",
+                               LEFT - 30, y, FIG_W - RIGHT, y);
             }
         }
+        prev_from = t == 0 ? from : prev_from;
         for (size_t f = 0; f < N_FIGURES; f++) {
             cell(b, r, i, f, LEFT + (double)(f * n_t + t) * col_w, y, col_w, row_h, write);
         }
         i++;
+    }
+    api_buf_puts(b, "</g>\n<g class=\"gaps\">"); /* a gap between the figures' columns */
+    for (size_t f = 1; f < N_FIGURES; f++) {
+        double x = LEFT + (double)(f * n_t) * col_w;
+        api_buf_printf(b,
+                       "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#fafafa\" "
+                       "stroke-width=\"3\"/>",
+                       x, HEAD, x, HEAD + (double)shifts * row_h);
     }
     api_buf_puts(b, "</g>\n");
     scale(b, HEAD + (double)shifts * row_h + 8);
