@@ -1350,7 +1350,8 @@ components:
                 speed: {type: number, exclusiveMinimum: 0, description: 'm/s'}
                 tyre_radius: {type: number, exclusiveMinimum: 0, description: 'm'}
                 final_drive: {type: number, exclusiveMinimum: 0, default: 1}
-            inertia: {type: number, minimum: 0, default: 0, description: 'the vehicle reflected to the output shaft, kg*m^2'}
+                mass: {type: number, exclusiveMinimum: 0, description: 'kg: adds m R^2 / i_f^2 to the output inertia'}
+            inertia: {type: number, minimum: 0, default: 0, description: 'the vehicle (wheels, driveline) reflected to the output shaft, kg*m^2'}
         synchronizers:
           type: array
           minItems: 1

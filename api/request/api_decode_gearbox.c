@@ -374,8 +374,8 @@ static void decode_clutch(api_decoder *d, const cJSON *node, api_gearbox *g) {
 /* The output: its shaft, its speed held or from the vehicle's, the vehicle's inertia. */
 static void decode_output(api_decoder *d, const cJSON *node, api_gearbox *g) {
     static const char *const names[] = {"shaft", "speed", "vehicle", "inertia"};
-    static const char *const vehicle_names[] = {"speed", "tyre_radius", "final_drive"};
-    const cJSON *f[4], *v[3];
+    static const char *const vehicle_names[] = {"speed", "tyre_radius", "final_drive", "mass"};
+    const cJSON *f[4], *v[4];
     g->gb.output = SIZE_MAX;
     g->omega_out = NAN;
     if (node == NULL) {
@@ -399,22 +399,27 @@ static void decode_output(api_decoder *d, const cJSON *node, api_gearbox *g) {
         if (isfinite(g->omega_out) && !(g->omega_out > 0.0)) {
             api_decode_problem_at(d, "speed", "must be greater than 0");
         }
-    } else if (api_decode_members(d, f[2], "vehicle", vehicle_names, 3, v)) {
-        double speed, radius, drive;
+    } else if (api_decode_members(d, f[2], "vehicle", vehicle_names, 4, v)) {
+        double speed, radius, drive, mass;
         api_path_push_key(&d->path, "vehicle");
         api_decode_number(d, v[0], "speed", &speed, true, 0.0);
         api_decode_number(d, v[1], "tyre_radius", &radius, true, 0.0);
         api_decode_number(d, v[2], "final_drive", &drive, false, 1.0);
-        const char *const m[3] = {"speed", "tyre_radius", "final_drive"};
-        const double x[3] = {speed, radius, drive};
-        for (int k = 0; k < 3; k++) {
+        api_decode_number(d, v[3], "mass", &mass, false, 0.0);
+        const char *const m[4] = {"speed", "tyre_radius", "final_drive", "mass"};
+        const double x[4] = {speed, radius, drive, mass + (v[3] == NULL)};
+        for (int k = 0; k < 4; k++) {
             if (isfinite(x[k]) && !(x[k] > 0.0)) {
                 api_decode_problem_at(d, m[k], "must be greater than 0");
             }
         }
         g->omega_out = speed * drive / radius; /* the wheels' speed times the final drive */
-        if (!isfinite(g->omega_out) && isfinite(speed + radius + drive)) {
-            api_decode_problem_at(d, NULL, "gives an output speed that overflows");
+        /* the vehicle's mass seen at the output shaft: m R^2 / i_f^2 (kinetic energy kept) */
+        double reflected = mass * (radius / drive) * (radius / drive);
+        g->gb.output_inertia += reflected;
+        if ((!isfinite(g->omega_out) || !isfinite(g->gb.output_inertia)) &&
+            isfinite(speed + radius + drive + mass)) {
+            api_decode_problem_at(d, NULL, "gives an output speed or inertia that overflows");
         }
     }
     api_path_pop(&d->path, saved);

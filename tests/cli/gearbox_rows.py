@@ -82,7 +82,10 @@ def train(g):
             free, held = (gear, sleeve) if end[gear] == "in" else (sleeve, gear)
             refl = sum(j * (rho[b] / rho[free]) ** 2 for b, j in inertia.items() if end[b] == "in")
             held_j = sum(j * (rho[b] / rho[held]) ** 2 for b, j in inertia.items() if end[b] == "out")
-            held_j += g["output"].get("inertia", 0.0) / rho[held] ** 2
+            veh = g["output"].get("vehicle", {})
+            out_j = g["output"].get("inertia", 0.0) + \
+                veh.get("mass", 0.0) * (veh.get("tyre_radius", 0.0) / veh.get("final_drive", 1.0)) ** 2
+            held_j += out_j / rho[held] ** 2
             speeds.append({"name": s["speed"], "raw": rho[held] / rho[free], "free": free, "held": held,
                            "gear_is_free": free == gear, "J": refl, "J_held": held_j,
                            "ring": s.get("ring_inertia", y.get("ring_inertia")),
