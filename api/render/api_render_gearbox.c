@@ -135,8 +135,7 @@ static void cell(api_buf *b, const cJSON *row, size_t index, size_t f, double x,
     api_buf_printf(b,
                    "<rect class=\"%s\" x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" "
                    "fill=\"%s\"%s data-row=\"%zu\" data-figure=\"%s\"",
-                   cls, x, y, w, h, fill, write ? " stroke=\"#fff\"" : "", index,
-                   figures[f].key);
+                   cls, x, y, w, h, fill, write ? " stroke=\"#fff\"" : "", index, figures[f].key);
     if (cJSON_IsNumber(v)) {
         api_buf_printf(b, " data-value=\"%.17g\"", v->valuedouble);
     }

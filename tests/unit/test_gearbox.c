@@ -473,6 +473,46 @@ static void every_row_is_the_plan_of_its_request(void **state) {
     cJSON_Delete(a);
 }
 
+/* A reverse through an idler shaft turns the output against the forward speeds: its ratio is
+ * negative, "all" leaves it out, a list may shift into it. An internal mesh keeps the sense. */
+static void a_reverse_turns_the_output_the_other_way(void **state) {
+    (void)state;
+    cJSON *g = layshaft4(0.01, 1e-4, false);
+    cJSON_AddItemToArray(cJSON_GetObjectItemCaseSensitive(g, "shafts"),
+                         cJSON_Parse("{\"name\":\"idler\",\"inertia\":0.001}"));
+    add_gear(g, "lay_r", "layshaft", false);
+    add_gear(g, "idle", "idler", false);
+    add_gear(g, "gr", "output", true);
+    add_mesh(g, "lay_r", "idle", 1.2); /* lay -> idler -> reverse gear: one mesh more */
+    add_mesh(g, "idle", "gr", 1.5);
+    cJSON *sync = cJSON_Parse("{\"name\":\"SR\",\"shaft\":\"output\",\"ring_inertia\":1e-4,"
+                              "\"actuation\":{\"shift_force\":300,\"cones\":{\"count\":1,"
+                              "\"mean_radius\":0.04,\"half_angle\":0.1134,\"friction\":0.1}},"
+                              "\"sides\":[{\"speed\":\"R\",\"gear\":\"gr\",\"reverse\":true}]}");
+    cJSON_AddItemToArray(cJSON_GetObjectItemCaseSensitive(g, "synchronizers"), sync);
+    cJSON *all = cJSON_Duplicate(g, true);
+    int st;
+    cJSON *a = ask_gearbox(all, &st);
+    assert_int_equal(st, 200);
+    /* omega_in / omega_out = 2 (constant) * 1.2 * 1.5, the sense reversed by the idler */
+    assert_close(test_num(a, "speeds.4.ratio"), -2.0 * 1.2 * 1.5, 1e-15);
+    assert_int_equal(cJSON_GetArraySize(cJSON_GetObjectItemCaseSensitive(a, "rows")), 12);
+    cJSON_Delete(a);
+    cJSON_AddItemToObject(g, "shifts", cJSON_Parse("[{\"from\":\"1\",\"to\":\"R\"}]"));
+    a = ask_gearbox(g, &st);
+    assert_int_equal(st, 200);
+    /* the reverse gear turns backwards at omega_in / 3.6 while its sleeve turns with the output */
+    const cJSON *r = row_of(a, "1", "R");
+    assert_close(test_num(r, "speed.gear"), -100.0 * ratio4[0] / 3.6, 1e-14);
+    assert_close(test_num(r, "speed.difference"), -100.0 * ratio4[0] / 3.6 - 100.0, 1e-14);
+    cJSON_Delete(a);
+    /* an internal constant mesh turns the layshaft's speeds against the direct 4th: refused */
+    g = layshaft4(0.01, 1e-4, false);
+    cJSON_AddTrueToObject(item(g, "meshes", 0), "internal");
+    expect_refusal(g, "/synchronizers/1/sides/1/gear",
+                   "turns the output the other way than speed 1");
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(one_to_two_needs_77_102_rad_s_and_121_52_j),
@@ -484,6 +524,7 @@ int main(void) {
         cmocka_unit_test(a_loop_is_refused_at_the_mesh_that_closes_it),
         cmocka_unit_test(bad_members_are_refused_at_their_pointers),
         cmocka_unit_test(every_row_is_the_plan_of_its_request),
+        cmocka_unit_test(a_reverse_turns_the_output_the_other_way),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
