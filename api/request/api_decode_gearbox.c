@@ -310,6 +310,8 @@ static void decode_synchronizers(api_decoder *d, const cJSON *arr, api_gearbox *
             syncs[i].shaft = resolve(d, f[1], "shaft", g->shaft_name, g->gb.n_shafts, "shaft");
             side_design common;
             decode_design(d, f[2], f[3], NULL, &common);
+            g->sync_actuation[i] = common.actuation; /* checked even where no side uses it */
+            g->sync_actuation_at[i] = common.actuation_at;
             const cJSON *sides = array_at(d, f[4], "sides", 1, 2, true), *e;
             size_t k = 0, inner;
             cJSON_ArrayForEach(e, sides) {

@@ -229,13 +229,19 @@ void api_gearbox_issues(api_decoder *d, const api_gearbox *g, const sync_gb_issu
 }
 
 bool api_gearbox_validate_designs(api_decoder *d, const api_gearbox *g) {
-    size_t before = d->problems->count;
-    for (size_t s = 0; s < g->n_speeds; s++) {
-        bool seen = false; /* a synchronizer's design shared by its sides is checked once */
-        for (size_t k = 0; k < s && !seen; k++) {
-            seen = g->actuation[k] == g->actuation[s];
+    size_t before = d->problems->count, n_sync = g->gb.n_synchronizers;
+    /* every design once: the synchronizers' (used by their sides or not), then the sides' own */
+    for (size_t k = 0; k < n_sync + g->n_speeds; k++) {
+        const cJSON *node = k < n_sync ? g->sync_actuation[k] : g->actuation[k - n_sync];
+        const char *at = k < n_sync ? g->sync_actuation_at[k] : g->actuation_at[k - n_sync];
+        bool seen = false;
+        for (size_t j = 0; j < n_sync && !seen && k >= n_sync; j++) {
+            seen = g->sync_actuation[j] == node;
         }
-        if (g->actuation[s] == NULL || seen) {
+        for (size_t j = n_sync; j < k && !seen; j++) {
+            seen = g->actuation[j - n_sync] == node;
+        }
+        if (node == NULL || seen) {
             continue;
         }
         /* a plan that is valid but for its actuation, decoded at the design's own pointer */
@@ -243,7 +249,7 @@ bool api_gearbox_validate_designs(api_decoder *d, const api_gearbox *g) {
         cJSON *inertia = cJSON_AddObjectToObject(plan, "inertia");
         cJSON *speed = cJSON_AddObjectToObject(plan, "speed");
         cJSON *loads = cJSON_AddObjectToObject(plan, "loads");
-        cJSON *ref = cJSON_CreateObjectReference(g->actuation[s]->child);
+        cJSON *ref = cJSON_CreateObjectReference(node->child);
         if (plan == NULL || inertia == NULL || speed == NULL || loads == NULL || ref == NULL ||
             !cJSON_AddNumberToObject(inertia, "sleeve", 1.0) ||
             !cJSON_AddNumberToObject(inertia, "ring", 1.0) ||
@@ -259,12 +265,12 @@ bool api_gearbox_validate_designs(api_decoder *d, const api_gearbox *g) {
             return false;
         }
         size_t saved = d->path.len;
-        api_buf_puts(&d->path, g->actuation_at[s]);
+        api_buf_puts(&d->path, at);
         api_request scratch;
-        if (cJSON_IsObject(g->actuation[s])) {
+        if (cJSON_IsObject(node)) {
             api_decode_request(d, plan, API_KIND_PLAN, &scratch);
         } else {
-            api_decode_type_problem(d, "actuation", g->actuation[s], "an object");
+            api_decode_type_problem(d, "actuation", node, "an object");
         }
         api_path_pop(&d->path, saved);
         cJSON_Delete(plan);

@@ -146,8 +146,10 @@ typedef struct {
     const char *speed_name[SYNC_GEARBOX_MAX_SPEEDS];
     const cJSON *actuation[SYNC_GEARBOX_MAX_SPEEDS];   /* the side's (or its synchronizer's) */
     const char *actuation_at[SYNC_GEARBOX_MAX_SPEEDS]; /* the pointer above that actuation */
-    double ring_inertia[SYNC_GEARBOX_MAX_SPEEDS];      /* kg*m^2 */
-    double omega_out;                                  /* the output speed, rad/s */
+    const cJSON *sync_actuation[SYNC_GEARBOX_MAX_SYNCHRONIZERS]; /* given on a synchronizer */
+    const char *sync_actuation_at[SYNC_GEARBOX_MAX_SYNCHRONIZERS];
+    double ring_inertia[SYNC_GEARBOX_MAX_SPEEDS]; /* kg*m^2 */
+    double omega_out;                             /* the output speed, rad/s */
     bool has_oil;
     double nu40, nu100; /* mm^2/s */
     size_t n_temperatures;

@@ -402,6 +402,18 @@ static void bad_members_are_refused_at_their_pointers(void **state) {
             cJSON_GetObjectItemCaseSensitive(item(g, "synchronizers", 0), "actuation"), "cones"),
         "friction", cJSON_CreateNumber(0));
     expect_refusal(g, "/synchronizers/0/actuation/cones/friction", "greater than 0");
+    g = layshaft4(0.01, 1e-4, false); /* a synchronizer's design no side uses is checked too */
+    cJSON_AddItemToObject(
+        side(g, 1, 0), "actuation",
+        cJSON_Duplicate(cJSON_GetObjectItemCaseSensitive(item(g, "synchronizers", 1), "actuation"),
+                        true));
+    cJSON_AddItemToObject(
+        side(g, 1, 1), "actuation",
+        cJSON_Duplicate(cJSON_GetObjectItemCaseSensitive(item(g, "synchronizers", 1), "actuation"),
+                        true));
+    cJSON_AddNumberToObject(
+        cJSON_GetObjectItemCaseSensitive(item(g, "synchronizers", 1), "actuation"), "colour", 1);
+    expect_refusal(g, "/synchronizers/1/actuation/colour", "unknown member");
     g = layshaft4(0.01, 1e-4, false); /* a drag without oil */
     cJSON_AddItemToObject(item(g, "shafts", 1), "drag",
                           cJSON_Parse("{\"type\":\"viscous\",\"coefficient\":1e-5}"));
