@@ -24,20 +24,33 @@ static const struct {
 
 /* ---- CSV ------------------------------------------------------------------------------------- */
 
-static void csv_number(api_buf *b, const cJSON *n) {
+/* ,field: a number exactly as the JSON has it, a string as RFC 4180 text, empty for null. */
+static void csv_field(api_buf *b, const cJSON *n) {
     api_buf_putc(b, ',');
     if (cJSON_IsNumber(n)) {
         char t[API_DOUBLE_MAX];
         api_buf_put(b, t, api_format_double(n->valuedouble, t));
-    }
-}
-
-static void csv_string(api_buf *b, const cJSON *n) {
-    api_buf_putc(b, ',');
-    if (cJSON_IsString(n)) {
+    } else if (cJSON_IsString(n)) {
         api_csv_text(b, n->valuestring);
     }
 }
+
+/* The answer's members of a row, in the CSV's order (NULL: into "speed"). */
+static const char *const csv_members[] = {"from",
+                                          "to",
+                                          "kind",
+                                          "skip",
+                                          "synchronizer",
+                                          "gear",
+                                          "oil_temperature",
+                                          "viscosity",
+                                          NULL,
+                                          NULL,
+                                          NULL,
+                                          "synchronized",
+                                          "reflected_inertia",
+                                          "drag_torque",
+                                          "status"};
 
 bool api_gearbox_csv(const cJSON *answer, api_buf *out) {
     api_buf_puts(out, "row,from,to,kind,skip (speeds),synchronizer,gear,oil_temperature (degC),"
@@ -50,26 +63,15 @@ bool api_gearbox_csv(const cJSON *answer, api_buf *out) {
     const cJSON *r;
     cJSON_ArrayForEach(r, get(answer, "rows")) {
         api_buf_printf(out, "%zu", i++);
-        csv_string(out, get(r, "from"));
-        csv_string(out, get(r, "to"));
-        csv_string(out, get(r, "kind"));
-        csv_number(out, get(r, "skip"));
-        csv_string(out, get(r, "synchronizer"));
-        csv_string(out, get(r, "gear"));
-        csv_number(out, get(r, "oil_temperature"));
-        csv_number(out, get(r, "viscosity"));
-        const cJSON *sp = get(r, "speed");
-        csv_number(out, get(sp, "sleeve"));
-        csv_number(out, get(sp, "gear"));
-        csv_number(out, get(sp, "difference"));
-        csv_string(out, get(r, "synchronized"));
-        csv_number(out, get(r, "reflected_inertia"));
-        csv_number(out, get(r, "drag_torque"));
-        csv_number(out, get(r, "status"));
-        for (size_t f = 0; f < N_FIGURES; f++) {
-            csv_number(out, get(r, figures[f].key));
+        static const char *const speed[3] = {"sleeve", "gear", "difference"};
+        for (size_t k = 0, v = 0; k < sizeof csv_members / sizeof csv_members[0]; k++) {
+            csv_field(out,
+                      csv_members[k] ? get(r, csv_members[k]) : get(get(r, "speed"), speed[v++]));
         }
-        csv_string(out, get(get(r, "error"), "type"));
+        for (size_t f = 0; f < N_FIGURES; f++) {
+            csv_field(out, get(r, figures[f].key));
+        }
+        csv_field(out, get(get(r, "error"), "type"));
         api_buf_puts(out, "\r\n");
     }
     return !out->failed;
