@@ -10,9 +10,6 @@ static const char *const member_key[] = {"shafts",        "gears",  "meshes",
 
 /* The pointer of a part's field: /shafts/2/drag/torque/1/3 and the like. */
 static void field_pointer(api_buf *p, const api_gearbox *g, const sync_gb_issue *is) {
-    const sync_drag *drag = is->member == SYNC_GB_SHAFT  ? &g->gb.shafts[is->index].drag
-                            : is->member == SYNC_GB_GEAR ? &g->gb.gears[is->index].part.drag
-                                                         : &g->gb.clutch_disc.drag;
     switch (is->field) {
         case SYNC_GB_FIELD_INERTIA:
             api_buf_puts(p, is->member == SYNC_GB_CLUTCH ? "/disc_inertia" : "/inertia");
@@ -26,7 +23,11 @@ static void field_pointer(api_buf *p, const api_gearbox *g, const sync_gb_issue 
                            is->field == SYNC_GB_FIELD_DRAG_SPEED ? "speed" : "temperature",
                            is->field_index);
             return;
-        case SYNC_GB_FIELD_DRAG_TORQUE:
+        case SYNC_GB_FIELD_DRAG_TORQUE: {
+            /* a drag field is a shaft's, a gear's or the clutch disc's */
+            const sync_drag *drag = is->member == SYNC_GB_SHAFT  ? &g->gb.shafts[is->index].drag
+                                    : is->member == SYNC_GB_GEAR ? &g->gb.gears[is->index].part.drag
+                                                                 : &g->gb.clutch_disc.drag;
             if (is->field_index == SIZE_MAX || drag->n_speed == 0) {
                 api_buf_puts(p, "/drag/torque");
             } else {
@@ -34,6 +35,7 @@ static void field_pointer(api_buf *p, const api_gearbox *g, const sync_gb_issue 
                                is->field_index % drag->n_speed);
             }
             return;
+        }
         case SYNC_GB_FIELD_RATIO:
             api_buf_puts(p, g->ratio_given[is->index] ? "/ratio" : "/gears");
             return;
