@@ -428,6 +428,12 @@ static void bad_members_are_refused_at_their_pointers(void **state) {
         cJSON_Parse("{\"type\":\"table\",\"temperature\":[0,40,20],\"speed\":[0,100],"
                     "\"torque\":[[1,2],[1,2],[1,2]]}"));
     expect_refusal(g, "/shafts/0/drag/temperature/2", "greater than the one before");
+    g = layshaft4(0.01, 1e-4, false); /* a negative torque, named by its row and column */
+    with_oil(g, 1e-5, "[40]");
+    cJSON_ReplaceItemInObject(item(g, "shafts", 0), "drag",
+                              cJSON_Parse("{\"type\":\"table\",\"temperature\":[0,40],\"speed\":"
+                                          "[0,100,200],\"torque\":[[1,2,3],[1,-2,3]]}"));
+    expect_refusal(g, "/shafts/0/drag/torque/1/1", "at least 0");
     g = layshaft4(0.01, 1e-4, false);
     cJSON_AddItemToObject(g, "shifts", cJSON_Parse("[{\"from\":\"1\",\"to\":\"7\"}]"));
     expect_refusal(g, "/shifts/0/to", "names no speed");
