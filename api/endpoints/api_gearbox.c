@@ -1,5 +1,4 @@
-/* api_gearbox.c - POST /v1/gearbox: every shift of a gear train at every oil temperature, solved.
- */
+/* api_gearbox.c - POST /v1/gearbox: every shift of a gear train at every oil temperature. */
 #include "api_endpoints.h"
 
 #include <math.h>

@@ -1,5 +1,4 @@
-/* api_decode_gearbox.c - a /v1/gearbox request decoded: shafts, gears, meshes, synchronizers, oil.
- */
+/* api_decode_gearbox.c - a /v1/gearbox request decoded: shafts, gears, meshes, synchronizers. */
 #include "api_request.h"
 
 #include <math.h>
