@@ -1,5 +1,4 @@
-/* test_gearbox.c - a gear train's kinematics, reflected inertias, oil and drag against hand-built
- * sums and closed forms; its refusals; each row against /v1/plan of its request. */
+/* test_gearbox.c - gear trains against closed forms and hand-built sums; rows against /v1/plan. */
 #include "helpers.h"
 
 #include "../../api/json/api_json.h"
