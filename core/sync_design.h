@@ -7,8 +7,6 @@
 /* ---- Design inputs: shift force, cones, blocker ring (sync_design.c) ---------------------------
  */
 
-#define SYNC_MAX_CONES 6
-
 /*
  * How a shift force becomes the control torque, and what the blocker ring and the cones must
  * bear. The axial force on the sleeve is F(t) = shift_force(t) * ratio * efficiency; n identical
@@ -44,6 +42,9 @@ size_t sync_validate_actuation(const sync_actuation *a, sync_issue *out, size_t 
 double sync_cone_torque_per_newton(const sync_actuation *a);
 /* The same per N of shift force (times ratio * efficiency): the control profile's scale. */
 double sync_control_per_shift_newton(const sync_actuation *a);
+/* sin(alpha) 2 pi R_m b (m^2), for an actuation with a width: the contact pressure of each cone
+ * is the axial force over it, so a pressure limit p caps the force at p times it. */
+double sync_cone_pressure_area(const sync_actuation *a);
 /* R_b (1 - mu_b tan beta) / (mu_b + tan beta): N*m of index torque per N of axial force; <= 0
  * when the chamfer is self-locking (the sleeve could not pass even after synchronization). */
 double sync_index_torque_per_newton(const sync_actuation *a);

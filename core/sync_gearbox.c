@@ -1,6 +1,8 @@
 /* sync_gearbox.c - a gear train checked as a tree of shafts; its speeds and reflected inertias. */
 #include "sync_gearbox.h"
 
+#include "sync_assert.h"
+
 #include <math.h>
 #include <stdint.h>
 
@@ -143,7 +145,10 @@ size_t sync_gearbox_body_of_gear(const sync_gearbox *gb, size_t gear) {
 }
 
 static size_t find(size_t *parent, size_t x) {
+    size_t steps = 0; /* the forest's depth is below its bodies: each step climbs one level */
     while (parent[x] != x) {
+        steps++;
+        SYNC_ASSERT(steps <= SYNC_GEARBOX_MAX_BODIES);
         parent[x] = parent[parent[x]];
         x = parent[x];
     }
@@ -158,7 +163,8 @@ static void spread(const sync_gearbox *gb, sync_gb_train *t, const bool *in_fore
     t->rho[root] = 1.0;
     t->parent_mesh[root] = SIZE_MAX;
     queue[tail++] = root;
-    while (head < tail) {
+    while (head < tail) { /* each body enters the queue once, when its end is first set */
+        SYNC_ASSERT(tail <= t->n_bodies && head < tail);
         size_t b = queue[head++];
         for (size_t m = 0; m < gb->n_meshes; m++) {
             if (!in_forest[m]) {
@@ -393,7 +399,8 @@ size_t sync_gearbox_path(const sync_gearbox *gb, size_t a, size_t b, size_t befo
     }
     seen[a] = true;
     queue[tail++] = a;
-    while (head < tail && !seen[b]) {
+    while (head < tail && !seen[b]) { /* each body enters the queue once, when first seen */
+        SYNC_ASSERT(tail <= SYNC_GEARBOX_MAX_BODIES);
         size_t x = queue[head++];
         for (size_t m = 0; m < before; m++) {
             size_t p = ends[m][0], q = ends[m][1];

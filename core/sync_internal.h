@@ -3,8 +3,39 @@
 #define SYNC_INTERNAL_H
 
 #include "sync.h" /* the whole contract: model, design, studies */
+#include "sync_assert.h"
 
 #define SYNC_PI 3.14159265358979323846 /* M_PI is not C11 */
+
+/* Whether every v[0 .. n) is finite: what a SYNC_OK result promises of its figures. */
+bool sync_all_finite(const double *v, size_t n);
+
+/* x - y, term by term (levels must match). */
+sync_combo sync_combo_sub(sync_combo x, const sync_combo *y);
+
+/* Validation issues gathered into a caller's array: the first cap kept, all counted. */
+typedef struct {
+    sync_issue *out;
+    size_t cap, count;
+} sync_issue_list;
+
+void sync_issue_add(sync_issue_list *list, sync_issue issue);
+/* An issue about a whole field (index SIZE_MAX), with the bound it broke. */
+void sync_issue_field(sync_issue_list *list, sync_field field, sync_status reason, double bound);
+/* A number that must be finite and > 0: SYNC_ERR_NOT_FINITE or SYNC_ERR_NOT_POSITIVE. */
+void sync_issue_positive(sync_issue_list *list, sync_field field, double x);
+
+/*
+ * sin(x)/x, (1 - cos x)/x^2 and (x - sin x)/x^3 for |x| < 1, by their Taylor series (through
+ * x^20: the next terms are below 1e-19 of the first). A harmonic's integrals are A/w and A/w^2
+ * times functions of x = w t that vanish like x and x^2; written with these ratios they are A t
+ * and A t^2 times functions near 1/2 or 1, which neither divide by w (A/w^2 overflows for
+ * w = 1e-170 while the integral is an ordinary A t^2 / 2) nor lose their digits to underflow.
+ */
+typedef struct {
+    double s1, c2, s3;
+} small_x;
+small_x sync_small_x_ratios(double x);
 
 /* Sum of a profile's terms at level 0 (value), 1 (first integral) or 2 (second integral). */
 double sync_profile_level(const sync_profile *p, int level, double t, bool static_only);
@@ -57,6 +88,18 @@ size_t sync_system_knots_between(const sync_system *sys, double a, double b);
 /* sync_solve_time with the control profile scaled by k >= 0 (the inverse problem's t_s(k)). */
 sync_status sync_solve_time_scaled(const sync_system *sys, double horizon, bool static_only,
                                    double k, double *t_s, double *mean_net_torque);
+
+/* A function of t (s) that a search or a polish evaluates, with its context. */
+typedef double (*sync_scalar_fn)(const void *ctx, double t);
+
+/*
+ * Polishes a root bracketed by g(a) < 0 <= g(b) to full precision: Illinois, with a bisection
+ * whenever three steps have not halved the bracket (regula falsi alone can crawl: a root at
+ * 2e-51 s bracketed by [0, 0.95] did not move b in 200 steps). SYNC_OK with *root = the final b,
+ * where g >= 0, the bracket within 2 ulps of it and the first root of g in (a, b] never passed.
+ */
+sync_status sync_polish_root(sync_scalar_fn g, const void *ctx, double a, double ga, double b,
+                             double gb, double *root);
 
 /* impulse = omega [J_v (r-1) + J_r (r-r1)], the right side of eq. (17). */
 double sync_impulse(const sync_system *sys);

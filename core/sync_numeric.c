@@ -80,6 +80,15 @@ static double combo_bound(const sync_system *sys, const sync_combo *c, int order
     return isnan(sum) ? HUGE_VAL : sum;
 }
 
+bool sync_all_finite(const double *v, size_t n) {
+    for (size_t i = 0; i < n; i++) {
+        if (!isfinite(v[i])) {
+            return false;
+        }
+    }
+    return true;
+}
+
 double sync_combo_bound(const sync_system *sys, const sync_combo *c, int order, double a,
                         double b) {
     return combo_bound(sys, c, order, a, b, false);
@@ -118,8 +127,8 @@ static double target_bound(const sync_target *tg, int order, double a, double b)
 
 /* ---- Global extremum by branch and bound ----------------------------------------------------- */
 
-#define EXT_HEAP_CAP     1024
-#define EXT_SEED_KNOTS   256
+#define EXT_HEAP_CAP     SYNC_EXTREMUM_HEAP
+#define EXT_SEED_KNOTS   SYNC_EXTREMUM_SEED_KNOTS
 #define EXT_SEED_UNIFORM 8
 
 typedef struct {
@@ -130,6 +139,12 @@ typedef struct {
     ext_interval items[EXT_HEAP_CAP];
     size_t n;
 } ext_heap;
+
+/* What sync_limits.h says of the search's stack frame. */
+_Static_assert(sizeof(ext_interval) == 40 &&
+                   sizeof(ext_heap) + sizeof(double) * (EXT_SEED_KNOTS + EXT_SEED_UNIFORM + 2) <=
+                       SYNC_FRAME_MAX,
+               "the search's heap and seeds fit SYNC_FRAME_MAX");
 
 static bool heap_push(ext_heap *h, ext_interval iv) {
     if (h->n >= EXT_HEAP_CAP) {
@@ -220,6 +235,7 @@ double sync_extremum(const sync_target *tg, double a, double b, double sign, dou
     if (knots > 0 && knots <= EXT_SEED_KNOTS) {
         for (double k = sync_system_next_knot(tg->sys, a); k < b && np < EXT_SEED_KNOTS + 1;
              k = sync_system_next_knot(tg->sys, k)) {
+            SYNC_ASSERT(k > points[np - 1]); /* progress: knots strictly increase */
             points[np++] = k;
         }
     } else {
@@ -265,7 +281,8 @@ double sync_extremum(const sync_target *tg, double a, double b, double sign, dou
             break;
         }
         double fm = sign * sync_target_eval(tg, m);
-        evals++;
+        evals++; /* the loop is bounded by SYNC_EXTREMUM_MAX_EVALS and the heap's room */
+        SYNC_ASSERT(evals <= SYNC_EXTREMUM_MAX_EVALS && heap.n + 2 <= EXT_HEAP_CAP);
         scale = fmax(scale, fabs(fm));
         if (fm > best) {
             best = fm;
@@ -316,8 +333,10 @@ static quad_interval gk15(const sync_target *tg, double a, double b) {
     return (quad_interval){a, b, k * h, fabs((k - g) * h), ak * fabs(h)};
 }
 
-#define QUAD_SEED_KNOTS   64
+#define QUAD_SEED_KNOTS   SYNC_QUADRATURE_SEED_KNOTS
 #define QUAD_SEED_UNIFORM 4
+_Static_assert(sizeof(quad_interval) * SYNC_QUADRATURE_MAX_INTERVALS <= SYNC_FRAME_MAX,
+               "a quadrature's intervals fit SYNC_FRAME_MAX");
 
 double sync_integrate(const sync_target *tg, double a, double b, bool *approx) {
     quad_interval ivs[SYNC_QUADRATURE_MAX_INTERVALS];
@@ -330,6 +349,10 @@ double sync_integrate(const sync_target *tg, double a, double b, bool *approx) {
     if (knots > 0 && knots <= QUAD_SEED_KNOTS) {
         for (double k = sync_system_next_knot(tg->sys, a); k < b;
              k = sync_system_next_knot(tg->sys, k)) {
+            SYNC_ASSERT(k > prev); /* progress: knots strictly increase */
+            if (NEVER(n + 1 >= SYNC_QUADRATURE_MAX_INTERVALS)) {
+                break; /* more knots than counted: keep to the array */
+            }
             ivs[n++] = gk15(tg, prev, k);
             prev = k;
         }
@@ -362,7 +385,8 @@ double sync_integrate(const sync_target *tg, double a, double b, bool *approx) {
         }
         double hi = ivs[worst].b;
         ivs[worst] = gk15(tg, ivs[worst].a, m);
-        ivs[n++] = gk15(tg, m, hi);
+        ivs[n++] = gk15(tg, m, hi); /* progress: one more interval, at most the limit */
+        SYNC_ASSERT(n <= SYNC_QUADRATURE_MAX_INTERVALS);
     }
 }
 
@@ -459,7 +483,7 @@ bool sync_ode_check(const sync_plan *plan, double speeds[3]) {
     double t_end = plan->t_s, tol = SYNC_ODE_RTOL * plan->speed_final;
     double w = fastest_harmonic(&sys->control,
                                 fastest_harmonic(&sys->vehicle, fastest_harmonic(&sys->drag, 0)));
-    double h_max = w > 0.0 ? fmin(t_end, 2.0 * 3.14159265358979323846 / w) : t_end;
+    double h_max = w > 0.0 ? fmin(t_end, 2.0 * SYNC_PI / w) : t_end;
     double integral[3] = {0, 0, 0}, t = 0.0, h = h_max;
     bool exact = cubic_between_knots(&sys->control) && cubic_between_knots(&sys->vehicle) &&
                  cubic_between_knots(&sys->drag);
@@ -481,7 +505,8 @@ bool sync_ode_check(const sync_plan *plan, double speeds[3]) {
         } else {
             check_panel(sys, t, b, k, err);
         }
-        bool ok = true;
+        bool ok = true; /* a NaN error fails its test below; a NaN or inf integral shows in the
+                           speeds, which the plan checks */
         for (int i = 0; i < 3 && ok; i++) {
             double e = 0.0;
             for (int p = 0; p < 3; p++) {
@@ -489,13 +514,22 @@ bool sync_ode_check(const sync_plan *plan, double speeds[3]) {
             }
             ok = e / inertia[i] <= tol * (b - t) / t_end;
         }
-        if (!ok && b - t > 64.0 * DBL_EPSILON * fmax(1.0, b)) {
-            h = 0.5 * (b - t);
-            continue;
+        if (!ok) {
+            /* a panel is accepted only when it met its share of the tolerance: one that did not
+             * is halved, down to 64 ulps of where it ends (relative, so that a t_s of 1e-12 s
+             * is checked as closely as one of 1 s); one that still fails there cannot be
+             * checked to SYNC_ODE_RTOL (rounding noise swamps the estimate): the check is
+             * incomplete, never passed */
+            if (b - t > 64.0 * DBL_EPSILON * b) {
+                h = 0.5 * (b - t);
+                continue;
+            }
+            return false;
         }
         for (int p = 0; p < 3; p++) {
             integral[p] += k[p];
         }
+        SYNC_ASSERT(b > t); /* progress: each accepted panel moves t; the panels are counted */
         t = b;
         h = fmin(h_max, 2.0 * h);
     }

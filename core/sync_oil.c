@@ -1,6 +1,8 @@
 /* sync_oil.c - oil viscosity by Ubbelohde-Walther (DIN 51563) and the drag laws of the parts. */
 #include "sync_gearbox.h"
 
+#include "sync_assert.h"
+
 #include <math.h>
 
 #define KELVIN 273.15
@@ -60,7 +62,8 @@ static void temperature_weights(const sync_drag *d, double celsius, size_t *j, d
         return;
     }
     size_t lo = 0, hi = n - 1; /* temperature[lo] < celsius < temperature[hi] */
-    while (hi - lo > 1) {
+    while (hi - lo > 1) {      /* the bracket halves: at most log2(n) + 1 steps */
+        SYNC_ASSERT(lo < hi && hi < n);
         size_t mid = lo + (hi - lo) / 2;
         if (d->temperature[mid] <= celsius) {
             lo = mid;
@@ -104,7 +107,8 @@ double sync_drag_torque(const sync_drag *d, double celsius, double nu, double sp
                     value[r] = row[n - 1];
                 } else {
                     size_t k = 0;
-                    while (d->speed[k + 1] < speed) {
+                    while (d->speed[k + 1] < speed) { /* speed < speed[n - 1] stops it */
+                        SYNC_ASSERT(k + 2 < n);
                         k++;
                     }
                     double f = (speed - d->speed[k]) / (d->speed[k + 1] - d->speed[k]);

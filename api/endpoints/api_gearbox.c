@@ -95,7 +95,7 @@ static int solve_row(gb_job *job, size_t i, api_buf *answer) {
     answer->len = 0;
     answer->nonfinite = 0;
     if (req != NULL) {
-        status = api_plan_node(req, "", job->lim, answer);
+        status = api_plan_node(req, "", job->lim, API_FORMAT_JSON, answer);
     }
     api_buf *b = &r->json;
     api_buf_reserve(b, 1024 + (job->g->requests ? 1024 : 0)); /* a row's element, about 800 B */
@@ -126,6 +126,7 @@ static int solve_row(gb_job *job, size_t i, api_buf *answer) {
         }
         api_buf_putc(b, ']');
         if (status == 422) {
+            api_problem_type_of(answer, 0, r->type, sizeof r->type);
             api_buf_puts(b, ",\"error\":");
             api_buf_put(b, answer->data, answer->len);
         }
@@ -179,11 +180,12 @@ static bool make_rows(api_request_ctx *c, gb_job *job) {
         return false;
     }
     size_t k = 0;
-    for (size_t s = 0; s < shifts; s++) {
+    for (size_t s = 0; s < shifts; s++) { /* all: the s-th pair (from, to) of distinct speeds */
         size_t from = g->all_shifts ? order[s / (n_fwd - 1)] : g->shift_from[s];
         size_t to = g->all_shifts ? order[s % (n_fwd - 1) + (s % (n_fwd - 1) >= s / (n_fwd - 1))]
                                   : g->shift_to[s];
         for (size_t t = 0; t < temps; t++) {
+            SYNC_ASSERT(k < job->n_rows);
             gb_row *r = &job->rows[k++];
             *r = (gb_row){.from = from, .to = to, .temperature = g->has_oil ? t : SIZE_MAX};
             api_buf_init(&r->json);
@@ -237,19 +239,15 @@ static bool rows_in_range(const gb_job *job, api_arena *arena, api_buf *out) {
     return true;
 }
 
-int api_gearbox_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
+int api_gearbox_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out) {
     api_request_ctx c;
     api_ctx_init(&c, lim, "");
     api_gearbox g;
     gb_job job = {.lim = lim, .g = &g};
     sync_gb_issue issues[32];
-    int status = 422;
+    job.arena = &c.arena;
     job.train = api_arena_alloc(&c.arena, sizeof *job.train);
-    if (job.train == NULL) {
-        api_ctx_free(&c);
-        return 503;
-    }
-    bool ok = api_decode_gearbox(&c.dec, root, &g);
+    bool ok = job.train != NULL && api_decode_gearbox(&c.dec, root, &g);
     if (ok) {
         size_t n = sync_gearbox_analyze(&g.gb, job.train, issues, 32);
         api_gearbox_issues(&c.dec, &g, issues, n < 32 ? n : 32);
@@ -258,23 +256,16 @@ int api_gearbox_endpoint(const cJSON *root, const api_limits *lim, api_buf *out)
     for (size_t t = 0; ok && g.has_oil && t < g.n_temperatures; t++) {
         job.viscosity[t] = sync_viscosity(g.nu40, g.nu100, g.temperature[t]);
     }
-    ok = ok && make_rows(&c, &job);
-    if (ok && !rows_in_range(&job, &c.arena, out)) {
+    if (!(ok && make_rows(&c, &job))) {
+        return api_ctx_refuse(&c, out); /* 422 with its problems, or 503 */
+    }
+    if (!rows_in_range(&job, &c.arena, out)) {
         api_ctx_free(&c);
         return 422;
     }
-    if (!ok) {
-        if (c.arena.failed) {
-            status = 503;
-        } else {
-            api_problem_invalid(out, &c.probs);
-        }
-        api_ctx_free(&c);
-        return status;
-    }
     api_share_init(&job.share, lim, job.n_rows, 1);
     api_share_run(lim, api_share_workers(lim, job.n_rows, 4), gearbox_worker, &job);
-    status = api_gearbox_answer(&job, out);
+    int status = api_gearbox_answer(&job, fmt, out);
     for (size_t i = 0; i < job.n_rows; i++) {
         api_buf_free(&job.rows[i].json);
     }

@@ -11,9 +11,6 @@ static void name(api_buf *b, const char *s) {
     api_buf_string(b, s, strlen(s));
 }
 
-const char *const api_gb_figure_name[GB_FIGURES] = {
-    "t_s", "friction_work", "energy_per_area", "power_per_area_peak", "pressure_max", "safety_min"};
-
 void api_gb_row_head(api_buf *b, const gb_job *job, const gb_row *r) {
     const api_gearbox *g = job->g;
     const sync_gb_speed *sp = &job->train->speeds[r->to];
@@ -21,10 +18,8 @@ void api_gb_row_head(api_buf *b, const gb_job *job, const gb_row *r) {
     name(b, g->speed_name[r->from]);
     api_buf_puts(b, ",\"to\":");
     name(b, g->speed_name[r->to]);
-    api_buf_printf(b, ",\"kind\":\"%s\",\"skip\":%zu,\"synchronizer\":",
-                   fabs(job->train->speeds[r->to].ratio) < fabs(job->train->speeds[r->from].ratio)
-                       ? "up"
-                       : "down",
+    api_gearbox_view v = {.g = g, .train = job->train};
+    api_buf_printf(b, ",\"kind\":\"%s\",\"skip\":%zu,\"synchronizer\":", api_gb_row_kind(&v, r),
                    sync_gearbox_skipped(job->train, r->from, r->to));
     name(b, g->sync_name[sp->synchronizer]);
     api_buf_puts(b, ",\"gear\":");
@@ -43,9 +38,7 @@ void api_gb_row_head(api_buf *b, const gb_job *job, const gb_row *r) {
     api_buf_member_number(b, "difference", r->kin.speed_gear - r->kin.speed_sleeve, true);
     api_buf_printf(b, "},\"synchronized\":\"%s\"", sp->gear_is_free ? "gear" : "sleeve");
     api_buf_member_number(b, "reflected_inertia", sp->inertia_free, true);
-    /* the mean drag, positive where it opposes the free member's rotation before the shift */
-    api_buf_member_number(b, "drag_torque", (r->kin.speed_free < 0.0 ? -r->drag : r->drag) + 0.0,
-                          true);
+    api_buf_member_number(b, "drag_torque", api_gb_row_drag(r), true);
 }
 
 void api_gb_row_figures(api_buf *b, const gb_row *r) {
@@ -273,6 +266,26 @@ static void counts(api_buf *b, const gb_job *job) {
                    job->n_rows, ok, refused, skipped, over);
 }
 
+/* Whether every number the CSV and SVG of the rows print is finite, as a 200 promises (the JSON
+ * has api_answer_end for that). */
+static bool rows_finite(const gb_job *job) {
+    for (size_t i = 0; i < job->n_rows; i++) {
+        const gb_row *r = &job->rows[i];
+        const sync_gb_speed *sp = &job->train->speeds[r->to];
+        bool ok = isfinite(r->kin.speed_sleeve) && isfinite(r->kin.speed_gear) &&
+                  isfinite(r->kin.speed_gear - r->kin.speed_sleeve) && isfinite(sp->inertia_free) &&
+                  isfinite(r->drag) &&
+                  (r->temperature == SIZE_MAX || isfinite(job->viscosity[r->temperature]));
+        for (int f = 0; f < GB_FIGURES; f++) {
+            ok = ok && (!r->has[f] || isfinite(r->value[f]));
+        }
+        if (!ok) {
+            return false;
+        }
+    }
+    return true;
+}
+
 /* A row the time budget left unsolved: its head, no figures, the budget's problem. */
 static void skipped_row(const gb_job *job, gb_row *r, size_t solved) {
     api_gb_row_head(&r->json, job, r);
@@ -283,7 +296,7 @@ static void skipped_row(const gb_job *job, gb_row *r, size_t solved) {
     api_buf_putc(&r->json, '}');
 }
 
-int api_gearbox_answer(gb_job *job, api_buf *out) {
+int api_gearbox_answer(gb_job *job, api_format fmt, api_buf *out) {
     size_t solved = 0;
     for (size_t i = 0; i < job->n_rows; i++) {
         if (job->rows[i].status == 503) {
@@ -291,11 +304,26 @@ int api_gearbox_answer(gb_job *job, api_buf *out) {
         }
         solved += job->rows[i].status != GB_SKIPPED;
     }
+    if (fmt != API_FORMAT_JSON && !rows_finite(job)) {
+        api_problem_range(out, job->arena, "", "a figure of the matrix");
+        return 422;
+    }
+    if (fmt != API_FORMAT_JSON) { /* CSV or SVG, from the rows themselves */
+        api_gearbox_view v = {.g = job->g,
+                              .train = job->train,
+                              .viscosity = job->viscosity,
+                              .rows = job->rows,
+                              .n_rows = job->n_rows};
+        size_t start = out->len;
+        return api_render_answer(api_render_gearbox(out, fmt, job->lim, &v), out, start, job->lim,
+                                 "writing its answer");
+    }
     for (size_t i = 0; i < job->n_rows; i++) {
         if (job->rows[i].status == GB_SKIPPED) {
             skipped_row(job, &job->rows[i], solved);
         }
     }
+    api_answer_start start = api_answer_begin(out);
     api_buf_puts(out, "{\"output_speed\":");
     api_buf_number(out, job->g->omega_out);
     speeds(out, job);
@@ -314,10 +342,11 @@ int api_gearbox_answer(gb_job *job, api_buf *out) {
             api_buf_putc(out, ',');
         }
         api_buf_put(out, job->rows[i].json.data, job->rows[i].json.len);
+        out->nonfinite += job->rows[i].json.nonfinite;
         if (job->rows[i].json.failed) {
             return 503;
         }
     }
     api_buf_puts(out, "]}");
-    return out->failed ? 503 : 200;
+    return out->failed ? 503 : api_answer_end(out, start, job->arena, "", "a figure of the matrix");
 }

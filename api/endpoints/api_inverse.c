@@ -43,25 +43,55 @@ static bool constant_of(const sync_profile *p, double *c) {
     return p->count > 0;
 }
 
-static void unreachable(api_buf *out, const sync_inverse *inv, double target) {
-    char detail[320], extra[256], k[API_DOUBLE_MAX + 1], m[API_DOUBLE_MAX + 1];
-    k[api_format_double(inv->scale, k)] = '\0';
-    m[api_format_double(inv->scale_max, m)] = '\0';
-    snprintf(detail, sizeof detail,
-             "t_s = %g s needs the control scaled by %s, above %s, the largest scale whose "
-             "control stays within control_max (or the pressure limit) on [0, target]",
-             target, k, m);
-    size_t n = (size_t)snprintf(extra, sizeof extra, "\"scale_needed\":%s,\"scale_max\":%s", k, m);
-    if (inv->has_t_s_at_max) {
-        char t[API_DOUBLE_MAX + 1];
-        t[api_format_double(inv->t_s_at_max, t)] = '\0';
-        snprintf(extra + n, sizeof extra - n, ",\"t_s_shortest_admissible\":%s", t);
-    }
-    api_write_problem(out, 422, "/problems/target-unreachable", "Target unreachable", detail, NULL,
-                      extra);
+/* ,"key":v into a problem's extension members. */
+static void extra_number(api_buf *x, const char *key, double v) {
+    api_buf_puts(x, x->len ? ",\"" : "\"");
+    api_buf_puts(x, key);
+    api_buf_puts(x, "\":");
+    api_buf_number(x, v);
 }
 
-int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
+static void unreachable(api_buf *out, const sync_inverse *inv, double target) {
+    api_buf detail, extra;
+    api_buf_init(&detail);
+    api_buf_init(&extra);
+    api_buf_puts(&detail, "t_s = ");
+    api_buf_message_number(&detail, target);
+    if (inv->no_control) {
+        api_buf_puts(&detail, " s cannot be met by scaling the control: it is zero on [0, target] "
+                              "(its integral there is 0), so no scale of it acts before the "
+                              "target");
+    } else {
+        api_buf_puts(&detail, " s needs the control scaled by ");
+        api_buf_message_number(&detail, inv->scale);
+        api_buf_puts(&detail, ", whose plan exceeds control_max (or the pressure limit) on its own "
+                              "[0, t_s]: within the cap the scale is at most ");
+        api_buf_message_number(&detail, inv->scale_max);
+        api_buf_puts(&detail, " there, and no larger scale that meets the target ends before the "
+                              "control passes the cap");
+        extra_number(&extra, "scale_needed", inv->scale);
+        extra_number(&extra, "scale_max", inv->scale_max);
+        if (inv->has_t_s_at_max) {
+            extra_number(&extra, "t_s_shortest_admissible", inv->t_s_at_max);
+            extra_number(&extra, "scale_shortest_admissible", inv->scale_at_max);
+        }
+    }
+    if (inv->approximate) {
+        api_buf_puts(&extra, extra.len ? ",\"approximate\":true" : "\"approximate\":true");
+    }
+    api_write_problem(out, 422, "/problems/target-unreachable", "Target unreachable",
+                      detail.data ? detail.data : "", NULL, extra.len ? extra.data : NULL);
+    out->failed |= detail.failed || extra.failed;
+    api_buf_free(&detail);
+    api_buf_free(&extra);
+}
+
+/* The search's budget: the request's work deadline and its executor's checkpoints. */
+static bool search_stops(void *lim) {
+    return api_work_stop_requested(lim);
+}
+
+int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out) {
     api_request_ctx c;
     api_ctx_init(&c, lim, "");
     static const char *const extra[] = {"target"};
@@ -69,30 +99,32 @@ int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_buf *out)
     c.dec.n_extra = 1;
     api_request req;
     bool ok = api_decode_request(&c.dec, root, API_KIND_PLAN, &req);
+    if (ok && req.opt.has_control_max && !(req.opt.control_max > 0.0)) {
+        api_problem_add(&c.probs, "/control_max",
+                        "must be greater than 0 for the inverse problem: the scaled control is at "
+                        "least 0, so it could never stay within it");
+        ok = false;
+    }
     double target = NAN;
     bool target_ok =
         decode_target(&c.dec, cJSON_GetObjectItemCaseSensitive(root, "target"), &req, &target);
     if (!ok || !target_ok) {
-        int status = c.arena.failed ? 503 : 422;
-        if (status == 422) {
-            api_problem_invalid(out, &c.probs);
-        }
-        api_ctx_free(&c);
-        return status;
+        return api_ctx_refuse(&c, out);
     }
     /* the cap: control_max, and the force the pressure limit allows through the cones */
     bool has_cap = req.opt.has_control_max;
     double cap = req.opt.control_max;
     const sync_actuation *a = &req.act.a;
     if (req.act.present && a->has_width && a->has_pressure_limit) {
-        double f_max = a->pressure_limit * sin(a->half_angle) * 2.0 * 3.14159265358979323846 *
-                       a->mean_radius * a->width;
-        double c_max = sync_cone_torque_per_newton(a) * f_max;
+        double c_max =
+            sync_cone_torque_per_newton(a) * a->pressure_limit * sync_cone_pressure_area(a);
         cap = has_cap ? fmin(cap, c_max) : c_max;
         has_cap = true;
     }
     sync_inverse inv;
-    sync_status st = sync_inverse_solve(&req.sys, target, req.opt.horizon, has_cap, cap, &inv);
+    sync_budget budget = {.stop = search_stops, .ctx = (void *)lim};
+    sync_status st =
+        sync_inverse_solve_budget(&req.sys, target, req.opt.horizon, has_cap, cap, &budget, &inv);
     int status = 422;
     switch (st) {
         case SYNC_OK:
@@ -117,6 +149,9 @@ int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_buf *out)
             break;
         case SYNC_ERR_WORK_LIMIT:
             api_problem_work_limit(out);
+            break;
+        case SYNC_ERR_STOPPED:
+            api_problem_deadline(out, lim, "searching for the least scale");
             break;
         default:
             api_problem_range(out, &c.arena, "", "the scale or its t_s");
@@ -159,7 +194,17 @@ int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_buf *out)
         api_ctx_free(&c);
         return 422;
     }
-    size_t start = out->len, nonfinite = out->nonfinite;
+    /* CSV and SVG are made from the plan; the JSON is written aside then without the
+     * trajectory, for its numbers' check */
+    api_buf aside;
+    api_buf_init(&aside);
+    api_buf *answer = out;
+    size_t samples = req.samples;
+    if (fmt != API_FORMAT_JSON) {
+        out = &aside;
+        req.samples = 0;
+    }
+    api_answer_start start = api_answer_begin(out);
     api_buf_puts(out, "{\"target\":{");
     api_buf_member_number(out, "t_s", target, false);
     api_buf_putc(out, '}');
@@ -172,21 +217,45 @@ int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_buf *out)
     }
     api_buf_member_number(out, "t_s", plan.t_s, true);
     api_buf_printf(out, ",\"reached_early\":%s", inv.reached_early ? "true" : "false");
-    if (inv.has_max) {
+    if (inv.capped) { /* no max where every scale keeps a zero control within the cap */
         api_buf_puts(out, ",\"window\":{");
         api_buf_member_number(out, "min", inv.scale, false);
-        api_buf_member_number(out, "max", inv.scale_max, true);
+        if (inv.has_max) {
+            api_buf_member_number(out, "max", inv.scale_max, true);
+        }
         api_buf_putc(out, '}');
     }
+    bool first = true;
+    api_buf_puts(out, ",\"warnings\":[");
+    if (inv.approximate) {
+        api_buf_warning(out, &first, "approximate",
+                        "a peak search or bisection of the inverse reached its work limit; the "
+                        "scale and its window may be slightly inexact");
+    }
+    api_buf_putc(out, ']');
     api_buf_puts(out, ",\"plan\":");
-    api_encode_plan(out, &req, &plan, req.act.present ? &design : NULL);
+    const sync_design *d = req.act.present ? &design : NULL;
+    api_encode_plan(out, &req, &plan, d);
     api_buf_putc(out, '}');
     status = 200;
-    if (out->nonfinite != nonfinite) {
-        out->len = start;
-        out->nonfinite = nonfinite;
+    bool finite = out->nonfinite == start.nonfinite;
+    if (out == &aside) {
+        req.samples = samples;
+        finite = finite && api_trajectory_finite(&plan, samples);
+        status = aside.failed ? 503 : 200;
+        api_buf_free(&aside);
+        out = answer;
+        start = api_answer_begin(out);
+    }
+    if (!finite) {
+        out->len = start.len;
+        out->nonfinite = start.nonfinite;
         api_problem_range(out, &c.arena, "", "a value of the plan at the least scale");
         status = 422;
+    } else if (status == 200 && fmt != API_FORMAT_JSON) {
+        api_plan_view v = {.req = &req, .plan = &plan, .design = d, .target = target};
+        status = api_render_answer(api_render_plan(out, fmt, lim, &v), out, start.len, lim,
+                                   "writing its answer");
     }
     api_ctx_free(&c);
     return status;

@@ -7,9 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define TOL_MAX_PARAMETERS        16
-#define TOL_MAX_CORNER_PARAMETERS 12
-#define TOL_BINS                  20
+#define TOL_BINS 20
 
 typedef struct {
     const char *parameter;
@@ -39,7 +37,7 @@ static const char *const fail_names[FAIL_KINDS] = {"no_root",         "control_a
                                                    "pressure",        "time_budget"};
 
 typedef struct {
-    tolerance tol[TOL_MAX_PARAMETERS];
+    tolerance tol[API_MAX_TOLERANCES];
     size_t m;
     bool corners;
     size_t count;
@@ -69,7 +67,7 @@ static bool decode_study(api_request_ctx *c, const cJSON *root, study *s) {
             api_problem_add(d->problems, "/count",
                             "must be left out with corners (all 2^m vertices are solved)");
             ok = false;
-        } else if (!cJSON_IsNumber(count) || n != floor(n) || n < 1 ||
+        } else if (!api_json_integral(count) || n < 1 ||
                    n > (double)c->lim->max_tolerance_samples) {
             api_problem_add(d->problems, "/count",
                             "must be an integer from 1 to %zu (max-tolerance-samples)",
@@ -81,7 +79,7 @@ static bool decode_study(api_request_ctx *c, const cJSON *root, study *s) {
     }
     if (seed != NULL) {
         double x = seed->valuedouble;
-        if (!cJSON_IsNumber(seed) || x != floor(x) || x < 0 || x > 9007199254740992.0) {
+        if (!api_json_integral(seed) || x < 0 || x > 9007199254740992.0) {
             api_problem_add(d->problems, "/seed", "must be an integer from 0 to 2^53");
             ok = false;
         } else {
@@ -89,16 +87,20 @@ static bool decode_study(api_request_ctx *c, const cJSON *root, study *s) {
         }
     }
     if (!cJSON_IsArray(tols) || cJSON_GetArraySize(tols) < 1 ||
-        cJSON_GetArraySize(tols) > TOL_MAX_PARAMETERS) {
+        cJSON_GetArraySize(tols) > API_MAX_TOLERANCES) {
         api_problem_add(d->problems, "/tolerances",
-                        tols == NULL ? "is required (an array of 1 to 16 tolerances)"
-                                     : "must be an array of 1 to 16 tolerances");
+                        tols == NULL ? "is required (an array of 1 to " SYNC_LIMIT_TEXT(
+                                           API_MAX_TOLERANCES) " tolerances)"
+                                     : "must be an array of 1 to " SYNC_LIMIT_TEXT(
+                                           API_MAX_TOLERANCES) " tolerances");
         return false;
     }
     s->m = (size_t)cJSON_GetArraySize(tols);
-    if (s->corners && s->m > TOL_MAX_CORNER_PARAMETERS) {
-        api_problem_add(d->problems, "/method",
-                        "corners takes at most 12 parameters (2^12 vertices); use latin_hypercube");
+    if (s->corners && s->m > API_MAX_CORNER_TOLERANCES) {
+        api_problem_add(
+            d->problems, "/method",
+            "corners takes at most " SYNC_LIMIT_TEXT(
+                API_MAX_CORNER_TOLERANCES) " parameters (2^" SYNC_LIMIT_TEXT(API_MAX_CORNER_TOLERANCES) " vertices); use latin_hypercube");
         ok = false;
     }
     if (s->corners) {
@@ -229,8 +231,8 @@ static double tol_sd(const tolerance *t) {
 
 static void linear_estimate(api_buf *out, const study *s, const cJSON *g, double t_nom) {
     double lo = t_nom, hi = t_nom, var = 0.0;
-    double der[TOL_MAX_PARAMETERS];
-    bool known[TOL_MAX_PARAMETERS], complete = g != NULL;
+    double der[API_MAX_TOLERANCES];
+    bool known[API_MAX_TOLERANCES], complete = g != NULL;
     for (size_t j = 0; j < s->m; j++) {
         const cJSON *d = g ? cJSON_GetObjectItemCaseSensitive(g, s->tol[j].parameter) : NULL;
         /* t_s does not depend on the gear's inertia, the angles, the blocker, the limits or
@@ -283,12 +285,14 @@ static void linear_estimate(api_buf *out, const study *s, const cJSON *g, double
     api_buf_puts(out, "]}");
 }
 
-/* Solves one sample as it stands in req; fills t_s (or NAN) and the design figures. */
-static void solve_sample(api_request_ctx *c, api_request *req, bool prepare, double *t_s,
-                         double *epa, double *safety, bool fails[FAIL_KINDS]) {
+/* Solves one sample as it stands on worker w; fills t_s (or NAN) and the design figures. */
+static void solve_sample(api_study *run, api_study_worker *w, double *t_s, double *epa,
+                         double *safety, bool fails[FAIL_KINDS]) {
+    api_request *req = w->req;
     *t_s = *epa = *safety = NAN;
-    if (!api_revalidate(&c->dec, req, API_KIND_PLAN, prepare)) {
-        c->probs.count = 0;
+    bool valid = api_study_revalidate(run, w);
+    api_study_item_done(w);
+    if (!valid) {
         fails[FAIL_INVALID] = true;
         return;
     }
@@ -335,31 +339,12 @@ static void solve_sample(api_request_ctx *c, api_request *req, bool prepare, dou
     fails[FAIL_INVALID] |= st == SYNC_ERR_INVALID;
 }
 
-/* One worker's own decoded copy of the request (worker 0 uses the endpoint's). */
-typedef struct {
-    api_request_ctx own;
-    api_watch own_watch[TOL_MAX_PARAMETERS];
-    api_request own_req;
-    api_request_ctx *c;
-    api_request *req;
-    bool decoded;
-} tol_worker;
-
 typedef struct {
     const study *s;
     const double *u; /* the hypercube's unit coordinates, m per sample */
-    bool prepare;
     double *ts, *epa, *safety;
     bool (*fails)[FAIL_KINDS]; /* per sample */
-    tol_worker *workers;
-    api_share share;
 } tol_job;
-
-static bool tol_worker_decode(const cJSON *root, tol_worker *wk, const api_request_ctx *main) {
-    wk->c = &wk->own;
-    wk->req = &wk->own_req;
-    return api_share_decode(main, root, &wk->own, wk->own_watch, &wk->own_req);
-}
 
 /* Sample i's value of tolerance j. */
 static double sample_value(const study *s, const double *u, size_t i, size_t j) {
@@ -374,33 +359,23 @@ static double sample_value(const study *s, const double *u, size_t i, size_t j) 
     return t->nominal - t->minus + u[i * s->m + j] * (t->minus + t->plus);
 }
 
-static void tol_work(void *ctx, size_t w) {
-    tol_job *job = ctx;
-    tol_worker *wk = &job->workers[w];
-    if (!wk->decoded) { /* out of memory: the other workers take its samples */
-        return;
+static void tol_sample(api_study *run, api_study_worker *w, size_t i, bool out_of_time) {
+    tol_job *job = run->job;
+    for (size_t j = 0; j < job->s->m; j++) {
+        *w->c->dec.watch[j].slot = sample_value(job->s, job->u, i, j);
     }
-    size_t begin, end;
-    while (api_share_claim(&job->share, &begin, &end)) {
-        for (size_t i = begin; i < end; i++) {
-            for (size_t j = 0; j < job->s->m; j++) {
-                *wk->c->dec.watch[j].slot = sample_value(job->s, job->u, i, j);
-            }
-            if (api_share_out_of_time(&job->share, i)) {
-                job->ts[i] = job->epa[i] = job->safety[i] = NAN;
-                job->fails[i][FAIL_TIME_BUDGET] = true;
-            } else {
-                solve_sample(wk->c, wk->req, job->prepare, &job->ts[i], &job->epa[i],
-                             &job->safety[i], job->fails[i]);
-            }
-        }
+    if (out_of_time) {
+        job->ts[i] = job->epa[i] = job->safety[i] = NAN;
+        job->fails[i][FAIL_TIME_BUDGET] = true;
+    } else {
+        solve_sample(run, w, &job->ts[i], &job->epa[i], &job->safety[i], job->fails[i]);
     }
 }
 
-int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
+int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out) {
     api_request_ctx c;
     api_ctx_init(&c, lim, "");
-    api_watch watch[TOL_MAX_PARAMETERS];
+    api_watch watch[API_MAX_TOLERANCES];
     memset(watch, 0, sizeof watch);
     c.dec.watch = watch;
     static const char *const extra[] = {"tolerances", "method", "count", "seed"};
@@ -410,21 +385,13 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
     bool ok = decode_study(&c, root, &s);
     api_request req;
     bool decoded = api_decode_request(&c.dec, root, API_KIND_PLAN, &req);
-    for (size_t j = 0; ok && j < s.m; j++) {
-        if (watch[j].slot == NULL) {
-            char p[48];
-            snprintf(p, sizeof p, "/tolerances/%zu/parameter", j);
-            api_problem_add(&c.probs, p, "must point to a number t_s depends on (not samples)");
-            ok = false;
-        }
+    char where[API_MAX_TOLERANCES][24];
+    for (size_t j = 0; j < s.m && j < API_MAX_TOLERANCES; j++) {
+        snprintf(where[j], sizeof where[j], "/tolerances/%u", (unsigned)j);
     }
+    ok = ok && api_study_bound(&c, where, "not samples");
     if (!ok || !decoded || c.probs.count > 0) {
-        int status = c.arena.failed ? 503 : 422;
-        if (status == 422) {
-            api_problem_invalid(out, &c.probs);
-        }
-        api_ctx_free(&c);
-        return status;
+        return api_ctx_refuse(&c, out);
     }
     /* the nominal plan: its t_s and the gradient of the linear estimate */
     sync_plan nominal;
@@ -436,8 +403,10 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
         } else if (st == SYNC_ERR_WORK_LIMIT) {
             api_problem_work_limit(out);
         } else if (st == SYNC_ERR_CONTROL_ABOVE_MAX) {
-            api_problem_control_above(out, &c.arena, "", nominal.control_peak,
-                                      nominal.control_peak_time, req.opt.control_max);
+            char ptr[64];
+            api_problem_control_above(
+                out, &c.arena, api_profile_pointer_at(ptr, sizeof ptr, "", &req, SYNC_LOAD_CONTROL),
+                nominal.control_peak, nominal.control_peak_time, req.opt.control_max);
         } else {
             api_problem_range(out, &c.arena, "", "the nominal plan");
         }
@@ -445,53 +414,34 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
         return 422;
     }
     cJSON *grad = nominal_gradient(&req, &nominal);
-    bool prepare = false;
     for (size_t j = 0; j < s.m; j++) {
         s.tol[j].nominal = *watch[j].slot;
-        prepare |= api_slot_in_table(&req, watch[j].slot);
     }
     size_t n = s.count;
     double *u = api_arena_alloc(&c.arena, n * s.m * sizeof *u);
     size_t *perm = api_arena_alloc(&c.arena, n * sizeof *perm);
     double *ts = api_arena_alloc(&c.arena, 3 * n * sizeof *ts);
     double *sorted = api_arena_alloc(&c.arena, n * sizeof *sorted);
-    if (u == NULL || perm == NULL || ts == NULL || sorted == NULL) {
+    bool(*sample_fails)[FAIL_KINDS] = api_arena_alloc(&c.arena, n * sizeof *sample_fails);
+    tol_job job = {.s = &s, .u = u, .ts = ts, .fails = sample_fails};
+    api_study run = {.c = &c, .req = &req, .root = root, .n = n, .job = &job, .item = tol_sample};
+    if (u == NULL || perm == NULL || ts == NULL || sorted == NULL || sample_fails == NULL ||
+        !api_study_begin(&run, 16)) {
+        api_study_end(&run);
         cJSON_Delete(grad);
         api_ctx_free(&c);
         return 503;
     }
     double *epa = ts + n, *safety = ts + 2 * n;
+    job.epa = epa;
+    job.safety = safety;
     sync_rng rng;
     sync_rng_seed(&rng, s.seed);
     if (!s.corners) {
         sync_latin_hypercube(&rng, n, s.m, u, perm);
     }
-    bool(*sample_fails)[FAIL_KINDS] = api_arena_alloc(&c.arena, n * sizeof *sample_fails);
-    size_t workers = api_share_workers(lim, n, 16);
-    tol_worker *wks = api_arena_alloc(&c.arena, workers * sizeof *wks);
-    if (sample_fails == NULL || wks == NULL) {
-        cJSON_Delete(grad);
-        api_ctx_free(&c);
-        return 503;
-    }
-    wks[0] = (tol_worker){.c = &c, .req = &req, .decoded = true};
-    for (size_t w = 1; w < workers; w++) {
-        wks[w].decoded = tol_worker_decode(root, &wks[w], &c);
-    }
-    tol_job job = {.s = &s,
-                   .u = u,
-                   .prepare = prepare,
-                   .ts = ts,
-                   .epa = epa,
-                   .safety = safety,
-                   .fails = sample_fails,
-                   .workers = wks};
-    api_share_init(&job.share, lim, n, 4);
-    api_share_run(lim, workers, tol_work, &job);
-    for (size_t w = 1; w < workers; w++) {
-        c.arena.failed |= wks[w].own.arena.failed;
-        api_ctx_free(&wks[w].own);
-    }
+    api_study_run(&run, 4);
+    api_study_end(&run);
     size_t fails[FAIL_KINDS] = {0}, failed = 0;
     for (size_t i = 0; i < n; i++) {
         bool any = false;
@@ -501,7 +451,15 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
         }
         failed += any;
     }
-    size_t start = out->len;
+    /* CSV and SVG are made from the samples; the JSON's other members are written aside then,
+     * for their numbers' check */
+    api_buf aside;
+    api_buf_init(&aside);
+    api_buf *answer = out;
+    if (fmt != API_FORMAT_JSON) {
+        out = &aside;
+    }
+    api_answer_start start = api_answer_begin(out);
     api_buf_puts(out, "{\"nominal\":{");
     api_buf_member_number(out, "t_s", nominal.t_s, false);
     api_buf_printf(out, "},\"method\":\"%s\",\"count\":%zu",
@@ -531,6 +489,23 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
     for (int k = 0; k < FAIL_KINDS; k++) {
         api_buf_printf(out, ",\"%s\":%zu", fail_names[k], fails[k]);
     }
+    if (out == &aside) {
+        int status = c.arena.failed ? 503 : 200;
+        bool finite = aside.nonfinite == 0;
+        status = aside.failed ? 503 : status;
+        api_buf_free(&aside);
+        out = answer;
+        if (status == 200 && !finite) {
+            api_problem_range(out, &c.arena, "", "a number of the answer");
+            status = 422;
+        } else if (status == 200) {
+            status = api_render_answer(api_render_tolerance(out, fmt, lim, ts, n, TOL_BINS), out,
+                                       out->len, lim, "writing its answer");
+        }
+        cJSON_Delete(grad);
+        api_ctx_free(&c);
+        return status;
+    }
     api_buf_puts(out, "},\"samples\":{\"t_s\":[");
     for (size_t i = 0; i < n; i++) {
         if (i) {
@@ -544,8 +519,8 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
     }
     api_buf_puts(out, "]}}");
     cJSON_Delete(grad);
-    int status = c.arena.failed ? 503 : 200;
-    (void)start;
+    int status =
+        c.arena.failed ? 503 : api_answer_end(out, start, &c.arena, "", "a figure of the study");
     api_ctx_free(&c);
     return status;
 }

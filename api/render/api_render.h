@@ -1,36 +1,143 @@
-/* api_render.h - an answer in another form: CSV (RFC 4180) and SVG figures of every endpoint. */
+/* api_render.h - an answer in another form: CSV (RFC 4180) and SVG figures, from the core's
+ * results. */
 #ifndef API_RENDER_H
 #define API_RENDER_H
 
-#include "../request/api_request.h"
+#include "../encode/api_encode.h"
 
-/* ---- Other forms of an answer (api_render.c, api_csv.c, api_svg.c) -------------------------- */
+/*
+ * The renderers write a 200 answer as CSV or SVG straight from what the endpoint solved (never
+ * by reading its JSON back), every number exactly the double the JSON would print, so that the
+ * memory they take is about the size of what they write. They check lim's deadline and executor
+ * (api_stop_requested) every 1024 rows and between series, and return:
+ */
+typedef enum {
+    API_RENDER_DONE,      /* out holds the answer */
+    API_RENDER_NO_MEMORY, /* a 503: memory ran out */
+    API_RENDER_STOPPED    /* the request's time ran out, or it was stopped: out is to be dropped */
+} api_render_status;
 
-/* What a renderer has: the request as parsed and decoded, and the JSON answer as parsed. */
+/* A solved plan: the decoded request (its loads give M_F and Q_c at each instant, the control
+ * as solved), the plan, its design figures (NULL without actuation), and for an inverse its
+ * target (s; 0 for a plan). */
 typedef struct {
-    api_endpoint ep;
-    const cJSON *request, *answer;
-    const api_limits *lim;
-} api_render_input;
+    const api_request *req;
+    const sync_plan *plan;
+    const sync_design *design;
+    double target;
+} api_plan_view;
 
-/* The values of M_F and Q_c = M_F - M_v - M_d at the answer's trajectory instants, for a plan
- * answer to a plan (or inverse) request; NULL arrays (and false) without a trajectory. Arena. */
-bool api_render_loads(const api_render_input *in, const cJSON *plan, const cJSON *plan_request,
-                      double scale, api_arena *arena, double **control, double **comfort,
-                      size_t *n);
+/* A sweep: one or two axes (parameter pointer and values), t_s of every point by the first
+ * axis, and per point 0 where t_s holds or the index of its reason code in codes. */
+typedef struct {
+    size_t n_axes;
+    const char *parameter[2];
+    const double *values[2];
+    size_t count[2];
+    const double *t_s;
+    const unsigned char *reason;
+    const char *const *codes;
+} api_sweep_view;
+
+/* One plan of a batch as its CSV row and figure need it. */
+typedef struct {
+    int status;    /* 200, or the status of its problem document */
+    char type[48]; /* the problem's type when status is not 200, else "" */
+    double t_s, comfort_mean, comfort_max, rms_sleeve_ring, rms_ring_gear, speed_residual;
+    bool has_residual; /* check.speed_residual is a number (else null) */
+} api_batch_row;
+
+api_render_status api_render_plan(api_buf *out, api_format fmt, const api_limits *lim,
+                                  const api_plan_view *v);
+api_render_status api_render_sweep(api_buf *out, api_format fmt, const api_limits *lim,
+                                   const api_sweep_view *v);
+/* The front at `points` points (sync_pareto_front_point), the optima and the bound of U_F. */
+api_render_status api_render_pareto(api_buf *out, api_format fmt, const api_limits *lim,
+                                    const sync_pareto *p, size_t points);
+api_render_status api_render_batch(api_buf *out, api_format fmt, const api_limits *lim,
+                                   const api_batch_row *rows, size_t n);
+/* A study's n samples of t_s (NaN where a sample has none); the figure's histogram has `bins`
+ * bins over the sorted ones, as the JSON's summary does. */
+api_render_status api_render_tolerance(api_buf *out, api_format fmt, const api_limits *lim,
+                                       const double *t_s, size_t n, size_t bins);
+
+/* ---- A gearbox's matrix (solved by api_gearbox.c, written by api_render_gearbox.c) --------- */
+
+/* The figures of a row, each read from its plan; the worst of each is reported. */
+typedef enum {
+    GB_T_S,      /* s */
+    GB_WORK,     /* friction work, J */
+    GB_ENERGY,   /* J/m^2 */
+    GB_POWER,    /* peak, W/m^2 */
+    GB_PRESSURE, /* peak, Pa */
+    GB_SAFETY,   /* blocking safety, 1: the worst is the least */
+    GB_FIGURES
+} gb_figure;
+
+#define GB_SKIPPED 0 /* a row not solved: the request's time budget was spent first */
+
+/* One row of the matrix: a shift at an oil temperature. */
+typedef struct {
+    size_t from, to;    /* speed indices (train order) */
+    size_t temperature; /* index into the oil's temperatures, SIZE_MAX without oil */
+    sync_gb_shift kin;
+    double drag; /* mean drag on the free member, N*m (sync_gearbox_drag) */
+    bool drag_clamped, blocker_early;
+    int status; /* its plan's: 200, 422, 503, or GB_SKIPPED */
+    double value[GB_FIGURES], share[GB_FIGURES];
+    bool has[GB_FIGURES], has_share[GB_FIGURES];
+    char type[48]; /* a 422 row's problem type, else "" */
+    api_buf json;  /* the row's element of the JSON answer */
+} gb_row;
+
+/* A solved gearbox: the decoded request, its train, the viscosity (mm^2/s) at each oil
+ * temperature, and its rows. */
+typedef struct {
+    const api_gearbox *g;
+    const sync_gb_train *train;
+    const double *viscosity;
+    const gb_row *rows;
+    size_t n_rows;
+} api_gearbox_view;
+
+/* The names of the figures, as the answer's members ("t_s", ..., "safety_min"). */
+extern const char *const api_gb_figure_name[GB_FIGURES];
+/* "up" or "down": whether the row's shift goes to a smaller |ratio|. */
+const char *api_gb_row_kind(const api_gearbox_view *v, const gb_row *r);
+/* The row's mean drag (N*m), positive where it opposes the free member's rotation before the
+ * shift: the answer's drag_torque. */
+double api_gb_row_drag(const gb_row *r);
+/* The status the answer gives a row: 200, or 422 (refused by its plan, or left unsolved by the
+ * time budget, whose problem is type "/problems/work-limit"). */
+int api_gb_row_status(const gb_row *r);
+
+/* CSV: one record per row; SVG: shifts by figures and temperatures, each cell coloured by the
+ * share of its limit used. */
+api_render_status api_render_gearbox(api_buf *out, api_format fmt, const api_limits *lim,
+                                     const api_gearbox_view *v);
+
+/* ---- The two writers (api_csv.c, api_svg.c), and what they share (api_render_loads.c) ---- */
+
+api_render_status api_csv_plan(api_buf *out, const api_limits *lim, const api_plan_view *v);
+api_render_status api_csv_sweep(api_buf *out, const api_limits *lim, const api_sweep_view *v);
+api_render_status api_csv_pareto(api_buf *out, const api_limits *lim, const sync_pareto *p,
+                                 size_t points);
+api_render_status api_csv_batch(api_buf *out, const api_limits *lim, const api_batch_row *rows,
+                                size_t n);
+api_render_status api_csv_tolerance(api_buf *out, const api_limits *lim, const double *t_s,
+                                    size_t n);
+api_render_status api_svg_plan(api_buf *out, const api_limits *lim, const api_plan_view *v);
+api_render_status api_svg_sweep(api_buf *out, const api_limits *lim, const api_sweep_view *v);
+api_render_status api_svg_pareto(api_buf *out, const sync_pareto *p, size_t points);
+api_render_status api_svg_batch(api_buf *out, const api_batch_row *rows, size_t n);
+api_render_status api_svg_tolerance(api_buf *out, const double *t_s, size_t n, size_t bins);
 
 /* s as XML character data or attribute text (& < > " escaped), appended to b; as an RFC 4180
  * field, quoted (quotes doubled) when it holds a comma, quote or line break (api_render_text.c). */
 void api_svg_text(api_buf *b, const char *s);
 void api_csv_text(api_buf *b, const char *s);
 
-/* A gearbox answer's matrix (api_render_gearbox.c): one CSV row per matrix row; an SVG of shifts
- * by figures, each cell coloured by the share of its limit used. False when memory ran out. */
-bool api_gearbox_csv(const cJSON *answer, api_buf *out);
-bool api_gearbox_svg(const cJSON *answer, api_buf *out);
-
-/* CSV and SVG of a 200 answer into out; false (out untouched) when memory ran out. */
-bool api_render_csv(const api_render_input *in, api_buf *out);
-bool api_render_svg(const api_render_input *in, api_buf *out);
+/* M_F and Q_c = M_F - M_v - M_d of a decoded request at time t (s), N*m. */
+void api_render_loads_at(const api_request *req, double t, double *control, double *comfort);
 
 #endif

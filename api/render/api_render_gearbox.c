@@ -2,79 +2,105 @@
 #include "api_render.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 
-static const cJSON *get(const cJSON *n, const char *k) {
-    return cJSON_GetObjectItemCaseSensitive(n, k);
+const char *const api_gb_figure_name[GB_FIGURES] = {
+    "t_s", "friction_work", "energy_per_area", "power_per_area_peak", "pressure_max", "safety_min"};
+
+/* The figures of a row as the matrix shows them: a label, the unit of the cell's text and the
+ * scale from the answer's SI unit to it. */
+static const struct {
+    const char *label, *unit;
+    double scale;
+} figures[GB_FIGURES] = {{"t_s", "s", 1.0},
+                         {"heat", "J", 1.0},
+                         {"energy/area", "kJ/m\u00b2", 1e-3},
+                         {"power/area", "kW/m\u00b2", 1e-3},
+                         {"pressure", "MPa", 1e-6},
+                         {"blocking safety", "1", 1.0}};
+
+const char *api_gb_row_kind(const api_gearbox_view *v, const gb_row *r) {
+    return fabs(v->train->speeds[r->to].ratio) < fabs(v->train->speeds[r->from].ratio) ? "up"
+                                                                                       : "down";
 }
 
-/* The figures of a row as the matrix shows them: the answer's member, a label, the unit of the
- * cell's text and the scale from the answer's SI unit to it. */
-static const struct {
-    const char *key, *label, *unit;
-    double scale;
-} figures[] = {{"t_s", "t_s", "s", 1.0},
-               {"friction_work", "heat", "J", 1.0},
-               {"energy_per_area", "energy/area", "kJ/m\u00b2", 1e-3},
-               {"power_per_area_peak", "power/area", "kW/m\u00b2", 1e-3},
-               {"pressure_max", "pressure", "MPa", 1e-6},
-               {"safety_min", "blocking safety", "1", 1.0}};
-#define N_FIGURES (sizeof figures / sizeof figures[0])
+double api_gb_row_drag(const gb_row *r) {
+    return (r->kin.speed_free < 0.0 ? -r->drag : r->drag) + 0.0;
+}
+
+int api_gb_row_status(const gb_row *r) {
+    return r->status == GB_SKIPPED ? 422 : r->status;
+}
+
+/* Rows between two looks at the request's deadline, as the other renderers. */
+#define CHECK_ROWS 1024
+
+static bool stop_at(const api_limits *lim, size_t k) {
+    return k > 0 && k % CHECK_ROWS == 0 && api_stop_requested(lim);
+}
 
 /* ---- CSV ------------------------------------------------------------------------------------- */
 
-/* ,field: a number exactly as the JSON has it, a string as RFC 4180 text, empty for null. */
-static void csv_field(api_buf *b, const cJSON *n) {
+/* ,number exactly as the JSON prints it */
+static void csv_number(api_buf *b, double v) {
+    char t[API_DOUBLE_MAX];
     api_buf_putc(b, ',');
-    if (cJSON_IsNumber(n)) {
-        char t[API_DOUBLE_MAX];
-        api_buf_put(b, t, api_format_double(n->valuedouble, t));
-    } else if (cJSON_IsString(n)) {
-        api_csv_text(b, n->valuestring);
-    }
+    api_buf_put(b, t, api_format_double(v, t));
 }
 
-/* The answer's members of a row, in the CSV's order (NULL: into "speed"). */
-static const char *const csv_members[] = {"from",
-                                          "to",
-                                          "kind",
-                                          "skip",
-                                          "synchronizer",
-                                          "gear",
-                                          "oil_temperature",
-                                          "viscosity",
-                                          NULL,
-                                          NULL,
-                                          NULL,
-                                          "synchronized",
-                                          "reflected_inertia",
-                                          "drag_torque",
-                                          "status"};
+static void csv_text(api_buf *b, const char *s) {
+    api_buf_putc(b, ',');
+    api_csv_text(b, s);
+}
 
-bool api_gearbox_csv(const cJSON *answer, api_buf *out) {
+static api_render_status gearbox_csv(api_buf *out, const api_limits *lim,
+                                     const api_gearbox_view *v) {
+    const api_gearbox *g = v->g;
     api_buf_puts(out, "row,from,to,kind,skip (speeds),synchronizer,gear,oil_temperature (degC),"
                       "viscosity (mm^2/s),speed_sleeve (rad/s),speed_gear (rad/s),"
                       "speed_difference (rad/s),synchronized,reflected_inertia (kg*m^2),"
                       "drag_torque (N*m),status,t_s (s),friction_work (J),"
                       "energy_per_area (J/m^2),power_per_area_peak (W/m^2),pressure_max (Pa),"
                       "safety_min (1),problem_type\r\n");
-    size_t i = 0;
-    const cJSON *r;
-    cJSON_ArrayForEach(r, get(answer, "rows")) {
-        api_buf_printf(out, "%zu", i++);
-        static const char *const speed[3] = {"sleeve", "gear", "difference"};
-        for (size_t k = 0, v = 0; k < sizeof csv_members / sizeof csv_members[0]; k++) {
-            csv_field(out,
-                      csv_members[k] ? get(r, csv_members[k]) : get(get(r, "speed"), speed[v++]));
+    for (size_t i = 0; i < v->n_rows; i++) {
+        if (stop_at(lim, i)) {
+            return API_RENDER_STOPPED;
         }
-        for (size_t f = 0; f < N_FIGURES; f++) {
-            csv_field(out, get(r, figures[f].key));
+        const gb_row *r = &v->rows[i];
+        const sync_gb_speed *sp = &v->train->speeds[r->to];
+        api_buf_printf(out, "%zu", i);
+        csv_text(out, g->speed_name[r->from]);
+        csv_text(out, g->speed_name[r->to]);
+        csv_text(out, api_gb_row_kind(v, r));
+        api_buf_printf(out, ",%zu", sync_gearbox_skipped(v->train, r->from, r->to));
+        csv_text(out, g->sync_name[sp->synchronizer]);
+        csv_text(out, g->gear_name[g->gb.synchronizers[sp->synchronizer].gear[sp->side]]);
+        if (r->temperature != SIZE_MAX) {
+            csv_number(out, g->temperature[r->temperature]);
+            csv_number(out, v->viscosity[r->temperature]);
+        } else {
+            api_buf_puts(out, ",,");
         }
-        csv_field(out, get(get(r, "error"), "type"));
+        csv_number(out, r->kin.speed_sleeve);
+        csv_number(out, r->kin.speed_gear);
+        csv_number(out, r->kin.speed_gear - r->kin.speed_sleeve);
+        csv_text(out, sp->gear_is_free ? "gear" : "sleeve");
+        csv_number(out, sp->inertia_free);
+        csv_number(out, api_gb_row_drag(r));
+        api_buf_printf(out, ",%d", api_gb_row_status(r));
+        for (int f = 0; f < GB_FIGURES; f++) {
+            if (r->has[f]) {
+                csv_number(out, r->value[f]);
+            } else {
+                api_buf_putc(out, ',');
+            }
+        }
+        csv_text(out, r->status == GB_SKIPPED ? "/problems/work-limit" : r->type);
         api_buf_puts(out, "\r\n");
     }
-    return !out->failed;
+    return out->failed ? API_RENDER_NO_MEMORY : API_RENDER_DONE;
 }
 
 /* ---- SVG: the matrix ------------------------------------------------------------------------- */
@@ -119,39 +145,39 @@ static void cell_text(api_buf *b, double x, double y, const char *fill, const ch
 }
 
 /* One cell: the figure of a row, coloured by its share of the limit, its value written in. */
-static void cell(api_buf *b, const cJSON *row, size_t index, size_t f, double x, double y, double w,
+static void cell(api_buf *b, const gb_row *r, size_t index, int f, double x, double y, double w,
                  double h, bool write) {
-    const cJSON *v = get(row, figures[f].key);
-    const cJSON *share = get(get(row, "limit_share"), figures[f].key);
-    bool planned = cJSON_IsNumber(get(row, "status")) && get(row, "status")->valueint == 200;
+    bool has = r->status == 200 && r->has[f], limited = has && r->has_share[f];
+    double v = r->value[f], share = r->share[f];
+    bool planned = r->status == 200;
     char fill[8] = "#eeeeee";
     const char *cls = "no-limit";
     if (!planned) {
         snprintf(fill, sizeof fill, "#9e9e9e");
         cls = "no-plan";
-    } else if (cJSON_IsNumber(share)) {
-        share_colour(share->valuedouble, fill);
-        cls = share->valuedouble > 1.0 ? "over" : "within";
+    } else if (limited) {
+        share_colour(share, fill);
+        cls = share > 1.0 ? "over" : "within";
     }
     /* thin rows (a matrix of many shifts) go without the white grid, which would hide them */
     api_buf_printf(b,
                    "<rect class=\"%s\" x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" "
                    "fill=\"%s\"%s data-row=\"%zu\" data-figure=\"%s\"",
-                   cls, x, y, w, h, fill, write ? " stroke=\"#fff\"" : "", index, figures[f].key);
-    if (cJSON_IsNumber(v)) {
-        api_buf_printf(b, " data-value=\"%.17g\"", v->valuedouble);
+                   cls, x, y, w, h, fill, write ? " stroke=\"#fff\"" : "", index,
+                   api_gb_figure_name[f]);
+    if (has) {
+        api_buf_printf(b, " data-value=\"%.17g\"", v);
     }
-    if (cJSON_IsNumber(share)) {
-        api_buf_printf(b, " data-share=\"%.17g\"", share->valuedouble);
+    if (limited) {
+        api_buf_printf(b, " data-share=\"%.17g\"", share);
     }
     api_buf_puts(b, "><title>");
     char t[96];
-    if (cJSON_IsNumber(v)) {
-        snprintf(t, sizeof t, "row %zu: %.6g %s", index, v->valuedouble * figures[f].scale,
-                 figures[f].unit);
+    if (has) {
+        snprintf(t, sizeof t, "row %zu: %.6g %s", index, v * figures[f].scale, figures[f].unit);
         api_svg_text(b, t);
-        if (cJSON_IsNumber(share)) {
-            snprintf(t, sizeof t, ", %.0f %% of its limit", 100.0 * share->valuedouble);
+        if (limited) {
+            snprintf(t, sizeof t, ", %.0f %% of its limit", 100.0 * share);
             api_svg_text(b, t);
         }
     } else {
@@ -160,13 +186,13 @@ static void cell(api_buf *b, const cJSON *row, size_t index, size_t f, double x,
     }
     api_buf_puts(b, "</title></rect>");
     if (write) {
-        double x_ = cJSON_IsNumber(v) ? v->valuedouble * figures[f].scale : 0.0;
-        if (cJSON_IsNumber(v)) { /* three digits, and no exponent up to 99 999 */
+        double x_ = has ? v * figures[f].scale : 0.0;
+        if (has) { /* three digits, and no exponent up to 99 999 */
             snprintf(t, sizeof t, fabs(x_) >= 999.5 && fabs(x_) < 1e5 ? "%.0f" : "%.3g", x_);
         } else {
             snprintf(t, sizeof t, "%s", planned ? "" : "\u2014");
         }
-        bool dark = cJSON_IsNumber(share) && share->valuedouble > 1.3;
+        bool dark = limited && share > 1.3;
         cell_text(b, x + w / 2, y + h - 3.5, dark || !planned ? "#fff" : "#000", t);
     }
     api_buf_putc(b, '\n');
@@ -211,15 +237,13 @@ static void scale(api_buf *b, double top) {
                    LEFT, top + 48);
 }
 
-bool api_gearbox_svg(const cJSON *answer, api_buf *b) {
-    const cJSON *rows = get(answer, "rows"), *temps = get(get(answer, "oil"), "temperatures");
-    size_t n_rows = (size_t)cJSON_GetArraySize(rows);
-    size_t n_t = temps != NULL ? (size_t)cJSON_GetArraySize(temps) : 1;
-    n_t = n_t > 0 ? n_t : 1;
-    size_t shifts = n_rows / n_t;
+static api_render_status gearbox_svg(api_buf *b, const api_limits *lim, const api_gearbox_view *v) {
+    const api_gearbox *g = v->g;
+    size_t n_t = g->has_oil && g->n_temperatures > 0 ? g->n_temperatures : 1;
+    size_t shifts = v->n_rows / n_t;
     double row_h = shifts > MANY ? ROW_MIN : ROW_H;
     double height = HEAD + (double)shifts * row_h + FOOT;
-    double col_w = (FIG_W - LEFT - RIGHT) / (double)(N_FIGURES * n_t);
+    double col_w = (FIG_W - LEFT - RIGHT) / (double)(GB_FIGURES * n_t);
     bool write = shifts <= MANY && col_w >= 30.0;
     api_buf_printf(b,
                    "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/"
@@ -231,20 +255,18 @@ bool api_gearbox_svg(const cJSON *answer, api_buf *b) {
                    FIG_W, height, FIG_W, height, FIG_W / 2);
     /* the heads: each figure over its temperatures */
     api_buf_puts(b, "<g class=\"heads\" font-size=\"10\">");
-    for (size_t f = 0; f < N_FIGURES; f++) {
+    for (size_t f = 0; f < GB_FIGURES; f++) {
         double x = LEFT + (double)(f * n_t) * col_w, w = (double)n_t * col_w;
         char head[64];
         snprintf(head, sizeof head, "%s (%s)", figures[f].label, figures[f].unit);
         cell_text(b, x + w / 2, 42, "#000", head);
         api_buf_printf(b, "<line x1=\"%.1f\" y1=\"46\" x2=\"%.1f\" y2=\"46\" stroke=\"#444\"/>",
                        x + 2, x + w - 2);
-        size_t t = 0;
-        const cJSON *temp;
-        for (temp = temps ? temps->child : NULL; t < n_t; t++, temp = temp ? temp->next : NULL) {
+        for (size_t t = 0; t < n_t; t++) {
             char lab[32] = "\u2014";
-            if (cJSON_IsNumber(temp)) { /* "40 °C", or "40°" where the columns are narrow */
+            if (g->has_oil) { /* "40 °C", or "40°" where the columns are narrow */
                 snprintf(lab, sizeof lab, col_w >= 40.0 ? "%g \u00b0C" : "%g\u00b0",
-                         temp->valuedouble);
+                         g->temperature[t]);
             }
             if (col_w >= 18.0) {
                 cell_text(b, x + ((double)t + 0.5) * col_w, 60, "#333", lab);
@@ -253,20 +275,19 @@ bool api_gearbox_svg(const cJSON *answer, api_buf *b) {
     }
     cell_text(b, LEFT / 2, 60, "#333", "shift");
     api_buf_puts(b, "</g>\n<g class=\"series\" data-series=\"matrix\" font-size=\"9\">\n");
-    size_t i = 0;
-    const cJSON *r, *prev_from = NULL;
-    cJSON_ArrayForEach(r, rows) {
+    for (size_t i = 0; i < v->n_rows; i++) {
+        if (stop_at(lim, i)) {
+            return API_RENDER_STOPPED;
+        }
+        const gb_row *r = &v->rows[i];
         size_t s = i / n_t, t = i % n_t;
         double y = HEAD + (double)s * row_h;
-        const cJSON *from = get(r, "from"), *to = get(r, "to");
-        const char *f_name = cJSON_IsString(from) ? from->valuestring : "?";
-        bool new_from = prev_from == NULL || !cJSON_IsString(prev_from) ||
-                        strcmp(prev_from->valuestring, f_name) != 0;
+        bool new_from = i < n_t || v->rows[i - n_t].from != r->from;
         if (t == 0 && (row_h >= ROW_H || new_from)) {
             /* each shift named; in a thin matrix, where each from-speed's shifts begin */
             char lab[160];
-            snprintf(lab, sizeof lab, row_h >= ROW_H ? "%s \u2192 %s" : "%s \u2192 \u2026", f_name,
-                     cJSON_IsString(to) ? to->valuestring : "?");
+            snprintf(lab, sizeof lab, row_h >= ROW_H ? "%s \u2192 %s" : "%s \u2192 \u2026",
+                     g->speed_name[r->from], g->speed_name[r->to]);
             api_buf_printf(b, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"end\">", LEFT - 6,
                            row_h >= ROW_H ? y + row_h - 3.5 : y + 7.0);
             api_svg_text(b, lab);
@@ -278,14 +299,12 @@ bool api_gearbox_svg(const cJSON *answer, api_buf *b) {
                                LEFT - 30, y, FIG_W - RIGHT, y);
             }
         }
-        prev_from = t == 0 ? from : prev_from;
-        for (size_t f = 0; f < N_FIGURES; f++) {
-            cell(b, r, i, f, LEFT + (double)(f * n_t + t) * col_w, y, col_w, row_h, write);
+        for (int f = 0; f < GB_FIGURES; f++) {
+            cell(b, r, i, f, LEFT + (double)((size_t)f * n_t + t) * col_w, y, col_w, row_h, write);
         }
-        i++;
     }
     api_buf_puts(b, "</g>\n<g class=\"gaps\">"); /* a gap between the figures' columns */
-    for (size_t f = 1; f < N_FIGURES; f++) {
+    for (size_t f = 1; f < GB_FIGURES; f++) {
         double x = LEFT + (double)(f * n_t) * col_w;
         api_buf_printf(b,
                        "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#fafafa\" "
@@ -295,5 +314,10 @@ bool api_gearbox_svg(const cJSON *answer, api_buf *b) {
     api_buf_puts(b, "</g>\n");
     scale(b, HEAD + (double)shifts * row_h + 8);
     api_buf_puts(b, "</svg>\n");
-    return !b->failed;
+    return b->failed ? API_RENDER_NO_MEMORY : API_RENDER_DONE;
+}
+
+api_render_status api_render_gearbox(api_buf *out, api_format fmt, const api_limits *lim,
+                                     const api_gearbox_view *v) {
+    return fmt == API_FORMAT_CSV ? gearbox_csv(out, lim, v) : gearbox_svg(out, lim, v);
 }

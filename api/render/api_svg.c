@@ -8,10 +8,6 @@
 #define FIG_W 800
 #define FIG_H 500
 
-static const cJSON *get(const cJSON *n, const char *k) {
-    return cJSON_GetObjectItemCaseSensitive(n, k);
-}
-
 /* A plot area: its pixels and the data range they show. */
 typedef struct {
     double left, top, width, height;
@@ -31,11 +27,20 @@ static panel plot_area(double width) {
                    .ymax = -HUGE_VAL};
 }
 
+/* Where u falls on a pixel span of size px_size for data in [lo, hi]: the middle when the range
+ * is empty, and never beyond a million pixels (a finite coordinate even for 1e300 in 1e-300). */
+static double to_pixels(double u, double lo, double hi, double px_size) {
+    double f = (u - lo) / (hi - lo);
+    if (!(hi > lo) || !isfinite(f)) {
+        f = 0.5;
+    }
+    return fmin(1e6, fmax(-1e6, f * px_size));
+}
 static double px(const panel *p, double x) {
-    return p->left + (x - p->xmin) / (p->xmax - p->xmin) * p->width;
+    return p->left + to_pixels(x, p->xmin, p->xmax, p->width);
 }
 static double py(const panel *p, double y) {
-    return p->top + p->height - (y - p->ymin) / (p->ymax - p->ymin) * p->height;
+    return p->top + p->height - to_pixels(y, p->ymin, p->ymax, p->height);
 }
 
 /* A range with room around the data (and some width when the data is one value). */
@@ -65,6 +70,32 @@ static double tick_step(double lo, double hi) {
     return (f < 1.5 ? 1.0 : f < 3.5 ? 2.0 : f < 7.5 ? 5.0 : 10.0) * p;
 }
 
+#define TICKS_MAX 16 /* tick_step gives at most 10; the rest is room for rounding */
+
+/*
+ * The ticks of [lo, hi] at round numbers, written to v[0 .. return): tick k is first + k step,
+ * computed from k (so that a step below the values' ulp, as on an axis from 1e16 to 1e16 + 4,
+ * cannot stall a loop), repeats dropped.
+ */
+static size_t ticks(double lo, double hi, double v[TICKS_MAX]) {
+    double st = tick_step(lo, hi), first = ceil(lo / st) * st;
+    if (!(isfinite(st) && st > 0.0 && isfinite(first))) {
+        return 0;
+    }
+    size_t n = 0;
+    for (int k = 0; k < TICKS_MAX; k++) {
+        double t = first + k * st;
+        if (t > hi + 1e-9 * st) {
+            break;
+        }
+        if (n == 0 || t > v[n - 1]) {
+            v[n++] = t;
+        }
+    }
+    SYNC_ASSERT(n <= TICKS_MAX); /* bounded: the loop counts ticks, not values */
+    return n;
+}
+
 static void tick_label(char *out, size_t n, double v, double step) {
     if (fabs(v) < step * 1e-9) {
         v = 0.0;
@@ -86,9 +117,10 @@ static void axes(api_buf *b, const panel *p, const char *xlabel, const char *yla
                    p->left, p->top, p->width, p->height, p->clip, p->left, p->top, p->width,
                    p->height);
     char lab[48];
-    double st = tick_step(p->xmin, p->xmax);
-    for (double v = ceil(p->xmin / st) * st; v <= p->xmax + 1e-9 * st; v += st) {
-        double x = px(p, v);
+    double tv[TICKS_MAX], st = tick_step(p->xmin, p->xmax);
+    size_t nt = ticks(p->xmin, p->xmax, tv);
+    for (size_t k = 0; k < nt; k++) {
+        double v = tv[k], x = px(p, v);
         tick_label(lab, sizeof lab, v, st);
         api_buf_printf(b,
                        "<line x1=\"%.3f\" y1=\"%.3f\" x2=\"%.3f\" y2=\"%.3f\" stroke=\"#ddd\"/>"
@@ -96,8 +128,9 @@ static void axes(api_buf *b, const panel *p, const char *xlabel, const char *yla
                        x, p->top, x, p->top + p->height, x, p->top + p->height + 15, lab);
     }
     st = tick_step(p->ymin, p->ymax);
-    for (double v = ceil(p->ymin / st) * st; v <= p->ymax + 1e-9 * st; v += st) {
-        double y = py(p, v);
+    nt = ticks(p->ymin, p->ymax, tv);
+    for (size_t k = 0; k < nt; k++) {
+        double v = tv[k], y = py(p, v);
         tick_label(lab, sizeof lab, v, st);
         api_buf_printf(b,
                        "<line x1=\"%.3f\" y1=\"%.3f\" x2=\"%.3f\" y2=\"%.3f\" stroke=\"#ddd\"/>"
@@ -202,40 +235,53 @@ static void end(api_buf *b) {
     api_buf_puts(b, "</svg>\n");
 }
 
-/* The numbers of a JSON array into arena memory (NaN for null); *n its length. */
-static double *numbers(const cJSON *arr, api_arena *a, size_t *n) {
-    *n = (size_t)cJSON_GetArraySize(arr);
-    double *v = api_arena_alloc(a, (*n ? *n : 1) * sizeof *v);
-    size_t i = 0;
-    const cJSON *x;
-    cJSON_ArrayForEach(x, arr) {
-        if (v != NULL) {
-            v[i++] = cJSON_IsNumber(x) ? x->valuedouble : (double)NAN;
-        }
-    }
-    return v;
+/* n doubles of arena memory (NULL, and the arena failed, when it ran out). */
+static double *doubles(api_arena *a, size_t n) {
+    return api_arena_alloc(a, (n ? n : 1) * sizeof(double));
 }
 
 static const char *const palette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"};
 
 /* Plan: speeds against time with t_s, and the internal torques with M_F below. */
-static void plan_svg(const api_render_input *in, const cJSON *plan, const cJSON *request,
-                     double scale, double target, api_buf *b, api_arena *a) {
+static api_render_status plan_svg(const api_plan_view *v, const api_limits *lim, api_buf *b,
+                                  api_arena *a) {
     begin(b, "Synchronization: speeds and torques");
-    const cJSON *tr = get(plan, "trajectory");
-    double t_s = get(plan, "t_s")->valuedouble;
-    if (tr == NULL) {
+    double t_s = v->plan->t_s, target = v->target;
+    size_t n = v->req->samples;
+    if (n == 0) {
         api_buf_printf(b,
                        "<text x=\"400\" y=\"250\" text-anchor=\"middle\">t_s = %.6g s (no "
                        "trajectory: ask for samples to see it)</text>\n",
                        t_s);
         end(b);
-        return;
+        return API_RENDER_DONE;
     }
-    size_t n, m;
-    double *t = numbers(get(tr, "t"), a, &n);
-    static const char *const bodies[3] = {"sleeve", "ring", "gear"};
-    double *w[3], *trq[3];
+    /* the trajectory's columns as the figure draws them: t, three speeds, two torques, M_F */
+    double *t = doubles(a, n), *w[3] = {doubles(a, n), doubles(a, n), doubles(a, n)};
+    double *trq[3] = {doubles(a, n), doubles(a, n), doubles(a, n)};
+    if (a->failed) {
+        return API_RENDER_NO_MEMORY;
+    }
+    double rows[API_TRAJECTORY_BLOCK * API_TRAJECTORY_COLUMNS];
+    for (size_t start = 0; start < n; start += API_TRAJECTORY_BLOCK) {
+        if (start > 0 && start % 1024 == 0 && api_stop_requested(lim)) {
+            return API_RENDER_STOPPED;
+        }
+        size_t m = n - start < API_TRAJECTORY_BLOCK ? n - start : API_TRAJECTORY_BLOCK;
+        api_trajectory_rows(v->plan, n, start, m, rows);
+        for (size_t i = 0; i < m; i++) {
+            const double *r = rows + i * API_TRAJECTORY_COLUMNS;
+            size_t k = start + i;
+            double qc;
+            t[k] = r[0];
+            for (int q = 0; q < 3; q++) {
+                w[q][k] = r[4 + q];
+            }
+            trq[0][k] = r[7];
+            trq[1][k] = r[8];
+            api_render_loads_at(v->req, r[0], &trq[2][k], &qc);
+        }
+    }
     panel top = {.left = 80,
                  .top = 40,
                  .width = 690,
@@ -249,14 +295,9 @@ static void plan_svg(const api_render_input *in, const cJSON *plan, const cJSON 
     top.xmin = bot.xmin = 0.0;
     top.xmax = bot.xmax = t_s * 1.04;
     for (int i = 0; i < 3; i++) {
-        w[i] = numbers(get(get(tr, "speed"), bodies[i]), a, &m);
-        range_of(w[i], m, &top.ymin, &top.ymax);
+        range_of(w[i], n, &top.ymin, &top.ymax);
     }
-    trq[0] = numbers(get(get(tr, "torque"), "sleeve_ring"), a, &m);
-    trq[1] = numbers(get(get(tr, "torque"), "ring_gear"), a, &m);
-    double *qc;
-    api_render_loads(in, plan, request, scale, a, &trq[2], &qc, &m);
-    size_t series_n = trq[2] != NULL ? 3 : 2;
+    size_t series_n = 3;
     for (size_t i = 0; i < series_n; i++) {
         range_of(trq[i], n, &bot.ymin, &bot.ymax);
     }
@@ -264,6 +305,9 @@ static void plan_svg(const api_render_input *in, const cJSON *plan, const cJSON 
     static const char *const speed_names[3] = {"speed sleeve", "speed ring", "speed gear"};
     for (int i = 0; i < 3; i++) {
         series(b, &top, t, w[i], n, speed_names[i], palette[i], false);
+    }
+    if (api_stop_requested(lim)) {
+        return API_RENDER_STOPPED;
     }
     char lab[64];
     snprintf(lab, sizeof lab, "t_s = %.6g s", t_s);
@@ -282,6 +326,7 @@ static void plan_svg(const api_render_input *in, const cJSON *plan, const cJSON 
     vline(b, &bot, t_s, "#000", "t_s", 0);
     legend(b, &bot, torque_names, torque_colours, series_n);
     end(b);
+    return API_RENDER_DONE;
 }
 
 /* A colour of the heat map's scale for u in [0, 1] (dark blue to yellow). */
@@ -302,46 +347,44 @@ static void heat_colour(double u, char out[8]) {
 static void cell_edges(const double *v, size_t n, size_t i, double *lo, double *hi) {
     double left = i > 0 ? 0.5 * (v[i] - v[i - 1]) : (n > 1 ? 0.5 * (v[1] - v[0]) : 0.5);
     double right = i + 1 < n ? 0.5 * (v[i + 1] - v[i]) : (n > 1 ? 0.5 * (v[i] - v[i - 1]) : 0.5);
-    if (n == 1 && v[0] != 0.0) {
-        left = right = 0.05 * fabs(v[0]);
+    if ((n == 1 && v[0] != 0.0) || !(left > 0.0 || right > 0.0)) { /* one value, or repeats */
+        left = right = v[i] != 0.0 ? 0.05 * fabs(v[i]) : 0.5;
     }
     *lo = v[i] - left;
     *hi = v[i] + right;
 }
 
-static void sweep_svg(const cJSON *ans, api_buf *b, api_arena *a) {
-    const cJSON *axes_j = get(ans, "axes"), *ax0 = cJSON_GetArrayItem(axes_j, 0);
-    const cJSON *ax1 = cJSON_GetArrayItem(axes_j, 1);
-    size_t n0, n1 = 0;
-    double *v0 = numbers(get(ax0, "values"), a, &n0);
-    const char *p0 = get(ax0, "parameter")->valuestring;
-    if (ax1 == NULL) {
+static void sweep_svg(const api_sweep_view *v, api_buf *b, api_arena *a) {
+    size_t n0 = v->count[0], n1 = v->n_axes == 2 ? v->count[1] : 0;
+    const double *v0 = v->values[0];
+    const char *p0 = v->parameter[0];
+    if (v->n_axes == 1) {
         begin(b, "Sweep: t_s against the parameter");
-        size_t n;
-        double *ts = numbers(get(ans, "t_s"), a, &n);
+        double *ts = doubles(a, n0);
+        if (ts == NULL) {
+            return;
+        }
+        for (size_t k = 0; k < n0; k++) {
+            ts[k] = v->reason[k] == 0 ? v->t_s[k] : (double)NAN;
+        }
         panel p = plot_area(690);
         range_of(v0, n0, &p.xmin, &p.xmax);
-        range_of(ts, n, &p.ymin, &p.ymax);
+        range_of(ts, n0, &p.ymin, &p.ymax);
         axes(b, &p, p0, "t_s (s)");
-        series(b, &p, v0, ts, n, "t_s", palette[0], true);
+        series(b, &p, v0, ts, n0, "t_s", palette[0], true);
         static const char *const names[1] = {"t_s (null points: no t_s)"};
         legend(b, &p, names, palette, 1);
         end(b);
         return;
     }
     begin(b, "Sweep: t_s over two parameters");
-    double *v1 = numbers(get(ax1, "values"), a, &n1);
+    const double *v1 = v->values[1];
     panel p = plot_area(600);
     double lo = HUGE_VAL, hi = -HUGE_VAL;
-    const cJSON *row;
-    cJSON_ArrayForEach(row, get(ans, "t_s")) {
-        size_t k;
-        double *r = numbers(row, a, &k);
-        for (size_t j = 0; r && j < k; j++) {
-            if (isfinite(r[j])) {
-                lo = fmin(lo, r[j]);
-                hi = fmax(hi, r[j]);
-            }
+    for (size_t k = 0; k < n0 * n1; k++) {
+        if (v->reason[k] == 0 && isfinite(v->t_s[k])) {
+            lo = fmin(lo, v->t_s[k]);
+            hi = fmax(hi, v->t_s[k]);
         }
     }
     /* cells tile the plot: edges halfway between neighbouring values */
@@ -358,16 +401,23 @@ static void sweep_svg(const cJSON *ans, api_buf *b, api_arena *a) {
         double t = p.ymin;
         p.ymin = p.ymax, p.ymax = t;
     }
-    axes(b, &p, p0, get(ax1, "parameter")->valuestring);
+    /* all values of an axis equal: cells of no width; give the axis the width range_of gives one
+     * value, so that each cell has a size and every coordinate a number */
+    if (!(p.xmax > p.xmin)) {
+        range_of(v0, n0, &p.xmin, &p.xmax);
+    }
+    if (!(p.ymax > p.ymin)) {
+        range_of(v1, n1, &p.ymin, &p.ymax);
+    }
+    axes(b, &p, p0, v->parameter[1]);
     api_buf_puts(b, "<g class=\"series\" data-series=\"t_s heat map\">");
-    size_t i = 0;
-    cJSON_ArrayForEach(row, get(ans, "t_s")) {
-        size_t j = 0;
-        const cJSON *x;
-        cJSON_ArrayForEach(x, row) {
+    for (size_t i = 0; i < n0; i++) {
+        for (size_t j = 0; j < n1; j++) {
+            size_t k = i * n1 + j;
+            bool has = v->reason[k] == 0;
             char colour[8] = "#cccccc";
-            if (cJSON_IsNumber(x)) {
-                heat_colour(hi > lo ? (x->valuedouble - lo) / (hi - lo) : 0.5, colour);
+            if (has) {
+                heat_colour(hi > lo ? (v->t_s[k] - lo) / (hi - lo) : 0.5, colour);
             }
             double x0, x1, y0, y1;
             cell_edges(v0, n0, i, &x0, &x1);
@@ -377,10 +427,8 @@ static void sweep_svg(const cJSON *ans, api_buf *b, api_arena *a) {
                            "fill=\"%s\"><title>%.6g s</title></rect>",
                            fmin(px(&p, x0), px(&p, x1)), fmin(py(&p, y0), py(&p, y1)),
                            fabs(px(&p, x1) - px(&p, x0)), fabs(py(&p, y1) - py(&p, y0)), colour,
-                           cJSON_IsNumber(x) ? x->valuedouble : 0.0);
-            j++;
+                           has ? v->t_s[k] : 0.0);
         }
-        i++;
     }
     api_buf_puts(b, "</g>\n<g class=\"colour-scale\">");
     for (int k = 0; k < 50; k++) {
@@ -396,16 +444,20 @@ static void sweep_svg(const cJSON *ans, api_buf *b, api_arena *a) {
     end(b);
 }
 
-static void pareto_svg(const cJSON *ans, api_buf *b, api_arena *a) {
+static void pareto_svg(const sync_pareto *sp, size_t points, api_buf *b, api_arena *a) {
     begin(b, "Pareto front: synchronization time against comfort");
-    const cJSON *f = get(ans, "front");
-    size_t n;
-    double *q = numbers(get(f, "comfort"), a, &n), *t = numbers(get(f, "t_s"), a, &n);
-    const cJSON *paper = get(ans, "paper_optimum"), *opt = get(ans, "optimum");
-    const cJSON *adm = get(ans, "admissible");
-    double bound = get(adm, "max")->valuedouble - get(adm, "min_exclusive")->valuedouble;
-    double pq = get(paper, "comfort")->valuedouble, pt = get(paper, "t_s")->valuedouble;
-    double oq = get(opt, "comfort")->valuedouble, ot = get(opt, "t_s")->valuedouble;
+    size_t n = points;
+    double *q = doubles(a, n), *t = doubles(a, n);
+    if (q == NULL || t == NULL) {
+        return;
+    }
+    for (size_t k = 0; k < n; k++) {
+        double c;
+        sync_pareto_front_point(sp, k, points, &c, &t[k], &q[k]);
+    }
+    double bound = sp->control_max - sp->load;
+    double pq = sp->paper_comfort, pt = sp->paper_t_s;
+    double oq = sp->optimum_comfort, ot = sp->optimum_t_s;
     panel p = plot_area(690);
     double xs[3] = {pq, oq, bound}, ys[2] = {pt, ot};
     range_of(q, n, &p.xmin, &p.xmax);
@@ -416,7 +468,7 @@ static void pareto_svg(const cJSON *ans, api_buf *b, api_arena *a) {
     axes(b, &p, "comfort Q_c (N*m)", "t_s (s)");
     series(b, &p, q, t, n, "front", palette[0], false);
     vline(b, &p, bound, "#d62728", "bound of U_F", 0);
-    bool ok = cJSON_IsTrue(get(paper, "admissible"));
+    bool ok = sp->paper_admissible;
     api_buf_printf(b,
                    "<g class=\"marker\" data-series=\"paper optimum\"><circle cx=\"%.3f\" "
                    "cy=\"%.3f\" r=\"6\" fill=\"none\" stroke=\"#d62728\" stroke-width=\"2\"/>"
@@ -434,18 +486,32 @@ static void pareto_svg(const cJSON *ans, api_buf *b, api_arena *a) {
     end(b);
 }
 
-static void tolerance_svg(const cJSON *ans, api_buf *b, api_arena *a) {
+static void tolerance_svg(const double *t_s, size_t n, size_t bins, api_buf *b, api_arena *a) {
     begin(b, "Tolerance study: distribution of t_s");
-    const cJSON *s = get(ans, "t_s");
-    if (!cJSON_IsObject(s)) {
+    /* the JSON's t_s summary: the samples that have one, sorted, and their histogram */
+    double *sorted = doubles(a, n), *e = doubles(a, bins + 1), *c = doubles(a, bins);
+    size_t *counts = api_arena_alloc(a, (bins ? bins : 1) * sizeof *counts), m = 0;
+    if (sorted == NULL || e == NULL || c == NULL || counts == NULL) {
+        return;
+    }
+    for (size_t i = 0; i < n; i++) {
+        if (!isnan(t_s[i])) {
+            sorted[m++] = t_s[i];
+        }
+    }
+    if (m == 0) {
         api_buf_puts(b, "<text x=\"400\" y=\"250\" text-anchor=\"middle\">no sample "
                         "synchronized</text>\n");
         end(b);
         return;
     }
-    size_t ne, nc;
-    double *e = numbers(get(get(s, "histogram"), "edges"), a, &ne);
-    double *c = numbers(get(get(s, "histogram"), "counts"), a, &nc);
+    sync_summary s;
+    sync_summarize(sorted, m, &s);
+    sync_histogram(sorted, m, bins, e, counts);
+    size_t ne = bins + 1, nc = bins;
+    for (size_t i = 0; i < nc; i++) {
+        c[i] = (double)counts[i];
+    }
     panel p = plot_area(690);
     p.ymin = p.ymax = 0.0;
     range_of(e, ne, &p.xmin, &p.xmax);
@@ -465,30 +531,24 @@ static void tolerance_svg(const cJSON *ans, api_buf *b, api_arena *a) {
                        py(&p, 0) - py(&p, c[i]));
     }
     api_buf_puts(b, "</g>\n");
-    const cJSON *pc = get(s, "percentiles");
-    vline(b, &p, get(pc, "p5")->valuedouble, "#d62728", "p5", 0);
-    vline(b, &p, get(pc, "p50")->valuedouble, "#000", "p50", 0);
-    vline(b, &p, get(pc, "p95")->valuedouble, "#d62728", "p95", 0);
+    vline(b, &p, s.p5, "#d62728", "p5", 0);
+    vline(b, &p, s.p50, "#000", "p50", 0);
+    vline(b, &p, s.p95, "#d62728", "p95", 0);
     static const char *const names[1] = {"samples per bin"};
     legend(b, &p, names, palette, 1);
     end(b);
 }
 
-static void batch_svg(const cJSON *ans, api_buf *b, api_arena *a) {
+static void batch_svg(const api_batch_row *rows, size_t n, api_buf *b, api_arena *a) {
     begin(b, "Batch: t_s of each plan");
-    size_t n = (size_t)cJSON_GetArraySize(get(ans, "results"));
-    double *idx = api_arena_alloc(a, (n ? n : 1) * sizeof *idx);
-    double *ts = api_arena_alloc(a, (n ? n : 1) * sizeof *ts);
+    double *idx = doubles(a, n), *ts = doubles(a, n);
     if (idx == NULL || ts == NULL) {
         end(b);
         return;
     }
-    size_t i = 0;
-    const cJSON *r;
-    cJSON_ArrayForEach(r, get(ans, "results")) {
-        const cJSON *t = get(get(r, "plan"), "t_s");
+    for (size_t i = 0; i < n; i++) {
         idx[i] = (double)i;
-        ts[i++] = cJSON_IsNumber(t) ? t->valuedouble : (double)NAN;
+        ts[i] = rows[i].status == 200 ? rows[i].t_s : (double)NAN;
     }
     panel p = plot_area(690);
     p.xmin = -0.5;
@@ -503,35 +563,49 @@ static void batch_svg(const cJSON *ans, api_buf *b, api_arena *a) {
     end(b);
 }
 
-bool api_render_svg(const api_render_input *in, api_buf *out) {
+/* The end of a figure: its arena freed, and how it went. */
+static api_render_status finished(api_arena *a, const api_buf *out) {
+    bool ok = !a->failed && !out->failed;
+    api_arena_free(a);
+    return ok ? API_RENDER_DONE : API_RENDER_NO_MEMORY;
+}
+
+api_render_status api_svg_plan(api_buf *out, const api_limits *lim, const api_plan_view *v) {
     api_arena a;
     api_arena_init(&a);
-    switch (in->ep) {
-        case API_PLAN:
-            plan_svg(in, in->answer, in->request, 1.0, 0.0, out, &a);
-            break;
-        case API_INVERSE:
-            plan_svg(in, get(in->answer, "plan"), in->request,
-                     get(in->answer, "scale")->valuedouble,
-                     get(get(in->answer, "target"), "t_s")->valuedouble, out, &a);
-            break;
-        case API_SWEEP:
-            sweep_svg(in->answer, out, &a);
-            break;
-        case API_PARETO:
-            pareto_svg(in->answer, out, &a);
-            break;
-        case API_BATCH:
-            batch_svg(in->answer, out, &a);
-            break;
-        case API_TOLERANCE:
-            tolerance_svg(in->answer, out, &a);
-            break;
-        case API_GEARBOX:
-            a.failed |= !api_gearbox_svg(in->answer, out);
-            break;
+    api_render_status st = plan_svg(v, lim, out, &a);
+    if (st != API_RENDER_DONE) {
+        api_arena_free(&a);
+        return st;
     }
-    bool ok = !a.failed;
-    api_arena_free(&a);
-    return ok;
+    return finished(&a, out);
+}
+
+api_render_status api_svg_sweep(api_buf *out, const api_limits *lim, const api_sweep_view *v) {
+    api_arena a;
+    api_arena_init(&a);
+    sweep_svg(v, out, &a);
+    (void)lim; /* one row of cells per first-axis value, at most max-sweep-points in all */
+    return finished(&a, out);
+}
+
+api_render_status api_svg_pareto(api_buf *out, const sync_pareto *p, size_t points) {
+    api_arena a;
+    api_arena_init(&a);
+    pareto_svg(p, points, out, &a);
+    return finished(&a, out);
+}
+
+api_render_status api_svg_batch(api_buf *out, const api_batch_row *rows, size_t n) {
+    api_arena a;
+    api_arena_init(&a);
+    batch_svg(rows, n, out, &a);
+    return finished(&a, out);
+}
+
+api_render_status api_svg_tolerance(api_buf *out, const double *t_s, size_t n, size_t bins) {
+    api_arena a;
+    api_arena_init(&a);
+    tolerance_svg(t_s, n, bins, out, &a);
+    return finished(&a, out);
 }

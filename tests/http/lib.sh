@@ -36,6 +36,14 @@ stop_server() {
     SERVER_RC=0
     [ -n "$SERVER_PID" ] || return 0
     kill -TERM "$SERVER_PID" 2>/dev/null
+    wait_server
+}
+
+# wait_server: waits for a server that was already signalled (a second SIGTERM would make it
+# exit at once); sets SERVER_RC. Bounded: SIGKILL after 30 s.
+wait_server() {
+    SERVER_RC=0
+    [ -n "$SERVER_PID" ] || return 0
     local i
     for i in $(seq 1 300); do
         kill -0 "$SERVER_PID" 2>/dev/null || break
