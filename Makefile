@@ -10,7 +10,7 @@ SAN       = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-fra
 # The promises (core/sync_assert.h) are checked in every build that tests: build/san, build/chk
 # (the unit tests), the fuzz, replay and ThreadSanitizer builds. build/syncplan has none.
 CHECKS    = -DSYNC_CHECKS=1
-LIBS      = -lcjson -lm
+LIBS      = -lcjson -lsundials_cvodes -lm
 SVC_LIBS  = -lmicrohttpd -lpthread
 B         = build
 
@@ -37,7 +37,7 @@ CHK_API_OBJ  = $(API_SRC:%.c=$(B)/chk/%.o)
 PY = /usr/bin/python3
 FUZZ_SECONDS ?= 60
 
-.PHONY: fuzz fuzz-build fuzz-replay valgrind browser clients figures figures-check
+.PHONY: fuzz fuzz-build fuzz-replay valgrind browser clients figures figures-check bytes
 .PHONY: all deps run test layers limits numbers unit unit-tsan unit-san cli cli-san http http-san scale k8s scipy openapi format \
         format-check container-test bench bench-http bench-promises bench-isolation load clean
 .DEFAULT_GOAL := all
@@ -155,12 +155,12 @@ ep_enum    = API_$(shell echo $1 | tr a-z A-Z)
 FUZZ_ORACLE = tests/fuzz/render_oracle.c
 $(B)/fuzz/fuzz_%: tests/fuzz/fuzz_api.c $(FUZZ_ORACLE) tests/fuzz/render_oracle.h $(FUZZ_SRC) $(HEADERS) | deps
 	@mkdir -p $(dir $@)
-	$(FUZZ_CC) $(FUZZ_FLAGS) -DFUZZ_ENDPOINT=$(call ep_enum,$*) -o $@ $< $(FUZZ_ORACLE) $(FUZZ_SRC) -lcjson -lm
+	$(FUZZ_CC) $(FUZZ_FLAGS) -DFUZZ_ENDPOINT=$(call ep_enum,$*) -o $@ $< $(FUZZ_ORACLE) $(FUZZ_SRC) $(LIBS)
 # the same harness without libFuzzer, to replay files under ASan+UBSan in make test
 $(B)/fuzz/replay_%: tests/fuzz/fuzz_api.c tests/fuzz/replay.c $(FUZZ_ORACLE) tests/fuzz/render_oracle.h $(FUZZ_SRC) $(HEADERS) | deps
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTD) $(CPPFLAGS) $(CHECKS) -g -O1 $(SAN) -DFUZZ_ENDPOINT=$(call ep_enum,$*) -o $@ tests/fuzz/fuzz_api.c \
-	    tests/fuzz/replay.c $(FUZZ_ORACLE) $(FUZZ_SRC) -lcjson -lm
+	    tests/fuzz/replay.c $(FUZZ_ORACLE) $(FUZZ_SRC) $(LIBS)
 fuzz-build: $(FUZZ_EPS:%=$(B)/fuzz/fuzz_%)
 fuzz: fuzz-build
 	@FUZZ_SECONDS=$(FUZZ_SECONDS) tests/fuzz/run.sh
@@ -186,6 +186,7 @@ clients: $(B)/syncplan
 scipy: $(B)/syncplan
 	@$(PY) tests/scipy/cross_check.py --syncplan $(B)/syncplan --count 60
 	@$(PY) tests/scipy/tolerance_check.py --syncplan $(B)/syncplan
+	@$(PY) tests/scipy/coupled_check.py --syncplan $(B)/syncplan --count 8
 openapi: $(B)/syncplan
 	@tests/openapi/lint.sh $(B)/syncplan
 format-check:
@@ -197,6 +198,11 @@ format:
 # the SciPy cross-check and the OpenAPI lint. The summary line counts the suites.
 test: deps
 	@tests/run-all.sh
+
+# every example of BASE answered by this build byte for byte as BASE's build answers it
+BASE ?= main
+bytes: $(B)/syncplan
+	@tests/bytes/same_as.sh $(BASE)
 
 bench: $(B)/syncplan $(B)/bench_core
 	@tests/bench/run.sh

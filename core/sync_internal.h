@@ -22,8 +22,15 @@ typedef struct {
 void sync_issue_add(sync_issue_list *list, sync_issue issue);
 /* An issue about a whole field (index SIZE_MAX), with the bound it broke. */
 void sync_issue_field(sync_issue_list *list, sync_field field, sync_status reason, double bound);
+/* An issue about element `index` of a field (SIZE_MAX: the whole field). */
+void sync_issue_at(sync_issue_list *list, sync_field field, sync_status reason, size_t index,
+                   double bound);
 /* A number that must be finite and > 0: SYNC_ERR_NOT_FINITE or SYNC_ERR_NOT_POSITIVE. */
 void sync_issue_positive(sync_issue_list *list, sync_field field, double x);
+/* A number that must be finite (SYNC_ERR_NOT_FINITE), and one that must be finite and >= 0
+ * (SYNC_ERR_NEGATIVE). */
+void sync_issue_finite(sync_issue_list *list, sync_field field, double x);
+void sync_issue_non_negative(sync_issue_list *list, sync_field field, double x);
 
 /*
  * sin(x)/x, (1 - cos x)/x^2 and (x - sin x)/x^3 for |x| < 1, by their Taylor series (through
@@ -109,6 +116,7 @@ typedef struct {
     const sync_system *sys;
     sync_combo f, g;
     bool has_g;
+    bool abs_g;  /* the product is f |g| (heat on a slip that may reverse): sync_integrate only */
     bool linear; /* known to be linear in t (constant loads, levels <= 1): ends suffice */
 } sync_target;
 

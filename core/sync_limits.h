@@ -310,6 +310,17 @@ _Static_assert(SVC_DEFAULT_MAX_PER_IP <= SVC_DEFAULT_MAX_CONNECTIONS,
 _Static_assert(SVC_DEFAULT_DRAIN_TIMEOUT + 5 < 35,
                "the drain and the preStop pause fit the Kubernetes grace period");
 
+/* ---- The coupled model (sync_coupled.h) ------------------------------------------------------ */
+
+#define SYNC_COUPLED_MAX_STEPS                                                                     \
+    20000 /* integrator steps of one shift before SYNC_ERR_WORK_LIMIT                              \
+           */
+#define SYNC_COUPLED_MAX_TOTAL   200000 /* integrator steps of all the shifts of one plan */
+#define SYNC_REPEAT_MAX          1000   /* shifts of one repeated sequence */
+#define SYNC_COUPLED_MAX_PARAMS  64     /* parameters of one coupled gradient */
+#define SYNC_FRICTION_MAX_AXIS   1000   /* points of one axis of a friction table */
+#define SYNC_FRICTION_MAX_VALUES 100000 /* values of one friction table (all its axes) */
+
 /* ==== A gearbox (sync_gearbox.h, POST /v1/gearbox; fixed) =================================== */
 
 /*
@@ -359,7 +370,7 @@ _Static_assert(SVC_DEFAULT_DRAIN_TIMEOUT + 5 < 35,
  * others refer to it. Protects: the answer's size (each row repeats five names). */
 #define API_GEARBOX_NAME_MAX 64
 
-_Static_assert(SYNC_GEARBOX_MAX_SPEEDS *(SYNC_GEARBOX_MAX_SPEEDS - 1) <= SYNC_GEARBOX_MAX_SHIFTS,
+_Static_assert((SYNC_GEARBOX_MAX_SPEEDS - 1) * SYNC_GEARBOX_MAX_SPEEDS <= SYNC_GEARBOX_MAX_SHIFTS,
                "a list may hold every shift that \"all\" makes");
 _Static_assert(SYNC_GEARBOX_MAX_ROWS <= SYNC_GEARBOX_MAX_SHIFTS * SYNC_GEARBOX_MAX_TEMPERATURES,
                "the rows, not the shifts or temperatures alone, bound the matrix");

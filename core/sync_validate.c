@@ -29,17 +29,31 @@ static void add_term(issue_list *list, sync_load load, size_t term, sync_member 
                                       .index = index});
 }
 
+void sync_issue_at(issue_list *list, sync_field field, sync_status reason, size_t index,
+                   double bound) {
+    sync_issue_add(list,
+                   (sync_issue){.field = field, .reason = reason, .index = index, .bound = bound});
+}
+
+void sync_issue_finite(issue_list *list, sync_field field, double x) {
+    if (!isfinite(x)) {
+        sync_issue_field(list, field, SYNC_ERR_NOT_FINITE, 0.0);
+    }
+}
+
+void sync_issue_non_negative(issue_list *list, sync_field field, double x) {
+    if (!isfinite(x)) {
+        sync_issue_field(list, field, SYNC_ERR_NOT_FINITE, 0.0);
+    } else if (!(x >= 0.0)) {
+        sync_issue_field(list, field, SYNC_ERR_NEGATIVE, 0.0);
+    }
+}
+
 void sync_issue_positive(issue_list *list, sync_field field, double x) {
     if (!isfinite(x)) {
         sync_issue_field(list, field, SYNC_ERR_NOT_FINITE, 0.0);
     } else if (!(x > 0.0)) {
         sync_issue_field(list, field, SYNC_ERR_NOT_POSITIVE, 0.0);
-    }
-}
-
-static void check_finite(issue_list *list, sync_field field, double x) {
-    if (!isfinite(x)) {
-        sync_issue_field(list, field, SYNC_ERR_NOT_FINITE, 0.0);
     }
 }
 
@@ -175,9 +189,9 @@ static void check_synchronizer(issue_list *list, const sync_system *sys) {
         }
     }
     check_derived(list, sys);
-    check_finite(list, SYNC_FIELD_ANGLE0_SLEEVE, sys->angle0_sleeve);
-    check_finite(list, SYNC_FIELD_ANGLE0_RING, sys->angle0_ring);
-    check_finite(list, SYNC_FIELD_ANGLE0_GEAR, sys->angle0_gear);
+    sync_issue_finite(list, SYNC_FIELD_ANGLE0_SLEEVE, sys->angle0_sleeve);
+    sync_issue_finite(list, SYNC_FIELD_ANGLE0_RING, sys->angle0_ring);
+    sync_issue_finite(list, SYNC_FIELD_ANGLE0_GEAR, sys->angle0_gear);
     check_profile(list, &sys->vehicle, SYNC_LOAD_VEHICLE);
     check_profile(list, &sys->drag, SYNC_LOAD_DRAG);
 }
@@ -199,7 +213,7 @@ size_t sync_validate(const sync_system *sys, const sync_options *opt, sync_issue
             sync_issue_field(&list, SYNC_FIELD_HORIZON, SYNC_ERR_ABOVE_LIMIT, SYNC_HORIZON_MAX);
         }
         if (opt->has_control_max) {
-            check_finite(&list, SYNC_FIELD_CONTROL_MAX, opt->control_max);
+            sync_issue_finite(&list, SYNC_FIELD_CONTROL_MAX, opt->control_max);
         }
     }
     return list.count;
@@ -285,6 +299,14 @@ const char *sync_status_name(sync_status status) {
             return "efficiency outside (0, 1]";
         case SYNC_ERR_COUNT_RANGE:
             return "count out of range";
+        case SYNC_ERR_NEEDS_THERMAL:
+            return "friction depends on temperature without a thermal model";
+        case SYNC_ERR_NEEDS_WIDTH:
+            return "needs the cones' width";
+        case SYNC_ERR_SHARE_RANGE:
+            return "share outside [0, 1]";
+        case SYNC_ERR_BELOW_ABSOLUTE_ZERO:
+            return "below absolute zero";
         case SYNC_ERR_NO_ROOT:
             return "no root in horizon";
         case SYNC_ERR_WORK_LIMIT:
@@ -305,6 +327,8 @@ const char *sync_status_name(sync_status status) {
             return "target unreachable";
         case SYNC_ERR_STOPPED:
             return "stopped by the caller";
+        case SYNC_ERR_NO_MEMORY:
+            return "out of memory";
     }
     return "unknown status";
 }

@@ -135,6 +135,10 @@ int api_render_answer(api_render_status st, api_buf *out, size_t start, const ap
  * up. */
 size_t api_answer_bound(api_endpoint ep, api_format fmt, const cJSON *root, const api_limits *lim,
                         char *why, size_t why_size);
+/* A decoded coupled plan request solved and answered in form fmt (api_plan_coupled.c); status
+ * as above; *t_s (when not NULL) the plan's t_s. */
+int api_plan_coupled(api_request_ctx *c, api_request *req, const char *prefix,
+                     const api_limits *lim, api_format fmt, api_buf *out, double *t_s);
 int api_pareto_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
 /* One axis of a sweep. */
 typedef struct {
@@ -155,6 +159,10 @@ bool api_sweep_axes(api_request_ctx *c, const cJSON *root, const cJSON *sweep, s
 int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
 int api_batch_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
 int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
+/* The inverse problem of a decoded coupled request, answered in form fmt (api_inverse_coupled.c).
+ */
+int api_inverse_coupled(api_request_ctx *c, api_request *req, double target, const api_limits *lim,
+                        api_format fmt, api_buf *out);
 int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
 
 /* ---- POST /v1/gearbox (api_gearbox.c solves the rows, api_gearbox_answer.c writes them) ------ */

@@ -3,8 +3,27 @@
 #include "api_endpoints.h"
 
 #include <stdalign.h>
+#include <math.h>
 #include <stddef.h>
+#include <stdio.h>
 #include <string.h>
+
+/* The paper's model takes M_F = k F as given, so a shift force below 0 would pull the cone:
+ * refused, naming the force, where and how far it is negative. */
+static void api_problem_force_negative(api_buf *out, api_arena *arena, const char *prefix,
+                                       const api_request *req, const sync_design *d) {
+    api_problems probs;
+    api_problems_init(&probs, arena, 1);
+    char ptr[512];
+    snprintf(ptr, sizeof ptr, "%s/actuation/shift_force", prefix);
+    api_problem_add(&probs, ptr,
+                    "is negative on [0, t_s] (down to %.17g N at t = %.17g s): the cone cannot "
+                    "pull, and the paper's model takes the cone's torque n mu F R_m / sin(alpha) "
+                    "as given; keep the force at or above 0, or use \"dynamics\": \"coupled\", "
+                    "in which the cone is open wherever the force is not positive",
+                    d->control_min / req->act.k, d->control_min_time);
+    api_problem_invalid(out, &probs);
+}
 
 /* A plan decoded and solved, with what its answer is made of. */
 typedef struct {
@@ -41,6 +60,10 @@ static int plan_solved(const char *prefix, plan_state *s, api_buf *out) {
                 api_problem_range(out, &s->c.arena, prefix, "a thermal or blocking figure");
                 return 422;
             }
+            if (s->has_design && (s->design.warnings & SYNC_DESIGN_FORCE_NEGATIVE)) {
+                api_problem_force_negative(out, &s->c.arena, prefix, &s->req, &s->design);
+                return 422;
+            }
             return 200;
         case SYNC_ERR_NO_ROOT:
             api_problem_no_root(out, s->req.opt.horizon, mean_net);
@@ -66,13 +89,6 @@ static int plan_solved(const char *prefix, plan_state *s, api_buf *out) {
     }
 }
 
-/* Decodes and solves the plan at node: 200 with *s ready, else the problem document written to
- * out and its status (422, or 503 when memory ran out). Free s->c with api_ctx_free either way. */
-static int plan_solve(const cJSON *node, const char *prefix, plan_state *s, api_buf *out) {
-    int status = plan_decode(node, s, out);
-    return status != 0 ? status : plan_solved(prefix, s, out);
-}
-
 /* Whether a profile is constant terms only: its integrals are polynomials of degree 2 or less,
  * t_s is eq. (20) and every statistic a closed form. */
 static bool constant(const sync_profile *p) {
@@ -87,7 +103,7 @@ static bool constant(const sync_profile *p) {
 /* A plan whose work is a closed form of bounded size: constant loads, no actuation, at most
  * API_CLOSED_FORM_SAMPLES samples. */
 static bool closed_form(const api_request *req) {
-    return !req->act.present && req->samples <= API_CLOSED_FORM_SAMPLES &&
+    return !req->act.present && !req->cp.coupled && req->samples <= API_CLOSED_FORM_SAMPLES &&
            constant(&req->sys.vehicle) && constant(&req->sys.drag) && constant(&req->sys.control);
 }
 
@@ -123,19 +139,6 @@ bool api_plan_numbers_finite(const api_request *req, const sync_plan *plan,
     return finite && api_trajectory_finite(plan, req->samples);
 }
 
-int api_render_answer(api_render_status st, api_buf *out, size_t start, const api_limits *lim,
-                      const char *what) {
-    if (st == API_RENDER_DONE && !out->failed) {
-        return 200;
-    }
-    out->len = start; /* what was written is dropped */
-    if (st == API_RENDER_STOPPED) {
-        api_problem_deadline(out, lim, what);
-        return 422;
-    }
-    return 503;
-}
-
 static int plan_answer(plan_state *s, const char *prefix, const api_limits *lim, api_format fmt,
                        int status, api_buf *out) {
     const sync_design *design = s->has_design ? &s->design : NULL;
@@ -161,7 +164,12 @@ int api_plan_node(const cJSON *node, const char *prefix, const api_limits *lim, 
     alignas(max_align_t) unsigned char first_chunk[4096]; /* a small plan's whole arena */
     plan_state s;
     api_ctx_init_buffer(&s.c, lim, prefix, first_chunk, sizeof first_chunk);
-    int status = plan_answer(&s, prefix, lim, fmt, plan_solve(node, prefix, &s, out), out);
+    int status = plan_decode(node, &s, out);
+    if (status == 0 && s.req.cp.coupled) {
+        status = api_plan_coupled(&s.c, &s.req, prefix, lim, fmt, out, NULL);
+    } else if (status == 0) {
+        status = plan_answer(&s, prefix, lim, fmt, plan_solved(prefix, &s, out), out);
+    }
     api_ctx_free(&s.c);
     return status;
 }
@@ -188,7 +196,27 @@ int api_plan_row(const cJSON *node, const char *prefix, const api_limits *lim, a
     plan_state s;
     api_ctx_init_buffer(&s.c, lim, prefix, first_chunk, sizeof first_chunk);
     size_t start = scratch->len;
-    int status = plan_solve(node, prefix, &s, scratch);
+    int status = plan_decode(node, &s, scratch);
+    if (status == 0 && s.req.cp.coupled) { /* its t_s; no comfort index in the coupled model */
+        double t_s = NAN;
+        status = api_plan_coupled(&s.c, &s.req, prefix, lim, API_FORMAT_JSON, scratch, &t_s);
+        *row = (api_batch_row){.status = status,
+                               .t_s = t_s,
+                               .comfort_mean = NAN,
+                               .comfort_max = NAN,
+                               .rms_sleeve_ring = NAN,
+                               .rms_ring_gear = NAN};
+        if (status == 200) {
+            scratch->len = start; /* the row keeps its figures, not the plan's JSON */
+        } else {
+            api_problem_type_of(scratch, start, row->type, sizeof row->type);
+        }
+        api_ctx_free(&s.c);
+        return status;
+    }
+    if (status == 0) {
+        status = plan_solved(prefix, &s, scratch);
+    }
     const sync_design *design = s.has_design ? &s.design : NULL;
     if (status == 200 && !api_plan_numbers_finite(&s.req, &s.plan, design)) {
         api_problem_range(scratch, &s.c.arena, prefix, "a value of the trajectory");

@@ -34,7 +34,54 @@ static api_render_status ended(const api_buf *b) {
 }
 
 /* One row per trajectory instant; with actuation the slip power and the blocking safety. */
+/* A coupled plan: one row per trajectory instant, every column of its trajectory (the ring
+ * turns with the sleeve, its angle keeping its own offset), the temperatures with a thermal
+ * model. */
+static api_render_status coupled_csv(api_buf *b, const api_limits *lim, const api_plan_view *v) {
+    static const char *const cols[] = {"t (s)",
+                                       "angle_sleeve (rad)",
+                                       "angle_ring (rad)",
+                                       "angle_gear (rad)",
+                                       "speed_sleeve (rad/s)",
+                                       "speed_ring (rad/s)",
+                                       "speed_gear (rad/s)",
+                                       "torque_sleeve_ring (N*m)",
+                                       "cone_torque_ring_gear (N*m)",
+                                       "slip (rad/s)",
+                                       "friction (1)",
+                                       "power (W)",
+                                       "bulk_temperature (degC)",
+                                       "surface_temperature (degC)"};
+    const api_request *req = v->req;
+    size_t n_cols = req->cp.has_thermal ? 14 : 12, n = req->samples;
+    header(b, cols, n_cols);
+    for (size_t i = 0; i < n; i++) {
+        if (stop_at(lim, i)) {
+            return API_RENDER_STOPPED;
+        }
+        const double *r = v->coupled + i * SYNC_COLUMNS;
+        double ring = req->sys.angle0_ring + (r[SYNC_COL_ANGLE_1] - req->sys.angle0_sleeve);
+        const double cells[14] = {
+            r[SYNC_COL_T],       r[SYNC_COL_ANGLE_1],   ring,
+            r[SYNC_COL_ANGLE_3], r[SYNC_COL_OMEGA_1],   r[SYNC_COL_OMEGA_1],
+            r[SYNC_COL_OMEGA_3], r[SYNC_COL_TORQUE_SR], r[SYNC_COL_CONE_TORQUE],
+            r[SYNC_COL_SLIP],    r[SYNC_COL_MU],        r[SYNC_COL_POWER],
+            r[SYNC_COL_BULK],    r[SYNC_COL_SURFACE]};
+        for (size_t j = 0; j < n_cols; j++) {
+            if (j) {
+                api_buf_putc(b, ',');
+            }
+            field_double(b, cells[j]);
+        }
+        api_buf_puts(b, "\r\n");
+    }
+    return ended(b);
+}
+
 api_render_status api_csv_plan(api_buf *b, const api_limits *lim, const api_plan_view *v) {
+    if (v->coupled != NULL) {
+        return coupled_csv(b, lim, v);
+    }
     static const char *const cols[] = {"t (s)",
                                        "angle_sleeve (rad)",
                                        "angle_ring (rad)",

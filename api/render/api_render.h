@@ -25,6 +25,10 @@ typedef struct {
     const sync_plan *plan;
     const sync_design *design;
     double target;
+    /* A plan of the coupled model instead (plan NULL): its trajectory, req->samples rows of
+     * SYNC_COLUMNS (sync_coupled_solve), and its t_s (s). */
+    const double *coupled;
+    double coupled_t_s;
 } api_plan_view;
 
 /* A sweep: one or two axes (parameter pointer and values), t_s of every point by the first

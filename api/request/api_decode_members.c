@@ -154,6 +154,7 @@ void api_decode_count(api_decoder *d, const cJSON *node, const char *key, size_t
     api_path_pop(&d->path, saved);
 }
 
+/* (api_request.h) */
 double *api_decode_number_array(api_decoder *d, const cJSON *node, const char *key, size_t *n,
                                 size_t max) {
     *n = 0;

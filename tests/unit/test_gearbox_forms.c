@@ -24,7 +24,8 @@ static cJSON *wide_gearbox(void) {
     wide_name(in, "in");
     wide_name(out, "out");
     cJSON *g = cJSON_CreateObject(), *shafts = cJSON_AddArrayToObject(g, "shafts");
-    cJSON *gears = cJSON_AddArrayToObject(g, "gears"), *meshes = cJSON_AddArrayToObject(g, "meshes");
+    cJSON *gears = cJSON_AddArrayToObject(g, "gears"),
+          *meshes = cJSON_AddArrayToObject(g, "meshes");
     cJSON *syncs = cJSON_AddArrayToObject(g, "synchronizers");
     const char *names[2] = {in, out};
     for (int k = 0; k < 2; k++) {
