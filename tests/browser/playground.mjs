@@ -81,7 +81,9 @@ for (const name of names) {
   if (ep === "gearbox") {
     const shown = await page.$eval('#headline dd[data-key="t_s"]', (e) => e.textContent);
     check(`${name}: the longest t_s shown is the API's`, shown === String(api.worst.overall.t_s.value), shown);
-    const cells = await page.$$eval("#figure svg rect[data-row]", (rs) => rs.length);
+    // the figure is shown as an image: its cells are counted in the SVG the page received
+    const cells = await page.evaluate((text) => new DOMParser().parseFromString(text, "image/svg+xml")
+      .documentElement.querySelectorAll("rect[data-row]").length, lastSvg);
     check(`${name}: a cell per row and figure`, cells === api.rows.length * 6, cells);
   }
   const csvShown = await page.$eval("#csv", (a) => !a.hidden);
