@@ -23,6 +23,17 @@
 #define CSV_POINT  (3 * NUMBER + 24)
 #define BATCH_ROW  256
 #define PARAMETER  320 /* a toleranced parameter's linear estimate */
+/* A gearbox's row: five names (each at most API_GEARBOX_NAME_MAX bytes, escaped up to six times
+ * as long) and its numbers, plus in JSON its plan's warnings or problem document; with
+ * "requests", its plan request (the side's actuation, whose members take at most PER_NUMBER
+ * bytes for each of its numbers). The rest: the speeds, the worst rows, warnings. */
+#define GB_NAME        (6 * API_GEARBOX_NAME_MAX + 3)
+#define GB_ROW_JSON    (5 * GB_NAME + 16 * NUMBER + 6144)
+#define GB_ROW_REQUEST 1024
+#define GB_ROW_CSV     (5 * GB_NAME + 14 * NUMBER + 128)
+#define GB_ROW_SVG     (2 * GB_NAME + 6 * 1024)
+#define GB_FIXED       (SYNC_GEARBOX_MAX_SPEEDS * (3 * GB_NAME + 256) + 65536)
+#define PER_NUMBER     (NUMBER + 80)
 
 static const cJSON *member(const cJSON *o, const char *k) {
     return cJSON_IsObject(o) ? cJSON_GetObjectItemCaseSensitive(o, k) : NULL;
@@ -122,6 +133,61 @@ static size_t sweep_bound(const cJSON *root, api_format fmt, const api_limits *l
     }
 }
 
+/* A gearbox's rows: its shifts ("all": every ordered pair of the sides' speeds, or the list)
+ * times its oil temperatures, at most SYNC_GEARBOX_MAX_ROWS (more is refused by the decoding). */
+static size_t gearbox_rows(const cJSON *root) {
+    const cJSON *shifts = member(root, "shifts"), *y,
+                *temps = member(member(root, "oil"), "temperatures");
+    size_t n = 0;
+    if (cJSON_IsArray(shifts)) {
+        n = (size_t)cJSON_GetArraySize(shifts);
+    } else {
+        size_t speeds = 0;
+        cJSON_ArrayForEach(y, member(root, "synchronizers")) {
+            const cJSON *sides = member(y, "sides");
+            speeds += cJSON_IsArray(sides) ? (size_t)cJSON_GetArraySize(sides) : 2;
+        }
+        n = speeds > 0 ? mul(speeds, speeds - 1) : 0;
+    }
+    size_t t = cJSON_IsArray(temps) ? (size_t)cJSON_GetArraySize(temps) : 1;
+    size_t rows = mul(n, t > 0 ? t : 1);
+    return rows < SYNC_GEARBOX_MAX_ROWS ? rows : SYNC_GEARBOX_MAX_ROWS;
+}
+
+/* The largest actuation of a gearbox's synchronizers and their sides, as a row's request
+ * repeats it. */
+static size_t gearbox_actuation(const cJSON *root) {
+    size_t most = 0;
+    const cJSON *y, *side;
+    cJSON_ArrayForEach(y, member(root, "synchronizers")) {
+        size_t n = numbers_in(member(y, "actuation"));
+        most = n > most ? n : most;
+        cJSON_ArrayForEach(side, member(y, "sides")) {
+            n = numbers_in(member(side, "actuation"));
+            most = n > most ? n : most;
+        }
+    }
+    return mul(most, PER_NUMBER);
+}
+
+static size_t gearbox_bound(const cJSON *root, api_format fmt, char *why, size_t size) {
+    size_t rows = gearbox_rows(root);
+    SAY("%zu rows (shifts x oil temperatures)", rows);
+    switch (fmt) {
+        case API_FORMAT_CSV:
+            return add(1024, mul(rows, GB_ROW_CSV));
+        case API_FORMAT_SVG:
+            return add(SVG_FIXED, mul(rows, GB_ROW_SVG));
+        default:
+            break;
+    }
+    size_t row = GB_ROW_JSON;
+    if (cJSON_IsTrue(member(root, "requests"))) {
+        row = add(row, add(GB_ROW_REQUEST, gearbox_actuation(root)));
+    }
+    return add(GB_FIXED, mul(rows, row));
+}
+
 size_t api_answer_bound(api_endpoint ep, api_format fmt, const cJSON *root, const api_limits *lim,
                         char *why, size_t size) {
     size_t samples;
@@ -176,6 +242,8 @@ size_t api_answer_bound(api_endpoint ep, api_format fmt, const cJSON *root, cons
                    : fmt == API_FORMAT_CSV ? add(32, mul(count, NUMBER + 8))
                                            : (size_t)SVG_FIXED;
         }
+        case API_GEARBOX:
+            return gearbox_bound(root, fmt, why, size);
     }
     return 0;
 }

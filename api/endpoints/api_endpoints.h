@@ -165,4 +165,30 @@ int api_inverse_coupled(api_request_ctx *c, api_request *req, double target, con
                         api_format fmt, api_buf *out);
 int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
 
+/* ---- POST /v1/gearbox (api_gearbox.c solves the rows, api_gearbox_answer.c writes them) ------ */
+
+/* A gearbox being solved: its request, train, viscosities and rows (the types: api_render.h). */
+typedef struct {
+    const api_limits *lim;
+    const api_gearbox *g;
+    sync_gb_train *train;
+    double viscosity[SYNC_GEARBOX_MAX_TEMPERATURES]; /* mm^2/s at each oil temperature */
+    gb_row *rows;
+    size_t n_rows;
+    api_share share;
+    api_arena *arena; /* the request's: for the problem of an answer taken back */
+} gb_job;
+
+int api_gearbox_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
+/* A row's element up to its status: shift, synchronizer, oil, speeds, inertia, drag. */
+void api_gb_row_head(api_buf *b, const gb_job *job, const gb_row *r);
+/* ,"t_s":...,"safety_min":...,"limit_share":{...} of a row (null where a figure is absent). */
+void api_gb_row_figures(api_buf *b, const gb_row *r);
+/* The answer of a solved gearbox into out in the form fmt: JSON (speeds, oil, counts, worst
+ * rows, warnings, rows, each row's element moved from its buffer), or CSV or SVG of its rows.
+ * Returns 200, 422 when the time budget ran out while writing, or 503 when memory ran out. */
+int api_gearbox_answer(gb_job *job, api_format fmt, api_buf *out);
+/* The type of the problem document written to doc from start on ("" if none), into type. */
+void api_problem_type_of(const api_buf *doc, size_t start, char *type, size_t size);
+
 #endif
