@@ -12,12 +12,12 @@
  * a polynomial coefficient's power of s, the index of the coefficient. tests/openapi/units.py
  * checks this table against the x-unit of every member in api/openapi.yaml, both ways.
  */
+/* clang-format off */
 #define PROFILE_ROWS(p, u)                                                                         \
     {p, u}, {p "/*", u}, {p "/*/value", u}, {p "/*/amplitude", u},                                 \
-        {p "/*/angular_frequency", "rad/s"}, {p "/*/phase", "rad"},                                \
-        {p "/*/coefficients/*", u "/s^k"}, {p "/*/t/*", "s"}, {                                    \
-        p "/*/value/*", u                                                                          \
-    }
+    {p "/*/angular_frequency", "rad/s"}, {p "/*/phase", "rad"},                                    \
+    {p "/*/coefficients/*", u "/s^k"}, {p "/*/t/*", "s"}, {p "/*/value/*", u}
+/* clang-format on */
 
 static const struct {
     const char *pattern, *unit;

@@ -175,8 +175,8 @@ int api_plan_node(const cJSON *node, const char *prefix, const api_limits *lim, 
     return status;
 }
 
-/* The type of the problem document at doc (written by api_write_problem: type comes first). */
-static void problem_type(const api_buf *doc, size_t start, char *type, size_t size) {
+/* The problem document at doc was written by api_write_problem: its type comes first. */
+void api_problem_type_of(const api_buf *doc, size_t start, char *type, size_t size) {
     static const char key[] = "{\"type\":\"";
     type[0] = '\0';
     if (doc->data == NULL || doc->len - start < sizeof key ||
@@ -210,7 +210,7 @@ int api_plan_row(const cJSON *node, const char *prefix, const api_limits *lim, a
         if (status == 200 && !keep_json) {
             scratch->len = start; /* the row keeps its figures, not the plan's JSON */
         } else if (status != 200) {
-            problem_type(scratch, start, row->type, sizeof row->type);
+            api_problem_type_of(scratch, start, row->type, sizeof row->type);
         }
         api_ctx_free(&s.c);
         return status;
@@ -236,7 +236,7 @@ int api_plan_row(const cJSON *node, const char *prefix, const api_limits *lim, a
             status = row->status = plan_answer(&s, prefix, lim, API_FORMAT_JSON, 200, scratch);
         }
     } else {
-        problem_type(scratch, start, row->type, sizeof row->type);
+        api_problem_type_of(scratch, start, row->type, sizeof row->type);
     }
     api_ctx_free(&s.c);
     return status;

@@ -2,8 +2,8 @@
 #include "api_render.h"
 
 /* One part of a bundle, written aside then appended to out as a JSON member ,"name":"…". */
-static api_render_status bundle_part(api_buf *out, const char *name, api_buf *part,
-                                     api_render_status st) {
+api_render_status api_render_bundle_part(api_buf *out, const char *name, api_buf *part,
+                                         api_render_status st) {
     if (st == API_RENDER_DONE && part->failed) {
         st = API_RENDER_NO_MEMORY;
     }
@@ -15,23 +15,10 @@ static api_render_status bundle_part(api_buf *out, const char *name, api_buf *pa
     return st;
 }
 
-/* The figure then the table of a bundle after its JSON answer: each writer call writes to part. */
-#define BUNDLE(out, svg_call, csv_call)                                                            \
-    do {                                                                                           \
-        api_buf part;                                                                              \
-        api_buf_init(&part);                                                                       \
-        api_render_status st = bundle_part(out, "svg", &part, svg_call);                           \
-        if (st != API_RENDER_DONE) {                                                               \
-            return st;                                                                             \
-        }                                                                                          \
-        api_buf_init(&part);                                                                       \
-        return bundle_part(out, "csv", &part, csv_call);                                           \
-    } while (0)
-
 api_render_status api_render_plan(api_buf *out, api_format fmt, const api_limits *lim,
                                   const api_plan_view *v) {
     if (fmt == API_FORMAT_BUNDLE) {
-        BUNDLE(out, api_svg_plan(&part, lim, v), api_csv_plan(&part, lim, v));
+        API_RENDER_BUNDLE(out, api_svg_plan(&part, lim, v), api_csv_plan(&part, lim, v));
     }
     return fmt == API_FORMAT_CSV ? api_csv_plan(out, lim, v) : api_svg_plan(out, lim, v);
 }
@@ -39,7 +26,7 @@ api_render_status api_render_plan(api_buf *out, api_format fmt, const api_limits
 api_render_status api_render_sweep(api_buf *out, api_format fmt, const api_limits *lim,
                                    const api_sweep_view *v) {
     if (fmt == API_FORMAT_BUNDLE) {
-        BUNDLE(out, api_svg_sweep(&part, lim, v), api_csv_sweep(&part, lim, v));
+        API_RENDER_BUNDLE(out, api_svg_sweep(&part, lim, v), api_csv_sweep(&part, lim, v));
     }
     return fmt == API_FORMAT_CSV ? api_csv_sweep(out, lim, v) : api_svg_sweep(out, lim, v);
 }
@@ -47,7 +34,8 @@ api_render_status api_render_sweep(api_buf *out, api_format fmt, const api_limit
 api_render_status api_render_pareto(api_buf *out, api_format fmt, const api_limits *lim,
                                     const sync_pareto *p, size_t points) {
     if (fmt == API_FORMAT_BUNDLE) {
-        BUNDLE(out, api_svg_pareto(&part, p, points), api_csv_pareto(&part, lim, p, points));
+        API_RENDER_BUNDLE(out, api_svg_pareto(&part, p, points),
+                          api_csv_pareto(&part, lim, p, points));
     }
     return fmt == API_FORMAT_CSV ? api_csv_pareto(out, lim, p, points)
                                  : api_svg_pareto(out, p, points);
@@ -56,7 +44,7 @@ api_render_status api_render_pareto(api_buf *out, api_format fmt, const api_limi
 api_render_status api_render_batch(api_buf *out, api_format fmt, const api_limits *lim,
                                    const api_batch_row *rows, size_t n) {
     if (fmt == API_FORMAT_BUNDLE) {
-        BUNDLE(out, api_svg_batch(&part, rows, n), api_csv_batch(&part, lim, rows, n));
+        API_RENDER_BUNDLE(out, api_svg_batch(&part, rows, n), api_csv_batch(&part, lim, rows, n));
     }
     return fmt == API_FORMAT_CSV ? api_csv_batch(out, lim, rows, n) : api_svg_batch(out, rows, n);
 }
@@ -64,7 +52,8 @@ api_render_status api_render_batch(api_buf *out, api_format fmt, const api_limit
 api_render_status api_render_tolerance(api_buf *out, api_format fmt, const api_limits *lim,
                                        const api_tolerance_view *v, size_t bins) {
     if (fmt == API_FORMAT_BUNDLE) {
-        BUNDLE(out, api_svg_tolerance(&part, v->t_s, v->n, bins), api_csv_tolerance(&part, lim, v));
+        API_RENDER_BUNDLE(out, api_svg_tolerance(&part, v->t_s, v->n, bins),
+                          api_csv_tolerance(&part, lim, v));
     }
     return fmt == API_FORMAT_CSV ? api_csv_tolerance(out, lim, v)
                                  : api_svg_tolerance(out, v->t_s, v->n, bins);

@@ -6,27 +6,6 @@
 #define CHAR_PX 6.6 /* the mean advance of a 12 px sans-serif character, for wrapping */
 #define LINE_PX 15.0
 
-void api_svg_text(api_buf *b, const char *s) {
-    for (; *s; s++) {
-        switch (*s) {
-            case '&':
-                api_buf_puts(b, "&amp;");
-                break;
-            case '<':
-                api_buf_puts(b, "&lt;");
-                break;
-            case '>':
-                api_buf_puts(b, "&gt;");
-                break;
-            case '"':
-                api_buf_puts(b, "&quot;");
-                break;
-            default:
-                api_buf_putc(b, *s);
-        }
-    }
-}
-
 /* The length of the next wrapped line of s[0 .. n) at most `cols` characters: up to its last
  * space that fits, else cut at cols (counted in bytes; a UTF-8 sequence is never split). */
 static size_t wrap(const char *s, size_t n, size_t cols) {

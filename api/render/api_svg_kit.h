@@ -19,9 +19,6 @@ typedef struct {
     api_swatch swatch;
 } api_legend_entry;
 
-/* s with &, <, > and " escaped for XML text or attributes. */
-void api_svg_text(api_buf *b, const char *s);
-
 /* A legend box at (x, y) px, w px wide, to be placed outside every plot: one row an entry (long
  * names wrap). Returns its height, px. */
 double api_svg_legend(api_buf *b, double x, double y, double w, const api_legend_entry *e,

@@ -175,7 +175,9 @@ double *api_decode_number_array(api_decoder *d, const cJSON *node, const char *k
         return NULL;
     }
     size_t saved = d->path.len;
-    api_path_push_key(&d->path, key);
+    if (key != NULL) {
+        api_path_push_key(&d->path, key);
+    }
     size_t i = 0;
     const cJSON *child;
     cJSON_ArrayForEach(child, node) {

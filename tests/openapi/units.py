@@ -42,7 +42,11 @@ found = {}
 for req in ("PlanRequest", "ParetoRequest", "SweepRequest", "InverseRequest", "ToleranceRequest",
             "BatchRequest"):
     walk(schemas[req], "", None, None, found)
-for path, units in sorted(found.items()):
+everywhere = dict(found)  # and a gearbox's members: each with its unit, not in the plan's table
+gearbox = {}
+walk(schemas["GearboxRequest"], "", None, None, gearbox)
+everywhere.update({"gearbox:" + p: u for p, u in gearbox.items()})
+for path, units in sorted(everywhere.items()):
     if None in units or any("?" in u for u in units):
         failures.append(f"{path}: a number without its x-unit")
     if len(units) > 1:
@@ -52,7 +56,7 @@ openapi = {p: next(iter(u)) for p, u in found.items()
            if not p.startswith(("/plans/", "/sweep", "/tolerances")) and None not in u}
 
 source = (top / "api/base/api_units.c").read_text(encoding="utf-8")
-macro = re.search(r"#define PROFILE_ROWS\(p, u\)(.*?)\n\n", source, re.S).group(1).replace("\\\n", " ")
+macro = re.search(r"#define PROFILE_ROWS\(p, u\)(.*?)\n/\* clang-format on", source, re.S).group(1).replace("\\\n", " ")
 expand = [(m.group(1), m.group(2)) for m in re.finditer(r"\{(p(?: \"[^\"]*\")?), ([^}]*)\}", macro)]
 table = {}
 body = source[source.index("} units[] = {"):]
@@ -72,7 +76,7 @@ for p, u in sorted(table.items()):
     if p not in openapi:
         failures.append(f"{p}: in the api's table ({u!r}) but no number of the OpenAPI document")
 print(f"units: {len(openapi)} numeric members of a plan, pareto and inverse request, "
-      f"{len(found)} in all, {len(table)} rows of the table")
+      f"{len(everywhere)} in all (a gearbox's included), {len(table)} rows of the table")
 
 
 def unit_of(pointer):
