@@ -7,7 +7,7 @@ WARN      = -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wstrict-prototypes \
 CPPFLAGS += -D_POSIX_C_SOURCE=200809L
 CFLAGS   ?= -O2 -g
 SAN       = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
-LIBS      = -lcjson -lm
+LIBS      = -lcjson -lsundials_cvode -lsundials_nvecserial -lm
 SVC_LIBS  = -lmicrohttpd -lpthread
 B         = build
 
@@ -132,12 +132,12 @@ FUZZ_SRC   = $(CORE_SRC) $(API_SRC)
 ep_enum    = API_$(shell echo $1 | tr a-z A-Z)
 $(B)/fuzz/fuzz_%: tests/fuzz/fuzz_api.c $(FUZZ_SRC) $(HEADERS) | deps
 	@mkdir -p $(dir $@)
-	$(FUZZ_CC) $(FUZZ_FLAGS) -DFUZZ_ENDPOINT=$(call ep_enum,$*) -o $@ $< $(FUZZ_SRC) -lcjson -lm
+	$(FUZZ_CC) $(FUZZ_FLAGS) -DFUZZ_ENDPOINT=$(call ep_enum,$*) -o $@ $< $(FUZZ_SRC) $(LIBS)
 # the same harness without libFuzzer, to replay files under ASan+UBSan in make test
 $(B)/fuzz/replay_%: tests/fuzz/fuzz_api.c tests/fuzz/replay.c $(FUZZ_SRC) $(HEADERS) | deps
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTD) $(CPPFLAGS) -g -O1 $(SAN) -DFUZZ_ENDPOINT=$(call ep_enum,$*) -o $@ tests/fuzz/fuzz_api.c \
-	    tests/fuzz/replay.c $(FUZZ_SRC) -lcjson -lm
+	    tests/fuzz/replay.c $(FUZZ_SRC) $(LIBS)
 fuzz-build: $(FUZZ_EPS:%=$(B)/fuzz/fuzz_%)
 fuzz: fuzz-build
 	@FUZZ_SECONDS=$(FUZZ_SECONDS) tests/fuzz/run.sh

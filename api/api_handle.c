@@ -102,6 +102,9 @@ void api_handle(api_endpoint ep, const char *body, size_t len, const api_limits 
         case API_TOLERANCE:
             status = api_tolerance_endpoint(root, lim, &resp->body);
             break;
+        case API_SHIFT:
+            status = api_shift_endpoint(root, lim, &resp->body);
+            break;
     }
     api_json_delete(&pool, root);
     api_json_pool_end(&pool);

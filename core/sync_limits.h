@@ -20,4 +20,13 @@
 
 #define SYNC_MAX_TERMS 64 /* terms per profile */
 
+/* ---- The whole shift (sync_shift.h) ---------------------------------------------------------- */
+
+/* Integrator steps of one shift (table knots of the profiles each restart it); past them the
+ * shift is SYNC_ERR_WORK_LIMIT. A shift takes a few hundred. */
+#define SYNC_SHIFT_MAX_STEPS 100000
+/* Events of one shift (positions reached, rests, contacts opening and closing, impacts); a shift
+ * has 10 to 30. Bounds a force that makes the sleeve stop and start again and again. */
+#define SYNC_SHIFT_MAX_EVENTS 256
+
 #endif

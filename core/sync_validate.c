@@ -306,6 +306,8 @@ const char *sync_status_name(sync_status status) {
             return "control negative before the target";
         case SYNC_ERR_TARGET_UNREACHABLE:
             return "target unreachable";
+        case SYNC_ERR_NO_MEMORY:
+            return "out of memory";
     }
     return "unknown status";
 }

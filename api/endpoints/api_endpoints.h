@@ -69,5 +69,7 @@ int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
 int api_batch_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
 int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
 int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
+/* The whole shift (api_shift.c): a plan with actuation and the shift member. */
+int api_shift_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
 
 #endif

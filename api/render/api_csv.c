@@ -237,6 +237,8 @@ bool api_render_csv(const api_render_input *in, api_buf *out) {
         case API_TOLERANCE:
             tolerance_csv(in->answer, out);
             return true;
+        case API_SHIFT:
+            return false;
     }
     return false;
 }

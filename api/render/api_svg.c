@@ -548,6 +548,8 @@ bool api_render_svg(const api_render_input *in, api_buf *out) {
         case API_TOLERANCE:
             tolerance_svg(in->answer, out, &a);
             break;
+        case API_SHIFT:
+            break;
     }
     bool ok = !a.failed;
     api_arena_free(&a);

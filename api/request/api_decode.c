@@ -44,7 +44,7 @@ bool api_decode_request(api_decoder *d, const cJSON *node, api_kind kind, api_re
     req->points = 51;
     req->time_weight = 0.5;
     const cJSON *f[10 + API_MAX_EXTRA];
-    const cJSON *actuation = NULL;
+    const cJSON *actuation = NULL, *shift = NULL;
     if (kind == API_KIND_PLAN) {
         /* the plan's members and those the endpoint handles itself (sweep, target, ...) */
         const char *names[10 + API_MAX_EXTRA];
@@ -59,6 +59,12 @@ bool api_decode_request(api_decoder *d, const cJSON *node, api_kind kind, api_re
             return false;
         }
         actuation = f[9];
+        for (size_t i = 0; i < d->n_extra && i < API_MAX_EXTRA; i++) {
+            if (strcmp(d->extra[i], "shift") == 0) {
+                shift = f[10 + i];
+            }
+        }
+        req->shift_by_position = shift != NULL && api_shift_by_position(shift);
     } else {
         if (!api_decode_members(d, node, NULL, pareto_names, 8, f)) {
             return false;
@@ -165,6 +171,14 @@ bool api_decode_request(api_decoder *d, const cJSON *node, api_kind kind, api_re
         api_decode_count(d, f[5], "points", &req->points, 51, 1, d->limits->max_sweep_points,
                          "the server's max-sweep-points");
         api_decode_number(d, f[6], "time_weight", &req->time_weight, false, 0.5);
+    }
+    if (shift != NULL) {
+        if (actuation == NULL) {
+            api_decode_problem_at(d, "actuation",
+                                  "is required with a shift: its cones, its blocker and (for a "
+                                  "force actuator) the shift force at the lever");
+        }
+        api_decode_shift(d, shift, req);
     }
     if (d->arena->failed) {
         return false;

@@ -29,6 +29,19 @@ typedef struct {
     double **table_values; /* per control term: its scaled table values (arena), or NULL */
 } api_actuation;
 
+/* The shift member of /v1/shift (and of sweeps and studies of shifts): api_decode_shift.c. */
+typedef struct {
+    sync_shift_spec spec;       /* force, force_scale and dog_pitch derived by api_shift_derive */
+    sync_profile target;        /* the position actuator's target, m (terms in the arena) */
+    bool target_was_number;     /* the target was one number */
+    unsigned char *target_term_was_number;
+    bool teeth_given;           /* dog.teeth (else dog.pitch) */
+    double teeth;               /* its value: pitch = 2 pi / teeth */
+    bool distribution;          /* dog.position is {"distribution": "uniform"} */
+    size_t distribution_samples; /* positions, evenly over one pitch */
+    size_t samples;              /* trajectory rows per phase */
+} api_shift;
+
 typedef struct {
     sync_system sys;
     sync_options opt;
@@ -41,6 +54,9 @@ typedef struct {
     double control_max;                /* pareto */
     double time_weight;
     size_t points;
+    api_shift *shift;           /* with a shift member (arena), else NULL */
+    bool shift_by_position;     /* its actuator is a position: no shift force */
+    const char *control_pointer; /* the control profile's pointer when not a load or the force */
 } api_request;
 
 /* Where a sweep writes: the cJSON node it names and the double it decodes into. */
@@ -105,6 +121,19 @@ void api_decode_actuation(api_decoder *d, const cJSON *node, api_request *req, a
  * the shift force (scaled by n mu R_m ratio efficiency / sin alpha). False with problems added
  * when a component or the actuation is invalid. */
 bool api_derive(api_decoder *d, api_request *req);
+
+/* ---- The shift member (api_decode_shift.c, api_shift_check.c) ------------------------------ */
+
+/* Whether a shift member asks for a position actuator (looked at before the actuation, whose
+ * shift force it then replaces). */
+bool api_shift_by_position(const cJSON *shift);
+/* The shift member at the decoder's path into req->shift (arena); problems for everything wrong
+ * with its types and shapes. */
+void api_decode_shift(api_decoder *d, const cJSON *node, api_request *req);
+/* Derives the spec from the request (the force from the actuation, the pitch from the teeth),
+ * validates it with the core (problems at their pointers) and prepares the target's tables.
+ * True when valid. api_revalidate calls it for a request with a shift. */
+bool api_shift_check(api_decoder *d, api_request *req, size_t decoded);
 
 /* Validates a decoded request again (after a sweep changed it); adds problems to d; prepares the
  * tables again when `prepare` and it is valid. */

@@ -14,7 +14,9 @@ const char *api_load_name(sync_load load) {
 }
 
 void api_profile_pointer(api_buf *out, const api_request *req, sync_load load) {
-    if (load == SYNC_LOAD_CONTROL && req->act.present) {
+    if (load == SYNC_LOAD_CONTROL && req->control_pointer != NULL) {
+        api_buf_puts(out, req->control_pointer);
+    } else if (load == SYNC_LOAD_CONTROL && req->act.present) {
         api_buf_puts(out, "/actuation/shift_force");
     } else {
         api_buf_printf(out, "/loads/%s", api_load_name(load));

@@ -111,7 +111,9 @@ bool api_revalidate(api_decoder *d, api_request *req, api_kind kind, bool prepar
         api_problem_add(d->problems, d->path.data ? d->path.data : "",
                         "%zu more problems of the same kinds", n - 64);
     }
-    (void)decoded;
+    if (req->shift != NULL) {
+        api_shift_check(d, req, decoded);
+    }
     if (d->problems->count == 0) {
         if (prepare) {
             prepare_tables(&req->sys.vehicle);
