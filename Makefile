@@ -162,6 +162,7 @@ clients: $(B)/syncplan
 scipy: $(B)/syncplan
 	@$(PY) tests/scipy/cross_check.py --syncplan $(B)/syncplan --count 60
 	@$(PY) tests/scipy/tolerance_check.py --syncplan $(B)/syncplan
+	@$(PY) tests/scipy/shift_check.py --syncplan $(B)/syncplan --count 20
 openapi: $(B)/syncplan
 	@tests/openapi/lint.sh $(B)/syncplan
 format-check:

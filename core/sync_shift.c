@@ -331,6 +331,8 @@ static sync_status after_sync(shift_engine *e, sync_shift_trace *tr) {
     chamfer(e, s->inertia_sleeve, s->inertia_ring + s->inertia_gear, a->pitch_radius,
             a->chamfer_angle, a->blocker_friction, xb, 0.0);
     e->y[Y_S] = 0.0;
+    e->mode.phase = SYNC_PHASE_UNBLOCKING; /* what settle and the impacts see */
+    e->mode.piece = sync_detent_piece(&sp->detent, xb);
     e->mode.contact = true;
     e->mode.tooth = 0;
     e->mode.side = 1;
@@ -352,6 +354,8 @@ static sync_status after_sync(shift_engine *e, sync_shift_trace *tr) {
     o->dog_speed_difference = e->y[Y_WS] - e->y[Y_WG];
     chamfer(e, jv + jr, s->inertia_gear, sp->dog_radius, sp->dog_angle, sp->dog_friction, xd,
             sp->dog_radius * sp->dog_pitch);
+    e->mode.phase = SYNC_PHASE_SECOND_BUMP;
+    e->mode.piece = sync_detent_piece(&sp->detent, xd);
     bool stalled;
     dog_start(e, &stalled);
     if (stalled) { /* tooth on tooth with nothing to move the gear: it stays there */

@@ -140,18 +140,6 @@ double sync_shift_face_gap(const shift_engine *e, long tooth, int side, const do
     return side * (y[Y_S] - (double)tooth * e->pitch) - (y[Y_X] - e->x0) * e->tan_a;
 }
 
-/* The nearest tooth of phase 6's dog ring, and the side of it the sleeve tooth is on. */
-void sync_shift_nearest_tooth(const shift_engine *e, const double *y, long *tooth, int *side) {
-    if (e->pitch <= 0.0) {
-        *tooth = 0;
-        *side = 1;
-        return;
-    }
-    double n = round(y[Y_S] / e->pitch);
-    *tooth = (long)n;
-    *side = y[Y_S] - n * e->pitch >= 0.0 ? 1 : -1;
-}
-
 /* ---- Events on the state ------------------------------------------------------------------ */
 
 void sync_shift_record(shift_engine *e, sync_impact_kind kind, double impulse) {
@@ -190,12 +178,30 @@ static void lock_rotation(shift_engine *e) {
 
 void sync_shift_settle(shift_engine *e) {
     shift_mode *m = &e->mode;
-    double n = 0.0;
-    double a = sync_shift_accel_from_rest(e, m, e->t, e->y, &n);
     m->rest = false;
-    if (m->contact && !(n >= 0.0)) {
-        m->contact = false; /* the face would have to pull the body: it lets go */
-        a = sync_shift_accel_from_rest(e, m, e->t, e->y, NULL);
+    double held = 0.0;
+    double a = sync_shift_accel_from_rest(e, m, e->t, e->y, &held);
+    if (m->contact) {
+        /* moving off: the contact's force as it moves; staying: the force that holds the body.
+         * Either below 0: the face would have to pull, so it lets go */
+        double n = held, dy[Y_N], y0[Y_N];
+        if (a > 0.0) {
+            for (int i = 0; i < Y_N; i++) {
+                y0[i] = e->y[i];
+            }
+            y0[Y_V] = 0.0;
+            sync_shift_derive(e, m, e->t, y0, dy, &n);
+        }
+        if (!(n >= 0.0)) {
+            m->contact = false;
+            a = sync_shift_accel_from_rest(e, m, e->t, e->y, NULL);
+        }
+    }
+    if (a == 0.0) {
+        /* exactly balanced: which way it goes next decides (the integrator sees no root at the
+         * start of a stretch, so a rest that ends at once must not begin) */
+        double later = e->t + 1e-9 * fmax(e->t, 1e-3);
+        a = sync_shift_accel_from_rest(e, m, later, e->y, NULL);
     }
     if (a <= 0.0) {
         m->rest = true;

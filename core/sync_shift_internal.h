@@ -59,6 +59,8 @@ typedef struct {
     double pitch;      /* P, m (phase 6) */
     double x_end;      /* the position that ends the phase, m */
     double next_break; /* the detent's next breakpoint ahead of the open stretch, m */
+    long cell;         /* phases 4, 6 without contact: the sleeve tooth lies between the teeth
+                          cell and cell + 1 (cell P <= s < (cell + 1) P) */
     shift_mode mode;
     double t;
     double y[Y_N];
@@ -97,9 +99,8 @@ void sync_shift_derive(const shift_engine *e, const shift_mode *m, double t, con
  * the chamfer's force at rest in contact. */
 double sync_shift_accel_from_rest(const shift_engine *e, const shift_mode *m, double t,
                                   const double *y, double *normal);
-/* The gap of chamfer face (tooth, side), m (>= 0 while open), and the nearest dog tooth. */
+/* The gap of chamfer face (tooth, side), m (>= 0 while open). */
 double sync_shift_face_gap(const shift_engine *e, long tooth, int side, const double *y);
-void sync_shift_nearest_tooth(const shift_engine *e, const double *y, long *tooth, int *side);
 /* An impact of the given kind at the engine's state (kept in the result, the first few). */
 void sync_shift_record(shift_engine *e, sync_impact_kind kind, double impulse);
 /* The ring meets its index stop (index) or the other one: it takes the sleeve's speed. */

@@ -18,8 +18,8 @@ enum {
     R_FILM,     /* the oil film is squeezed (or its delay over) */
     R_SLIP,     /* presynchronization: the gear no longer faster than the ring */
     R_SEPARATE, /* the chamfer's force falls to 0: the contact opens */
-    R_GAP_NEAR, /* a face of the nearest tooth closes on the sleeve */
-    R_GAP_NEXT  /* a face of the next tooth closes on it */
+    R_GAP_LOW,  /* the face of the tooth below the sleeve tooth (tooth cell, side +1) closes */
+    R_GAP_HIGH  /* the face of the tooth above it (tooth cell + 1, side -1) closes */
 };
 
 static const int root_direction[] = {1, 1, -1, 1, 1, -1, 1, -1, -1, -1, -1};
@@ -50,13 +50,9 @@ static double root_value(const shift_engine *e, int kind, double t, const double
             sync_shift_derive(e, &e->mode, t, y, dy, &n);
             return n;
         }
-        default: {
-            long tooth;
-            int side;
-            sync_shift_nearest_tooth(e, y, &tooth, &side);
-            return kind == R_GAP_NEAR ? sync_shift_face_gap(e, tooth, side, y)
-                                      : sync_shift_face_gap(e, tooth + side, -side, y);
-        }
+        default: /* the two faces the sleeve tooth lies between: linear, so no root is missed */
+            return kind == R_GAP_LOW ? sync_shift_face_gap(e, e->cell, 1, y)
+                                     : sync_shift_face_gap(e, e->cell + 1, -1, y);
     }
 }
 
@@ -110,9 +106,10 @@ static void choose_roots(shift_engine *e) {
         if (m->contact) {
             e->roots[n++] = R_SEPARATE;
         } else {
-            e->roots[n++] = R_GAP_NEAR;
+            e->cell = e->pitch > 0.0 ? (long)floor(e->y[Y_S] / e->pitch) : 0;
+            e->roots[n++] = R_GAP_LOW;
             if (m->phase == SYNC_PHASE_SECOND_BUMP) {
-                e->roots[n++] = R_GAP_NEXT;
+                e->roots[n++] = R_GAP_HIGH;
             }
         }
     }
@@ -284,7 +281,7 @@ static void track_step(shift_engine *e, double a, double b) {
 /* Handles the events found at e->t; *done when the phase's end was reached. */
 static void handle(shift_engine *e, const int *found, bool *done) {
     shift_mode *m = &e->mode;
-    bool hit[R_GAP_NEXT + 1] = {false};
+    bool hit[R_GAP_HIGH + 1] = {false};
     for (int i = 0; i < e->n_roots; i++) {
         if (found[i] != 0) {
             hit[e->roots[i]] = true;
@@ -317,15 +314,9 @@ static void handle(shift_engine *e, const int *found, bool *done) {
             sync_shift_settle(e);
         }
     }
-    if (hit[R_GAP_NEAR] || hit[R_GAP_NEXT]) {
-        long tooth;
-        int side;
-        sync_shift_nearest_tooth(e, e->y, &tooth, &side);
-        if (!hit[R_GAP_NEAR]) {
-            tooth += side;
-            side = -side;
-        }
-        double p = sync_shift_impact(e, tooth, side);
+    if (hit[R_GAP_LOW] || hit[R_GAP_HIGH]) {
+        bool low = hit[R_GAP_LOW];
+        double p = sync_shift_impact(e, low ? e->cell : e->cell + 1, low ? 1 : -1);
         bool dog = m->phase == SYNC_PHASE_SECOND_BUMP;
         sync_shift_record(e, dog ? SYNC_IMPACT_DOG : SYNC_IMPACT_CHAMFER, p);
         if (dog) {
