@@ -157,9 +157,6 @@ static sync_status blocking(shift_engine *e, const sync_options *opt, double *wo
     double t2 = e->t;
     phase_begin(e, SYNC_PHASE_BLOCKING, e->y[Y_X]);
     e->mode.rest = true;
-    double kb = sync_index_torque_per_newton(e->act);
-    o->has_safety = kb > 0.0;
-    o->blocking_safety = o->has_safety ? e->k_cone / kb : 0.0;
     if (o->has_safety && o->blocking_safety < 1.0) {
         o->outcome = SYNC_SHIFT_CLASH; /* the chamfer turns the ring out before synchronization */
         o->clash_cause = SYNC_CLASH_SAFETY;
@@ -389,6 +386,9 @@ static sync_status shift_phases(shift_engine *e, const sync_options *opt, double
     sync_shift_result *o = e->out;
     bool horizon = false;
     o->outcome = SYNC_SHIFT_NOT_ENGAGED;
+    double kb = sync_index_torque_per_newton(e->act);
+    o->has_safety = kb > 0.0;
+    o->blocking_safety = o->has_safety ? e->k_cone / kb : 0.0;
     sync_shift_settle(e);
     sync_status st = run_phase(e, SYNC_PHASE_FREE_TRAVEL, sp->cone_gap, tr, &horizon);
     if (st != SYNC_OK || horizon) {
