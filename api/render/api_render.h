@@ -23,4 +23,48 @@ bool api_render_loads(const api_render_input *in, const cJSON *plan, const cJSON
 bool api_render_csv(const api_render_input *in, api_buf *out);
 bool api_render_svg(const api_render_input *in, api_buf *out);
 
+/* ---- The SVG writer every figure uses (api_svg_kit.c) --------------------------------------- */
+
+#define API_SVG_W 800 /* a figure's size, px */
+#define API_SVG_H 500
+
+/* A plot area: its pixels and the data range they show. */
+typedef struct {
+    double left, top, width, height;
+    double xmin, xmax, ymin, ymax;
+    int clip; /* the id of its clipPath: series stay inside the frame */
+} api_svg_panel;
+
+/* The plot area of a one-panel figure, width px wide, its ranges empty (api_svg_range widens). */
+api_svg_panel api_svg_plot_area(double width);
+/* Data to pixels. */
+double api_svg_px(const api_svg_panel *p, double x);
+double api_svg_py(const api_svg_panel *p, double y);
+/* Text, XML-escaped. */
+void api_svg_text(api_buf *b, const char *s);
+/* Widens [*lo, *hi] to hold the finite values of v with room around them. */
+void api_svg_range(const double *v, size_t n, double *lo, double *hi);
+/* The frame, ticks at round numbers, axis titles, the panel's mapping as data-* attributes. */
+void api_svg_axes(api_buf *b, const api_svg_panel *p, const char *xlabel, const char *ylabel);
+/* A polyline series (broken at non-finite values) in a g with data-series = name. */
+void api_svg_series(api_buf *b, const api_svg_panel *p, const double *x, const double *y, size_t n,
+                    const char *name, const char *colour, bool dots);
+/* A dashed vertical marker with its label in row `row` of the frame's foot. */
+void api_svg_vline(api_buf *b, const api_svg_panel *p, double x, const char *colour,
+                   const char *label, int row);
+/* A legend in the panel's top right. */
+void api_svg_legend(api_buf *b, const api_svg_panel *p, const char *const *names,
+                    const char *const *colours, size_t n);
+/* The document's start with its title, and its end. */
+void api_svg_begin(api_buf *b, const char *title);
+void api_svg_end(api_buf *b);
+/* The numbers of a JSON array into arena memory (NaN for null); *n its length. */
+double *api_svg_numbers(const cJSON *arr, api_arena *a, size_t *n);
+/* Five colours the figures share. */
+extern const char *const api_svg_palette[5];
+
+/* The figure and the rows of a /v1/shift answer (api_render_shift.c). */
+void api_svg_shift(const api_render_input *in, api_buf *out, api_arena *a);
+void api_csv_shift(const api_render_input *in, api_buf *out);
+
 #endif
