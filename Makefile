@@ -127,14 +127,14 @@ container-test: $(B)/syncplan
 # libFuzzer harnesses (clang), one per endpoint, over decode -> solve -> encode.
 FUZZ_CC    = clang
 FUZZ_FLAGS = $(CSTD) $(CPPFLAGS) -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
-FUZZ_EPS   = plan pareto sweep batch inverse tolerance
+FUZZ_EPS   = plan pareto sweep batch inverse tolerance shift
 FUZZ_SRC   = $(CORE_SRC) $(API_SRC)
 ep_enum    = API_$(shell echo $1 | tr a-z A-Z)
-$(B)/fuzz/fuzz_%: tests/fuzz/fuzz_api.c $(FUZZ_SRC) $(HEADERS) | deps
+$(B)/fuzz/fuzz_%: tests/fuzz/fuzz_api.c tests/fuzz/oracle_shift.h $(FUZZ_SRC) $(HEADERS) | deps
 	@mkdir -p $(dir $@)
 	$(FUZZ_CC) $(FUZZ_FLAGS) -DFUZZ_ENDPOINT=$(call ep_enum,$*) -o $@ $< $(FUZZ_SRC) $(LIBS)
 # the same harness without libFuzzer, to replay files under ASan+UBSan in make test
-$(B)/fuzz/replay_%: tests/fuzz/fuzz_api.c tests/fuzz/replay.c $(FUZZ_SRC) $(HEADERS) | deps
+$(B)/fuzz/replay_%: tests/fuzz/fuzz_api.c tests/fuzz/oracle_shift.h tests/fuzz/replay.c $(FUZZ_SRC) $(HEADERS) | deps
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTD) $(CPPFLAGS) -g -O1 $(SAN) -DFUZZ_ENDPOINT=$(call ep_enum,$*) -o $@ tests/fuzz/fuzz_api.c \
 	    tests/fuzz/replay.c $(FUZZ_SRC) $(LIBS)

@@ -243,6 +243,41 @@ paths:
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
         '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
+  /v1/shift:
+    post:
+      tags: [plans]
+      operationId: shift
+      parameters: [{$ref: '#/components/parameters/Format'}]
+      summary: The whole shift from neutral to engaged, with the blocker
+      description: |
+        Simulates the sleeve's travel in seven phases (free travel and detent,
+        presynchronization, blocking and main synchronization (the plan's model), unblocking,
+        free fly, second bump, engagement): the phase table, the shift time, the sync force and
+        second-bump peaks, the impacts, phase 3 as /v1/plan answers it, the trajectory (the
+        force-travel curve) and warnings (clash, second_bump_high, tooth_on_tooth_stall,
+        not_engaged). With dog.position {"distribution": "uniform"}, the second bump over one
+        pitch of the dog teeth's relative position. api/README.md has every equation.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/ShiftRequest'}
+      responses:
+        '200':
+          description: The shift, phase by phase
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Shift'}
+            text/csv:
+              schema: {type: string, description: 'RFC 4180 CSV: one row per trajectory instant (phase, t, x, v, the three forces, the three speeds, the ring angle)'}
+            image/svg+xml:
+              schema: {type: string, description: 'an 800 x 500 SVG: the force against the sleeve travel with the phases on it, and the speeds (or the second bump over the position)'}
+        '400': {$ref: '#/components/responses/MalformedJson'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '406': {$ref: '#/components/responses/NotAcceptable'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
   /v1/batch:
     post:
       tags: [plans]
@@ -869,6 +904,297 @@ components:
           required: [t_s]
           properties:
             t_s: {type: array, items: {type: [number, 'null']}, description: 'each sample''s t_s in order, null without one'}
+    ShiftRequest:
+      allOf:
+        - {$ref: '#/components/schemas/PlanFields'}
+      required: [inertia, speed, loads, actuation, shift]
+      properties:
+        shift: {$ref: '#/components/schemas/ShiftMember'}
+      unevaluatedProperties: false
+      description: 'A plan request with actuation (cones and blocker; not loads.control) and the sleeve''s travel. split defaults to uniform here (the indexed ring turns with the sleeve).'
+    ShiftMember:
+      type: object
+      additionalProperties: false
+      required: [mass, cone_gap, blocker_gap, blocker_depth, dog, travel]
+      properties:
+        mass: {type: number, exclusiveMinimum: 0, description: 'kg: sleeve, fork and linkage reflected to the sleeve'}
+        damping: {type: number, minimum: 0, default: 0, description: 'N*s/m'}
+        actuator:
+          oneOf:
+            - type: object
+              additionalProperties: false
+              required: [type]
+              properties:
+                type: {const: force, description: 'actuation.shift_force at the lever, over the time since neutral'}
+            - type: object
+              additionalProperties: false
+              required: [type, target, stiffness]
+              properties:
+                type: {const: position, description: 'F = stiffness (target(t) - x) - damping dx/dt at the sleeve; actuation.shift_force left out'}
+                target: {$ref: '#/components/schemas/Profile'}
+                stiffness: {type: number, exclusiveMinimum: 0, description: 'N/m'}
+                damping: {type: number, minimum: 0, default: 0, description: 'N*s/m'}
+        detent: {$ref: '#/components/schemas/Detent'}
+        cone_gap: {type: number, exclusiveMinimum: 0, description: 'm from neutral to the ring on the cone'}
+        presync:
+          type: object
+          additionalProperties: false
+          required: [index_angle]
+          properties:
+            index_angle: {type: number, minimum: 0, description: 'rad: the ring''s play either side; it blocks at +index_angle'}
+            ring_angle: {type: number, default: 0, description: 'rad, within the play: the ring''s angle to the sleeve at neutral'}
+            oil_film:
+              oneOf:
+                - type: object
+                  additionalProperties: false
+                  required: [delay]
+                  properties:
+                    delay: {type: number, minimum: 0, description: 's after cone contact'}
+                - type: object
+                  additionalProperties: false
+                  required: [viscosity, thickness, final_thickness]
+                  description: 'a squeeze film: the cone grips when the presynchronization force''s impulse reaches sin(alpha) eta 2 pi R_m lands B^3 (1/h1^2 - 1/h0^2) / 2'
+                  properties:
+                    viscosity: {type: number, exclusiveMinimum: 0, description: 'Pa*s'}
+                    thickness: {type: number, exclusiveMinimum: 0, description: 'm, h0'}
+                    final_thickness: {type: number, exclusiveMinimum: 0, description: 'm, h1 < h0'}
+                    land_width: {type: number, exclusiveMinimum: 0, description: 'm, B; default the cones'' width'}
+                    lands: {type: integer, minimum: 1, maximum: 1000, default: 1}
+        blocker_gap: {type: number, exclusiveMinimum: 0, description: 'm from cone contact to the blocker chamfer'}
+        blocker_depth: {type: number, exclusiveMinimum: 0, description: 'm of advance over the ring''s chamfer'}
+        dog:
+          type: object
+          additionalProperties: false
+          required: [gap, chamfer_angle, radius, friction, depth, position]
+          properties:
+            gap: {type: number, minimum: 0, description: 'm of free fly'}
+            chamfer_angle: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1.5707963267948966, description: 'rad from the axis; 1 - friction tan(angle) > 0'}
+            radius: {type: number, exclusiveMinimum: 0, description: 'm'}
+            friction: {type: number, minimum: 0}
+            depth: {type: number, exclusiveMinimum: 0, description: 'm: each tooth''s chamfer; 4 depth tan(angle) < radius pitch'}
+            teeth: {type: integer, minimum: 1, maximum: 10000, description: 'pitch = 2 pi / teeth (give teeth or pitch)'}
+            pitch: {type: number, exclusiveMinimum: 0, maximum: 6.283185307179586, description: 'rad'}
+            position:
+              oneOf:
+                - {type: number, description: 'rad: the sleeve tooth ahead of a dog tooth''s tip as the tips meet (modulo the pitch)'}
+                - type: object
+                  additionalProperties: false
+                  required: [distribution]
+                  properties:
+                    distribution: {const: uniform}
+                    samples: {type: integer, minimum: 1, default: 64, description: 'positions (k + 1/2) pitch / samples; at most max-tolerance-samples'}
+        travel: {type: number, exclusiveMinimum: 0, description: 'm: the end of travel, beyond the dog chamfers'' end'}
+        samples: {type: integer, minimum: 0, default: 21, description: 'trajectory rows per phase; 0 or at least 2'}
+        bump_share: {type: number, exclusiveMinimum: 0, default: 0.3333333333333333}
+    Detent:
+      oneOf:
+        - type: object
+          additionalProperties: false
+          required: [type, preload, flank_angle, friction, depth]
+          description: '(preload + stiffness u tan(flank_angle)) tan(flank_angle + atan(friction)) on the flank, friction (preload + stiffness depth) on the land'
+          properties:
+            type: {const: geometry}
+            preload: {type: number, minimum: 0, description: 'N'}
+            flank_angle: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1.5707963267948966, description: 'rad from the axis; plus atan(friction) below pi/2'}
+            friction: {type: number, minimum: 0}
+            depth: {type: number, exclusiveMinimum: 0, description: 'm'}
+            stiffness: {type: number, minimum: 0, default: 0, description: 'N/m'}
+            offset: {type: number, default: 0, description: 'm: where the flank starts'}
+        - type: object
+          additionalProperties: false
+          required: [type, peak_force, notch_width]
+          description: 'peak_force sin(2 pi (x - offset) / notch_width) within the notch, as Simscape''s detent by peak force and notch width'
+          properties:
+            type: {const: peak}
+            peak_force: {type: number, exclusiveMinimum: 0, description: 'N'}
+            notch_width: {type: number, exclusiveMinimum: 0, description: 'm'}
+            offset: {type: number, default: 0, description: 'm: the notch''s centre'}
+        - type: object
+          additionalProperties: false
+          required: [type, x, force]
+          properties:
+            type: {const: table}
+            x: {type: array, items: {type: number}, minItems: 1, description: 'm, strictly increasing'}
+            force: {type: array, items: {type: number, minimum: 0}, minItems: 1, description: 'N, linear between, held outside'}
+    ShiftPhase:
+      type: object
+      additionalProperties: false
+      required: [phase, name, start, end, x_start, x_end, speed_start, speed_end, peak_force, peak_time, peak_x]
+      properties:
+        phase: {type: integer, minimum: 1, maximum: 7}
+        name: {type: string, enum: [free_travel, presynchronization, blocking, unblocking, free_fly, second_bump, engagement]}
+        start: {type: number, description: 's from neutral'}
+        end: {type: number}
+        x_start: {type: number, description: 'm'}
+        x_end: {type: number}
+        speed_start: {type: number, description: 'm/s after the impact that may open the phase'}
+        speed_end: {type: number}
+        peak_force: {type: number, description: 'N: the largest contact force in the phase'}
+        peak_time: {type: number}
+        peak_x: {type: number}
+    Shift:
+      type: object
+      additionalProperties: false
+      required: [outcome, shift_time, sync_force_peak, second_bump, phases, presynchronization, blocking, synchronization, impacts, final_speed, work, warnings]
+      properties:
+        outcome: {type: string, enum: [engaged, clash, not_engaged]}
+        shift_time: {type: number, description: 's: the end of travel, or where the shift stopped'}
+        sync_force_peak:
+          type: object
+          additionalProperties: false
+          required: [force, time]
+          properties:
+            force: {type: [number, 'null'], description: 'N: the largest axial force on the blocker in phase 3'}
+            time: {type: [number, 'null']}
+        second_bump:
+          type: [object, 'null']
+          additionalProperties: false
+          required: [peak, time, contact, impulse, position, speed_difference, share]
+          properties:
+            peak: {type: number, description: 'N: the largest contact force in phase 6'}
+            time: {type: number}
+            contact: {type: boolean, description: 'a dog chamfer was touched'}
+            impulse: {type: number, description: 'N*s: the largest impact on a dog chamfer'}
+            position: {type: number, description: 'rad in [0, pitch): the dog position used'}
+            speed_difference: {type: number, description: 'rad/s: sleeve less gear as the tips meet'}
+            share: {type: [number, 'null'], description: 'peak / sync force peak'}
+        phases: {type: array, items: {$ref: '#/components/schemas/ShiftPhase'}, minItems: 1, maxItems: 7}
+        presynchronization:
+          type: object
+          additionalProperties: false
+          required: [index_time, grip_time]
+          properties:
+            index_time: {type: [number, 'null'], description: 's: the ring at its index stop'}
+            grip_time: {type: [number, 'null'], description: 's: the cone grips (the film squeezed)'}
+            film_impulse: {type: number, description: 'N*s the squeeze film needs'}
+        blocking:
+          type: object
+          additionalProperties: false
+          required: [safety, clash]
+          properties:
+            safety: {type: [number, 'null'], description: '(n mu R_m / sin alpha) / (R_b (1 - mu_b tan beta) / (mu_b + tan beta)); null when self-locking'}
+            clash:
+              type: [object, 'null']
+              additionalProperties: false
+              required: [cause, time, x]
+              properties:
+                cause: {type: string, enum: [not_indexed, blocking_safety]}
+                time: {type: number}
+                x: {type: number}
+        synchronization:
+          type: [object, 'null']
+          additionalProperties: false
+          required: [start, speed, plan]
+          properties:
+            start: {type: number, description: 's: phase 3''s start'}
+            speed: {$ref: '#/components/schemas/Speed'}
+            plan: {$ref: '#/components/schemas/Plan'}
+        impacts:
+          type: array
+          maxItems: 16
+          items:
+            type: object
+            additionalProperties: false
+            required: [kind, phase, time, x, impulse]
+            properties:
+              kind: {type: string, enum: [ring_stop, blocker, chamfer, dog, engagement]}
+              phase: {type: integer, minimum: 1, maximum: 7}
+              time: {type: number}
+              x: {type: number}
+              impulse: {type: number, description: 'N*s (axial), N*m*s for ring_stop and engagement'}
+        final_speed: {type: number, description: 'rad/s'}
+        trajectory:
+          type: object
+          additionalProperties: false
+          required: [t, phase, x, v, force, speed, ring_angle]
+          properties:
+            t: {type: array, items: {type: number}}
+            phase: {type: array, items: {type: integer, minimum: 1, maximum: 7}}
+            x: {type: array, items: {type: number}}
+            v: {type: array, items: {type: number}}
+            force:
+              type: object
+              additionalProperties: false
+              required: [sleeve, lever, contact]
+              properties:
+                sleeve: {type: array, items: {type: number}, description: 'N: the actuator''s'}
+                lever: {type: array, items: {type: number}, description: 'N: at the lever, over ratio * efficiency'}
+                contact: {type: array, items: {type: number}, description: 'N: the mechanism''s'}
+            speed: {$ref: '#/components/schemas/BodySeries'}
+            ring_angle: {type: array, items: {type: number}, description: 'rad, to the sleeve'}
+        second_bump_distribution:
+          type: object
+          additionalProperties: false
+          required: [samples, solved, bump_probability, stall_probability, counts, worst_position, peak, impulse, positions]
+          properties:
+            samples: {type: integer, minimum: 1}
+            solved: {type: integer, minimum: 0}
+            bump_probability: {type: [number, 'null'], minimum: 0, maximum: 1}
+            stall_probability: {type: [number, 'null'], minimum: 0, maximum: 1}
+            counts:
+              type: object
+              additionalProperties: false
+              required: [no_contact, contact, stall, not_reached, failed, time_budget]
+              properties:
+                no_contact: {type: integer, minimum: 0}
+                contact: {type: integer, minimum: 0}
+                stall: {type: integer, minimum: 0, description: 'of the contacts'}
+                not_reached: {type: integer, minimum: 0}
+                failed: {type: integer, minimum: 0}
+                time_budget: {type: integer, minimum: 0}
+            worst_position: {type: number, description: 'rad: the position whose shift the answer shows'}
+            peak: {$ref: '#/components/schemas/ShiftSummary'}
+            impulse: {$ref: '#/components/schemas/ShiftSummary'}
+            positions:
+              type: object
+              additionalProperties: false
+              required: [position, peak, state]
+              properties:
+                position: {type: array, items: {type: number}}
+                peak: {type: array, items: {type: [number, 'null']}}
+                state: {type: array, items: {type: string, enum: [no_contact, contact, stall, not_reached, failed, time_budget]}}
+        work:
+          type: object
+          additionalProperties: false
+          required: [steps, events]
+          properties:
+            steps: {type: integer, minimum: 0}
+            events: {type: integer, minimum: 0}
+        warnings: {type: array, items: {$ref: '#/components/schemas/Warning'}}
+    ShiftSummary:
+      type: [object, 'null']
+      additionalProperties: false
+      required: [samples, min, max, mean, sd, percentiles, histogram]
+      description: Over the positions whose sleeve touched a dog chamfer; null when none did
+      properties:
+        samples: {type: integer, minimum: 1}
+        min: {type: number}
+        max: {type: number}
+        mean: {type: number}
+        sd: {type: number}
+        percentiles:
+          type: object
+          additionalProperties: false
+          required: [p5, p50, p95]
+          properties:
+            p5: {type: number}
+            p50: {type: number}
+            p95: {type: number}
+        histogram:
+          type: object
+          additionalProperties: false
+          required: [edges, counts]
+          properties:
+            edges: {type: array, items: {type: number}, minItems: 21, maxItems: 21}
+            counts: {type: array, items: {type: integer, minimum: 0}, minItems: 20, maxItems: 20}
+    BodySeries:
+      type: object
+      additionalProperties: false
+      required: [sleeve, ring, gear]
+      properties:
+        sleeve: {type: array, items: {type: number}}
+        ring: {type: array, items: {type: number}}
+        gear: {type: array, items: {type: number}}
     BatchRequest:
       type: object
       additionalProperties: false
@@ -911,7 +1237,9 @@ components:
         code:
           type: string
           enum: [tangent_root, gradient_out_of_range, no_static_root, approximate, check_incomplete,
-                 over_limit, blocker_indexes_early, chamfer_self_locking]
+                 over_limit, blocker_indexes_early, chamfer_self_locking,
+                 clash, second_bump_high, tooth_on_tooth_stall, not_engaged, presynchronized,
+                 impacts_omitted]
         message: {type: string}
     Plan:
       type: object

@@ -2,9 +2,9 @@
 # lib.sh - what every bash suite shares; sourced, defines functions and the endpoint rule only.
 
 # endpoint_of FILE: the endpoint an example or request file is for, from its name: pareto*,
-# sweep*, batch*, inverse* and tolerance* are for those endpoints, everything else for plan.
-# One rule for all suites (tests/openapi/validate.mjs reads ENDPOINT_PREFIXES below).
-ENDPOINT_PREFIXES="pareto sweep batch inverse tolerance"
+# sweep*, batch*, inverse*, tolerance* and shift* are for those endpoints, everything else for
+# plan. One rule for all suites (tests/openapi/validate.mjs reads ENDPOINT_PREFIXES below).
+ENDPOINT_PREFIXES="pareto sweep batch inverse tolerance shift"
 endpoint_of() {
     local name p
     name=$(basename "$1" .json)

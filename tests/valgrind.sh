@@ -30,7 +30,7 @@ for f in "$top"/api/examples/*.json; do
     run "$(endpoint_of "$f")" "$f"
 done
 for f in "$top"/tests/fuzz/regressions/*; do
-    for ep in plan pareto sweep batch inverse tolerance; do
+    for ep in plan pareto sweep batch inverse tolerance shift; do
         run "$ep" "$f"
     done
 done

@@ -238,7 +238,8 @@ bool api_render_csv(const api_render_input *in, api_buf *out) {
             tolerance_csv(in->answer, out);
             return true;
         case API_SHIFT:
-            return false;
+            api_csv_shift(in, out);
+            return true;
     }
     return false;
 }

@@ -324,6 +324,7 @@ bool api_render_svg(const api_render_input *in, api_buf *out) {
             tolerance_svg(in->answer, out, &a);
             break;
         case API_SHIFT:
+            api_svg_shift(in, out, &a);
             break;
     }
     bool ok = !a.failed;

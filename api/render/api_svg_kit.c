@@ -76,7 +76,11 @@ static void svg_tick_label(char *out, size_t n, double v, double step) {
     if (fabs(v) < step * 1e-9) {
         v = 0.0;
     }
-    snprintf(out, n, "%.*g", (int)fmax(1.0, 1.0 + ceil(log10(fmax(fabs(v), step) / step))) + 1, v);
+    int digits = (int)fmax(1.0, 1.0 + ceil(log10(fmax(fabs(v), step) / step))) + 1;
+    if (fabs(v) >= 1.0) { /* at least the integer's digits: 100, never 1e+02 */
+        digits = (int)fmax(digits, floor(log10(fabs(v))) + 1.0);
+    }
+    snprintf(out, n, "%.*g", digits, v);
 }
 
 /* The frame, ticks at round numbers with labels, axis titles; the panel's mapping as data-*. */

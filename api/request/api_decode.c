@@ -179,6 +179,11 @@ bool api_decode_request(api_decoder *d, const cJSON *node, api_kind kind, api_re
                                   "force actuator) the shift force at the lever");
         }
         api_decode_shift(d, shift, req);
+        if (f[4] == NULL) {
+            /* phase 3's ring is indexed to the sleeve (r1 = 1): of the paper's splits only the
+             * uniform one keeps the two on one speed, so it is a shift's default */
+            req->opt.split = SYNC_SPLIT_UNIFORM;
+        }
     }
     if (d->arena->failed) {
         return false;

@@ -90,10 +90,9 @@ void api_decode_actuation(api_decoder *d, const cJSON *node, api_request *req, a
     }
     size_t saved = d->path.len;
     api_path_push_key(&d->path, "actuation");
-    api_decode_profile(d, f[0], "shift_force", &act->force,
-                       &req->profile_was_number[SYNC_LOAD_CONTROL],
-                       &req->term_was_number[SYNC_LOAD_CONTROL],
-                       kind == API_KIND_PLAN && !req->shift_by_position);
+    api_decode_profile(
+        d, f[0], "shift_force", &act->force, &req->profile_was_number[SYNC_LOAD_CONTROL],
+        &req->term_was_number[SYNC_LOAD_CONTROL], kind == API_KIND_PLAN && !req->shift_by_position);
     if (req->shift_by_position && f[0] != NULL) {
         api_decode_problem_at(d, "shift_force",
                               "is not used with a position actuator (shift.actuator.type is "

@@ -60,9 +60,16 @@ for (const name of names) {
     const want = String(ep === "inverse" ? api.plan.t_s : api.t_s);
     check(`${name}: the t_s shown is the API's`, shown === want, { shown, want });
   }
+  if (ep === "shift") {
+    const shown = await page.$eval('#headline dd[data-key="shift_time"]', (e) => e.textContent);
+    check(`${name}: the shift time shown is the API's`, shown === String(api.shift_time), { shown, want: api.shift_time });
+    check(`${name}: the figure shows the phases and the contact force`,
+          series.includes("phases") && series.includes("contact force (mechanism)"), series);
+  }
   const csvShown = await page.$eval("#csv", (a) => !a.hidden);
   check(`${name}: a CSV to download`, csvShown);
-  if (["vibration-phase0.json", "design-single-cone.json", "sweep-grid.json", "tolerance-design-lhs.json"].includes(name)) {
+  if (["vibration-phase0.json", "design-single-cone.json", "sweep-grid.json", "tolerance-design-lhs.json",
+       "shift-robot-position.json"].includes(name)) {
     await page.screenshot({ path: path.join(shots, `playground-${name.replace(/\.json$/, "")}.png`) });
   }
 }
@@ -116,7 +123,8 @@ check("with the token: 200", (await auth.$eval("#status", (e) => e.textContent))
 // every kind of figure renders to a non-blank image in Chromium
 const kinds = [["plan", "vibration-phase0"], ["sweep", "sweep-phase"], ["sweep", "sweep-grid"], ["pareto", "pareto"],
                ["tolerance", "tolerance-design-lhs"], ["batch", "batch"], ["inverse", "inverse-vibration-window"],
-               ["plan", "design-triple-cone-ramp"]];
+               ["plan", "design-triple-cone-ramp"], ["shift", "shift-robot-position"],
+               ["shift", "shift-bump-distribution"], ["shift", "shift-clash"]];
 const fig = await browser.newPage({ viewport: { width: 800, height: 500 } });
 for (const [ep, name] of kinds) {
   const svg = execFileSync(bin, ["solve", "--format", "svg", ep, path.join(top, "api/examples", name + ".json")]).toString();

@@ -35,6 +35,11 @@ solve_example() {
         tolerance) jq -e '(.t_s.min <= .t_s.percentiles.p50) and (.t_s.percentiles.p50 <= .t_s.max)
                        and ((.samples.t_s|length) == .count) and (.linear.parameters|length) >= 1
                        and ((.t_s.histogram.counts|add) == .t_s.samples)' "$tmp/ans" >/dev/null ;;
+        shift) jq -e '(.outcome | IN("engaged", "clash", "not_engaged")) and (.phases | length >= 1)
+                       and ([.phases[].phase] == [range(1; (.phases | length) + 1)])
+                       and (.shift_time == .phases[-1].end) and (.warnings|type == "array")
+                       and ((.outcome == "engaged") == (.phases[-1].x_end == .phases[-1].x_end and
+                            ([.warnings[].code] | index("not_engaged") | not)))' "$tmp/ans" >/dev/null ;;
         *) echo "no shape check for endpoint $ep"; false ;;
     esac
 }

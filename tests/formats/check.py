@@ -18,7 +18,7 @@ BIN = sys.argv[1]
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 EX = os.path.join(TOP, "api", "examples")
 SVG = "{http://www.w3.org/2000/svg}"
-PREFIXES = ["pareto", "sweep", "batch", "inverse", "tolerance"]
+PREFIXES = ["pareto", "sweep", "batch", "inverse", "tolerance", "shift"]
 passed = failed = 0
 
 
@@ -97,7 +97,7 @@ def check_csv(f, ep, req, ans, text):
     ok(text.endswith("\r\n") or text == "", name + ": RFC 4180 CRLF line ends")
     rows = list(csv.reader(io.StringIO(text, newline="")))
     head, body = rows[0], rows[1:]
-    ok(all("(" in h or h in ("reason", "index", "status", "sample", "problem_type") or h.startswith("/") for h in head),
+    ok(all("(" in h or h in ("reason", "index", "status", "sample", "problem_type", "phase") or h.startswith("/") for h in head),
        name + ": units in the column names " + repr(head))
     if ep == "plan":
         check_plan_csv(name, body, ans, req, 1.0)
@@ -119,6 +119,18 @@ def check_csv(f, ep, req, ans, text):
     elif ep == "tolerance":
         ok(all(same(num(r[1]), x) for r, x in zip(body, ans["samples"]["t_s"])) and len(body) == ans["count"],
            name + ": one row per sample")
+    elif ep == "shift":
+        tr = ans.get("trajectory")
+        cols = [tr["phase"], tr["t"], tr["x"], tr["v"], tr["force"]["sleeve"], tr["force"]["lever"],
+                tr["force"]["contact"], tr["speed"]["sleeve"], tr["speed"]["ring"], tr["speed"]["gear"],
+                tr["ring_angle"]] if tr else []
+        ok(len(body) == (len(tr["t"]) if tr else 0), name + ": one row per trajectory instant")
+        ok(all(same(num(r[j]), cols[j][i]) for i, r in enumerate(body) for j in range(11)),
+           name + ": every cell is the JSON's number")
+        link = req["actuation"].get("linkage", {})
+        rho = link.get("ratio", 1.0) * link.get("efficiency", 1.0)
+        ok(all(abs(num(r[5]) * rho - num(r[4])) <= 1e-12 * max(1.0, abs(num(r[4]))) for r in body),
+           name + ": the lever force is the sleeve's over ratio * efficiency")
 
 
 def series_points(root, label):
@@ -155,7 +167,17 @@ def check_svg(f, ep, ans, data):
     ok(b"<script" not in data and b"@import" not in data and b"href=\"http" not in data, name + ": nothing external")
     want = {"plan": ["speed sleeve", "speed ring", "speed gear", "M_s sleeve_ring", "M_r ring_gear"],
             "inverse": ["speed sleeve", "M_F control"], "pareto": ["front", "paper optimum", "weighted optimum"],
-            "tolerance": ["histogram"], "batch": ["t_s"]}
+            "tolerance": ["histogram"], "batch": ["t_s"],
+            "shift": ["phases", "force at the sleeve (actuator)", "contact force (mechanism)"]}
+    if ep == "shift":
+        want["shift"] += ["second bump over the position"] if "second_bump_distribution" in ans else \
+            ["speed sleeve", "speed ring", "speed gear"]
+        if ans.get("sync_force_peak", {}).get("force") is not None:
+            want["shift"].append("sync force peak")
+        if (ans.get("second_bump") or {}).get("contact"):
+            want["shift"].append("second bump peak")
+        if "trajectory" not in ans:
+            return
     if ep == "sweep":
         want["sweep"] = ["t_s"] if len(ans["axes"]) == 1 else ["t_s heat map"]
     plan = ans.get("plan", ans) if ep in ("plan", "inverse") else None
@@ -174,6 +196,11 @@ def check_svg(f, ep, ans, data):
     elif ep == "pareto":
         plots, pts = series_points(root, "front")
         xs, ys = ans["front"]["comfort"], ans["front"]["t_s"]
+    elif ep == "shift":  # the force-travel curve, the travel in mm
+        plots, pts = series_points(root, "contact force (mechanism)")
+        xs = [1e3 * x for x in ans["trajectory"]["x"]]
+        ys = ans["trajectory"]["force"]["contact"]
+        ok(all(w["code"] in data.decode() for w in ans["warnings"]), name + ": every warning shown")
     else:
         return
     plot = plots[0]

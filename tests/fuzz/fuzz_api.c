@@ -319,6 +319,8 @@ static void oracle_tolerance(const cJSON *answer) {
     }
 }
 
+#include "oracle_shift.h"
+
 int LLVMFuzzerInitialize(int *argc, char ***argv);
 int LLVMFuzzerInitialize(int *argc, char ***argv) {
     (void)argc;
@@ -373,6 +375,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
                 break;
             case API_TOLERANCE:
                 oracle_tolerance(doc);
+                break;
+            case API_SHIFT:
+                oracle_shift(doc, request, &lim);
                 break;
         }
         cJSON_Delete(request);

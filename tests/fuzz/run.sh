@@ -6,7 +6,7 @@ top=$(cd "$(dirname "$0")/../.." && pwd)
 secs=${FUZZ_SECONDS:-60}
 rc=0
 total=0
-for ep in plan pareto sweep batch inverse tolerance; do
+for ep in plan pareto sweep batch inverse tolerance shift; do
     corpus="$top/build/fuzz/corpus-$ep"
     mkdir -p "$corpus" "$top/build/fuzz/artifacts"
     cp "$top"/api/examples/*.json "$corpus"/ 2>/dev/null

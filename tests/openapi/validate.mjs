@@ -21,9 +21,10 @@ const prefixes = readFileSync(path.join(top, "tests/lib.sh"), "utf8")
   .match(/^ENDPOINT_PREFIXES="([^"]*)"/m)[1].split(/\s+/);
 const endpointOf = (name) => prefixes.find((p) => name.startsWith(p)) ?? "plan";
 const responseSchema = { plan: "Plan", pareto: "Pareto", sweep: "Sweep", batch: "Batch",
-                         inverse: "Inverse", tolerance: "Tolerance" };
+                         inverse: "Inverse", tolerance: "Tolerance", shift: "Shift" };
 const requestSchema = { plan: "PlanRequest", pareto: "ParetoRequest", sweep: "SweepRequest",
-                        batch: "BatchRequest", inverse: "InverseRequest", tolerance: "ToleranceRequest" };
+                        batch: "BatchRequest", inverse: "InverseRequest", tolerance: "ToleranceRequest",
+                        shift: "ShiftRequest" };
 
 let passed = 0, failed = 0;
 function check(label, name, value) {
@@ -91,6 +92,7 @@ const bad = [
   ["pareto", "{\"x\":1}"],
   ["inverse", "{\"inertia\":{\"sleeve\":0.05,\"ring\":0.001,\"gear\":0.01},\"speed\":{\"omega\":100,\"ring_ratio\":1.2,\"gear_step\":1.5},\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60},\"target\":{\"t_s\":0.025},\"control_max\":90}"],
   ["tolerance", "{\"tolerances\":[]}"],
+  ["shift", "{\"shift\":{\"mass\":-1}}"],
   ["plan", "{\"inertia\":{\"sleeve\":1e-300,\"ring\":1e-300,\"gear\":0.01},\"speed\":{\"omega\":1,\"ring_ratio\":1.2,\"gear_step\":1.5},\"loads\":{\"vehicle\":0,\"drag\":0,\"control\":1e300}}"],
 ];
 for (const [ep, body] of bad) {

@@ -116,7 +116,7 @@ static void phase3_equals_plan(void **state) {
         "\"actuation\":{\"shift_force\":300,\"linkage\":{\"ratio\":1.5,\"efficiency\":0.9},"
         "\"cones\":{\"count\":1,\"mean_radius\":0.04,\"half_angle\":0.1134,\"friction\":0.1,"
         "\"width\":0.008},\"blocker\":{\"chamfer_angle\":1.0472,\"pitch_radius\":0.045,"
-        "\"friction\":0.1}},\"samples\":0";
+        "\"friction\":0.1}},\"samples\":0,\"split\":\"uniform\"";
     char plan[2048];
     snprintf(plan, sizeof plan,
              "{\"inertia\":{\"sleeve\":0.05,\"ring\":0.001,\"gear\":0.01},\"speed\":{\"omega\":100,"
