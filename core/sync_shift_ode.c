@@ -253,11 +253,27 @@ static void track_step(shift_engine *e, double a, double b) {
         }
     }
     peak_candidate(e, c[best], tau[best], xs[best]);
-    if (best == 0 || best == 4) {
-        return;
+    double lo, hi;
+    if (best > 0 && best < 4) {
+        lo = tau[best - 1], hi = tau[best + 1];
+    } else {
+        /* largest at an end: inside only if the parabola through the three points nearest
+         * that end turns there */
+        int j = best == 0 ? 0 : 2;
+        double h = tau[1] - tau[0], d1 = c[j + 1] - c[j], d2 = c[j + 2] - 2.0 * c[j + 1] + c[j];
+        if (!(d2 < 0.0)) {
+            return;
+        }
+        double vertex = tau[j] + h * (0.5 - d1 / d2); /* of the parabola through j, j+1, j+2 */
+        if (best == 0 ? !(vertex > tau[0] && vertex < tau[1])
+                      : !(vertex > tau[3] && vertex < tau[4])) {
+            return;
+        }
+        lo = best == 0 ? tau[0] : tau[3];
+        hi = best == 0 ? tau[1] : tau[4];
     }
     const double g = 0.6180339887498949;
-    double lo = tau[best - 1], hi = tau[best + 1], x = xs[best];
+    double x = xs[best];
     double p = hi - g * (hi - lo), q = lo + g * (hi - lo), xp, xq;
     double cp = contact_at(e, p, &xp), cq = contact_at(e, q, &xq);
     for (int it = 0; it < 60 && hi - lo > 1e-15 * fmax(fabs(hi), 1e-300); it++) {
@@ -402,6 +418,15 @@ sync_status sync_shift_run(shift_engine *e, shift_stop *stop) {
                 e->y[i] = v[i];
             }
             e->t = tret;
+            if (flag == CV_SUCCESS && !e->mode.rest && e->y[Y_V] < 0.0) {
+                /* the speed's fall through 0 lost in the integrator's noise (a sleeve creeping
+                 * at 1e-17 m/s onto its rest): it stops here, as the root would have */
+                close_leg(e);
+                e->events++;
+                e->y[Y_V] = 0.0;
+                sync_shift_settle(e);
+                break;
+            }
             if (flag == CV_TSTOP_RETURN) {
                 if (e->t >= e->horizon) {
                     close_leg(e);
@@ -491,6 +516,16 @@ sync_status sync_shift_sample(shift_engine *e, double t0, double t1, const doubl
     while (k < n) { /* the phase's end, as recorded (and what a short phase lacks) */
         sync_shift_row(e, &saved, k + 1 == n ? t1 : t0, y_end, tr);
         k++;
+    }
+    /* the sleeve never moves back: the interpolant's noise (1e-16 of x) clipped to that */
+    for (size_t i = tr->n >= n ? tr->n - n : 0; i < tr->n; i++) {
+        if (tr->x != NULL) {
+            double lo = i > 0 ? tr->x[i - 1] : 0.0;
+            tr->x[i] = fmin(fmax(tr->x[i], lo), y_end[Y_X]);
+        }
+        if (tr->v != NULL) {
+            tr->v[i] = fmax(tr->v[i], 0.0);
+        }
     }
     return st;
 }
