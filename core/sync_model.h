@@ -65,16 +65,16 @@ typedef enum {
     SYNC_ERR_EFFICIENCY_RANGE = 20,    /* an efficiency must lie in (0, 1] */
     SYNC_ERR_COUNT_RANGE = 21,         /* an integer from 1 to bound */
     /* Solve results. */
-    SYNC_ERR_NO_ROOT = 32,           /* eq. (17) has no root in (0, horizon] */
-    SYNC_ERR_WORK_LIMIT = 33,        /* the t_s search needed more than SYNC_ROOT_MAX_STEPS */
-    SYNC_ERR_CONTROL_ABOVE_MAX = 34, /* the control profile exceeds control_max on [0, t_s] */
-    SYNC_ERR_INVALID = 35,           /* the input did not pass sync_validate */
-    SYNC_ERR_ARGUMENT = 36,          /* a NULL or inconsistent argument: a caller bug */
-    SYNC_ERR_TANGENT_ROOT = 37,      /* G only touches 0 at t_s: t_s has no derivative */
-    SYNC_ERR_RANGE = 38,             /* a result over- or underflows double precision (t_s below
-                                        DBL_MIN, a statistic infinite): the input's scales are
-                                        too far apart for this plan */
-    SYNC_ERR_CONTROL_NEGATIVE = 39,  /* the inverse problem needs M_F >= 0 on [0, target] */
+    SYNC_ERR_NO_ROOT = 32,            /* eq. (17) has no root in (0, horizon] */
+    SYNC_ERR_WORK_LIMIT = 33,         /* the t_s search needed more than SYNC_ROOT_MAX_STEPS */
+    SYNC_ERR_CONTROL_ABOVE_MAX = 34,  /* the control profile exceeds control_max on [0, t_s] */
+    SYNC_ERR_INVALID = 35,            /* the input did not pass sync_validate */
+    SYNC_ERR_ARGUMENT = 36,           /* a NULL or inconsistent argument: a caller bug */
+    SYNC_ERR_TANGENT_ROOT = 37,       /* G only touches 0 at t_s: t_s has no derivative */
+    SYNC_ERR_RANGE = 38,              /* a result over- or underflows double precision (t_s below
+                                         DBL_MIN, a statistic infinite): the input's scales are
+                                         too far apart for this plan */
+    SYNC_ERR_CONTROL_NEGATIVE = 39,   /* the inverse problem needs M_F >= 0 on [0, target] */
     SYNC_ERR_TARGET_UNREACHABLE = 40, /* the target needs a scale above the largest admissible */
     SYNC_ERR_NO_MEMORY = 60           /* a library the core calls (CVODE) ran out of memory */
 } sync_status;

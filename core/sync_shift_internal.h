@@ -65,9 +65,10 @@ typedef struct {
     double t;
     double y[Y_N];
     /* CVODE */
-    void *ctx, *cv, *nv, *ls, *nls, *tmp;
+    void *ctx, *cv, *nv, *nls, *tmp;
     int roots[SHIFT_MAX_ROOTS];
     int n_roots;
+    bool replaying; /* sampling a phase again: no event is watched */
     double atol[Y_N];
     size_t steps, events;
     /* this phase: its stretches and its peak contact force */

@@ -4,8 +4,7 @@
 #include <cvode/cvode.h>
 #include <math.h>
 #include <nvector/nvector_serial.h>
-#include <sunlinsol/sunlinsol_dense.h>
-#include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 /* The events a stretch watches (root functions). */
 enum {
@@ -65,8 +64,10 @@ static int rhs_fn(sunrealtype t, N_Vector y, N_Vector ydot, void *user) {
 static int root_fn(sunrealtype t, N_Vector y, sunrealtype *g, void *user) {
     const shift_engine *e = user;
     const double *v = N_VGetArrayPointer(y);
-    for (int i = 0; i < e->n_roots; i++) {
-        g[i] = root_value(e, e->roots[i], t, v);
+    /* always SHIFT_MAX_ROOTS functions (CVODE's arrays are made once): those the stretch does
+     * not watch, and all while a phase is sampled again, stay at 1 */
+    for (int i = 0; i < SHIFT_MAX_ROOTS; i++) {
+        g[i] = i < e->n_roots && !e->replaying ? root_value(e, e->roots[i], t, v) : 1.0;
     }
     return 0;
 }
@@ -136,16 +137,12 @@ static sync_status restart(shift_engine *e, bool with_roots) {
         return SYNC_ERR_WORK_LIMIT;
     }
     int dirs[SHIFT_MAX_ROOTS];
-    int n = with_roots ? e->n_roots : 0;
-    for (int i = 0; i < n; i++) {
-        dirs[i] = root_direction[e->roots[i]];
+    e->replaying = !with_roots;
+    for (int i = 0; i < SHIFT_MAX_ROOTS; i++) {
+        dirs[i] = i < e->n_roots ? root_direction[e->roots[i]] : 0;
     }
-    if (CVodeRootInit(e->cv, n, n > 0 ? root_fn : NULL) != CV_SUCCESS ||
-        (n > 0 && CVodeSetRootDirection(e->cv, dirs) != CV_SUCCESS)) {
-        return SYNC_ERR_NO_MEMORY;
-    }
-    if (n > 0) {
-        CVodeSetNoInactiveRootWarn(e->cv);
+    if (CVodeSetRootDirection(e->cv, dirs) != CV_SUCCESS) {
+        return SYNC_ERR_WORK_LIMIT;
     }
     return CVodeSetStopTime(e->cv, next_stop(e, e->t)) == CV_SUCCESS ? SYNC_OK
                                                                      : SYNC_ERR_WORK_LIMIT;
@@ -174,16 +171,17 @@ sync_status sync_shift_engine_open(shift_engine *e) {
         v[i] = e->y[i];
         a[i] = e->atol[i];
     }
-    SUNMatrix mat = SUNDenseMatrix(Y_N, Y_N, ctx);
-    SUNLinearSolver ls = mat != NULL ? SUNLinSol_Dense(nv, mat, ctx) : NULL;
-    e->nls = mat;
-    e->ls = ls;
-    bool ok = ls != NULL && CVodeSetErrHandlerFn(cv, silent, NULL) == CV_SUCCESS &&
+    /* a non-stiff problem: Adams with functional (fixed-point) iteration, no Jacobian */
+    SUNNonlinearSolver nls = SUNNonlinSol_FixedPoint(nv, 0, ctx);
+    e->nls = nls;
+    bool ok = nls != NULL && CVodeSetErrHandlerFn(cv, silent, NULL) == CV_SUCCESS &&
               CVodeInit(cv, rhs_fn, e->t, nv) == CV_SUCCESS &&
               CVodeSVtolerances(cv, SYNC_SHIFT_RTOL, atol) == CV_SUCCESS &&
               CVodeSetUserData(cv, e) == CV_SUCCESS &&
-              CVodeSetLinearSolver(cv, ls, mat) == CV_SUCCESS &&
-              CVodeSetMaxNumSteps(cv, SYNC_SHIFT_MAX_STEPS) == CV_SUCCESS;
+              CVodeSetNonlinearSolver(cv, nls) == CV_SUCCESS &&
+              CVodeSetMaxNumSteps(cv, SYNC_SHIFT_MAX_STEPS) == CV_SUCCESS &&
+              CVodeRootInit(cv, SHIFT_MAX_ROOTS, root_fn) == CV_SUCCESS &&
+              CVodeSetNoInactiveRootWarn(cv) == CV_SUCCESS;
     N_VDestroy(atol);
     return ok ? SYNC_OK : SYNC_ERR_NO_MEMORY;
 }
@@ -192,11 +190,8 @@ void sync_shift_engine_close(shift_engine *e) {
     if (e->cv != NULL) {
         CVodeFree(&e->cv);
     }
-    if (e->ls != NULL) {
-        SUNLinSolFree(e->ls);
-    }
     if (e->nls != NULL) {
-        SUNMatDestroy(e->nls);
+        SUNNonlinSolFree(e->nls);
     }
     if (e->nv != NULL) {
         N_VDestroy(e->nv);
@@ -208,7 +203,7 @@ void sync_shift_engine_close(shift_engine *e) {
         SUNContext ctx = e->ctx;
         SUNContext_Free(&ctx);
     }
-    e->cv = e->ls = e->nls = e->nv = e->tmp = e->ctx = NULL;
+    e->cv = e->nls = e->nv = e->tmp = e->ctx = NULL;
 }
 
 /* ---- The peak of the contact force ---------------------------------------------------------- */
@@ -240,8 +235,8 @@ static double contact_at(shift_engine *e, double tau, double *x) {
 static void track_step(shift_engine *e, double a, double b) {
     const double *y = N_VGetArrayPointer(e->nv);
     peak_candidate(e, sync_shift_contact(e, &e->mode, b, y), b, y[Y_X]);
-    if (!(b > a)) {
-        return;
+    if (!(b > a) || (!e->mode.rest && !e->mode.contact)) {
+        return; /* moving free, the force is the detent's: close_leg takes its exact largest */
     }
     double tau[5], c[5], xs[5];
     int best = 0;

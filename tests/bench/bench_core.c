@@ -172,6 +172,64 @@ static int threads_section(const char *dir) {
     return rc;
 }
 
+/* A file's bytes, NUL-terminated (the caller frees); NULL when it cannot be read. */
+static char *slurp(const char *path) {
+    FILE *f = fopen(path, "rb");
+    if (f == NULL) {
+        return NULL;
+    }
+    char *b = malloc(1 << 16);
+    size_t n = b ? fread(b, 1, (1 << 16) - 1, f) : 0;
+    fclose(f);
+    if (b != NULL) {
+        b[n] = '\0';
+    }
+    return b;
+}
+
+/* One whole shift (the single-cone example: seven phases, CVODE between, the plan in phase 3):
+ * the answer without trajectory (about the core alone), with its 21 rows per phase, and a
+ * position of the second bump's distribution (72 positions over a pitch). */
+static int shift_section(void) {
+    printf("shift\tscenario\tus_per_shift\n");
+    static const char *const files[2] = {"api/examples/shift-single-cone.json",
+                                         "api/examples/shift-bump-distribution.json"};
+    for (int k = 0; k < 2; k++) {
+        char *body = slurp(files[k]);
+        if (body == NULL) {
+            fprintf(stderr, "cannot read %s (run from the repository's top)\n", files[k]);
+            return 1;
+        }
+        for (int rows = 0; rows < 2; rows++) {
+            char *s = strstr(body, "\"samples\": 21");
+            if (s != NULL) {
+                memcpy(s, rows ? "\"samples\": 21" : "\"samples\":  0", 13);
+            }
+            api_response r;
+            double us;
+            long reps = k == 0 ? 400 : 10;
+            int status = 0;
+            MEASURE(us, reps, {
+                api_handle(API_SHIFT, body, strlen(body), NULL, &r);
+                status = r.status;
+                api_response_free(&r);
+            });
+            if (status != 200) {
+                fprintf(stderr, "shift %s: status %d\n", files[k], status);
+                return 1;
+            }
+            if (k == 0) {
+                printf("shift\t%s\t%.1f\n", rows ? "single cone, 21 rows a phase" : "single cone",
+                       us / 1000.0);
+            } else if (rows) {
+                printf("shift\tdistribution, per position\t%.1f\n", us / 1000.0 / 73.0);
+            }
+        }
+        free(body);
+    }
+    return 0;
+}
+
 int main(int argc, char **argv) {
     printf("solve\tscenario\tns_per_plan\tns_per_ts_only\n");
     sync_options opt = {.split = SYNC_SPLIT_CONSTANT, .horizon = 60.0};
@@ -308,6 +366,9 @@ int main(int argc, char **argv) {
             api_response_free(&r);
         }
         printf("tolerance\t%s\t%.2f\n", tol[k][0], us);
+    }
+    if (shift_section() != 0) {
+        return 1;
     }
     return argc > 1 ? threads_section(argv[1]) : 0;
 }

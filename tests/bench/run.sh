@@ -2,6 +2,7 @@
 # run.sh - `make bench`: the core and encoder figures and the SciPy peer, side by side in one run.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
+cd "$top"
 out=$(mktemp)
 echo "syncplan benchmark on $(nproc) cores, $(date -u +%Y-%m-%d)"
 large=$(mktemp -d)
@@ -18,3 +19,7 @@ awk -F'\t' '$1 == "solve" { plan[$2] = $3; ts[$2] = $4 } $1 == "scipy" && $3 ~ /
           for (i = 1; i <= n; i++) { k = order[i]
               if (k in sp && k in plan)
                   printf "  %-18s %12.0f x %12.0f x\n", k, st[k] * 1000 / ts[k], sp[k] * 1000 / plan[k] } }' "$out"
+echo "a whole shift (single-cone example, no trajectory; target <= 500 us), SciPy peer"
+echo "(tests/scipy/shift_model.py) / syncplan, same run:"
+awk -F'\t' '$1 == "shift" && $2 == "single cone" { us = $3 } $1 == "scipy" && $2 == "shift" { sp = $3 }
+    END { if (us > 0 && sp > 0) printf "  syncplan %.1f us, SciPy %.0f us: %.0f x\n", us, sp, sp / us }' "$out"

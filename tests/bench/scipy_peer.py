@@ -63,12 +63,31 @@ def best_us(f, kind, reps):
     return best * 1e6
 
 
+def shift_us():
+    """One whole shift (the single-cone example) by tests/scipy/shift_model.py: the contract's
+    equations integrated by solve_ivp with events, phase 3 by quad and brentq."""
+    import json
+    import os
+    import sys
+    top = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    sys.path.insert(0, os.path.join(top, "tests", "scipy"))
+    from shift_model import Shift
+    req = json.load(open(os.path.join(top, "api", "examples", "shift-single-cone.json")))
+    best = math.inf
+    for _ in range(3):
+        t0 = time.perf_counter()
+        Shift(req).run()
+        best = min(best, time.perf_counter() - t0)
+    return best * 1e6
+
+
 def main():
     print("scipy\tscenario\tus_per_plan\tus_per_ts_only")
     for kind in ("constant", "3-harmonic", "1000-point table"):
         reps = 5 if kind != "constant" else 20
         print("scipy\t%s\t%.0f\t%.0f" % (kind, best_us(solve, kind, reps),
                                           best_us(first_root, kind, reps)))
+    print("scipy\tshift\t%.0f\t-" % shift_us())
 
 
 if __name__ == "__main__":
