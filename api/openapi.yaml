@@ -1143,8 +1143,8 @@ components:
                 failed: {type: integer, minimum: 0}
                 time_budget: {type: integer, minimum: 0}
             worst_position: {type: number, description: 'rad: the position whose shift the answer shows'}
-            peak: {$ref: '#/components/schemas/ShiftSummary'}
-            impulse: {$ref: '#/components/schemas/ShiftSummary'}
+            peak: {$ref: '#/components/schemas/Summary'}
+            impulse: {$ref: '#/components/schemas/Summary'}
             positions:
               type: object
               additionalProperties: false
@@ -1161,32 +1161,6 @@ components:
             steps: {type: integer, minimum: 0}
             events: {type: integer, minimum: 0}
         warnings: {type: array, items: {$ref: '#/components/schemas/Warning'}}
-    ShiftSummary:
-      type: [object, 'null']
-      additionalProperties: false
-      required: [samples, min, max, mean, sd, percentiles, histogram]
-      description: Over the positions whose sleeve touched a dog chamfer; null when none did
-      properties:
-        samples: {type: integer, minimum: 1}
-        min: {type: number}
-        max: {type: number}
-        mean: {type: number}
-        sd: {type: number}
-        percentiles:
-          type: object
-          additionalProperties: false
-          required: [p5, p50, p95]
-          properties:
-            p5: {type: number}
-            p50: {type: number}
-            p95: {type: number}
-        histogram:
-          type: object
-          additionalProperties: false
-          required: [edges, counts]
-          properties:
-            edges: {type: array, items: {type: number}, minItems: 21, maxItems: 21}
-            counts: {type: array, items: {type: integer, minimum: 0}, minItems: 20, maxItems: 20}
     BodySeries:
       type: object
       additionalProperties: false

@@ -16,6 +16,10 @@ void api_design_warnings(api_buf *b, bool *first, const sync_actuation *a, const
 void api_encode_plan(api_buf *b, const api_request *req, const sync_plan *p,
                      const sync_design *design);
 
+/* ,"name":{samples, min, max, mean, sd, percentiles p1..p99, a 20-bin histogram} of x[0 .. n)
+ * (sorted in place), or ,"name":null without samples (api_encode_summary.c). */
+void api_encode_summary(api_buf *out, const char *name, double *x, size_t n);
+
 /* ---- The whole shift (api_encode_shift.c) -------------------------------------------------- */
 
 /* The second bump over the dog teeth's relative position: one shift per position. */

@@ -98,36 +98,6 @@ static void trajectory(api_buf *b, const sync_shift_trace *tr) {
     api_buf_putc(b, '}');
 }
 
-/* Statistics of x[0 .. n) (sorted in place): as a tolerance study's summaries. */
-static void summary(api_buf *b, const char *name, double *x, size_t n) {
-    api_buf_printf(b, ",\"%s\":", name);
-    if (n == 0) {
-        api_buf_puts(b, "null");
-        return;
-    }
-    sync_summary s;
-    sync_summarize(x, n, &s);
-    double edges[21];
-    size_t counts[20];
-    sync_histogram(x, n, 20, edges, counts);
-    api_buf_printf(b, "{\"samples\":%zu", n);
-    api_buf_member_number(b, "min", s.min, true);
-    api_buf_member_number(b, "max", s.max, true);
-    api_buf_member_number(b, "mean", s.mean, true);
-    api_buf_member_number(b, "sd", s.sd, true);
-    api_buf_puts(b, ",\"percentiles\":{");
-    api_buf_member_number(b, "p5", s.p5, false);
-    api_buf_member_number(b, "p50", s.p50, true);
-    api_buf_member_number(b, "p95", s.p95, true);
-    api_buf_puts(b, "},\"histogram\":{\"edges\":");
-    api_buf_number_array(b, edges, 1, 21);
-    api_buf_puts(b, ",\"counts\":[");
-    for (int i = 0; i < 20; i++) {
-        api_buf_printf(b, "%s%zu", i ? "," : "", counts[i]);
-    }
-    api_buf_puts(b, "]}}");
-}
-
 static void distribution(api_buf *b, const api_bump_distribution *d) {
     size_t n = d->n, counts[6] = {0}, solved = 0;
     double *peaks = malloc((n ? n : 1) * 2 * sizeof *peaks);
@@ -163,8 +133,8 @@ static void distribution(api_buf *b, const api_bump_distribution *d) {
                    counts[API_BUMP_STALL], counts[API_BUMP_NOT_REACHED], counts[API_BUMP_FAILED],
                    counts[API_BUMP_TIME_BUDGET]);
     api_buf_member_number(b, "worst_position", d->position[d->worst], true);
-    summary(b, "peak", peaks, m);
-    summary(b, "impulse", impulses, m);
+    api_encode_summary(b, "peak", peaks, m);
+    api_encode_summary(b, "impulse", impulses, m);
     api_buf_puts(b, ",\"positions\":{\"position\":");
     api_buf_number_array(b, d->position, 1, n);
     api_buf_puts(b, ",\"peak\":[");

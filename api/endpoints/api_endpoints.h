@@ -72,4 +72,40 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
 /* The whole shift (api_shift.c): a plan with actuation and the shift member. */
 int api_shift_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
 
+/* ---- A shift as a point of a sweep or a sample of a study (api_shift_points.c) ------------- */
+
+/* One shift's working memory: its result and the profiles' workspace (arena). */
+typedef struct {
+    sync_shift_result *result;
+    double *work;
+    size_t work_len;
+} api_shift_slot;
+
+bool api_shift_slot_alloc(api_arena *a, const api_request *req, api_shift_slot *s);
+/* sync_shift_solve of the request as it stands, with spec (the request's, or a copy). */
+sync_status api_shift_run(const api_request *req, const sync_shift_spec *spec, api_shift_slot *s,
+                          sync_shift_trace *tr);
+
+/* What a sweep or a study keeps of one shift. */
+typedef struct {
+    sync_status status;     /* SYNC_OK, or why there is no shift */
+    unsigned char outcome;  /* sync_shift_outcome */
+    bool has_sync;          /* phase 3 had a plan: t_s */
+    bool reached_dogs, contact, stall, bump_high;
+    double t_s, shift_time, sync_peak, bump_peak; /* s, s, N, N (NaN where none) */
+    double bump_probability; /* with a distribution at the point: the touching share */
+} api_shift_point;
+
+/*
+ * Solves the request's shift (validated) into p: at `position` (rad) when it is finite, else at
+ * the request's own; with a uniform distribution, every position of it and the worst one's
+ * figures (the highest bump, touching positions first) with the bump probability.
+ */
+void api_shift_point_solve(const api_request *req, api_shift_slot *s, double position,
+                           api_shift_point *p);
+/* ,"shift":{shift_time, sync_force_peak, second_bump_peak, bump_probability, outcome,
+ * second_bump_contact}: arrays shaped like a sweep's t_s (rows of n1 for two axes). */
+void api_encode_shift_points(api_buf *out, const api_shift_point *pts, size_t n0, size_t n1,
+                             size_t n_axes);
+
 #endif

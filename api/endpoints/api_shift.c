@@ -3,20 +3,6 @@
 
 #include <math.h>
 
-/* A shift's working memory: its result, the profiles' workspace and, for one, its trace. */
-typedef struct {
-    sync_shift_result *result;
-    double *work;
-    size_t work_len;
-} shift_slot;
-
-static bool slot_alloc(api_arena *a, const api_request *req, shift_slot *s) {
-    s->work_len = sync_shift_work_size(&req->sys, &req->shift->spec);
-    s->result = api_arena_alloc(a, sizeof *s->result);
-    s->work = api_arena_alloc(a, s->work_len * sizeof *s->work);
-    return s->result != NULL && s->work != NULL;
-}
-
 static bool trace_alloc(api_arena *a, size_t per_phase, sync_shift_trace *tr) {
     size_t cap = per_phase * SYNC_PHASES;
     *tr = (sync_shift_trace){.per_phase = per_phase, .cap = cap};
@@ -36,18 +22,12 @@ static bool trace_alloc(api_arena *a, size_t per_phase, sync_shift_trace *tr) {
     return true;
 }
 
-static sync_status api_shift_solve(const api_request *req, const sync_shift_spec *spec,
-                                   shift_slot *s, sync_shift_trace *tr) {
-    return sync_shift_solve(&req->sys, &req->act.a, &req->opt, spec, s->work, s->work_len, tr,
-                            s->result);
-}
-
 /* ---- The second bump over one pitch --------------------------------------------------------- */
 
 typedef struct {
     const api_request *req;
     api_bump_distribution *d;
-    shift_slot *slots; /* one per worker */
+    api_shift_slot *slots; /* one per worker */
     api_share share;
 } bump_job;
 
@@ -77,7 +57,7 @@ static void bump_work(void *ctx, size_t w) {
                 continue;
             }
             spec.dog_position = d->position[k];
-            sync_status st = api_shift_solve(job->req, &spec, &job->slots[w], NULL);
+            sync_status st = api_shift_run(job->req, &spec, &job->slots[w], NULL);
             const sync_shift_result *r = job->slots[w].result;
             d->state[k] = bump_state(st, r);
             if (d->state[k] <= API_BUMP_STALL) {
@@ -112,7 +92,7 @@ static bool bump_distribution(api_request_ctx *c, const api_request *req,
         return false;
     }
     for (size_t w = 0; w < workers; w++) {
-        if (!slot_alloc(&c->arena, req, &job.slots[w])) {
+        if (!api_shift_slot_alloc(&c->arena, req, &job.slots[w])) {
             return false;
         }
     }
@@ -194,13 +174,14 @@ int api_shift_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
         }
         spec.dog_position = dist.position[dist.worst];
     }
-    shift_slot slot;
+    api_shift_slot slot;
     sync_shift_trace tr;
-    if (!slot_alloc(&c.arena, &req, &slot) || !trace_alloc(&c.arena, req.shift->samples, &tr)) {
+    if (!api_shift_slot_alloc(&c.arena, &req, &slot) ||
+        !trace_alloc(&c.arena, req.shift->samples, &tr)) {
         api_ctx_free(&c);
         return 503;
     }
-    sync_status st = api_shift_solve(&req, &spec, &slot, tr.per_phase ? &tr : NULL);
+    sync_status st = api_shift_run(&req, &spec, &slot, tr.per_phase ? &tr : NULL);
     int status = 200;
     if (st == SYNC_OK) {
         api_encode_shift(out, &req, slot.result, tr.per_phase ? &tr : NULL,

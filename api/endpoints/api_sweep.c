@@ -1,6 +1,7 @@
 /* api_sweep.c - POST /v1/sweep: t_s over one or two axes, every point kept with its reason. */
 #include "api_endpoints.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -14,11 +15,16 @@ typedef enum {
     POINT_INVALID,
     POINT_OUT_OF_RANGE,
     POINT_TIME_BUDGET,
+    POINT_CLASH,       /* a shift: it clashed before synchronizing */
+    POINT_NOT_REACHED, /* a shift: the horizon came before its phase 3 */
     POINT_REASONS
 } point_reason;
 
+#define PLAN_REASONS (POINT_TIME_BUDGET + 1) /* the reasons a sweep of plans counts */
+
 static const char *const reason_codes[POINT_REASONS] = {
-    "ok", "no_root", "control_above_max", "work_limit", "invalid", "out_of_range", "time_budget"};
+    "ok",          "no_root", "control_above_max", "work_limit", "invalid", "out_of_range",
+    "time_budget", "clash",   "not_reached"};
 
 /* One point's explanation: where (index), and what made it invalid or refused. */
 typedef struct {
@@ -115,13 +121,44 @@ static void blame(point_problems *pp, api_request *req, size_t i, size_t j) {
     api_buf_free(&first);
 }
 
-/* t_s of the request as it stands, or why not. */
+/* A shift's phase 3 t_s, or why it has none. */
+static point_reason shift_point(api_request *req, api_shift_slot *slot, api_shift_point *pt,
+                                double *t_s) {
+    api_shift_point_solve(req, slot, NAN, pt);
+    switch (pt->status) {
+        case SYNC_OK:
+            break;
+        case SYNC_ERR_CONTROL_ABOVE_MAX:
+            return POINT_CONTROL_ABOVE_MAX;
+        case SYNC_ERR_RANGE:
+            return POINT_OUT_OF_RANGE;
+        default:
+            return POINT_WORK_LIMIT; /* work or memory: no figure */
+    }
+    if (pt->has_sync) {
+        *t_s = pt->t_s;
+        return POINT_OK;
+    }
+    return pt->outcome == SYNC_SHIFT_CLASH ? POINT_CLASH
+           : pt->shift_time >= req->opt.horizon && !pt->reached_dogs && req->shift != NULL
+               ? POINT_NOT_REACHED
+               : POINT_NO_ROOT;
+}
+
+/* t_s of the request as it stands, or why not (a shift: its figures into *pt too). */
 static point_reason solve_point(api_request_ctx *c, api_request *req, bool prepare, size_t i,
-                                size_t j, point_problems *pp, double *t_s) {
+                                size_t j, point_problems *pp, double *t_s, api_shift_slot *slot,
+                                api_shift_point *pt) {
     if (!api_revalidate(&c->dec, req, API_KIND_PLAN, prepare)) {
         blame(pp, req, i, j);
         c->probs.count = 0; /* the next point starts clean */
+        if (pt != NULL) {
+            pt->status = SYNC_ERR_INVALID;
+        }
         return POINT_INVALID;
+    }
+    if (req->shift != NULL) {
+        return shift_point(req, slot, pt, t_s);
     }
     double mean;
     sync_status st = sync_solve_time(&req->sys, req->opt.horizon, false, t_s, &mean);
@@ -191,7 +228,7 @@ static void encode_grid(api_buf *out, const double *t_s, const unsigned char *re
 
 static void encode_sweep(api_buf *out, const sweep_axis *axes, size_t n_axes, const double *t_s,
                          const unsigned char *reason, const size_t counts[POINT_REASONS],
-                         const point_problems *pp) {
+                         const point_problems *pp, const api_shift_point *shift) {
     size_t n0 = axes[0].count, n1 = n_axes == 2 ? axes[1].count : 1;
     api_buf_puts(out, "{\"axes\":[");
     for (size_t a = 0; a < n_axes; a++) {
@@ -211,7 +248,7 @@ static void encode_sweep(api_buf *out, const sweep_axis *axes, size_t n_axes, co
     api_buf_puts(out, ",\"reasons\":");
     encode_grid(out, t_s, reason, n0, n1, n_axes, true);
     api_buf_puts(out, ",\"counts\":{");
-    for (int r = 0; r < POINT_REASONS; r++) {
+    for (int r = 0; r < (shift ? POINT_REASONS : PLAN_REASONS); r++) {
         api_buf_printf(out, "%s\"%s\":%zu", r ? "," : "", reason_codes[r], counts[r]);
     }
     api_buf_printf(out, "},\"no_root\":%zu,\"point_problems\":[", counts[POINT_NO_ROOT]);
@@ -234,6 +271,9 @@ static void encode_sweep(api_buf *out, const sweep_axis *axes, size_t n_axes, co
     if (pp->count > listed) {
         api_buf_printf(out, ",\"point_problems_omitted\":%zu", pp->count - listed);
     }
+    if (shift != NULL) {
+        api_encode_shift_points(out, shift, axes[0].count, n_axes == 2 ? axes[1].count : 1, n_axes);
+    }
     api_buf_putc(out, '}');
 }
 
@@ -247,6 +287,7 @@ typedef struct {
     api_request *req;
     point_problems pp; /* its first max_problems point problems, in index order */
     bool decoded;
+    api_shift_slot shift; /* a sweep of shifts: this worker's shift memory */
 } sweep_worker;
 
 typedef struct {
@@ -256,6 +297,7 @@ typedef struct {
     bool prepare;
     double *t_s;
     unsigned char *reason;
+    api_shift_point *shift; /* a sweep of shifts: each point's figures, else NULL */
     sweep_worker *workers;
     api_share share;
 } sweep_job;
@@ -286,10 +328,15 @@ static void sweep_work(void *ctx, size_t w) {
             if (job->n_axes == 2) {
                 *wk->c->dec.watch[1].slot = job->axes[1].values[j];
             }
-            job->reason[k] = api_share_out_of_time(&job->share, k)
-                                 ? POINT_TIME_BUDGET
-                                 : (unsigned char)solve_point(wk->c, wk->req, job->prepare, i, j,
-                                                              &wk->pp, &job->t_s[k]);
+            api_shift_point *pt = job->shift ? &job->shift[k] : NULL;
+            if (pt != NULL) {
+                *pt = (api_shift_point){.status = SYNC_ERR_INVALID};
+            }
+            job->reason[k] =
+                api_share_out_of_time(&job->share, k)
+                    ? POINT_TIME_BUDGET
+                    : (unsigned char)solve_point(wk->c, wk->req, job->prepare, i, j, &wk->pp,
+                                                 &job->t_s[k], &wk->shift, pt);
         }
     }
 }
@@ -304,9 +351,9 @@ int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
     api_ctx_init(&c, lim, "");
     api_watch watch[2] = {{NULL, NULL}, {NULL, NULL}};
     c.dec.watch = watch;
-    static const char *const extra[] = {"sweep"};
+    static const char *const extra[] = {"sweep", "shift"};
     c.dec.extra = extra;
-    c.dec.n_extra = 1;
+    c.dec.n_extra = 2;
     sweep_axis axes[2];
     memset(axes, 0, sizeof axes);
     size_t n_axes = 0;
@@ -371,6 +418,20 @@ int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
         wks[w].pp = pp;
         wks[w].decoded = worker_decode(&job, &wks[w], &c);
     }
+    if (req.shift != NULL) { /* every point a whole shift: memory for each worker and point */
+        job.shift = api_arena_alloc(&c.arena, n * sizeof *job.shift);
+        bool ok_mem = job.shift != NULL;
+        for (size_t w = 0; w < workers && ok_mem; w++) {
+            ok_mem = api_shift_slot_alloc(&c.arena, &req, &wks[w].shift);
+        }
+        if (!ok_mem) {
+            for (size_t w = 1; w < workers; w++) {
+                api_ctx_free(&wks[w].own);
+            }
+            api_ctx_free(&c);
+            return 503;
+        }
+    }
     api_share_init(&job.share, lim, n, 16);
     api_share_run(lim, workers, sweep_work, &job);
     /* the first max_problems problems of the whole sweep are among each worker's first ones */
@@ -405,7 +466,7 @@ int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
     for (size_t w = 1; w < workers; w++) {
         c.arena.failed |= wks[w].own.arena.failed;
     }
-    encode_sweep(out, axes, n_axes, t_s, reason, counts, &pp);
+    encode_sweep(out, axes, n_axes, t_s, reason, counts, &pp, job.shift);
     int status = c.arena.failed ? 503 : 200;
     for (size_t w = 1; w < workers; w++) {
         api_ctx_free(&wks[w].own);

@@ -9,7 +9,6 @@
 
 #define TOL_MAX_PARAMETERS        16
 #define TOL_MAX_CORNER_PARAMETERS 12
-#define TOL_BINS                  20
 
 typedef struct {
     const char *parameter;
@@ -163,44 +162,6 @@ static bool decode_study(api_request_ctx *c, const cJSON *root, study *s) {
     }
     d->n_watch = s->m;
     return ok;
-}
-
-/* A summary member: samples, statistics, percentiles and a histogram; null without samples. */
-static void summary(api_buf *out, const char *name, double *x, size_t n, api_arena *arena) {
-    api_buf_printf(out, ",\"%s\":", name);
-    if (n == 0) {
-        api_buf_puts(out, "null");
-        return;
-    }
-    sync_summary s;
-    sync_summarize(x, n, &s);
-    double edges[TOL_BINS + 1];
-    size_t counts[TOL_BINS];
-    sync_histogram(x, n, TOL_BINS, edges, counts);
-    (void)arena;
-    api_buf_printf(out, "{\"samples\":%zu", n);
-    api_buf_member_number(out, "min", s.min, true);
-    api_buf_member_number(out, "max", s.max, true);
-    api_buf_member_number(out, "mean", s.mean, true);
-    api_buf_member_number(out, "sd", s.sd, true);
-    api_buf_puts(out, ",\"percentiles\":{");
-    api_buf_member_number(out, "p1", s.p1, false);
-    api_buf_member_number(out, "p5", s.p5, true);
-    api_buf_member_number(out, "p50", s.p50, true);
-    api_buf_member_number(out, "p95", s.p95, true);
-    api_buf_member_number(out, "p99", s.p99, true);
-    api_buf_puts(out, "},\"histogram\":{\"edges\":[");
-    for (size_t b = 0; b <= TOL_BINS; b++) {
-        if (b) {
-            api_buf_putc(out, ',');
-        }
-        api_buf_number(out, edges[b]);
-    }
-    api_buf_puts(out, "],\"counts\":[");
-    for (size_t b = 0; b < TOL_BINS; b++) {
-        api_buf_printf(out, "%s%zu", b ? "," : "", counts[b]);
-    }
-    api_buf_puts(out, "]}}");
 }
 
 /* The nominal plan's gradient, as /v1/plan would key it, parsed for lookups. */
@@ -524,7 +485,7 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
                 sorted[m++] = figs[k].x[i];
             }
         }
-        summary(out, figs[k].name, sorted, m, &c.arena);
+        api_encode_summary(out, figs[k].name, sorted, m);
     }
     linear_estimate(out, &s, grad, nominal.t_s);
     api_buf_printf(out, ",\"failures\":{\"samples\":%zu", failed);
