@@ -741,7 +741,9 @@ components:
               minItems: 1
               maxItems: 2
               items: {$ref: '#/components/schemas/SweepAxis'}
+        shift: {$ref: '#/components/schemas/ShiftMember'}
       unevaluatedProperties: false
+      description: 'A plan request and the axes; with shift (and actuation) each point is a whole shift.'
     InverseRequest:
       allOf:
         - {$ref: '#/components/schemas/PlanFields'}
@@ -804,6 +806,7 @@ components:
         method: {type: string, enum: [latin_hypercube, corners], default: latin_hypercube}
         count: {type: integer, minimum: 1, maximum: 10000, default: 1000, description: 'samples (latin_hypercube); at most the server''s max-tolerance-samples'}
         seed: {type: integer, minimum: 0, maximum: 9007199254740992, default: 1}
+        shift: {$ref: '#/components/schemas/ShiftMember'}
       unevaluatedProperties: false
     Summary:
       type: [object, 'null']
@@ -845,15 +848,20 @@ components:
           additionalProperties: false
           required: [t_s]
           properties:
-            t_s: {type: number}
+            t_s: {type: [number, 'null'], description: 'a study of shifts: phase 3''s, null when the nominal shift has none'}
+            shift_time: {type: number}
         method: {type: string, enum: [latin_hypercube, corners]}
         count: {type: integer}
         seed: {type: integer}
         t_s: {$ref: '#/components/schemas/Summary'}
         energy_per_area: {$ref: '#/components/schemas/Summary'}
         safety_min: {$ref: '#/components/schemas/Summary'}
+        shift_time: {$ref: '#/components/schemas/Summary'}
+        sync_force_peak: {$ref: '#/components/schemas/Summary'}
+        second_bump_peak: {$ref: '#/components/schemas/Summary'}
+        bump_probability: {type: [number, 'null'], minimum: 0, maximum: 1, description: 'a study of shifts: the share of samples reaching the dogs that touched a chamfer'}
         linear:
-          type: object
+          type: [object, 'null']
           additionalProperties: false
           required: [t_s, worst_case, sd, complete, parameters]
           description: First order from the exact gradient at the nominal point
@@ -898,12 +906,18 @@ components:
             power_per_area: {type: integer, minimum: 0}
             pressure: {type: integer, minimum: 0}
             time_budget: {type: integer, minimum: 0}
+            clash: {type: integer, minimum: 0}
+            not_engaged: {type: integer, minimum: 0}
+            tooth_on_tooth_stall: {type: integer, minimum: 0}
+            second_bump_high: {type: integer, minimum: 0}
         samples:
           type: object
           additionalProperties: false
           required: [t_s]
           properties:
             t_s: {type: array, items: {type: [number, 'null']}, description: 'each sample''s t_s in order, null without one'}
+            shift_time: {type: array, items: {type: [number, 'null']}}
+            second_bump_peak: {type: array, items: {type: [number, 'null']}}
     ShiftRequest:
       allOf:
         - {$ref: '#/components/schemas/PlanFields'}
@@ -1436,6 +1450,8 @@ components:
             invalid: {type: integer, minimum: 0, description: 'the swept value makes the request invalid'}
             out_of_range: {type: integer, minimum: 0, description: 't_s under- or overflows double precision'}
             time_budget: {type: integer, minimum: 0, description: 'not solved: the request''s time budget (max-request-seconds) ran out first'}
+            clash: {type: integer, minimum: 0, description: 'a sweep of shifts: the shift clashed before synchronizing'}
+            not_reached: {type: integer, minimum: 0, description: 'a sweep of shifts: the horizon came before phase 3'}
         no_root: {type: integer, minimum: 0, description: 'the same as counts.no_root (kept for version-1 clients)'}
         point_problems:
           type: array
@@ -1454,9 +1470,38 @@ components:
               pointer: {type: string, description: 'the axis value that made the point invalid (/sweep/0/values/3, or the axis for from/to/count), or the member refused'}
               detail: {type: string}
         point_problems_omitted: {type: integer, minimum: 1}
+        shift:
+          type: object
+          additionalProperties: false
+          required: [shift_time, sync_force_peak, second_bump_peak, bump_probability, outcome, second_bump_contact]
+          description: 'A sweep of shifts: each point''s figures, shaped like t_s (null where the point has none); t_s is phase 3''s'
+          properties:
+            shift_time: {$ref: '#/components/schemas/SweepGrid'}
+            sync_force_peak: {$ref: '#/components/schemas/SweepGrid'}
+            second_bump_peak: {$ref: '#/components/schemas/SweepGrid'}
+            bump_probability: {$ref: '#/components/schemas/SweepGrid'}
+            outcome:
+              type: array
+              items:
+                oneOf:
+                  - {type: [string, 'null'], enum: [engaged, clash, not_engaged, null]}
+                  - {type: array, items: {type: [string, 'null'], enum: [engaged, clash, not_engaged, null]}}
+            second_bump_contact:
+              type: array
+              items:
+                oneOf:
+                  - {type: [boolean, 'null']}
+                  - {type: array, items: {type: [boolean, 'null']}}
+    SweepGrid:
+      type: array
+      items:
+        oneOf:
+          - {type: [number, 'null']}
+          - type: array
+            items: {type: [number, 'null']}
     PointReason:
       type: [string, 'null']
-      enum: [null, no_root, control_above_max, work_limit, invalid, out_of_range, time_budget]
+      enum: [null, no_root, control_above_max, work_limit, invalid, out_of_range, time_budget, clash, not_reached]
     Batch:
       type: object
       additionalProperties: false

@@ -88,9 +88,9 @@ sync_status api_shift_run(const api_request *req, const sync_shift_spec *spec, a
 
 /* What a sweep or a study keeps of one shift. */
 typedef struct {
-    sync_status status;     /* SYNC_OK, or why there is no shift */
-    unsigned char outcome;  /* sync_shift_outcome */
-    bool has_sync;          /* phase 3 had a plan: t_s */
+    sync_status status;    /* SYNC_OK, or why there is no shift */
+    unsigned char outcome; /* sync_shift_outcome */
+    bool has_sync;         /* phase 3 had a plan: t_s */
     bool reached_dogs, contact, stall, bump_high;
     double t_s, shift_time, sync_peak, bump_peak; /* s, s, N, N (NaN where none) */
     double bump_probability; /* with a distribution at the point: the touching share */
@@ -107,5 +107,14 @@ void api_shift_point_solve(const api_request *req, api_shift_slot *s, double pos
  * second_bump_contact}: arrays shaped like a sweep's t_s (rows of n1 for two axes). */
 void api_encode_shift_points(api_buf *out, const api_shift_point *pts, size_t n0, size_t n1,
                              size_t n_axes);
+/* A study of shifts: ,"shift_time", "sync_force_peak" and "second_bump_peak" (over the samples
+ * that touched a dog chamfer) summaries and ,"bump_probability" (scratch: n doubles). */
+void api_shift_study_report(api_buf *out, const api_shift_point *pts, size_t n, double *scratch);
+/* The nominal shift of a study into *p and its phase 3's t_s (NaN without one); 0, or the status
+ * of the refusal written to out (422 work or range, 503 memory). */
+int api_shift_nominal(api_arena *a, const api_request *req, api_buf *out, api_shift_point *p,
+                      double *t_s);
+/* ,"shift_time":[...],"second_bump_peak":[...]: each sample's, null without it. */
+void api_shift_study_samples(api_buf *out, const api_shift_point *pts, size_t n);
 
 #endif

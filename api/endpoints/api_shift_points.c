@@ -37,7 +37,7 @@ void api_shift_point_solve(const api_request *req, api_shift_slot *s, double pos
     sync_shift_spec spec = req->shift->spec;
     *p = (api_shift_point){
         .t_s = NAN, .sync_peak = NAN, .bump_peak = NAN, .bump_probability = NAN, .shift_time = NAN};
-    if (!req->shift->distribution) {
+    if (!req->shift->distribution || isfinite(position)) { /* one shift */
         if (isfinite(position)) {
             spec.dog_position = position;
         }
@@ -117,4 +117,73 @@ void api_encode_shift_points(api_buf *out, const api_shift_point *pts, size_t n0
         grid(out, pts, n0, n1, n_axes, k);
     }
     api_buf_putc(out, '}');
+}
+
+/* x of each point with it (has(p)) into scratch; how many. */
+static size_t gather(const api_shift_point *pts, size_t n, int which, double *scratch) {
+    size_t m = 0;
+    for (size_t i = 0; i < n; i++) {
+        const api_shift_point *p = &pts[i];
+        if (p->status != SYNC_OK) {
+            continue;
+        }
+        double v = which == 0 ? p->shift_time : which == 1 ? p->sync_peak : p->bump_peak;
+        if ((which != 2 || p->contact) && isfinite(v)) {
+            scratch[m++] = v;
+        }
+    }
+    return m;
+}
+
+void api_shift_study_report(api_buf *out, const api_shift_point *pts, size_t n, double *scratch) {
+    api_encode_summary(out, "shift_time", scratch, gather(pts, n, 0, scratch));
+    api_encode_summary(out, "sync_force_peak", scratch, gather(pts, n, 1, scratch));
+    api_encode_summary(out, "second_bump_peak", scratch, gather(pts, n, 2, scratch));
+    size_t reached = 0, touched = 0;
+    for (size_t i = 0; i < n; i++) {
+        reached += pts[i].status == SYNC_OK && pts[i].reached_dogs;
+        touched += pts[i].status == SYNC_OK && pts[i].reached_dogs && pts[i].contact;
+    }
+    api_buf_puts(out, ",\"bump_probability\":");
+    if (reached > 0) {
+        api_buf_number(out, (double)touched / (double)reached);
+    } else {
+        api_buf_puts(out, "null");
+    }
+}
+
+void api_shift_study_samples(api_buf *out, const api_shift_point *pts, size_t n) {
+    static const char *const keys[2] = {",\"shift_time\":[", ",\"second_bump_peak\":["};
+    for (int k = 0; k < 2; k++) {
+        api_buf_puts(out, keys[k]);
+        for (size_t i = 0; i < n; i++) {
+            const api_shift_point *p = &pts[i];
+            double v = k == 0 ? p->shift_time : p->bump_peak;
+            api_buf_puts(out, i ? "," : "");
+            if (p->status == SYNC_OK && isfinite(v) && (k == 0 || p->reached_dogs)) {
+                api_buf_number(out, v);
+            } else {
+                api_buf_puts(out, "null");
+            }
+        }
+        api_buf_putc(out, ']');
+    }
+}
+
+int api_shift_nominal(api_arena *a, const api_request *req, api_buf *out, api_shift_point *p,
+                      double *t_s) {
+    api_shift_slot slot;
+    if (!api_shift_slot_alloc(a, req, &slot)) {
+        return 503;
+    }
+    api_shift_point_solve(req, &slot, NAN, p);
+    if (p->status == SYNC_ERR_NO_MEMORY) {
+        return 503;
+    }
+    if (p->status != SYNC_OK) {
+        api_problem_range(out, a, "", "the nominal shift (or its work limit)");
+        return 422;
+    }
+    *t_s = p->has_sync ? p->t_s : (double)NAN;
+    return 0;
 }

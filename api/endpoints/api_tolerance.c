@@ -29,17 +29,32 @@ enum {
     FAIL_POWER,
     FAIL_PRESSURE,
     FAIL_TIME_BUDGET,
+    FAIL_CLASH, /* the failures of a shift (a study of shifts only) */
+    FAIL_NOT_ENGAGED,
+    FAIL_STALL,
+    FAIL_BUMP_HIGH,
     FAIL_KINDS
 };
-static const char *const fail_names[FAIL_KINDS] = {"no_root",         "control_above_max",
-                                                   "work_limit",      "invalid",
-                                                   "out_of_range",    "blocker_indexes_early",
-                                                   "energy_per_area", "power_per_area",
-                                                   "pressure",        "time_budget"};
+#define FAIL_PLAN_KINDS (FAIL_TIME_BUDGET + 1) /* those a study of plans counts */
+static const char *const fail_names[FAIL_KINDS] = {"no_root",
+                                                   "control_above_max",
+                                                   "work_limit",
+                                                   "invalid",
+                                                   "out_of_range",
+                                                   "blocker_indexes_early",
+                                                   "energy_per_area",
+                                                   "power_per_area",
+                                                   "pressure",
+                                                   "time_budget",
+                                                   "clash",
+                                                   "not_engaged",
+                                                   "tooth_on_tooth_stall",
+                                                   "second_bump_high"};
 
 typedef struct {
     tolerance tol[TOL_MAX_PARAMETERS];
     size_t m;
+    size_t dims; /* of the hypercube: m, and one more for a shift's uniform dog position */
     bool corners;
     size_t count;
     uint64_t seed;
@@ -244,9 +259,11 @@ static void linear_estimate(api_buf *out, const study *s, const cJSON *g, double
     api_buf_puts(out, "]}");
 }
 
-/* Solves one sample as it stands in req; fills t_s (or NAN) and the design figures. */
+/* Solves one sample as it stands in req; fills t_s (or NAN) and the design figures (a shift: its
+ * own figures into *pt, at `position` (rad) when that is finite). */
 static void solve_sample(api_request_ctx *c, api_request *req, bool prepare, double *t_s,
-                         double *epa, double *safety, bool fails[FAIL_KINDS]) {
+                         double *epa, double *safety, bool fails[FAIL_KINDS], api_shift_slot *slot,
+                         api_shift_point *pt, double position) {
     *t_s = *epa = *safety = NAN;
     if (!api_revalidate(&c->dec, req, API_KIND_PLAN, prepare)) {
         c->probs.count = 0;
@@ -254,7 +271,15 @@ static void solve_sample(api_request_ctx *c, api_request *req, bool prepare, dou
         return;
     }
     sync_status st;
-    if (req->act.present) {
+    if (req->shift != NULL) {
+        api_shift_point_solve(req, slot, position, pt);
+        st = pt->status;
+        *t_s = pt->status == SYNC_OK && pt->has_sync ? pt->t_s : (double)NAN;
+        fails[FAIL_CLASH] = st == SYNC_OK && pt->outcome == SYNC_SHIFT_CLASH;
+        fails[FAIL_NOT_ENGAGED] = st == SYNC_OK && pt->outcome != SYNC_SHIFT_ENGAGED;
+        fails[FAIL_STALL] = st == SYNC_OK && pt->stall;
+        fails[FAIL_BUMP_HIGH] = st == SYNC_OK && pt->bump_high;
+    } else if (req->act.present) {
         sync_plan plan;
         double mean;
         st = sync_plan_solve(&req->sys, &req->opt, &plan, &mean);
@@ -304,6 +329,7 @@ typedef struct {
     api_request_ctx *c;
     api_request *req;
     bool decoded;
+    api_shift_slot shift; /* a study of shifts: this worker's shift memory */
 } tol_worker;
 
 typedef struct {
@@ -312,6 +338,8 @@ typedef struct {
     bool prepare;
     double *ts, *epa, *safety;
     bool (*fails)[FAIL_KINDS]; /* per sample */
+    api_shift_point *pts;      /* a study of shifts: each sample's figures, else NULL */
+    double pitch;              /* the dog pitch a sampled position spans, rad */
     tol_worker *workers;
     api_share share;
 } tol_job;
@@ -330,9 +358,10 @@ static double sample_value(const study *s, const double *u, size_t i, size_t j) 
     }
     if (t->normal) { /* centred on the interval, 3 sd = half its width */
         double mid = t->nominal + 0.5 * (t->plus - t->minus);
-        return mid + (t->minus + t->plus) / 6.0 * sync_truncated_normal_quantile(u[i * s->m + j]);
+        return mid +
+               (t->minus + t->plus) / 6.0 * sync_truncated_normal_quantile(u[i * s->dims + j]);
     }
-    return t->nominal - t->minus + u[i * s->m + j] * (t->minus + t->plus);
+    return t->nominal - t->minus + u[i * s->dims + j] * (t->minus + t->plus);
 }
 
 static void tol_work(void *ctx, size_t w) {
@@ -347,12 +376,19 @@ static void tol_work(void *ctx, size_t w) {
             for (size_t j = 0; j < job->s->m; j++) {
                 *wk->c->dec.watch[j].slot = sample_value(job->s, job->u, i, j);
             }
+            const study *s = job->s;
+            double position =
+                s->dims > s->m ? job->u[i * s->dims + s->m] * job->pitch : (double)NAN;
+            api_shift_point *pt = job->pts ? &job->pts[i] : NULL;
+            if (pt != NULL) {
+                *pt = (api_shift_point){.status = SYNC_ERR_INVALID};
+            }
             if (api_share_out_of_time(&job->share, i)) {
                 job->ts[i] = job->epa[i] = job->safety[i] = NAN;
                 job->fails[i][FAIL_TIME_BUDGET] = true;
             } else {
                 solve_sample(wk->c, wk->req, job->prepare, &job->ts[i], &job->epa[i],
-                             &job->safety[i], job->fails[i]);
+                             &job->safety[i], job->fails[i], &wk->shift, pt, position);
             }
         }
     }
@@ -364,9 +400,9 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
     api_watch watch[TOL_MAX_PARAMETERS];
     memset(watch, 0, sizeof watch);
     c.dec.watch = watch;
-    static const char *const extra[] = {"tolerances", "method", "count", "seed"};
+    static const char *const extra[] = {"tolerances", "method", "count", "seed", "shift"};
     c.dec.extra = extra;
-    c.dec.n_extra = 4;
+    c.dec.n_extra = 5;
     study s;
     bool ok = decode_study(&c, root, &s);
     api_request req;
@@ -387,10 +423,30 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
         api_ctx_free(&c);
         return status;
     }
-    /* the nominal plan: its t_s and the gradient of the linear estimate */
-    sync_plan nominal;
+    /* a study of shifts: the dog position, when distributed, one more dimension */
+    s.dims = s.m + (req.shift != NULL && req.shift->distribution ? 1 : 0);
+    if (s.dims > s.m && s.corners) {
+        api_problem_add(&c.probs, "/method",
+                        "corners cannot sample the dogs' uniform position: use latin_hypercube");
+        api_problem_invalid(out, &c.probs);
+        api_ctx_free(&c);
+        return 422;
+    }
+    /* the nominal plan: its t_s and the gradient of the linear estimate (a shift: the nominal
+     * shift, its phase 3's t_s, no linear estimate) */
+    sync_plan nominal = {.t_s = NAN};
     double mean_net = 0.0;
-    sync_status st = sync_plan_solve(&req.sys, &req.opt, &nominal, &mean_net);
+    api_shift_point nominal_shift = {.status = SYNC_OK};
+    sync_status st = SYNC_OK;
+    if (req.shift != NULL) {
+        int refused = api_shift_nominal(&c.arena, &req, out, &nominal_shift, &nominal.t_s);
+        if (refused) {
+            api_ctx_free(&c);
+            return refused;
+        }
+    } else {
+        st = sync_plan_solve(&req.sys, &req.opt, &nominal, &mean_net);
+    }
     if (st != SYNC_OK) {
         if (st == SYNC_ERR_NO_ROOT) {
             api_problem_no_root(out, req.opt.horizon, mean_net);
@@ -405,14 +461,14 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
         api_ctx_free(&c);
         return 422;
     }
-    cJSON *grad = nominal_gradient(&req, &nominal);
+    cJSON *grad = req.shift != NULL ? NULL : nominal_gradient(&req, &nominal);
     bool prepare = false;
     for (size_t j = 0; j < s.m; j++) {
         s.tol[j].nominal = *watch[j].slot;
         prepare |= api_slot_in_table(&req, watch[j].slot);
     }
     size_t n = s.count;
-    double *u = api_arena_alloc(&c.arena, n * s.m * sizeof *u);
+    double *u = api_arena_alloc(&c.arena, n * (s.dims ? s.dims : 1) * sizeof *u);
     size_t *perm = api_arena_alloc(&c.arena, n * sizeof *perm);
     double *ts = api_arena_alloc(&c.arena, 3 * n * sizeof *ts);
     double *sorted = api_arena_alloc(&c.arena, n * sizeof *sorted);
@@ -425,7 +481,7 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
     sync_rng rng;
     sync_rng_seed(&rng, s.seed);
     if (!s.corners) {
-        sync_latin_hypercube(&rng, n, s.m, u, perm);
+        sync_latin_hypercube(&rng, n, s.dims, u, perm);
     }
     bool(*sample_fails)[FAIL_KINDS] = api_arena_alloc(&c.arena, n * sizeof *sample_fails);
     size_t workers = api_share_workers(lim, n, 16);
@@ -447,6 +503,21 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
                    .safety = safety,
                    .fails = sample_fails,
                    .workers = wks};
+    if (req.shift != NULL) { /* every sample a whole shift */
+        job.pitch = req.shift->spec.dog_pitch;
+        job.pts = api_arena_alloc(&c.arena, n * sizeof *job.pts);
+        bool mem = job.pts != NULL;
+        for (size_t w = 0; w < workers && mem; w++) {
+            mem = api_shift_slot_alloc(&c.arena, &req, &wks[w].shift);
+        }
+        if (!mem) {
+            for (size_t w = 1; w < workers; w++) {
+                api_ctx_free(&wks[w].own);
+            }
+            api_ctx_free(&c);
+            return 503;
+        }
+    }
     api_share_init(&job.share, lim, n, 4);
     api_share_run(lim, workers, tol_work, &job);
     for (size_t w = 1; w < workers; w++) {
@@ -463,8 +534,15 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
         failed += any;
     }
     size_t start = out->len;
-    api_buf_puts(out, "{\"nominal\":{");
-    api_buf_member_number(out, "t_s", nominal.t_s, false);
+    api_buf_puts(out, "{\"nominal\":{\"t_s\":");
+    if (isnan(nominal.t_s)) {
+        api_buf_puts(out, "null");
+    } else {
+        api_buf_number(out, nominal.t_s);
+    }
+    if (req.shift != NULL) {
+        api_buf_member_number(out, "shift_time", nominal_shift.shift_time, true);
+    }
     api_buf_printf(out, "},\"method\":\"%s\",\"count\":%zu",
                    s.corners ? "corners" : "latin_hypercube", n);
     api_buf_printf(out, ",\"seed\":%llu", (unsigned long long)s.seed);
@@ -487,9 +565,14 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
         }
         api_encode_summary(out, figs[k].name, sorted, m);
     }
-    linear_estimate(out, &s, grad, nominal.t_s);
+    if (req.shift != NULL) {
+        api_shift_study_report(out, job.pts, n, sorted);
+        api_buf_puts(out, ",\"linear\":null");
+    } else {
+        linear_estimate(out, &s, grad, nominal.t_s);
+    }
     api_buf_printf(out, ",\"failures\":{\"samples\":%zu", failed);
-    for (int k = 0; k < FAIL_KINDS; k++) {
+    for (int k = 0; k < (req.shift != NULL ? FAIL_KINDS : FAIL_PLAN_KINDS); k++) {
         api_buf_printf(out, ",\"%s\":%zu", fail_names[k], fails[k]);
     }
     api_buf_puts(out, "},\"samples\":{\"t_s\":[");
@@ -503,7 +586,11 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
             api_buf_number(out, ts[i]);
         }
     }
-    api_buf_puts(out, "]}}");
+    api_buf_putc(out, ']');
+    if (req.shift != NULL) {
+        api_shift_study_samples(out, job.pts, n);
+    }
+    api_buf_puts(out, "}}");
     cJSON_Delete(grad);
     int status = c.arena.failed ? 503 : 200;
     (void)start;

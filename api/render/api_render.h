@@ -65,6 +65,8 @@ extern const char *const api_svg_palette[5];
 
 /* The figure and the rows of a /v1/shift answer (api_render_shift.c). */
 void api_svg_shift(const api_render_input *in, api_buf *out, api_arena *a);
+/* A one-axis sweep of shifts: the peaks, the shift time and the bump probability. */
+void api_svg_shift_sweep(const cJSON *ans, api_buf *out, api_arena *a);
 void api_csv_shift(const api_render_input *in, api_buf *out);
 
 #endif

@@ -283,3 +283,69 @@ void api_svg_shift(const api_render_input *in, api_buf *b, api_arena *a) {
     }
     api_svg_end(b);
 }
+
+/* ---- SVG: a sweep of shifts over one parameter -------------------------------------------- */
+
+void api_svg_shift_sweep(const cJSON *ans, api_buf *b, api_arena *a) {
+    const cJSON *ax = cJSON_GetArrayItem(get(ans, "axes"), 0), *sh = get(ans, "shift");
+    size_t n, m;
+    double *x = api_svg_numbers(get(ax, "values"), a, &n);
+    double *sync = api_svg_numbers(get(sh, "sync_force_peak"), a, &m);
+    double *bump = api_svg_numbers(get(sh, "second_bump_peak"), a, &m);
+    double *time = api_svg_numbers(get(sh, "shift_time"), a, &m);
+    double *prob = api_svg_numbers(get(sh, "bump_probability"), a, &m);
+    if (x == NULL || sync == NULL || bump == NULL || time == NULL || prob == NULL) {
+        return;
+    }
+    bool has_prob = false;
+    for (size_t i = 0; i < m; i++) {
+        has_prob |= isfinite(prob[i]);
+    }
+    api_svg_begin(b, "Sweep of shifts: the peaks and the shift time against the parameter");
+    const char *param = get(ax, "parameter")->valuestring;
+    api_svg_panel top = {.left = 80,
+                         .top = 50,
+                         .width = 690,
+                         .height = has_prob ? 130 : 200,
+                         .clip = 1,
+                         .xmin = HUGE_VAL,
+                         .xmax = -HUGE_VAL,
+                         .ymin = 0.0,
+                         .ymax = -HUGE_VAL};
+    api_svg_range(x, n, &top.xmin, &top.xmax);
+    api_svg_range(sync, m, &top.ymin, &top.ymax);
+    api_svg_range(bump, m, &top.ymin, &top.ymax);
+    top.ymin = 0.0;
+    api_svg_axes(b, &top, param, "force (N)");
+    static const char *const fnames[2] = {"sync force peak", "second bump peak"};
+    static const char *const fcolours[2] = {"#1f77b4", "#d62728"};
+    api_svg_series(b, &top, x, sync, n, fnames[0], fcolours[0], true);
+    api_svg_series(b, &top, x, bump, n, fnames[1], fcolours[1], true);
+    legend_row(b, top.left, top.top - 8, fnames, fcolours, 2);
+    api_svg_panel mid = top;
+    mid.top = top.top + top.height + 62;
+    mid.height = has_prob ? 90 : 150;
+    mid.clip = 2;
+    mid.ymin = HUGE_VAL;
+    mid.ymax = -HUGE_VAL;
+    api_svg_range(time, m, &mid.ymin, &mid.ymax);
+    api_svg_axes(b, &mid, param, "shift time (s)");
+    static const char *const tname[1] = {"shift time"};
+    static const char *const tcolour[1] = {"#2ca02c"};
+    api_svg_series(b, &mid, x, time, n, tname[0], tcolour[0], true);
+    legend_row(b, mid.left, mid.top - 8, tname, tcolour, 1);
+    if (has_prob) {
+        api_svg_panel bot = mid;
+        bot.top = mid.top + mid.height + 62;
+        bot.height = 60;
+        bot.clip = 3;
+        bot.ymin = 0.0;
+        bot.ymax = 1.0;
+        api_svg_axes(b, &bot, param, "bump probability");
+        static const char *const pname[1] = {"bump probability"};
+        static const char *const pcolour[1] = {"#9467bd"};
+        api_svg_series(b, &bot, x, prob, n, pname[0], pcolour[0], true);
+        legend_row(b, bot.left, bot.top - 8, pname, pcolour, 1);
+    }
+    api_svg_end(b);
+}

@@ -106,6 +106,10 @@ static void sweep_svg(const cJSON *ans, api_buf *b, api_arena *a) {
     size_t n0, n1 = 0;
     double *v0 = api_svg_numbers(svg_get(ax0, "values"), a, &n0);
     const char *p0 = svg_get(ax0, "parameter")->valuestring;
+    if (ax1 == NULL && svg_get(ans, "shift") != NULL) {
+        api_svg_shift_sweep(ans, b, a); /* a sweep of shifts: its peaks and times */
+        return;
+    }
     if (ax1 == NULL) {
         api_svg_begin(b, "Sweep: t_s against the parameter");
         size_t n;
@@ -230,8 +234,12 @@ static void pareto_svg(const cJSON *ans, api_buf *b, api_arena *a) {
 }
 
 static void tolerance_svg(const cJSON *ans, api_buf *b, api_arena *a) {
-    api_svg_begin(b, "Tolerance study: distribution of t_s");
-    const cJSON *s = svg_get(ans, "t_s");
+    /* a study of shifts: the second bump's spread, where any sample touched a dog chamfer */
+    const cJSON *bump = svg_get(ans, "second_bump_peak");
+    bool shift = cJSON_IsObject(bump);
+    api_svg_begin(b, shift ? "Tolerance study of shifts: distribution of the second bump"
+                           : "Tolerance study: distribution of t_s");
+    const cJSON *s = shift ? bump : svg_get(ans, "t_s");
     if (!cJSON_IsObject(s)) {
         api_buf_puts(b, "<text x=\"400\" y=\"250\" text-anchor=\"middle\">no sample "
                         "synchronized</text>\n");
@@ -250,7 +258,7 @@ static void tolerance_svg(const cJSON *ans, api_buf *b, api_arena *a) {
     if (p.ymax <= 0) {
         p.ymax = 1;
     }
-    api_svg_axes(b, &p, "t_s (s)", "samples");
+    api_svg_axes(b, &p, shift ? "second bump peak (N)" : "t_s (s)", "samples");
     api_buf_puts(b, "<g class=\"series\" data-series=\"histogram\">");
     for (size_t i = 0; i < nc && i + 1 < ne; i++) {
         api_buf_printf(b,
@@ -265,6 +273,13 @@ static void tolerance_svg(const cJSON *ans, api_buf *b, api_arena *a) {
     api_svg_vline(b, &p, svg_get(pc, "p5")->valuedouble, "#d62728", "p5", 0);
     api_svg_vline(b, &p, svg_get(pc, "p50")->valuedouble, "#000", "p50", 0);
     api_svg_vline(b, &p, svg_get(pc, "p95")->valuedouble, "#d62728", "p95", 0);
+    const cJSON *prob = svg_get(ans, "bump_probability");
+    if (shift && cJSON_IsNumber(prob)) {
+        api_buf_printf(b,
+                       "<text class=\"note\" x=\"%.1f\" y=\"%.1f\">bump probability %.3g: the "
+                       "share of the shifts reaching the dogs that touched a chamfer</text>\n",
+                       p.left + 10, p.top + 20, prob->valuedouble);
+    }
     static const char *const names[1] = {"samples per bin"};
     api_svg_legend(b, &p, names, api_svg_palette, 1);
     api_svg_end(b);

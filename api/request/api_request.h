@@ -65,7 +65,7 @@ typedef struct {
     double *slot;
 } api_watch;
 
-#define API_MAX_EXTRA 4 /* endpoint-specific top-level members of a plan request */
+#define API_MAX_EXTRA 6 /* endpoint-specific top-level members of a plan request */
 
 typedef struct {
     api_arena *arena;

@@ -33,7 +33,8 @@ solve_example() {
         inverse) jq -e '(.scale >= 0) and (.t_s <= .target.t_s * (1 + 1e-9)) and (.plan.t_s == .t_s)
                        and (.reached_early|type == "boolean")' "$tmp/ans" >/dev/null ;;
         tolerance) jq -e '(.t_s.min <= .t_s.percentiles.p50) and (.t_s.percentiles.p50 <= .t_s.max)
-                       and ((.samples.t_s|length) == .count) and (.linear.parameters|length) >= 1
+                       and ((.samples.t_s|length) == .count)
+                       and (.linear == null or (.linear.parameters|length) >= 1)
                        and ((.t_s.histogram.counts|add) == .t_s.samples)' "$tmp/ans" >/dev/null ;;
         shift) jq -e '(.outcome | IN("engaged", "clash", "not_engaged")) and (.phases | length >= 1)
                        and ([.phases[].phase] == [range(1; (.phases | length) + 1)])

@@ -180,6 +180,8 @@ def check_svg(f, ep, ans, data):
             return
     if ep == "sweep":
         want["sweep"] = ["t_s"] if len(ans["axes"]) == 1 else ["t_s heat map"]
+        if "shift" in ans and len(ans["axes"]) == 1:
+            want["sweep"] = ["sync force peak", "second bump peak", "shift time"]
     plan = ans.get("plan", ans) if ep in ("plan", "inverse") else None
     if plan is not None and "trajectory" not in plan:
         return
@@ -189,6 +191,10 @@ def check_svg(f, ep, ans, data):
     if plan is not None:
         plots, pts = series_points(root, "speed sleeve")
         xs, ys = plan["trajectory"]["t"], plan["trajectory"]["speed"]["sleeve"]
+    elif ep == "sweep" and len(ans["axes"]) == 1 and "shift" in ans:
+        plots, pts = series_points(root, "second bump peak")
+        pairs = [(x, y) for x, y in zip(ans["axes"][0]["values"], ans["shift"]["second_bump_peak"]) if y is not None]
+        xs, ys = [p[0] for p in pairs], [p[1] for p in pairs]
     elif ep == "sweep" and len(ans["axes"]) == 1:
         plots, pts = series_points(root, "t_s")
         pairs = [(x, y) for x, y in zip(ans["axes"][0]["values"], ans["t_s"]) if y is not None]

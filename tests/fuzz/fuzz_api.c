@@ -262,7 +262,9 @@ static void oracle_inverse(const cJSON *answer, const cJSON *request, const api_
 /* A 200 of /v1/tolerance: summaries ordered and counted, every sample inside its summary. */
 static void oracle_tolerance(const cJSON *answer) {
     static const char *const nullable[] = {"energy_per_area", "safety_min", "derivative", "share",
-                                           NULL};
+                                           /* a study of shifts */
+                                           "t_s", "linear", "shift_time", "sync_force_peak",
+                                           "second_bump_peak", "bump_probability", NULL};
     /* samples.t_s holds null for each failed sample; nothing else holds null */
     cJSON *copy = cJSON_Duplicate(answer, true);
     cJSON_DeleteItemFromObjectCaseSensitive(copy, "samples");
