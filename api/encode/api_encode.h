@@ -24,16 +24,16 @@ void api_encode_summary(api_buf *out, const char *name, double *x, size_t n);
 
 /* The second bump over the dog teeth's relative position: one shift per position. */
 typedef struct {
-    size_t n;                         /* positions, (k + 1/2) pitch / n */
+    size_t n;                          /* positions, (k + 1/2) pitch / n */
     double *position, *peak, *impulse; /* rad, N, N*s (arena, n each) */
-    unsigned char *state;             /* per position: API_BUMP_* */
-    size_t worst;                     /* the position whose shift the answer shows */
+    unsigned char *state;              /* per position: API_BUMP_* */
+    size_t worst;                      /* the position whose shift the answer shows */
 } api_bump_distribution;
 
 enum {
-    API_BUMP_NONE = 0,    /* no contact: the sleeve's teeth entered the gap */
-    API_BUMP_CONTACT = 1, /* a dog chamfer was touched */
-    API_BUMP_STALL = 2,   /* and the sleeve came to rest on it */
+    API_BUMP_NONE = 0,        /* no contact: the sleeve's teeth entered the gap */
+    API_BUMP_CONTACT = 1,     /* a dog chamfer was touched */
+    API_BUMP_STALL = 2,       /* and the sleeve came to rest on it */
     API_BUMP_NOT_REACHED = 3, /* the shift ended before the dogs (clash, horizon) */
     API_BUMP_FAILED = 4,      /* no answer for it (a work limit) */
     API_BUMP_TIME_BUDGET = 5  /* not solved: the request's time ran out first */

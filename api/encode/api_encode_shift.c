@@ -77,24 +77,22 @@ static void trajectory(api_buf *b, const sync_shift_trace *tr) {
     for (size_t i = 0; i < n; i++) {
         api_buf_printf(b, "%s%d", i ? "," : "", tr->phase[i] + 1);
     }
-    api_buf_puts(b, "],\"x\":");
-    api_buf_number_array(b, tr->x, 1, n);
-    api_buf_puts(b, ",\"v\":");
-    api_buf_number_array(b, tr->v, 1, n);
-    api_buf_puts(b, ",\"force\":{\"sleeve\":");
-    api_buf_number_array(b, tr->force, 1, n);
-    api_buf_puts(b, ",\"lever\":");
-    api_buf_number_array(b, tr->lever, 1, n);
-    api_buf_puts(b, ",\"contact\":");
-    api_buf_number_array(b, tr->contact, 1, n);
-    api_buf_puts(b, "},\"speed\":{\"sleeve\":");
-    api_buf_number_array(b, tr->w_sleeve, 1, n);
-    api_buf_puts(b, ",\"ring\":");
-    api_buf_number_array(b, tr->w_ring, 1, n);
-    api_buf_puts(b, ",\"gear\":");
-    api_buf_number_array(b, tr->w_gear, 1, n);
-    api_buf_puts(b, "},\"ring_angle\":");
-    api_buf_number_array(b, tr->ring_angle, 1, n);
+    const struct {
+        const char *key;
+        const double *column;
+    } cols[9] = {{"],\"x\":", tr->x},
+                 {",\"v\":", tr->v},
+                 {",\"force\":{\"sleeve\":", tr->force},
+                 {",\"lever\":", tr->lever},
+                 {",\"contact\":", tr->contact},
+                 {"},\"speed\":{\"sleeve\":", tr->w_sleeve},
+                 {",\"ring\":", tr->w_ring},
+                 {",\"gear\":", tr->w_gear},
+                 {"},\"ring_angle\":", tr->ring_angle}};
+    for (int k = 0; k < 9; k++) {
+        api_buf_puts(b, cols[k].key);
+        api_buf_number_array(b, cols[k].column, 1, n);
+    }
     api_buf_putc(b, '}');
 }
 

@@ -96,6 +96,10 @@ typedef struct {
     double bump_probability; /* with a distribution at the point: the touching share */
 } api_shift_point;
 
+/* A study's shift memory (arena): a point for each of n items, a slot for each worker. */
+bool api_shift_study_alloc(api_arena *a, const api_request *req, size_t n, size_t workers,
+                           api_shift_point **pts, api_shift_slot **slots);
+
 /*
  * Solves the request's shift (validated) into p: at `position` (rad) when it is finite, else at
  * the request's own; with a uniform distribution, every position of it and the worst one's

@@ -11,6 +11,17 @@ bool api_shift_slot_alloc(api_arena *a, const api_request *req, api_shift_slot *
     return s->result != NULL && s->work != NULL;
 }
 
+bool api_shift_study_alloc(api_arena *a, const api_request *req, size_t n, size_t workers,
+                           api_shift_point **pts, api_shift_slot **slots) {
+    *pts = api_arena_alloc(a, (n ? n : 1) * sizeof **pts);
+    *slots = api_arena_alloc(a, workers * sizeof **slots);
+    bool ok = *pts != NULL && *slots != NULL;
+    for (size_t w = 0; w < workers && ok; w++) {
+        ok = api_shift_slot_alloc(a, req, &(*slots)[w]);
+    }
+    return ok;
+}
+
 sync_status api_shift_run(const api_request *req, const sync_shift_spec *spec, api_shift_slot *s,
                           sync_shift_trace *tr) {
     return sync_shift_solve(&req->sys, &req->act.a, &req->opt, spec, s->work, s->work_len, tr,

@@ -287,7 +287,6 @@ typedef struct {
     api_request *req;
     point_problems pp; /* its first max_problems point problems, in index order */
     bool decoded;
-    api_shift_slot shift; /* a sweep of shifts: this worker's shift memory */
 } sweep_worker;
 
 typedef struct {
@@ -298,6 +297,7 @@ typedef struct {
     double *t_s;
     unsigned char *reason;
     api_shift_point *shift; /* a sweep of shifts: each point's figures, else NULL */
+    api_shift_slot *slots;  /* and each worker's shift memory */
     sweep_worker *workers;
     api_share share;
 } sweep_job;
@@ -332,11 +332,11 @@ static void sweep_work(void *ctx, size_t w) {
             if (pt != NULL) {
                 *pt = (api_shift_point){.status = SYNC_ERR_INVALID};
             }
-            job->reason[k] =
-                api_share_out_of_time(&job->share, k)
-                    ? POINT_TIME_BUDGET
-                    : (unsigned char)solve_point(wk->c, wk->req, job->prepare, i, j, &wk->pp,
-                                                 &job->t_s[k], &wk->shift, pt);
+            job->reason[k] = api_share_out_of_time(&job->share, k)
+                                 ? POINT_TIME_BUDGET
+                                 : (unsigned char)solve_point(
+                                       wk->c, wk->req, job->prepare, i, j, &wk->pp, &job->t_s[k],
+                                       job->slots ? &job->slots[w] : NULL, pt);
         }
     }
 }
@@ -418,19 +418,13 @@ int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
         wks[w].pp = pp;
         wks[w].decoded = worker_decode(&job, &wks[w], &c);
     }
-    if (req.shift != NULL) { /* every point a whole shift: memory for each worker and point */
-        job.shift = api_arena_alloc(&c.arena, n * sizeof *job.shift);
-        bool ok_mem = job.shift != NULL;
-        for (size_t w = 0; w < workers && ok_mem; w++) {
-            ok_mem = api_shift_slot_alloc(&c.arena, &req, &wks[w].shift);
+    if (req.shift != NULL && /* every point a whole shift */
+        !api_shift_study_alloc(&c.arena, &req, n, workers, &job.shift, &job.slots)) {
+        for (size_t w = 1; w < workers; w++) {
+            api_ctx_free(&wks[w].own);
         }
-        if (!ok_mem) {
-            for (size_t w = 1; w < workers; w++) {
-                api_ctx_free(&wks[w].own);
-            }
-            api_ctx_free(&c);
-            return 503;
-        }
+        api_ctx_free(&c);
+        return 503;
     }
     api_share_init(&job.share, lim, n, 16);
     api_share_run(lim, workers, sweep_work, &job);

@@ -329,7 +329,6 @@ typedef struct {
     api_request_ctx *c;
     api_request *req;
     bool decoded;
-    api_shift_slot shift; /* a study of shifts: this worker's shift memory */
 } tol_worker;
 
 typedef struct {
@@ -339,6 +338,7 @@ typedef struct {
     double *ts, *epa, *safety;
     bool (*fails)[FAIL_KINDS]; /* per sample */
     api_shift_point *pts;      /* a study of shifts: each sample's figures, else NULL */
+    api_shift_slot *slots;     /* and each worker's shift memory */
     double pitch;              /* the dog pitch a sampled position spans, rad */
     tol_worker *workers;
     api_share share;
@@ -388,7 +388,8 @@ static void tol_work(void *ctx, size_t w) {
                 job->fails[i][FAIL_TIME_BUDGET] = true;
             } else {
                 solve_sample(wk->c, wk->req, job->prepare, &job->ts[i], &job->epa[i],
-                             &job->safety[i], job->fails[i], &wk->shift, pt, position);
+                             &job->safety[i], job->fails[i], job->slots ? &job->slots[w] : NULL, pt,
+                             position);
             }
         }
     }
@@ -503,20 +504,14 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
                    .safety = safety,
                    .fails = sample_fails,
                    .workers = wks};
-    if (req.shift != NULL) { /* every sample a whole shift */
-        job.pitch = req.shift->spec.dog_pitch;
-        job.pts = api_arena_alloc(&c.arena, n * sizeof *job.pts);
-        bool mem = job.pts != NULL;
-        for (size_t w = 0; w < workers && mem; w++) {
-            mem = api_shift_slot_alloc(&c.arena, &req, &wks[w].shift);
+    job.pitch = req.shift != NULL ? req.shift->spec.dog_pitch : 0.0;
+    if (req.shift != NULL && /* every sample a whole shift */
+        !api_shift_study_alloc(&c.arena, &req, n, workers, &job.pts, &job.slots)) {
+        for (size_t w = 1; w < workers; w++) {
+            api_ctx_free(&wks[w].own);
         }
-        if (!mem) {
-            for (size_t w = 1; w < workers; w++) {
-                api_ctx_free(&wks[w].own);
-            }
-            api_ctx_free(&c);
-            return 503;
-        }
+        api_ctx_free(&c);
+        return 503;
     }
     api_share_init(&job.share, lim, n, 4);
     api_share_run(lim, workers, tol_work, &job);

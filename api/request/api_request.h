@@ -31,13 +31,13 @@ typedef struct {
 
 /* The shift member of /v1/shift (and of sweeps and studies of shifts): api_decode_shift.c. */
 typedef struct {
-    sync_shift_spec spec;       /* force, force_scale and dog_pitch derived by api_shift_derive */
-    sync_profile target;        /* the position actuator's target, m (terms in the arena) */
-    bool target_was_number;     /* the target was one number */
+    sync_shift_spec spec;   /* force, force_scale and dog_pitch derived by api_shift_derive */
+    sync_profile target;    /* the position actuator's target, m (terms in the arena) */
+    bool target_was_number; /* the target was one number */
     unsigned char *target_term_was_number;
-    bool teeth_given;           /* dog.teeth (else dog.pitch) */
-    double teeth;               /* its value: pitch = 2 pi / teeth */
-    bool distribution;          /* dog.position is {"distribution": "uniform"} */
+    bool teeth_given;            /* dog.teeth (else dog.pitch) */
+    double teeth;                /* its value: pitch = 2 pi / teeth */
+    bool distribution;           /* dog.position is {"distribution": "uniform"} */
     size_t distribution_samples; /* positions, evenly over one pitch */
     size_t samples;              /* trajectory rows per phase */
 } api_shift;
@@ -54,8 +54,8 @@ typedef struct {
     double control_max;                /* pareto */
     double time_weight;
     size_t points;
-    api_shift *shift;           /* with a shift member (arena), else NULL */
-    bool shift_by_position;     /* its actuator is a position: no shift force */
+    api_shift *shift;            /* with a shift member (arena), else NULL */
+    bool shift_by_position;      /* its actuator is a position: no shift force */
     const char *control_pointer; /* the control profile's pointer when not a load or the force */
 } api_request;
 

@@ -47,9 +47,8 @@ static char *read_all(FILE *f, size_t max, size_t *len, bool *too_big) {
 }
 
 int svc_solve_main(int argc, char **argv) {
-    const char *usage =
-        "usage: syncplan solve [--format json|csv|svg] "
-        "plan|pareto|sweep|batch|inverse|tolerance|shift [FILE]";
+    const char *usage = "usage: syncplan solve [--format json|csv|svg] "
+                        "plan|pareto|sweep|batch|inverse|tolerance|shift [FILE]";
     api_format fmt = API_FORMAT_JSON;
     if (argc >= 3 && strcmp(argv[1], "--format") == 0) { /* solve --format F ENDPOINT [FILE] */
         if (!api_format_parse(argv[2], &fmt)) {

@@ -29,9 +29,9 @@ void svc_metrics_init(svc_metrics *m) {
 
 const char *svc_route_name(svc_route r) {
     static const char *const names[SVC_ROUTE_COUNT] = {
-        "/v1/plan",      "/v1/pareto",    "/v1/sweep", "/v1/batch", "/v1/inverse",
-        "/v1/tolerance", "/v1/shift",     "/healthz",  "/readyz",   "/metrics",
-        "/openapi.yaml", "/problems/*",   "/",         "/examples.json", "unmatched"};
+        "/v1/plan",      "/v1/pareto",  "/v1/sweep", "/v1/batch",      "/v1/inverse",
+        "/v1/tolerance", "/v1/shift",   "/healthz",  "/readyz",        "/metrics",
+        "/openapi.yaml", "/problems/*", "/",         "/examples.json", "unmatched"};
     return names[r];
 }
 

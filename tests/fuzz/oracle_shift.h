@@ -34,11 +34,23 @@ static bool shift_has_warning(const cJSON *answer, const char *code) {
 }
 
 static void oracle_shift(const cJSON *answer, const cJSON *request, const api_limits *lim) {
-    static const char *const nullable[] = {"force",      "time",   "second_bump",     "share",
-                                           "index_time", "grip_time", "safety",       "clash",
-                                           "synchronization",        "t_s_static",   "speed_residual",
-                                           "gradient",   "safety_min", "bump_probability",
-                                           "stall_probability",      "peak",         "impulse",
+    static const char *const nullable[] = {"force",
+                                           "time",
+                                           "second_bump",
+                                           "share",
+                                           "index_time",
+                                           "grip_time",
+                                           "safety",
+                                           "clash",
+                                           "synchronization",
+                                           "t_s_static",
+                                           "speed_residual",
+                                           "gradient",
+                                           "safety_min",
+                                           "bump_probability",
+                                           "stall_probability",
+                                           "peak",
+                                           "impulse",
                                            NULL};
     no_stray_null(answer, nullable, true, false);
     api_request_ctx c;
@@ -67,8 +79,8 @@ static void oracle_shift(const cJSON *answer, const cJSON *request, const api_li
     cJSON_ArrayForEach(p, phases) {
         k++;
         if ((int)shift_num(p, "phase") != k || shift_num(p, "start") != t ||
-            shift_num(p, "x_start") != x || shift_num(p, "end") < t ||
-            shift_num(p, "x_end") < x || shift_num(p, "end") > horizon) {
+            shift_num(p, "x_start") != x || shift_num(p, "end") < t || shift_num(p, "x_end") < x ||
+            shift_num(p, "end") > horizon) {
             fail_oracle("phases not contiguous in time and travel", k, shift_num(p, "start"));
         }
         /* every phase but one the horizon cut short ends at its own position */
@@ -113,7 +125,8 @@ static void oracle_shift(const cJSON *answer, const cJSON *request, const api_li
             if (a->valuedouble < tp || b->valuedouble < xp || ip < pp || row == NULL ||
                 b->valuedouble < shift_num(row, "x_start") ||
                 b->valuedouble > shift_num(row, "x_end") ||
-                a->valuedouble < shift_num(row, "start") || a->valuedouble > shift_num(row, "end")) {
+                a->valuedouble < shift_num(row, "start") ||
+                a->valuedouble > shift_num(row, "end")) {
                 fail_oracle("a trajectory row out of order or outside its phase", a->valuedouble,
                             b->valuedouble);
             }

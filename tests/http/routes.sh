@@ -46,6 +46,7 @@ allow_is() { # path method allow
 }
 check "405 GET /v1/plan with Allow: POST" allow_is /v1/plan GET POST
 check "405 DELETE /v1/batch with Allow: POST" allow_is /v1/batch DELETE POST
+check "405 GET /v1/shift with Allow: POST" allow_is /v1/shift GET POST
 check "405 POST /healthz with Allow: GET, HEAD" allow_is /healthz POST "GET, HEAD"
 check "405 OPTIONS without CORS" allow_is /v1/plan OPTIONS POST
 big_body() { head -c 1100000 /dev/zero | tr '\0' ' '; }
