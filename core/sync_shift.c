@@ -5,7 +5,7 @@
 #include <stdint.h>
 #include <string.h>
 
-const char *sync_phase_name(sync_phase p) {
+const char *sync_shift_phase_name(sync_shift_phase p) {
     static const char *const names[SYNC_PHASES] = {
         "free_travel", "presynchronization", "blocking",  "unblocking",
         "free_fly",    "second_bump",        "engagement"};
@@ -29,28 +29,28 @@ size_t sync_shift_work_size(const sync_system *sys, const sync_shift_spec *s) {
 
 /* ---- Phases --------------------------------------------------------------------------------- */
 
-static void phase_begin(shift_engine *e, sync_phase p, double x_end) {
+static void phase_begin(shift_engine *e, sync_shift_phase p, double x_end) {
     e->mode.phase = p;
     e->x_end = x_end;
     e->n_legs = 0;
     e->peak = -HUGE_VAL;
     e->peak_t = e->t;
     e->peak_x = e->y[Y_X];
-    e->out->phase[p] = (sync_phase_result){.reached = true,
-                                           .t0 = e->t,
-                                           .t1 = e->t,
-                                           .x0 = e->y[Y_X],
-                                           .x1 = e->y[Y_X],
-                                           .v0 = e->y[Y_V],
-                                           .v1 = e->y[Y_V],
-                                           .peak = 0.0,
-                                           .peak_time = e->t,
-                                           .peak_x = e->y[Y_X]};
+    e->out->phase[p] = (sync_shift_phase_result){.reached = true,
+                                                 .t0 = e->t,
+                                                 .t1 = e->t,
+                                                 .x0 = e->y[Y_X],
+                                                 .x1 = e->y[Y_X],
+                                                 .v0 = e->y[Y_V],
+                                                 .v1 = e->y[Y_V],
+                                                 .peak = 0.0,
+                                                 .peak_time = e->t,
+                                                 .peak_x = e->y[Y_X]};
 }
 
 /* Closes phase p at the engine's state; samples it when a trace is asked for. */
-static sync_status phase_close(shift_engine *e, sync_phase p, sync_shift_trace *tr) {
-    sync_phase_result *r = &e->out->phase[p];
+static sync_status phase_close(shift_engine *e, sync_shift_phase p, sync_shift_trace *tr) {
+    sync_shift_phase_result *r = &e->out->phase[p];
     r->t1 = e->t;
     r->x1 = e->y[Y_X];
     r->v1 = e->y[Y_V];
@@ -66,8 +66,8 @@ static sync_status phase_close(shift_engine *e, sync_phase p, sync_shift_trace *
 }
 
 /* Integrates phase p to x_end; *horizon when the horizon came first. */
-static sync_status run_phase(shift_engine *e, sync_phase p, double x_end, sync_shift_trace *tr,
-                             bool *horizon) {
+static sync_status run_phase(shift_engine *e, sync_shift_phase p, double x_end,
+                             sync_shift_trace *tr, bool *horizon) {
     phase_begin(e, p, x_end);
     shift_stop stop = LEG_END;
     sync_status st = sync_shift_run(e, &stop);
@@ -200,7 +200,7 @@ static sync_status blocking(shift_engine *e, const sync_options *opt, double *wo
     }
     e->t = t2 + o->plan.t_s;
     e->y[Y_WS] = e->y[Y_WR] = e->y[Y_WG] = o->plan.speed_final;
-    sync_phase_result *r = &o->phase[SYNC_PHASE_BLOCKING];
+    sync_shift_phase_result *r = &o->phase[SYNC_PHASE_BLOCKING];
     r->t1 = e->t;
     r->peak = fmax(o->sync_peak, 0.0);
     r->peak_time = o->sync_peak_time;

@@ -209,10 +209,10 @@ typedef enum {
     SYNC_PHASE_SECOND_BUMP = 5,
     SYNC_PHASE_ENGAGEMENT = 6,
     SYNC_PHASES = 7
-} sync_phase;
+} sync_shift_phase;
 
 /* "free_travel", "presynchronization", ...: the phase's name in answers; static storage. */
-const char *sync_phase_name(sync_phase p);
+const char *sync_shift_phase_name(sync_shift_phase p);
 
 typedef struct {
     bool reached;
@@ -220,7 +220,7 @@ typedef struct {
     double x0, x1;                  /* m */
     double v0, v1;                  /* m/s: after the impact that may open the phase, at its end */
     double peak, peak_time, peak_x; /* the largest contact force in the phase, N, and where */
-} sync_phase_result;
+} sync_shift_phase_result;
 
 typedef enum {
     SYNC_IMPACT_RING_STOP = 0, /* the ring at a stop of its play (angular, N*m*s) */
@@ -232,7 +232,7 @@ typedef enum {
 
 typedef struct {
     sync_impact_kind kind;
-    sync_phase phase;
+    sync_shift_phase phase;
     double t, x;    /* s, m */
     double impulse; /* N*s (axial) or N*m*s (angular) */
 } sync_impact;
@@ -271,14 +271,14 @@ typedef struct {
     double *contact; /* the mechanism's force on the sleeve: detent, chamfers, N */
     double *w_sleeve, *w_ring, *w_gear; /* rad/s */
     double *ring_angle;                 /* the ring's angle to the sleeve, rad */
-    unsigned char *phase;               /* sync_phase of each row */
+    unsigned char *phase;               /* sync_shift_phase of each row */
     size_t n;                           /* rows written */
 } sync_shift_trace;
 
 typedef struct {
     sync_shift_outcome outcome;
     sync_clash_cause clash_cause;
-    sync_phase_result phase[SYNC_PHASES];
+    sync_shift_phase_result phase[SYNC_PHASES];
     double shift_time; /* s: the end of travel, or where the shift stopped (clash, horizon) */
     double sync_peak, sync_peak_time; /* the largest axial force on the blocker, N (phase 3) */
     double bump_peak, bump_peak_time; /* the largest contact force in phase 6, N */

@@ -21,7 +21,7 @@ typedef enum { RING_FREE, RING_BACK, RING_INDEXED } shift_ring;
 
 /* What holds between two events; it decides the equations and the events watched. */
 typedef struct {
-    sync_phase phase;
+    sync_shift_phase phase;
     bool rest;         /* the sleeve rests (x' = v = 0) */
     bool contact;      /* a chamfer face is in contact (phases 4, 6) */
     long tooth;        /* the face: g = side (s - tooth P) - (x - x0) tan(angle) */

@@ -26,12 +26,12 @@ static void phases(api_buf *b, const sync_shift_result *r) {
     api_buf_puts(b, ",\"phases\":[");
     bool first = true;
     for (int p = 0; p < SYNC_PHASES; p++) {
-        const sync_phase_result *q = &r->phase[p];
+        const sync_shift_phase_result *q = &r->phase[p];
         if (!q->reached) {
             continue;
         }
         api_buf_printf(b, "%s{\"phase\":%d,\"name\":\"%s\"", first ? "" : ",", p + 1,
-                       sync_phase_name((sync_phase)p));
+                       sync_shift_phase_name((sync_shift_phase)p));
         first = false;
         api_buf_member_number(b, "start", q->t0, true);
         api_buf_member_number(b, "end", q->t1, true);
@@ -171,7 +171,7 @@ static void warnings(api_buf *b, const api_request *req, const sync_shift_result
             api_buf_puts(&m, "the ring was not at its index position when the sleeve reached its "
                              "chamfer, so nothing blocked the sleeve from a gear ");
         }
-        const sync_phase_result *q = &r->phase[SYNC_PHASE_PRESYNC];
+        const sync_shift_phase_result *q = &r->phase[SYNC_PHASE_PRESYNC];
         (void)q;
         api_buf_puts(&m, "still turning at a different speed (a clash); the shift is not "
                          "followed further");
@@ -259,9 +259,9 @@ void api_encode_shift(api_buf *b, const api_request *req, const sync_shift_resul
     number_or_null(b, "safety", r->blocking_safety, r->has_safety, false);
     api_buf_puts(b, ",\"clash\":");
     if (r->outcome == SYNC_SHIFT_CLASH) {
-        const sync_phase_result *q = r->phase[SYNC_PHASE_BLOCKING].reached
-                                         ? &r->phase[SYNC_PHASE_BLOCKING]
-                                         : &r->phase[SYNC_PHASE_PRESYNC];
+        const sync_shift_phase_result *q = r->phase[SYNC_PHASE_BLOCKING].reached
+                                               ? &r->phase[SYNC_PHASE_BLOCKING]
+                                               : &r->phase[SYNC_PHASE_PRESYNC];
         api_buf_printf(b, "{\"cause\":\"%s\"",
                        r->clash_cause == SYNC_CLASH_SAFETY ? "blocking_safety" : "not_indexed");
         api_buf_member_number(b, "time", q->t1, true);

@@ -120,6 +120,93 @@ static void shared_out_answers_are_byte_identical(void **state) {
     }
 }
 
+/* A shift request with the given dog position and extra members (a sweep, tolerances). */
+static char *shift_body(const char *position, const char *extra) {
+    char *b = malloc(2048);
+    snprintf(b, 2048,
+             "{" SYNC_JSON ",\"loads\":{\"vehicle\":5,\"drag\":1},\"actuation\":{"
+             "\"shift_force\":400,\"cones\":{\"count\":1,\"mean_radius\":0.04,\"half_angle\":"
+             "0.1134,\"friction\":0.1,\"width\":0.008},\"blocker\":{\"chamfer_angle\":1.0472,"
+             "\"pitch_radius\":0.045,\"friction\":0.1}},\"shift\":{\"mass\":1.5,\"damping\":10,"
+             "\"detent\":{\"type\":\"geometry\",\"preload\":60,\"flank_angle\":0.6,"
+             "\"friction\":0.1,\"depth\":0.0005,\"offset\":0.0012},\"cone_gap\":0.0012,"
+             "\"presync\":{\"index_angle\":0.06},\"blocker_gap\":0.0008,\"blocker_depth\":0.0007,"
+             "\"dog\":{\"gap\":0.0015,\"chamfer_angle\":0.9,\"radius\":0.055,\"friction\":0.1,"
+             "\"depth\":0.0005,\"teeth\":36,\"position\":%s},\"travel\":0.009,\"samples\":3}%s}",
+             position, extra);
+    return b;
+}
+
+/* Shifts shared out: the second bump over 48 positions, a sweep of 12 shifts and a study of 40,
+ * byte for byte the serial answer on pools of 2 and 3 threads and an executor running last
+ * first; and the budget stops a distribution's positions on every thread. */
+static void shifts_shared_out(void **state) {
+    (void)state;
+    char *bodies[3] = {
+        shift_body("{\"distribution\":\"uniform\",\"samples\":48}", ""),
+        shift_body("0.01", ",\"sweep\":{\"parameter\":\"/shift/dog/chamfer_angle\",\"from\":0.6,"
+                           "\"to\":1.1,\"count\":12}"),
+        shift_body("{\"distribution\":\"uniform\"}",
+                   ",\"tolerances\":[{\"parameter\":\"/loads/drag\",\"minus\":0.5,\"plus\":2}],"
+                   "\"count\":40,\"seed\":3")};
+    const api_endpoint eps[3] = {API_SHIFT, API_SWEEP, API_TOLERANCE};
+    api_limits serial = api_limits_default();
+    serial.max_request_seconds = 0.0;
+    api_executor reverse = {.run = backwards, .workers = 4};
+    for (int e = 0; e < 3; e++) {
+        api_response ref;
+        answer(eps[e], bodies[e], &serial, &ref);
+        for (int p = 0; p < 3; p++) {
+            svc_pool pool;
+            api_limits lim = serial;
+            if (p < 2) {
+                assert_true(svc_pool_start(&pool, p == 0 ? 2 : 3));
+                lim.executor = &pool.executor;
+            } else {
+                lim.executor = &reverse;
+            }
+            api_response r;
+            answer(eps[e], bodies[e], &lim, &r);
+            if (r.body.len != ref.body.len || memcmp(r.body.data, ref.body.data, r.body.len)) {
+                print_error("shift %s with executor %d differs from the serial answer\n",
+                            api_endpoint_name(eps[e]), p);
+                fail();
+            }
+            api_response_free(&r);
+            if (p < 2) {
+                svc_pool_stop(&pool);
+            }
+        }
+        cJSON *d = cJSON_ParseWithLength(ref.body.data, ref.body.len);
+        if (eps[e] == API_SHIFT) {
+            assert_true(test_num(d, "second_bump_distribution.counts.contact") > 0);
+            assert_true(test_num(d, "second_bump_distribution.counts.no_contact") > 0);
+        } else if (eps[e] == API_TOLERANCE) {
+            assert_true(test_num(d, "second_bump_peak.samples") > 0);
+        }
+        cJSON_Delete(d);
+        api_response_free(&ref);
+    }
+    /* the budget: the first position runs, the rest are time_budget */
+    svc_pool pool;
+    assert_true(svc_pool_start(&pool, 3));
+    api_limits lim = serial;
+    lim.executor = &pool.executor;
+    lim.max_request_seconds = 1e-9;
+    api_response r;
+    answer(API_SHIFT, bodies[0], &lim, &r);
+    cJSON *d = cJSON_ParseWithLength(r.body.data, r.body.len);
+    double solved = test_num(d, "second_bump_distribution.solved");
+    assert_true(solved >= 1 && solved <= 3);
+    assert_true(test_num(d, "second_bump_distribution.counts.time_budget") == 48 - solved);
+    cJSON_Delete(d);
+    api_response_free(&r);
+    svc_pool_stop(&pool);
+    for (int e = 0; e < 3; e++) {
+        free(bodies[e]);
+    }
+}
+
 /* With a pool the budget still holds: point 0 always runs, nothing starts once it is spent. */
 static void the_budget_holds_on_every_thread(void **state) {
     (void)state;
@@ -156,6 +243,7 @@ int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(shared_out_answers_are_byte_identical),
         cmocka_unit_test(the_budget_holds_on_every_thread),
+        cmocka_unit_test(shifts_shared_out),
     };
     return cmocka_run_group_tests_name("parallel", tests, NULL, NULL);
 }
