@@ -210,6 +210,12 @@ void api_svg_shift(const api_render_input *in, api_buf *b, api_arena *a) {
     api_svg_range(x, n, &top.xmin, &top.xmax);
     api_svg_range(fc, m, &top.ymin, &top.ymax);
     api_svg_range(fs, m, &top.ymin, &top.ymax);
+    /* the whole travel, also where a shift stopped short of it */
+    const cJSON *travel = get(get(in->request, "shift"), "travel");
+    if (cJSON_IsNumber(travel)) {
+        double all = 1e3 * travel->valuedouble;
+        api_svg_range(&all, 1, &top.xmin, &top.xmax);
+    }
     double lowest = HUGE_VAL;
     for (size_t i = 0; i < m; i++) {
         lowest = fmin(lowest, fmin(fc[i], fs[i]));
@@ -244,6 +250,19 @@ void api_svg_shift(const api_render_input *in, api_buf *b, api_arena *a) {
         snprintf(lab, sizeof lab, "second bump %.4g N", num(sb, "peak", 0));
         mark(b, &top, 1e3 * num(p6, "peak_x", 0), num(sb, "peak", 0), "#d62728", lab,
              "second bump peak", false);
+    }
+    const cJSON *clash = get(get(ans, "blocking"), "clash");
+    if (cJSON_IsObject(clash)) {
+        double cx = api_svg_px(&top, 1e3 * num(clash, "x", 0));
+        api_buf_printf(
+            b,
+            "<g class=\"marker\" data-series=\"clash\"><text x=\"%.3f\" y=\"%.3f\" "
+            "fill=\"#d62728\" font-weight=\"bold\">clash (%s): the shift stops here</text>"
+            "</g>\n",
+            cx + 8, top.top + top.height / 2,
+            strcmp(get(clash, "cause")->valuestring, "blocking_safety") == 0
+                ? "blocking safety below 1"
+                : "ring not indexed");
     }
     static const char *const names[2] = {"force at the sleeve (actuator)",
                                          "contact force (mechanism: detent, chamfers)"};
