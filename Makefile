@@ -7,7 +7,7 @@ WARN      = -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wstrict-prototypes \
 CPPFLAGS += -D_POSIX_C_SOURCE=200809L
 CFLAGS   ?= -O2 -g
 SAN       = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
-LIBS      = -lcjson -lsundials_cvode -lsundials_nvecserial -lm
+LIBS      = -lcjson -lsundials_cvodes -lm
 SVC_LIBS  = -lmicrohttpd -lpthread
 B         = build
 

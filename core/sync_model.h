@@ -76,7 +76,7 @@ typedef enum {
                                          too far apart for this plan */
     SYNC_ERR_CONTROL_NEGATIVE = 39,   /* the inverse problem needs M_F >= 0 on [0, target] */
     SYNC_ERR_TARGET_UNREACHABLE = 40, /* the target needs a scale above the largest admissible */
-    SYNC_ERR_NO_MEMORY = 60           /* a library the core calls (CVODE) ran out of memory */
+    SYNC_ERR_NO_MEMORY = 60           /* a library the core calls (CVODES) ran out of memory */
 } sync_status;
 
 /* A short English name of a status ("no root in horizon"); never NULL, static storage. */

@@ -16,16 +16,16 @@
  * reported). The sleeve never moves back: when its speed reaches 0 against more resistance than
  * force, it rests until the force exceeds the resistance (the driver holds the lever).
  *
- * Phases 1, 2 and 4 to 7 are integrated by SUNDIALS CVODE (Adams, relative tolerance
+ * Phases 1, 2 and 4 to 7 are integrated by SUNDIALS CVODES (Adams, relative tolerance
  * SYNC_SHIFT_RTOL) with its root finding for every event (positions, a speed reaching 0, a
  * contact closing or opening, the ring at its stop, the oil film squeezed); phase 3 is the
- * paper's closed form. CVODE allocates its own working memory inside sync_shift_solve and frees
+ * paper's closed form. CVODES allocates its own working memory inside sync_shift_solve and frees
  * it before returning (the one allocation of the core; SYNC_ERR_NO_MEMORY when it fails).
  */
 
 #include "sync_design.h"
 
-#define SYNC_SHIFT_RTOL        1e-10 /* CVODE's relative tolerance (absolute: this times scale) */
+#define SYNC_SHIFT_RTOL        1e-10 /* CVODES's relative tolerance (absolute: this times scale) */
 #define SYNC_SHIFT_MAX_IMPACTS 16    /* impacts a result records */
 
 /* ---- The detent along the sleeve's travel (sync_detent.c) ----------------------------------- */
@@ -317,7 +317,7 @@ size_t sync_shift_work_size(const sync_system *sys, const sync_shift_spec *s);
  * clash and a shift not engaged within the horizon are outcomes, with warnings). Errors:
  * SYNC_ERR_INVALID, SYNC_ERR_ARGUMENT, SYNC_ERR_WORK_LIMIT (more than SYNC_SHIFT_MAX_STEPS steps
  * or SYNC_SHIFT_MAX_EVENTS events, or the integrator could not meet its tolerance),
- * SYNC_ERR_NO_MEMORY (CVODE), SYNC_ERR_RANGE, and phase 3's: SYNC_ERR_CONTROL_ABOVE_MAX (the
+ * SYNC_ERR_NO_MEMORY (CVODES), SYNC_ERR_RANGE, and phase 3's: SYNC_ERR_CONTROL_ABOVE_MAX (the
  * plan is in out->plan), SYNC_ERR_WORK_LIMIT.
  */
 sync_status sync_shift_solve(const sync_system *sys, const sync_actuation *act,

@@ -64,7 +64,7 @@ typedef struct {
     shift_mode mode;
     double t;
     double y[Y_N];
-    /* CVODE */
+    /* CVODES */
     void *ctx, *cv, *nv, *nls, *tmp;
     int roots[SHIFT_MAX_ROOTS];
     int n_roots;
@@ -82,7 +82,7 @@ typedef struct {
 /* What ended a phase's integration. */
 typedef enum { LEG_END, LEG_HORIZON } shift_stop;
 
-/* Creates CVODE for the engine (its state in e->y at e->t); SYNC_ERR_NO_MEMORY on failure. */
+/* Creates CVODES for the engine (its state in e->y at e->t); SYNC_ERR_NO_MEMORY on failure. */
 sync_status sync_shift_engine_open(shift_engine *e);
 void sync_shift_engine_close(shift_engine *e);
 /*

@@ -1,7 +1,7 @@
-/* sync_shift_ode.c - the shift integrated by CVODE between events: roots, stretches, samples. */
+/* sync_shift_ode.c - the shift integrated by CVODES between events: roots, stretches, samples. */
 #include "sync_shift_internal.h"
 
-#include <cvode/cvode.h>
+#include <cvodes/cvodes.h>
 #include <math.h>
 #include <nvector/nvector_serial.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
@@ -64,7 +64,7 @@ static int rhs_fn(sunrealtype t, N_Vector y, N_Vector ydot, void *user) {
 static int root_fn(sunrealtype t, N_Vector y, sunrealtype *g, void *user) {
     const shift_engine *e = user;
     const double *v = N_VGetArrayPointer(y);
-    /* always SHIFT_MAX_ROOTS functions (CVODE's arrays are made once): those the stretch does
+    /* always SHIFT_MAX_ROOTS functions (CVODES's arrays are made once): those the stretch does
      * not watch, and all while a phase is sampled again, stay at 1 */
     for (int i = 0; i < SHIFT_MAX_ROOTS; i++) {
         g[i] = i < e->n_roots && !e->replaying ? root_value(e, e->roots[i], t, v) : 1.0;
@@ -126,7 +126,7 @@ static double next_stop(const shift_engine *e, double t) {
     return fmin(k, e->horizon);
 }
 
-/* Restarts CVODE at e->t, e->y (a new stretch, a profile's point). */
+/* Restarts CVODES at e->t, e->y (a new stretch, a profile's point). */
 static sync_status restart(shift_engine *e, bool with_roots) {
     N_Vector nv = e->nv;
     double *v = N_VGetArrayPointer(nv);
@@ -216,7 +216,7 @@ static void peak_candidate(shift_engine *e, double c, double t, double x) {
     }
 }
 
-/* The contact force at tau inside CVODE's last step, from its interpolant. */
+/* The contact force at tau inside CVODES's last step, from its interpolant. */
 static double contact_at(shift_engine *e, double tau, double *x) {
     if (CVodeGetDky(e->cv, tau, 0, e->tmp) != CV_SUCCESS) {
         *x = e->y[Y_X];
@@ -228,7 +228,7 @@ static double contact_at(shift_engine *e, double tau, double *x) {
 }
 
 /*
- * The largest contact force over the step [a, b] just taken (b is CVODE's current point): five
+ * The largest contact force over the step [a, b] just taken (b is CVODES's current point): five
  * points, and where the largest is inside, a golden-section search of its neighbourhood on the
  * interpolant (the force is smooth between events).
  */

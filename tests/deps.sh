@@ -6,11 +6,10 @@ set -euo pipefail
 # TLS certificate of tests/http/auth.sh), libxml2-utils (xmllint for every SVG), chromium (the
 # playground's browser tests and the figures' renders; driven by npm playwright-core, which is
 # installed under build/ and never downloads a browser), python3-requests and -matplotlib (the
-# client example of the README, run by make test). libsundials-dev is CVODE's headers and its
-# runtime libraries (cvode, nvecserial) for the coupled model; they are named too, because
-# building and serving need them.
-pkgs=(gcc make libmicrohttpd-dev libcjson-dev libsundials-dev libsundials-cvode6
-      libsundials-nvecserial6 libcmocka-dev python3 python3-scipy python3-numpy
+# client example of the README, run by make test). libsundials-dev (CVODES's headers) and
+# libsundials-cvodes6 (its library, which holds its serial vectors too) build and serve the
+# coupled model; the runtime package is named so that serving never depends on -dev's pull.
+pkgs=(gcc make libmicrohttpd-dev libcjson-dev libsundials-dev libsundials-cvodes6 libcmocka-dev python3 python3-scipy python3-numpy
       jq curl clang-format prometheus wrk nginx-light gettext-base valgrind clang
       libclang-rt-14-dev openssl libxml2-utils chromium python3-requests python3-matplotlib
       fonts-dejavu-core)

@@ -187,7 +187,7 @@ static char *slurp(const char *path) {
     return b;
 }
 
-/* One whole shift (the single-cone example: seven phases, CVODE between, the plan in phase 3):
+/* One whole shift (the single-cone example: seven phases, CVODES between, the plan in phase 3):
  * the answer without trajectory (about the core alone), with its 21 rows per phase, and a
  * position of the second bump's distribution (72 positions over a pitch). */
 static int shift_section(void) {
