@@ -161,3 +161,14 @@ void test_expect_problem(api_endpoint ep, const char *body, const char *pointer,
 __attribute__((constructor)) static void install_api_hooks(void) {
     api_init();
 }
+
+bool test_has_warning(const cJSON *doc, const char *code) {
+    const cJSON *w;
+    cJSON_ArrayForEach(w, cJSON_GetObjectItem(doc, "warnings")) {
+        const cJSON *c = cJSON_GetObjectItem(w, "code");
+        if (cJSON_IsString(c) && strcmp(c->valuestring, code) == 0) {
+            return true;
+        }
+    }
+    return false;
+}

@@ -58,4 +58,7 @@ double test_num(const cJSON *doc, const char *path);
  * (case is the caller's index, for the message). */
 void test_expect_problem(api_endpoint ep, const char *body, const char *pointer, size_t which);
 
+/* Whether an answer's top-level warnings hold one of this code. */
+bool test_has_warning(const cJSON *doc, const char *code);
+
 #endif

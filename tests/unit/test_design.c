@@ -319,16 +319,6 @@ static void every_bad_actuation_member_has_its_pointer(void **state) {
     cJSON_Delete(d);
 }
 
-static bool has_warning(const cJSON *d, const char *code) {
-    const cJSON *w;
-    cJSON_ArrayForEach(w, cJSON_GetObjectItem(d, "warnings")) {
-        if (strcmp(cJSON_GetObjectItem(w, "code")->valuestring, code) == 0) {
-            return true;
-        }
-    }
-    return false;
-}
-
 static void blocking_and_limits_warn_where_actionable(void **state) {
     (void)state;
     char body[1024];
@@ -343,7 +333,7 @@ static void blocking_and_limits_warn_where_actionable(void **state) {
     assert_true(test_num(d, "actuation.blocking.safety_min") < 1.0);
     assert_true(cJSON_IsFalse(cJSON_GetObjectItem(
         cJSON_GetObjectItem(cJSON_GetObjectItem(d, "actuation"), "blocking"), "blocks")));
-    assert_true(has_warning(d, "blocker_indexes_early"));
+    assert_true(test_has_warning(d, "blocker_indexes_early"));
     cJSON_Delete(d);
     /* mu_b tan(beta) >= 1: self-locking, no safety to speak of */
     request(body, sizeof body, 5, 1,
@@ -352,7 +342,7 @@ static void blocking_and_limits_warn_where_actionable(void **state) {
                                                  "1.5,\"pitch_radius\":0.045,\"friction\":0.2}}",
             NULL);
     d = test_ask(API_PLAN, body, &st);
-    assert_true(has_warning(d, "chamfer_self_locking"));
+    assert_true(test_has_warning(d, "chamfer_self_locking"));
     assert_true(cJSON_IsNull(cJSON_GetObjectItem(
         cJSON_GetObjectItem(cJSON_GetObjectItem(d, "actuation"), "blocking"), "safety_min")));
     cJSON_Delete(d);
@@ -362,7 +352,7 @@ static void blocking_and_limits_warn_where_actionable(void **state) {
                                                                  "1000,\"pressure\":1e9}}",
             NULL);
     d = test_ask(API_PLAN, body, &st);
-    assert_true(has_warning(d, "over_limit"));
+    assert_true(test_has_warning(d, "over_limit"));
     const cJSON *wl = cJSON_GetObjectItem(
         cJSON_GetObjectItem(cJSON_GetObjectItem(d, "actuation"), "thermal"), "within_limits");
     assert_true(cJSON_IsFalse(cJSON_GetObjectItem(wl, "energy_per_area")));

@@ -300,16 +300,6 @@ static void phases_contiguous_and_position_monotone(void **state) {
     }
 }
 
-static bool has_warning(const cJSON *d, const char *code) {
-    const cJSON *w;
-    cJSON_ArrayForEach(w, cJSON_GetObjectItem(d, "warnings")) {
-        if (strcmp(cJSON_GetObjectItem(w, "code")->valuestring, code) == 0) {
-            return true;
-        }
-    }
-    return false;
-}
-
 static void clashes_and_stalls(void **state) {
     (void)state;
     /* no presynchronization force and a ring off its index: nothing turns it, a clash at x_b */
@@ -317,7 +307,7 @@ static void clashes_and_stalls(void **state) {
         shift(shift_request("{\"vehicle\":0,\"drag\":1}", "300",
                             "\"presync\":{\"index_angle\":0.05,\"ring_angle\":0}," DOG("0.08")));
     assert_string_equal(cJSON_GetObjectItem(d, "outcome")->valuestring, "clash");
-    assert_true(has_warning(d, "clash") && has_warning(d, "not_engaged"));
+    assert_true(test_has_warning(d, "clash") && test_has_warning(d, "not_engaged"));
     assert_close(test_num(d, "blocking.clash.x"), 0.002, 1e-15);
     cJSON_Delete(d);
     /* a blocking safety below 1 (the plan's blocker_indexes_early): a clash at once */
@@ -334,7 +324,7 @@ static void clashes_and_stalls(void **state) {
     memcpy(strstr(b, "\"count\":1"), "\"count\":3", 9);
     d = shift(b);
     assert_string_equal(cJSON_GetObjectItem(d, "outcome")->valuestring, "not_engaged");
-    assert_true(has_warning(d, "tooth_on_tooth_stall") && has_warning(d, "not_engaged"));
+    assert_true(test_has_warning(d, "tooth_on_tooth_stall") && test_has_warning(d, "not_engaged"));
     assert_true(
         cJSON_IsTrue(cJSON_GetObjectItem(cJSON_GetObjectItem(d, "second_bump"), "contact")));
     cJSON_Delete(d);
