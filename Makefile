@@ -7,6 +7,9 @@ WARN      = -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wstrict-prototypes \
 CPPFLAGS += -D_POSIX_C_SOURCE=200809L
 CFLAGS   ?= -O2 -g
 SAN       = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+# The promises (core/sync_assert.h) are checked in every build that tests: build/san, build/chk
+# (the unit tests), the fuzz, replay and ThreadSanitizer builds. build/syncplan has none.
+CHECKS    = -DSYNC_CHECKS=1
 LIBS      = -lcjson -lsundials_cvodes -lm
 SVC_LIBS  = -lmicrohttpd -lpthread
 B         = build
@@ -28,12 +31,15 @@ SAN_API_OBJ  = $(API_SRC:%.c=$(B)/san/%.o)
 SAN_SVC_OBJ  = $(SVC_SRC:%.c=$(B)/san/%.o) $(B)/gen/svc_openapi.o
 SAN_UNIT_BIN = $(UNIT_SRC:tests/unit/%.c=$(B)/san/tests/%)
 
+CHK_CORE_OBJ = $(CORE_SRC:%.c=$(B)/chk/%.o)
+CHK_API_OBJ  = $(API_SRC:%.c=$(B)/chk/%.o)
+
 PY = /usr/bin/python3
 FUZZ_SECONDS ?= 60
 
 .PHONY: fuzz fuzz-build fuzz-replay valgrind browser clients figures figures-check
-.PHONY: all deps run test layers numbers unit unit-tsan unit-san cli cli-san http http-san scale k8s scipy openapi format \
-        format-check container-test bench bench-http load clean
+.PHONY: all deps run test layers limits numbers unit unit-tsan unit-san cli cli-san http http-san scale k8s scipy openapi format \
+        format-check container-test bench bench-http bench-promises bench-isolation load clean
 .DEFAULT_GOAL := all
 
 all: $(B)/syncplan
@@ -48,7 +54,12 @@ $(B)/%.o: %.c $(HEADERS) | deps
 
 $(B)/san/%.o: %.c $(HEADERS) | deps
 	@mkdir -p $(dir $@)
-	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) -O1 -g $(SAN) -c $< -o $@
+	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) $(CHECKS) -O1 -g $(SAN) -c $< -o $@
+
+# The release objects with the promises checked: what the unit tests link.
+$(B)/chk/%.o: %.c $(HEADERS) | deps
+	@mkdir -p $(dir $@)
+	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) $(CHECKS) $(CFLAGS) -c $< -o $@
 
 # /openapi.yaml is served from the binary: the document as a C array.
 # and the playground page with the examples it offers
@@ -60,28 +71,35 @@ $(B)/gen/svc_openapi.o: $(B)/gen/svc_openapi.c service/server/svc_server.h
 	$(CC) $(CSTD) $(CPPFLAGS) -O2 -c $< -o $@
 
 $(B)/libsynccore.a: $(CORE_OBJ)
-	ar rcs $@ $^
+	rm -f $@ && ar rcs $@ $^
 $(B)/libsyncapi.a: $(API_OBJ)
-	ar rcs $@ $^
+	rm -f $@ && ar rcs $@ $^
+$(B)/chk/libsynccore.a: $(CHK_CORE_OBJ)
+	rm -f $@ && ar rcs $@ $^
+$(B)/chk/libsyncapi.a: $(CHK_API_OBJ)
+	rm -f $@ && ar rcs $@ $^
 $(B)/san/libsynccore.a: $(SAN_CORE_OBJ)
-	ar rcs $@ $^
+	rm -f $@ && ar rcs $@ $^
 $(B)/san/libsyncapi.a: $(SAN_API_OBJ)
-	ar rcs $@ $^
+	rm -f $@ && ar rcs $@ $^
 
 $(B)/syncplan: $(SVC_OBJ) $(B)/libsyncapi.a $(B)/libsynccore.a
 	$(CC) $(CFLAGS) -o $@ $(SVC_OBJ) $(B)/libsyncapi.a $(B)/libsynccore.a $(LIBS) $(SVC_LIBS)
 $(B)/san/syncplan: $(SAN_SVC_OBJ) $(B)/san/libsyncapi.a $(B)/san/libsynccore.a
 	$(CC) -g $(SAN) -o $@ $(SAN_SVC_OBJ) $(B)/san/libsyncapi.a $(B)/san/libsynccore.a $(LIBS) $(SVC_LIBS)
 
+# test_request_memory counts the api's heap bytes: its malloc calls reach the test's wrappers.
+WRAP_test_request_memory = -Wl,--wrap=malloc,--wrap=free,--wrap=calloc,--wrap=realloc
+
 # Unit tests link the service's thread pool too (test_parallel shares requests out over it).
-$(B)/tests/%: tests/unit/%.c $(UNIT_HELPER) tests/unit/helpers.h $(B)/service/base/svc_pool.o $(B)/libsyncapi.a $(B)/libsynccore.a
+$(B)/tests/%: tests/unit/%.c $(UNIT_HELPER) tests/unit/helpers.h $(B)/chk/service/base/svc_pool.o $(B)/chk/libsyncapi.a $(B)/chk/libsynccore.a
 	@mkdir -p $(dir $@)
-	$(CC) $(CSTD) $(WARN) -Wno-missing-prototypes $(CPPFLAGS) $(CFLAGS) -o $@ $< $(UNIT_HELPER) \
-	    $(B)/service/base/svc_pool.o $(B)/libsyncapi.a $(B)/libsynccore.a -lcmocka $(LIBS) -lpthread
+	$(CC) $(CSTD) $(WARN) -Wno-missing-prototypes $(CPPFLAGS) $(CHECKS) $(CFLAGS) -o $@ $< $(UNIT_HELPER) \
+	    $(B)/chk/service/base/svc_pool.o $(B)/chk/libsyncapi.a $(B)/chk/libsynccore.a -lcmocka $(LIBS) -lpthread $(WRAP_$*)
 $(B)/san/tests/%: tests/unit/%.c $(UNIT_HELPER) tests/unit/helpers.h $(B)/san/service/base/svc_pool.o $(B)/san/libsyncapi.a $(B)/san/libsynccore.a
 	@mkdir -p $(dir $@)
-	$(CC) $(CSTD) $(WARN) -Wno-missing-prototypes $(CPPFLAGS) -O1 -g $(SAN) -o $@ $< $(UNIT_HELPER) \
-	    $(B)/san/service/base/svc_pool.o $(B)/san/libsyncapi.a $(B)/san/libsynccore.a -lcmocka $(LIBS) -lpthread
+	$(CC) $(CSTD) $(WARN) -Wno-missing-prototypes $(CPPFLAGS) $(CHECKS) -O1 -g $(SAN) -o $@ $< $(UNIT_HELPER) \
+	    $(B)/san/service/base/svc_pool.o $(B)/san/libsyncapi.a $(B)/san/libsynccore.a -lcmocka $(LIBS) -lpthread $(WRAP_$*)
 
 # Serves on 127.0.0.1:8080 (SYNCPLAN_* variables and `make run ARGS="--port 9000"` change it).
 run: $(B)/syncplan
@@ -95,15 +113,19 @@ numbers: $(B)/tests/print_doubles $(B)/san/tests/print_doubles
 # The floors of the code (tests/layers/check.py): includes never point up, no circle of files.
 layers: $(B)/syncplan
 	@python3 tests/layers/check.py . $(B)
+# Every limit in core/sync_limits.h, and the README tables and OpenAPI saying the same values.
+limits:
+	@python3 tests/limits/check.py .
 unit: $(UNIT_BIN)
 	@tests/run-unit.sh $(UNIT_BIN)
 # The thread pool and the shared-out endpoints under ThreadSanitizer: no data race.
-$(B)/tsan/test_parallel: tests/unit/test_parallel.c $(UNIT_HELPER) service/base/svc_pool.c $(CORE_SRC) $(API_SRC) | deps
+$(B)/tsan/test_%: tests/unit/test_%.c $(UNIT_HELPER) service/base/svc_pool.c $(CORE_SRC) $(API_SRC) | deps
 	@mkdir -p $(dir $@)
-	$(CC) $(CSTD) $(WARN) -Wno-missing-prototypes $(CPPFLAGS) -O1 -g -fsanitize=thread -o $@ \
+	$(CC) $(CSTD) $(WARN) -Wno-missing-prototypes $(CPPFLAGS) $(CHECKS) -O1 -g -fsanitize=thread -o $@ \
 	    $< $(UNIT_HELPER) service/base/svc_pool.c $(CORE_SRC) $(API_SRC) -lcmocka $(LIBS) -lpthread
-unit-tsan: $(B)/tsan/test_parallel
+unit-tsan: $(B)/tsan/test_parallel $(B)/tsan/test_pool
 	@TSAN_OPTIONS=halt_on_error=1:exitcode=66 $(B)/tsan/test_parallel
+	@TSAN_OPTIONS=halt_on_error=1:exitcode=66 $(B)/tsan/test_pool
 unit-san: $(SAN_UNIT_BIN)
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	    tests/run-unit.sh $(SAN_UNIT_BIN)
@@ -126,18 +148,19 @@ container-test: $(B)/syncplan
 	@tests/container/run.sh
 # libFuzzer harnesses (clang), one per endpoint, over decode -> solve -> encode.
 FUZZ_CC    = clang
-FUZZ_FLAGS = $(CSTD) $(CPPFLAGS) -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
+FUZZ_FLAGS = $(CSTD) $(CPPFLAGS) $(CHECKS) -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
 FUZZ_EPS   = plan pareto sweep batch inverse tolerance shift
 FUZZ_SRC   = $(CORE_SRC) $(API_SRC)
 ep_enum    = API_$(shell echo $1 | tr a-z A-Z)
-$(B)/fuzz/fuzz_%: tests/fuzz/fuzz_api.c tests/fuzz/oracle_shift.h $(FUZZ_SRC) $(HEADERS) | deps
+FUZZ_ORACLE = tests/fuzz/render_oracle.c
+$(B)/fuzz/fuzz_%: tests/fuzz/fuzz_api.c tests/fuzz/oracle_shift.h $(FUZZ_ORACLE) tests/fuzz/render_oracle.h $(FUZZ_SRC) $(HEADERS) | deps
 	@mkdir -p $(dir $@)
-	$(FUZZ_CC) $(FUZZ_FLAGS) -DFUZZ_ENDPOINT=$(call ep_enum,$*) -o $@ $< $(FUZZ_SRC) $(LIBS)
+	$(FUZZ_CC) $(FUZZ_FLAGS) -DFUZZ_ENDPOINT=$(call ep_enum,$*) -o $@ $< $(FUZZ_ORACLE) $(FUZZ_SRC) $(LIBS)
 # the same harness without libFuzzer, to replay files under ASan+UBSan in make test
-$(B)/fuzz/replay_%: tests/fuzz/fuzz_api.c tests/fuzz/oracle_shift.h tests/fuzz/replay.c $(FUZZ_SRC) $(HEADERS) | deps
+$(B)/fuzz/replay_%: tests/fuzz/fuzz_api.c tests/fuzz/oracle_shift.h tests/fuzz/replay.c $(FUZZ_ORACLE) tests/fuzz/render_oracle.h $(FUZZ_SRC) $(HEADERS) | deps
 	@mkdir -p $(dir $@)
-	$(CC) $(CSTD) $(CPPFLAGS) -g -O1 $(SAN) -DFUZZ_ENDPOINT=$(call ep_enum,$*) -o $@ tests/fuzz/fuzz_api.c \
-	    tests/fuzz/replay.c $(FUZZ_SRC) $(LIBS)
+	$(CC) $(CSTD) $(CPPFLAGS) $(CHECKS) -g -O1 $(SAN) -DFUZZ_ENDPOINT=$(call ep_enum,$*) -o $@ tests/fuzz/fuzz_api.c \
+	    tests/fuzz/replay.c $(FUZZ_ORACLE) $(FUZZ_SRC) $(LIBS)
 fuzz-build: $(FUZZ_EPS:%=$(B)/fuzz/fuzz_%)
 fuzz: fuzz-build
 	@FUZZ_SECONDS=$(FUZZ_SECONDS) tests/fuzz/run.sh
@@ -180,6 +203,18 @@ bench: $(B)/syncplan $(B)/bench_core
 	@tests/bench/run.sh
 bench-http: $(B)/syncplan $(B)/ceiling
 	@tests/bench/http.sh
+# What the promises cost: main's release bench_core, this tree's and its checked build, one run
+# (and the instructions each build of syncplan executes over every example, by callgrind).
+bench-promises:
+	@tests/bench/promises.sh
+$(B)/chk/syncplan: $(SVC_OBJ) $(B)/chk/libsyncapi.a $(B)/chk/libsynccore.a
+	$(CC) $(CFLAGS) -o $@ $(SVC_OBJ) $(B)/chk/libsyncapi.a $(B)/chk/libsynccore.a $(LIBS) $(SVC_LIBS)
+$(B)/chk/bench_core: tests/bench/bench_core.c $(B)/chk/service/base/svc_pool.o $(B)/chk/libsyncapi.a $(B)/chk/libsynccore.a
+	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) $(CHECKS) -O2 -g -o $@ $< $(B)/chk/service/base/svc_pool.o \
+	    $(B)/chk/libsyncapi.a $(B)/chk/libsynccore.a $(LIBS) -lpthread
+# A small plan's latency from a second client under each kind of load, beside the idle figure.
+bench-isolation: $(B)/syncplan
+	@$(PY) tests/bench/isolation.py $(B)/syncplan
 $(B)/ceiling: tests/bench/ceiling.c | deps
 	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) -O2 -o $@ $< -lmicrohttpd -lpthread
 $(B)/bench_core: tests/bench/bench_core.c $(B)/service/base/svc_pool.o $(B)/libsyncapi.a $(B)/libsynccore.a

@@ -96,6 +96,9 @@ paths:
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
         '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
+        '408': {$ref: '#/components/responses/RequestTimeout'}
+        '501': {$ref: '#/components/responses/NotImplemented'}
+        '503': {$ref: '#/components/responses/Unavailable'}
   /v1/pareto:
     post:
       tags: [plans]
@@ -134,6 +137,9 @@ paths:
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
         '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
+        '408': {$ref: '#/components/responses/RequestTimeout'}
+        '501': {$ref: '#/components/responses/NotImplemented'}
+        '503': {$ref: '#/components/responses/Unavailable'}
   /v1/sweep:
     post:
       tags: [plans]
@@ -176,6 +182,9 @@ paths:
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
         '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
+        '408': {$ref: '#/components/responses/RequestTimeout'}
+        '501': {$ref: '#/components/responses/NotImplemented'}
+        '503': {$ref: '#/components/responses/Unavailable'}
   /v1/inverse:
     post:
       tags: [plans]
@@ -185,10 +194,14 @@ paths:
       description: |
         Scales the control profile (or, with actuation, the shift force) by k > 0 and returns the
         least k for which t_s(k) <= target: k* = min over t in (0, target] of
-        (L_1(t) + impulse) / C_1(t), found by bisection on t_s(k) <= target, each step the t_s
-        search with its first-root guarantee, so the minimum is global. Needs M_F >= 0 on
-        [0, target]. With control_max (or actuation.limits.pressure, which caps the force) also
-        the design window [k*, k_max]; a target beyond k_max is a 422 target-unreachable.
+        (L_1(t) + impulse) / C_1(t), found by bisection on t_s(k) <= target (monotone in k when
+        the loads alone do not reach the target), each step the t_s search with its first-root
+        guarantee, so the minimum is global. Needs M_F >= 0 on [0, target]. With control_max (or
+        actuation.limits.pressure, which caps the force) a scale is admissible when its plan keeps
+        the control within the cap on its own [0, t_s]: the answer is the least admissible scale
+        that meets the target, with a window [scale, max] of scales that all do; the admissible
+        scales need not be one interval (api/README.md says what is guaranteed). When none meets
+        the target: a 422 target-unreachable with the shortest admissible t_s.
       requestBody:
         required: true
         content:
@@ -210,6 +223,9 @@ paths:
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
         '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
+        '408': {$ref: '#/components/responses/RequestTimeout'}
+        '501': {$ref: '#/components/responses/NotImplemented'}
+        '503': {$ref: '#/components/responses/Unavailable'}
   /v1/tolerance:
     post:
       tags: [plans]
@@ -243,6 +259,9 @@ paths:
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
         '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
+        '408': {$ref: '#/components/responses/RequestTimeout'}
+        '501': {$ref: '#/components/responses/NotImplemented'}
+        '503': {$ref: '#/components/responses/Unavailable'}
   /v1/shift:
     post:
       tags: [plans]
@@ -278,6 +297,9 @@ paths:
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
         '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
+        '408': {$ref: '#/components/responses/RequestTimeout'}
+        '501': {$ref: '#/components/responses/NotImplemented'}
+        '503': {$ref: '#/components/responses/Unavailable'}
   /v1/batch:
     post:
       tags: [plans]
@@ -305,6 +327,9 @@ paths:
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
         '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
+        '408': {$ref: '#/components/responses/RequestTimeout'}
+        '501': {$ref: '#/components/responses/NotImplemented'}
+        '503': {$ref: '#/components/responses/Unavailable'}
   /healthz:
     get:
       security: []
@@ -445,7 +470,11 @@ components:
         application/problem+json:
           schema: {$ref: '#/components/schemas/Problem'}
     MalformedJson:
-      description: The body is not one JSON object (trailing bytes, invalid UTF-8 and the like)
+      description: |
+        The body is not one JSON object (trailing bytes, invalid UTF-8 and the like), or the
+        message's framing is unsound (bad-request, answered at once with Connection: close):
+        Content-Length with Transfer-Encoding, two different Content-Lengths, a folded header
+        line, or %00 in the path or query.
       content:
         application/problem+json:
           schema: {$ref: '#/components/schemas/Problem'}
@@ -469,12 +498,39 @@ components:
       content:
         application/problem+json:
           schema: {$ref: '#/components/schemas/Problem'}
+    RequestTimeout:
+      description: |
+        The request's headers did not arrive within --header-timeout, or its body came slower
+        than --min-body-rate (written on plain HTTP, then the connection is closed).
+      content:
+        application/problem+json:
+          schema: {$ref: '#/components/schemas/Problem'}
+    NotImplemented:
+      description: 'The body uses a transfer coding other than chunked (answered with Connection: close).'
+      content:
+        application/problem+json:
+          schema: {$ref: '#/components/schemas/Problem'}
+    Unavailable:
+      description: |
+        overloaded: the queue (--max-queue) or the bytes of bodies and answers in flight
+        (--max-inflight-bytes) are full; shutting-down: the drain ran out before the request
+        was answered (Connection: close); out-of-memory. Nothing is wrong with the request:
+        send it again after Retry-After seconds.
+      headers:
+        Retry-After:
+          description: seconds to wait before sending it again (overloaded and shutting-down)
+          schema: {type: integer}
+      content:
+        application/problem+json:
+          schema: {$ref: '#/components/schemas/Problem'}
     Unprocessable:
       description: |
         Valid JSON that breaks the contract (every problem, each with its JSON Pointer), a plan
         with no synchronization within the horizon, a control torque above control_max, a t_s
-        search over its work limit, or a result out of the range of double precision
-        (out-of-range, naming the members that set the scales).
+        search over its work limit or the request over --max-request-seconds (work-limit), an
+        answer larger than --max-answer-bytes (answer-too-large, with answer_bytes, refused
+        before any work), or a result out of the range of double precision (out-of-range,
+        naming the members that set the scales).
       content:
         application/problem+json:
           schema: {$ref: '#/components/schemas/Problem'}
@@ -759,7 +815,7 @@ components:
     Inverse:
       type: object
       additionalProperties: false
-      required: [target, scale, t_s, reached_early, plan]
+      required: [target, scale, t_s, reached_early, warnings, plan]
       properties:
         target:
           type: object
@@ -767,19 +823,23 @@ components:
           required: [t_s]
           properties:
             t_s: {type: number}
-        scale: {type: number, minimum: 0, description: 'k*: the least scale of the control (or shift force) profile'}
+        scale: {type: number, minimum: 0, description: 'k*: the least scale of the control (or shift force) profile; with a cap, the least admissible one'}
         control: {type: number, description: 'k* times the control, when the control was a constant: the required M_F0, N*m'}
         shift_force: {type: number, description: 'k* times the shift force, when it was a constant: the required force, N'}
         t_s: {type: number, description: 't_s at k*, s'}
-        reached_early: {type: boolean, description: 'the minimum lies inside (0, target): t_s jumps there, and the target itself cannot be met exactly by scaling'}
+        reached_early: {type: boolean, description: 't_s < target: the minimum lies inside (0, target), where t_s jumps and the target itself cannot be met exactly by scaling'}
         window:
           type: object
           additionalProperties: false
-          required: [min, max]
-          description: With control_max or a pressure limit, the admissible scales
+          required: [min]
+          description: With control_max or a pressure limit, scales that all meet the target within the cap on their own [0, t_s]
           properties:
             min: {type: number}
-            max: {type: number, description: 'the largest scale whose control stays within the cap on [0, target]'}
+            max: {type: number, description: 'cap / the peak of the control on [0, t_s(min)]; left out when that peak is 0 (no scale is too large)'}
+        warnings:
+          type: array
+          description: 'approximate: a peak search or bisection of the inverse stopped at its work limit'
+          items: {$ref: '#/components/schemas/Warning'}
         plan: {$ref: '#/components/schemas/Plan'}
     ToleranceRequest:
       allOf:
@@ -1293,7 +1353,7 @@ components:
           additionalProperties: false
           required: [speed_residual]
           properties:
-            speed_residual: {type: [number, 'null']}
+            speed_residual: {type: [number, 'null'], description: 'max |omega_i(t_s) - r omega| / (r omega) by quadrature of the loads; null (warning check_incomplete) when the check could not meet its tolerance within its panels'}
         actuation: {$ref: '#/components/schemas/Design'}
         reflected_inertia:
           type: object
@@ -1538,7 +1598,9 @@ components:
                  /problems/unauthorized, /problems/out-of-range, /problems/target-unreachable,
                  /problems/control-above-max, /problems/work-limit, /problems/not-found,
                  /problems/method-not-allowed, /problems/payload-too-large,
-                 /problems/unsupported-media-type, /problems/out-of-memory, /problems/not-acceptable]
+                 /problems/unsupported-media-type, /problems/out-of-memory, /problems/not-acceptable,
+                 /problems/answer-too-large, /problems/bad-request, /problems/not-implemented,
+                 /problems/request-timeout, /problems/overloaded, /problems/shutting-down]
         title: {type: string}
         status: {type: integer}
         detail: {type: string}
@@ -1554,3 +1616,10 @@ components:
         errors_omitted: {type: integer, description: 'problems found beyond the first 100 listed'}
         horizon: {type: number}
         mean_net_torque: {type: number, description: 'mean of M_F - M_v - M_d over the horizon, N*m'}
+        scale_needed: {type: number, description: 'target-unreachable: k*, the least scale that meets the target (not admissible)'}
+        scale_max: {type: number, description: 'target-unreachable: the largest scale whose control stays within the cap on [0, t_s(k*)]'}
+        t_s_shortest_admissible: {type: number, description: 'target-unreachable: t_s of the largest admissible scale, s'}
+        scale_shortest_admissible: {type: number, description: 'target-unreachable: that scale'}
+        approximate: {type: boolean, description: 'target-unreachable: a search stopped at its work limit'}
+        answer_bytes: {type: integer, description: 'answer-too-large: the bytes the answer could take'}
+        max_answer_bytes: {type: integer, description: 'answer-too-large: the server''s --max-answer-bytes'}

@@ -76,7 +76,8 @@ typedef enum {
                                          too far apart for this plan */
     SYNC_ERR_CONTROL_NEGATIVE = 39,   /* the inverse problem needs M_F >= 0 on [0, target] */
     SYNC_ERR_TARGET_UNREACHABLE = 40, /* the target needs a scale above the largest admissible */
-    SYNC_ERR_NO_MEMORY = 60           /* a library the core calls (CVODES) ran out of memory */
+    SYNC_ERR_STOPPED = 41,            /* the caller's sync_budget asked a long search to stop */
+    SYNC_ERR_NO_MEMORY = 42           /* a library the core calls (CVODES) ran out of memory */
 } sync_status;
 
 /* A short English name of a status ("no root in horizon"); never NULL, static storage. */
@@ -181,6 +182,13 @@ typedef struct {
     sync_profile control; /* M_F(t), on the sleeve */
 } sync_system;
 
+/* ---- Which profile is which ------------------------------------------------------------------ */
+
+typedef enum { SYNC_LOAD_VEHICLE = 0, SYNC_LOAD_DRAG = 1, SYNC_LOAD_CONTROL = 2 } sync_load;
+
+/* The system's profile of a load (vehicle, drag or control); sys must not be NULL. */
+const sync_profile *sync_system_profile(const sync_system *sys, sync_load load);
+
 /* Which internal torques (the paper shows they are not unique). */
 typedef enum {
     SYNC_SPLIT_CONSTANT = 0,   /* constant M_s, M_r (eqs. 21-22 for any loads); least RMS */
@@ -229,8 +237,6 @@ typedef enum {
     SYNC_FIELD_LIMIT_POWER,
     SYNC_FIELD_LIMIT_PRESSURE
 } sync_field;
-
-typedef enum { SYNC_LOAD_VEHICLE = 0, SYNC_LOAD_DRAG = 1, SYNC_LOAD_CONTROL = 2 } sync_load;
 
 /* The member of a term an issue is about. */
 typedef enum {

@@ -4,7 +4,7 @@
 #include <float.h>
 #include <math.h>
 
-static sync_combo combo_sub(sync_combo x, const sync_combo *y) {
+sync_combo sync_combo_sub(sync_combo x, const sync_combo *y) {
     x.c0 -= y->c0;
     x.c1 -= y->c1;
     x.c2 -= y->c2;
@@ -81,11 +81,11 @@ sync_combo sync_plan_combo(const sync_plan *plan, sync_quantity q) {
             return (sync_combo){.level = 0, .k_control = 1.0, .k_vehicle = -1.0, .k_drag = -1.0};
         case SYNC_Q_SLIP_SR: {
             sync_combo r = speed_combo(plan, 1), s = speed_combo(plan, 0);
-            return combo_sub(r, &s);
+            return sync_combo_sub(r, &s);
         }
         case SYNC_Q_SLIP_RG: {
             sync_combo g = speed_combo(plan, 2), r = speed_combo(plan, 1);
-            return combo_sub(g, &r);
+            return sync_combo_sub(g, &r);
         }
     }
     return (sync_combo){.level = 0};
@@ -211,12 +211,7 @@ static bool plan_in_range(const sync_plan *p) {
                         p->control_peak,
                         p->control_peak_time,
                         p->has_residual ? p->speed_residual : 0.0};
-    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) {
-        if (!isfinite(v[i])) {
-            return false;
-        }
-    }
-    return p->t_s >= DBL_MIN;
+    return sync_all_finite(v, sizeof v / sizeof v[0]) && p->t_s >= DBL_MIN;
 }
 
 static bool system_has_harmonic(const sync_system *sys) {
@@ -288,18 +283,24 @@ sync_status sync_plan_solve(const sync_system *sys, const sync_options *opt, syn
     double speeds[3];
     if (sync_ode_check(plan, speeds)) {
         double res = 0.0;
-        for (int i = 0; i < 3; i++) {
-            res = fmax(res, fabs(speeds[i] - plan->speed_final) / plan->speed_final);
+        for (int i = 0; i < 3; i++) { /* a NaN speed must not vanish in fmax */
+            double r = fabs(speeds[i] - plan->speed_final) / plan->speed_final;
+            res = isfinite(r) ? fmax(res, r) : r;
         }
         plan->speed_residual = res;
         plan->has_residual = isfinite(res);
-    } else {
+    }
+    if (!plan->has_residual) {
         plan->warnings |= SYNC_WARN_CHECK_INCOMPLETE;
     }
     if (approx) {
         plan->warnings |= SYNC_WARN_APPROXIMATE;
     }
-    return plan_in_range(plan) ? SYNC_OK : SYNC_ERR_RANGE;
+    if (!plan_in_range(plan)) {
+        return SYNC_ERR_RANGE;
+    }
+    SYNC_ASSERT(plan->t_s <= opt->horizon && (!plan->has_static || plan->t_s_static > 0.0));
+    return SYNC_OK;
 }
 
 /* ---- Gradient -------------------------------------------------------------------------------- */
@@ -315,13 +316,9 @@ static sync_status gradient_defined(const sync_plan *plan, const void *out) {
     return SYNC_OK;
 }
 
+/* SYNC_OK only when every derivative is finite (SYNC_ERR_RANGE otherwise). */
 static sync_status all_finite(const double *v, size_t n) {
-    for (size_t i = 0; i < n; i++) {
-        if (!isfinite(v[i])) {
-            return SYNC_ERR_RANGE;
-        }
-    }
-    return SYNC_OK;
+    return sync_all_finite(v, n) ? SYNC_OK : SYNC_ERR_RANGE;
 }
 
 sync_status sync_plan_gradient_base(const sync_plan *plan, sync_gradient_base *out) {
@@ -349,9 +346,7 @@ sync_status sync_plan_gradient_term(const sync_plan *plan, sync_load load, size_
         return st;
     }
     const sync_system *s = plan->sys;
-    const sync_profile *p = load == SYNC_LOAD_CONTROL   ? &s->control
-                            : load == SYNC_LOAD_VEHICLE ? &s->vehicle
-                                                        : &s->drag;
+    const sync_profile *p = sync_system_profile(s, load);
     if (term >= p->count) {
         return SYNC_ERR_ARGUMENT;
     }

@@ -74,9 +74,28 @@ static double x_minus_sin(double x, double sx) {
     return sum;
 }
 
+/* sync_small_x_ratios (sync_internal.h says why): a harmonic's integrals where x or w is tiny. */
+small_x sync_small_x_ratios(double x) {
+    double u = -x * x, p = 1.0, f1 = 1.0, f2 = 0.5, f3 = 1.0 / 6.0; /* 1/1!, 1/2!, 1/3! */
+    small_x r = {0.0, 0.0, 0.0};
+    for (int k = 0; k <= 10; k++) { /* (-x^2)^k over (2k+1)!, (2k+2)!, (2k+3)! */
+        r.s1 += p * f1;
+        r.c2 += p * f2;
+        r.s3 += p * f3;
+        p *= u;
+        double n = 2.0 * k + 2.0;
+        f1 /= n * (n + 1.0);
+        f2 /= (n + 1.0) * (n + 2.0);
+        f3 /= (n + 2.0) * (n + 3.0);
+    }
+    return r;
+}
+
 /* A sin(w t + phi) and its first two integrals from 0, given sin phi, cos phi, A/w and A/w^2
- * (computed once per term when sampling); one sine and
- * one cosine (of w t / 2: sin x = 2 sh ch and 1 - cos x = 2 sh^2, free of cancellation). */
+ * (computed once per term when sampling); one sine and one cosine (of w t / 2: sin x = 2 sh ch
+ * and 1 - cos x = 2 sh^2, free of cancellation). Where x or w is so small that those forms
+ * under- or overflow, the integrals come from sync_small_x_ratios, scaled by t, not divided by w.
+ */
 static inline void harmonic_eval_sc(double a, double w, double sp, double cp, double a_w,
                                     double a_w2, double t, double *value, double *i1, double *i2) {
     double x = w * t, sh, ch;
@@ -89,6 +108,18 @@ static inline void harmonic_eval_sc(double a, double w, double sp, double cp, do
     double sx = 2.0 * sh * ch, one_minus_cos = 2.0 * sh * sh;
     if (value != NULL) {
         *value = a * (sx * cp + (1.0 - one_minus_cos) * sp); /* sin(x + phi) */
+    }
+    /* the closed forms below lose their range only for a frequency so low that A/w or A/w^2
+     * overflows (their other factors then underflow: inf * 0); there the scaled forms */
+    if (fabs(x) < 1.0 && !(isfinite(a_w) && isfinite(a_w2))) {
+        small_x r = sync_small_x_ratios(x);
+        if (i1 != NULL) { /* A t (cos phi (1 - cos x)/x + sin phi sin x / x) */
+            *i1 = a * t * (cp * r.c2 * x + sp * r.s1);
+        }
+        if (i2 != NULL) { /* A t^2 (cos phi (x - sin x)/x^2 + sin phi (1 - cos x)/x^2) */
+            *i2 = a * t * t * (cp * r.s3 * x + sp * r.c2);
+        }
+        return;
     }
     if (i1 != NULL) { /* A/w (cos phi - cos(x + phi)) */
         *i1 = a_w * (cp * one_minus_cos + sp * sx);
@@ -196,66 +227,6 @@ void sync_term_eval(const sync_term *term, double t, double *value, double *inte
         case SYNC_TERM_TABLE:
             table_eval(term, t, value, integral1, integral2);
             return;
-    }
-}
-
-size_t sync_term_param_count(const sync_term *term) {
-    switch (term->kind) {
-        case SYNC_TERM_CONSTANT:
-            return 1;
-        case SYNC_TERM_HARMONIC:
-            return 3;
-        case SYNC_TERM_POLYNOMIAL:
-            return term->u.polynomial.count;
-        case SYNC_TERM_TABLE:
-            return term->u.table.n;
-    }
-    return 0;
-}
-
-void sync_term_integral_partials(const sync_term *term, double t, double *out) {
-    switch (term->kind) {
-        case SYNC_TERM_CONSTANT:
-            out[0] = t;
-            return;
-        case SYNC_TERM_HARMONIC: {
-            double a = term->u.harmonic.amplitude, w = term->u.harmonic.angular_frequency;
-            double phi = term->u.harmonic.phase, x = w * t;
-            double sp = sin(phi), cp = cos(phi), sx = sin(x), half = sin(0.5 * x);
-            double omc = 2.0 * half * half;
-            double g = cp * omc + sp * sx; /* cos phi - cos(x + phi) */
-            out[0] = g / w;
-            out[1] = a / w * (t * sin(x + phi) - g / w);
-            out[2] = a / w * (cp * sx - sp * omc);
-            return;
-        }
-        case SYNC_TERM_POLYNOMIAL: {
-            double p = t;
-            for (size_t k = 0; k < term->u.polynomial.count; k++) {
-                out[k] = p / (double)(k + 1);
-                p *= t;
-            }
-            return;
-        }
-        case SYNC_TERM_TABLE: {
-            const double *ts = term->u.table.t;
-            size_t n = term->u.table.n;
-            for (size_t j = 0; j < n; j++) {
-                out[j] = 0.0;
-            }
-            out[0] += fmin(t, ts[0]);
-            for (size_t i = 0; i + 1 < n && t > ts[i]; i++) {
-                double h = ts[i + 1] - ts[i];
-                double x = fmin(t, ts[i + 1]) - ts[i];
-                double tail = 0.5 * x * x / h;
-                out[i] += x - tail;
-                out[i + 1] += tail;
-            }
-            if (t > ts[n - 1]) {
-                out[n - 1] += t - ts[n - 1];
-            }
-            return;
-        }
     }
 }
 
@@ -563,6 +534,18 @@ double sync_profile_next_knot(const sync_profile *p, double t) {
         next = fmin(next, ts[k]);
     }
     return next;
+}
+
+const sync_profile *sync_system_profile(const sync_system *sys, sync_load load) {
+    switch (load) {
+        case SYNC_LOAD_VEHICLE:
+            return &sys->vehicle;
+        case SYNC_LOAD_DRAG:
+            return &sys->drag;
+        case SYNC_LOAD_CONTROL:
+            break;
+    }
+    return &sys->control;
 }
 
 bool sync_profile_has_harmonic(const sync_profile *p) {

@@ -74,22 +74,14 @@ static bool all_constant(const sync_system *sys, bool static_only, double k, dou
     return true;
 }
 
-/*
- * Steps of the polish: with a bisection forced whenever three steps have not halved the bracket,
- * enough for any bracket in (0, SYNC_HORIZON_MAX] to shrink to one ulp (1e6 s down to DBL_MIN
- * is about 1100 halvings).
- */
-#define POLISH_MAX_STEPS 4000
-
-/*
- * Polishes a root bracketed by G(a) < 0 <= G(b) to full precision: Illinois, with a bisection
- * whenever three steps have not halved the bracket (regula falsi alone can crawl: a root at
- * 2e-51 s bracketed by [0, 0.95] did not move b in 200 steps). Returns b, where G(b) >= 0.
- */
-static double polish(const net_ctx *c, double a, double ga, double b, double gb) {
+/* The polish itself, inline so that the t_s search gets it with its own G inlined too. */
+static inline sync_status polish(sync_scalar_fn g, const void *ctx, double a, double ga, double b,
+                                 double gb, double *root) {
+    SYNC_ASSERT(a < b && ga < 0.0 && gb >= 0.0);
     int side = 0;
     double checkpoint = b - a;
-    for (int i = 0; i < POLISH_MAX_STEPS && b - a > 2.0 * DBL_EPSILON * b; i++) {
+    double hole = HUGE_VAL; /* the lowest point of (a, b) where g was not a number */
+    for (int i = 0; i < SYNC_POLISH_MAX_STEPS && b - a > 2.0 * DBL_EPSILON * b; i++) {
         double m = (a * gb - b * ga) / (gb - ga);
         if (i % 3 == 2) {
             if (b - a > 0.5 * checkpoint) {
@@ -100,8 +92,18 @@ static double polish(const net_ctx *c, double a, double ga, double b, double gb)
         if (!(m > a && m < b)) {
             m = 0.5 * (a + b);
         }
-        double q, gm;
-        net_eval(c, m, &q, &gm, NULL);
+        if (m >= hole) { /* look between a and the hole: the first root may lie there */
+            m = 0.5 * (a + hole);
+            if (!(m > a && m < hole)) {
+                return SYNC_ERR_RANGE; /* g cannot be told right after a: no root is sure */
+            }
+        }
+        double gm = g(ctx, m);
+        if (isnan(gm)) { /* a NaN tells neither side: it never moves the bracket */
+            hole = m;
+            continue;
+        }
+        double a0 = a, b0 = b;
         if (gm >= 0.0) {
             b = m;
             gb = gm;
@@ -117,8 +119,25 @@ static double polish(const net_ctx *c, double a, double ga, double b, double gb)
             }
             side = -1;
         }
+        /* progress: one end moved strictly inward (the width as a double may not change) */
+        SYNC_ASSERT(((a > a0 && b == b0) || (b < b0 && a == a0)) && ga <= 0.0 && gb >= 0.0);
     }
-    return b;
+    if (hole < b) {
+        return SYNC_ERR_RANGE; /* steps ran out with a stretch of (a, b) not known */
+    }
+    *root = b;
+    return SYNC_OK;
+}
+
+sync_status sync_polish_root(sync_scalar_fn g, const void *ctx, double a, double ga, double b,
+                             double gb, double *root) {
+    return polish(g, ctx, a, ga, b, gb, root);
+}
+
+static double net_g(const void *ctx, double t) {
+    double q, g;
+    net_eval(ctx, t, &q, &g, NULL);
+    return g;
 }
 
 sync_status sync_solve_time(const sync_system *sys, double horizon, bool static_only, double *t_s,
@@ -143,6 +162,7 @@ sync_status sync_solve_time_scaled(const sync_system *sys, double horizon, bool 
                 return SYNC_ERR_RANGE;
             }
             *t_s = t;
+            SYNC_ASSERT(isfinite(t) && t <= horizon); /* SYNC_OK: t_s in [DBL_MIN, horizon] */
             return SYNC_OK;
         }
         if (mean_net_torque != NULL) {
@@ -197,6 +217,7 @@ sync_status sync_solve_time_scaled(const sync_system *sys, double horizon, bool 
                 return SYNC_ERR_RANGE;
             }
             *t_s = t; /* G(t) is zero within its rounding: a touching (or reached) root */
+            SYNC_ASSERT(isfinite(t) && t <= horizon);
             return SYNC_OK;
         }
         if (!(h > 0.0) || t + h <= t) {
@@ -211,11 +232,16 @@ sync_status sync_solve_time_scaled(const sync_system *sys, double horizon, bool 
         }
         window = (h >= b - t) ? 2.0 * window : 2.0 * h;
         if (g_new >= 0.0) {
-            double root = polish(&c, t, g, t_new, g_new);
+            double root;
+            sync_status ps = polish(net_g, &c, t, g, t_new, g_new, &root);
+            if (ps != SYNC_OK) {
+                return ps;
+            }
             if (!(root >= DBL_MIN)) {
                 return SYNC_ERR_RANGE;
             }
             *t_s = root;
+            SYNC_ASSERT(isfinite(root) && root > t && root <= t_new); /* in the bracket */
             return SYNC_OK;
         }
         if (t_new >= horizon) {
@@ -224,12 +250,13 @@ sync_status sync_solve_time_scaled(const sync_system *sys, double horizon, bool 
             }
             return SYNC_ERR_NO_ROOT;
         }
+        SYNC_ASSERT(t_new > t && g_new < 0.0); /* progress: t only grows, while G < 0 */
         t = t_new;
         q = q_new;
         g = g_new;
         scale = scale_new;
     }
-    return SYNC_ERR_WORK_LIMIT;
+    return SYNC_ERR_WORK_LIMIT; /* the loop is bounded by its count of steps */
 }
 
 double sync_system_next_knot(const sync_system *sys, double t) {

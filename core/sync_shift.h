@@ -25,8 +25,7 @@
 
 #include "sync_design.h"
 
-#define SYNC_SHIFT_RTOL        1e-10 /* CVODES's relative tolerance (absolute: this times scale) */
-#define SYNC_SHIFT_MAX_IMPACTS 16    /* impacts a result records */
+#define SYNC_SHIFT_RTOL 1e-10 /* CVODES's relative tolerance (absolute: this times scale) */
 
 /* ---- The detent along the sleeve's travel (sync_detent.c) ----------------------------------- */
 

@@ -16,8 +16,10 @@ void api_design_warnings(api_buf *b, bool *first, const sync_actuation *a, const
 void api_encode_plan(api_buf *b, const api_request *req, const sync_plan *p,
                      const sync_design *design);
 
-/* ,"name":{samples, min, max, mean, sd, percentiles p1..p99, a 20-bin histogram} of x[0 .. n)
- * (sorted in place), or ,"name":null without samples (api_encode_summary.c). */
+#define API_SUMMARY_BINS 20 /* the bins of a summary's histogram */
+
+/* ,"name":{samples, min, max, mean, sd, percentiles p1..p99, a histogram of API_SUMMARY_BINS
+ * bins} of x[0 .. n) (sorted in place), or ,"name":null without samples (api_encode_summary.c). */
 void api_encode_summary(api_buf *out, const char *name, double *x, size_t n);
 
 /* ---- The whole shift (api_encode_shift.c) -------------------------------------------------- */
@@ -43,5 +45,18 @@ enum {
  * gives it, the trajectory (tr may be NULL), the distribution (may be NULL), warnings. */
 void api_encode_shift(api_buf *b, const api_request *req, const sync_shift_result *r,
                       const sync_shift_trace *tr, const api_bump_distribution *dist);
+/* ---- A plan's trajectory, by rows: the same doubles for JSON, CSV and SVG ------------------- */
+
+#define API_TRAJECTORY_COLUMNS 9  /* t, three angles, three speeds, the two internal torques */
+#define API_TRAJECTORY_BLOCK   64 /* rows whose loads are evaluated together */
+
+/* Rows begin .. begin + m - 1 (m <= API_TRAJECTORY_BLOCK) of the trajectory at n instants
+ * evenly spaced over [0, t_s], both ends included: API_TRAJECTORY_COLUMNS doubles a row into
+ * rows, in the JSON's order (t; angle sleeve, ring, gear; speed ...; torque sleeve_ring,
+ * ring_gear). */
+void api_trajectory_rows(const sync_plan *plan, size_t n, size_t begin, size_t m, double *rows);
+/* Whether every value of the n-instant trajectory is finite, scanned a block at a time (nothing
+ * kept): what a JSON trajectory would show as null. */
+bool api_trajectory_finite(const sync_plan *plan, size_t n);
 
 #endif

@@ -2,8 +2,6 @@
  */
 #include "api_encode.h"
 
-#define SUMMARY_BINS 20
-
 void api_encode_summary(api_buf *out, const char *name, double *x, size_t n) {
     api_buf_printf(out, ",\"%s\":", name);
     if (n == 0) {
@@ -12,9 +10,9 @@ void api_encode_summary(api_buf *out, const char *name, double *x, size_t n) {
     }
     sync_summary s;
     sync_summarize(x, n, &s);
-    double edges[SUMMARY_BINS + 1];
-    size_t counts[SUMMARY_BINS];
-    sync_histogram(x, n, SUMMARY_BINS, edges, counts);
+    double edges[API_SUMMARY_BINS + 1];
+    size_t counts[API_SUMMARY_BINS];
+    sync_histogram(x, n, API_SUMMARY_BINS, edges, counts);
     api_buf_printf(out, "{\"samples\":%zu", n);
     api_buf_member_number(out, "min", s.min, true);
     api_buf_member_number(out, "max", s.max, true);
@@ -27,14 +25,14 @@ void api_encode_summary(api_buf *out, const char *name, double *x, size_t n) {
     api_buf_member_number(out, "p95", s.p95, true);
     api_buf_member_number(out, "p99", s.p99, true);
     api_buf_puts(out, "},\"histogram\":{\"edges\":[");
-    for (size_t b = 0; b <= SUMMARY_BINS; b++) {
+    for (size_t b = 0; b <= API_SUMMARY_BINS; b++) {
         if (b) {
             api_buf_putc(out, ',');
         }
         api_buf_number(out, edges[b]);
     }
     api_buf_puts(out, "],\"counts\":[");
-    for (size_t b = 0; b < SUMMARY_BINS; b++) {
+    for (size_t b = 0; b < API_SUMMARY_BINS; b++) {
         api_buf_printf(out, "%s%zu", b ? "," : "", counts[b]);
     }
     api_buf_puts(out, "]}}");

@@ -2,8 +2,9 @@
 #ifndef API_ENDPOINTS_H
 #define API_ENDPOINTS_H
 
-#include "../encode/api_encode.h"
+#include "../render/api_render.h"
 
+#include <stdalign.h>
 #include <stdatomic.h>
 
 /* ---- Sharing a request's items over the executor's threads (api_share.c) -------------------- */
@@ -17,14 +18,15 @@ typedef struct {
     _Atomic size_t next;
     _Atomic bool out_of_time;
     size_t n, chunk;
-    double started;
+    double started, deadline; /* deadline: 0 for none */
     const api_limits *lim;
 } api_share;
 
 void api_share_init(api_share *s, const api_limits *lim, size_t n, size_t chunk);
 /* The next chunk [*begin, *end); false when every item has been handed out. */
 bool api_share_claim(api_share *s, size_t *begin, size_t *end);
-/* Whether item k must not start because the request's time is spent (never for k = 0). */
+/* Whether item k must not start because the request's time is spent or its executor stops it
+ * (never for k = 0). A checkpoint: the executor may run other work in it. */
 bool api_share_out_of_time(api_share *s, size_t k);
 /* Workers worth starting for n items of which each worker should get at least min_items: 1
  * without an executor. */
@@ -40,15 +42,100 @@ void api_share_run(const api_limits *lim, size_t workers, api_task_fn fn, void *
 bool api_share_decode(const api_request_ctx *main, const cJSON *root, api_request_ctx *own,
                       api_watch *watch, api_request *req);
 
+/* ---- A request solved item by item over threads: sweeps and studies (api_study.c) ---------- */
+
+#define API_MAX_WATCH API_MAX_TOLERANCES /* members one sweep or study varies */
+
+/*
+ * One worker of a study: a copy of the request of its own (worker 0 uses the endpoint's), whose
+ * watched members it sets item by item, and a scratch arena for the problems of one item (they
+ * explain that item only, so that an invalid item costs the request no memory).
+ */
+typedef struct {
+    api_request_ctx own;
+    api_watch own_watch[API_MAX_WATCH];
+    api_request own_req;
+    api_request_ctx *c; /* the context and request this worker uses */
+    api_request *req;
+    bool decoded; /* false: out of memory, the other workers take its items */
+    void *data;   /* the endpoint's own per-worker state */
+    api_arena scratch;
+    alignas(max_align_t) unsigned char scratch_first[1024];
+} api_study_worker;
+
+typedef struct api_study api_study;
+/* Sets item k's members on worker w and solves it, or (out_of_time) records that it was not. */
+typedef void (*api_study_item_fn)(api_study *s, api_study_worker *w, size_t k, bool out_of_time);
+
+struct api_study {
+    api_request_ctx *c; /* the endpoint's context and request, decoded and valid */
+    api_request *req;
+    const cJSON *root;
+    size_t n;     /* items */
+    bool prepare; /* a watched member lies in a table: prepare the tables for every item */
+    void *job;    /* the endpoint's own */
+    api_study_item_fn item;
+    api_study_worker *workers;
+    size_t n_workers;
+    api_share share;
+};
+
+/*
+ * After the request decoded: a problem at where[a] + "/parameter" for each watched member that
+ * did not bind to a number t_s depends on (`what` says what that excludes); false when any.
+ */
+bool api_study_bound(api_request_ctx *c, char (*where)[24], const char *what);
+/*
+ * Sets up the workers for n items (at least min_items each): worker 0 the endpoint's own
+ * context, the others their own decoded copies. False (and c's arena failed) when memory ran out.
+ */
+bool api_study_begin(api_study *s, size_t min_items);
+/* Calls s->item for every item, in chunks, on every worker; the time budget as api_share says. */
+void api_study_run(api_study *s, size_t chunk);
+/* Frees the workers' own copies; a worker's memory failure marks the endpoint's arena failed. */
+void api_study_end(api_study *s);
+
+/* Revalidates the item as it stands in w's request, its problems in w's scratch arena (read them
+ * in c->probs until api_study_item_done). True when valid. */
+bool api_study_revalidate(api_study *s, api_study_worker *w);
+/* Forgets the item's problems and empties the scratch arena. */
+void api_study_item_done(api_study_worker *w);
+
 /* ---- Endpoints ------------------------------------------------------------------------------- */
 
 /*
- * Each solves one request object and writes its answer (or problem document) to out; returns the
- * HTTP status (200, 422, or 503 when memory ran out). api_plan_node also serves each plan of a
- * batch, its pointers under prefix.
+ * Each solves one request object and writes its answer in the form fmt (JSON, or CSV or SVG
+ * made from its results by the renderers), or its problem document (always JSON), to out;
+ * returns the HTTP status (200, 422, or 503 when memory ran out). api_plan_node also serves each
+ * plan of a batch, its pointers under prefix.
  */
-int api_plan_node(const cJSON *node, const char *prefix, const api_limits *lim, api_buf *out);
-int api_pareto_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
+int api_plan_node(const cJSON *node, const char *prefix, const api_limits *lim, api_format fmt,
+                  api_buf *out);
+/* A plan whose whole work is a closed form of bounded size - constant loads, no actuation, at
+ * most API_CLOSED_FORM_SAMPLES samples: microseconds, less than handing it to another thread -
+ * answered as api_plan_node would; or a request refused by its decoding (its 422). Returns 0,
+ * writing nothing, for every other (valid) plan. */
+#define API_CLOSED_FORM_SAMPLES 1000
+int api_plan_closed_form(const cJSON *node, const api_limits *lim, api_format fmt, api_buf *out);
+/* A plan of a batch as its CSV row and figure need it: solved, checked as its JSON would be
+ * (a 422 for a number that would not be finite), *row filled; its problem document, if any,
+ * goes to scratch. Returns the status. */
+int api_plan_row(const cJSON *node, const char *prefix, const api_limits *lim, api_buf *scratch,
+                 api_batch_row *row);
+/* Whether every number of /v1/plan's JSON of this solved plan would be finite (the trajectory
+ * scanned, not kept): what decides between a 200 and a 422 when the answer is CSV or SVG. */
+bool api_plan_numbers_finite(const api_request *req, const sync_plan *plan,
+                             const sync_design *design);
+/* The status of a rendered answer: 200; 422 (what was written from `start` on replaced by the
+ * budget's problem, `what` saying where it ran out) when it was stopped; 503 out of memory. */
+int api_render_answer(api_render_status st, api_buf *out, size_t start, const api_limits *lim,
+                      const char *what);
+/* An upper bound on the bytes of the answer a request asks for, in form fmt, from its members
+ * (samples, plans, points, axes, count) before any work; `why` (unless NULL) gets what makes it
+ * up. */
+size_t api_answer_bound(api_endpoint ep, api_format fmt, const cJSON *root, const api_limits *lim,
+                        char *why, size_t why_size);
+int api_pareto_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
 /* One axis of a sweep. */
 typedef struct {
     const char *parameter;
@@ -65,12 +152,12 @@ typedef struct {
  */
 bool api_sweep_axes(api_request_ctx *c, const cJSON *root, const cJSON *sweep, sweep_axis *axes,
                     size_t *n_axes);
-int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
-int api_batch_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
-int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
-int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
+int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
+int api_batch_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
+int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
+int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
 /* The whole shift (api_shift.c): a plan with actuation and the shift member. */
-int api_shift_endpoint(const cJSON *root, const api_limits *lim, api_buf *out);
+int api_shift_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
 
 /* ---- A shift as a point of a sweep or a sample of a study (api_shift_points.c) ------------- */
 
@@ -85,16 +172,6 @@ bool api_shift_slot_alloc(api_arena *a, const api_request *req, api_shift_slot *
 /* sync_shift_solve of the request as it stands, with spec (the request's, or a copy). */
 sync_status api_shift_run(const api_request *req, const sync_shift_spec *spec, api_shift_slot *s,
                           sync_shift_trace *tr);
-
-/* What a sweep or a study keeps of one shift. */
-typedef struct {
-    sync_status status;    /* SYNC_OK, or why there is no shift */
-    unsigned char outcome; /* sync_shift_outcome */
-    bool has_sync;         /* phase 3 had a plan: t_s */
-    bool reached_dogs, contact, stall, bump_high;
-    double t_s, shift_time, sync_peak, bump_peak; /* s, s, N, N (NaN where none) */
-    double bump_probability; /* with a distribution at the point: the touching share */
-} api_shift_point;
 
 /* A study's shift memory (arena): a point for each of n items, a slot for each worker. */
 bool api_shift_study_alloc(api_arena *a, const api_request *req, size_t n, size_t workers,

@@ -123,10 +123,13 @@ static int refuse(api_request_ctx *c, const api_request *req, api_buf *out, sync
             return 503;
         case SYNC_ERR_WORK_LIMIT:
             api_write_problem(out, 422, "/problems/work-limit", "Work limit",
-                              "the shift needed more than 100000 integrator steps or 256 events "
-                              "(a force that stops and starts the sleeve again and again, a "
-                              "table of very many points), or phase 3's t_s search more than "
-                              "20000 steps",
+                              "the shift needed more than " SYNC_LIMIT_TEXT(SYNC_SHIFT_MAX_STEPS) " integrator steps or " SYNC_LIMIT_TEXT(
+                                  SYNC_SHIFT_MAX_EVENTS) " events (a force that stops and starts "
+                                                         "the sleeve again and "
+                                                         "again, a table of very many points), or "
+                                                         "phase 3's t_s search more "
+                                                         "than " SYNC_LIMIT_TEXT(
+                                                             SYNC_ROOT_MAX_STEPS) " steps",
                               NULL, NULL);
             return 422;
         case SYNC_ERR_CONTROL_ABOVE_MAX:
@@ -144,7 +147,50 @@ static int refuse(api_request_ctx *c, const api_request *req, api_buf *out, sync
     }
 }
 
-int api_shift_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
+/* Whether every number of the JSON answer would be finite (the trajectory scanned, not
+ * written): what decides between a 200 and a 422 when the answer is CSV or SVG. */
+static bool shift_numbers_finite(const api_request *req, const sync_shift_result *r,
+                                 const sync_shift_trace *tr, const api_bump_distribution *dist,
+                                 bool *failed) {
+    api_buf head;
+    api_buf_init(&head);
+    api_encode_shift(&head, req, r, NULL, dist);
+    bool finite = head.nonfinite == 0;
+    *failed = head.failed;
+    api_buf_free(&head);
+    const double *cols[10] = {tr->t,       tr->x,        tr->v,      tr->force,  tr->lever,
+                              tr->contact, tr->w_sleeve, tr->w_ring, tr->w_gear, tr->ring_angle};
+    for (size_t i = 0; finite && tr->per_phase > 0 && i < tr->n; i++) {
+        for (int k = 0; k < 10; k++) {
+            finite &= isfinite(cols[k][i]) != 0;
+        }
+    }
+    return finite;
+}
+
+/* The 200 answer of a solved shift in the form fmt, or the 422 of a number that is not finite. */
+static int answer(api_request_ctx *c, const api_request *req, const sync_shift_result *r,
+                  const sync_shift_trace *tr, const api_bump_distribution *dist, api_format fmt,
+                  api_buf *out) {
+    api_answer_start start = api_answer_begin(out);
+    if (fmt == API_FORMAT_JSON) {
+        api_encode_shift(out, req, r, tr->per_phase ? tr : NULL, dist);
+        return api_answer_end(out, start, &c->arena, "", "a figure of the shift");
+    }
+    bool failed = false;
+    if (!shift_numbers_finite(req, r, tr, dist, &failed)) {
+        api_problem_range(out, &c->arena, "", "a figure of the shift");
+        return 422;
+    }
+    if (failed) {
+        return 503;
+    }
+    api_shift_view v = {.req = req, .r = r, .tr = tr->per_phase ? tr : NULL, .dist = dist};
+    return api_render_answer(api_render_shift(out, fmt, c->lim, &v), out, start.len, c->lim,
+                             "writing its answer");
+}
+
+int api_shift_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out) {
     api_request_ctx c;
     api_ctx_init(&c, lim, "");
     static const char *const extra[] = {"shift"};
@@ -158,12 +204,7 @@ int api_shift_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
         ok = false;
     }
     if (!ok || c.probs.count > 0 || req.shift == NULL || !req.act.present) {
-        int status = c.arena.failed ? 503 : 422;
-        if (status == 422) {
-            api_problem_invalid(out, &c.probs);
-        }
-        api_ctx_free(&c);
-        return status;
+        return api_ctx_refuse(&c, out);
     }
     api_bump_distribution dist = {0};
     sync_shift_spec spec = req.shift->spec;
@@ -182,13 +223,9 @@ int api_shift_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
         return 503;
     }
     sync_status st = api_shift_run(&req, &spec, &slot, tr.per_phase ? &tr : NULL);
-    int status = 200;
-    if (st == SYNC_OK) {
-        api_encode_shift(out, &req, slot.result, tr.per_phase ? &tr : NULL,
-                         req.shift->distribution ? &dist : NULL);
-    } else {
-        status = refuse(&c, &req, out, st, slot.result);
-    }
+    int status = st == SYNC_OK ? answer(&c, &req, slot.result, &tr,
+                                        req.shift->distribution ? &dist : NULL, fmt, out)
+                               : refuse(&c, &req, out, st, slot.result);
     api_ctx_free(&c);
     return status;
 }

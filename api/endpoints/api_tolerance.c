@@ -7,9 +7,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define TOL_MAX_PARAMETERS        16
-#define TOL_MAX_CORNER_PARAMETERS 12
-
 typedef struct {
     const char *parameter;
     double minus, plus;
@@ -52,7 +49,7 @@ static const char *const fail_names[FAIL_KINDS] = {"no_root",
                                                    "second_bump_high"};
 
 typedef struct {
-    tolerance tol[TOL_MAX_PARAMETERS];
+    tolerance tol[API_MAX_TOLERANCES];
     size_t m;
     size_t dims; /* of the hypercube: m, and one more for a shift's uniform dog position */
     bool corners;
@@ -83,7 +80,7 @@ static bool decode_study(api_request_ctx *c, const cJSON *root, study *s) {
             api_problem_add(d->problems, "/count",
                             "must be left out with corners (all 2^m vertices are solved)");
             ok = false;
-        } else if (!cJSON_IsNumber(count) || n != floor(n) || n < 1 ||
+        } else if (!api_json_integral(count) || n < 1 ||
                    n > (double)c->lim->max_tolerance_samples) {
             api_problem_add(d->problems, "/count",
                             "must be an integer from 1 to %zu (max-tolerance-samples)",
@@ -95,7 +92,7 @@ static bool decode_study(api_request_ctx *c, const cJSON *root, study *s) {
     }
     if (seed != NULL) {
         double x = seed->valuedouble;
-        if (!cJSON_IsNumber(seed) || x != floor(x) || x < 0 || x > 9007199254740992.0) {
+        if (!api_json_integral(seed) || x < 0 || x > 9007199254740992.0) {
             api_problem_add(d->problems, "/seed", "must be an integer from 0 to 2^53");
             ok = false;
         } else {
@@ -103,16 +100,20 @@ static bool decode_study(api_request_ctx *c, const cJSON *root, study *s) {
         }
     }
     if (!cJSON_IsArray(tols) || cJSON_GetArraySize(tols) < 1 ||
-        cJSON_GetArraySize(tols) > TOL_MAX_PARAMETERS) {
+        cJSON_GetArraySize(tols) > API_MAX_TOLERANCES) {
         api_problem_add(d->problems, "/tolerances",
-                        tols == NULL ? "is required (an array of 1 to 16 tolerances)"
-                                     : "must be an array of 1 to 16 tolerances");
+                        tols == NULL ? "is required (an array of 1 to " SYNC_LIMIT_TEXT(
+                                           API_MAX_TOLERANCES) " tolerances)"
+                                     : "must be an array of 1 to " SYNC_LIMIT_TEXT(
+                                           API_MAX_TOLERANCES) " tolerances");
         return false;
     }
     s->m = (size_t)cJSON_GetArraySize(tols);
-    if (s->corners && s->m > TOL_MAX_CORNER_PARAMETERS) {
-        api_problem_add(d->problems, "/method",
-                        "corners takes at most 12 parameters (2^12 vertices); use latin_hypercube");
+    if (s->corners && s->m > API_MAX_CORNER_TOLERANCES) {
+        api_problem_add(
+            d->problems, "/method",
+            "corners takes at most " SYNC_LIMIT_TEXT(
+                API_MAX_CORNER_TOLERANCES) " parameters (2^" SYNC_LIMIT_TEXT(API_MAX_CORNER_TOLERANCES) " vertices); use latin_hypercube");
         ok = false;
     }
     if (s->corners) {
@@ -205,8 +206,8 @@ static double tol_sd(const tolerance *t) {
 
 static void linear_estimate(api_buf *out, const study *s, const cJSON *g, double t_nom) {
     double lo = t_nom, hi = t_nom, var = 0.0;
-    double der[TOL_MAX_PARAMETERS];
-    bool known[TOL_MAX_PARAMETERS], complete = g != NULL;
+    double der[API_MAX_TOLERANCES];
+    bool known[API_MAX_TOLERANCES], complete = g != NULL;
     for (size_t j = 0; j < s->m; j++) {
         const cJSON *d = g ? cJSON_GetObjectItemCaseSensitive(g, s->tol[j].parameter) : NULL;
         /* t_s does not depend on the gear's inertia, the angles, the blocker, the limits or
@@ -259,14 +260,16 @@ static void linear_estimate(api_buf *out, const study *s, const cJSON *g, double
     api_buf_puts(out, "]}");
 }
 
-/* Solves one sample as it stands in req; fills t_s (or NAN) and the design figures (a shift: its
- * own figures into *pt, at `position` (rad) when that is finite). */
-static void solve_sample(api_request_ctx *c, api_request *req, bool prepare, double *t_s,
-                         double *epa, double *safety, bool fails[FAIL_KINDS], api_shift_slot *slot,
+/* Solves one sample as it stands on worker w; fills t_s (or NAN) and the design figures (a
+ * shift: its own figures into *pt, at `position` (rad) when that is finite, with slot). */
+static void solve_sample(api_study *run, api_study_worker *w, double *t_s, double *epa,
+                         double *safety, bool fails[FAIL_KINDS], api_shift_slot *slot,
                          api_shift_point *pt, double position) {
+    api_request *req = w->req;
     *t_s = *epa = *safety = NAN;
-    if (!api_revalidate(&c->dec, req, API_KIND_PLAN, prepare)) {
-        c->probs.count = 0;
+    bool valid = api_study_revalidate(run, w);
+    api_study_item_done(w);
+    if (!valid) {
         fails[FAIL_INVALID] = true;
         return;
     }
@@ -321,34 +324,15 @@ static void solve_sample(api_request_ctx *c, api_request *req, bool prepare, dou
     fails[FAIL_INVALID] |= st == SYNC_ERR_INVALID;
 }
 
-/* One worker's own decoded copy of the request (worker 0 uses the endpoint's). */
-typedef struct {
-    api_request_ctx own;
-    api_watch own_watch[TOL_MAX_PARAMETERS];
-    api_request own_req;
-    api_request_ctx *c;
-    api_request *req;
-    bool decoded;
-} tol_worker;
-
 typedef struct {
     const study *s;
     const double *u; /* the hypercube's unit coordinates, m per sample */
-    bool prepare;
     double *ts, *epa, *safety;
     bool (*fails)[FAIL_KINDS]; /* per sample */
     api_shift_point *pts;      /* a study of shifts: each sample's figures, else NULL */
     api_shift_slot *slots;     /* and each worker's shift memory */
     double pitch;              /* the dog pitch a sampled position spans, rad */
-    tol_worker *workers;
-    api_share share;
 } tol_job;
-
-static bool tol_worker_decode(const cJSON *root, tol_worker *wk, const api_request_ctx *main) {
-    wk->c = &wk->own;
-    wk->req = &wk->own_req;
-    return api_share_decode(main, root, &wk->own, wk->own_watch, &wk->own_req);
-}
 
 /* Sample i's value of tolerance j. */
 static double sample_value(const study *s, const double *u, size_t i, size_t j) {
@@ -364,41 +348,50 @@ static double sample_value(const study *s, const double *u, size_t i, size_t j) 
     return t->nominal - t->minus + u[i * s->dims + j] * (t->minus + t->plus);
 }
 
-static void tol_work(void *ctx, size_t w) {
-    tol_job *job = ctx;
-    tol_worker *wk = &job->workers[w];
-    if (!wk->decoded) { /* out of memory: the other workers take its samples */
-        return;
+static void tol_sample(api_study *run, api_study_worker *w, size_t i, bool out_of_time) {
+    tol_job *job = run->job;
+    for (size_t j = 0; j < job->s->m; j++) {
+        *w->c->dec.watch[j].slot = sample_value(job->s, job->u, i, j);
     }
-    size_t begin, end;
-    while (api_share_claim(&job->share, &begin, &end)) {
-        for (size_t i = begin; i < end; i++) {
-            for (size_t j = 0; j < job->s->m; j++) {
-                *wk->c->dec.watch[j].slot = sample_value(job->s, job->u, i, j);
-            }
-            const study *s = job->s;
-            double position =
-                s->dims > s->m ? job->u[i * s->dims + s->m] * job->pitch : (double)NAN;
-            api_shift_point *pt = job->pts ? &job->pts[i] : NULL;
-            if (pt != NULL) {
-                *pt = (api_shift_point){.status = SYNC_ERR_INVALID};
-            }
-            if (api_share_out_of_time(&job->share, i)) {
-                job->ts[i] = job->epa[i] = job->safety[i] = NAN;
-                job->fails[i][FAIL_TIME_BUDGET] = true;
-            } else {
-                solve_sample(wk->c, wk->req, job->prepare, &job->ts[i], &job->epa[i],
-                             &job->safety[i], job->fails[i], job->slots ? &job->slots[w] : NULL, pt,
-                             position);
-            }
-        }
+    const study *s = job->s;
+    double position = s->dims > s->m ? job->u[i * s->dims + s->m] * job->pitch : (double)NAN;
+    api_shift_point *pt = job->pts ? &job->pts[i] : NULL;
+    if (pt != NULL) {
+        *pt = (api_shift_point){.status = SYNC_ERR_INVALID};
+    }
+    if (out_of_time) {
+        job->ts[i] = job->epa[i] = job->safety[i] = NAN;
+        job->fails[i][FAIL_TIME_BUDGET] = true;
+    } else {
+        solve_sample(run, w, &job->ts[i], &job->epa[i], &job->safety[i], job->fails[i],
+                     job->slots ? &job->slots[w - run->workers] : NULL, pt, position);
     }
 }
 
-int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *out) {
+/* A study as CSV or SVG, from its samples: a study of shifts drawn as the histogram of its
+ * second-bump peaks (scratch: n doubles). */
+static api_render_status render(api_buf *out, api_format fmt, const api_limits *lim,
+                                const double *ts, size_t n, const api_shift_point *pts,
+                                double *scratch) {
+    if (pts == NULL || fmt != API_FORMAT_SVG) {
+        return api_render_tolerance(out, fmt, lim, ts, n, API_SUMMARY_BINS);
+    }
+    size_t reached = 0, touched = 0;
+    for (size_t i = 0; i < n; i++) {
+        bool dogs = pts[i].status == SYNC_OK && pts[i].reached_dogs;
+        bool contact = dogs && pts[i].contact;
+        reached += dogs;
+        touched += contact;
+        scratch[i] = contact ? pts[i].bump_peak : (double)NAN;
+    }
+    return api_svg_shift_tolerance(out, scratch, n, API_SUMMARY_BINS,
+                                   reached ? (double)touched / (double)reached : (double)NAN);
+}
+
+int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out) {
     api_request_ctx c;
     api_ctx_init(&c, lim, "");
-    api_watch watch[TOL_MAX_PARAMETERS];
+    api_watch watch[API_MAX_TOLERANCES];
     memset(watch, 0, sizeof watch);
     c.dec.watch = watch;
     static const char *const extra[] = {"tolerances", "method", "count", "seed", "shift"};
@@ -408,30 +401,20 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
     bool ok = decode_study(&c, root, &s);
     api_request req;
     bool decoded = api_decode_request(&c.dec, root, API_KIND_PLAN, &req);
-    for (size_t j = 0; ok && j < s.m; j++) {
-        if (watch[j].slot == NULL) {
-            char p[48];
-            snprintf(p, sizeof p, "/tolerances/%zu/parameter", j);
-            api_problem_add(&c.probs, p, "must point to a number t_s depends on (not samples)");
-            ok = false;
-        }
+    char where[API_MAX_TOLERANCES][24];
+    for (size_t j = 0; j < s.m && j < API_MAX_TOLERANCES; j++) {
+        snprintf(where[j], sizeof where[j], "/tolerances/%u", (unsigned)j);
     }
+    ok = ok && api_study_bound(&c, where, "not samples");
     if (!ok || !decoded || c.probs.count > 0) {
-        int status = c.arena.failed ? 503 : 422;
-        if (status == 422) {
-            api_problem_invalid(out, &c.probs);
-        }
-        api_ctx_free(&c);
-        return status;
+        return api_ctx_refuse(&c, out);
     }
     /* a study of shifts: the dog position, when distributed, one more dimension */
     s.dims = s.m + (req.shift != NULL && req.shift->distribution ? 1 : 0);
     if (s.dims > s.m && s.corners) {
         api_problem_add(&c.probs, "/method",
                         "corners cannot sample the dogs' uniform position: use latin_hypercube");
-        api_problem_invalid(out, &c.probs);
-        api_ctx_free(&c);
-        return 422;
+        return api_ctx_refuse(&c, out);
     }
     /* the nominal plan: its t_s and the gradient of the linear estimate (a shift: the nominal
      * shift, its phase 3's t_s, no linear estimate) */
@@ -454,8 +437,10 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
         } else if (st == SYNC_ERR_WORK_LIMIT) {
             api_problem_work_limit(out);
         } else if (st == SYNC_ERR_CONTROL_ABOVE_MAX) {
-            api_problem_control_above(out, &c.arena, "", nominal.control_peak,
-                                      nominal.control_peak_time, req.opt.control_max);
+            char ptr[64];
+            api_problem_control_above(
+                out, &c.arena, api_profile_pointer_at(ptr, sizeof ptr, "", &req, SYNC_LOAD_CONTROL),
+                nominal.control_peak, nominal.control_peak_time, req.opt.control_max);
         } else {
             api_problem_range(out, &c.arena, "", "the nominal plan");
         }
@@ -463,62 +448,39 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
         return 422;
     }
     cJSON *grad = req.shift != NULL ? NULL : nominal_gradient(&req, &nominal);
-    bool prepare = false;
     for (size_t j = 0; j < s.m; j++) {
         s.tol[j].nominal = *watch[j].slot;
-        prepare |= api_slot_in_table(&req, watch[j].slot);
     }
     size_t n = s.count;
-    double *u = api_arena_alloc(&c.arena, n * (s.dims ? s.dims : 1) * sizeof *u);
+    double *u = api_arena_alloc(&c.arena, n * s.dims * sizeof *u);
     size_t *perm = api_arena_alloc(&c.arena, n * sizeof *perm);
     double *ts = api_arena_alloc(&c.arena, 3 * n * sizeof *ts);
     double *sorted = api_arena_alloc(&c.arena, n * sizeof *sorted);
-    if (u == NULL || perm == NULL || ts == NULL || sorted == NULL) {
+    bool(*sample_fails)[FAIL_KINDS] = api_arena_alloc(&c.arena, n * sizeof *sample_fails);
+    tol_job job = {.s = &s, .u = u, .ts = ts, .fails = sample_fails};
+    api_study run = {.c = &c, .req = &req, .root = root, .n = n, .job = &job, .item = tol_sample};
+    job.pitch = req.shift != NULL ? req.shift->spec.dog_pitch : 0.0;
+    bool ready = u != NULL && perm != NULL && ts != NULL && sorted != NULL &&
+                 sample_fails != NULL && api_study_begin(&run, 16);
+    if (ready && req.shift != NULL) { /* every sample a whole shift */
+        ready = api_shift_study_alloc(&c.arena, &req, n, run.n_workers, &job.pts, &job.slots);
+    }
+    if (!ready) {
+        api_study_end(&run);
         cJSON_Delete(grad);
         api_ctx_free(&c);
         return 503;
     }
     double *epa = ts + n, *safety = ts + 2 * n;
+    job.epa = epa;
+    job.safety = safety;
     sync_rng rng;
     sync_rng_seed(&rng, s.seed);
     if (!s.corners) {
         sync_latin_hypercube(&rng, n, s.dims, u, perm);
     }
-    bool(*sample_fails)[FAIL_KINDS] = api_arena_alloc(&c.arena, n * sizeof *sample_fails);
-    size_t workers = api_share_workers(lim, n, 16);
-    tol_worker *wks = api_arena_alloc(&c.arena, workers * sizeof *wks);
-    if (sample_fails == NULL || wks == NULL) {
-        cJSON_Delete(grad);
-        api_ctx_free(&c);
-        return 503;
-    }
-    wks[0] = (tol_worker){.c = &c, .req = &req, .decoded = true};
-    for (size_t w = 1; w < workers; w++) {
-        wks[w].decoded = tol_worker_decode(root, &wks[w], &c);
-    }
-    tol_job job = {.s = &s,
-                   .u = u,
-                   .prepare = prepare,
-                   .ts = ts,
-                   .epa = epa,
-                   .safety = safety,
-                   .fails = sample_fails,
-                   .workers = wks};
-    job.pitch = req.shift != NULL ? req.shift->spec.dog_pitch : 0.0;
-    if (req.shift != NULL && /* every sample a whole shift */
-        !api_shift_study_alloc(&c.arena, &req, n, workers, &job.pts, &job.slots)) {
-        for (size_t w = 1; w < workers; w++) {
-            api_ctx_free(&wks[w].own);
-        }
-        api_ctx_free(&c);
-        return 503;
-    }
-    api_share_init(&job.share, lim, n, 4);
-    api_share_run(lim, workers, tol_work, &job);
-    for (size_t w = 1; w < workers; w++) {
-        c.arena.failed |= wks[w].own.arena.failed;
-        api_ctx_free(&wks[w].own);
-    }
+    api_study_run(&run, 4);
+    api_study_end(&run);
     size_t fails[FAIL_KINDS] = {0}, failed = 0;
     for (size_t i = 0; i < n; i++) {
         bool any = false;
@@ -528,9 +490,17 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
         }
         failed += any;
     }
-    size_t start = out->len;
+    /* CSV and SVG are made from the samples; the JSON's other members are written aside then,
+     * for their numbers' check */
+    api_buf aside;
+    api_buf_init(&aside);
+    api_buf *answer = out;
+    if (fmt != API_FORMAT_JSON) {
+        out = &aside;
+    }
+    api_answer_start start = api_answer_begin(out);
     api_buf_puts(out, "{\"nominal\":{\"t_s\":");
-    if (isnan(nominal.t_s)) {
+    if (isnan(nominal.t_s)) { /* a nominal shift that did not synchronize */
         api_buf_puts(out, "null");
     } else {
         api_buf_number(out, nominal.t_s);
@@ -570,6 +540,23 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
     for (int k = 0; k < (req.shift != NULL ? FAIL_KINDS : FAIL_PLAN_KINDS); k++) {
         api_buf_printf(out, ",\"%s\":%zu", fail_names[k], fails[k]);
     }
+    if (out == &aside) {
+        int status = c.arena.failed ? 503 : 200;
+        bool finite = aside.nonfinite == 0;
+        status = aside.failed ? 503 : status;
+        api_buf_free(&aside);
+        out = answer;
+        if (status == 200 && !finite) {
+            api_problem_range(out, &c.arena, "", "a number of the answer");
+            status = 422;
+        } else if (status == 200) {
+            status = api_render_answer(render(out, fmt, lim, ts, n, job.pts, sorted), out, out->len,
+                                       lim, "writing its answer");
+        }
+        cJSON_Delete(grad);
+        api_ctx_free(&c);
+        return status;
+    }
     api_buf_puts(out, "},\"samples\":{\"t_s\":[");
     for (size_t i = 0; i < n; i++) {
         if (i) {
@@ -587,8 +574,8 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_buf *ou
     }
     api_buf_puts(out, "}}");
     cJSON_Delete(grad);
-    int status = c.arena.failed ? 503 : 200;
-    (void)start;
+    int status =
+        c.arena.failed ? 503 : api_answer_end(out, start, &c.arena, "", "a figure of the study");
     api_ctx_free(&c);
     return status;
 }

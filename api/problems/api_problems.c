@@ -37,14 +37,13 @@ void api_problem_work_limit(api_buf *out) {
     api_write_problem(out, 422, "/problems/work-limit", "Work limit reached", detail, NULL, NULL);
 }
 
-void api_problem_control_above(api_buf *out, api_arena *arena, const char *prefix, double peak,
+void api_problem_control_above(api_buf *out, api_arena *arena, const char *pointer, double peak,
                                double at, double max) {
     api_problems probs;
     api_problems_init(&probs, arena, 1);
-    char ptr[512];
-    snprintf(ptr, sizeof ptr, "%s/loads/control", prefix);
-    api_problem_add(&probs, ptr, "reaches %.17g N*m at t = %.17g s, above control_max = %.17g N*m",
-                    peak, at, max);
+    api_problem_add(&probs, pointer,
+                    "reaches %.17g N*m at t = %.17g s, above control_max = %.17g N*m", peak, at,
+                    max);
     api_write_problem(out, 422, "/problems/control-above-max", "Control torque above control_max",
                       "the control torque exceeds control_max before synchronization", &probs,
                       NULL);
@@ -58,6 +57,27 @@ void api_problem_budget(api_buf *out, const api_limits *lim, size_t done, size_t
              "split it into smaller requests",
              lim->max_request_seconds, done, total, what);
     api_write_problem(out, 422, "/problems/work-limit", "Work limit reached", detail, NULL, NULL);
+}
+
+void api_problem_deadline(api_buf *out, const api_limits *lim, const char *what) {
+    char detail[256];
+    snprintf(detail, sizeof detail,
+             "the request took more than its %g s (max-request-seconds) while %s; ask for less "
+             "or split it into smaller requests",
+             lim->max_request_seconds, what);
+    api_write_problem(out, 422, "/problems/work-limit", "Work limit reached", detail, NULL, NULL);
+}
+
+void api_problem_answer_size(api_buf *out, const api_limits *lim, size_t bytes, const char *why) {
+    char detail[320], extra[96];
+    snprintf(detail, sizeof detail,
+             "the answer could take up to %zu bytes (%s), more than the server's %zu "
+             "(max-answer-bytes); ask for less or split the request",
+             bytes, why, lim->max_answer_bytes);
+    snprintf(extra, sizeof extra, "\"answer_bytes\":%zu,\"max_answer_bytes\":%zu", bytes,
+             lim->max_answer_bytes);
+    api_write_problem(out, 422, "/problems/answer-too-large", "Answer too large", detail, NULL,
+                      extra);
 }
 
 void api_problem_range(api_buf *out, api_arena *arena, const char *prefix, const char *what) {
@@ -76,6 +96,21 @@ void api_problem_range(api_buf *out, api_arena *arena, const char *prefix, const
              what);
     api_write_problem(out, 422, "/problems/out-of-range", "Result out of range", detail, &probs,
                       NULL);
+}
+
+api_answer_start api_answer_begin(const api_buf *out) {
+    return (api_answer_start){out->len, out->nonfinite};
+}
+
+int api_answer_end(api_buf *out, api_answer_start start, api_arena *arena, const char *prefix,
+                   const char *what) {
+    if (out->nonfinite == start.nonfinite) {
+        return 200;
+    }
+    out->len = start.len;
+    out->nonfinite = start.nonfinite;
+    api_problem_range(out, arena, prefix, what);
+    return 422;
 }
 
 void api_problem_response(api_response *resp, int status, const char *type, const char *title,

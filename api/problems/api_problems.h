@@ -38,15 +38,38 @@ void api_problem_invalid(api_buf *out, const api_problems *probs);
 void api_problem_no_root(api_buf *out, double horizon, double mean_net);
 /* 422 work-limit: the t_s search ran out of steps. */
 void api_problem_work_limit(api_buf *out);
-/* 422 control-above-max: the control reaches peak (N*m) at `at` (s), above max. */
-void api_problem_control_above(api_buf *out, api_arena *arena, const char *prefix, double peak,
+/* 422 control-above-max: the control reaches peak (N*m) at `at` (s), above max; the problem
+ * names `pointer`, the control's profile as the request gave it (/loads/control, or
+ * /actuation/shift_force where an actuation produces the control). */
+void api_problem_control_above(api_buf *out, api_arena *arena, const char *pointer, double peak,
                                double at, double max);
 /* 422 work-limit: the request's time budget ran out after `done` of `total` `what`. */
 void api_problem_budget(api_buf *out, const api_limits *lim, size_t done, size_t total,
                         const char *what);
+/* 422 work-limit: the request's time budget ran out while doing `what` (its t_s searches,
+ * writing its answer). */
+void api_problem_deadline(api_buf *out, const api_limits *lim, const char *what);
+/* 422 answer-too-large: the answer could take `bytes`, more than max-answer-bytes; `why` says
+ * what makes it that large. */
+void api_problem_answer_size(api_buf *out, const api_limits *lim, size_t bytes, const char *why);
 /* 422 out-of-range: a result over- or underflows double precision; names the members under
  * prefix that set the scales (inertia, speed, loads). */
 void api_problem_range(api_buf *out, api_arena *arena, const char *prefix, const char *what);
+
+/* Where an answer begins in its buffer, so that it can be taken back (api_answer_end). */
+typedef struct {
+    size_t len, nonfinite;
+} api_answer_start;
+
+api_answer_start api_answer_begin(const api_buf *out);
+/*
+ * The end of a 200 answer written to out since start: 200, or, when a number of it was not
+ * finite (api_buf_number wrote null), the answer taken back and replaced by the 422 out-of-range
+ * document about `what` (pointers under prefix), and 422. The promise of every endpoint: no
+ * null where the contract says number.
+ */
+int api_answer_end(api_buf *out, api_answer_start start, api_arena *arena, const char *prefix,
+                   const char *what);
 
 /*
  * A problem document with no `errors` member: status, a stable type ("/problems/not-found"),

@@ -1,29 +1,101 @@
-/* api_render.h - an answer in another form: CSV (RFC 4180) and SVG figures of every endpoint. */
+/* api_render.h - an answer in another form: CSV (RFC 4180) and SVG figures, from the core's
+ * results. */
 #ifndef API_RENDER_H
 #define API_RENDER_H
 
-#include "../request/api_request.h"
+#include "../encode/api_encode.h"
 
-/* ---- Other forms of an answer (api_render.c, api_csv.c, api_svg.c) -------------------------- */
+/*
+ * The renderers write a 200 answer as CSV or SVG straight from what the endpoint solved (never
+ * by reading its JSON back), every number exactly the double the JSON would print, so that the
+ * memory they take is about the size of what they write. They check lim's deadline and executor
+ * (api_stop_requested) every 1024 rows and between series, and return:
+ */
+typedef enum {
+    API_RENDER_DONE,      /* out holds the answer */
+    API_RENDER_NO_MEMORY, /* a 503: memory ran out */
+    API_RENDER_STOPPED    /* the request's time ran out, or it was stopped: out is to be dropped */
+} api_render_status;
 
-/* What a renderer has: the request as parsed and decoded, and the JSON answer as parsed. */
+/* A solved plan: the decoded request (its loads give M_F and Q_c at each instant, the control
+ * as solved), the plan, its design figures (NULL without actuation), and for an inverse its
+ * target (s; 0 for a plan). */
 typedef struct {
-    api_endpoint ep;
-    const cJSON *request, *answer;
-    const api_limits *lim;
-} api_render_input;
+    const api_request *req;
+    const sync_plan *plan;
+    const sync_design *design;
+    double target;
+} api_plan_view;
 
-/* The values of M_F and Q_c = M_F - M_v - M_d at the answer's trajectory instants, for a plan
- * answer to a plan (or inverse) request; NULL arrays (and false) without a trajectory. Arena. */
-bool api_render_loads(const api_render_input *in, const cJSON *plan, const cJSON *plan_request,
-                      double scale, api_arena *arena, double **control, double **comfort,
-                      size_t *n);
+/* A sweep: one or two axes (parameter pointer and values), t_s of every point by the first
+ * axis, and per point 0 where t_s holds or the index of its reason code in codes. */
+typedef struct {
+    size_t n_axes;
+    const char *parameter[2];
+    const double *values[2];
+    size_t count[2];
+    const double *t_s;
+    const unsigned char *reason;
+    const char *const *codes;
+} api_sweep_view;
 
-/* CSV and SVG of a 200 answer into out; false (out untouched) when memory ran out. */
-bool api_render_csv(const api_render_input *in, api_buf *out);
-bool api_render_svg(const api_render_input *in, api_buf *out);
+/* One plan of a batch as its CSV row and figure need it. */
+typedef struct {
+    int status;    /* 200, or the status of its problem document */
+    char type[48]; /* the problem's type when status is not 200, else "" */
+    double t_s, comfort_mean, comfort_max, rms_sleeve_ring, rms_ring_gear, speed_residual;
+    bool has_residual; /* check.speed_residual is a number (else null) */
+} api_batch_row;
 
-/* ---- The SVG writer every figure uses (api_svg_kit.c) --------------------------------------- */
+api_render_status api_render_plan(api_buf *out, api_format fmt, const api_limits *lim,
+                                  const api_plan_view *v);
+api_render_status api_render_sweep(api_buf *out, api_format fmt, const api_limits *lim,
+                                   const api_sweep_view *v);
+/* The front at `points` points (sync_pareto_front_point), the optima and the bound of U_F. */
+api_render_status api_render_pareto(api_buf *out, api_format fmt, const api_limits *lim,
+                                    const sync_pareto *p, size_t points);
+api_render_status api_render_batch(api_buf *out, api_format fmt, const api_limits *lim,
+                                   const api_batch_row *rows, size_t n);
+/* A study's n samples of t_s (NaN where a sample has none); the figure's histogram has `bins`
+ * bins over the sorted ones, as the JSON's summary does. */
+api_render_status api_render_tolerance(api_buf *out, api_format fmt, const api_limits *lim,
+                                       const double *t_s, size_t n, size_t bins);
+
+/* ---- The whole shift (api_render_shift.c) ---------------------------------------------- */
+
+/* What a sweep or a study keeps of one shift (api_shift_points.c fills it). */
+typedef struct {
+    sync_status status;    /* SYNC_OK, or why there is no shift */
+    unsigned char outcome; /* sync_shift_outcome */
+    bool has_sync;         /* phase 3 had a plan: t_s */
+    bool reached_dogs, contact, stall, bump_high;
+    double t_s, shift_time, sync_peak, bump_peak; /* s, s, N, N (NaN where none) */
+    double bump_probability; /* with a distribution at the point: the touching share */
+} api_shift_point;
+
+/* A solved shift: its decoded request, result, trajectory (NULL without samples) and second-bump
+ * distribution (NULL without one). */
+typedef struct {
+    const api_request *req;
+    const sync_shift_result *r;
+    const sync_shift_trace *tr;
+    const api_bump_distribution *dist;
+} api_shift_view;
+
+/* /v1/shift as CSV (a row per trajectory instant) or SVG (the force against the travel with the
+ * phases on it, and the speeds or the second bump over the dogs' position). */
+api_render_status api_render_shift(api_buf *out, api_format fmt, const api_limits *lim,
+                                   const api_shift_view *v);
+/* A one-axis sweep of shifts as SVG: the sync force and second-bump peaks, the shift time and
+ * (with a distribution) the bump probability against the parameter; pts by the axis's values. */
+api_render_status api_svg_shift_sweep(api_buf *out, const api_sweep_view *v,
+                                      const api_shift_point *pts);
+/* A study of shifts as SVG: the histogram of the second-bump peaks of the n samples (NaN where a
+ * sample touched no dog chamfer) and the bump probability (NaN when none reached the dogs). */
+api_render_status api_svg_shift_tolerance(api_buf *out, const double *peaks, size_t n, size_t bins,
+                                          double bump_probability);
+
+/* ---- The SVG writer every figure uses (api_svg_kit.c) ------------------------------------- */
 
 #define API_SVG_W 800 /* a figure's size, px */
 #define API_SVG_H 500
@@ -37,7 +109,7 @@ typedef struct {
 
 /* The plot area of a one-panel figure, width px wide, its ranges empty (api_svg_range widens). */
 api_svg_panel api_svg_plot_area(double width);
-/* Data to pixels. */
+/* Data to pixels (the middle of an empty range; never beyond a million pixels). */
 double api_svg_px(const api_svg_panel *p, double x);
 double api_svg_py(const api_svg_panel *p, double y);
 /* Text, XML-escaped. */
@@ -49,7 +121,7 @@ void api_svg_axes(api_buf *b, const api_svg_panel *p, const char *xlabel, const 
 /* A polyline series (broken at non-finite values) in a g with data-series = name. */
 void api_svg_series(api_buf *b, const api_svg_panel *p, const double *x, const double *y, size_t n,
                     const char *name, const char *colour, bool dots);
-/* A dashed vertical marker with its label in row `row` of the frame's foot. */
+/* A dashed vertical marker with its label in row `row` (0 the lowest) of the frame's foot. */
 void api_svg_vline(api_buf *b, const api_svg_panel *p, double x, const char *colour,
                    const char *label, int row);
 /* A legend in the panel's top right. */
@@ -58,15 +130,35 @@ void api_svg_legend(api_buf *b, const api_svg_panel *p, const char *const *names
 /* The document's start with its title, and its end. */
 void api_svg_begin(api_buf *b, const char *title);
 void api_svg_end(api_buf *b);
-/* The numbers of a JSON array into arena memory (NaN for null); *n its length. */
-double *api_svg_numbers(const cJSON *arr, api_arena *a, size_t *n);
+/* n doubles of arena memory (NULL, and the arena failed, when it ran out). */
+double *api_svg_doubles(api_arena *a, size_t n);
+/* A histogram of the non-NaN values of x[0 .. n) in `bins` bins, as a tolerance summary bins
+ * them, with p5, p50 and p95 marked; `empty` said when there is none, `note` (may be NULL)
+ * written in the frame. */
+void api_svg_histogram(api_buf *b, api_arena *a, const double *x, size_t n, size_t bins,
+                       const char *title, const char *xlabel, const char *empty, const char *note);
+/* The end of a figure drawn with arena a: DONE, or NO_MEMORY when a or out failed. */
+api_render_status api_svg_finished(api_arena *a, const api_buf *out);
 /* Five colours the figures share. */
 extern const char *const api_svg_palette[5];
 
-/* The figure and the rows of a /v1/shift answer (api_render_shift.c). */
-void api_svg_shift(const api_render_input *in, api_buf *out, api_arena *a);
-/* A one-axis sweep of shifts: the peaks, the shift time and the bump probability. */
-void api_svg_shift_sweep(const cJSON *ans, api_buf *out, api_arena *a);
-void api_csv_shift(const api_render_input *in, api_buf *out);
+/* ---- The two writers (api_csv.c, api_svg.c), and what they share (api_render_loads.c) ---- */
+
+api_render_status api_csv_plan(api_buf *out, const api_limits *lim, const api_plan_view *v);
+api_render_status api_csv_sweep(api_buf *out, const api_limits *lim, const api_sweep_view *v);
+api_render_status api_csv_pareto(api_buf *out, const api_limits *lim, const sync_pareto *p,
+                                 size_t points);
+api_render_status api_csv_batch(api_buf *out, const api_limits *lim, const api_batch_row *rows,
+                                size_t n);
+api_render_status api_csv_tolerance(api_buf *out, const api_limits *lim, const double *t_s,
+                                    size_t n);
+api_render_status api_svg_plan(api_buf *out, const api_limits *lim, const api_plan_view *v);
+api_render_status api_svg_sweep(api_buf *out, const api_limits *lim, const api_sweep_view *v);
+api_render_status api_svg_pareto(api_buf *out, const sync_pareto *p, size_t points);
+api_render_status api_svg_batch(api_buf *out, const api_batch_row *rows, size_t n);
+api_render_status api_svg_tolerance(api_buf *out, const double *t_s, size_t n, size_t bins);
+
+/* M_F and Q_c = M_F - M_v - M_d of a decoded request at time t (s), N*m. */
+void api_render_loads_at(const api_request *req, double t, double *control, double *comfort);
 
 #endif

@@ -5,78 +5,81 @@
 #include <stdio.h>
 #include <string.h>
 
-static const cJSON *get(const cJSON *n, const char *k) {
-    return cJSON_GetObjectItemCaseSensitive(n, k);
-}
-
-static double num(const cJSON *n, const char *k, double fallback) {
-    const cJSON *v = get(n, k);
-    return cJSON_IsNumber(v) ? v->valuedouble : fallback;
-}
-
 /* ---- CSV: one row per trajectory instant -------------------------------------------------- */
 
-void api_csv_shift(const api_render_input *in, api_buf *b) {
-    static const char *const cols[] = {"phase",
-                                       "t (s)",
-                                       "x (m)",
-                                       "v (m/s)",
-                                       "force_sleeve (N)",
-                                       "force_lever (N)",
-                                       "force_contact (N)",
-                                       "speed_sleeve (rad/s)",
-                                       "speed_ring (rad/s)",
-                                       "speed_gear (rad/s)",
-                                       "ring_angle (rad)"};
-    for (size_t i = 0; i < 11; i++) {
+#define SHIFT_COLUMNS 11
+
+static api_render_status shift_csv(api_buf *b, const api_limits *lim, const api_shift_view *v) {
+    static const char *const cols[SHIFT_COLUMNS] = {"phase",
+                                                    "t (s)",
+                                                    "x (m)",
+                                                    "v (m/s)",
+                                                    "force_sleeve (N)",
+                                                    "force_lever (N)",
+                                                    "force_contact (N)",
+                                                    "speed_sleeve (rad/s)",
+                                                    "speed_ring (rad/s)",
+                                                    "speed_gear (rad/s)",
+                                                    "ring_angle (rad)"};
+    for (size_t i = 0; i < SHIFT_COLUMNS; i++) {
         api_buf_puts(b, i ? "," : "");
         api_buf_puts(b, cols[i]);
     }
     api_buf_puts(b, "\r\n");
-    const cJSON *tr = get(in->answer, "trajectory");
+    const sync_shift_trace *tr = v->tr;
     if (tr == NULL) {
-        return; /* samples 0: the header alone */
+        return b->failed ? API_RENDER_NO_MEMORY : API_RENDER_DONE; /* samples 0: the header */
     }
-    const cJSON *f = get(tr, "force"), *w = get(tr, "speed");
-    const cJSON *col[11] = {get(tr, "phase"),  get(tr, "t"),         get(tr, "x"),
-                            get(tr, "v"),      get(f, "sleeve"),     get(f, "lever"),
-                            get(f, "contact"), get(w, "sleeve"),     get(w, "ring"),
-                            get(w, "gear"),    get(tr, "ring_angle")};
-    const cJSON *cell[11];
-    for (int j = 0; j < 11; j++) {
-        cell[j] = col[j] ? col[j]->child : NULL;
-    }
-    while (cell[0] != NULL) {
-        for (int j = 0; j < 11; j++) {
-            if (j) {
-                api_buf_putc(b, ',');
-            }
-            if (cJSON_IsNumber(cell[j])) {
+    const double *col[SHIFT_COLUMNS - 1] = {tr->t,      tr->x,         tr->v,        tr->force,
+                                            tr->lever,  tr->contact,   tr->w_sleeve, tr->w_ring,
+                                            tr->w_gear, tr->ring_angle};
+    for (size_t i = 0; i < tr->n; i++) {
+        if (i > 0 && i % 1024 == 0 && api_stop_requested(lim)) {
+            return API_RENDER_STOPPED;
+        }
+        api_buf_printf(b, "%d", tr->phase[i] + 1);
+        for (int j = 0; j < SHIFT_COLUMNS - 1; j++) {
+            api_buf_putc(b, ',');
+            if (col[j] != NULL) { /* as the JSON prints it */
                 char t[API_DOUBLE_MAX];
-                api_buf_put(b, t, api_format_double(cell[j]->valuedouble, t));
+                api_buf_put(b, t, api_format_double(col[j][i], t));
             }
-            cell[j] = cell[j] ? cell[j]->next : NULL;
         }
         api_buf_puts(b, "\r\n");
     }
+    return b->failed ? API_RENDER_NO_MEMORY : API_RENDER_DONE;
 }
 
 /* ---- SVG: the force-travel curve with the phases on it ------------------------------------ */
 
-static const char *const phase_short[7] = {"1 free travel", "2 presync",  "3 blocking",
-                                           "4 unblocking",  "5 free fly", "6 second bump",
-                                           "7 engagement"};
+static const char *const phase_short[SYNC_PHASES] = {"1 free travel", "2 presync",  "3 blocking",
+                                                     "4 unblocking",  "5 free fly", "6 second bump",
+                                                     "7 engagement"};
+
+/* The warning codes of a shift in the JSON's order, for the figure's foot. */
+static const struct {
+    unsigned bit;
+    const char *code;
+} warning_codes[] = {{SYNC_SHIFT_WARN_CLASH, "clash"},
+                     {SYNC_SHIFT_WARN_BUMP_HIGH, "second_bump_high"},
+                     {SYNC_SHIFT_WARN_STALL, "tooth_on_tooth_stall"},
+                     {SYNC_SHIFT_WARN_SELF_LOCKING, "chamfer_self_locking"},
+                     {SYNC_SHIFT_WARN_NOT_ENGAGED, "not_engaged"},
+                     {SYNC_SHIFT_WARN_PRESYNCED, "presynchronized"},
+                     {SYNC_SHIFT_WARN_IMPACTS_OMITTED, "impacts_omitted"}};
 
 /* Bands of the phases along the travel (mm), numbered, alternately shaded; phase 3 (which
  * stands at one position) a line. */
-static void phase_bands(api_buf *b, const api_svg_panel *p, const cJSON *phases) {
+static void phase_bands(api_buf *b, const api_svg_panel *p, const sync_shift_result *r) {
     api_buf_puts(b, "<g class=\"phases\" data-series=\"phases\">");
-    const cJSON *ph;
     int k = 0;
-    cJSON_ArrayForEach(ph, phases) {
-        int n = (int)num(ph, "phase", 0);
-        double x0 = 1e3 * num(ph, "x_start", 0), x1 = 1e3 * num(ph, "x_end", 0);
-        double a = api_svg_px(p, x0), z = api_svg_px(p, x1);
+    for (int ph = 0; ph < SYNC_PHASES; ph++) {
+        const sync_shift_phase_result *q = &r->phase[ph];
+        if (!q->reached) {
+            continue;
+        }
+        int n = ph + 1;
+        double a = api_svg_px(p, 1e3 * q->x0), z = api_svg_px(p, 1e3 * q->x1);
         if (z - a < 0.5) { /* the sleeve stands: a line */
             api_buf_printf(b,
                            "<line x1=\"%.3f\" y1=\"%.3f\" x2=\"%.3f\" y2=\"%.3f\" stroke=\"#999\" "
@@ -128,160 +131,165 @@ static void mark(api_buf *b, const api_svg_panel *p, double x, double y, const c
 }
 
 /* The lower panel: the three speeds over time, the phases' starts marked. */
-static void speeds_panel(api_buf *b, api_svg_panel *p, const cJSON *tr, const cJSON *phases,
-                         api_arena *a) {
-    size_t n, m;
-    double *t = api_svg_numbers(get(tr, "t"), a, &n);
-    static const char *const bodies[3] = {"sleeve", "ring", "gear"};
+static void speeds_panel(api_buf *b, api_svg_panel *p, const sync_shift_trace *tr,
+                         const sync_shift_result *r) {
     static const char *const names[3] = {"speed sleeve", "speed ring", "speed gear"};
-    double *w[3];
-    api_svg_range(t, n, &p->xmin, &p->xmax);
+    const double *w[3] = {tr->w_sleeve, tr->w_ring, tr->w_gear};
+    size_t n = tr->n;
+    api_svg_range(tr->t, n, &p->xmin, &p->xmax);
     for (int i = 0; i < 3; i++) {
-        w[i] = api_svg_numbers(get(get(tr, "speed"), bodies[i]), a, &m);
-        api_svg_range(w[i], m, &p->ymin, &p->ymax);
+        api_svg_range(w[i], n, &p->ymin, &p->ymax);
     }
     api_svg_axes(b, p, "time t (s)", "speed (rad/s)");
     for (int i = 0; i < 3; i++) {
-        api_svg_series(b, p, t, w[i], n, names[i], api_svg_palette[i], false);
+        api_svg_series(b, p, tr->t, w[i], n, names[i], api_svg_palette[i], false);
     }
-    const cJSON *ph;
-    cJSON_ArrayForEach(ph, phases) {
-        int k = (int)num(ph, "phase", 0);
-        if (k == 4 || k == 7) { /* the start of the end game and the engagement */
+    static const int marked[2] = {SYNC_PHASE_UNBLOCKING, SYNC_PHASE_ENGAGEMENT};
+    for (int i = 0; i < 2; i++) { /* the start of the end game and the engagement */
+        if (r->phase[marked[i]].reached) {
             char lab[8];
-            snprintf(lab, sizeof lab, "%d", k);
-            api_svg_vline(b, p, num(ph, "start", 0), "#777", lab, 0);
+            snprintf(lab, sizeof lab, "%d", marked[i] + 1);
+            api_svg_vline(b, p, r->phase[marked[i]].t0, "#777", lab, 0);
         }
     }
     legend_row(b, p->left, p->top - 8, names, api_svg_palette, 3);
 }
 
+/* The bump probability of a distribution: the touching share of the positions that reached the
+ * dogs (NaN when none did), as the JSON's. */
+static double bump_probability(const api_bump_distribution *d) {
+    size_t reached = 0, touched = 0;
+    for (size_t i = 0; i < d->n; i++) {
+        reached += d->state[i] <= API_BUMP_STALL;
+        touched += d->state[i] == API_BUMP_CONTACT || d->state[i] == API_BUMP_STALL;
+    }
+    return reached > 0 ? (double)touched / (double)reached : (double)NAN;
+}
+
 /* The lower panel of a distribution: the second bump's peak over the dogs' position. */
-static void distribution_panel(api_buf *b, api_svg_panel *p, const cJSON *dist, api_arena *a) {
-    const cJSON *pos = get(dist, "positions");
-    size_t n, m;
-    double *x = api_svg_numbers(get(pos, "position"), a, &n);
-    double *y = api_svg_numbers(get(pos, "peak"), a, &m);
-    api_svg_range(x, n, &p->xmin, &p->xmax);
+static void distribution_panel(api_buf *b, api_svg_panel *p, const api_bump_distribution *d,
+                               api_arena *a) {
+    size_t n = d->n;
+    double *y = api_svg_doubles(a, n);
+    if (y == NULL) {
+        return;
+    }
+    for (size_t i = 0; i < n; i++) {
+        y[i] = d->state[i] <= API_BUMP_STALL ? d->peak[i] : (double)NAN;
+    }
+    api_svg_range(d->position, n, &p->xmin, &p->xmax);
     p->ymin = 0.0;
-    api_svg_range(y, m, &p->ymin, &p->ymax);
+    api_svg_range(y, n, &p->ymin, &p->ymax);
     p->ymin = 0.0;
     api_svg_axes(b, p, "dog position psi (rad)", "second bump (N)");
-    api_svg_series(b, p, x, y, n < m ? n : m, "second bump over the position", api_svg_palette[1],
+    api_svg_series(b, p, d->position, y, n, "second bump over the position", api_svg_palette[1],
                    true);
     char lab[96];
-    const cJSON *prob = get(dist, "bump_probability");
-    snprintf(lab, sizeof lab, "bump probability %.3g",
-             cJSON_IsNumber(prob) ? prob->valuedouble : 0);
+    double prob = bump_probability(d);
+    snprintf(lab, sizeof lab, "bump probability %.3g", isnan(prob) ? 0.0 : prob);
     const char *names[1] = {lab};
     const char *colours[1] = {api_svg_palette[1]};
     legend_row(b, p->left, p->top - 8, names, colours, 1);
 }
 
-void api_svg_shift(const api_render_input *in, api_buf *b, api_arena *a) {
-    const cJSON *ans = in->answer, *tr = get(ans, "trajectory"), *phases = get(ans, "phases");
+static const char *outcome_name(sync_shift_outcome o) {
+    return o == SYNC_SHIFT_ENGAGED ? "engaged" : o == SYNC_SHIFT_CLASH ? "clash" : "not_engaged";
+}
+
+/* The upper panel's markers: the peaks and where a clash stops the shift. */
+static void peaks_and_clash(api_buf *b, const api_svg_panel *top, const sync_shift_result *r) {
+    char lab[96];
+    if (r->has_plan) {
+        snprintf(lab, sizeof lab, "sync peak %.4g N", r->sync_peak);
+        mark(b, top, 1e3 * r->phase[SYNC_PHASE_BLOCKING].x0, r->sync_peak, "#000", lab,
+             "sync force peak", true);
+    }
+    if (r->phase[SYNC_PHASE_SECOND_BUMP].reached && r->bump_contact) {
+        snprintf(lab, sizeof lab, "second bump %.4g N", r->bump_peak);
+        mark(b, top, 1e3 * r->phase[SYNC_PHASE_SECOND_BUMP].peak_x, r->bump_peak, "#d62728", lab,
+             "second bump peak", false);
+    }
+    if (r->outcome == SYNC_SHIFT_CLASH) {
+        const sync_shift_phase_result *q = r->phase[SYNC_PHASE_BLOCKING].reached
+                                               ? &r->phase[SYNC_PHASE_BLOCKING]
+                                               : &r->phase[SYNC_PHASE_PRESYNC];
+        api_buf_printf(b,
+                       "<g class=\"marker\" data-series=\"clash\"><text x=\"%.3f\" y=\"%.3f\" "
+                       "fill=\"#d62728\" font-weight=\"bold\">clash (%s): the shift stops "
+                       "here</text></g>\n",
+                       api_svg_px(top, 1e3 * q->x1) + 8, top->top + top->height / 2,
+                       r->clash_cause == SYNC_CLASH_SAFETY ? "blocking safety below 1"
+                                                           : "ring not indexed");
+    }
+}
+
+static void shift_svg(api_buf *b, const api_shift_view *v, api_arena *a) {
+    const sync_shift_result *r = v->r;
+    const sync_shift_trace *tr = v->tr;
     char title[128];
     snprintf(title, sizeof title, "Shift: force against sleeve travel (%s, %.4g s)",
-             cJSON_IsString(get(ans, "outcome")) ? get(ans, "outcome")->valuestring : "",
-             num(ans, "shift_time", 0));
+             outcome_name(r->outcome), r->shift_time);
     api_svg_begin(b, title);
-    if (tr == NULL) {
+    if (tr == NULL || tr->n == 0) {
         api_buf_puts(b, "<text x=\"400\" y=\"250\" text-anchor=\"middle\">no trajectory: ask for "
                         "shift.samples to see the force against the travel</text>\n");
         api_svg_end(b);
         return;
     }
-    size_t n, m;
-    double *x = api_svg_numbers(get(tr, "x"), a, &n);
-    double *fc = api_svg_numbers(get(get(tr, "force"), "contact"), a, &m);
-    double *fs = api_svg_numbers(get(get(tr, "force"), "sleeve"), a, &m);
-    if (x == NULL || fc == NULL || fs == NULL) {
-        api_svg_end(b);
+    size_t n = tr->n;
+    double *x = api_svg_doubles(a, n);
+    if (x == NULL) {
         return;
     }
-    for (size_t i = 0; i < n; i++) {
-        x[i] *= 1e3; /* mm, as designers read a travel */
-    }
-    api_svg_panel top = {.left = 80, .top = 50, .width = 690, .height = 220, .clip = 1};
-    top.xmin = 0.0;
-    top.xmax = -HUGE_VAL;
-    top.ymin = 0.0;
-    top.ymax = -HUGE_VAL;
-    api_svg_range(x, n, &top.xmin, &top.xmax);
-    api_svg_range(fc, m, &top.ymin, &top.ymax);
-    api_svg_range(fs, m, &top.ymin, &top.ymax);
-    /* the whole travel, also where a shift stopped short of it */
-    const cJSON *travel = get(get(in->request, "shift"), "travel");
-    if (cJSON_IsNumber(travel)) {
-        double all = 1e3 * travel->valuedouble;
-        api_svg_range(&all, 1, &top.xmin, &top.xmax);
-    }
     double lowest = HUGE_VAL;
-    for (size_t i = 0; i < m; i++) {
-        lowest = fmin(lowest, fmin(fc[i], fs[i]));
+    for (size_t i = 0; i < n; i++) {
+        x[i] = 1e3 * tr->x[i]; /* mm, as designers read a travel */
+        lowest = fmin(lowest, fmin(tr->contact[i], tr->force[i]));
     }
+    api_svg_panel top = {.left = 80,
+                         .top = 50,
+                         .width = 690,
+                         .height = 220,
+                         .clip = 1,
+                         .xmin = 0.0,
+                         .xmax = -HUGE_VAL,
+                         .ymin = 0.0,
+                         .ymax = -HUGE_VAL};
+    api_svg_range(x, n, &top.xmin, &top.xmax);
+    api_svg_range(tr->contact, n, &top.ymin, &top.ymax);
+    api_svg_range(tr->force, n, &top.ymin, &top.ymax);
+    double all = 1e3 * v->req->shift->spec.travel; /* the whole travel, where a shift stopped */
+    api_svg_range(&all, 1, &top.xmin, &top.xmax);
     top.xmin = 0.0;
     top.ymin = lowest >= 0.0 ? 0.0 : top.ymin;
     top.ymax *= 1.12; /* room for the phase numbers */
     api_svg_axes(b, &top, "sleeve travel x (mm)", "force at the sleeve (N)");
-    phase_bands(b, &top, phases);
-    api_svg_series(b, &top, x, fs, n, "force at the sleeve (actuator)", api_svg_palette[0], false);
-    api_svg_series(b, &top, x, fc, n, "contact force (mechanism)", api_svg_palette[1], false);
-    const cJSON *sp = get(ans, "sync_force_peak"), *sb = get(ans, "second_bump");
-    char lab[96];
-    const cJSON *p3 = NULL, *ph;
-    cJSON_ArrayForEach(ph, phases) {
-        if ((int)num(ph, "phase", 0) == 3) {
-            p3 = ph;
-        }
-    }
-    if (cJSON_IsNumber(get(sp, "force")) && p3 != NULL) {
-        snprintf(lab, sizeof lab, "sync peak %.4g N", get(sp, "force")->valuedouble);
-        mark(b, &top, 1e3 * num(p3, "x_start", 0), get(sp, "force")->valuedouble, "#000", lab,
-             "sync force peak", true);
-    }
-    if (cJSON_IsObject(sb) && cJSON_IsTrue(get(sb, "contact"))) {
-        const cJSON *p6 = NULL;
-        cJSON_ArrayForEach(ph, phases) {
-            if ((int)num(ph, "phase", 0) == 6) {
-                p6 = ph;
-            }
-        }
-        snprintf(lab, sizeof lab, "second bump %.4g N", num(sb, "peak", 0));
-        mark(b, &top, 1e3 * num(p6, "peak_x", 0), num(sb, "peak", 0), "#d62728", lab,
-             "second bump peak", false);
-    }
-    const cJSON *clash = get(get(ans, "blocking"), "clash");
-    if (cJSON_IsObject(clash)) {
-        double cx = api_svg_px(&top, 1e3 * num(clash, "x", 0));
-        api_buf_printf(
-            b,
-            "<g class=\"marker\" data-series=\"clash\"><text x=\"%.3f\" y=\"%.3f\" "
-            "fill=\"#d62728\" font-weight=\"bold\">clash (%s): the shift stops here</text>"
-            "</g>\n",
-            cx + 8, top.top + top.height / 2,
-            strcmp(get(clash, "cause")->valuestring, "blocking_safety") == 0
-                ? "blocking safety below 1"
-                : "ring not indexed");
-    }
+    phase_bands(b, &top, r);
+    api_svg_series(b, &top, x, tr->force, n, "force at the sleeve (actuator)", api_svg_palette[0],
+                   false);
+    api_svg_series(b, &top, x, tr->contact, n, "contact force (mechanism)", api_svg_palette[1],
+                   false);
+    peaks_and_clash(b, &top, r);
     static const char *const names[2] = {"force at the sleeve (actuator)",
                                          "contact force (mechanism: detent, chamfers)"};
     legend_row(b, top.left, top.top - 8, names, api_svg_palette, 2);
     /* the phases' names and the warnings, between the panels */
     api_buf_printf(b, "<text x=\"80\" y=\"%.1f\" font-size=\"11\" fill=\"#555\">", 320.0);
-    for (int i = 0; i < 7; i++) {
+    for (int i = 0; i < SYNC_PHASES; i++) {
         api_buf_puts(b, i ? "  \xc2\xb7  " : "");
         api_svg_text(b, phase_short[i]);
     }
     api_buf_puts(b, "</text>\n");
-    const cJSON *w;
     int row = 0;
-    cJSON_ArrayForEach(w, get(ans, "warnings")) {
+    for (size_t k = 0; k < sizeof warning_codes / sizeof warning_codes[0]; k++) {
+        if (!(r->warnings & warning_codes[k].bit)) {
+            continue;
+        }
         api_buf_printf(b,
                        "<text class=\"warning\" x=\"%.1f\" y=\"%.1f\" font-size=\"12\" "
                        "fill=\"#d62728\" text-anchor=\"end\">warning: ",
                        770.0 - 150.0 * row, 335.0);
-        api_svg_text(b, get(w, "code")->valuestring);
+        api_svg_text(b, warning_codes[k].code);
         api_buf_puts(b, "</text>\n");
         row++;
     }
@@ -294,34 +302,48 @@ void api_svg_shift(const api_render_input *in, api_buf *b, api_arena *a) {
                          .ymin = HUGE_VAL,
                          .ymax = -HUGE_VAL,
                          .clip = 2};
-    const cJSON *dist = get(ans, "second_bump_distribution");
-    if (dist != NULL) {
-        distribution_panel(b, &bot, dist, a);
+    if (v->dist != NULL) {
+        distribution_panel(b, &bot, v->dist, a);
     } else {
-        speeds_panel(b, &bot, tr, phases, a);
+        speeds_panel(b, &bot, tr, r);
     }
     api_svg_end(b);
 }
 
-/* ---- SVG: a sweep of shifts over one parameter -------------------------------------------- */
+api_render_status api_render_shift(api_buf *out, api_format fmt, const api_limits *lim,
+                                   const api_shift_view *v) {
+    if (fmt == API_FORMAT_CSV) {
+        return shift_csv(out, lim, v);
+    }
+    api_arena a;
+    api_arena_init(&a);
+    shift_svg(out, v, &a);
+    return api_svg_finished(&a, out);
+}
 
-void api_svg_shift_sweep(const cJSON *ans, api_buf *b, api_arena *a) {
-    const cJSON *ax = cJSON_GetArrayItem(get(ans, "axes"), 0), *sh = get(ans, "shift");
-    size_t n, m;
-    double *x = api_svg_numbers(get(ax, "values"), a, &n);
-    double *sync = api_svg_numbers(get(sh, "sync_force_peak"), a, &m);
-    double *bump = api_svg_numbers(get(sh, "second_bump_peak"), a, &m);
-    double *time = api_svg_numbers(get(sh, "shift_time"), a, &m);
-    double *prob = api_svg_numbers(get(sh, "bump_probability"), a, &m);
-    if (x == NULL || sync == NULL || bump == NULL || time == NULL || prob == NULL) {
+/* ---- SVG: a sweep of shifts over one parameter, a study of shifts ------------------------- */
+
+static void shift_sweep_svg(api_buf *b, const api_sweep_view *v, const api_shift_point *pts,
+                            api_arena *a) {
+    size_t n = v->count[0];
+    double *sync = api_svg_doubles(a, n), *bump = api_svg_doubles(a, n);
+    double *time = api_svg_doubles(a, n), *prob = api_svg_doubles(a, n);
+    if (sync == NULL || bump == NULL || time == NULL || prob == NULL) {
         return;
     }
     bool has_prob = false;
-    for (size_t i = 0; i < m; i++) {
+    for (size_t i = 0; i < n; i++) { /* what the JSON's shift member holds, null as NaN */
+        const api_shift_point *p = &pts[i];
+        bool ok = p->status == SYNC_OK;
+        sync[i] = ok && p->has_sync ? p->sync_peak : (double)NAN;
+        bump[i] = ok && p->reached_dogs ? p->bump_peak : (double)NAN;
+        time[i] = ok ? p->shift_time : (double)NAN;
+        prob[i] = ok ? p->bump_probability : (double)NAN;
         has_prob |= isfinite(prob[i]);
     }
+    const double *x = v->values[0];
     api_svg_begin(b, "Sweep of shifts: the peaks and the shift time against the parameter");
-    const char *param = get(ax, "parameter")->valuestring;
+    const char *param = v->parameter[0];
     api_svg_panel top = {.left = 80,
                          .top = 50,
                          .width = 690,
@@ -332,8 +354,8 @@ void api_svg_shift_sweep(const cJSON *ans, api_buf *b, api_arena *a) {
                          .ymin = 0.0,
                          .ymax = -HUGE_VAL};
     api_svg_range(x, n, &top.xmin, &top.xmax);
-    api_svg_range(sync, m, &top.ymin, &top.ymax);
-    api_svg_range(bump, m, &top.ymin, &top.ymax);
+    api_svg_range(sync, n, &top.ymin, &top.ymax);
+    api_svg_range(bump, n, &top.ymin, &top.ymax);
     top.ymin = 0.0;
     api_svg_axes(b, &top, param, "force (N)");
     static const char *const fnames[2] = {"sync force peak", "second bump peak"};
@@ -347,7 +369,7 @@ void api_svg_shift_sweep(const cJSON *ans, api_buf *b, api_arena *a) {
     mid.clip = 2;
     mid.ymin = HUGE_VAL;
     mid.ymax = -HUGE_VAL;
-    api_svg_range(time, m, &mid.ymin, &mid.ymax);
+    api_svg_range(time, n, &mid.ymin, &mid.ymax);
     api_svg_axes(b, &mid, param, "shift time (s)");
     static const char *const tname[1] = {"shift time"};
     static const char *const tcolour[1] = {"#2ca02c"};
@@ -367,4 +389,28 @@ void api_svg_shift_sweep(const cJSON *ans, api_buf *b, api_arena *a) {
         legend_row(b, bot.left, bot.top - 8, pname, pcolour, 1);
     }
     api_svg_end(b);
+}
+
+api_render_status api_svg_shift_sweep(api_buf *out, const api_sweep_view *v,
+                                      const api_shift_point *pts) {
+    api_arena a;
+    api_arena_init(&a);
+    shift_sweep_svg(out, v, pts, &a);
+    return api_svg_finished(&a, out);
+}
+
+api_render_status api_svg_shift_tolerance(api_buf *out, const double *peaks, size_t n, size_t bins,
+                                          double bump_probability) {
+    api_arena a;
+    api_arena_init(&a);
+    char note[128];
+    snprintf(note, sizeof note,
+             "bump probability %.3g: the share of the shifts reaching the dogs that touched a "
+             "chamfer",
+             bump_probability);
+    api_svg_histogram(out, &a, peaks, n, bins,
+                      "Tolerance study of shifts: distribution of the second bump",
+                      "second bump peak (N)", "no sample touched a dog chamfer",
+                      isnan(bump_probability) ? NULL : note);
+    return api_svg_finished(&a, out);
 }

@@ -1,32 +1,52 @@
-/* api_svg.c - SVG figures of every answer, written here: axes, ticks, series, legend, heat map. */
+/* api_svg.c - SVG figures of every answer: plan, sweep, front, study, batch (api_svg_kit.c draws).
+ */
 #include "api_render.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
-static const cJSON *svg_get(const cJSON *n, const char *k) {
-    return cJSON_GetObjectItemCaseSensitive(n, k);
-}
-
 /* Plan: speeds against time with t_s, and the internal torques with M_F below. */
-static void plan_svg(const api_render_input *in, const cJSON *plan, const cJSON *request,
-                     double scale, double target, api_buf *b, api_arena *a) {
+static api_render_status plan_svg(const api_plan_view *v, const api_limits *lim, api_buf *b,
+                                  api_arena *a) {
     api_svg_begin(b, "Synchronization: speeds and torques");
-    const cJSON *tr = svg_get(plan, "trajectory");
-    double t_s = svg_get(plan, "t_s")->valuedouble;
-    if (tr == NULL) {
+    double t_s = v->plan->t_s, target = v->target;
+    size_t n = v->req->samples;
+    if (n == 0) {
         api_buf_printf(b,
                        "<text x=\"400\" y=\"250\" text-anchor=\"middle\">t_s = %.6g s (no "
                        "trajectory: ask for samples to see it)</text>\n",
                        t_s);
         api_svg_end(b);
-        return;
+        return API_RENDER_DONE;
     }
-    size_t n, m;
-    double *t = api_svg_numbers(svg_get(tr, "t"), a, &n);
-    static const char *const bodies[3] = {"sleeve", "ring", "gear"};
-    double *w[3], *trq[3];
+    /* the trajectory's columns as the figure draws them: t, three speeds, two torques, M_F */
+    double *t = api_svg_doubles(a, n),
+           *w[3] = {api_svg_doubles(a, n), api_svg_doubles(a, n), api_svg_doubles(a, n)};
+    double *trq[3] = {api_svg_doubles(a, n), api_svg_doubles(a, n), api_svg_doubles(a, n)};
+    if (a->failed) {
+        return API_RENDER_NO_MEMORY;
+    }
+    double rows[API_TRAJECTORY_BLOCK * API_TRAJECTORY_COLUMNS];
+    for (size_t start = 0; start < n; start += API_TRAJECTORY_BLOCK) {
+        if (start > 0 && start % 1024 == 0 && api_stop_requested(lim)) {
+            return API_RENDER_STOPPED;
+        }
+        size_t m = n - start < API_TRAJECTORY_BLOCK ? n - start : API_TRAJECTORY_BLOCK;
+        api_trajectory_rows(v->plan, n, start, m, rows);
+        for (size_t i = 0; i < m; i++) {
+            const double *r = rows + i * API_TRAJECTORY_COLUMNS;
+            size_t k = start + i;
+            double qc;
+            t[k] = r[0];
+            for (int q = 0; q < 3; q++) {
+                w[q][k] = r[4 + q];
+            }
+            trq[0][k] = r[7];
+            trq[1][k] = r[8];
+            api_render_loads_at(v->req, r[0], &trq[2][k], &qc);
+        }
+    }
     api_svg_panel top = {.left = 80,
                          .top = 40,
                          .width = 690,
@@ -40,14 +60,9 @@ static void plan_svg(const api_render_input *in, const cJSON *plan, const cJSON 
     top.xmin = bot.xmin = 0.0;
     top.xmax = bot.xmax = t_s * 1.04;
     for (int i = 0; i < 3; i++) {
-        w[i] = api_svg_numbers(svg_get(svg_get(tr, "speed"), bodies[i]), a, &m);
-        api_svg_range(w[i], m, &top.ymin, &top.ymax);
+        api_svg_range(w[i], n, &top.ymin, &top.ymax);
     }
-    trq[0] = api_svg_numbers(svg_get(svg_get(tr, "torque"), "sleeve_ring"), a, &m);
-    trq[1] = api_svg_numbers(svg_get(svg_get(tr, "torque"), "ring_gear"), a, &m);
-    double *qc;
-    api_render_loads(in, plan, request, scale, a, &trq[2], &qc, &m);
-    size_t series_n = trq[2] != NULL ? 3 : 2;
+    size_t series_n = 3;
     for (size_t i = 0; i < series_n; i++) {
         api_svg_range(trq[i], n, &bot.ymin, &bot.ymax);
     }
@@ -55,6 +70,9 @@ static void plan_svg(const api_render_input *in, const cJSON *plan, const cJSON 
     static const char *const speed_names[3] = {"speed sleeve", "speed ring", "speed gear"};
     for (int i = 0; i < 3; i++) {
         api_svg_series(b, &top, t, w[i], n, speed_names[i], api_svg_palette[i], false);
+    }
+    if (api_stop_requested(lim)) {
+        return API_RENDER_STOPPED;
     }
     char lab[64];
     snprintf(lab, sizeof lab, "t_s = %.6g s", t_s);
@@ -73,6 +91,7 @@ static void plan_svg(const api_render_input *in, const cJSON *plan, const cJSON 
     api_svg_vline(b, &bot, t_s, "#000", "t_s", 0);
     api_svg_legend(b, &bot, torque_names, torque_colours, series_n);
     api_svg_end(b);
+    return API_RENDER_DONE;
 }
 
 /* A colour of the heat map's scale for u in [0, 1] (dark blue to yellow). */
@@ -93,50 +112,44 @@ static void heat_colour(double u, char out[8]) {
 static void cell_edges(const double *v, size_t n, size_t i, double *lo, double *hi) {
     double left = i > 0 ? 0.5 * (v[i] - v[i - 1]) : (n > 1 ? 0.5 * (v[1] - v[0]) : 0.5);
     double right = i + 1 < n ? 0.5 * (v[i + 1] - v[i]) : (n > 1 ? 0.5 * (v[i] - v[i - 1]) : 0.5);
-    if (n == 1 && v[0] != 0.0) {
-        left = right = 0.05 * fabs(v[0]);
+    if ((n == 1 && v[0] != 0.0) || !(left > 0.0 || right > 0.0)) { /* one value, or repeats */
+        left = right = v[i] != 0.0 ? 0.05 * fabs(v[i]) : 0.5;
     }
     *lo = v[i] - left;
     *hi = v[i] + right;
 }
 
-static void sweep_svg(const cJSON *ans, api_buf *b, api_arena *a) {
-    const cJSON *axes_j = svg_get(ans, "axes"), *ax0 = cJSON_GetArrayItem(axes_j, 0);
-    const cJSON *ax1 = cJSON_GetArrayItem(axes_j, 1);
-    size_t n0, n1 = 0;
-    double *v0 = api_svg_numbers(svg_get(ax0, "values"), a, &n0);
-    const char *p0 = svg_get(ax0, "parameter")->valuestring;
-    if (ax1 == NULL && svg_get(ans, "shift") != NULL) {
-        api_svg_shift_sweep(ans, b, a); /* a sweep of shifts: its peaks and times */
-        return;
-    }
-    if (ax1 == NULL) {
+static void sweep_svg(const api_sweep_view *v, api_buf *b, api_arena *a) {
+    size_t n0 = v->count[0], n1 = v->n_axes == 2 ? v->count[1] : 0;
+    const double *v0 = v->values[0];
+    const char *p0 = v->parameter[0];
+    if (v->n_axes == 1) {
         api_svg_begin(b, "Sweep: t_s against the parameter");
-        size_t n;
-        double *ts = api_svg_numbers(svg_get(ans, "t_s"), a, &n);
+        double *ts = api_svg_doubles(a, n0);
+        if (ts == NULL) {
+            return;
+        }
+        for (size_t k = 0; k < n0; k++) {
+            ts[k] = v->reason[k] == 0 ? v->t_s[k] : (double)NAN;
+        }
         api_svg_panel p = api_svg_plot_area(690);
         api_svg_range(v0, n0, &p.xmin, &p.xmax);
-        api_svg_range(ts, n, &p.ymin, &p.ymax);
+        api_svg_range(ts, n0, &p.ymin, &p.ymax);
         api_svg_axes(b, &p, p0, "t_s (s)");
-        api_svg_series(b, &p, v0, ts, n, "t_s", api_svg_palette[0], true);
+        api_svg_series(b, &p, v0, ts, n0, "t_s", api_svg_palette[0], true);
         static const char *const names[1] = {"t_s (null points: no t_s)"};
         api_svg_legend(b, &p, names, api_svg_palette, 1);
         api_svg_end(b);
         return;
     }
     api_svg_begin(b, "Sweep: t_s over two parameters");
-    double *v1 = api_svg_numbers(svg_get(ax1, "values"), a, &n1);
+    const double *v1 = v->values[1];
     api_svg_panel p = api_svg_plot_area(600);
     double lo = HUGE_VAL, hi = -HUGE_VAL;
-    const cJSON *row;
-    cJSON_ArrayForEach(row, svg_get(ans, "t_s")) {
-        size_t k;
-        double *r = api_svg_numbers(row, a, &k);
-        for (size_t j = 0; r && j < k; j++) {
-            if (isfinite(r[j])) {
-                lo = fmin(lo, r[j]);
-                hi = fmax(hi, r[j]);
-            }
+    for (size_t k = 0; k < n0 * n1; k++) {
+        if (v->reason[k] == 0 && isfinite(v->t_s[k])) {
+            lo = fmin(lo, v->t_s[k]);
+            hi = fmax(hi, v->t_s[k]);
         }
     }
     /* cells tile the plot: edges halfway between neighbouring values */
@@ -153,16 +166,23 @@ static void sweep_svg(const cJSON *ans, api_buf *b, api_arena *a) {
         double t = p.ymin;
         p.ymin = p.ymax, p.ymax = t;
     }
-    api_svg_axes(b, &p, p0, svg_get(ax1, "parameter")->valuestring);
+    /* all values of an axis equal: cells of no width; give the axis the width range_of gives one
+     * value, so that each cell has a size and every coordinate a number */
+    if (!(p.xmax > p.xmin)) {
+        api_svg_range(v0, n0, &p.xmin, &p.xmax);
+    }
+    if (!(p.ymax > p.ymin)) {
+        api_svg_range(v1, n1, &p.ymin, &p.ymax);
+    }
+    api_svg_axes(b, &p, p0, v->parameter[1]);
     api_buf_puts(b, "<g class=\"series\" data-series=\"t_s heat map\">");
-    size_t i = 0;
-    cJSON_ArrayForEach(row, svg_get(ans, "t_s")) {
-        size_t j = 0;
-        const cJSON *x;
-        cJSON_ArrayForEach(x, row) {
+    for (size_t i = 0; i < n0; i++) {
+        for (size_t j = 0; j < n1; j++) {
+            size_t k = i * n1 + j;
+            bool has = v->reason[k] == 0;
             char colour[8] = "#cccccc";
-            if (cJSON_IsNumber(x)) {
-                heat_colour(hi > lo ? (x->valuedouble - lo) / (hi - lo) : 0.5, colour);
+            if (has) {
+                heat_colour(hi > lo ? (v->t_s[k] - lo) / (hi - lo) : 0.5, colour);
             }
             double x0, x1, y0, y1;
             cell_edges(v0, n0, i, &x0, &x1);
@@ -174,10 +194,8 @@ static void sweep_svg(const cJSON *ans, api_buf *b, api_arena *a) {
                            fmin(api_svg_py(&p, y0), api_svg_py(&p, y1)),
                            fabs(api_svg_px(&p, x1) - api_svg_px(&p, x0)),
                            fabs(api_svg_py(&p, y1) - api_svg_py(&p, y0)), colour,
-                           cJSON_IsNumber(x) ? x->valuedouble : 0.0);
-            j++;
+                           has ? v->t_s[k] : 0.0);
         }
-        i++;
     }
     api_buf_puts(b, "</g>\n<g class=\"colour-scale\">");
     for (int k = 0; k < 50; k++) {
@@ -193,17 +211,20 @@ static void sweep_svg(const cJSON *ans, api_buf *b, api_arena *a) {
     api_svg_end(b);
 }
 
-static void pareto_svg(const cJSON *ans, api_buf *b, api_arena *a) {
+static void pareto_svg(const sync_pareto *sp, size_t points, api_buf *b, api_arena *a) {
     api_svg_begin(b, "Pareto front: synchronization time against comfort");
-    const cJSON *f = svg_get(ans, "front");
-    size_t n;
-    double *q = api_svg_numbers(svg_get(f, "comfort"), a, &n),
-           *t = api_svg_numbers(svg_get(f, "t_s"), a, &n);
-    const cJSON *paper = svg_get(ans, "paper_optimum"), *opt = svg_get(ans, "optimum");
-    const cJSON *adm = svg_get(ans, "admissible");
-    double bound = svg_get(adm, "max")->valuedouble - svg_get(adm, "min_exclusive")->valuedouble;
-    double pq = svg_get(paper, "comfort")->valuedouble, pt = svg_get(paper, "t_s")->valuedouble;
-    double oq = svg_get(opt, "comfort")->valuedouble, ot = svg_get(opt, "t_s")->valuedouble;
+    size_t n = points;
+    double *q = api_svg_doubles(a, n), *t = api_svg_doubles(a, n);
+    if (q == NULL || t == NULL) {
+        return;
+    }
+    for (size_t k = 0; k < n; k++) {
+        double c;
+        sync_pareto_front_point(sp, k, points, &c, &t[k], &q[k]);
+    }
+    double bound = sp->control_max - sp->load;
+    double pq = sp->paper_comfort, pt = sp->paper_t_s;
+    double oq = sp->optimum_comfort, ot = sp->optimum_t_s;
     api_svg_panel p = api_svg_plot_area(690);
     double xs[3] = {pq, oq, bound}, ys[2] = {pt, ot};
     api_svg_range(q, n, &p.xmin, &p.xmax);
@@ -214,7 +235,7 @@ static void pareto_svg(const cJSON *ans, api_buf *b, api_arena *a) {
     api_svg_axes(b, &p, "comfort Q_c (N*m)", "t_s (s)");
     api_svg_series(b, &p, q, t, n, "front", api_svg_palette[0], false);
     api_svg_vline(b, &p, bound, "#d62728", "bound of U_F", 0);
-    bool ok = cJSON_IsTrue(svg_get(paper, "admissible"));
+    bool ok = sp->paper_admissible;
     api_buf_printf(b,
                    "<g class=\"marker\" data-series=\"paper optimum\"><circle cx=\"%.3f\" "
                    "cy=\"%.3f\" r=\"6\" fill=\"none\" stroke=\"#d62728\" stroke-width=\"2\"/>"
@@ -233,73 +254,16 @@ static void pareto_svg(const cJSON *ans, api_buf *b, api_arena *a) {
     api_svg_end(b);
 }
 
-static void tolerance_svg(const cJSON *ans, api_buf *b, api_arena *a) {
-    /* a study of shifts: the second bump's spread, where any sample touched a dog chamfer */
-    const cJSON *bump = svg_get(ans, "second_bump_peak");
-    bool shift = cJSON_IsObject(bump);
-    api_svg_begin(b, shift ? "Tolerance study of shifts: distribution of the second bump"
-                           : "Tolerance study: distribution of t_s");
-    const cJSON *s = shift ? bump : svg_get(ans, "t_s");
-    if (!cJSON_IsObject(s)) {
-        api_buf_puts(b, "<text x=\"400\" y=\"250\" text-anchor=\"middle\">no sample "
-                        "synchronized</text>\n");
-        api_svg_end(b);
-        return;
-    }
-    size_t ne, nc;
-    double *e = api_svg_numbers(svg_get(svg_get(s, "histogram"), "edges"), a, &ne);
-    double *c = api_svg_numbers(svg_get(svg_get(s, "histogram"), "counts"), a, &nc);
-    api_svg_panel p = api_svg_plot_area(690);
-    p.ymin = p.ymax = 0.0;
-    api_svg_range(e, ne, &p.xmin, &p.xmax);
-    for (size_t i = 0; i < nc; i++) {
-        p.ymax = fmax(p.ymax, c[i] * 1.1);
-    }
-    if (p.ymax <= 0) {
-        p.ymax = 1;
-    }
-    api_svg_axes(b, &p, shift ? "second bump peak (N)" : "t_s (s)", "samples");
-    api_buf_puts(b, "<g class=\"series\" data-series=\"histogram\">");
-    for (size_t i = 0; i < nc && i + 1 < ne; i++) {
-        api_buf_printf(b,
-                       "<rect x=\"%.3f\" y=\"%.3f\" width=\"%.3f\" height=\"%.3f\" "
-                       "fill=\"#1f77b4\" stroke=\"#fff\"/>",
-                       api_svg_px(&p, e[i]), api_svg_py(&p, c[i]),
-                       api_svg_px(&p, e[i + 1]) - api_svg_px(&p, e[i]),
-                       api_svg_py(&p, 0) - api_svg_py(&p, c[i]));
-    }
-    api_buf_puts(b, "</g>\n");
-    const cJSON *pc = svg_get(s, "percentiles");
-    api_svg_vline(b, &p, svg_get(pc, "p5")->valuedouble, "#d62728", "p5", 0);
-    api_svg_vline(b, &p, svg_get(pc, "p50")->valuedouble, "#000", "p50", 0);
-    api_svg_vline(b, &p, svg_get(pc, "p95")->valuedouble, "#d62728", "p95", 0);
-    const cJSON *prob = svg_get(ans, "bump_probability");
-    if (shift && cJSON_IsNumber(prob)) {
-        api_buf_printf(b,
-                       "<text class=\"note\" x=\"%.1f\" y=\"%.1f\">bump probability %.3g: the "
-                       "share of the shifts reaching the dogs that touched a chamfer</text>\n",
-                       p.left + 10, p.top + 20, prob->valuedouble);
-    }
-    static const char *const names[1] = {"samples per bin"};
-    api_svg_legend(b, &p, names, api_svg_palette, 1);
-    api_svg_end(b);
-}
-
-static void batch_svg(const cJSON *ans, api_buf *b, api_arena *a) {
+static void batch_svg(const api_batch_row *rows, size_t n, api_buf *b, api_arena *a) {
     api_svg_begin(b, "Batch: t_s of each plan");
-    size_t n = (size_t)cJSON_GetArraySize(svg_get(ans, "results"));
-    double *idx = api_arena_alloc(a, (n ? n : 1) * sizeof *idx);
-    double *ts = api_arena_alloc(a, (n ? n : 1) * sizeof *ts);
+    double *idx = api_svg_doubles(a, n), *ts = api_svg_doubles(a, n);
     if (idx == NULL || ts == NULL) {
         api_svg_end(b);
         return;
     }
-    size_t i = 0;
-    const cJSON *r;
-    cJSON_ArrayForEach(r, svg_get(ans, "results")) {
-        const cJSON *t = svg_get(svg_get(r, "plan"), "t_s");
+    for (size_t i = 0; i < n; i++) {
         idx[i] = (double)i;
-        ts[i++] = cJSON_IsNumber(t) ? t->valuedouble : (double)NAN;
+        ts[i] = rows[i].status == 200 ? rows[i].t_s : (double)NAN;
     }
     api_svg_panel p = api_svg_plot_area(690);
     p.xmin = -0.5;
@@ -314,35 +278,43 @@ static void batch_svg(const cJSON *ans, api_buf *b, api_arena *a) {
     api_svg_end(b);
 }
 
-bool api_render_svg(const api_render_input *in, api_buf *out) {
+api_render_status api_svg_plan(api_buf *out, const api_limits *lim, const api_plan_view *v) {
     api_arena a;
     api_arena_init(&a);
-    switch (in->ep) {
-        case API_PLAN:
-            plan_svg(in, in->answer, in->request, 1.0, 0.0, out, &a);
-            break;
-        case API_INVERSE:
-            plan_svg(in, svg_get(in->answer, "plan"), in->request,
-                     svg_get(in->answer, "scale")->valuedouble,
-                     svg_get(svg_get(in->answer, "target"), "t_s")->valuedouble, out, &a);
-            break;
-        case API_SWEEP:
-            sweep_svg(in->answer, out, &a);
-            break;
-        case API_PARETO:
-            pareto_svg(in->answer, out, &a);
-            break;
-        case API_BATCH:
-            batch_svg(in->answer, out, &a);
-            break;
-        case API_TOLERANCE:
-            tolerance_svg(in->answer, out, &a);
-            break;
-        case API_SHIFT:
-            api_svg_shift(in, out, &a);
-            break;
+    api_render_status st = plan_svg(v, lim, out, &a);
+    if (st != API_RENDER_DONE) {
+        api_arena_free(&a);
+        return st;
     }
-    bool ok = !a.failed;
-    api_arena_free(&a);
-    return ok;
+    return api_svg_finished(&a, out);
+}
+
+api_render_status api_svg_sweep(api_buf *out, const api_limits *lim, const api_sweep_view *v) {
+    api_arena a;
+    api_arena_init(&a);
+    sweep_svg(v, out, &a);
+    (void)lim; /* one row of cells per first-axis value, at most max-sweep-points in all */
+    return api_svg_finished(&a, out);
+}
+
+api_render_status api_svg_pareto(api_buf *out, const sync_pareto *p, size_t points) {
+    api_arena a;
+    api_arena_init(&a);
+    pareto_svg(p, points, out, &a);
+    return api_svg_finished(&a, out);
+}
+
+api_render_status api_svg_batch(api_buf *out, const api_batch_row *rows, size_t n) {
+    api_arena a;
+    api_arena_init(&a);
+    batch_svg(rows, n, out, &a);
+    return api_svg_finished(&a, out);
+}
+
+api_render_status api_svg_tolerance(api_buf *out, const double *t_s, size_t n, size_t bins) {
+    api_arena a;
+    api_arena_init(&a);
+    api_svg_histogram(out, &a, t_s, n, bins, "Tolerance study: distribution of t_s", "t_s (s)",
+                      "no sample synchronized", NULL);
+    return api_svg_finished(&a, out);
 }

@@ -5,7 +5,8 @@
 #include <stdio.h>
 #include <string.h>
 
-/* The plot area of a one-panel figure, width px wide, its ranges empty (range_of widens them). */
+/* The plot area of a one-api_svg_panel figure, width px wide, its ranges empty (range_of widens
+ * them). */
 api_svg_panel api_svg_plot_area(double width) {
     return (api_svg_panel){.left = 80,
                            .top = 50,
@@ -17,11 +18,20 @@ api_svg_panel api_svg_plot_area(double width) {
                            .ymax = -HUGE_VAL};
 }
 
+/* Where u falls on a pixel span of size px_size for data in [lo, hi]: the middle when the range
+ * is empty, and never beyond a million pixels (a finite coordinate even for 1e300 in 1e-300). */
+static double to_pixels(double u, double lo, double hi, double px_size) {
+    double f = (u - lo) / (hi - lo);
+    if (!(hi > lo) || !isfinite(f)) {
+        f = 0.5;
+    }
+    return fmin(1e6, fmax(-1e6, f * px_size));
+}
 double api_svg_px(const api_svg_panel *p, double x) {
-    return p->left + (x - p->xmin) / (p->xmax - p->xmin) * p->width;
+    return p->left + to_pixels(x, p->xmin, p->xmax, p->width);
 }
 double api_svg_py(const api_svg_panel *p, double y) {
-    return p->top + p->height - (y - p->ymin) / (p->ymax - p->ymin) * p->height;
+    return p->top + p->height - to_pixels(y, p->ymin, p->ymax, p->height);
 }
 
 void api_svg_text(api_buf *b, const char *s) { /* XML-escaped */
@@ -67,23 +77,46 @@ void api_svg_range(const double *v, size_t n, double *lo, double *hi) {
 }
 
 /* A tick step of 1, 2 or 5 times a power of ten giving 4 to 10 ticks. */
-static double svg_tick_step(double lo, double hi) {
+static double tick_step(double lo, double hi) {
     double raw = (hi - lo) / 6.0, p = pow(10.0, floor(log10(raw))), f = raw / p;
     return (f < 1.5 ? 1.0 : f < 3.5 ? 2.0 : f < 7.5 ? 5.0 : 10.0) * p;
 }
 
-static void svg_tick_label(char *out, size_t n, double v, double step) {
+#define TICKS_MAX 16 /* tick_step gives at most 10; the rest is room for rounding */
+
+/*
+ * The ticks of [lo, hi] at round numbers, written to v[0 .. return): tick k is first + k step,
+ * computed from k (so that a step below the values' ulp, as on an axis from 1e16 to 1e16 + 4,
+ * cannot stall a loop), repeats dropped.
+ */
+static size_t ticks(double lo, double hi, double v[TICKS_MAX]) {
+    double st = tick_step(lo, hi), first = ceil(lo / st) * st;
+    if (!(isfinite(st) && st > 0.0 && isfinite(first))) {
+        return 0;
+    }
+    size_t n = 0;
+    for (int k = 0; k < TICKS_MAX; k++) {
+        double t = first + k * st;
+        if (t > hi + 1e-9 * st) {
+            break;
+        }
+        if (n == 0 || t > v[n - 1]) {
+            v[n++] = t;
+        }
+    }
+    SYNC_ASSERT(n <= TICKS_MAX); /* bounded: the loop counts ticks, not values */
+    return n;
+}
+
+static void tick_label(char *out, size_t n, double v, double step) {
     if (fabs(v) < step * 1e-9) {
         v = 0.0;
     }
-    int digits = (int)fmax(1.0, 1.0 + ceil(log10(fmax(fabs(v), step) / step))) + 1;
-    if (fabs(v) >= 1.0) { /* at least the integer's digits: 100, never 1e+02 */
-        digits = (int)fmax(digits, floor(log10(fabs(v))) + 1.0);
-    }
-    snprintf(out, n, "%.*g", digits, v);
+    snprintf(out, n, "%.*g", (int)fmax(1.0, 1.0 + ceil(log10(fmax(fabs(v), step) / step))) + 1, v);
 }
 
-/* The frame, ticks at round numbers with labels, axis titles; the panel's mapping as data-*. */
+/* The frame, ticks at round numbers with labels, axis titles; the api_svg_panel's mapping as
+ * data-*. */
 void api_svg_axes(api_buf *b, const api_svg_panel *p, const char *xlabel, const char *ylabel) {
     api_buf_printf(b,
                    "<g class=\"plot\" data-left=\"%.3f\" data-top=\"%.3f\" data-width=\"%.3f\" "
@@ -97,19 +130,21 @@ void api_svg_axes(api_buf *b, const api_svg_panel *p, const char *xlabel, const 
                    p->left, p->top, p->width, p->height, p->clip, p->left, p->top, p->width,
                    p->height);
     char lab[48];
-    double st = svg_tick_step(p->xmin, p->xmax);
-    for (double v = ceil(p->xmin / st) * st; v <= p->xmax + 1e-9 * st; v += st) {
-        double x = api_svg_px(p, v);
-        svg_tick_label(lab, sizeof lab, v, st);
+    double tv[TICKS_MAX], st = tick_step(p->xmin, p->xmax);
+    size_t nt = ticks(p->xmin, p->xmax, tv);
+    for (size_t k = 0; k < nt; k++) {
+        double v = tv[k], x = api_svg_px(p, v);
+        tick_label(lab, sizeof lab, v, st);
         api_buf_printf(b,
                        "<line x1=\"%.3f\" y1=\"%.3f\" x2=\"%.3f\" y2=\"%.3f\" stroke=\"#ddd\"/>"
                        "<text x=\"%.3f\" y=\"%.3f\" text-anchor=\"middle\">%s</text>\n",
                        x, p->top, x, p->top + p->height, x, p->top + p->height + 15, lab);
     }
-    st = svg_tick_step(p->ymin, p->ymax);
-    for (double v = ceil(p->ymin / st) * st; v <= p->ymax + 1e-9 * st; v += st) {
-        double y = api_svg_py(p, v);
-        svg_tick_label(lab, sizeof lab, v, st);
+    st = tick_step(p->ymin, p->ymax);
+    nt = ticks(p->ymin, p->ymax, tv);
+    for (size_t k = 0; k < nt; k++) {
+        double v = tv[k], y = api_svg_py(p, v);
+        tick_label(lab, sizeof lab, v, st);
         api_buf_printf(b,
                        "<line x1=\"%.3f\" y1=\"%.3f\" x2=\"%.3f\" y2=\"%.3f\" stroke=\"#ddd\"/>"
                        "<text x=\"%.3f\" y=\"%.3f\" text-anchor=\"end\">%s</text>\n",
@@ -177,7 +212,7 @@ void api_svg_vline(api_buf *b, const api_svg_panel *p, double x, const char *col
     api_buf_puts(b, "</text></g>\n");
 }
 
-/* A legend in the panel's top right: name and colour of each series. */
+/* A legend in the api_svg_panel's top right: name and colour of each series. */
 void api_svg_legend(api_buf *b, const api_svg_panel *p, const char *const *names,
                     const char *const *colours, size_t n) {
     double x = p->left + p->width - 190, y = p->top + 8;
@@ -213,18 +248,78 @@ void api_svg_end(api_buf *b) {
     api_buf_puts(b, "</svg>\n");
 }
 
-/* The numbers of a JSON array into arena memory (NaN for null); *n its length. */
-double *api_svg_numbers(const cJSON *arr, api_arena *a, size_t *n) {
-    *n = (size_t)cJSON_GetArraySize(arr);
-    double *v = api_arena_alloc(a, (*n ? *n : 1) * sizeof *v);
-    size_t i = 0;
-    const cJSON *x;
-    cJSON_ArrayForEach(x, arr) {
-        if (v != NULL) {
-            v[i++] = cJSON_IsNumber(x) ? x->valuedouble : (double)NAN;
-        }
-    }
-    return v;
+/* n doubles of arena memory (NULL, and the arena failed, when it ran out). */
+double *api_svg_doubles(api_arena *a, size_t n) {
+    return api_arena_alloc(a, (n ? n : 1) * sizeof(double));
 }
 
 const char *const api_svg_palette[5] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"};
+
+/* The end of a figure: its arena freed, and how it went. */
+api_render_status api_svg_finished(api_arena *a, const api_buf *out) {
+    bool ok = !a->failed && !out->failed;
+    api_arena_free(a);
+    return ok ? API_RENDER_DONE : API_RENDER_NO_MEMORY;
+}
+
+void api_svg_histogram(api_buf *b, api_arena *a, const double *x, size_t n, size_t bins,
+                       const char *title, const char *xlabel, const char *empty, const char *note) {
+    api_svg_begin(b, title);
+    /* as the JSON's summary: the samples that have a value, sorted, and their histogram */
+    double *sorted = api_svg_doubles(a, n), *e = api_svg_doubles(a, bins + 1),
+           *c = api_svg_doubles(a, bins);
+    size_t *counts = api_arena_alloc(a, (bins ? bins : 1) * sizeof *counts), m = 0;
+    if (sorted == NULL || e == NULL || c == NULL || counts == NULL) {
+        return;
+    }
+    for (size_t i = 0; i < n; i++) {
+        if (!isnan(x[i])) {
+            sorted[m++] = x[i];
+        }
+    }
+    if (m == 0) {
+        api_buf_puts(b, "<text x=\"400\" y=\"250\" text-anchor=\"middle\">");
+        api_svg_text(b, empty);
+        api_buf_puts(b, "</text>\n");
+        api_svg_end(b);
+        return;
+    }
+    sync_summary s;
+    sync_summarize(sorted, m, &s);
+    sync_histogram(sorted, m, bins, e, counts);
+    size_t ne = bins + 1, nc = bins;
+    for (size_t i = 0; i < nc; i++) {
+        c[i] = (double)counts[i];
+    }
+    api_svg_panel p = api_svg_plot_area(690);
+    p.ymin = p.ymax = 0.0;
+    api_svg_range(e, ne, &p.xmin, &p.xmax);
+    for (size_t i = 0; i < nc; i++) {
+        p.ymax = fmax(p.ymax, c[i] * 1.1);
+    }
+    if (p.ymax <= 0) {
+        p.ymax = 1;
+    }
+    api_svg_axes(b, &p, xlabel, "samples");
+    api_buf_puts(b, "<g class=\"series\" data-series=\"histogram\">");
+    for (size_t i = 0; i < nc && i + 1 < ne; i++) {
+        api_buf_printf(b,
+                       "<rect x=\"%.3f\" y=\"%.3f\" width=\"%.3f\" height=\"%.3f\" "
+                       "fill=\"#1f77b4\" stroke=\"#fff\"/>",
+                       api_svg_px(&p, e[i]), api_svg_py(&p, c[i]),
+                       api_svg_px(&p, e[i + 1]) - api_svg_px(&p, e[i]),
+                       api_svg_py(&p, 0) - api_svg_py(&p, c[i]));
+    }
+    api_buf_puts(b, "</g>\n");
+    api_svg_vline(b, &p, s.p5, "#d62728", "p5", 0);
+    api_svg_vline(b, &p, s.p50, "#000", "p50", 0);
+    api_svg_vline(b, &p, s.p95, "#d62728", "p95", 0);
+    if (note != NULL) {
+        api_buf_printf(b, "<text class=\"note\" x=\"%.1f\" y=\"%.1f\">", p.left + 10, p.top + 20);
+        api_svg_text(b, note);
+        api_buf_puts(b, "</text>\n");
+    }
+    static const char *const names[1] = {"samples per bin"};
+    api_svg_legend(b, &p, names, api_svg_palette, 1);
+    api_svg_end(b);
+}

@@ -14,7 +14,9 @@ void api_decode_inertia(api_decoder *d, const cJSON *node, const char *key, doub
     }
     size_t n = (size_t)cJSON_GetArraySize(node);
     if (n < 1 || n > API_MAX_COMPONENTS) {
-        api_decode_problem_at(d, key, "must be a number or an array of 1 to 64 components");
+        api_decode_problem_at(d, key,
+                              "must be a number or an array of 1 to " SYNC_LIMIT_TEXT(
+                                  API_MAX_COMPONENTS) " components");
         *dst = NAN;
         return;
     }
@@ -120,6 +122,15 @@ void api_decode_actuation(api_decoder *d, const cJSON *node, api_request *req, a
                                   "friction and, for the per-area figures, width)");
         }
         a->has_width = given[4];
+        /* a count of 2.0000000000000001 has the double 2: refused by its literal */
+        const cJSON *count =
+            cJSON_IsObject(f[2]) ? cJSON_GetObjectItemCaseSensitive(f[2], "count") : NULL;
+        if (cJSON_IsNumber(count) && !api_json_integral(count)) {
+            size_t at = d->path.len;
+            api_path_push_key(&d->path, "cones");
+            api_decode_problem_at(d, "count", "must be an integer from 1 to 6");
+            api_path_pop(&d->path, at);
+        }
     }
     {
         static const char *const n[] = {"chamfer_angle", "pitch_radius", "friction"};

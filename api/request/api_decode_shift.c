@@ -4,9 +4,6 @@
 #include <math.h>
 #include <string.h>
 
-#define API_DEFAULT_SHIFT_SAMPLES  21 /* trajectory rows per phase */
-#define API_DEFAULT_BUMP_POSITIONS 64 /* positions of a uniform distribution over one pitch */
-
 /* The member `type` of an object, when it is a string. */
 static const char *type_of(const cJSON *node) {
     const cJSON *t = cJSON_IsObject(node) ? cJSON_GetObjectItemCaseSensitive(node, "type") : NULL;

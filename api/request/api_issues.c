@@ -51,13 +51,11 @@ static const char *reason_text(const sync_issue *is, const api_request *req, cha
             snprintf(buf, n, "must be greater than speed.ring_ratio (%.17g)", is->bound);
             return buf;
         case SYNC_ERR_POLY_DEGREE:
-            return "must have 1 to 9 coefficients (degree at most 8)";
+            return API_TEXT_COEFFICIENTS;
         case SYNC_ERR_TABLE_EMPTY:
             return "must have at least one point";
         case SYNC_ERR_TABLE_LENGTH: {
-            const sync_profile *p = is->load == SYNC_LOAD_VEHICLE ? &req->sys.vehicle
-                                    : is->load == SYNC_LOAD_DRAG  ? &req->sys.drag
-                                                                  : &req->sys.control;
+            const sync_profile *p = sync_system_profile(&req->sys, is->load);
             const sync_term *t = &p->terms[is->term];
             snprintf(buf, n, "must have as many values as t has times (%zu values, %zu times)",
                      t->u.table.n_value, t->u.table.n);
@@ -78,7 +76,7 @@ static const char *reason_text(const sync_issue *is, const api_request *req, cha
         case SYNC_ERR_WEIGHT_RANGE:
             return "must be greater than 0 and less than 1";
         case SYNC_ERR_TOO_MANY_TERMS:
-            return "must have at most 64 terms";
+            return API_TEXT_TERMS;
         case SYNC_ERR_BAD_SPLIT:
             return "must be one of: constant, uniform, gear_steady";
         case SYNC_ERR_ABOVE_LIMIT:
@@ -120,9 +118,7 @@ static void issue_pointer(api_buf *out, const sync_issue *is, const api_request 
     char buf[64];
     switch (is->field) {
         case SYNC_FIELD_TERM: {
-            const sync_profile *p = is->load == SYNC_LOAD_VEHICLE ? &req->sys.vehicle
-                                    : is->load == SYNC_LOAD_DRAG  ? &req->sys.drag
-                                                                  : &req->sys.control;
+            const sync_profile *p = sync_system_profile(&req->sys, is->load);
             api_profile_pointer(out, req, is->load);
             if (!req->profile_was_number[is->load]) {
                 api_buf_printf(out, "/%zu", is->term);

@@ -87,7 +87,14 @@ bool api_decode_request(api_decoder *d, const cJSON *node, api_kind kind, api_re
 
 /* ---- Decoding's steps (api_decode_members.c), shared by every decoder ----------------------- */
 
-#define API_MAX_COMPONENTS 64 /* components of one reflected inertia */
+/* API_MAX_COMPONENTS (components of one reflected inertia): sync_limits.h */
+
+/* Problems that state a limit, its value from sync_limits.h. */
+#define API_TEXT_COEFFICIENTS                                                                      \
+    "must have 1 to " SYNC_LIMIT_TEXT(SYNC_POLY_MAX_COEFFICIENTS) " coefficients (degree at "      \
+                                                                  "most " SYNC_LIMIT_TEXT(         \
+                                                                      SYNC_POLY_MAX_DEGREE) ")"
+#define API_TEXT_TERMS "must have at most " SYNC_LIMIT_TEXT(SYNC_MAX_TERMS) " terms"
 
 /* A problem at the current path plus key (NULL: the path itself). */
 void api_decode_problem_at(api_decoder *d, const char *key, const char *detail);
@@ -151,6 +158,10 @@ const cJSON *api_pointer_resolve(const cJSON *root, const char *pointer, const c
  * actuation produces. */
 void api_profile_pointer(api_buf *out, const api_request *req, sync_load load);
 
+/* The same under a prefix ("/plans/3"), into the caller's out (cap bytes; truncated past it). */
+const char *api_profile_pointer_at(char *out, size_t cap, const char *prefix,
+                                   const api_request *req, sync_load load);
+
 /* The pointer of a term parameter for gradients: "/loads/vehicle/1/phase" and the like. */
 void api_term_param_pointer(api_buf *out, const api_request *req, sync_load load, size_t term,
                             size_t param);
@@ -173,6 +184,9 @@ void api_ctx_init(api_request_ctx *c, const api_limits *lim, const char *prefix)
 void api_ctx_init_buffer(api_request_ctx *c, const api_limits *lim, const char *prefix, void *buf,
                          size_t size);
 void api_ctx_free(api_request_ctx *c);
+/* The end of a request whose decoding found problems: the 422 invalid-request document listing
+ * them, or 503 (nothing written) when memory ran out. Frees the context; returns the status. */
+int api_ctx_refuse(api_request_ctx *c, api_buf *out);
 
 /* Seconds on the monotonic clock. */
 double api_monotonic_s(void);
