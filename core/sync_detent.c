@@ -18,6 +18,7 @@ static void two_breaks(const sync_detent *d, double *b0, double *b1) {
 static size_t table_piece(const sync_detent *d, double x) {
     size_t lo = 0, hi = d->n; /* the answer is in [lo, hi] */
     while (lo < hi) {
+        SYNC_ASSERT(hi <= d->n); /* the bracket [lo, hi] shrinks every round */
         size_t mid = lo + (hi - lo) / 2;
         if (d->x[mid] <= x) {
             lo = mid + 1;
@@ -120,6 +121,7 @@ double sync_detent_max(const sync_detent *d, double a, double b, double *at) {
     double best = sync_detent_force(d, a), where = a;
     size_t p = sync_detent_piece(d, a), last = sync_detent_piece(d, b);
     for (;; p++) {
+        SYNC_ASSERT(p <= last); /* the pieces from a's to b's, each once */
         /* piece p over [max(a, start), min(b, end)]: each formula is monotone there, except the
          * sine, whose crest is at the centre plus a quarter of the width */
         double lo = fmax(a, piece_start(d, p));

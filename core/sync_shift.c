@@ -471,5 +471,15 @@ sync_status sync_shift_solve(const sync_system *sys, const sync_actuation *act,
     if (st == SYNC_OK || st == SYNC_ERR_CONTROL_ABOVE_MAX) {
         finish(&e);
     }
+    if (st == SYNC_OK) { /* the promises of a shift: finite, and its phases contiguous */
+        SYNC_ASSERT(isfinite(out->shift_time) && out->shift_time >= 0.0);
+        double end = 0.0;
+        for (int p = 0; p < SYNC_PHASES; p++) {
+            if (out->phase[p].reached) {
+                SYNC_ASSERT(out->phase[p].t0 == end && out->phase[p].t1 >= out->phase[p].t0);
+                end = out->phase[p].t1;
+            }
+        }
+    }
     return st;
 }

@@ -391,7 +391,9 @@ sync_status sync_shift_run(shift_engine *e, shift_stop *stop) {
             return SYNC_OK;
         }
         choose_roots(e);
+        size_t legs = e->n_legs;
         open_leg(e);
+        SYNC_ASSERT(e->n_legs == legs + 1); /* every round a leg: bounded by the legs' array */
         sync_status st = restart(e, true);
         if (st != SYNC_OK) {
             return st;
@@ -406,6 +408,7 @@ sync_status sync_shift_run(shift_engine *e, shift_stop *stop) {
             if (flag < 0) {
                 return cvode_status(flag);
             }
+            SYNC_ASSERT(tret >= before); /* time goes on, step by counted step */
             track_step(e, before, tret);
             before = tret;
             const double *v = N_VGetArrayPointer(e->nv);
@@ -461,7 +464,10 @@ sync_status sync_shift_sample(shift_engine *e, double t0, double t1, const doubl
         y_saved[i] = e->y[i];
     }
     sync_status st = SYNC_OK;
+    size_t rounds = 0;
     while (k + 1 < n && leg < e->n_legs && st == SYNC_OK) {
+        rounds++;
+        SYNC_ASSERT(rounds <= n + e->n_legs); /* each round takes a sample or leaves a leg */
         const shift_leg *l = &e->legs[leg];
         double tk = k == 0 ? t0 : t0 + (t1 - t0) * ((double)k / (double)(n - 1));
         if (tk >= l->t1 && leg + 1 < e->n_legs) {
@@ -480,6 +486,7 @@ sync_status sync_shift_sample(shift_engine *e, double t0, double t1, const doubl
             e->y[i] = l->y0[i];
         }
         st = restart(e, false);
+        double t_last = l->t0;
         while (st == SYNC_OK && k + 1 < n && tk < l->t1) {
             sunrealtype tret;
             int flag = CVode(e->cv, tk, e->nv, &tret, CV_NORMAL);
@@ -487,6 +494,9 @@ sync_status sync_shift_sample(shift_engine *e, double t0, double t1, const doubl
                 st = cvode_status(flag);
                 break;
             }
+            /* progress: the sample reached, or a profile's point past the last return */
+            SYNC_ASSERT(tret >= tk || tret > t_last);
+            t_last = tret;
             if (tret >= tk) {
                 sync_shift_row(e, &l->mode, tk, N_VGetArrayPointer(e->nv), tr);
                 k++;

@@ -108,11 +108,25 @@ static size_t ticks(double lo, double hi, double v[TICKS_MAX]) {
     return n;
 }
 
+/*
+ * A tick's label: the digits of v down to the step's (a step is 1, 2 or 5 times a power of ten),
+ * and never fewer than v's integer digits below a million, so that 100 is "100" and not "1e+02"
+ * (a tick computed as first + k step may be 99.99999999999999: exponents are taken with room).
+ */
 static void tick_label(char *out, size_t n, double v, double step) {
     if (fabs(v) < step * 1e-9) {
         v = 0.0;
     }
-    snprintf(out, n, "%.*g", (int)fmax(1.0, 1.0 + ceil(log10(fmax(fabs(v), step) / step))) + 1, v);
+    if (v == 0.0) {
+        snprintf(out, n, "0");
+        return;
+    }
+    double e_v = floor(log10(fabs(v)) + 1e-9), e_s = floor(log10(step) + 1e-9);
+    double digits = fmax(1.0, e_v - e_s + 1.0);
+    if (e_v >= 0.0 && e_v < 6.0) {
+        digits = fmax(digits, e_v + 1.0);
+    }
+    snprintf(out, n, "%.*g", (int)fmin(digits, 17.0), v);
 }
 
 /* The frame, ticks at round numbers with labels, axis titles; the api_svg_panel's mapping as
@@ -315,7 +329,8 @@ void api_svg_histogram(api_buf *b, api_arena *a, const double *x, size_t n, size
     api_svg_vline(b, &p, s.p50, "#000", "p50", 0);
     api_svg_vline(b, &p, s.p95, "#d62728", "p95", 0);
     if (note != NULL) {
-        api_buf_printf(b, "<text class=\"note\" x=\"%.1f\" y=\"%.1f\">", p.left + 10, p.top + 20);
+        api_buf_printf(b, "<text class=\"note\" x=\"%.1f\" y=\"%.1f\" font-size=\"11\">", p.left,
+                       p.top - 8); /* above the frame, clear of the legend */
         api_svg_text(b, note);
         api_buf_puts(b, "</text>\n");
     }
