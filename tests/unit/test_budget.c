@@ -94,11 +94,12 @@ static void the_bound_holds_every_answer(void **state) {
         snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
         size_t len;
         char *body = slurp(path, &len);
-        static const char *const prefixes[] = {"pareto", "sweep", "batch", "inverse", "tolerance"};
-        static const api_endpoint eps[] = {API_PARETO, API_SWEEP, API_BATCH, API_INVERSE,
-                                           API_TOLERANCE};
+        static const char *const prefixes[] = {"pareto",  "sweep",     "batch",
+                                               "inverse", "tolerance", "shift"};
+        static const api_endpoint eps[] = {API_PARETO,  API_SWEEP,     API_BATCH,
+                                           API_INVERSE, API_TOLERANCE, API_SHIFT};
         api_endpoint ep = API_PLAN;
-        for (int k = 0; k < 5; k++) {
+        for (int k = 0; k < 6; k++) {
             if (strncmp(e->d_name, prefixes[k], strlen(prefixes[k])) == 0) {
                 ep = eps[k];
             }
@@ -152,11 +153,41 @@ static void an_answer_too_large_is_refused_with_its_size(void **state) {
     api_response_free(&r);
 }
 
+/* A shift's answer is bounded by its rows (7 x shift.samples) before the shift is solved. */
+static void a_shift_too_large_is_refused_before_its_work(void **state) {
+    (void)state;
+    size_t len;
+    char *body = slurp("api/examples/shift-single-cone.json", &len);
+    cJSON *root = cJSON_ParseWithLength(body, len);
+    cJSON *shift = cJSON_GetObjectItem(root, "shift");
+    cJSON_DeleteItemFromObject(shift, "samples");
+    cJSON_AddNumberToObject(shift, "samples", 14000);
+    char *big = cJSON_PrintUnformatted(root);
+    api_limits lim = api_limits_default();
+    lim.max_answer_bytes = 1 << 20;
+    for (int f = 0; f < 3; f++) {
+        api_response r;
+        api_handle_format(API_SHIFT, (api_format)f, big, strlen(big), &lim, &r);
+        assert_int_equal(r.status, 422);
+        cJSON *doc = cJSON_ParseWithLength(r.body.data, r.body.len);
+        assert_string_equal(cJSON_GetObjectItem(doc, "type")->valuestring,
+                            "/problems/answer-too-large");
+        /* at least the trajectory's digits (SVG: its five series' points) */
+        assert_true(test_num(doc, "answer_bytes") >= 7.0 * 14000 * (f == 2 ? 5 : 11) * 2);
+        cJSON_Delete(doc);
+        api_response_free(&r);
+    }
+    cJSON_free(big);
+    cJSON_Delete(root);
+    free(body);
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(searches_and_renderers_keep_the_deadline),
         cmocka_unit_test(the_bound_holds_every_answer),
         cmocka_unit_test(an_answer_too_large_is_refused_with_its_size),
+        cmocka_unit_test(a_shift_too_large_is_refused_before_its_work),
     };
     return cmocka_run_group_tests_name("budget", tests, NULL, NULL);
 }
