@@ -147,7 +147,7 @@ static void speeds_panel(api_buf *b, api_svg_panel *p, const sync_shift_trace *t
     static const int marked[2] = {SYNC_PHASE_UNBLOCKING, SYNC_PHASE_ENGAGEMENT};
     for (int i = 0; i < 2; i++) { /* the start of the end game and the engagement */
         if (r->phase[marked[i]].reached) {
-            char lab[8];
+            char lab[16];
             snprintf(lab, sizeof lab, "%d", marked[i] + 1);
             api_svg_vline(b, p, r->phase[marked[i]].t0, "#777", lab, 0);
         }
