@@ -20,11 +20,14 @@ static bool client_gone(int fd) {
 }
 
 /* Checkpoints passed on this thread and not yet added to the metrics (one atomic add per
- * SVC_STEP_BATCH of them, so that shared-out items do not fight over one counter). */
+ * SVC_STEP_BATCH of them, so that shared-out items do not fight over one counter; a request's
+ * first checkpoint on a thread is added at once, so that work under way shows from its start
+ * even when its checkpoints are few and far apart, as an inverse's t_s searches are). */
 #define SVC_STEP_BATCH 64
 static _Thread_local struct {
     svc_metrics *m;
     svc_route route;
+    const svc_request *rq;
     uint_fast64_t n;
 } steps;
 
@@ -36,12 +39,14 @@ static void steps_flush(void) {
 }
 
 static void count_step(svc_request *rq) {
-    if (steps.m != &rq->srv->metrics || steps.route != rq->route) {
+    bool first = steps.rq != rq;
+    if (first || steps.m != &rq->srv->metrics || steps.route != rq->route) {
         steps_flush();
         steps.m = &rq->srv->metrics;
         steps.route = rq->route;
+        steps.rq = rq;
     }
-    if (++steps.n >= SVC_STEP_BATCH) {
+    if (++steps.n >= SVC_STEP_BATCH || first) {
         steps_flush();
     }
 }

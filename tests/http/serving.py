@@ -40,11 +40,13 @@ def study(count=10000):
 
 
 def slow_inverse():
-    """An inverse whose search takes about 15 CPU-s (120 harmonic terms, a cap it cannot meet)."""
-    h = lambda s: [{"type": "harmonic", "amplitude": 0.05, "angular_frequency": 1e3 * (1 + 0.013 * k * s),
-                    "phase": 0.1 * k} for k in range(60)]
-    return json.dumps(dict(BASE, loads={"vehicle": [0] + h(1), "drag": [0] + h(1.7), "control": 0.5},
-                           horizon=1e6, samples=0, target={"t_s": 40}, control_max=1e-3)).encode()
+    """An inverse whose search takes about 7 CPU-s here (180 harmonic terms in the three loads, a
+    target of 200 s: each of the bisection's t_s searches takes thousands of steps)."""
+    h = lambda s, a: [{"type": "harmonic", "amplitude": a, "angular_frequency": 1e3 * (1 + 0.013 * k * s),
+                       "phase": 0.1 * k} for k in range(60)]
+    return json.dumps(dict(BASE, loads={"vehicle": [0] + h(1, 0.05), "drag": [0] + h(1.7, 0.05),
+                                        "control": [0.5] + h(2.3, 0.004)},
+                           horizon=1e6, samples=0, target={"t_s": 200})).encode()
 
 
 class Server:
