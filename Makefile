@@ -149,15 +149,15 @@ container-test: $(B)/syncplan
 # libFuzzer harnesses (clang), one per endpoint, over decode -> solve -> encode.
 FUZZ_CC    = clang
 FUZZ_FLAGS = $(CSTD) $(CPPFLAGS) $(CHECKS) -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
-FUZZ_EPS   = plan pareto sweep batch inverse tolerance gearbox
+FUZZ_EPS   = plan pareto sweep batch inverse tolerance gearbox shift
 FUZZ_SRC   = $(CORE_SRC) $(API_SRC)
 ep_enum    = API_$(shell echo $1 | tr a-z A-Z)
 FUZZ_ORACLE = tests/fuzz/render_oracle.c
-$(B)/fuzz/fuzz_%: tests/fuzz/fuzz_api.c $(FUZZ_ORACLE) tests/fuzz/render_oracle.h $(FUZZ_SRC) $(HEADERS) | deps
+$(B)/fuzz/fuzz_%: tests/fuzz/fuzz_api.c tests/fuzz/oracle_shift.h $(FUZZ_ORACLE) tests/fuzz/render_oracle.h $(FUZZ_SRC) $(HEADERS) | deps
 	@mkdir -p $(dir $@)
 	$(FUZZ_CC) $(FUZZ_FLAGS) -DFUZZ_ENDPOINT=$(call ep_enum,$*) -o $@ $< $(FUZZ_ORACLE) $(FUZZ_SRC) $(LIBS)
 # the same harness without libFuzzer, to replay files under ASan+UBSan in make test
-$(B)/fuzz/replay_%: tests/fuzz/fuzz_api.c tests/fuzz/replay.c $(FUZZ_ORACLE) tests/fuzz/render_oracle.h $(FUZZ_SRC) $(HEADERS) | deps
+$(B)/fuzz/replay_%: tests/fuzz/fuzz_api.c tests/fuzz/oracle_shift.h tests/fuzz/replay.c $(FUZZ_ORACLE) tests/fuzz/render_oracle.h $(FUZZ_SRC) $(HEADERS) | deps
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTD) $(CPPFLAGS) $(CHECKS) -g -O1 $(SAN) -DFUZZ_ENDPOINT=$(call ep_enum,$*) -o $@ tests/fuzz/fuzz_api.c \
 	    tests/fuzz/replay.c $(FUZZ_ORACLE) $(FUZZ_SRC) $(LIBS)
@@ -172,7 +172,8 @@ valgrind: $(B)/syncplan
 # The README's figures, one per kind, written by syncplan itself from the examples.
 FIGURES = plan:vibration-phase0 sweep:sweep-phase sweep:sweep-grid pareto:pareto \
           tolerance:tolerance-design-lhs inverse:inverse-vibration-window batch:batch \
-          gearbox:gearbox-layshaft
+          gearbox:gearbox-layshaft \
+          shift:shift-robot-position shift:shift-bump-distribution
 figures: $(B)/syncplan
 	@mkdir -p api/figures; for f in $(FIGURES); do \
 	    $(B)/syncplan solve --format svg $${f%%:*} api/examples/$${f#*:}.json > api/figures/$${f#*:}.svg; done
@@ -187,6 +188,7 @@ scipy: $(B)/syncplan
 	@$(PY) tests/scipy/cross_check.py --syncplan $(B)/syncplan --count 60
 	@$(PY) tests/scipy/tolerance_check.py --syncplan $(B)/syncplan
 	@$(PY) tests/scipy/coupled_check.py --syncplan $(B)/syncplan --count 8
+	@$(PY) tests/scipy/shift_check.py --syncplan $(B)/syncplan --count 20
 openapi: $(B)/syncplan
 	@tests/openapi/lint.sh $(B)/syncplan
 format-check:

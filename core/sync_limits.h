@@ -375,4 +375,40 @@ _Static_assert((SYNC_GEARBOX_MAX_SPEEDS - 1) * SYNC_GEARBOX_MAX_SPEEDS <= SYNC_G
 _Static_assert(SYNC_GEARBOX_MAX_ROWS <= SYNC_GEARBOX_MAX_SHIFTS * SYNC_GEARBOX_MAX_TEMPERATURES,
                "the rows, not the shifts or temperatures alone, bound the matrix");
 
+/* ---- The whole shift (sync_shift.h, api/request/api_decode_shift.c) ------------------------ */
+
+/*
+ * Integrator steps of one shift (table knots of the profiles each restart it); past them the
+ * shift is SYNC_ERR_WORK_LIMIT. Protects: the time of one shift. Cost: a shift takes a few
+ * hundred, so none that a designer writes comes near it.
+ * Docs: api/README.md | integrator steps / events of one shift
+ * Docs: README.md | work of one shift
+ */
+#define SYNC_SHIFT_MAX_STEPS 100000
+/*
+ * Events of one shift (positions reached, rests, contacts opening and closing, impacts); a
+ * shift has 10 to 30. Protects: the time of a force that makes the sleeve stop and start again
+ * and again. Cost: such a shift is refused (work-limit).
+ * Docs: api/README.md | integrator steps / events of one shift #2
+ * Docs: README.md | work of one shift #2
+ */
+#define SYNC_SHIFT_MAX_EVENTS 256
+/*
+ * Impacts a shift's result records (the rest only counted: the impacts_omitted warning).
+ * Protects: the size of sync_shift_result. Cost: a shift has 3 to 6.
+ * Docs: api/README.md ~ and engagement)}, the first
+ */
+#define SYNC_SHIFT_MAX_IMPACTS 16
+/*
+ * The defaults of a shift request: trajectory rows per phase (shift.samples), and positions of
+ * a uniform distribution of the dogs' position (dog.position.samples). Cost: 7 x 21 rows; 64
+ * whole shifts (both bounded by max-samples and max-tolerance-samples and the time budget).
+ * Docs: api/README.md | samples #3
+ */
+#define API_DEFAULT_SHIFT_SAMPLES 21
+/*
+ * Docs: api/README.md | dog.position
+ */
+#define API_DEFAULT_BUMP_POSITIONS 64
+
 #endif

@@ -83,7 +83,8 @@ typedef enum {
     SYNC_ERR_CONTROL_NEGATIVE = 39,   /* the inverse problem needs M_F >= 0 on [0, target] */
     SYNC_ERR_TARGET_UNREACHABLE = 40, /* the target needs a scale above the largest admissible */
     SYNC_ERR_STOPPED = 41,            /* the caller's sync_budget asked a long search to stop */
-    SYNC_ERR_NO_MEMORY = 42           /* the coupled solver could not allocate its memory */
+    SYNC_ERR_NO_MEMORY =
+        42 /* the coupled solver or a library it calls (CVODES) ran out of memory */
 } sync_status;
 
 /* A short English name of a status ("no root in horizon"); never NULL, static storage. */

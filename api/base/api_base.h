@@ -79,12 +79,14 @@ typedef enum {
     API_BATCH,
     API_INVERSE,
     API_TOLERANCE,
-    API_GEARBOX
+    API_GEARBOX,
+    API_SHIFT
 } api_endpoint;
 
-#define API_ENDPOINTS 7
+#define API_ENDPOINTS 8
 
-/* "plan", "pareto", "sweep", "batch", "inverse", "tolerance", "gearbox" to an endpoint; false for
+/* "plan", "pareto", "sweep", "batch", "inverse", "tolerance", "gearbox",
+ * "shift" to an endpoint; false for
  * anything else. */
 bool api_endpoint_parse(const char *name, api_endpoint *out);
 const char *api_endpoint_name(api_endpoint ep);

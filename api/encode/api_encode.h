@@ -37,6 +37,35 @@ void api_inverse_head(api_buf *out, double target, const sync_inverse *inv, doub
 void api_encode_plan(api_buf *b, const api_request *req, const sync_plan *p,
                      const sync_design *design);
 
+#define API_SUMMARY_BINS 20 /* the bins of a summary's histogram */
+
+/* ,"name":{samples, min, max, mean, sd, percentiles p1..p99, a histogram of API_SUMMARY_BINS
+ * bins} of x[0 .. n) (sorted in place), or ,"name":null without samples (api_encode_summary.c). */
+void api_encode_summary(api_buf *out, const char *name, double *x, size_t n);
+
+/* ---- The whole shift (api_encode_shift.c) -------------------------------------------------- */
+
+/* The second bump over the dog teeth's relative position: one shift per position. */
+typedef struct {
+    size_t n;                          /* positions, (k + 1/2) pitch / n */
+    double *position, *peak, *impulse; /* rad, N, N*s (arena, n each) */
+    unsigned char *state;              /* per position: API_BUMP_* */
+    size_t worst;                      /* the position whose shift the answer shows */
+} api_bump_distribution;
+
+enum {
+    API_BUMP_NONE = 0,        /* no contact: the sleeve's teeth entered the gap */
+    API_BUMP_CONTACT = 1,     /* a dog chamfer was touched */
+    API_BUMP_STALL = 2,       /* and the sleeve came to rest on it */
+    API_BUMP_NOT_REACHED = 3, /* the shift ended before the dogs (clash, horizon) */
+    API_BUMP_FAILED = 4,      /* no answer for it (a work limit) */
+    API_BUMP_TIME_BUDGET = 5  /* not solved: the request's time ran out first */
+};
+
+/* The /v1/shift answer of a solved shift: phases, peaks, impacts, phase 3's plan as /v1/plan
+ * gives it, the trajectory (tr may be NULL), the distribution (may be NULL), warnings. */
+void api_encode_shift(api_buf *b, const api_request *req, const sync_shift_result *r,
+                      const sync_shift_trace *tr, const api_bump_distribution *dist);
 /* ---- A plan's trajectory, by rows: the same doubles for JSON, CSV and SVG ------------------- */
 
 #define API_TRAJECTORY_COLUMNS 9  /* t, three angles, three speeds, the two internal torques */

@@ -119,6 +119,86 @@ int api_gb_row_status(const gb_row *r);
  * share of its limit used. */
 api_render_status api_render_gearbox(api_buf *out, api_format fmt, const api_limits *lim,
                                      const api_gearbox_view *v);
+/* ---- The whole shift (api_render_shift.c) ---------------------------------------------- */
+
+/* What a sweep or a study keeps of one shift (api_shift_points.c fills it). */
+typedef struct {
+    sync_status status;    /* SYNC_OK, or why there is no shift */
+    unsigned char outcome; /* sync_shift_outcome */
+    bool has_sync;         /* phase 3 had a plan: t_s */
+    bool reached_dogs, contact, stall, bump_high;
+    double t_s, shift_time, sync_peak, bump_peak; /* s, s, N, N (NaN where none) */
+    double bump_probability; /* with a distribution at the point: the touching share */
+} api_shift_point;
+
+/* A solved shift: its decoded request, result, trajectory (NULL without samples) and second-bump
+ * distribution (NULL without one). */
+typedef struct {
+    const api_request *req;
+    const sync_shift_result *r;
+    const sync_shift_trace *tr;
+    const api_bump_distribution *dist;
+} api_shift_view;
+
+/* /v1/shift as CSV (a row per trajectory instant) or SVG (the force against the travel with the
+ * phases on it, and the speeds or the second bump over the dogs' position). */
+api_render_status api_render_shift(api_buf *out, api_format fmt, const api_limits *lim,
+                                   const api_shift_view *v);
+/* A one-axis sweep of shifts as SVG: the sync force and second-bump peaks, the shift time and
+ * (with a distribution) the bump probability against the parameter; pts by the axis's values. */
+api_render_status api_svg_shift_sweep(api_buf *out, const api_sweep_view *v,
+                                      const api_shift_point *pts);
+/* A study of shifts as SVG: the histogram of the second-bump peaks of the n samples (NaN where a
+ * sample touched no dog chamfer) and the bump probability (NaN when none reached the dogs). */
+api_render_status api_svg_shift_tolerance(api_buf *out, const double *peaks, size_t n, size_t bins,
+                                          double bump_probability);
+
+/* ---- The SVG writer every figure uses (api_svg_kit.c) ------------------------------------- */
+
+#define API_SVG_W 800 /* a figure's size, px */
+#define API_SVG_H 500
+
+/* A plot area: its pixels and the data range they show. */
+typedef struct {
+    double left, top, width, height;
+    double xmin, xmax, ymin, ymax;
+    int clip; /* the id of its clipPath: series stay inside the frame */
+} api_svg_panel;
+
+/* The plot area of a one-panel figure, width px wide, its ranges empty (api_svg_range widens). */
+api_svg_panel api_svg_plot_area(double width);
+/* Data to pixels (the middle of an empty range; never beyond a million pixels). */
+double api_svg_px(const api_svg_panel *p, double x);
+double api_svg_py(const api_svg_panel *p, double y);
+/* Text, XML-escaped. */
+void api_svg_text(api_buf *b, const char *s);
+/* Widens [*lo, *hi] to hold the finite values of v with room around them. */
+void api_svg_range(const double *v, size_t n, double *lo, double *hi);
+/* The frame, ticks at round numbers, axis titles, the panel's mapping as data-* attributes. */
+void api_svg_axes(api_buf *b, const api_svg_panel *p, const char *xlabel, const char *ylabel);
+/* A polyline series (broken at non-finite values) in a g with data-series = name. */
+void api_svg_series(api_buf *b, const api_svg_panel *p, const double *x, const double *y, size_t n,
+                    const char *name, const char *colour, bool dots);
+/* A dashed vertical marker with its label in row `row` (0 the lowest) of the frame's foot. */
+void api_svg_vline(api_buf *b, const api_svg_panel *p, double x, const char *colour,
+                   const char *label, int row);
+/* A legend in the panel's top right. */
+void api_svg_legend(api_buf *b, const api_svg_panel *p, const char *const *names,
+                    const char *const *colours, size_t n);
+/* The document's start with its title, and its end. */
+void api_svg_begin(api_buf *b, const char *title);
+void api_svg_end(api_buf *b);
+/* n doubles of arena memory (NULL, and the arena failed, when it ran out). */
+double *api_svg_doubles(api_arena *a, size_t n);
+/* A histogram of the non-NaN values of x[0 .. n) in `bins` bins, as a tolerance summary bins
+ * them, with p5, p50 and p95 marked; `empty` said when there is none, `note` (may be NULL)
+ * written in the frame. */
+void api_svg_histogram(api_buf *b, api_arena *a, const double *x, size_t n, size_t bins,
+                       const char *title, const char *xlabel, const char *empty, const char *note);
+/* The end of a figure drawn with arena a: DONE, or NO_MEMORY when a or out failed. */
+api_render_status api_svg_finished(api_arena *a, const api_buf *out);
+/* Five colours the figures share. */
+extern const char *const api_svg_palette[5];
 
 /* ---- The two writers (api_csv.c, api_svg.c), and what they share (api_render_loads.c) ---- */
 

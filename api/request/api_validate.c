@@ -138,7 +138,9 @@ bool api_revalidate(api_decoder *d, api_request *req, api_kind kind, bool prepar
                        : sync_validate_friction(&req->cp.friction, issues, 64);
         api_decode_issues(d, req, issues, k < 64 ? k : 64, d->problems->count);
     }
-    (void)decoded;
+    if (req->shift != NULL) {
+        api_shift_check(d, req, decoded);
+    }
     if (d->problems->count == 0) {
         if (prepare) {
             prepare_tables(&req->sys.vehicle);

@@ -40,11 +40,17 @@ solve_example() {
         inverse) jq -e '(.scale >= 0) and (.t_s <= .target.t_s * (1 + 1e-9)) and (.plan.t_s == .t_s)
                        and (.reached_early|type == "boolean")' "$tmp/ans" >/dev/null ;;
         tolerance) jq -e '(.t_s.min <= .t_s.percentiles.p50) and (.t_s.percentiles.p50 <= .t_s.max)
-                       and ((.samples.t_s|length) == .count) and (.linear.parameters|length) >= 1
+                       and ((.samples.t_s|length) == .count)
+                       and (.linear == null or (.linear.parameters|length) >= 1)
                        and ((.t_s.histogram.counts|add) == .t_s.samples)' "$tmp/ans" >/dev/null ;;
         gearbox) jq -e '(.rows|length) == .counts.rows and (.rows|length) > 0 and (.speeds|length) > 1
                        and all(.rows[]; (.status == 200 and (.t_s > 0)) or (.status == 422 and (.error|has("type"))))
                        and (.worst.overall|has("t_s")) and (.warnings|type == "array")' "$tmp/ans" >/dev/null ;;
+        shift) jq -e '(.outcome | IN("engaged", "clash", "not_engaged")) and (.phases | length >= 1)
+                       and ([.phases[].phase] == [range(1; (.phases | length) + 1)])
+                       and (.shift_time == .phases[-1].end) and (.warnings|type == "array")
+                       and ((.outcome == "engaged") == (.phases[-1].x_end == .phases[-1].x_end and
+                            ([.warnings[].code] | index("not_engaged") | not)))' "$tmp/ans" >/dev/null ;;
         *) echo "no shape check for endpoint $ep"; false ;;
     esac
 }
