@@ -38,15 +38,22 @@ PY = /usr/bin/python3
 FUZZ_SECONDS ?= 60
 
 .PHONY: fuzz fuzz-build fuzz-replay valgrind browser clients figures figures-check bytes
-.PHONY: all deps run test layers limits numbers unit unit-tsan unit-san cli cli-san http http-san scale k8s scipy openapi format \
+.PHONY: all deps test-deps deps-check run test layers limits numbers unit unit-tsan unit-san cli cli-san http http-san scale k8s scipy openapi format \
         format-check container-test bench bench-http bench-promises bench-isolation load clean
 .DEFAULT_GOAL := all
 
 all: $(B)/syncplan
 
-# NO_DEPS=1 skips the package check (the container build installs its own).
+# NO_DEPS=1 skips the package check (the container build installs its own). deps: what building
+# and serving need (make run); test-deps: that and every suite's tools (make test and each suite).
 deps:
-	@[ -n "$(NO_DEPS)" ] || tests/deps.sh
+	@[ -n "$(NO_DEPS)" ] || tests/deps.sh build
+test-deps:
+	@[ -n "$(NO_DEPS)" ] || tests/deps.sh test
+TEST_TARGETS = test numbers layers limits unit unit-tsan unit-san cli cli-san http http-san load scale \
+               k8s fuzz-build fuzz-replay valgrind browser clients figures-check scipy openapi \
+               format-check bytes bench bench-http bench-promises bench-isolation deps-check
+$(TEST_TARGETS): | test-deps
 
 $(B)/%.o: %.c $(HEADERS) | deps
 	@mkdir -p $(dir $@)
@@ -92,11 +99,11 @@ $(B)/san/syncplan: $(SAN_SVC_OBJ) $(B)/san/libsyncapi.a $(B)/san/libsynccore.a
 WRAP_test_request_memory = -Wl,--wrap=malloc,--wrap=free,--wrap=calloc,--wrap=realloc
 
 # Unit tests link the service's thread pool too (test_parallel shares requests out over it).
-$(B)/tests/%: tests/unit/%.c $(UNIT_HELPER) tests/unit/helpers.h $(B)/chk/service/base/svc_pool.o $(B)/chk/libsyncapi.a $(B)/chk/libsynccore.a
+$(B)/tests/%: tests/unit/%.c $(UNIT_HELPER) tests/unit/helpers.h $(B)/chk/service/base/svc_pool.o $(B)/chk/libsyncapi.a $(B)/chk/libsynccore.a | test-deps
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTD) $(WARN) -Wno-missing-prototypes $(CPPFLAGS) $(CHECKS) $(CFLAGS) -o $@ $< $(UNIT_HELPER) \
 	    $(B)/chk/service/base/svc_pool.o $(B)/chk/libsyncapi.a $(B)/chk/libsynccore.a -lcmocka $(LIBS) -lpthread $(WRAP_$*)
-$(B)/san/tests/%: tests/unit/%.c $(UNIT_HELPER) tests/unit/helpers.h $(B)/san/service/base/svc_pool.o $(B)/san/libsyncapi.a $(B)/san/libsynccore.a
+$(B)/san/tests/%: tests/unit/%.c $(UNIT_HELPER) tests/unit/helpers.h $(B)/san/service/base/svc_pool.o $(B)/san/libsyncapi.a $(B)/san/libsynccore.a | test-deps
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTD) $(WARN) -Wno-missing-prototypes $(CPPFLAGS) $(CHECKS) -O1 -g $(SAN) -o $@ $< $(UNIT_HELPER) \
 	    $(B)/san/service/base/svc_pool.o $(B)/san/libsyncapi.a $(B)/san/libsynccore.a -lcmocka $(LIBS) -lpthread $(WRAP_$*)
@@ -119,7 +126,7 @@ limits:
 unit: $(UNIT_BIN)
 	@tests/run-unit.sh $(UNIT_BIN)
 # The thread pool and the shared-out endpoints under ThreadSanitizer: no data race.
-$(B)/tsan/test_%: tests/unit/test_%.c $(UNIT_HELPER) service/base/svc_pool.c $(CORE_SRC) $(API_SRC) | deps
+$(B)/tsan/test_%: tests/unit/test_%.c $(UNIT_HELPER) service/base/svc_pool.c $(CORE_SRC) $(API_SRC) | test-deps
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTD) $(WARN) -Wno-missing-prototypes $(CPPFLAGS) $(CHECKS) -O1 -g -fsanitize=thread -o $@ \
 	    $< $(UNIT_HELPER) service/base/svc_pool.c $(CORE_SRC) $(API_SRC) -lcmocka $(LIBS) -lpthread
@@ -153,11 +160,11 @@ FUZZ_EPS   = plan pareto sweep batch inverse tolerance
 FUZZ_SRC   = $(CORE_SRC) $(API_SRC)
 ep_enum    = API_$(shell echo $1 | tr a-z A-Z)
 FUZZ_ORACLE = tests/fuzz/render_oracle.c
-$(B)/fuzz/fuzz_%: tests/fuzz/fuzz_api.c $(FUZZ_ORACLE) tests/fuzz/render_oracle.h $(FUZZ_SRC) $(HEADERS) | deps
+$(B)/fuzz/fuzz_%: tests/fuzz/fuzz_api.c $(FUZZ_ORACLE) tests/fuzz/render_oracle.h $(FUZZ_SRC) $(HEADERS) | test-deps
 	@mkdir -p $(dir $@)
 	$(FUZZ_CC) $(FUZZ_FLAGS) -DFUZZ_ENDPOINT=$(call ep_enum,$*) -o $@ $< $(FUZZ_ORACLE) $(FUZZ_SRC) $(LIBS)
 # the same harness without libFuzzer, to replay files under ASan+UBSan in make test
-$(B)/fuzz/replay_%: tests/fuzz/fuzz_api.c tests/fuzz/replay.c $(FUZZ_ORACLE) tests/fuzz/render_oracle.h $(FUZZ_SRC) $(HEADERS) | deps
+$(B)/fuzz/replay_%: tests/fuzz/fuzz_api.c tests/fuzz/replay.c $(FUZZ_ORACLE) tests/fuzz/render_oracle.h $(FUZZ_SRC) $(HEADERS) | test-deps
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTD) $(CPPFLAGS) $(CHECKS) -g -O1 $(SAN) -DFUZZ_ENDPOINT=$(call ep_enum,$*) -o $@ tests/fuzz/fuzz_api.c \
 	    tests/fuzz/replay.c $(FUZZ_ORACLE) $(FUZZ_SRC) $(LIBS)
@@ -195,8 +202,11 @@ format:
 
 # Every test: unit tests, the same under ASan+UBSan, the CLI suite plain and sanitized,
 # the SciPy cross-check and the OpenAPI lint. The summary line counts the suites.
-test: deps
+test:
 	@tests/run-all.sh
+# make run installs no test tool: tests/deps.sh's lists, and what apt would install on a fresh machine
+deps-check:
+	@tests/deps/check.sh
 
 # every example of BASE answered by this build byte for byte as BASE's build answers it
 BASE ?= main
@@ -219,7 +229,7 @@ $(B)/chk/bench_core: tests/bench/bench_core.c $(B)/chk/service/base/svc_pool.o $
 # A small plan's latency from a second client under each kind of load, beside the idle figure.
 bench-isolation: $(B)/syncplan
 	@$(PY) tests/bench/isolation.py $(B)/syncplan
-$(B)/ceiling: tests/bench/ceiling.c | deps
+$(B)/ceiling: tests/bench/ceiling.c | test-deps
 	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) -O2 -o $@ $< -lmicrohttpd -lpthread
 $(B)/bench_core: tests/bench/bench_core.c $(B)/service/base/svc_pool.o $(B)/libsyncapi.a $(B)/libsynccore.a
 	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) -O2 -g -o $@ $< $(B)/service/base/svc_pool.o $(B)/libsyncapi.a \

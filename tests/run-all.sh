@@ -22,6 +22,7 @@ suite() { # name, command...
     fi
 }
 suite "build (warnings are errors)" make -s -j"$jobs" all
+suite "make run installs no test tool (a fresh install simulated)" make -s deps-check
 suite "format (.clang-format)" make -s format-check
 suite "the floors: no include points up, no circle of files" make -s layers
 suite "the limits: one header, and the documents say its values" make -s limits
