@@ -38,7 +38,7 @@ PY = /usr/bin/python3
 FUZZ_SECONDS ?= 60
 
 .PHONY: fuzz fuzz-build fuzz-replay valgrind browser clients figures figures-check bytes
-.PHONY: all deps test-deps deps-check run test layers limits numbers unit unit-tsan unit-san cli cli-san http http-san scale k8s scipy openapi format \
+.PHONY: all deps test-deps deps-check install uninstall install-check run test layers limits numbers unit unit-tsan unit-san cli cli-san http http-san scale k8s scipy openapi format \
         format-check container-test bench bench-http bench-promises bench-isolation load clean
 .DEFAULT_GOAL := all
 
@@ -52,7 +52,8 @@ test-deps:
 	@[ -n "$(NO_DEPS)" ] || tests/deps.sh test
 TEST_TARGETS = test numbers layers limits unit unit-tsan unit-san cli cli-san http http-san load scale \
                k8s fuzz-build fuzz-replay valgrind browser clients figures-check scipy openapi \
-               format-check bytes bench bench-http bench-promises bench-isolation deps-check
+               format-check bytes bench bench-http bench-promises bench-isolation deps-check \
+               install-check
 $(TEST_TARGETS): | test-deps
 
 $(B)/%.o: %.c $(HEADERS) | deps
@@ -111,6 +112,20 @@ $(B)/san/tests/%: tests/unit/%.c $(UNIT_HELPER) tests/unit/helpers.h $(B)/san/se
 # Serves on 127.0.0.1:8080 (SYNCPLAN_* variables and `make run ARGS="--port 9000"` change it).
 run: $(B)/syncplan
 	$(B)/syncplan serve $(ARGS)
+
+# make install PREFIX=... (default /usr/local; DESTDIR for packaging): the binary and its man
+# page, written from the program's own --help texts by service/gen_man.py.
+PREFIX ?= /usr/local
+$(B)/syncplan.1: $(B)/syncplan service/gen_man.py
+	python3 service/gen_man.py $(B)/syncplan > $@.tmp && mv $@.tmp $@
+install: $(B)/syncplan $(B)/syncplan.1
+	install -d "$(DESTDIR)$(PREFIX)/bin" "$(DESTDIR)$(PREFIX)/share/man/man1"
+	install -m 0755 $(B)/syncplan "$(DESTDIR)$(PREFIX)/bin/syncplan"
+	install -m 0644 $(B)/syncplan.1 "$(DESTDIR)$(PREFIX)/share/man/man1/syncplan.1"
+uninstall:
+	rm -f "$(DESTDIR)$(PREFIX)/bin/syncplan" "$(DESTDIR)$(PREFIX)/share/man/man1/syncplan.1"
+install-check: $(B)/syncplan
+	@tests/install/check.sh
 
 # Number printing: Ryu's tables are what the generator writes; the digits are Python's repr's.
 numbers: $(B)/tests/print_doubles $(B)/san/tests/print_doubles

@@ -16,17 +16,33 @@ static bool wait_fd(int fd, short events, int ms) {
     return poll(&p, 1, ms) == 1 && (p.revents & (events | POLLHUP)) != 0;
 }
 
+static void health_help(void) {
+    printf("usage: syncplan health [--port PORT]\n\n"
+           "Asks GET /healthz of the server on 127.0.0.1:PORT (the port defaults to\n"
+           "SYNCPLAN_PORT, else 8080; --port PORT and --port=PORT both work) and exits 0 when it\n"
+           "answers 200 within 2 s, 1 when it answers otherwise or not at all (the reason on\n"
+           "standard error), 2 on bad usage. Made for container health checks: no curl needed.\n");
+}
+
 int svc_health_main(int argc, char **argv) {
     const char *port_text = getenv("SYNCPLAN_PORT");
-    long port = port_text ? strtol(port_text, NULL, 10) : 8080;
+    const char *usage = "usage: syncplan health [--port PORT]  (see syncplan health --help)";
+    if (argc == 2 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0)) {
+        health_help();
+        return 0;
+    }
     if (argc == 3 && strcmp(argv[1], "--port") == 0) {
-        port = strtol(argv[2], NULL, 10);
+        port_text = argv[2];
+    } else if (argc == 2 && strncmp(argv[1], "--port=", 7) == 0) {
+        port_text = argv[1] + 7;
     } else if (argc != 1) {
-        fprintf(stderr, "usage: syncplan health [--port PORT]\n");
+        fprintf(stderr, "%s\n", usage);
         return 2;
     }
-    if (port <= 0 || port > 65535) {
-        fprintf(stderr, "syncplan health: bad port\n");
+    char *end = NULL;
+    long port = port_text ? strtol(port_text, &end, 10) : 8080;
+    if (port <= 0 || port > 65535 || (end != NULL && *end != '\0')) {
+        fprintf(stderr, "syncplan health: bad port '%s' (1 to 65535)\n%s\n", port_text, usage);
         return 2;
     }
     int fd = socket(AF_INET, SOCK_STREAM, 0);
