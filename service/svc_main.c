@@ -7,25 +7,29 @@
 #include <string.h>
 
 static void help(FILE *out) {
-    fprintf(out,
-            "syncplan %s - synchronization plans for gearbox synchronizers\n"
-            "\n"
-            "usage:\n"
-            "  syncplan serve [FLAGS]\n"
-            "      Serves the HTTP API on 127.0.0.1:8080 until SIGTERM or SIGINT\n"
-            "      (syncplan serve --help lists the flags and their SYNCPLAN_* variables).\n"
-            "  syncplan solve [--format json|csv|svg] ENDPOINT [FILE]\n"
-            "      Reads one request (FILE, or standard input when FILE is absent or -) and\n"
-            "      prints the answer exactly as the HTTP API gives it, as JSON (the default),\n"
-            "      CSV or SVG. Exit status: 0 answered, 1 refused (the problem document is\n"
-            "      printed), 2 usage or I/O (syncplan solve --help lists the endpoints).\n"
-            "  syncplan health [--port PORT]\n"
-            "      Exits 0 when GET /healthz on 127.0.0.1 answers 200 (for container health\n"
-            "      checks; the port defaults to SYNCPLAN_PORT, else 8080).\n"
-            "  syncplan --help | --version\n"
-            "\n"
-            "The request and response formats: api/openapi.yaml and api/README.md.\n",
-            SVC_VERSION);
+    fprintf(
+        out,
+        "syncplan %s - synchronization plans for gearbox synchronizers\n"
+        "\n"
+        "usage:\n"
+        "  syncplan serve [FLAGS]\n"
+        "      Serves the HTTP API on 127.0.0.1:8080 until SIGTERM or SIGINT\n"
+        "      (syncplan serve --help lists the flags and their SYNCPLAN_* variables;\n"
+        "      --log-format text writes the log for a terminal).\n"
+        "  syncplan solve [--format json|csv|svg] [--threads N] ENDPOINT [FILE]\n"
+        "      Reads one request (FILE, or standard input when FILE is absent or -) and\n"
+        "      prints the answer exactly as the HTTP API gives it, as JSON (the default),\n"
+        "      CSV or SVG. Exit status: 0 answered, 1 refused (the problem document is\n"
+        "      printed), 2 usage or I/O (syncplan solve --help lists the endpoints and\n"
+        "      flags, which may come before or after ENDPOINT and FILE).\n"
+        "  syncplan health [--port PORT]\n"
+        "      Exits 0 when GET /healthz on 127.0.0.1 answers 200 (for container health\n"
+        "      checks; the port defaults to SYNCPLAN_PORT, else 8080; syncplan health --help).\n"
+        "  syncplan --help | --version\n"
+        "\n"
+        "Each command takes --help. The request and response formats: GET /openapi.yaml of a\n"
+        "running server, api/openapi.yaml and api/README.md of the source; man syncplan.\n",
+        SVC_VERSION);
 }
 
 int main(int argc, char **argv) {

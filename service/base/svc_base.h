@@ -39,6 +39,7 @@ typedef struct {
     size_t max_inflight;     /* bytes of request bodies held and answers being sent, in all */
     char log_file[512];      /* empty: standard error */
     char trusted_proxy[256]; /* comma-separated addresses whose X-Forwarded-For is believed */
+    bool log_text;           /* --log-format text: key=value lines instead of JSON objects */
 } svc_config;
 
 /* SVC_DEFAULT_* and the other limits of the server: core/sync_limits.h (through api.h). */
@@ -55,15 +56,18 @@ int svc_config_parse(svc_config *cfg, int argc, char **argv);
 /* The flags and their variables, for `syncplan serve --help`. */
 void svc_config_help(void);
 
-/* ---- Logs: one JSON object per line on stderr ------------------------------------------------ */
+/* ---- Logs: one JSON object per line on stderr (or key=value text) --------------------------- */
 
 typedef struct {
     svc_log_level level;
-    int fd; /* standard error, or --log-file (reopened on SIGHUP onto the same descriptor) */
+    int fd;    /* standard error, or --log-file (reopened on SIGHUP onto the same descriptor) */
+    bool text; /* --log-format text */
 } svc_log;
 
 /* Writes {"ts":…,"level":…,"msg":msg <fields>} where fields_json is "" or ,"k":v… (raw JSON),
- * with one write(2), to log->fd (standard error when log is zeroed). */
+ * with one write(2), to log->fd (standard error when log is zeroed). With log->text the same
+ * line reads `TS LEVEL msg k=v …` (strings unquoted unless they hold a space, quote, = or
+ * nothing; objects and arrays as their JSON). */
 void svc_log_line(const svc_log *log, svc_log_level level, const char *msg,
                   const char *fields_json);
 /* Opens path for appending (created 0640) onto log->fd, which then stays the same descriptor:

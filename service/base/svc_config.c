@@ -85,6 +85,9 @@ static const opt_spec specs[] = {
     {"trusted-proxy", "SYNCPLAN_TRUSTED_PROXY",
      "comma-separated addresses whose X-Forwarded-For names the client in the log", OPT_STRING, 0,
      0},
+    {"log-format", "SYNCPLAN_LOG_FORMAT",
+     "json (one object a line, for collectors) or text (key=value lines for a terminal)",
+     OPT_STRING, 0, 0},
 };
 
 #define N_SPECS (sizeof specs / sizeof specs[0])
@@ -149,6 +152,8 @@ static const char *default_text(const svc_config *d, size_t i, char *buf, size_t
             return buf;
         case 23:
             return "stderr";
+        case 25:
+            return "json";
         default:
             return "none";
     }
@@ -313,6 +318,13 @@ static bool apply(svc_config *c, size_t i, const char *value, const char *source
             return true;
         case 24:
             return apply_proxies(c, value, source);
+        case 25:
+            if (strcmp(value, "json") != 0 && strcmp(value, "text") != 0) {
+                fprintf(stderr, "syncplan serve: %s: '%s' is not json or text\n", source, value);
+                return false;
+            }
+            c->log_text = strcmp(value, "text") == 0;
+            return true;
         default: {
             static const char *const names[] = {"debug", "info", "warn", "error"};
             for (int k = 0; k < 4; k++) {

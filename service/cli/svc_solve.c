@@ -64,61 +64,109 @@ static long peak_kb(void) {
 }
 
 static void solve_help(void) {
-    printf("usage: syncplan solve [--format json|csv|svg] ENDPOINT [FILE]\n\n"
+    printf("usage: syncplan solve [FLAGS] ENDPOINT [FILE]\n\n"
            "Answers one request (FILE, or standard input when FILE is absent or -) exactly as\n"
            "POST /v1/ENDPOINT would, with the server's limits from the same SYNCPLAN_*\n"
-           "variables (syncplan serve --help) and SYNCPLAN_THREADS threads:\n"
+           "variables (syncplan serve --help):\n"
            "  plan       the synchronization plan: t_s, torques, comfort, trajectory, gradient\n"
            "  pareto     the time-comfort front, the paper's optimum (eq. 36), the weighted one\n"
            "  sweep      t_s over one or two swept members, every point with its reason\n"
            "  batch      many plans, each answered in order\n"
            "  inverse    the least control (or shift force) for a target t_s\n"
            "  tolerance  t_s and the design checks under parameter scatter\n"
-           "--format csv or svg prints the answer as RFC 4180 CSV or an SVG figure (problem\n"
-           "documents stay JSON). --peak-memory (before ENDPOINT) prints the peak resident\n"
-           "memory to standard error afterwards. Exit status: 0 answered, 1 refused (the\n"
-           "problem document is printed), 2 bad usage, I/O or a bad SYNCPLAN_* value.\n");
+           "Flags, before or after ENDPOINT and FILE (FLAG VALUE and FLAG=VALUE both work; --\n"
+           "ends them):\n"
+           "  --format json|csv|svg  the answer as JSON (default), RFC 4180 CSV or an SVG figure\n"
+           "                         (problem documents stay JSON)\n"
+           "  --threads N            threads that share out sweeps, batches and studies\n"
+           "                         (default SYNCPLAN_THREADS, else 0 = one per core)\n"
+           "  --peak-memory          print the peak resident memory to standard error after\n"
+           "  --help                 this text\n"
+           "Exit status: 0 answered, 1 refused (the problem document is printed), 2 bad usage,\n"
+           "I/O or a bad SYNCPLAN_* value.\n");
+}
+
+/* The value of flag `name` at argv[*a] (--name VALUE or --name=VALUE), advancing *a past it;
+ * NULL when argv[*a] is not that flag; missing_value (with a message) when its value is. */
+static const char missing_value[] = "";
+static const char *flag_value(const char *name, int argc, char **argv, int *a) {
+    size_t n = strlen(name);
+    const char *arg = argv[*a];
+    if (strncmp(arg, name, n) != 0 || (arg[n] != '\0' && arg[n] != '=')) {
+        return NULL;
+    }
+    if (arg[n] == '=') {
+        return arg + n + 1;
+    }
+    if (*a + 1 >= argc) {
+        fprintf(stderr, "syncplan solve: %s needs a value\n", name);
+        return missing_value;
+    }
+    return argv[++*a];
 }
 
 int svc_solve_main(int argc, char **argv) {
-    const char *usage =
-        "usage: syncplan solve [--format json|csv|svg] plan|pareto|sweep|batch|inverse|tolerance "
-        "[FILE]";
-    if (argc == 2 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0)) {
-        solve_help();
-        return 0;
-    }
+    const char *usage = "usage: syncplan solve [--format json|csv|svg] [--threads N] "
+                        "plan|pareto|sweep|batch|inverse|tolerance [FILE]  (see --help)";
     api_format fmt = API_FORMAT_JSON;
-    bool report_peak = false;
-    if (argc >= 2 && strcmp(argv[1], "--peak-memory") == 0) {
-        report_peak = true;
-        argv[1] = argv[0];
-        argv++;
-        argc--;
-    }
-    if (argc >= 3 && strcmp(argv[1], "--format") == 0) { /* solve --format F ENDPOINT [FILE] */
-        if (!api_format_parse(argv[2], &fmt)) {
-            fprintf(stderr, "syncplan solve: unknown format '%s' (json, csv or svg)\n%s\n", argv[2],
-                    usage);
+    bool report_peak = false, flags_done = false;
+    const char *threads_text = NULL, *positional[3] = {NULL, NULL, NULL};
+    int npos = 0;
+    for (int a = 1; a < argc; a++) {
+        const char *arg = argv[a], *v;
+        if (flags_done || arg[0] != '-' || strcmp(arg, "-") == 0) {
+            if (npos == 2) {
+                fprintf(stderr, "syncplan solve: unexpected argument '%s'\n%s\n", arg, usage);
+                return 2;
+            }
+            positional[npos++] = arg;
+        } else if (strcmp(arg, "--") == 0) {
+            flags_done = true;
+        } else if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
+            solve_help();
+            return 0;
+        } else if (strcmp(arg, "--peak-memory") == 0) {
+            report_peak = true;
+        } else if ((v = flag_value("--format", argc, argv, &a)) != NULL) {
+            if (v == missing_value) {
+                return 2;
+            }
+            if (!api_format_parse(v, &fmt)) {
+                fprintf(stderr, "syncplan solve: unknown format '%s' (json, csv or svg)\n%s\n", v,
+                        usage);
+                return 2;
+            }
+        } else if ((v = flag_value("--threads", argc, argv, &a)) != NULL) {
+            if (v == missing_value) {
+                return 2;
+            }
+            threads_text = v;
+        } else {
+            fprintf(stderr, "syncplan solve: unknown flag '%s'\n%s\n", arg, usage);
             return 2;
         }
-        argv[2] = argv[0];
-        argv += 2;
-        argc -= 2;
     }
-    if (argc < 2 || argc > 3) {
+    if (npos == 0) {
         fprintf(stderr, "%s\n", usage);
         return 2;
     }
     api_endpoint ep;
-    if (!api_endpoint_parse(argv[1], &ep)) {
-        fprintf(stderr, "syncplan solve: unknown endpoint '%s'\n%s\n", argv[1], usage);
+    if (!api_endpoint_parse(positional[0], &ep)) {
+        fprintf(stderr, "syncplan solve: unknown endpoint '%s'\n%s\n", positional[0], usage);
+        return 2;
+    }
+    /* the server's limits, from the same SYNCPLAN_* variables: the same bytes as `serve`;
+     * --threads is serve's flag, parsed by the same rules */
+    svc_config cfg = svc_config_default();
+    char threads_flag[] = "--threads";
+    char *flags[] = {argv[0], threads_flag, (char *)threads_text, NULL};
+    if (svc_config_parse(&cfg, threads_text ? 3 : 1, flags) != 0) {
         return 2;
     }
     FILE *f = stdin;
     const char *name = "standard input";
-    if (argc == 3 && strcmp(argv[2], "-") != 0) {
-        name = argv[2];
+    if (positional[1] != NULL && strcmp(positional[1], "-") != 0) {
+        name = positional[1];
         f = fopen(name, "rb");
         if (f == NULL) {
             fprintf(stderr, "syncplan solve: cannot open %s: %s\n", name, strerror(errno));
@@ -127,15 +175,6 @@ int svc_solve_main(int argc, char **argv) {
     }
     size_t len = 0;
     bool too_big = false;
-    /* the server's limits, from the same SYNCPLAN_* variables: the same bytes as `serve` */
-    svc_config cfg = svc_config_default();
-    char *no_flags[] = {argv[0], NULL};
-    if (svc_config_parse(&cfg, 1, no_flags) != 0) {
-        if (f != stdin) {
-            fclose(f);
-        }
-        return 2;
-    }
     char *body = read_all(f, cfg.max_body, &len, &too_big);
     if (f != stdin) {
         fclose(f);
@@ -151,7 +190,8 @@ int svc_solve_main(int argc, char **argv) {
         api_problem_response(&resp, 413, "/problems/payload-too-large", "Payload too large",
                              detail);
     } else {
-        /* SYNCPLAN_THREADS as for serve (0: one per core): sweeps, batches and studies use them */
+        /* --threads or SYNCPLAN_THREADS as for serve (0: one per core): sweeps, batches and
+         * studies use them */
         long cores = sysconf(_SC_NPROCESSORS_ONLN);
         svc_pool pool;
         svc_pool_start(&pool, cfg.threads ? cfg.threads : (unsigned)(cores > 0 ? cores : 1));

@@ -85,7 +85,8 @@ static void log_config(svc_server *srv, unsigned port, unsigned threads) {
         api_buf_puts(&f, "null");
     }
     static const char *const levels[] = {"debug", "info", "warn", "error"};
-    api_buf_printf(&f, ",\"log_level\":\"%s\",\"auth\":%s,\"tls\":%s", levels[c->log_level],
+    api_buf_printf(&f, ",\"log_level\":\"%s\",\"log_format\":\"%s\",\"auth\":%s,\"tls\":%s",
+                   levels[c->log_level], c->log_text ? "text" : "json",
                    c->token_file[0] ? "\"bearer\"" : "null", c->tls_cert[0] ? "true" : "false");
     svc_log_line(&srv->log, SVC_LOG_INFO, "start", f.data ? f.data : "");
     api_buf_free(&f);
@@ -102,6 +103,50 @@ static int fail_start(svc_server *srv, const char *what, const char *path) {
     api_buf_free(&f);
     fprintf(stderr, "syncplan serve: %s: %s\n", path, what);
     return 1;
+}
+
+/* Whether the listening address can be bound, tried before the daemon starts so that a port in
+ * use (or one the user may not bind) is told in one line that names the flag to change, instead
+ * of libmicrohttpd's warning and a second error line. True when it can (or the port is 0). */
+static bool can_bind(svc_server *srv, const struct sockaddr_storage *addr, socklen_t len) {
+    if (srv->cfg.port == 0) {
+        return true;
+    }
+    int fd = socket(addr->ss_family, SOCK_STREAM | SOCK_CLOEXEC, 0);
+    if (fd < 0) {
+        return true; /* the daemon will say why */
+    }
+    int one = 1;
+    setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one); /* as the daemon binds */
+    bool ok = bind(fd, (const struct sockaddr *)addr, len) == 0;
+    int why = errno;
+    close(fd);
+    if (ok || (why != EADDRINUSE && why != EACCES && why != EADDRNOTAVAIL)) {
+        return true;
+    }
+    char msg[256], f[128];
+    const char *b = srv->cfg.bind;
+    const char *open = strchr(b, ':') ? "[" : "", *close_ = strchr(b, ':') ? "]" : "";
+    if (why == EADDRINUSE) {
+        snprintf(msg, sizeof msg,
+                 "port %u on %s is in use by another program: choose another with --port PORT "
+                 "(or SYNCPLAN_PORT; --port 0 picks a free one)",
+                 srv->cfg.port, b);
+    } else if (why == EACCES) {
+        snprintf(msg, sizeof msg,
+                 "port %u needs privileges to listen on: choose one from 1024 up with --port PORT",
+                 srv->cfg.port);
+    } else {
+        snprintf(msg, sizeof msg, "%s%s%s is no address of this machine: change --bind", open, b,
+                 close_);
+    }
+    snprintf(f, sizeof f, ",\"bind\":\"%s\",\"port\":%u,\"error\":\"%s\"", b, srv->cfg.port,
+             strerror(why));
+    svc_log_line(&srv->log, SVC_LOG_ERROR, msg, f);
+    if (srv->log.fd > 0) { /* the log goes to --log-file: the terminal hears it too */
+        fprintf(stderr, "syncplan serve: %s\n", msg);
+    }
+    return false;
 }
 
 /* The signals the server waits for: SIGTERM and SIGINT stop, SIGHUP and SIGUSR1 reopen. */
@@ -230,6 +275,7 @@ int svc_serve_main(int argc, char **argv) {
         return rc == 1 ? 0 : 2;
     }
     srv.log.level = srv.cfg.log_level;
+    srv.log.text = srv.cfg.log_text;
     if (srv.cfg.log_file[0] != '\0' && !svc_log_open(&srv.log, srv.cfg.log_file)) {
         return fail_start(&srv, strerror(errno), srv.cfg.log_file);
     }
@@ -289,6 +335,10 @@ int svc_serve_main(int argc, char **argv) {
         a6->sin6_family = AF_INET6;
         a6->sin6_port = htons((uint16_t)srv.cfg.port);
         flags |= MHD_USE_IPv6;
+    }
+    if (!can_bind(&srv, &addr,
+                  addr.ss_family == AF_INET ? (socklen_t)sizeof *a4 : (socklen_t)sizeof *a6)) {
+        return 1;
     }
     long cores = sysconf(_SC_NPROCESSORS_ONLN);
     unsigned threads = srv.cfg.threads ? srv.cfg.threads : (unsigned)(cores > 0 ? cores : 1);

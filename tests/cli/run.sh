@@ -160,6 +160,37 @@ serve_help_has_every_flag() {
     done
 }
 check "serve --help and the README's configuration table list the same flags" serve_help_has_every_flag
+# Flags go before or after the endpoint and the file, as --flag VALUE or --flag=VALUE; -- ends them.
+flags_anywhere() {
+    local want
+    want=$("$bin" solve --format csv plan "$examples/plan.json") || return 1
+    cmp <(echo "$want") <("$bin" solve plan --format csv "$examples/plan.json") &&
+        cmp <(echo "$want") <("$bin" solve plan "$examples/plan.json" --format=csv) &&
+        cmp <(echo "$want") <("$bin" solve --peak-memory plan "$examples/plan.json" --format csv 2>/dev/null) &&
+        cmp <(echo "$want") <("$bin" solve plan --format csv -- "$examples/plan.json") &&
+        [ "$(head -c 1 <<<"$want")" != "{" ]
+}
+check "solve: flags before or after ENDPOINT and FILE, --flag=VALUE, --" flags_anywhere
+# --threads as documented: the same bytes on 1 and 2 threads; a bad value names the flag.
+solve_threads() {
+    cmp <("$bin" solve batch --threads 1 "$examples/batch.json") <("$bin" solve batch "$examples/batch.json" --threads=2) &&
+        ! "$bin" solve --threads lots plan "$examples/plan.json" >/dev/null 2>"$tmp/e" && grep -q -- "--threads" "$tmp/e" &&
+        "$bin" solve --help | grep -q -- "--threads N"
+}
+check "solve --threads N: accepted, same bytes, a bad value named" solve_threads
+check "solve: unknown flag, usage, exit 2" usage_exit solve --colour plan
+check "solve: --format without a value, exit 2" bash -c "'$bin' solve plan --format; [ \$? -eq 2 ]"
+# Every command's --help exits 0 and says what it does; health takes --port=PORT too.
+every_help() {
+    local c
+    for c in serve solve health; do
+        "$bin" $c --help >"$tmp/h" || { echo "$c --help: exit $?"; return 1; }
+        grep -q "^usage: syncplan $c" "$tmp/h" && [ "$(wc -l <"$tmp/h")" -ge 5 ] || { echo "$c --help is short"; return 1; }
+    done
+    "$bin" health --help | grep -q -- "--port" && "$bin" --help | grep -q "health --help"
+}
+check "serve, solve and health --help: exit 0, complete" every_help
+check "health --port=abc: usage, exit 2" usage_exit health --port=abc
 check "--version exits 0" bash -c "'$bin' --version | grep -Eq '^syncplan [0-9]+\.[0-9]+\.[0-9]+$'"
 
 suite_end cli

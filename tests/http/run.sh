@@ -4,7 +4,7 @@ set -u
 bin=${1:?usage: run.sh path/to/syncplan}
 here=$(cd "$(dirname "$0")" && pwd)
 rc=0
-for suite in routes cors shutdown auth openapi formats; do
+for suite in routes cors shutdown auth openapi formats startup; do
     "$here/$suite.sh" "$bin" || rc=1
 done
 /usr/bin/python3 "$here/hostile.py" "$bin" || rc=1
