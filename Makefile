@@ -38,7 +38,7 @@ PY = /usr/bin/python3
 FUZZ_SECONDS ?= 60
 
 .PHONY: fuzz fuzz-build fuzz-replay valgrind browser clients figures figures-check bytes
-.PHONY: all deps test-deps deps-check install uninstall install-check run test layers limits numbers unit unit-tsan unit-san cli cli-san http http-san scale k8s scipy openapi format \
+.PHONY: all deps test-deps deps-check docs-check install uninstall install-check run test layers limits numbers unit unit-tsan unit-san cli cli-san http http-san scale k8s scipy openapi format \
         format-check container-test bench bench-http bench-promises bench-isolation load clean
 .DEFAULT_GOAL := all
 
@@ -53,7 +53,7 @@ test-deps:
 TEST_TARGETS = test numbers layers limits unit unit-tsan unit-san cli cli-san http http-san load scale \
                k8s fuzz-build fuzz-replay valgrind browser clients figures-check scipy openapi \
                format-check bytes bench bench-http bench-promises bench-isolation deps-check \
-               install-check
+               install-check docs-check
 $(TEST_TARGETS): | test-deps
 
 $(B)/%.o: %.c $(HEADERS) | deps
@@ -126,6 +126,9 @@ uninstall:
 	rm -f "$(DESTDIR)$(PREFIX)/bin/syncplan" "$(DESTDIR)$(PREFIX)/share/man/man1/syncplan.1"
 install-check: $(B)/syncplan
 	@tests/install/check.sh
+# Every `$ command` of README.md and api/README.md, run; its output as printed there, byte for byte.
+docs-check: $(B)/syncplan
+	@$(PY) tests/docs/examples.py $(B)/syncplan
 
 # Number printing: Ryu's tables are what the generator writes; the digits are Python's repr's.
 numbers: $(B)/tests/print_doubles $(B)/san/tests/print_doubles

@@ -32,6 +32,7 @@ suite "unit tests" make -s -j"$jobs" unit
 suite "unit tests under ASan+UBSan" make -s -j"$jobs" unit-san
 suite "the thread pool under ThreadSanitizer" make -s unit-tsan
 suite "CLI suite" make -s cli
+suite "the READMEs' examples: run, and their outputs as printed" make -s docs-check
 suite "make install into a temporary PREFIX: the binary and its man page" make -s install-check
 suite "CLI suite under ASan+UBSan" make -s -j"$jobs" cli-san
 suite "HTTP suites (curl)" make -s http
