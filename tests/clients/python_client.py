@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""python_client.py - the README's Python client: a plan, a refused request, a sweep plotted from its CSV.
+"""python_client.py - the README's Python client: a plan, a refusal, a sweep plotted from its CSV.
 
 Usage: python_client.py BASE_URL [OUT_DIR]
   BASE_URL  the server, e.g. localhost:8080 (http:// is added when no scheme is given)

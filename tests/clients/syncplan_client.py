@@ -1,4 +1,4 @@
-"""syncplan_client.py - a small Python client of the syncplan HTTP API (requests), problems as exceptions.
+"""syncplan_client.py - a small Python client of the syncplan HTTP API; problems as exceptions.
 
     from syncplan_client import Client, Problem
     client = Client("localhost:8080")          # http:// is added when no scheme is given

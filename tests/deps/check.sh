@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# check.sh - `make run` installs no test tool: tests/deps.sh's own lists, and a fresh install simulated.
+# check.sh - `make run` installs no test tool: by deps.sh's own lists, and a fresh install simulated
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 deps="$here/../deps.sh"

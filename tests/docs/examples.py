@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""examples.py - runs every `$ command` transcript of README.md and api/README.md and compares its output.
+"""examples.py - runs every `$ command` transcript of both READMEs; checks its output byte for byte.
 
 Usage: examples.py path/to/syncplan [FILE.md ...]   (make docs-check; the files default to both)
 A transcript is a fenced block whose lines begin with "$ "; the lines up to the next "$ " or the

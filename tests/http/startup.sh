@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# startup.sh - how `syncplan serve` starts and tells it: --log-format text, a port in use, a bad --bind.
+# startup.sh - how `syncplan serve` starts: --log-format text, a port in use, a bad --bind.
 BIN=${1:?usage: startup.sh path/to/syncplan}
 . "$(dirname "$0")/lib.sh"
 [ -z "$EXTERNAL" ] || { echo "startup: nothing to start against an external server"; pass; finish startup; exit; }

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# check.sh - `make install PREFIX=…` into a temporary prefix: the installed binary runs, its man page reads.
+# check.sh - `make install PREFIX=…` into a temporary prefix: the binary runs, its man page reads.
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
