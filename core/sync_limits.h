@@ -46,7 +46,7 @@
  * wherever a bound is not finite, the search shrinks its step instead of skipping ahead (first
  * root still guaranteed, SYNC_ERR_WORK_LIMIT at worst). Cost: none by itself; the steps are
  * capped below.
- * Docs: api/README.md | `horizon`
+ * Docs: api/README.md | `horizon`, at most
  * Docs: api/openapi.yaml ~ horizon: {type: number, exclusiveMinimum: 0, maximum:
  */
 #define SYNC_HORIZON_MAX 1e6
@@ -320,5 +320,59 @@ _Static_assert(SVC_DEFAULT_DRAIN_TIMEOUT + 5 < 35,
 #define SYNC_COUPLED_MAX_PARAMS  64     /* parameters of one coupled gradient */
 #define SYNC_FRICTION_MAX_AXIS   1000   /* points of one axis of a friction table */
 #define SYNC_FRICTION_MAX_VALUES 100000 /* values of one friction table (all its axes) */
+
+/* ==== A gearbox (sync_gearbox.h, POST /v1/gearbox; fixed) =================================== */
+
+/*
+ * Members of one gear train. A passenger-car or truck transmission has 2-5 shafts, 10-40 gears,
+ * 3-10 synchronizers. Protects: the train's arrays (sync_gb_train is a fixed-size struct, about
+ * 6 kB, in the request's arena) and the work of sync_gearbox_analyze, O(bodies * meshes) at
+ * worst: microseconds at these values.
+ * Docs: README.md | a gearbox: shafts #1
+ * Docs: api/README.md | gearbox: shafts, gears, meshes, synchronizers #1
+ */
+#define SYNC_GEARBOX_MAX_SHAFTS 16
+/* Docs: README.md | a gearbox: shafts #2
+ * Docs: api/README.md | gearbox: shafts, gears, meshes, synchronizers #2 */
+#define SYNC_GEARBOX_MAX_GEARS 64
+/* Docs: README.md | a gearbox: shafts #3
+ * Docs: api/README.md | gearbox: shafts, gears, meshes, synchronizers #3 */
+#define SYNC_GEARBOX_MAX_MESHES 64
+/* Docs: README.md | a gearbox: shafts #4
+ * Docs: api/README.md | gearbox: shafts, gears, meshes, synchronizers #4 */
+#define SYNC_GEARBOX_MAX_SYNCHRONIZERS 16
+#define SYNC_GEARBOX_MAX_SPEEDS        (2 * SYNC_GEARBOX_MAX_SYNCHRONIZERS) /* one per side */
+#define SYNC_GEARBOX_MAX_BODIES        (SYNC_GEARBOX_MAX_SHAFTS + SYNC_GEARBOX_MAX_GEARS)
+/*
+ * Points of one drag table per axis. Protects: CPU time, since one drag evaluation is
+ * O(speeds) and a row's mean drag integrates every part's table over its ramp. Cost: 256 x 256
+ * torques are 512 kB of request and about 10 microseconds a row.
+ * Docs: README.md | a gearbox: shafts #8
+ * Docs: api/README.md | gearbox: listed shifts #4
+ */
+#define SYNC_DRAG_TABLE_MAX_POINTS 256
+/*
+ * The answer's matrix: shifts in a list (all 992 shifts of 32 speeds fit), oil temperatures,
+ * and rows (shifts x temperatures). Protects: time and the answer's memory, since each row is a
+ * whole plan solved (tens of microseconds) and about 1 kB of JSON: 4096 rows are about 0.1 s of
+ * work and 4 MB of answer (api_answer_bound states it before the work).
+ * Docs: README.md | a gearbox: shafts #5
+ * Docs: api/README.md | gearbox: listed shifts #1
+ */
+#define SYNC_GEARBOX_MAX_SHIFTS 1024
+/* Docs: README.md | a gearbox: shafts #6
+ * Docs: api/README.md | gearbox: listed shifts #2 */
+#define SYNC_GEARBOX_MAX_TEMPERATURES 16
+/* Docs: README.md | a gearbox: shafts #7
+ * Docs: api/README.md | gearbox: listed shifts #3 */
+#define SYNC_GEARBOX_MAX_ROWS 4096
+/* Bytes of one name of a gearbox's members (shafts, gears, synchronizers, speeds), by which the
+ * others refer to it. Protects: the answer's size (each row repeats five names). */
+#define API_GEARBOX_NAME_MAX 64
+
+_Static_assert((SYNC_GEARBOX_MAX_SPEEDS - 1) * SYNC_GEARBOX_MAX_SPEEDS <= SYNC_GEARBOX_MAX_SHIFTS,
+               "a list may hold every shift that \"all\" makes");
+_Static_assert(SYNC_GEARBOX_MAX_ROWS <= SYNC_GEARBOX_MAX_SHIFTS * SYNC_GEARBOX_MAX_TEMPERATURES,
+               "the rows, not the shifts or temperatures alone, bound the matrix");
 
 #endif

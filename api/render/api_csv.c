@@ -14,22 +14,6 @@ static void field_double(api_buf *b, double v) {
     api_buf_put(b, t, api_format_double(v, t));
 }
 
-/* A text field, quoted (quotes doubled) when it holds a comma, quote or line break. */
-static void field_text(api_buf *b, const char *s) {
-    if (strpbrk(s, ",\"\r\n") == NULL) {
-        api_buf_puts(b, s);
-        return;
-    }
-    api_buf_putc(b, '"');
-    for (; *s; s++) {
-        if (*s == '"') {
-            api_buf_putc(b, '"');
-        }
-        api_buf_putc(b, *s);
-    }
-    api_buf_putc(b, '"');
-}
-
 /* A header row: names[0 .. n), then more[0 .. n_more) (NULL: none). */
 static void header_of(api_buf *b, const char *const *names, size_t n, const char *const *more,
                       size_t n_more) {
@@ -37,7 +21,7 @@ static void header_of(api_buf *b, const char *const *names, size_t n, const char
         if (i) {
             api_buf_putc(b, ',');
         }
-        field_text(b, i < n ? names[i] : more[i - n]);
+        api_csv_text(b, i < n ? names[i] : more[i - n]);
     }
     api_buf_puts(b, "\r\n");
 }
@@ -147,10 +131,10 @@ api_render_status api_csv_plan(api_buf *b, const api_limits *lim, const api_plan
 }
 
 api_render_status api_csv_sweep(api_buf *b, const api_limits *lim, const api_sweep_view *v) {
-    field_text(b, v->parameter[0]);
+    api_csv_text(b, v->parameter[0]);
     api_buf_putc(b, ',');
     if (v->n_axes == 2) {
-        field_text(b, v->parameter[1]);
+        api_csv_text(b, v->parameter[1]);
         api_buf_putc(b, ',');
     }
     api_buf_puts(b, "t_s (s),reason\r\n");
@@ -172,7 +156,7 @@ api_render_status api_csv_sweep(api_buf *b, const api_limits *lim, const api_swe
             }
             api_buf_putc(b, ',');
             if (v->reason[k] != 0) {
-                field_text(b, v->codes[v->reason[k]]);
+                api_csv_text(b, v->codes[v->reason[k]]);
             }
             api_buf_puts(b, "\r\n");
         }
@@ -231,7 +215,7 @@ api_render_status api_csv_batch(api_buf *b, const api_limits *lim, const api_bat
             api_buf_putc(b, ',');
         } else {
             api_buf_puts(b, ",,,,,,");
-            field_text(b, r->type);
+            api_csv_text(b, r->type);
         }
         api_buf_puts(b, "\r\n");
     }

@@ -43,27 +43,6 @@ static double py(const panel *p, double y) {
     return p->top + p->height - to_pixels(y, p->ymin, p->ymax, p->height);
 }
 
-static void text(api_buf *b, const char *s) { /* XML-escaped */
-    for (; *s; s++) {
-        switch (*s) {
-            case '&':
-                api_buf_puts(b, "&amp;");
-                break;
-            case '<':
-                api_buf_puts(b, "&lt;");
-                break;
-            case '>':
-                api_buf_puts(b, "&gt;");
-                break;
-            case '"':
-                api_buf_puts(b, "&quot;");
-                break;
-            default:
-                api_buf_putc(b, *s);
-        }
-    }
-}
-
 /* A range with room around the data (and some width when the data is one value). */
 static void range_of(const double *v, size_t n, double *lo, double *hi) {
     double a = HUGE_VAL, z = -HUGE_VAL;
@@ -160,12 +139,12 @@ static void axes(api_buf *b, const panel *p, const char *xlabel, const char *yla
     }
     api_buf_printf(b, "<text x=\"%.3f\" y=\"%.3f\" text-anchor=\"middle\">", p->left + p->width / 2,
                    p->top + p->height + 33);
-    text(b, xlabel);
+    api_svg_text(b, xlabel);
     api_buf_printf(b,
                    "</text><text transform=\"translate(%.3f,%.3f) rotate(-90)\" "
                    "text-anchor=\"middle\">",
                    p->left - 52, p->top + p->height / 2);
-    text(b, ylabel);
+    api_svg_text(b, ylabel);
     api_buf_puts(b, "</text>\n</g>\n");
 }
 
@@ -173,7 +152,7 @@ static void axes(api_buf *b, const panel *p, const char *xlabel, const char *yla
 static void series(api_buf *b, const panel *p, const double *x, const double *y, size_t n,
                    const char *name, const char *colour, bool dots) {
     api_buf_printf(b, "<g class=\"series\" clip-path=\"url(#clip%d)\" data-series=\"", p->clip);
-    text(b, name);
+    api_svg_text(b, name);
     api_buf_puts(b, "\">");
     bool open = false;
     for (size_t i = 0; i < n; i++) {
@@ -216,7 +195,7 @@ static void vline(api_buf *b, const panel *p, double x, const char *colour, cons
                    "fill=\"%s\" text-anchor=\"end\">",
                    px(p, x), p->top, px(p, x), p->top + p->height, colour, px(p, x) - 4,
                    p->top + p->height - 8 - 16 * row, colour);
-    text(b, label);
+    api_svg_text(b, label);
     api_buf_puts(b, "</text></g>\n");
 }
 
@@ -234,7 +213,7 @@ static void legend(api_buf *b, const panel *p, const char *const *names, const c
                        "stroke-width=\"3\"/><text x=\"%.1f\" y=\"%.1f\">",
                        x + 8, y + 14 + 18 * (double)i, x + 30, y + 14 + 18 * (double)i, colours[i],
                        x + 36, y + 18 + 18 * (double)i);
-        text(b, names[i]);
+        api_svg_text(b, names[i]);
         api_buf_puts(b, "</text>");
     }
     api_buf_puts(b, "</g>\n");
@@ -248,7 +227,7 @@ static void begin(api_buf *b, const char *title) {
         "font-size=\"12\">\n<rect width=\"100%%\" height=\"100%%\" fill=\"#fafafa\"/>\n"
         "<text x=\"%d\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">",
         FIG_W, FIG_H, FIG_W, FIG_H, FIG_W / 2);
-    text(b, title);
+    api_svg_text(b, title);
     api_buf_puts(b, "</text>\n");
 }
 

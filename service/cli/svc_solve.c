@@ -74,6 +74,7 @@ static void solve_help(void) {
            "  batch      many plans, each answered in order\n"
            "  inverse    the least control (or shift force) for a target t_s\n"
            "  tolerance  t_s and the design checks under parameter scatter\n"
+           "  gearbox    every shift of a gear train at every oil temperature: the matrix\n"
            "Flags, before or after ENDPOINT and FILE (FLAG VALUE and FLAG=VALUE both work; --\n"
            "ends them):\n"
            "  --format json|csv|svg  the answer as JSON (default), RFC 4180 CSV or an SVG figure\n"
@@ -107,7 +108,7 @@ static const char *flag_value(const char *name, int argc, char **argv, int *a) {
 
 int svc_solve_main(int argc, char **argv) {
     const char *usage = "usage: syncplan solve [--format json|csv|svg] [--threads N] "
-                        "plan|pareto|sweep|batch|inverse|tolerance [FILE]  (see --help)";
+                        "plan|pareto|sweep|batch|inverse|tolerance|gearbox [FILE]  (see --help)";
     api_format fmt = API_FORMAT_JSON;
     bool report_peak = false, flags_done = false;
     const char *threads_text = NULL, *positional[3] = {NULL, NULL, NULL};

@@ -22,3 +22,5 @@ awk -F'\t' '$1 == "coupled" && $2 ~ /the solve$/ { ours = $3 } $1 == "scipy" && 
     END { if (ours > 0 && sp > 0)
               printf "  %-18s %12.0f x   (coupled, 20-point mu(v, T) table + temperature; target"\
                      " >= 100 x, <= 200 us: %.0f us)\n", "coupled", sp / ours, ours }' "$out"
+awk -F'\t' '$1 == "threads" && $2 == "large-gearbox.json" {
+    printf "\ngearbox, 6 speeds, all 30 shifts at 3 oil temperatures (90 plans): %s ms on 1 thread, %s ms on 2 (target <= 20 ms), speed-up %s x\n", $3, $4, $5 }' "$out"
