@@ -10,7 +10,7 @@ SAN       = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-fra
 # The promises (core/sync_assert.h) are checked in every build that tests: build/san, build/chk
 # (the unit tests), the fuzz, replay and ThreadSanitizer builds. build/syncplan has none.
 CHECKS    = -DSYNC_CHECKS=1
-LIBS      = -lcjson -lsundials_cvodes -lm
+LIBS      = -lcjson -lsundials_cvodes -lnlopt -lm
 SVC_LIBS  = -lmicrohttpd -lpthread
 B         = build
 

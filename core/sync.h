@@ -17,5 +17,6 @@
 #include "sync_design.h"
 #include "sync_study.h"
 #include "sync_coupled.h"
+#include "sync_optimize.h"
 
 #endif

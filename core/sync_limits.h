@@ -105,6 +105,22 @@
  * that runs solves needs this much stack and some (the core does not recurse). */
 #define SYNC_FRAME_MAX (48 * 1024)
 
+/*
+ * One design optimisation (core/sync_optimize.h): variables, figures an evaluator returns,
+ * constraints, and NLopt evaluations of one local run (each with its finite-difference gradient,
+ * up to 2n + 1 solves). Protects: CPU time of a run (at most 300 x 17 solves) and the fixed
+ * arrays of a run's state (about 3 kB). Cost: a plan's figures take 5-60 us, its inverse's
+ * 0.1-2 ms: a run of the paper's model from under 10 ms to about a second.
+ * Docs: api/README.md | variables of one optimisation
+ * Docs: api/README.md | constraints of one optimisation (SYNC_OPT_MAX_CONSTRAINTS)
+ * Docs: api/README.md | evaluations of one local run (SYNC_OPT_MAX_EVALUATIONS)
+ */
+#define SYNC_OPT_MAX_VARIABLES   8
+#define SYNC_OPT_MAX_CONSTRAINTS 16
+#define SYNC_OPT_MAX_EVALUATIONS 300
+/* Figures one evaluator returns: the named figures of a plan, and room for the shift's. */
+#define SYNC_OPT_MAX_FIGURES 16
+
 /* ==== The api: one request (defaults; `syncplan serve` flags change them, up to a ceiling) =====
  */
 
@@ -190,6 +206,16 @@
  */
 #define API_MAX_TOLERANCES        16
 #define API_MAX_CORNER_TOLERANCES 12
+
+/*
+ * Starts of one optimisation, and local runs in all (starts times the combinations of its integer
+ * variables). Protects: CPU time: each run is bounded by SYNC_OPT_MAX_EVALUATIONS and the request
+ * by --max-request-seconds. Cost: a run's state (about 3 kB) a start.
+ * Docs: api/README.md | starts of one optimisation
+ * Docs: api/README.md | local runs of one optimisation (API_MAX_OPTIMIZE_RUNS)
+ */
+#define API_MAX_OPTIMIZE_STARTS 64
+#define API_MAX_OPTIMIZE_RUNS   256
 
 /* Components of one reflected inertia. Protects: decoding work (64 products). */
 #define API_MAX_COMPONENTS 64

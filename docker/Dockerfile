@@ -3,7 +3,7 @@
 FROM debian:bookworm-slim AS build
 RUN apt-get update \
  && apt-get install -y --no-install-recommends gcc make libc6-dev libmicrohttpd-dev libcjson-dev \
-      libsundials-dev python3 \
+      libsundials-dev libnlopt-dev python3 \
  && rm -rf /var/lib/apt/lists/*
 WORKDIR /src
 COPY Makefile ./
@@ -15,7 +15,7 @@ RUN make NO_DEPS=1 -j"$(nproc)" build/syncplan && strip build/syncplan
 FROM debian:bookworm-slim
 ARG VERSION=0.1.0
 RUN apt-get update \
- && apt-get install -y --no-install-recommends libmicrohttpd12 libcjson1 libsundials-cvodes6 \
+ && apt-get install -y --no-install-recommends libmicrohttpd12 libcjson1 libsundials-cvodes6 libnlopt0 \
  && apt-get clean && rm -rf /var/lib/apt/lists/* /var/cache/apt/*.bin \
  && useradd --uid 10001 --user-group --no-create-home --home-dir /nonexistent --shell /usr/sbin/nologin syncplan
 COPY --from=build /src/build/syncplan /usr/local/bin/syncplan

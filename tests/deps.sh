@@ -9,7 +9,9 @@ set -euo pipefail
 # client example of the README, run by make test). libsundials-dev (CVODES's headers) and
 # libsundials-cvodes6 (its library, which holds its serial vectors too) build and serve the
 # coupled model; the runtime package is named so that serving never depends on -dev's pull.
+# libnlopt-dev and libnlopt0 likewise: NLopt's SLSQP, MMA and COBYLA for /v1/optimize.
 pkgs=(gcc make libmicrohttpd-dev libcjson-dev libsundials-dev libsundials-cvodes6 libcmocka-dev python3 python3-scipy python3-numpy
+      libnlopt-dev libnlopt0
       jq curl clang-format prometheus wrk nginx-light gettext-base valgrind clang
       libclang-rt-14-dev openssl libxml2-utils chromium python3-requests python3-matplotlib
       fonts-dejavu-core)
