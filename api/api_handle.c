@@ -120,6 +120,9 @@ static void handle(api_endpoint ep, api_format fmt, const char *body, size_t len
         case API_TOLERANCE:
             status = api_tolerance_endpoint(root, &lim, fmt, &resp->body);
             break;
+        case API_OPTIMIZE:
+            status = api_optimize_endpoint(root, &lim, fmt, &resp->body);
+            break;
         default: /* refused before the work */
             break;
     }

@@ -60,8 +60,7 @@ static bool evaluator_ok(const sync_opt_problem *p) {
 }
 
 /* The figures at x, the budget asked first; counts the evaluation. */
-static sync_status evaluate(const sync_opt_problem *p, const double *x, double *fx,
-                            size_t *evals) {
+static sync_status evaluate(const sync_opt_problem *p, const double *x, double *fx, size_t *evals) {
     if (p->budget != NULL && p->budget->stop != NULL && p->budget->stop(p->budget->ctx)) {
         return SYNC_ERR_STOPPED;
     }
@@ -293,8 +292,8 @@ sync_status sync_opt_local(const sync_opt_problem *p, const double *x0, sync_opt
                            : SYNC_OPT_MAX_EVALUATIONS;
     bool ok = nlopt_set_lower_bounds(r.opt, lb) > 0 && nlopt_set_upper_bounds(r.opt, ub) > 0 &&
               nlopt_set_min_objective(r.opt, objective_fn, &r) > 0 &&
-              (p->m == 0 || nlopt_add_inequality_mconstraint(r.opt, (unsigned)p->m,
-                                                             constraints_fn, &r, tol) > 0) &&
+              (p->m == 0 || nlopt_add_inequality_mconstraint(r.opt, (unsigned)p->m, constraints_fn,
+                                                             &r, tol) > 0) &&
               nlopt_set_xtol_rel(r.opt, xtol) > 0 && nlopt_set_xtol_abs1(r.opt, xtol) > 0 &&
               nlopt_set_ftol_rel(r.opt, 1e-14) > 0 && nlopt_set_maxeval(r.opt, (int)max_evals) > 0;
     if (ok && p->method == SYNC_OPT_COBYLA) {

@@ -98,9 +98,9 @@ typedef struct {
     sync_opt_eval_fn eval;
     void *ctx;
     sync_opt_method method;
-    size_t max_evals; /* NLopt evaluations of one local run (each with a gradient: n + 1 to
-                         2n + 1 figure evaluations); 0: SYNC_OPT_MAX_EVALUATIONS */
-    double xtol;      /* relative tolerance on the unit coordinates; 0: 1e-10 */
+    size_t max_evals;          /* NLopt evaluations of one local run (each with a gradient: n + 1 to
+                                  2n + 1 figure evaluations); 0: SYNC_OPT_MAX_EVALUATIONS */
+    double xtol;               /* relative tolerance on the unit coordinates; 0: 1e-10 */
     const sync_budget *budget; /* asked before every figure evaluation; NULL: none */
 } sync_opt_problem;
 
@@ -148,7 +148,7 @@ typedef struct {
     double multiplier[SYNC_OPT_MAX_CONSTRAINTS]; /* >= 0, objective units per figure unit; 0
                                                     for an inactive constraint */
     bool active[SYNC_OPT_MAX_CONSTRAINTS];
-    int at_bound[SYNC_OPT_MAX_VARIABLES];        /* -1 lower, +1 upper, 0 inside (or integer) */
+    int at_bound[SYNC_OPT_MAX_VARIABLES];            /* -1 lower, +1 upper, 0 inside (or integer) */
     double bound_multiplier[SYNC_OPT_MAX_VARIABLES]; /* >= 0 at an active bound */
     double stationarity; /* |grad f + sum lambda_i s_i grad c_i - bound terms| / |grad f|: the
                             residual of the multipliers' nonnegative least squares */

@@ -78,13 +78,14 @@ typedef enum {
     API_SWEEP,
     API_BATCH,
     API_INVERSE,
-    API_TOLERANCE
+    API_TOLERANCE,
+    API_OPTIMIZE
 } api_endpoint;
 
-#define API_ENDPOINTS 6
+#define API_ENDPOINTS 7
 
-/* "plan", "pareto", "sweep", "batch", "inverse", "tolerance" to an endpoint; false for anything
- * else. */
+/* "plan", "pareto", "sweep", "batch", "inverse", "tolerance", "optimize" to an endpoint; false for
+ * anything else. */
 bool api_endpoint_parse(const char *name, api_endpoint *out);
 const char *api_endpoint_name(api_endpoint ep);
 

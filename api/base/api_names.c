@@ -3,8 +3,8 @@
 
 #include <string.h>
 
-static const char *const endpoint_names[API_ENDPOINTS] = {"plan",  "pareto",  "sweep",
-                                                          "batch", "inverse", "tolerance"};
+static const char *const endpoint_names[API_ENDPOINTS] = {
+    "plan", "pareto", "sweep", "batch", "inverse", "tolerance", "optimize"};
 
 bool api_endpoint_parse(const char *name, api_endpoint *out) {
     for (int i = 0; i < API_ENDPOINTS; i++) {

@@ -50,6 +50,23 @@ static size_t numbers_in(const cJSON *n) {
     return k;
 }
 
+/* The bytes of a JSON value written back (the optimum of /v1/optimize): numbers at their widest,
+ * strings and keys with every byte escaped (\u00XX), brackets and separators. */
+static size_t json_bytes(const cJSON *n) {
+    if (cJSON_IsString(n)) {
+        return 6 * strlen(n->valuestring) + 2;
+    }
+    if (!cJSON_IsArray(n) && !cJSON_IsObject(n)) {
+        return NUMBER;
+    }
+    size_t k = 2;
+    const cJSON *c;
+    cJSON_ArrayForEach(c, n) {
+        k += json_bytes(c) + 1 + (c->string != NULL ? 6 * strlen(c->string) + 3 : 0);
+    }
+    return k;
+}
+
 /* What makes the bound up, for the refusal's detail: written only when asked for (why set). */
 #define SAY(...)                                                                                   \
     do {                                                                                           \
@@ -164,6 +181,12 @@ size_t api_answer_bound(api_endpoint ep, api_format fmt, const cJSON *root, cons
             return fmt == API_FORMAT_JSON  ? b
                    : fmt == API_FORMAT_CSV ? add(256, mul(n, BATCH_ROW))
                                            : add(SVG_FIXED, mul(n, SVG_POINT + SVG_DOT));
+        }
+        case API_OPTIMIZE: { /* runs: starts (at most 64) x combinations, a result each */
+            SAY("the optimum request, %d runs at most, their results", API_MAX_OPTIMIZE_RUNS);
+            return fmt == API_FORMAT_JSON
+                       ? add(add(16384, json_bytes(root)), (size_t)API_MAX_OPTIMIZE_RUNS * 160)
+                       : (size_t)SVG_FIXED;
         }
         case API_TOLERANCE: {
             const cJSON *tols = member(root, "tolerances"), *method = member(root, "method");

@@ -164,5 +164,7 @@ int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_format fm
 int api_inverse_coupled(api_request_ctx *c, api_request *req, double target, const api_limits *lim,
                         api_format fmt, api_buf *out);
 int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
+/* The best design within the request's bounds and limits (api_optimize.c). */
+int api_optimize_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
 
 #endif

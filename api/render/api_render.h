@@ -65,6 +65,27 @@ api_render_status api_render_batch(api_buf *out, api_format fmt, const api_limit
 api_render_status api_render_tolerance(api_buf *out, api_format fmt, const api_limits *lim,
                                        const double *t_s, size_t n, size_t bins);
 
+/* An optimisation's answer: a row per variable (its value in [lower, upper]) and per constraint
+ * (its value against its bound), each with the value before, its multiplier and whether it is
+ * active (at a bound). */
+typedef struct {
+    const char *name, *unit; /* a variable's pointer; a constraint's figure and its unit */
+    double value, before, lower, upper, bound, multiplier;
+    bool at_most, active;
+} api_optimize_row;
+
+typedef struct {
+    const char *objective, *unit;
+    double value, before;
+    size_t n, m;
+    api_optimize_row var[SYNC_OPT_MAX_VARIABLES], con[SYNC_OPT_MAX_CONSTRAINTS];
+} api_optimize_view;
+
+/* CSV: a row for the objective, each variable and each constraint; SVG: every row's use of its
+ * range or bound, before and after (api_render_optimize.c). */
+api_render_status api_render_optimize(api_buf *out, api_format fmt, const api_limits *lim,
+                                      const api_optimize_view *v);
+
 /* ---- The two writers (api_csv.c, api_svg.c), and what they share (api_render_loads.c) ---- */
 
 api_render_status api_csv_plan(api_buf *out, const api_limits *lim, const api_plan_view *v);

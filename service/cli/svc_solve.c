@@ -74,6 +74,7 @@ static void solve_help(void) {
            "  batch      many plans, each answered in order\n"
            "  inverse    the least control (or shift force) for a target t_s\n"
            "  tolerance  t_s and the design checks under parameter scatter\n"
+           "  optimize   the best design within bounds and limits (NLopt, multi-start)\n"
            "--format csv or svg prints the answer as RFC 4180 CSV or an SVG figure (problem\n"
            "documents stay JSON). --peak-memory (before ENDPOINT) prints the peak resident\n"
            "memory to standard error afterwards. Exit status: 0 answered, 1 refused (the\n"
@@ -82,7 +83,8 @@ static void solve_help(void) {
 
 int svc_solve_main(int argc, char **argv) {
     const char *usage =
-        "usage: syncplan solve [--format json|csv|svg] plan|pareto|sweep|batch|inverse|tolerance "
+        "usage: syncplan solve [--format json|csv|svg] plan|pareto|sweep|batch|inverse|tolerance|"
+        "optimize "
         "[FILE]";
     if (argc == 2 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0)) {
         solve_help();

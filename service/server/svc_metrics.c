@@ -38,9 +38,9 @@ void svc_metrics_init(svc_metrics *m) {
 
 const char *svc_route_name(svc_route r) {
     static const char *const names[SVC_ROUTE_COUNT] = {
-        "/v1/plan",      "/v1/pareto", "/v1/sweep",      "/v1/batch", "/v1/inverse",
-        "/v1/tolerance", "/healthz",   "/readyz",        "/metrics",  "/openapi.yaml",
-        "/problems/*",   "/",          "/examples.json", "unmatched"};
+        "/v1/plan",      "/v1/pareto",   "/v1/sweep", "/v1/batch",      "/v1/inverse",
+        "/v1/tolerance", "/v1/optimize", "/healthz",  "/readyz",        "/metrics",
+        "/openapi.yaml", "/problems/*",  "/",         "/examples.json", "unmatched"};
     return names[r];
 }
 
@@ -69,7 +69,7 @@ static void render_work(const svc_metrics *m, api_buf *out) {
     api_buf_puts(out, "# HELP syncplan_requests_cancelled_total Requests whose work stopped "
                       "before its answer, by route and reason.\n"
                       "# TYPE syncplan_requests_cancelled_total counter\n");
-    for (int r = 0; r <= SVC_ROUTE_TOLERANCE; r++) {
+    for (int r = 0; r <= SVC_ROUTE_OPTIMIZE; r++) {
         for (int c = SVC_CANCEL_CLIENT; c < SVC_CANCEL_REASONS; c++) {
             api_buf_printf(out,
                            "syncplan_requests_cancelled_total{route=\"%s\",reason=\"%s\"} %llu\n",
@@ -81,7 +81,7 @@ static void render_work(const svc_metrics *m, api_buf *out) {
     api_buf_puts(out, "# HELP syncplan_work_steps_total Checkpoints passed by requests' work "
                       "(items, t_s searches, blocks of rendered rows), by route.\n"
                       "# TYPE syncplan_work_steps_total counter\n");
-    for (int r = 0; r <= SVC_ROUTE_TOLERANCE; r++) {
+    for (int r = 0; r <= SVC_ROUTE_OPTIMIZE; r++) {
         api_buf_printf(
             out, "syncplan_work_steps_total{route=\"%s\"} %llu\n", svc_route_name((svc_route)r),
             (unsigned long long)atomic_load_explicit(&m->work_steps[r], memory_order_relaxed));

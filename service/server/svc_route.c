@@ -16,6 +16,7 @@ svc_route svc_route_of(const char *url, api_endpoint *ep) {
                   {"/v1/batch", SVC_ROUTE_BATCH, API_BATCH},
                   {"/v1/inverse", SVC_ROUTE_INVERSE, API_INVERSE},
                   {"/v1/tolerance", SVC_ROUTE_TOLERANCE, API_TOLERANCE},
+                  {"/v1/optimize", SVC_ROUTE_OPTIMIZE, API_OPTIMIZE},
                   {"/healthz", SVC_ROUTE_HEALTHZ, API_PLAN},
                   {"/readyz", SVC_ROUTE_READYZ, API_PLAN},
                   {"/metrics", SVC_ROUTE_METRICS, API_PLAN},
@@ -40,11 +41,11 @@ svc_route svc_route_of(const char *url, api_endpoint *ep) {
 }
 
 bool svc_is_post_route(svc_route r) {
-    return r <= SVC_ROUTE_TOLERANCE;
+    return r <= SVC_ROUTE_OPTIMIZE;
 }
 
 bool svc_is_open_route(svc_route r) {
-    return r > SVC_ROUTE_TOLERANCE && r != SVC_ROUTE_UNMATCHED;
+    return r > SVC_ROUTE_OPTIMIZE && r != SVC_ROUTE_UNMATCHED;
 }
 
 bool svc_is_static_route(svc_route r) {

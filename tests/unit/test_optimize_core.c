@@ -19,8 +19,15 @@ static sync_status quadratic(void *ctx, const double *x, double *f) {
 
 static sync_opt_problem quadratic_problem(const sync_opt_variable *v, const sync_opt_constraint *c,
                                           size_t m, size_t *calls, sync_opt_method method) {
-    return (sync_opt_problem){.n = 2, .var = v, .n_figures = 3, .objective = 0, .m = m,
-                              .con = c, .eval = quadratic, .ctx = calls, .method = method};
+    return (sync_opt_problem){.n = 2,
+                              .var = v,
+                              .n_figures = 3,
+                              .objective = 0,
+                              .m = m,
+                              .con = c,
+                              .eval = quadratic,
+                              .ctx = calls,
+                              .method = method};
 }
 
 /*
@@ -103,8 +110,7 @@ static sync_status integer_bowl(void *ctx, const double *x, double *f) {
 static void integers_are_enumerated(void **state) {
     (void)state;
     sync_opt_variable v[2] = {{1.0, 4.0, true}, {-1.0, 1.0, false}};
-    sync_opt_problem p = {
-        .n = 2, .var = v, .n_figures = 1, .objective = 0, .eval = integer_bowl};
+    sync_opt_problem p = {.n = 2, .var = v, .n_figures = 1, .objective = 0, .eval = integer_bowl};
     assert_int_equal(sync_opt_combinations(&p, 100), 4);
     assert_int_equal(sync_opt_combinations(&p, 3), 0);
     double nominal[2] = {1.0, 0.9}, best = HUGE_VAL, best_n = 0.0;

@@ -1,0 +1,74 @@
+/* api_optimize.h - what POST /v1/optimize's files share: the problem as decoded, its evaluator. */
+#ifndef API_OPTIMIZE_H
+#define API_OPTIMIZE_H
+
+#include "api_endpoints.h"
+
+/* A variable: a number of the request by JSON Pointer, its bounds, integer or not. */
+typedef struct {
+    const char *parameter;
+    double lower, upper, nominal;
+    bool integer;
+} api_opt_variable;
+
+/* A constraint on a figure, given in /optimize/constraints or by the request's own limits. */
+typedef struct {
+    sync_figure figure;
+    sync_opt_sense sense;
+    double bound;
+    char given_at[48]; /* its JSON Pointer: "/optimize/constraints/2", "/actuation/limits/pressure" */
+} api_opt_constraint;
+
+/*
+ * The optimisation a request asks for. The objective and the constraints name figures
+ * (sync_figure); a plan request's are the core's, and the shift and gearbox requests will add
+ * theirs by name without changing this structure.
+ */
+typedef struct {
+    api_opt_variable var[SYNC_OPT_MAX_VARIABLES];
+    size_t n;
+    sync_figure objective;
+    bool has_target; /* the design is first scaled by the inverse to reach t_s = target */
+    double target;
+    api_opt_constraint con[SYNC_OPT_MAX_CONSTRAINTS];
+    size_t m;
+    sync_opt_method method;
+    size_t starts;
+    uint64_t seed;
+} api_opt_spec;
+
+/*
+ * Decodes the "optimize" member of root into *s (variables bound to c->dec.watch, in order);
+ * every problem at its pointer. The request's own limits are added as constraints later
+ * (api_opt_limits), once it is decoded.
+ */
+bool api_opt_decode(api_request_ctx *c, const cJSON *root, api_opt_spec *s);
+/* After the request decoded: its actuation's limits as constraints, the target against the
+ * horizon, every figure against what the design has; problems at their pointers. */
+bool api_opt_check(api_request_ctx *c, const api_request *req, api_opt_spec *s);
+
+/* The figures of a request as it stands (validated): a plan (with a target: at the least
+ * control scale for it, through the inverse; the control is left scaled), its design and
+ * figures; or the coupled model's. Errors: the solver's. */
+sync_status api_opt_figures(api_request *req, const api_opt_spec *s, const sync_budget *budget,
+                            sync_figures *out);
+
+/* What the answer is made of (api_optimize_answer.c). */
+typedef struct {
+    const api_opt_spec *spec;
+    const cJSON *root;           /* the request: the optimum is it with the best values in */
+    const sync_opt_run *job_runs; /* n_runs: combination k / starts, start k % starts */
+    const bool *job_done;
+    size_t n_runs, combos, best;
+    const double *x, *figures; /* the best run's point and figures */
+    const double *before;      /* the figures of the request's own design, or NULL */
+    bool has_kkt;
+    sync_opt_kkt kkt;
+} api_opt_answer;
+
+/* Writes the answer in form fmt; returns the status (200, 422 for a number that is not finite
+ * or a stopped render, 503 out of memory). */
+int api_opt_answer_write(api_buf *out, api_format fmt, const api_limits *lim,
+                         const api_opt_answer *a, api_arena *arena);
+
+#endif
