@@ -262,6 +262,48 @@ paths:
         '408': {$ref: '#/components/responses/RequestTimeout'}
         '501': {$ref: '#/components/responses/NotImplemented'}
         '503': {$ref: '#/components/responses/Unavailable'}
+  /v1/optimize:
+    post:
+      tags: [plans]
+      operationId: optimize
+      parameters: [{$ref: '#/components/parameters/Format'}]
+      summary: The best design within bounds and limits
+      description: |
+        Minimises a figure of the design (the least shift force for a target t_s through the
+        inverse, the least t_s at the request's force, the least energy per area, the least peak
+        surface temperature of the coupled model, or any figure by name) over numbers of the
+        request named by JSON Pointers with bounds (integer members such as the cone count by
+        enumeration), subject to constraints on figures by name and the request's own
+        actuation.limits. NLopt's SLSQP (default), MMA or COBYLA from seeded starts (the request's
+        own values and a Latin hypercube), gradients by central finite differences of the
+        figures; the runs are shared over the server's threads and bounded by the request's time
+        budget. The answer: the optimum request (ready for /v1/plan), the objective, every
+        constraint with its value, bound, multiplier and activity, the gradients there, every
+        run's result and which found the optimum.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/OptimizeRequest'}
+      responses:
+        '200':
+          description: The optimum, its figures, constraints and first-order conditions
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Optimize'}
+            text/csv:
+              schema: {type: string, description: 'RFC 4180 CSV: a row for the objective, each variable and each constraint'}
+            image/svg+xml:
+              schema: {type: string, description: 'an 800 x 500 SVG figure: each variable''s place in its bounds and each constraint''s use of its bound, before and after'}
+        '400': {$ref: '#/components/responses/MalformedJson'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '406': {$ref: '#/components/responses/NotAcceptable'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+        '408': {$ref: '#/components/responses/RequestTimeout'}
+        '501': {$ref: '#/components/responses/NotImplemented'}
+        '503': {$ref: '#/components/responses/Unavailable'}
   /v1/batch:
     post:
       tags: [plans]
@@ -903,6 +945,150 @@ components:
           description: 'approximate: a peak search or bisection of the inverse stopped at its work limit'
           items: {$ref: '#/components/schemas/Warning'}
         plan: {$ref: '#/components/schemas/Plan'}
+    OptimizeRequest:
+      allOf:
+        - {$ref: '#/components/schemas/PlanFields'}
+      required: [inertia, speed, loads, actuation, optimize]
+      properties:
+        optimize:
+          type: object
+          additionalProperties: false
+          required: [variables, objective]
+          properties:
+            variables:
+              type: array
+              minItems: 1
+              maxItems: 8
+              items:
+                type: object
+                additionalProperties: false
+                required: [parameter, min, max]
+                properties:
+                  parameter: {type: string, description: 'a JSON Pointer to a number of this request'}
+                  min: {type: number}
+                  max: {type: number}
+                  integer: {type: boolean, default: false, description: 'every integer in [min, max] is tried (the cone count)'}
+            objective:
+              type: object
+              additionalProperties: false
+              required: [minimize]
+              properties:
+                minimize: {$ref: '#/components/schemas/FigureName'}
+                target:
+                  type: object
+                  additionalProperties: false
+                  required: [t_s]
+                  description: 'the design is first scaled by the inverse to reach t_s (required with shift_force, refused with t_s)'
+                  properties:
+                    t_s: {type: number, exclusiveMinimum: 0}
+            constraints:
+              type: array
+              maxItems: 16
+              items:
+                type: object
+                additionalProperties: false
+                required: [figure]
+                properties:
+                  figure: {$ref: '#/components/schemas/FigureName'}
+                  min: {type: number}
+                  max: {type: number}
+            method: {type: string, enum: [slsqp, mma, cobyla], default: slsqp}
+            starts: {type: integer, minimum: 1, maximum: 64, default: 8}
+            seed: {type: integer, minimum: 0, maximum: 9007199254740992, default: 1}
+      unevaluatedProperties: false
+    FigureName:
+      type: string
+      enum: [t_s, shift_force, energy_per_area, power_per_area, pressure, surface_temperature, blocking_safety, self_release, chamfer_margin, friction_work, cone_area, torque_per_newton, force_scale]
+    Figures:
+      type: [object, 'null']
+      description: 'every figure the design has, by name (null: the request''s own design has none: its inverse or plan failed)'
+      additionalProperties: {type: number}
+    Optimize:
+      type: object
+      additionalProperties: false
+      required: [objective, feasible, violation, optimum, variables, constraints, gradient, stationarity, figures, figures_before, method, seed, starts, combinations, runs, runs_made, complete, evaluations, best, run_results]
+      properties:
+        objective:
+          type: object
+          additionalProperties: false
+          required: [minimize, unit, value, before]
+          properties:
+            minimize: {$ref: '#/components/schemas/FigureName'}
+            unit: {type: string}
+            target: {type: object, properties: {t_s: {type: number}}}
+            value: {type: number}
+            before: {type: [number, 'null'], description: 'the request''s own design'}
+        feasible: {type: boolean, description: 'every constraint met (to 1e-7 of its bound); false: the least violating design found'}
+        violation: {type: number, description: 'the largest violation relative to its bound (0 when feasible)'}
+        optimum: {type: object, description: 'the request with the best values written in and without optimize: ready for /v1/plan'}
+        variables:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [parameter, value, before, min, max, integer, at_bound, gradient, bound_multiplier]
+            properties:
+              parameter: {type: string}
+              value: {type: number}
+              before: {type: number}
+              min: {type: number}
+              max: {type: number}
+              integer: {type: boolean}
+              at_bound: {type: ['string', 'null'], enum: [min, max, null]}
+              gradient: {type: [number, 'null'], description: 'd objective / d variable (null for an integer)'}
+              bound_multiplier: {type: [number, 'null']}
+        constraints:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [figure, unit, given_at, value, before, met, active, multiplier, gradient]
+            properties:
+              figure: {$ref: '#/components/schemas/FigureName'}
+              unit: {type: string}
+              given_at: {type: string, description: 'its JSON Pointer: /optimize/constraints/i or /actuation/limits/...'}
+              min: {type: number}
+              max: {type: number}
+              value: {type: [number, 'null']}
+              before: {type: [number, 'null']}
+              met: {type: boolean}
+              active: {type: boolean, description: 'on its bound (to 1e-5 of it)'}
+              multiplier: {type: [number, 'null'], description: '>= 0, objective units per unit of the figure; 0 when inactive'}
+              gradient: {type: array, items: {type: [number, 'null']}}
+        gradient: {type: array, items: {type: [number, 'null']}, description: 'of the objective, per variable'}
+        stationarity: {type: [number, 'null'], description: '|grad f + sum multiplier grad g| / |grad f| over the active constraints and bounds'}
+        figures: {$ref: '#/components/schemas/Figures'}
+        figures_before: {$ref: '#/components/schemas/Figures'}
+        method: {type: string, enum: [slsqp, mma, cobyla]}
+        seed: {type: integer}
+        starts: {type: integer}
+        combinations: {type: integer, description: 'of the integer variables'}
+        runs: {type: integer, description: 'starts x combinations'}
+        runs_made: {type: integer, description: 'fewer than runs when the time budget ran out'}
+        complete: {type: boolean}
+        evaluations: {type: integer, description: 'figure evaluations in all, finite differences included'}
+        best:
+          type: object
+          additionalProperties: false
+          required: [run, start, combination]
+          properties:
+            run: {type: integer}
+            start: {type: integer, description: '0: the request''s own values'}
+            combination: {type: integer}
+        run_results:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [start, combination, made, objective, feasible, evaluations, nlopt_result]
+            properties:
+              start: {type: integer}
+              combination: {type: integer}
+              made: {type: boolean}
+              objective: {type: [number, 'null']}
+              feasible: {type: boolean}
+              evaluations: {type: integer}
+              nlopt_result: {type: integer, description: 'NLopt''s nlopt_result (1-4 converged, 5 max evaluations, negative: failure or stop)'}
     ToleranceRequest:
       allOf:
         - {$ref: '#/components/schemas/PlanFields'}

@@ -19,6 +19,7 @@ static const struct {
     [SYNC_FIGURE_FRICTION_WORK] = {"friction_work", "J"},
     [SYNC_FIGURE_CONE_AREA] = {"cone_area", "m^2"},
     [SYNC_FIGURE_TORQUE_PER_NEWTON] = {"torque_per_newton", "m"},
+    [SYNC_FIGURE_FORCE_SCALE] = {"force_scale", "1"},
 };
 
 _Static_assert(SYNC_FIGURE_COUNT <= SYNC_OPT_MAX_FIGURES, "an evaluator returns every figure");
@@ -65,5 +66,6 @@ sync_status sync_figures_of_design(double t_s, const sync_design *d, const sync_
     set(out, SYNC_FIGURE_FRICTION_WORK, true, d->friction_work);
     set(out, SYNC_FIGURE_CONE_AREA, d->has_area, d->area);
     set(out, SYNC_FIGURE_TORQUE_PER_NEWTON, true, d->torque_per_newton);
+    set(out, SYNC_FIGURE_FORCE_SCALE, true, 1.0);
     return SYNC_OK;
 }

@@ -27,6 +27,7 @@ typedef enum {
     SYNC_FIGURE_FRICTION_WORK,       /* "friction_work": W_c, J */
     SYNC_FIGURE_CONE_AREA,           /* "cone_area": n 2 pi R_m b, m^2 */
     SYNC_FIGURE_TORQUE_PER_NEWTON,   /* "torque_per_newton": n mu R_m / sin(alpha), m */
+    SYNC_FIGURE_FORCE_SCALE,         /* "force_scale": the inverse's scale of the force (1) */
     SYNC_FIGURE_PLAN_COUNT
 } sync_figure;
 
@@ -49,7 +50,8 @@ bool sync_figure_parse(const char *name, sync_figure *out);
  * The figures of a solved design: t_s (s), the design's figures (sync_design_solve or
  * sync_coupled_design), the actuation it was solved with and its static friction mu_static
  * (the constant law's mu, else the law at rest). Everything but surface_temperature, which the
- * caller sets from a coupled plan. Returns SYNC_ERR_ARGUMENT for NULL.
+ * caller sets from a coupled plan, and force_scale, which it sets to 1 (the inverse's caller to its
+ * scale). Returns SYNC_ERR_ARGUMENT for NULL.
  */
 sync_status sync_figures_of_design(double t_s, const sync_design *d, const sync_actuation *a,
                                    double mu_static, sync_figures *out);

@@ -1,4 +1,5 @@
-/* api_optimize.c - POST /v1/optimize: multi-start NLopt runs over a request's design, shared out. */
+/* api_optimize.c - POST /v1/optimize: multi-start NLopt runs over a request's design, shared out.
+ */
 #include "api_optimize.h"
 
 #include <math.h>
@@ -29,6 +30,7 @@ sync_status api_opt_figures(api_request *req, const api_opt_spec *s, const sync_
             req->cp.has_thermal ? p.surface_peak_all : (double)NAN;
         return SYNC_OK;
     }
+    double scale = 1.0;
     if (s->has_target) { /* the least control scale for the target, the pressure a constraint */
         sync_inverse inv;
         sync_status st = sync_inverse_solve_budget(&req->sys, s->target, req->opt.horizon, false,
@@ -37,6 +39,7 @@ sync_status api_opt_figures(api_request *req, const api_opt_spec *s, const sync_
             return st;
         }
         api_scale_control(req, inv.scale);
+        scale = inv.scale;
         for (size_t j = 0; j < req->sys.control.count; j++) {
             sync_term_prepare((sync_term *)&req->sys.control.terms[j]);
         }
@@ -53,7 +56,9 @@ sync_status api_opt_figures(api_request *req, const api_opt_spec *s, const sync_
     if (d.warnings & SYNC_DESIGN_FORCE_NEGATIVE) {
         return SYNC_ERR_INVALID; /* the cone cannot pull */
     }
-    return sync_figures_of_design(plan.t_s, &d, &req->act.a, mu_static, out);
+    sync_figures_of_design(plan.t_s, &d, &req->act.a, mu_static, out);
+    out->value[SYNC_FIGURE_FORCE_SCALE] = scale;
+    return SYNC_OK;
 }
 
 /* ---- The evaluator of the core's optimiser: a worker's own request ------------------------- */
@@ -128,8 +133,8 @@ static void opt_item(api_study *run, api_study_worker *w, size_t k, bool out_of_
     opt_eval e = {.run = run, .w = w, .spec = job->spec, .budget = &b};
     sync_opt_problem p = problem_of(job, &e, &b);
     double x0[SYNC_OPT_MAX_VARIABLES];
-    sync_opt_start(&p, job->nominal, job->spec->seed, job->starts, k / job->starts,
-                   k % job->starts, x0);
+    sync_opt_start(&p, job->nominal, job->spec->seed, job->starts, k / job->starts, k % job->starts,
+                   x0);
     sync_status st = sync_opt_local(&p, x0, &job->runs[k]);
     if (st == SYNC_ERR_NO_MEMORY) {
         w->c->arena.failed = true;
@@ -148,9 +153,10 @@ static bool best_run(const opt_job *job, size_t n, size_t *best) {
             continue;
         }
         const sync_opt_run *b = any ? &job->runs[*best] : NULL;
-        bool better = b == NULL || (r->feasible && !b->feasible) ||
-                      (r->feasible && b->feasible && r->figures[objective] < b->figures[objective]) ||
-                      (!r->feasible && !b->feasible && r->violation < b->violation);
+        bool better =
+            b == NULL || (r->feasible && !b->feasible) ||
+            (r->feasible && b->feasible && r->figures[objective] < b->figures[objective]) ||
+            (!r->feasible && !b->feasible && r->violation < b->violation);
         if (better) {
             *best = k;
             any = true;
@@ -186,21 +192,23 @@ int api_optimize_endpoint(const cJSON *root, const api_limits *lim, api_format f
         job.var[j] = (sync_opt_variable){spec.var[j].lower, spec.var[j].upper, spec.var[j].integer};
     }
     for (size_t i = 0; i < spec.m; i++) {
-        job.con[i] = (sync_opt_constraint){(size_t)spec.con[i].figure, spec.con[i].sense,
-                                           spec.con[i].bound};
+        job.con[i] =
+            (sync_opt_constraint){(size_t)spec.con[i].figure, spec.con[i].sense, spec.con[i].bound};
     }
     sync_opt_problem shape = problem_of(&job, NULL, NULL);
     size_t combos = sync_opt_combinations(&shape, API_MAX_OPTIMIZE_RUNS);
     size_t n_runs = combos * spec.starts;
     if (combos == 0 || n_runs > API_MAX_OPTIMIZE_RUNS) {
-        api_problem_add(&c.probs, "/optimize/starts",
-                        "times the integer variables' combinations must be at most " SYNC_LIMIT_TEXT(
-                            API_MAX_OPTIMIZE_RUNS) " local runs");
+        api_problem_add(
+            &c.probs, "/optimize/starts",
+            "times the integer variables' combinations must be at most " SYNC_LIMIT_TEXT(
+                API_MAX_OPTIMIZE_RUNS) " local runs");
         return api_ctx_refuse(&c, out);
     }
     job.runs = api_arena_alloc(&c.arena, n_runs * sizeof *job.runs);
     job.done = api_arena_alloc(&c.arena, n_runs * sizeof *job.done);
-    api_study run = {.c = &c, .req = &req, .root = root, .n = n_runs, .job = &job, .item = opt_item};
+    api_study run = {
+        .c = &c, .req = &req, .root = root, .n = n_runs, .job = &job, .item = opt_item};
     if (job.runs == NULL || job.done == NULL || !api_study_begin(&run, 1)) {
         api_study_end(&run);
         api_ctx_free(&c);

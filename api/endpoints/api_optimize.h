@@ -16,7 +16,8 @@ typedef struct {
     sync_figure figure;
     sync_opt_sense sense;
     double bound;
-    char given_at[48]; /* its JSON Pointer: "/optimize/constraints/2", "/actuation/limits/pressure" */
+    char given_at[48]; /* its JSON Pointer: "/optimize/constraints/2", "/actuation/limits/pressure"
+                        */
 } api_opt_constraint;
 
 /*
@@ -56,7 +57,7 @@ sync_status api_opt_figures(api_request *req, const api_opt_spec *s, const sync_
 /* What the answer is made of (api_optimize_answer.c). */
 typedef struct {
     const api_opt_spec *spec;
-    const cJSON *root;           /* the request: the optimum is it with the best values in */
+    const cJSON *root;            /* the request: the optimum is it with the best values in */
     const sync_opt_run *job_runs; /* n_runs: combination k / starts, start k % starts */
     const bool *job_done;
     size_t n_runs, combos, best;

@@ -1,4 +1,5 @@
-/* api_optimize_answer.c - /v1/optimize's answer: the optimum request, objective, constraints, KKT. */
+/* api_optimize_answer.c - /v1/optimize's answer: the optimum request, objective, constraints, KKT.
+ */
 #include "api_optimize.h"
 
 #include <math.h>
@@ -19,13 +20,29 @@ static void key(api_buf *out, const char *k, bool comma) {
     api_buf_puts(out, "\":");
 }
 
-/* The request with the best values written in (and without its optimize member). */
+/* Where a number of the shift force scales with it: a number of the profile itself, of its terms
+ * array, or a term's value, amplitude or coefficients (never a table's times or a frequency). */
+static bool scales(const cJSON *parent, const char *k, int depth) {
+    return depth <= 1 ||
+           (k != NULL && (strcmp(k, "value") == 0 || strcmp(k, "amplitude") == 0 ||
+                          strcmp(k, "coefficients") == 0)) ||
+           (parent != NULL && cJSON_IsArray(parent) && parent->string != NULL &&
+            (strcmp(parent->string, "value") == 0 || strcmp(parent->string, "coefficients") == 0));
+}
+
+/*
+ * The request with the best values written in (and without its optimize member); the numbers
+ * of /actuation/shift_force times force_scale (depth: within it, -1 outside).
+ */
 static void write_node(api_buf *out, const cJSON *n, const cJSON *const *vars, const double *x,
-                       size_t nv, bool top) {
+                       size_t nv, bool top, double force_scale, int depth, const cJSON *parent) {
     if (cJSON_IsNumber(n)) {
         double v = n->valuedouble;
         for (size_t j = 0; j < nv; j++) {
             v = vars[j] == n ? x[j] : v;
+        }
+        if (depth >= 0 && scales(parent, n->string, depth)) {
+            v *= force_scale;
         }
         api_buf_number(out, v);
     } else if (cJSON_IsString(n)) {
@@ -48,7 +65,13 @@ static void write_node(api_buf *out, const cJSON *n, const cJSON *const *vars, c
                 api_buf_string(out, c->string, strlen(c->string));
                 api_buf_putc(out, ':');
             }
-            write_node(out, c, vars, x, nv, false);
+            int inner = depth >= 0 ? depth + 1 : -1;
+            if (top && object && strcmp(c->string, "actuation") == 0) {
+                inner = -2; /* its shift_force member starts the scaled subtree */
+            } else if (depth == -2) {
+                inner = strcmp(c->string, "shift_force") == 0 ? 0 : -1;
+            }
+            write_node(out, c, vars, x, nv, false, force_scale, inner, n);
         }
         api_buf_putc(out, object ? '}' : ']');
     } else {
@@ -104,7 +127,8 @@ static void write_json(api_buf *out, const api_opt_answer *a) {
         nodes[j] = api_pointer_resolve(a->root, s->var[j].parameter, &why);
     }
     key(out, "optimum", true);
-    write_node(out, a->root, nodes, a->x, s->n, true);
+    write_node(out, a->root, nodes, a->x, s->n, true, a->figures[SYNC_FIGURE_FORCE_SCALE], -1,
+               NULL);
     api_buf_puts(out, ",\"variables\":[");
     for (size_t j = 0; j < s->n; j++) {
         const api_opt_variable *v = &s->var[j];
@@ -152,7 +176,7 @@ static void write_json(api_buf *out, const api_opt_answer *a) {
                 api_buf_putc(out, ',');
             }
             number_or_null(out, a->has_kkt && !s->var[j].integer ? a->kkt.con_gradient[i][j]
-                                                                  : (double)NAN);
+                                                                 : (double)NAN);
         }
         api_buf_puts(out, "]}");
     }
@@ -210,13 +234,14 @@ int api_opt_answer_write(api_buf *out, api_format fmt, const api_limits *lim,
                            .n = s->n,
                            .m = s->m};
     for (size_t j = 0; j < s->n; j++) {
-        v.var[j] = (api_optimize_row){.name = s->var[j].parameter,
-                                      .value = a->x[j],
-                                      .before = s->var[j].nominal,
-                                      .lower = s->var[j].lower,
-                                      .upper = s->var[j].upper,
-                                      .multiplier = a->has_kkt ? a->kkt.bound_multiplier[j] : (double)NAN,
-                                      .active = a->has_kkt && a->kkt.at_bound[j] != 0};
+        v.var[j] =
+            (api_optimize_row){.name = s->var[j].parameter,
+                               .value = a->x[j],
+                               .before = s->var[j].nominal,
+                               .lower = s->var[j].lower,
+                               .upper = s->var[j].upper,
+                               .multiplier = a->has_kkt ? a->kkt.bound_multiplier[j] : (double)NAN,
+                               .active = a->has_kkt && a->kkt.at_bound[j] != 0};
     }
     for (size_t i = 0; i < s->m; i++) {
         const api_opt_constraint *k = &s->con[i];

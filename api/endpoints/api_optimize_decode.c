@@ -7,8 +7,8 @@
 
 #define FIGURE_NAMES                                                                               \
     "t_s, shift_force, energy_per_area, power_per_area, pressure, surface_temperature, "           \
-    "blocking_safety, self_release, chamfer_margin, friction_work, cone_area or "                  \
-    "torque_per_newton"
+    "blocking_safety, self_release, chamfer_margin, friction_work, cone_area, "                    \
+    "torque_per_newton or force_scale"
 
 static bool decode_variable(api_request_ctx *c, const cJSON *root, const cJSON *v, size_t i,
                             api_opt_spec *s) {
@@ -74,9 +74,9 @@ static bool decode_objective(api_request_ctx *c, const cJSON *o, api_opt_spec *s
     if (api_decode_members(d, o, "objective", names, 2, f)) {
         api_path_push_key(&d->path, "objective");
         if (!cJSON_IsString(f[0]) || !sync_figure_parse(f[0]->valuestring, &s->objective)) {
-            api_decode_problem_at(d, "minimize", f[0] ? "must be one of " FIGURE_NAMES
-                                                      : "is required (a figure: " FIGURE_NAMES
-                                                        ")");
+            api_decode_problem_at(d, "minimize",
+                                  f[0] ? "must be one of " FIGURE_NAMES
+                                       : "is required (a figure: " FIGURE_NAMES ")");
         }
         if (f[1] != NULL) {
             static const char *const tnames[] = {"t_s"};
@@ -115,15 +115,16 @@ static bool decode_constraint(api_request_ctx *c, const cJSON *k, size_t i, api_
     api_buf_puts(&d->path, x->given_at);
     if (api_decode_members(d, k, NULL, names, 3, f)) {
         if (!cJSON_IsString(f[0]) || !sync_figure_parse(f[0]->valuestring, &x->figure)) {
-            api_decode_problem_at(d, "figure", f[0] ? "must be one of " FIGURE_NAMES
-                                                    : "is required (one of " FIGURE_NAMES ")");
+            api_decode_problem_at(d, "figure",
+                                  f[0] ? "must be one of " FIGURE_NAMES
+                                       : "is required (one of " FIGURE_NAMES ")");
         }
         if ((f[1] == NULL) == (f[2] == NULL)) {
             api_decode_problem_at(d, NULL, "must have exactly one of min and max");
         } else {
             x->sense = f[1] != NULL ? SYNC_OPT_AT_LEAST : SYNC_OPT_AT_MOST;
-            api_decode_number(d, f[1] != NULL ? f[1] : f[2], f[1] != NULL ? "min" : "max", &x->bound,
-                              true, 0.0);
+            api_decode_number(d, f[1] != NULL ? f[1] : f[2], f[1] != NULL ? "min" : "max",
+                              &x->bound, true, 0.0);
         }
     }
     api_path_pop(&d->path, saved);
@@ -154,9 +155,9 @@ static bool decode_settings(api_request_ctx *c, const cJSON *method, const cJSON
     if (starts != NULL) {
         if (!api_json_integral(starts) || starts->valuedouble < 1 ||
             starts->valuedouble > API_MAX_OPTIMIZE_STARTS) {
-            api_problem_add(p, "/optimize/starts",
-                            "must be an integer from 1 to " SYNC_LIMIT_TEXT(
-                                API_MAX_OPTIMIZE_STARTS));
+            api_problem_add(
+                p, "/optimize/starts",
+                "must be an integer from 1 to " SYNC_LIMIT_TEXT(API_MAX_OPTIMIZE_STARTS));
         } else {
             s->starts = (size_t)starts->valuedouble;
         }
@@ -208,8 +209,8 @@ bool api_opt_decode(api_request_ctx *c, const cJSON *root, api_opt_spec *s) {
         s->n++;
     }
     d->n_watch = s->n;
-    if (cons != NULL && (!cJSON_IsArray(cons) ||
-                         cJSON_GetArraySize(cons) > SYNC_OPT_MAX_CONSTRAINTS)) {
+    if (cons != NULL &&
+        (!cJSON_IsArray(cons) || cJSON_GetArraySize(cons) > SYNC_OPT_MAX_CONSTRAINTS)) {
         api_problem_add(d->problems, "/optimize/constraints",
                         "must be an array of at most " SYNC_LIMIT_TEXT(
                             SYNC_OPT_MAX_CONSTRAINTS) " constraints ({\"figure\": name, "
@@ -254,13 +255,12 @@ static bool add_limits(api_request_ctx *c, const api_request *req, api_opt_spec 
         double v;
         sync_figure f;
         const char *name;
-    } lim[4] = {{a->has_pressure_limit, a->pressure_limit, SYNC_FIGURE_PRESSURE, "pressure"},
-                {a->has_energy_limit, a->energy_limit, SYNC_FIGURE_ENERGY_PER_AREA,
-                 "energy_per_area"},
-                {a->has_power_limit, a->power_limit, SYNC_FIGURE_POWER_PER_AREA,
-                 "power_per_area"},
-                {a->has_surface_limit && req->cp.coupled, a->surface_limit,
-                 SYNC_FIGURE_SURFACE_TEMPERATURE, "surface_temperature"}};
+    } lim[4] = {
+        {a->has_pressure_limit, a->pressure_limit, SYNC_FIGURE_PRESSURE, "pressure"},
+        {a->has_energy_limit, a->energy_limit, SYNC_FIGURE_ENERGY_PER_AREA, "energy_per_area"},
+        {a->has_power_limit, a->power_limit, SYNC_FIGURE_POWER_PER_AREA, "power_per_area"},
+        {a->has_surface_limit && req->cp.coupled, a->surface_limit, SYNC_FIGURE_SURFACE_TEMPERATURE,
+         "surface_temperature"}};
     for (int k = 0; k < 4; k++) {
         if (!lim[k].given) {
             continue;
@@ -298,8 +298,8 @@ bool api_opt_check(api_request_ctx *c, const api_request *req, api_opt_spec *s) 
     }
     const char *why = "";
     if (!available(req, s->objective, &why)) {
-        api_problem_add(p, "/optimize/objective/minimize", "%s %s",
-                        sync_figure_name(s->objective), why);
+        api_problem_add(p, "/optimize/objective/minimize", "%s %s", sync_figure_name(s->objective),
+                        why);
     }
     for (size_t i = 0; i < s->m; i++) {
         if (!available(req, s->con[i].figure, &why)) {

@@ -61,7 +61,9 @@ static void csv_row(api_buf *b, const char *kind, const api_optimize_row *r, boo
 }
 
 static api_render_status csv(api_buf *b, const api_optimize_view *v) {
-    api_buf_puts(b, "kind,name,value,before,min,max,bound,use,multiplier,active\r\n");
+    api_buf_puts(b, "kind,name (unit),value (row unit),before (row unit),min (row unit),max (row "
+                    "unit),bound (row unit),use (1),multiplier (objective unit per row unit),"
+                    "active\r\n");
     char name[96];
     snprintf(name, sizeof name, "%s (%s)", v->objective, v->unit);
     api_buf_puts(b, "objective,");
@@ -96,12 +98,12 @@ static void text(api_buf *b, const char *s) { /* XML-escaped */
     }
 }
 
-#define FIG_W  800
-#define FIG_H  500
-#define LEFT   300.0
-#define WIDTH  440.0
-#define TOP    70.0
-#define HEIGHT 380.0
+#define FIG_W   800
+#define FIG_H   500
+#define LEFT    300.0
+#define WIDTH   440.0
+#define TOP     70.0
+#define HEIGHT  380.0
 #define USE_MAX 1.5 /* the axis runs 0 .. 1.5 of the range or the bound */
 
 static double x_of(double use) {
@@ -125,8 +127,10 @@ static void svg_row(api_buf *b, const api_optimize_row *r, bool variable, double
     if (variable) {
         snprintf(label, sizeof label, "%s = %.6g", r->name, r->value);
     } else {
-        snprintf(label, sizeof label, "%s = %.6g %s (%s %.6g)", r->name, r->value, r->unit,
-                 r->at_most ? "max" : "min", r->bound);
+        bool unitless = strcmp(r->unit, "1") == 0; /* a ratio: no unit after it */
+        snprintf(label, sizeof label, "%s = %.6g%s%s (%s %.6g)", r->name, r->value,
+                 unitless ? "" : " ", unitless ? "" : r->unit, r->at_most ? "max" : "min",
+                 r->bound);
     }
     api_buf_printf(b, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"end\">", LEFT - 6.0,
                    y + 0.5 * h + 4.0);
@@ -175,14 +179,13 @@ static api_render_status svg(api_buf *b, const api_optimize_view *v) {
         svg_row(b, &v->con[i], false, TOP + h * (double)(v->n + i), h);
     }
     api_buf_puts(b, "</g>\n</g>\n");
-    api_buf_printf(b,
-                   "<g data-series=\"legend\"><rect x=\"560\" y=\"34\" width=\"10\" "
-                   "height=\"10\" fill=\"#1f77b4\"/><text x=\"574\" y=\"43\">variable</text>"
-                   "<rect x=\"630\" y=\"34\" width=\"10\" height=\"10\" fill=\"#2ca02c\"/>"
-                   "<text x=\"644\" y=\"43\">constraint</text><rect x=\"710\" y=\"34\" "
-                   "width=\"10\" height=\"10\" fill=\"#d62728\"/><text x=\"724\" y=\"43\">"
-                   "active</text><circle cx=\"90\" cy=\"39\" r=\"4\" fill=\"none\" "
-                   "stroke=\"#333\"/><text x=\"98\" y=\"43\">before</text></g>\n</svg>\n");
+    api_buf_printf(b, "<g data-series=\"legend\"><rect x=\"560\" y=\"34\" width=\"10\" "
+                      "height=\"10\" fill=\"#1f77b4\"/><text x=\"574\" y=\"43\">variable</text>"
+                      "<rect x=\"630\" y=\"34\" width=\"10\" height=\"10\" fill=\"#2ca02c\"/>"
+                      "<text x=\"644\" y=\"43\">constraint</text><rect x=\"710\" y=\"34\" "
+                      "width=\"10\" height=\"10\" fill=\"#d62728\"/><text x=\"724\" y=\"43\">"
+                      "active</text><circle cx=\"90\" cy=\"39\" r=\"4\" fill=\"none\" "
+                      "stroke=\"#333\"/><text x=\"98\" y=\"43\">before</text></g>\n</svg>\n");
     return b->failed ? API_RENDER_NO_MEMORY : API_RENDER_DONE;
 }
 

@@ -20,7 +20,7 @@ for f in "$tmp"/api/examples/*.json; do
     name=$(basename "$f" .json)
     case $name in
     sweep*) ep=sweep ;; pareto*) ep=pareto ;; batch*) ep=batch ;; inverse*) ep=inverse ;;
-    tolerance*) ep=tolerance ;; *) ep=plan ;;
+    tolerance*) ep=tolerance ;; optimize*) ep=optimize ;; *) ep=plan ;;
     esac
     for fmt in json csv svg; do
         n=$((n + 1))

@@ -42,6 +42,9 @@ solve_example() {
         tolerance) jq -e '(.t_s.min <= .t_s.percentiles.p50) and (.t_s.percentiles.p50 <= .t_s.max)
                        and ((.samples.t_s|length) == .count) and (.linear.parameters|length) >= 1
                        and ((.t_s.histogram.counts|add) == .t_s.samples)' "$tmp/ans" >/dev/null ;;
+        optimize) jq -e '.feasible and (.objective.value <= .objective.before) and (.optimum|has("optimize")|not)
+                       and all(.constraints[]; .met) and (.runs_made == .runs)
+                       and ((.variables|length) == (.gradient|length))' "$tmp/ans" >/dev/null ;;
         *) echo "no shape check for endpoint $ep"; false ;;
     esac
 }
@@ -138,7 +141,7 @@ check "missing file: exit 2" missing_file
 check "--help exits 0" bash -c "'$bin' --help | grep -q 'syncplan solve'"
 # Each help is complete: every endpoint, --format, and every flag the server takes (those of the
 # README's configuration table, which routes.sh holds to the server's log of its settings).
-ENDPOINTS="plan pareto sweep batch inverse tolerance"
+ENDPOINTS="plan pareto sweep batch inverse tolerance optimize"
 help_names_every_endpoint() {
     local ep
     "$bin" --help >"$tmp/h1" && "$bin" solve --help >"$tmp/h2" && "$bin" serve --help >"$tmp/h3" || return 1

@@ -18,7 +18,7 @@ BIN = sys.argv[1]
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 EX = os.path.join(TOP, "api", "examples")
 SVG = "{http://www.w3.org/2000/svg}"
-PREFIXES = ["pareto", "sweep", "batch", "inverse", "tolerance"]
+PREFIXES = ["pareto", "sweep", "batch", "inverse", "tolerance", "optimize"]
 passed = failed = 0
 
 
@@ -114,7 +114,7 @@ def check_csv(f, ep, req, ans, text):
     ok(text.endswith("\r\n") or text == "", name + ": RFC 4180 CRLF line ends")
     rows = list(csv.reader(io.StringIO(text, newline="")))
     head, body = rows[0], rows[1:]
-    ok(all("(" in h or h in ("reason", "index", "status", "sample", "problem_type") or h.startswith("/") for h in head),
+    ok(all("(" in h or h in ("reason", "index", "status", "sample", "problem_type", "kind", "active") or h.startswith("/") for h in head),
        name + ": units in the column names " + repr(head))
     if ep == "plan":
         check_plan_csv(name, body, ans, req, 1.0)
@@ -136,6 +136,10 @@ def check_csv(f, ep, req, ans, text):
     elif ep == "tolerance":
         ok(all(same(num(r[1]), x) for r, x in zip(body, ans["samples"]["t_s"])) and len(body) == ans["count"],
            name + ": one row per sample")
+    elif ep == "optimize":
+        rows = [ans["objective"]] + ans["variables"] + ans["constraints"]
+        ok(len(body) == len(rows), name + ": a row for the objective, each variable and constraint")
+        ok(all(same(num(r[2]), x["value"]) for r, x in zip(body, rows)), name + ": the values are the JSON's")
 
 
 def series_points(root, label):
@@ -172,7 +176,7 @@ def check_svg(f, ep, ans, data):
     ok(b"<script" not in data and b"@import" not in data and b"href=\"http" not in data, name + ": nothing external")
     want = {"plan": ["speed sleeve", "speed ring", "speed gear", "M_s sleeve_ring", "M_r ring_gear"],
             "inverse": ["speed sleeve", "M_F control"], "pareto": ["front", "paper optimum", "weighted optimum"],
-            "tolerance": ["histogram"], "batch": ["t_s"]}
+            "tolerance": ["histogram"], "batch": ["t_s"], "optimize": ["variables", "constraints"]}
     if ep == "sweep":
         want["sweep"] = ["t_s"] if len(ans["axes"]) == 1 else ["t_s heat map"]
     plan = ans.get("plan", ans) if ep in ("plan", "inverse") else None

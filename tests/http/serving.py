@@ -583,7 +583,7 @@ def open_routes_as_the_readme_lists():
         for p in ["/v1/plan", "/v2/plan", "/nope", "/problems", "/metrics/x", "/.git/config"]:
             if srv.get(p)[0] != 401:
                 return "%s answers without the token" % p
-        for ep in ["plan", "pareto", "sweep", "batch", "inverse", "tolerance"]:
+        for ep in ["plan", "pareto", "sweep", "batch", "inverse", "tolerance", "optimize"]:
             if post(srv, "/v1/" + ep, PLAN)[0] != 401:
                 return "/v1/%s answers without the token" % ep
         return True if len(listed) >= 7 else listed
@@ -596,12 +596,13 @@ case("with a token: exactly the README's open routes answer without it, all else
 
 def metrics_count_every_route(srv):
     text = srv.get("/metrics")[1].decode()
-    routes = ["/v1/plan", "/v1/pareto", "/v1/sweep", "/v1/batch", "/v1/inverse", "/v1/tolerance", "/healthz",
+    routes = ["/v1/plan", "/v1/pareto", "/v1/sweep", "/v1/batch", "/v1/inverse", "/v1/tolerance", "/v1/optimize", "/healthz",
               "/readyz", "/metrics", "/openapi.yaml", "/problems/*", "/", "/examples.json"]
     for r in routes:  # a fresh server shows every route, at 0
         if 'syncplan_requests_total{route="%s",status="200"}' % r not in text:
             return "no 200 line for %s" % r
-    for ep, f in (("inverse", "inverse-constant.json"), ("tolerance", "tolerance-corners.json")):
+    for ep, f in (("inverse", "inverse-constant.json"), ("tolerance", "tolerance-corners.json"),
+                  ("optimize", "optimize-triple-cone-ramp.json")):
         if post(srv, "/v1/" + ep, open(os.path.join(EX, f), "rb").read())[0] != 200:
             return "%s did not answer" % ep
         if srv.metric("syncplan_requests_total", route="/v1/" + ep, status="200") != 1:
@@ -609,7 +610,7 @@ def metrics_count_every_route(srv):
     return True
 
 
-case("/metrics counts every route, /v1/inverse and /v1/tolerance included", with_server((), metrics_count_every_route))
+case("/metrics counts every route, /v1/inverse, /v1/tolerance and /v1/optimize included", with_server((), metrics_count_every_route))
 
 
 # ---- memory of CSV and SVG answers -----------------------------------------------------------

@@ -21,9 +21,10 @@ const prefixes = readFileSync(path.join(top, "tests/lib.sh"), "utf8")
   .match(/^ENDPOINT_PREFIXES="([^"]*)"/m)[1].split(/\s+/);
 const endpointOf = (name) => prefixes.find((p) => name.startsWith(p)) ?? "plan";
 const responseSchema = { plan: "Plan", pareto: "Pareto", sweep: "Sweep", batch: "Batch",
-                         inverse: "Inverse", tolerance: "Tolerance" };
+                         inverse: "Inverse", tolerance: "Tolerance", optimize: "Optimize" };
 const requestSchema = { plan: "PlanRequest", pareto: "ParetoRequest", sweep: "SweepRequest",
-                        batch: "BatchRequest", inverse: "InverseRequest", tolerance: "ToleranceRequest" };
+                        batch: "BatchRequest", inverse: "InverseRequest", tolerance: "ToleranceRequest",
+                        optimize: "OptimizeRequest" };
 
 let passed = 0, failed = 0;
 function check(label, name, value) {
