@@ -171,7 +171,8 @@ valgrind: $(B)/syncplan
 	@tests/valgrind.sh $(B)/syncplan
 # The README's figures, one per kind, written by syncplan itself from the examples.
 FIGURES = plan:vibration-phase0 sweep:sweep-phase sweep:sweep-grid pareto:pareto \
-          tolerance:tolerance-design-lhs inverse:inverse-vibration-window batch:batch
+          tolerance:tolerance-design-lhs inverse:inverse-vibration-window batch:batch \
+          optimize:optimize-triple-cone-ramp
 figures: $(B)/syncplan
 	@mkdir -p api/figures; for f in $(FIGURES); do \
 	    $(B)/syncplan solve --format svg $${f%%:*} api/examples/$${f#*:}.json > api/figures/$${f#*:}.svg; done

@@ -255,6 +255,56 @@ static int coupled_section(void) {
     return same ? 0 : 1;
 }
 
+/* A 4-variable optimisation (api/examples/optimize-triple-cone-ramp.json: mean radius, cone angle,
+ * width and the cone count 1..3, 4 starts each: 12 SLSQP runs through the inverse), on one
+ * thread and on two, the answers compared byte for byte. Target: <= 1 s on two threads. */
+static const char optimize_body[] =
+    "{\"inertia\":{\"sleeve\":0.05,\"ring\":0.001,\"gear\":0.01},\"speed\":{\"omega\":100.0,"
+    "\"ring_ratio\":1.2,\"gear_step\":1.5},\"loads\":{\"vehicle\":5.0,\"drag\":1.0},"
+    "\"actuation\":{\"shift_force\":[{\"type\":\"table\",\"t\":[0.0,0.02,1.0],\"value\":[0.0,"
+    "300.0,300.0]}],\"linkage\":{\"ratio\":1.5,\"efficiency\":0.92},\"cones\":{\"count\":3,"
+    "\"mean_radius\":0.036,\"half_angle\":0.1134,\"friction\":0.09,\"width\":0.006},"
+    "\"blocker\":{\"chamfer_angle\":1.0472,\"pitch_radius\":0.042,\"friction\":0.10},"
+    "\"limits\":{\"pressure\":3.0e6,\"energy_per_area\":25000.0}},\"samples\":11,"
+    "\"optimize\":{\"objective\":{\"minimize\":\"shift_force\",\"target\":{\"t_s\":0.1}},"
+    "\"variables\":[{\"parameter\":\"/actuation/cones/mean_radius\",\"min\":0.03,\"max\":0.042},"
+    "{\"parameter\":\"/actuation/cones/half_angle\",\"min\":0.09,\"max\":0.14},"
+    "{\"parameter\":\"/actuation/cones/width\",\"min\":0.004,\"max\":0.008},"
+    "{\"parameter\":\"/actuation/cones/count\",\"min\":1,\"max\":3,\"integer\":true}],"
+    "\"constraints\":[{\"figure\":\"self_release\",\"min\":0.015},{\"figure\":"
+    "\"blocking_safety\",\"min\":1.2}],\"starts\":4,\"seed\":1}}";
+
+static int optimize_section(void) {
+    svc_pool pool;
+    svc_pool_start(&pool, 2);
+    api_limits one = api_limits_default(), two = one;
+    one.max_request_seconds = two.max_request_seconds = 0.0;
+    two.executor = &pool.executor;
+    double t1 = INFINITY, t2 = INFINITY;
+    bool same = true;
+    for (int round = 0; round < 3; round++) { /* alternate, so that both see the same load */
+        api_response a, b;
+        double t0 = now_ns();
+        api_handle(API_OPTIMIZE, optimize_body, strlen(optimize_body), &one, &a);
+        t1 = fmin(t1, now_ns() - t0);
+        t0 = now_ns();
+        api_handle(API_OPTIMIZE, optimize_body, strlen(optimize_body), &two, &b);
+        t2 = fmin(t2, now_ns() - t0);
+        if (a.status != 200) {
+            fprintf(stderr, "optimize: %d %.300s\n", a.status, a.body.data);
+        }
+        same &= a.status == 200 && b.status == 200 && a.body.len == b.body.len &&
+                memcmp(a.body.data, b.body.data, a.body.len) == 0;
+        api_response_free(&a);
+        api_response_free(&b);
+    }
+    svc_pool_stop(&pool);
+    printf(
+        "threads\toptimize, 4 variables, 12 runs (target <= 1000 ms on 2)\t%.1f\t%.1f\t%.2f\t%s\n",
+        t1 / 1e6, t2 / 1e6, t1 / t2, same ? "yes" : "NO");
+    return same ? 0 : 1;
+}
+
 int main(int argc, char **argv) {
     printf("solve\tscenario\tns_per_plan\tns_per_ts_only\n");
     sync_options opt = {.split = SYNC_SPLIT_CONSTANT, .horizon = 60.0};
@@ -392,6 +442,6 @@ int main(int argc, char **argv) {
         }
         printf("tolerance\t%s\t%.2f\n", tol[k][0], us);
     }
-    int rc = coupled_section();
+    int rc = coupled_section() | optimize_section();
     return (argc > 1 ? threads_section(argv[1]) : 0) | rc;
 }

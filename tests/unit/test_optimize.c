@@ -73,8 +73,8 @@ static void without_limits_the_optimum_sits_at_the_bounds(void **state) {
     assert_close(test_num(d, "figures.t_s"), T, 1e-9);
     /* the optimum request holds that force and, sent to /v1/plan, synchronizes at the target */
     cJSON *opt = cJSON_GetObjectItemCaseSensitive(d, "optimum");
-    cJSON *sf = cJSON_GetObjectItemCaseSensitive(
-        cJSON_GetObjectItemCaseSensitive(opt, "actuation"), "shift_force");
+    cJSON *sf = cJSON_GetObjectItemCaseSensitive(cJSON_GetObjectItemCaseSensitive(opt, "actuation"),
+                                                 "shift_force");
     assert_close(sf->valuedouble, force, 1e-9);
     assert_null(cJSON_GetObjectItemCaseSensitive(opt, "optimize"));
     char *again = cJSON_PrintUnformatted(opt);
@@ -189,8 +189,7 @@ static design3 closed3(double R, double alpha, double b) {
 }
 
 /* Their exact gradients in (R, alpha, b). */
-static void gradients3(double R, double alpha, double b, double gt[3], double gp[3],
-                       double ga[3]) {
+static void gradients3(double R, double alpha, double b, double gt[3], double gp[3], double ga[3]) {
     double fa = F3 * LINKAGE, s = sin(alpha), c = cos(alpha);
     double k = N3 * MU3 * R / s, den = k * fa - LOAD;
     double dk[3] = {N3 * MU3 / s, -N3 * MU3 * R * c / (s * s), 0.0};
@@ -273,8 +272,8 @@ static void three_variables_agree_with_the_grid_and_kkt(void **state) {
     assert_close(x[0], hi3[0], 1e-12);
     /* stationarity with the answer's multipliers and the exact gradients:
      * grad t + l_p grad p + l_a grad A + mu_R e_R = 0, every multiplier >= 0 */
-    double lp = test_num(constraint(d, 0), "multiplier"), la = test_num(constraint(d, 1),
-                                                                        "multiplier");
+    double lp = test_num(constraint(d, 0), "multiplier"),
+           la = test_num(constraint(d, 1), "multiplier");
     double mr = test_num(d, "variables.0.bound_multiplier");
     assert_true(lp > 0.0 && la > 0.0 && mr >= 0.0);
     assert_true(flag(constraint(d, 0), "active") && flag(constraint(d, 1), "active"));
