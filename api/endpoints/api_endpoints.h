@@ -86,6 +86,14 @@ struct api_study {
  */
 bool api_study_bound(api_request_ctx *c, char (*where)[24], const char *what);
 /*
+ * Binds d->watch[i] to the number the JSON Pointer `parameter` (a member's value, at the current
+ * path's "parameter") names in root; a problem there when it is no string, points under
+ * own_prefix (the endpoint's own member: inside_msg), does not resolve, is no number, or names
+ * a member watch[0 .. i) has (again_msg). Returns the pointer's text, or NULL after a problem.
+ */
+const char *api_study_bind(api_decoder *d, const cJSON *root, const cJSON *parameter, size_t i,
+                           const char *own_prefix, const char *inside_msg, const char *again_msg);
+/*
  * Sets up the workers for n items (at least min_items each): worker 0 the endpoint's own
  * context, the others their own decoded copies. False (and c's arena failed) when memory ran out.
  */

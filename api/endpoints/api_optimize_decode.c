@@ -35,26 +35,9 @@ static bool decode_variable(api_request_ctx *c, const cJSON *root, const cJSON *
                 api_decode_problem_at(d, "max", "must be greater than min");
             }
         }
-        const char *why = NULL;
-        const cJSON *target = NULL;
-        if (!cJSON_IsString(f[0])) {
-            api_decode_problem_at(d, "parameter",
-                                  f[0] ? "must be a string (a JSON Pointer)" : "is required");
-        } else if (strncmp(f[0]->valuestring, "/optimize", 9) == 0) {
-            api_decode_problem_at(d, "parameter", "cannot point into the optimize member");
-        } else if ((target = api_pointer_resolve(root, f[0]->valuestring, &why)) == NULL) {
-            api_decode_problem_at(d, "parameter", why);
-        } else if (!cJSON_IsNumber(target)) {
-            api_decode_problem_at(d, "parameter", "must point to a number of this request");
-        } else {
-            for (size_t k = 0; k < i; k++) {
-                if (d->watch[k].node == target) {
-                    api_decode_problem_at(d, "parameter", "is already a variable");
-                }
-            }
-            x->parameter = f[0]->valuestring;
-            d->watch[i].node = target;
-        }
+        x->parameter =
+            api_study_bind(d, root, f[0], i, "/optimize", "cannot point into the optimize member",
+                           "is already a variable");
     }
     api_path_pop(&d->path, saved);
     return d->problems->count == before;

@@ -2,6 +2,7 @@
 #include "api_endpoints.h"
 
 #include <stdio.h>
+#include <string.h>
 
 bool api_study_bound(api_request_ctx *c, char (*where)[24], const char *what) {
     bool ok = true;
@@ -14,6 +15,32 @@ bool api_study_bound(api_request_ctx *c, char (*where)[24], const char *what) {
         }
     }
     return ok;
+}
+
+const char *api_study_bind(api_decoder *d, const cJSON *root, const cJSON *parameter, size_t i,
+                           const char *own_prefix, const char *inside_msg, const char *again_msg) {
+    const char *why = NULL;
+    const cJSON *target = NULL;
+    if (!cJSON_IsString(parameter)) {
+        api_decode_problem_at(d, "parameter",
+                              parameter ? "must be a string (a JSON Pointer)" : "is required");
+    } else if (strncmp(parameter->valuestring, own_prefix, strlen(own_prefix)) == 0) {
+        api_decode_problem_at(d, "parameter", inside_msg);
+    } else if ((target = api_pointer_resolve(root, parameter->valuestring, &why)) == NULL) {
+        api_decode_problem_at(d, "parameter", why);
+    } else if (!cJSON_IsNumber(target)) {
+        api_decode_problem_at(d, "parameter", "must point to a number of this request");
+    } else {
+        for (size_t k = 0; k < i; k++) {
+            if (d->watch[k].node == target) {
+                api_decode_problem_at(d, "parameter", again_msg);
+                return NULL;
+            }
+        }
+        d->watch[i].node = target;
+        return parameter->valuestring;
+    }
+    return NULL;
 }
 
 static void worker_init(api_study_worker *w) {

@@ -139,26 +139,9 @@ static bool decode_study(api_request_ctx *c, const cJSON *root, study *s) {
                     api_decode_problem_at(d, "distribution", "must be uniform or normal");
                 }
             }
-            const char *why = NULL;
-            const cJSON *target = NULL;
-            if (!cJSON_IsString(f[0])) {
-                api_decode_problem_at(d, "parameter",
-                                      f[0] ? "must be a string (a JSON Pointer)" : "is required");
-            } else if (strncmp(f[0]->valuestring, "/tolerances", 11) == 0) {
-                api_decode_problem_at(d, "parameter", "cannot point into the tolerances");
-            } else if ((target = api_pointer_resolve(root, f[0]->valuestring, &why)) == NULL) {
-                api_decode_problem_at(d, "parameter", why);
-            } else if (!cJSON_IsNumber(target)) {
-                api_decode_problem_at(d, "parameter", "must point to a number of this request");
-            } else {
-                for (size_t k = 0; k < i; k++) {
-                    if (d->watch[k].node == target) {
-                        api_decode_problem_at(d, "parameter", "is already toleranced");
-                    }
-                }
-                tl->parameter = f[0]->valuestring;
-                d->watch[i].node = target;
-            }
+            tl->parameter =
+                api_study_bind(d, root, f[0], i, "/tolerances", "cannot point into the tolerances",
+                               "is already toleranced");
             ok = ok && d->problems->count == before;
         }
         api_path_pop(&d->path, saved);

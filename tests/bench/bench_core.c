@@ -176,6 +176,38 @@ static int threads_section(const char *dir) {
 /* The coupled model's bench: the brass example (a 20-point mu(v, T) table, the thermal model),
  * the core's solve alone and the whole request with a 101-instant trajectory; then a 1000-sample
  * tolerance study of it on one thread and on two. */
+/* One request on one thread and on two (alternating, so that both see the same load), the best
+ * of three each: "threads<TAB>label<TAB>ms<TAB>ms<TAB>ratio<TAB>same bytes"; 1 when they differ. */
+static int one_vs_two(api_endpoint ep, const char *body, const char *label) {
+    svc_pool pool;
+    svc_pool_start(&pool, 2);
+    api_limits one = api_limits_default(), two = one;
+    one.max_request_seconds = two.max_request_seconds = 0.0;
+    two.executor = &pool.executor;
+    double t1 = INFINITY, t2 = INFINITY;
+    bool same = true;
+    for (int round = 0; round < 3; round++) {
+        api_response a, b;
+        double t0 = now_ns();
+        api_handle(ep, body, strlen(body), &one, &a);
+        t1 = fmin(t1, now_ns() - t0);
+        t0 = now_ns();
+        api_handle(ep, body, strlen(body), &two, &b);
+        t2 = fmin(t2, now_ns() - t0);
+        if (a.status != 200) {
+            fprintf(stderr, "%s: %d %.300s\n", label, a.status, a.body.data);
+        }
+        same &= a.status == 200 && b.status == 200 && a.body.len == b.body.len &&
+                memcmp(a.body.data, b.body.data, a.body.len) == 0;
+        api_response_free(&a);
+        api_response_free(&b);
+    }
+    svc_pool_stop(&pool);
+    printf("threads\t%s\t%.1f\t%.1f\t%.2f\t%s\n", label, t1 / 1e6, t2 / 1e6, t1 / t2,
+           same ? "yes" : "NO");
+    return same ? 0 : 1;
+}
+
 static const char coupled_plan[] =
     "{\"dynamics\":\"coupled\",\"inertia\":{\"sleeve\":4.0,\"ring\":0.004,\"gear\":0.35},"
     "\"speed\":{\"omega\":160.0,\"ring_ratio\":1.0,\"gear_step\":1.5},\"loads\":{\"vehicle\":"
@@ -226,33 +258,7 @@ static int coupled_section(void) {
              ",\"tolerances\":[{\"parameter\":\"/actuation/cones/mean_radius\",\"minus\":0.001,"
              "\"plus\":0.001},{\"parameter\":\"/actuation/thermal/oil\",\"minus\":20,\"plus\":20},"
              "{\"parameter\":\"/inertia/gear\",\"minus\":0.02,\"plus\":0.02}],\"count\":1000");
-    svc_pool pool;
-    svc_pool_start(&pool, 2);
-    api_limits one = api_limits_default(), two = one;
-    one.max_request_seconds = two.max_request_seconds = 0.0;
-    two.executor = &pool.executor;
-    double t1 = INFINITY, t2 = INFINITY;
-    bool same = true;
-    for (int round = 0; round < 3; round++) { /* alternate, so that both see the same load */
-        api_response a, b;
-        double t0 = now_ns();
-        api_handle(API_TOLERANCE, body, strlen(body), &one, &a);
-        t1 = fmin(t1, now_ns() - t0);
-        t0 = now_ns();
-        api_handle(API_TOLERANCE, body, strlen(body), &two, &b);
-        t2 = fmin(t2, now_ns() - t0);
-        if (a.status != 200) {
-            fprintf(stderr, "coupled tolerance: %d %.300s\n", a.status, a.body.data);
-        }
-        same &= a.status == 200 && b.status == 200 && a.body.len == b.body.len &&
-                memcmp(a.body.data, b.body.data, a.body.len) == 0;
-        api_response_free(&a);
-        api_response_free(&b);
-    }
-    svc_pool_stop(&pool);
-    printf("threads\tcoupled tolerance, 1000 samples\t%.1f\t%.1f\t%.2f\t%s\n", t1 / 1e6, t2 / 1e6,
-           t1 / t2, same ? "yes" : "NO");
-    return same ? 0 : 1;
+    return one_vs_two(API_TOLERANCE, body, "coupled tolerance, 1000 samples");
 }
 
 /* A 4-variable optimisation (api/examples/optimize-triple-cone-ramp.json: mean radius, cone angle,
@@ -275,34 +281,8 @@ static const char optimize_body[] =
     "\"blocking_safety\",\"min\":1.2}],\"starts\":4,\"seed\":1}}";
 
 static int optimize_section(void) {
-    svc_pool pool;
-    svc_pool_start(&pool, 2);
-    api_limits one = api_limits_default(), two = one;
-    one.max_request_seconds = two.max_request_seconds = 0.0;
-    two.executor = &pool.executor;
-    double t1 = INFINITY, t2 = INFINITY;
-    bool same = true;
-    for (int round = 0; round < 3; round++) { /* alternate, so that both see the same load */
-        api_response a, b;
-        double t0 = now_ns();
-        api_handle(API_OPTIMIZE, optimize_body, strlen(optimize_body), &one, &a);
-        t1 = fmin(t1, now_ns() - t0);
-        t0 = now_ns();
-        api_handle(API_OPTIMIZE, optimize_body, strlen(optimize_body), &two, &b);
-        t2 = fmin(t2, now_ns() - t0);
-        if (a.status != 200) {
-            fprintf(stderr, "optimize: %d %.300s\n", a.status, a.body.data);
-        }
-        same &= a.status == 200 && b.status == 200 && a.body.len == b.body.len &&
-                memcmp(a.body.data, b.body.data, a.body.len) == 0;
-        api_response_free(&a);
-        api_response_free(&b);
-    }
-    svc_pool_stop(&pool);
-    printf(
-        "threads\toptimize, 4 variables, 12 runs (target <= 1000 ms on 2)\t%.1f\t%.1f\t%.2f\t%s\n",
-        t1 / 1e6, t2 / 1e6, t1 / t2, same ? "yes" : "NO");
-    return same ? 0 : 1;
+    return one_vs_two(API_OPTIMIZE, optimize_body,
+                      "optimize, 4 variables, 12 runs (target <= 1000 ms on 2)");
 }
 
 int main(int argc, char **argv) {
