@@ -59,9 +59,11 @@ static bool evaluator_ok(const sync_opt_problem *p) {
     return true;
 }
 
-/* The figures at x, the budget asked first; counts the evaluation. */
+/* The figures at x, the budget asked first (but for a run's first evaluation: every run makes
+ * some progress); counts the evaluation. */
 static sync_status evaluate(const sync_opt_problem *p, const double *x, double *fx, size_t *evals) {
-    if (p->budget != NULL && p->budget->stop != NULL && p->budget->stop(p->budget->ctx)) {
+    if (*evals > 0 && p->budget != NULL && p->budget->stop != NULL &&
+        p->budget->stop(p->budget->ctx)) {
         return SYNC_ERR_STOPPED;
     }
     ++*evals;

@@ -103,7 +103,8 @@ typedef struct {
     size_t max_evals;          /* NLopt evaluations of one local run (each with a gradient: n + 1 to
                                   2n + 1 figure evaluations); 0: SYNC_OPT_MAX_EVALUATIONS */
     double xtol;               /* relative tolerance on the unit coordinates; 0: 1e-10 */
-    const sync_budget *budget; /* asked before every figure evaluation; NULL: none */
+    const sync_budget *budget; /* asked before every figure evaluation but a run's first (so
+                                  that each run makes progress); NULL: none */
 } sync_opt_problem;
 
 /* A constraint counts as met when its violation, relative to max(|bound|, 1e-300), is at most

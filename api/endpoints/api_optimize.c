@@ -67,7 +67,8 @@ typedef struct {
     api_study *run;
     api_study_worker *w;
     const api_opt_spec *spec;
-    const sync_budget *budget;
+    const sync_budget *budget; /* for every evaluation but the first: each run makes progress */
+    size_t calls;
 } opt_eval;
 
 static sync_status evaluate(void *ctx, const double *x, double *fig) {
@@ -82,7 +83,7 @@ static sync_status evaluate(void *ctx, const double *x, double *fig) {
         return SYNC_ERR_INVALID;
     }
     sync_figures f;
-    sync_status st = api_opt_figures(w->req, e->spec, e->budget, &f);
+    sync_status st = api_opt_figures(w->req, e->spec, e->calls++ == 0 ? NULL : e->budget, &f);
     if (st == SYNC_ERR_NO_MEMORY) {
         w->c->arena.failed = true;
     }

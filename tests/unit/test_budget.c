@@ -94,11 +94,12 @@ static void the_bound_holds_every_answer(void **state) {
         snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
         size_t len;
         char *body = slurp(path, &len);
-        static const char *const prefixes[] = {"pareto", "sweep", "batch", "inverse", "tolerance"};
-        static const api_endpoint eps[] = {API_PARETO, API_SWEEP, API_BATCH, API_INVERSE,
-                                           API_TOLERANCE};
+        static const char *const prefixes[] = {"pareto",  "sweep",     "batch",
+                                               "inverse", "tolerance", "optimize"};
+        static const api_endpoint eps[] = {API_PARETO,  API_SWEEP,     API_BATCH,
+                                           API_INVERSE, API_TOLERANCE, API_OPTIMIZE};
         api_endpoint ep = API_PLAN;
-        for (int k = 0; k < 5; k++) {
+        for (int k = 0; k < 6; k++) {
             if (strncmp(e->d_name, prefixes[k], strlen(prefixes[k])) == 0) {
                 ep = eps[k];
             }

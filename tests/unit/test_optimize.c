@@ -4,6 +4,7 @@
 #include <cjson/cJSON.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 /*
@@ -293,6 +294,29 @@ static void three_variables_agree_with_the_grid_and_kkt(void **state) {
     cJSON_Delete(d);
 }
 
+/* With its time spent before it began, the first run still makes progress (its start is
+ * evaluated) and the others are counted out: a 200 that says so. */
+static void a_spent_budget_ends_the_runs_with_progress(void **state) {
+    (void)state;
+    size_t len;
+    char *body = test_read_file("api/examples/optimize-triple-cone-ramp.json", &len);
+    api_limits lim = api_limits_default();
+    lim.deadline = api_monotonic_s() - 1.0;
+    api_response r;
+    api_handle(API_OPTIMIZE, body, len, &lim, &r);
+    assert_int_equal(r.status, 200);
+    cJSON *d = cJSON_ParseWithLength(r.body.data, r.body.len);
+    assert_false(flag(d, "complete"));
+    assert_true(test_num(d, "runs_made") == 1.0 && test_num(d, "runs") == 12.0);
+    /* run 0 is one cone from the request's other values: its start evaluated, nothing after */
+    assert_true(test_num(d, "variables.3.value") == 1.0);
+    assert_true(test_num(d, "run_results.0.evaluations") >= 1.0);
+    assert_true(isfinite(test_num(d, "objective.value")));
+    cJSON_Delete(d);
+    api_response_free(&r);
+    free(body);
+}
+
 static void bad_problems_are_refused_at_their_pointers(void **state) {
     (void)state;
     const char *act = "\"actuation\":{\"shift_force\":200,\"cones\":{\"count\":3,\"mean_radius\":"
@@ -337,6 +361,7 @@ int main(void) {
         cmocka_unit_test(the_pressure_limit_is_inactive_at_the_least_force),
         cmocka_unit_test(least_time_at_a_force_sits_on_the_pressure_limit),
         cmocka_unit_test(three_variables_agree_with_the_grid_and_kkt),
+        cmocka_unit_test(a_spent_budget_ends_the_runs_with_progress),
         cmocka_unit_test(bad_problems_are_refused_at_their_pointers),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -141,7 +141,8 @@ static bool stop_after(void *ctx) {
     return (*left)-- == 0;
 }
 
-/* The budget ends a run with the best point so far; no evaluation after it says stop. */
+/* The budget ends a run with the best point so far; no evaluation after it says stop, and a
+ * run's first evaluation is made whatever it says (each run makes progress). */
 static void the_budget_stops_a_run(void **state) {
     (void)state;
     sync_opt_variable v[2] = {{0.0, 3.0, false}, {0.0, 3.0, false}};
@@ -153,7 +154,7 @@ static void the_budget_stops_a_run(void **state) {
     sync_opt_run run;
     assert_int_equal(sync_opt_local(&p, x0, &run), SYNC_ERR_STOPPED);
     assert_true(run.stopped && run.found);
-    assert_int_equal(calls, 7);
+    assert_int_equal(calls, 8); /* the first evaluation is never asked about, 7 more were */
 }
 
 /* Points without figures are infeasible, not fatal: the run keeps within where they exist. */
