@@ -1,6 +1,8 @@
 /* sync_optimize.c - local runs of NLopt over a design's figures, starts, first-order conditions. */
 #include "sync_optimize.h"
 
+#include "sync_assert.h"
+
 #include <float.h>
 #include <math.h>
 #include <nlopt.h>
@@ -182,6 +184,10 @@ static void adopt(run_state *r, bool feasible, double viol) {
     const sync_opt_problem *p = r->p;
     sync_opt_run *o = r->out;
     double f = r->fx[p->objective];
+    for (size_t j = 0; j < p->n; j++) { /* every point NLopt asks for lies in the box */
+        SYNC_ASSERT(r->x[j] >= p->var[j].lower && r->x[j] <= p->var[j].upper);
+    }
+    SYNC_ASSERT(isfinite(f));
     o->found = true;
     o->feasible = r->best_feasible = feasible;
     o->violation = feasible ? 0.0 : viol;

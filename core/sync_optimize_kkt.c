@@ -1,6 +1,8 @@
 /* sync_optimize_kkt.c - the first-order conditions at an optimum: gradients and multipliers. */
 #include "sync_optimize.h"
 
+#include "sync_assert.h"
+
 #include <math.h>
 #include <string.h>
 
@@ -217,6 +219,9 @@ sync_status sync_opt_kkt_at(const sync_opt_problem *p, const double *x, const do
         } else {
             out->bound_multiplier[which[k] - SYNC_OPT_MAX_CONSTRAINTS] = l;
         }
+    }
+    for (size_t k = 0; k < q; k++) {
+        SYNC_ASSERT(lambda[k] >= 0.0); /* the least squares keeps every multiplier nonnegative */
     }
     out->stationarity = gnorm > 0.0 ? sqrt(r2 / gnorm) : 0.0;
     return SYNC_OK;
