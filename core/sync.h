@@ -5,17 +5,19 @@
 /*
  * The core is one floor of pure C11 (no I/O, no globals, no aborts; reentrant; no allocation
  * except inside the coupled model's solves, which free all of it before they return).
- * Its contract is four headers:
+ * Its contract is five headers:
  * - sync_model.h: profiles, the synchronizer, validation, plans, gradients, the Pareto optimum;
  * - sync_design.h: shift force and cones to control torque, cone heat, blocking;
  * - sync_study.h: the inverse problem and tolerance sampling;
  * - sync_coupled.h: the coupled model (friction laws, cone temperatures, CVODE), built on the
- *   other three.
+ *   other three;
+ * - sync_gearbox.h: a gear train's kinematics per shift, reflected inertia, oil and drag.
  */
 
 #include "sync_model.h"
 #include "sync_design.h"
 #include "sync_study.h"
+#include "sync_gearbox.h"
 #include "sync_coupled.h"
 #include "sync_optimize.h"
 

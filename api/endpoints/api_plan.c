@@ -174,8 +174,8 @@ int api_plan_node(const cJSON *node, const char *prefix, const api_limits *lim, 
     return status;
 }
 
-/* The type of the problem document at doc (written by api_write_problem: type comes first). */
-static void problem_type(const api_buf *doc, size_t start, char *type, size_t size) {
+/* The problem document at doc was written by api_write_problem: its type comes first. */
+void api_problem_type_of(const api_buf *doc, size_t start, char *type, size_t size) {
     static const char key[] = "{\"type\":\"";
     type[0] = '\0';
     if (doc->data == NULL || doc->len - start < sizeof key ||
@@ -209,7 +209,7 @@ int api_plan_row(const cJSON *node, const char *prefix, const api_limits *lim, a
         if (status == 200) {
             scratch->len = start; /* the row keeps its figures, not the plan's JSON */
         } else {
-            problem_type(scratch, start, row->type, sizeof row->type);
+            api_problem_type_of(scratch, start, row->type, sizeof row->type);
         }
         api_ctx_free(&s.c);
         return status;
@@ -232,7 +232,7 @@ int api_plan_row(const cJSON *node, const char *prefix, const api_limits *lim, a
         row->has_residual = s.plan.has_residual;
         row->speed_residual = s.plan.speed_residual;
     } else {
-        problem_type(scratch, start, row->type, sizeof row->type);
+        api_problem_type_of(scratch, start, row->type, sizeof row->type);
     }
     api_ctx_free(&s.c);
     return status;

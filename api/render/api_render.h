@@ -65,6 +65,61 @@ api_render_status api_render_batch(api_buf *out, api_format fmt, const api_limit
 api_render_status api_render_tolerance(api_buf *out, api_format fmt, const api_limits *lim,
                                        const double *t_s, size_t n, size_t bins);
 
+/* ---- A gearbox's matrix (solved by api_gearbox.c, written by api_render_gearbox.c) --------- */
+
+/* The figures of a row, each read from its plan; the worst of each is reported. */
+typedef enum {
+    GB_T_S,      /* s */
+    GB_WORK,     /* friction work, J */
+    GB_ENERGY,   /* J/m^2 */
+    GB_POWER,    /* peak, W/m^2 */
+    GB_PRESSURE, /* peak, Pa */
+    GB_SAFETY,   /* blocking safety, 1: the worst is the least */
+    GB_FIGURES
+} gb_figure;
+
+#define GB_SKIPPED 0 /* a row not solved: the request's time budget was spent first */
+
+/* One row of the matrix: a shift at an oil temperature. */
+typedef struct {
+    size_t from, to;    /* speed indices (train order) */
+    size_t temperature; /* index into the oil's temperatures, SIZE_MAX without oil */
+    sync_gb_shift kin;
+    double drag; /* mean drag on the free member, N*m (sync_gearbox_drag) */
+    bool drag_clamped, blocker_early;
+    int status; /* its plan's: 200, 422, 503, or GB_SKIPPED */
+    double value[GB_FIGURES], share[GB_FIGURES];
+    bool has[GB_FIGURES], has_share[GB_FIGURES];
+    char type[48]; /* a 422 row's problem type, else "" */
+    api_buf json;  /* the row's element of the JSON answer */
+} gb_row;
+
+/* A solved gearbox: the decoded request, its train, the viscosity (mm^2/s) at each oil
+ * temperature, and its rows. */
+typedef struct {
+    const api_gearbox *g;
+    const sync_gb_train *train;
+    const double *viscosity;
+    const gb_row *rows;
+    size_t n_rows;
+} api_gearbox_view;
+
+/* The names of the figures, as the answer's members ("t_s", ..., "safety_min"). */
+extern const char *const api_gb_figure_name[GB_FIGURES];
+/* "up" or "down": whether the row's shift goes to a smaller |ratio|. */
+const char *api_gb_row_kind(const api_gearbox_view *v, const gb_row *r);
+/* The row's mean drag (N*m), positive where it opposes the free member's rotation before the
+ * shift: the answer's drag_torque. */
+double api_gb_row_drag(const gb_row *r);
+/* The status the answer gives a row: 200, or 422 (refused by its plan, or left unsolved by the
+ * time budget, whose problem is type "/problems/work-limit"). */
+int api_gb_row_status(const gb_row *r);
+
+/* CSV: one record per row; SVG: shifts by figures and temperatures, each cell coloured by the
+ * share of its limit used. */
+api_render_status api_render_gearbox(api_buf *out, api_format fmt, const api_limits *lim,
+                                     const api_gearbox_view *v);
+
 /* An optimisation's answer: a row per variable (its value in [lower, upper]) and per constraint
  * (its value against its bound), each with the value before, its multiplier and whether it is
  * active (at a bound). */
@@ -101,6 +156,11 @@ api_render_status api_svg_sweep(api_buf *out, const api_limits *lim, const api_s
 api_render_status api_svg_pareto(api_buf *out, const sync_pareto *p, size_t points);
 api_render_status api_svg_batch(api_buf *out, const api_batch_row *rows, size_t n);
 api_render_status api_svg_tolerance(api_buf *out, const double *t_s, size_t n, size_t bins);
+
+/* s as XML character data or attribute text (& < > " escaped), appended to b; as an RFC 4180
+ * field, quoted (quotes doubled) when it holds a comma, quote or line break (api_render_text.c). */
+void api_svg_text(api_buf *b, const char *s);
+void api_csv_text(api_buf *b, const char *s);
 
 /* M_F and Q_c = M_F - M_v - M_d of a decoded request at time t (s), N*m. */
 void api_render_loads_at(const api_request *req, double t, double *control, double *comfort);

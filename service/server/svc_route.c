@@ -16,6 +16,7 @@ svc_route svc_route_of(const char *url, api_endpoint *ep) {
                   {"/v1/batch", SVC_ROUTE_BATCH, API_BATCH},
                   {"/v1/inverse", SVC_ROUTE_INVERSE, API_INVERSE},
                   {"/v1/tolerance", SVC_ROUTE_TOLERANCE, API_TOLERANCE},
+                  {"/v1/gearbox", SVC_ROUTE_GEARBOX, API_GEARBOX},
                   {"/v1/optimize", SVC_ROUTE_OPTIMIZE, API_OPTIMIZE},
                   {"/healthz", SVC_ROUTE_HEALTHZ, API_PLAN},
                   {"/readyz", SVC_ROUTE_READYZ, API_PLAN},
