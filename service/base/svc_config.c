@@ -159,7 +159,7 @@ void svc_config_help(void) {
     printf("usage: syncplan serve [FLAGS]\n\n"
            "Serves the syncplan HTTP API until SIGTERM or SIGINT:\n"
            "  POST /v1/plan, /v1/pareto, /v1/sweep, /v1/batch, /v1/inverse, /v1/tolerance,\n"
-           "  /v1/optimize\n"
+           "  /v1/gearbox, /v1/optimize\n"
            "       (JSON, or CSV and SVG by Accept or ?format=json|csv|svg)\n"
            "  GET  /healthz, /readyz, /metrics, /openapi.yaml, / (the playground),\n"
            "       /examples.json, /problems/<type>: open without the token\n"

@@ -149,7 +149,7 @@ check "missing file: exit 2" missing_file
 check "--help exits 0" bash -c "'$bin' --help | grep -q 'syncplan solve'"
 # Each help is complete: every endpoint, --format, and every flag the server takes (those of the
 # README's configuration table, which routes.sh holds to the server's log of its settings).
-ENDPOINTS="plan pareto sweep batch inverse tolerance optimize"
+ENDPOINTS="plan pareto sweep batch inverse tolerance gearbox optimize"
 help_names_every_endpoint() {
     local ep
     "$bin" --help >"$tmp/h1" && "$bin" solve --help >"$tmp/h2" && "$bin" serve --help >"$tmp/h3" || return 1

@@ -596,7 +596,7 @@ case("with a token: exactly the README's open routes answer without it, all else
 
 def metrics_count_every_route(srv):
     text = srv.get("/metrics")[1].decode()
-    routes = ["/v1/plan", "/v1/pareto", "/v1/sweep", "/v1/batch", "/v1/inverse", "/v1/tolerance", "/v1/optimize", "/healthz",
+    routes = ["/v1/plan", "/v1/pareto", "/v1/sweep", "/v1/batch", "/v1/inverse", "/v1/tolerance", "/v1/gearbox", "/v1/optimize", "/healthz",
               "/readyz", "/metrics", "/openapi.yaml", "/problems/*", "/", "/examples.json"]
     for r in routes:  # a fresh server shows every route, at 0
         if 'syncplan_requests_total{route="%s",status="200"}' % r not in text:
