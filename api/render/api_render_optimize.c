@@ -12,21 +12,6 @@ static void field_double(api_buf *b, double v) {
     }
 }
 
-static void field_text(api_buf *b, const char *s) {
-    if (strpbrk(s, ",\"\r\n") == NULL) {
-        api_buf_puts(b, s);
-        return;
-    }
-    api_buf_putc(b, '"');
-    for (; *s; s++) {
-        if (*s == '"') {
-            api_buf_putc(b, '"');
-        }
-        api_buf_putc(b, *s);
-    }
-    api_buf_putc(b, '"');
-}
-
 /* What a row uses: a variable its place in [lower, upper], a constraint its value over its
  * bound (1 on the bound; a bound of 0 by the value itself). */
 static double use_of(const api_optimize_row *r, bool variable, double value) {
@@ -43,9 +28,9 @@ static void csv_row(api_buf *b, const char *kind, const api_optimize_row *r, boo
     } else {
         snprintf(name, sizeof name, "%s (%s) %s", r->name, r->unit, r->at_most ? "max" : "min");
     }
-    field_text(b, kind);
+    api_csv_text(b, kind);
     api_buf_putc(b, ',');
-    field_text(b, name);
+    api_csv_text(b, name);
     double f[8] = {r->value,
                    r->before,
                    variable ? r->lower : (double)NAN,
@@ -67,7 +52,7 @@ static api_render_status csv(api_buf *b, const api_optimize_view *v) {
     char name[96];
     snprintf(name, sizeof name, "%s (%s)", v->objective, v->unit);
     api_buf_puts(b, "objective,");
-    field_text(b, name);
+    api_csv_text(b, name);
     api_buf_putc(b, ',');
     field_double(b, v->value);
     api_buf_putc(b, ',');
@@ -80,22 +65,6 @@ static api_render_status csv(api_buf *b, const api_optimize_view *v) {
         csv_row(b, "constraint", &v->con[i], false);
     }
     return b->failed ? API_RENDER_NO_MEMORY : API_RENDER_DONE;
-}
-
-static void text(api_buf *b, const char *s) { /* XML-escaped */
-    for (; *s; s++) {
-        if (*s == '&') {
-            api_buf_puts(b, "&amp;");
-        } else if (*s == '<') {
-            api_buf_puts(b, "&lt;");
-        } else if (*s == '>') {
-            api_buf_puts(b, "&gt;");
-        } else if (*s == '"') {
-            api_buf_puts(b, "&quot;");
-        } else {
-            api_buf_putc(b, *s);
-        }
-    }
 }
 
 #define FIG_W   800
@@ -134,7 +103,7 @@ static void svg_row(api_buf *b, const api_optimize_row *r, bool variable, double
     }
     api_buf_printf(b, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"end\">", LEFT - 6.0,
                    y + 0.5 * h + 4.0);
-    text(b, label);
+    api_svg_text(b, label);
     api_buf_puts(b, r->active ? " [active]</text>\n" : "</text>\n");
 }
 
@@ -149,7 +118,7 @@ static api_render_status svg(api_buf *b, const api_optimize_view *v) {
     char title[200];
     snprintf(title, sizeof title, "Optimum: %s = %.6g %s (before %.6g)", v->objective, v->value,
              v->unit, v->before);
-    text(b, title);
+    api_svg_text(b, title);
     api_buf_puts(b, "</text>\n");
     api_buf_printf(b,
                    "<g data-left=\"%.0f\" data-top=\"%.0f\" data-width=\"%.0f\" "
