@@ -10,7 +10,7 @@ SAN       = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-fra
 # The promises (core/sync_assert.h) are checked in every build that tests: build/san, build/chk
 # (the unit tests), the fuzz, replay and ThreadSanitizer builds. build/syncplan has none.
 CHECKS    = -DSYNC_CHECKS=1
-LIBS      = -lcjson -lsundials_cvodes -lm
+LIBS      = -lcjson -lsundials_cvodes -lnlopt -lm
 SVC_LIBS  = -lmicrohttpd -lpthread
 B         = build
 
@@ -198,7 +198,8 @@ valgrind: $(B)/syncplan
 FIGURES = plan:vibration-phase0 sweep:sweep-phase sweep:sweep-grid pareto:pareto \
           tolerance:tolerance-design-lhs inverse:inverse-vibration-window batch:batch \
           gearbox:gearbox-layshaft \
-          shift:shift-robot-position shift:shift-bump-distribution
+          shift:shift-robot-position shift:shift-bump-distribution \
+          optimize:optimize-triple-cone-ramp
 figures: $(B)/syncplan
 	@mkdir -p api/figures; for f in $(FIGURES); do \
 	    $(B)/syncplan solve --format svg $${f%%:*} api/examples/$${f#*:}.json > api/figures/$${f#*:}.svg; done

@@ -21,5 +21,6 @@
 #include "sync_gearbox.h"
 #include "sync_coupled.h"
 #include "sync_shift.h"
+#include "sync_optimize.h"
 
 #endif

@@ -7,7 +7,7 @@ set -euo pipefail
 # OpenAPI document and the playground into the binary). libsundials-dev (CVODES's headers) and
 # libsundials-cvodes6 (its library, which holds its serial vectors too) build and serve the
 # coupled model; the runtime package is named so that serving never depends on -dev's pull.
-build_pkgs=(gcc make libc6-dev libmicrohttpd-dev libcjson-dev libsundials-dev libsundials-cvodes6 python3)
+build_pkgs=(gcc make libc6-dev libmicrohttpd-dev libcjson-dev libsundials-dev libsundials-cvodes6 libnlopt-dev libnlopt0 python3)
 # Testing: each suite's tool is here, so that no suite can pass for want of it: valgrind
 # (memcheck), clang and libclang-rt-14-dev (libFuzzer and its sanitizer runtimes, make fuzz),
 # openssl (the TLS certificate of tests/http/auth.sh), libxml2-utils (xmllint for every SVG),

@@ -80,13 +80,14 @@ typedef enum {
     API_INVERSE,
     API_TOLERANCE,
     API_GEARBOX,
-    API_SHIFT
+    API_SHIFT,
+    API_OPTIMIZE
 } api_endpoint;
 
-#define API_ENDPOINTS 8
+#define API_ENDPOINTS 9
 
 /* "plan", "pareto", "sweep", "batch", "inverse", "tolerance", "gearbox",
- * "shift" to an endpoint; false for
+ * "shift", "optimize" to an endpoint; false for
  * anything else. */
 bool api_endpoint_parse(const char *name, api_endpoint *out);
 const char *api_endpoint_name(api_endpoint ep);

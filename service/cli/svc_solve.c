@@ -76,6 +76,7 @@ static void solve_help(void) {
            "  tolerance  t_s and the design checks under parameter scatter\n"
            "  gearbox    every shift of a gear train at every oil temperature: the matrix\n"
            "  shift      the whole shift from neutral to engaged, phase by phase\n"
+           "  optimize   the best design within bounds and limits (NLopt, multi-start)\n"
            "Flags, before or after ENDPOINT and FILE (FLAG VALUE and FLAG=VALUE both work; --\n"
            "ends them):\n"
            "  --format json|csv|svg  the answer as JSON (default), RFC 4180 CSV or an SVG figure\n"
@@ -110,7 +111,7 @@ static const char *flag_value(const char *name, int argc, char **argv, int *a) {
 int svc_solve_main(int argc, char **argv) {
     const char *usage =
         "usage: syncplan solve [--format json|csv|svg] [--threads N] "
-        "plan|pareto|sweep|batch|inverse|tolerance|gearbox|shift [FILE]  (see --help)";
+        "plan|pareto|sweep|batch|inverse|tolerance|gearbox|shift|optimize [FILE]  (see --help)";
     api_format fmt = API_FORMAT_JSON;
     bool report_peak = false, flags_done = false;
     const char *threads_text = NULL, *positional[3] = {NULL, NULL, NULL};

@@ -189,6 +189,118 @@ static char *slurp(const char *path) {
     return b;
 }
 
+/* The coupled model's bench: the brass example (a 20-point mu(v, T) table, the thermal model),
+ * the core's solve alone and the whole request with a 101-instant trajectory; then a 1000-sample
+ * tolerance study of it on one thread and on two. */
+/* One request on one thread and on two (alternating, so that both see the same load), the best
+ * of three each: "threads<TAB>label<TAB>ms<TAB>ms<TAB>ratio<TAB>same bytes"; 1 when they differ. */
+static int one_vs_two(api_endpoint ep, const char *body, const char *label) {
+    svc_pool pool;
+    svc_pool_start(&pool, 2);
+    api_limits one = api_limits_default(), two = one;
+    one.max_request_seconds = two.max_request_seconds = 0.0;
+    two.executor = &pool.executor;
+    double t1 = INFINITY, t2 = INFINITY;
+    bool same = true;
+    for (int round = 0; round < 3; round++) {
+        api_response a, b;
+        double t0 = now_ns();
+        api_handle(ep, body, strlen(body), &one, &a);
+        t1 = fmin(t1, now_ns() - t0);
+        t0 = now_ns();
+        api_handle(ep, body, strlen(body), &two, &b);
+        t2 = fmin(t2, now_ns() - t0);
+        if (a.status != 200) {
+            fprintf(stderr, "%s: %d %.300s\n", label, a.status, a.body.data);
+        }
+        same &= a.status == 200 && b.status == 200 && a.body.len == b.body.len &&
+                memcmp(a.body.data, b.body.data, a.body.len) == 0;
+        api_response_free(&a);
+        api_response_free(&b);
+    }
+    svc_pool_stop(&pool);
+    printf("threads\t%s\t%.1f\t%.1f\t%.2f\t%s\n", label, t1 / 1e6, t2 / 1e6, t1 / t2,
+           same ? "yes" : "NO");
+    return same ? 0 : 1;
+}
+
+static const char coupled_plan[] =
+    "{\"dynamics\":\"coupled\",\"inertia\":{\"sleeve\":4.0,\"ring\":0.004,\"gear\":0.35},"
+    "\"speed\":{\"omega\":160.0,\"ring_ratio\":1.0,\"gear_step\":1.5},\"loads\":{\"vehicle\":"
+    "20.0,\"drag\":4.0},\"actuation\":{\"shift_force\":[{\"type\":\"table\",\"t\":[0,0.015,2],"
+    "\"value\":[0,2500,2500]}],\"cones\":{\"count\":1,\"mean_radius\":0.080,\"half_angle\":"
+    "0.1222,\"width\":0.015,\"friction\":{\"law\":\"table\",\"speed\":[0,1,2,4,8],"
+    "\"temperature\":[40,100,200,300],\"value\":[[0.118,0.114,0.104,0.090],[0.112,0.109,0.100,"
+    "0.087],[0.107,0.104,0.096,0.084],[0.101,0.099,0.092,0.081],[0.095,0.093,0.087,0.077]]}},"
+    "\"blocker\":{\"chamfer_angle\":1.0472,\"pitch_radius\":0.085,\"friction\":0.08},"
+    "\"thermal\":{\"oil\":80.0,\"ring\":{\"mass\":0.30,\"specific_heat\":380.0,\"effusivity\":"
+    "18850.0},\"gear\":{\"effusivity\":12880.0}}},\"samples\":%d%s}";
+
+static int coupled_section(void) {
+    char body[4096];
+    printf("coupled\tscenario\tus\n");
+    snprintf(body, sizeof body, coupled_plan, 0, "");
+    api_request_ctx c;
+    api_limits lim = api_limits_default();
+    api_ctx_init(&c, &lim, "");
+    api_request req;
+    cJSON *root = cJSON_Parse(body);
+    if (root == NULL || !api_decode_request(&c.dec, root, API_KIND_PLAN, &req)) {
+        fprintf(stderr, "coupled: the request does not decode\n");
+        return 1;
+    }
+    sync_coupled m = api_coupled_model(&req);
+    sync_coupled_options o = {.horizon = 60.0};
+    sync_coupled_plan p;
+    double us;
+    MEASURE(us, 200, {
+        sync_coupled_solve(&m, &o, &p, NULL);
+        sink = p.t_s;
+    });
+    printf("coupled\t20-point mu(v,T) table + temperature: the solve\t%.1f\n", us / 1000.0);
+    printf("coupled\tits integrator steps\t%ld\n", p.steps);
+    api_ctx_free(&c);
+    cJSON_Delete(root);
+    snprintf(body, sizeof body, coupled_plan, 101, "");
+    api_response r;
+    MEASURE(us, 200, {
+        api_handle(API_PLAN, body, strlen(body), NULL, &r);
+        sink = (double)r.body.len;
+        api_response_free(&r);
+    });
+    printf("coupled\tthe same, decode + solve + 101 instants + encode\t%.1f\n", us / 1000.0);
+    /* 1000 samples: mean radius, oil temperature and the gear's inertia scattered */
+    snprintf(body, sizeof body, coupled_plan, 0,
+             ",\"tolerances\":[{\"parameter\":\"/actuation/cones/mean_radius\",\"minus\":0.001,"
+             "\"plus\":0.001},{\"parameter\":\"/actuation/thermal/oil\",\"minus\":20,\"plus\":20},"
+             "{\"parameter\":\"/inertia/gear\",\"minus\":0.02,\"plus\":0.02}],\"count\":1000");
+    return one_vs_two(API_TOLERANCE, body, "coupled tolerance, 1000 samples");
+}
+
+/* A 4-variable optimisation (api/examples/optimize-triple-cone-ramp.json: mean radius, cone angle,
+ * width and the cone count 1..3, 4 starts each: 12 SLSQP runs through the inverse), on one
+ * thread and on two, the answers compared byte for byte. Target: <= 1 s on two threads. */
+static const char optimize_body[] =
+    "{\"inertia\":{\"sleeve\":0.05,\"ring\":0.001,\"gear\":0.01},\"speed\":{\"omega\":100.0,"
+    "\"ring_ratio\":1.2,\"gear_step\":1.5},\"loads\":{\"vehicle\":5.0,\"drag\":1.0},"
+    "\"actuation\":{\"shift_force\":[{\"type\":\"table\",\"t\":[0.0,0.02,1.0],\"value\":[0.0,"
+    "300.0,300.0]}],\"linkage\":{\"ratio\":1.5,\"efficiency\":0.92},\"cones\":{\"count\":3,"
+    "\"mean_radius\":0.036,\"half_angle\":0.1134,\"friction\":0.09,\"width\":0.006},"
+    "\"blocker\":{\"chamfer_angle\":1.0472,\"pitch_radius\":0.042,\"friction\":0.10},"
+    "\"limits\":{\"pressure\":3.0e6,\"energy_per_area\":25000.0}},\"samples\":11,"
+    "\"optimize\":{\"objective\":{\"minimize\":\"shift_force\",\"target\":{\"t_s\":0.1}},"
+    "\"variables\":[{\"parameter\":\"/actuation/cones/mean_radius\",\"min\":0.03,\"max\":0.042},"
+    "{\"parameter\":\"/actuation/cones/half_angle\",\"min\":0.09,\"max\":0.14},"
+    "{\"parameter\":\"/actuation/cones/width\",\"min\":0.004,\"max\":0.008},"
+    "{\"parameter\":\"/actuation/cones/count\",\"min\":1,\"max\":3,\"integer\":true}],"
+    "\"constraints\":[{\"figure\":\"self_release\",\"min\":0.015},{\"figure\":"
+    "\"blocking_safety\",\"min\":1.2}],\"starts\":4,\"seed\":1}}";
+
+static int optimize_section(void) {
+    return one_vs_two(API_OPTIMIZE, optimize_body,
+                      "optimize, 4 variables, 12 runs (target <= 1000 ms on 2)");
+}
+
 /* One whole shift (the single-cone example: seven phases, CVODES between, the plan in phase 3):
  * the answer without trajectory (about the core alone), with its 21 rows per phase, and a
  * position of the second bump's distribution (72 positions over a pitch). */
@@ -453,7 +565,7 @@ static int shift_section(void) {
             }
             printf("tolerance\t%s\t%.2f\n", tol[k][0], us);
         }
-        int rc = coupled_section();
+        int rc = coupled_section() | optimize_section();
         if (shift_section() != 0) {
             rc = 1;
         }

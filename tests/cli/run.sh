@@ -51,6 +51,9 @@ solve_example() {
                        and (.shift_time == .phases[-1].end) and (.warnings|type == "array")
                        and ((.outcome == "engaged") == (.phases[-1].x_end == .phases[-1].x_end and
                             ([.warnings[].code] | index("not_engaged") | not)))' "$tmp/ans" >/dev/null ;;
+        optimize) jq -e '.feasible and (.objective.value <= .objective.before) and (.optimum|has("optimize")|not)
+                       and all(.constraints[]; .met) and (.runs_made == .runs)
+                       and ((.variables|length) == (.gradient|length))' "$tmp/ans" >/dev/null ;;
         *) echo "no shape check for endpoint $ep"; false ;;
     esac
 }
@@ -152,7 +155,7 @@ check "missing file: exit 2" missing_file
 check "--help exits 0" bash -c "'$bin' --help | grep -q 'syncplan solve'"
 # Each help is complete: every endpoint, --format, and every flag the server takes (those of the
 # README's configuration table, which routes.sh holds to the server's log of its settings).
-ENDPOINTS="plan pareto sweep batch inverse tolerance"
+ENDPOINTS="plan pareto sweep batch inverse tolerance gearbox optimize"
 help_names_every_endpoint() {
     local ep
     "$bin" --help >"$tmp/h1" && "$bin" solve --help >"$tmp/h2" && "$bin" serve --help >"$tmp/h3" || return 1

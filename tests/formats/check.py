@@ -18,7 +18,7 @@ BIN = sys.argv[1]
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 EX = os.path.join(TOP, "api", "examples")
 SVG = "{http://www.w3.org/2000/svg}"
-PREFIXES = ["pareto", "sweep", "batch", "inverse", "tolerance", "gearbox", "shift"]
+PREFIXES = ["pareto", "sweep", "batch", "inverse", "tolerance", "gearbox", "shift", "optimize"]
 # a gearbox row's text columns (names, kinds), which have no unit
 GEARBOX_TEXT = ("row", "from", "to", "kind", "synchronizer", "gear", "synchronized")
 GEARBOX_FIGURES = ["t_s", "friction_work", "energy_per_area", "power_per_area_peak", "pressure_max", "safety_min"]
@@ -117,7 +117,7 @@ def check_csv(f, ep, req, ans, text):
     ok(text.endswith("\r\n") or text == "", name + ": RFC 4180 CRLF line ends")
     rows = list(csv.reader(io.StringIO(text, newline="")))
     head, body = rows[0], rows[1:]
-    ok(all("(" in h or h in ("reason", "index", "status", "sample", "problem_type", "phase") + GEARBOX_TEXT or h.startswith("/")
+    ok(all("(" in h or h in ("reason", "index", "status", "sample", "problem_type", "phase", "active") + GEARBOX_TEXT or h.startswith("/")
            for h in head),
        name + ": units in the column names " + repr(head))
     if ep == "plan":
@@ -140,6 +140,10 @@ def check_csv(f, ep, req, ans, text):
     elif ep == "tolerance":
         ok(all(same(num(r[1]), x) for r, x in zip(body, ans["samples"]["t_s"])) and len(body) == ans["count"],
            name + ": one row per sample")
+    elif ep == "optimize":
+        rows = [ans["objective"]] + ans["variables"] + ans["constraints"]
+        ok(len(body) == len(rows), name + ": a row for the objective, each variable and constraint")
+        ok(all(same(num(r[2]), x["value"]) for r, x in zip(body, rows)), name + ": the values are the JSON's")
     elif ep == "gearbox":
         check_gearbox_csv(name, head, body, ans)
 
@@ -211,7 +215,7 @@ def check_svg(f, ep, ans, data):
     ok(b"<script" not in data and b"@import" not in data and b"href=\"http" not in data, name + ": nothing external")
     want = {"plan": ["speed sleeve", "speed ring", "speed gear", "M_s sleeve_ring", "M_r ring_gear"],
             "inverse": ["speed sleeve", "M_F control"], "pareto": ["front", "paper optimum", "weighted optimum"],
-            "tolerance": ["histogram"], "batch": ["t_s"],
+            "tolerance": ["histogram"], "batch": ["t_s"], "optimize": ["variables", "constraints"],
             "shift": ["phases", "force at the sleeve (actuator)", "contact force (mechanism)"]}
     if ep == "shift":
         want["shift"] += ["second bump over the position"] if "second_bump_distribution" in ans else \

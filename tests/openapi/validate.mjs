@@ -21,10 +21,12 @@ const prefixes = readFileSync(path.join(top, "tests/lib.sh"), "utf8")
   .match(/^ENDPOINT_PREFIXES="([^"]*)"/m)[1].split(/\s+/);
 const endpointOf = (name) => prefixes.find((p) => name.startsWith(p)) ?? "plan";
 const responseSchema = { plan: "Plan", pareto: "Pareto", sweep: "Sweep", batch: "Batch",
-                         inverse: "Inverse", tolerance: "Tolerance", gearbox: "Gearbox", shift: "Shift" };
+                         inverse: "Inverse", tolerance: "Tolerance", gearbox: "Gearbox", shift: "Shift",
+                         optimize: "Optimize" };
 const requestSchema = { plan: "PlanRequest", pareto: "ParetoRequest", sweep: "SweepRequest",
                         batch: "BatchRequest", inverse: "InverseRequest", tolerance: "ToleranceRequest",
-                        gearbox: "GearboxRequest", shift: "ShiftRequest" };
+                        gearbox: "GearboxRequest", shift: "ShiftRequest",
+                        optimize: "OptimizeRequest" };
 
 let passed = 0, failed = 0;
 function check(label, name, value) {

@@ -95,11 +95,11 @@ static void the_bound_holds_every_answer(void **state) {
         size_t len;
         char *body = slurp(path, &len);
         static const char *const prefixes[] = {"pareto",    "sweep",   "batch", "inverse",
-                                               "tolerance", "gearbox", "shift"};
+                                               "tolerance", "gearbox", "shift", "optimize"};
         static const api_endpoint eps[] = {API_PARETO,    API_SWEEP,   API_BATCH, API_INVERSE,
-                                           API_TOLERANCE, API_GEARBOX, API_SHIFT};
+                                           API_TOLERANCE, API_GEARBOX, API_SHIFT, API_OPTIMIZE};
         api_endpoint ep = API_PLAN;
-        for (int k = 0; k < 6; k++) {
+        for (int k = 0; k < 7; k++) {
             if (strncmp(e->d_name, prefixes[k], strlen(prefixes[k])) == 0) {
                 ep = eps[k];
             }
