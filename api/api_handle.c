@@ -123,6 +123,12 @@ static void handle(api_endpoint ep, api_format fmt, const char *body, size_t len
         case API_GEARBOX:
             status = api_gearbox_endpoint(root, &lim, fmt, &resp->body);
             break;
+        case API_SHIFT:
+            status = api_shift_endpoint(root, &lim, fmt, &resp->body);
+            break;
+        case API_OPTIMIZE:
+            status = api_optimize_endpoint(root, &lim, fmt, &resp->body);
+            break;
         default: /* refused before the work */
             break;
     }

@@ -12,6 +12,7 @@
  * - sync_coupled.h: the coupled model (friction laws, cone temperatures, CVODE), built on the
  *   other three;
  * - sync_gearbox.h: a gear train's kinematics per shift, reflected inertia, oil and drag.
+ * - sync_shift.h: the whole shift from neutral to engaged (on sync_design.h).
  */
 
 #include "sync_model.h"
@@ -19,5 +20,7 @@
 #include "sync_study.h"
 #include "sync_gearbox.h"
 #include "sync_coupled.h"
+#include "sync_shift.h"
+#include "sync_optimize.h"
 
 #endif

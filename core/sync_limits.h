@@ -105,6 +105,22 @@
  * that runs solves needs this much stack and some (the core does not recurse). */
 #define SYNC_FRAME_MAX (48 * 1024)
 
+/*
+ * One design optimisation (core/sync_optimize.h): variables, figures an evaluator returns,
+ * constraints, and NLopt evaluations of one local run (each with its finite-difference gradient,
+ * up to 2n + 1 solves). Protects: CPU time of a run (at most 300 x 17 solves) and the fixed
+ * arrays of a run's state (about 3 kB). Cost: a plan's figures take 5-60 us, its inverse's
+ * 0.1-2 ms: a run of the paper's model from under 10 ms to about a second.
+ * Docs: api/README.md | variables of one optimisation
+ * Docs: api/README.md | constraints of one optimisation (SYNC_OPT_MAX_CONSTRAINTS)
+ * Docs: api/README.md | evaluations of one local run (SYNC_OPT_MAX_EVALUATIONS)
+ */
+#define SYNC_OPT_MAX_VARIABLES   8
+#define SYNC_OPT_MAX_CONSTRAINTS 16
+#define SYNC_OPT_MAX_EVALUATIONS 300
+/* Figures one evaluator returns: the named figures of a plan, and room for the shift's. */
+#define SYNC_OPT_MAX_FIGURES 16
+
 /* ==== The api: one request (defaults; `syncplan serve` flags change them, up to a ceiling) =====
  */
 
@@ -190,6 +206,16 @@
  */
 #define API_MAX_TOLERANCES        16
 #define API_MAX_CORNER_TOLERANCES 12
+
+/*
+ * Starts of one optimisation, and local runs in all (starts times the combinations of its integer
+ * variables). Protects: CPU time: each run is bounded by SYNC_OPT_MAX_EVALUATIONS and the request
+ * by --max-request-seconds. Cost: a run's state (about 3 kB) a start.
+ * Docs: api/README.md | starts of one optimisation
+ * Docs: api/README.md | local runs of one optimisation (API_MAX_OPTIMIZE_RUNS)
+ */
+#define API_MAX_OPTIMIZE_STARTS 64
+#define API_MAX_OPTIMIZE_RUNS   256
 
 /* Components of one reflected inertia. Protects: decoding work (64 products). */
 #define API_MAX_COMPONENTS 64
@@ -374,5 +400,41 @@ _Static_assert((SYNC_GEARBOX_MAX_SPEEDS - 1) * SYNC_GEARBOX_MAX_SPEEDS <= SYNC_G
                "a list may hold every shift that \"all\" makes");
 _Static_assert(SYNC_GEARBOX_MAX_ROWS <= SYNC_GEARBOX_MAX_SHIFTS * SYNC_GEARBOX_MAX_TEMPERATURES,
                "the rows, not the shifts or temperatures alone, bound the matrix");
+
+/* ---- The whole shift (sync_shift.h, api/request/api_decode_shift.c) ------------------------ */
+
+/*
+ * Integrator steps of one shift (table knots of the profiles each restart it); past them the
+ * shift is SYNC_ERR_WORK_LIMIT. Protects: the time of one shift. Cost: a shift takes a few
+ * hundred, so none that a designer writes comes near it.
+ * Docs: api/README.md | integrator steps / events of one shift
+ * Docs: README.md | work of one shift
+ */
+#define SYNC_SHIFT_MAX_STEPS 100000
+/*
+ * Events of one shift (positions reached, rests, contacts opening and closing, impacts); a
+ * shift has 10 to 30. Protects: the time of a force that makes the sleeve stop and start again
+ * and again. Cost: such a shift is refused (work-limit).
+ * Docs: api/README.md | integrator steps / events of one shift #2
+ * Docs: README.md | work of one shift #2
+ */
+#define SYNC_SHIFT_MAX_EVENTS 256
+/*
+ * Impacts a shift's result records (the rest only counted: the impacts_omitted warning).
+ * Protects: the size of sync_shift_result. Cost: a shift has 3 to 6.
+ * Docs: api/README.md ~ and engagement)}, the first
+ */
+#define SYNC_SHIFT_MAX_IMPACTS 16
+/*
+ * The defaults of a shift request: trajectory rows per phase (shift.samples), and positions of
+ * a uniform distribution of the dogs' position (dog.position.samples). Cost: 7 x 21 rows; 64
+ * whole shifts (both bounded by max-samples and max-tolerance-samples and the time budget).
+ * Docs: api/README.md | samples #3
+ */
+#define API_DEFAULT_SHIFT_SAMPLES 21
+/*
+ * Docs: api/README.md | dog.position
+ */
+#define API_DEFAULT_BUMP_POSITIONS 64
 
 #endif

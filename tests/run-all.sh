@@ -22,6 +22,7 @@ suite() { # name, command...
     fi
 }
 suite "build (warnings are errors)" make -s -j"$jobs" all
+suite "make run installs no test tool (a fresh install simulated)" make -s deps-check
 suite "format (.clang-format)" make -s format-check
 suite "the floors: no include points up, no circle of files" make -s layers
 suite "the limits: one header, and the documents say its values" make -s limits
@@ -31,6 +32,8 @@ suite "unit tests" make -s -j"$jobs" unit
 suite "unit tests under ASan+UBSan" make -s -j"$jobs" unit-san
 suite "the thread pool under ThreadSanitizer" make -s unit-tsan
 suite "CLI suite" make -s cli
+suite "the READMEs' examples: run, and their outputs as printed" make -s docs-check
+suite "make install into a temporary PREFIX: the binary and its man page" make -s install-check
 suite "CLI suite under ASan+UBSan" make -s -j"$jobs" cli-san
 suite "HTTP suites (curl)" make -s http
 suite "HTTP suites against the ASan+UBSan server" make -s -j"$jobs" http-san

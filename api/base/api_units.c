@@ -6,7 +6,7 @@
 
 /*
  * One row per numeric member of a plan's request (and the own members of Pareto, inverse and
- * tolerance requests),
+ * tolerance requests, and a shift's),
  * "*" standing for one token (an array index, a profile's term, an inertia's component). Units
  * are spelt as everywhere else (UTF-8): N·m, rad/s, kg·m², degC; "-" is dimensionless. "^k" is
  * a polynomial coefficient's power of s, the index of the coefficient. tests/openapi/units.py
@@ -84,6 +84,45 @@ static const struct {
     {"/target/t_s", "s"},  /* inverse */
     {"/count", "-"},       /* tolerance */
     {"/seed", "-"},        /* tolerance */
+    /* a sweep's or a study's shift (and /v1/shift's) */
+    {"/shift/actuator/damping", "N·s/m"},
+    {"/shift/actuator/stiffness", "N/m"},
+    {"/shift/blocker_depth", "m"},
+    {"/shift/blocker_gap", "m"},
+    {"/shift/bump_share", "-"},
+    {"/shift/cone_gap", "m"},
+    {"/shift/damping", "N·s/m"},
+    {"/shift/detent/depth", "m"},
+    {"/shift/detent/flank_angle", "rad"},
+    {"/shift/detent/force/*", "N"},
+    {"/shift/detent/friction", "-"},
+    {"/shift/detent/notch_width", "m"},
+    {"/shift/detent/offset", "m"},
+    {"/shift/detent/peak_force", "N"},
+    {"/shift/detent/preload", "N"},
+    {"/shift/detent/stiffness", "N/m"},
+    {"/shift/detent/x/*", "m"},
+    {"/shift/dog/chamfer_angle", "rad"},
+    {"/shift/dog/depth", "m"},
+    {"/shift/dog/friction", "-"},
+    {"/shift/dog/gap", "m"},
+    {"/shift/dog/pitch", "rad"},
+    {"/shift/dog/position", "rad"},
+    {"/shift/dog/position/samples", "-"},
+    {"/shift/dog/radius", "m"},
+    {"/shift/dog/teeth", "-"},
+    {"/shift/mass", "kg"},
+    {"/shift/presync/index_angle", "rad"},
+    {"/shift/presync/oil_film/delay", "s"},
+    {"/shift/presync/oil_film/final_thickness", "m"},
+    {"/shift/presync/oil_film/land_width", "m"},
+    {"/shift/presync/oil_film/lands", "-"},
+    {"/shift/presync/oil_film/thickness", "m"},
+    {"/shift/presync/oil_film/viscosity", "Pa·s"},
+    {"/shift/presync/ring_angle", "rad"},
+    {"/shift/samples", "-"},
+    {"/shift/travel", "m"},
+    PROFILE_ROWS("/shift/actuator/target", "m"),
 };
 
 /* Whether pointer matches pattern token by token ("*" any one token); *last gets the pointer's

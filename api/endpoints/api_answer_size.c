@@ -36,6 +36,11 @@
 #define GB_ROW_SVG     (2 * GB_NAME + 6 * 1024)
 #define GB_FIXED       (SYNC_GEARBOX_MAX_SPEEDS * (3 * GB_NAME + 256) + 65536)
 #define PER_NUMBER     (NUMBER + 80)
+#define SHIFT_FIXED    16384 /* a shift's phases, peaks, impacts, phase 3's plan and warnings */
+#define SHIFT_COLUMNS  11    /* of its trajectory (and CSV) rows */
+#define SHIFT_SERIES   5     /* of its figure: two forces over the travel, three speeds */
+#define SHIFT_POINT    (6 * NUMBER) /* a sweep point's shift member: six figures */
+#define SUMMARY        2048         /* a summary: statistics, percentiles, a 20-bin histogram */
 
 static const cJSON *member(const cJSON *o, const char *k) {
     return cJSON_IsObject(o) ? cJSON_GetObjectItemCaseSensitive(o, k) : NULL;
@@ -59,6 +64,23 @@ static size_t numbers_in(const cJSON *n) {
     const cJSON *c;
     cJSON_ArrayForEach(c, n) {
         k += numbers_in(c);
+    }
+    return k;
+}
+
+/* The bytes of a JSON value written back (the optimum of /v1/optimize): numbers at their widest,
+ * strings and keys with every byte escaped (\u00XX), brackets and separators. */
+static size_t json_bytes(const cJSON *n) {
+    if (cJSON_IsString(n)) {
+        return 6 * strlen(n->valuestring) + 2;
+    }
+    if (!cJSON_IsArray(n) && !cJSON_IsObject(n)) {
+        return NUMBER;
+    }
+    size_t k = 2;
+    const cJSON *c;
+    cJSON_ArrayForEach(c, n) {
+        k += json_bytes(c) + 1 + (c->string != NULL ? 6 * strlen(c->string) + 3 : 0);
     }
     return k;
 }
@@ -113,6 +135,31 @@ static size_t axis_count(const cJSON *axis) {
     return count_of(member(axis, "count"), 0);
 }
 
+/* The trajectory rows of a shift (seven phases of shift.samples) and the positions of its
+ * second-bump distribution (0 without one). */
+static size_t shift_rows(const cJSON *root, size_t *positions) {
+    const cJSON *sh = member(root, "shift"), *pos = member(member(sh, "dog"), "position");
+    *positions =
+        cJSON_IsObject(pos) ? count_of(member(pos, "samples"), API_DEFAULT_BUMP_POSITIONS) : 0;
+    return mul(SYNC_PHASES, count_of(member(sh, "samples"), API_DEFAULT_SHIFT_SAMPLES));
+}
+
+static size_t shift_bound(const cJSON *root, api_format fmt, char *why, size_t size) {
+    size_t positions, rows = shift_rows(root, &positions);
+    SAY("%zu trajectory rows x %d columns, %zu positions of the second bump", rows,
+        fmt == API_FORMAT_SVG ? SHIFT_SERIES : SHIFT_COLUMNS, positions);
+    switch (fmt) {
+        case API_FORMAT_CSV:
+            return add(512, mul(rows, SHIFT_COLUMNS * NUMBER + 2));
+        case API_FORMAT_SVG:
+            return add(add(SVG_FIXED, mul(rows, SHIFT_SERIES * SVG_POINT)),
+                       add(SYNC_PHASES * 512, mul(positions, SVG_POINT + SVG_DOT)));
+        default:
+            return add(add(SHIFT_FIXED + 2 * SUMMARY, mul(rows, SHIFT_COLUMNS * NUMBER)),
+                       mul(positions, 2 * NUMBER + 16));
+    }
+}
+
 static size_t sweep_bound(const cJSON *root, api_format fmt, const api_limits *lim, char *why,
                           size_t size) {
     const cJSON *sw = member(root, "sweep");
@@ -124,15 +171,17 @@ static size_t sweep_bound(const cJSON *root, api_format fmt, const api_limits *l
         n0 = axis_count(sw);
     }
     size_t points = axes > 1 ? mul(n0, n1) : n0;
-    SAY("%zu points", points);
+    bool shift = member(root, "shift") != NULL; /* every point a whole shift */
+    SAY("%zu points%s", points, shift ? " (shifts)" : "");
     switch (fmt) {
         case API_FORMAT_CSV:
             return add(256, mul(points, CSV_POINT));
         case API_FORMAT_SVG:
-            return add(SVG_FIXED, mul(points, axes > 1 ? SVG_CELL : SVG_POINT + SVG_DOT));
+            return add(SVG_FIXED,
+                       mul(points, axes > 1 ? SVG_CELL : (shift ? 4 : 1) * (SVG_POINT + SVG_DOT)));
         default:
             return add(add(2048 + PROBLEM * lim->max_problems, mul(n0 + n1, NUMBER)),
-                       mul(points, 2 * NUMBER));
+                       mul(points, 2 * NUMBER + (shift ? SHIFT_POINT : 0)));
     }
 }
 
@@ -251,6 +300,12 @@ static size_t form_bound(api_endpoint ep, api_format fmt, const cJSON *root, con
                        ? add(256, mul(n, BATCH_ROW))
                        : add(SVG_FIXED, mul(n, SVG_POINT + SVG_DOT + SVG_CROSS));
         }
+        case API_OPTIMIZE: { /* runs: starts (at most 64) x combinations, a result each */
+            SAY("the optimum request, %d runs at most, their results", API_MAX_OPTIMIZE_RUNS);
+            return fmt == API_FORMAT_JSON
+                       ? add(add(16384, json_bytes(root)), (size_t)API_MAX_OPTIMIZE_RUNS * 160)
+                       : (size_t)SVG_FIXED;
+        }
         case API_TOLERANCE: {
             const cJSON *tols = member(root, "tolerances"), *method = member(root, "method");
             size_t m = cJSON_IsArray(tols) ? (size_t)cJSON_GetArraySize(tols) : 0;
@@ -265,13 +320,18 @@ static size_t form_bound(api_endpoint ep, api_format fmt, const cJSON *root, con
                 size_t len = cJSON_IsString(ptr) ? strlen(ptr->valuestring) : 0;
                 names = add(names, add(mul(len, 2), API_UNIT_BYTES + 8));
             }
-            return fmt == API_FORMAT_JSON ? add(add(8192, mul(m, PARAMETER)), mul(count, NUMBER))
+            bool shift = member(root, "shift") != NULL; /* a sample's shift time and bump too */
+            return fmt == API_FORMAT_JSON
+                       ? add(add(8192 + (shift ? 3 * SUMMARY : 0), mul(m, PARAMETER)),
+                             mul(count, (shift ? 3 : 1) * NUMBER))
                    : fmt == API_FORMAT_CSV
                        ? add(add(64, names), mul(count, (m + 1) * NUMBER + 24 + REASONS))
                        : (size_t)SVG_FIXED;
         }
         case API_GEARBOX:
             return gearbox_bound(root, fmt, why, size);
+        case API_SHIFT:
+            return shift_bound(root, fmt, why, size);
     }
     return 0;
 }

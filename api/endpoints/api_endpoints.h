@@ -86,6 +86,14 @@ struct api_study {
  */
 bool api_study_bound(api_request_ctx *c, char (*where)[24], const char *what);
 /*
+ * Binds d->watch[i] to the number the JSON Pointer `parameter` (a member's value, at the current
+ * path's "parameter") names in root; a problem there when it is no string, points under
+ * own_prefix (the endpoint's own member: inside_msg), does not resolve, is no number, or names
+ * a member watch[0 .. i) has (again_msg). Returns the pointer's text, or NULL after a problem.
+ */
+const char *api_study_bind(api_decoder *d, const cJSON *root, const cJSON *parameter, size_t i,
+                           const char *own_prefix, const char *inside_msg, const char *again_msg);
+/*
  * Sets up the workers for n items (at least min_items each): worker 0 the endpoint's own
  * context, the others their own decoded copies. False (and c's arena failed) when memory ran out.
  */
@@ -164,6 +172,49 @@ int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_format fm
 int api_inverse_coupled(api_request_ctx *c, api_request *req, double target, const api_limits *lim,
                         api_format fmt, api_buf *out);
 int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
+/* The whole shift (api_shift.c): a plan with actuation and the shift member. */
+int api_shift_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
+
+/* ---- A shift as a point of a sweep or a sample of a study (api_shift_points.c) ------------- */
+
+/* One shift's working memory: its result and the profiles' workspace (arena). */
+typedef struct {
+    sync_shift_result *result;
+    double *work;
+    size_t work_len;
+} api_shift_slot;
+
+bool api_shift_slot_alloc(api_arena *a, const api_request *req, api_shift_slot *s);
+/* sync_shift_solve of the request as it stands, with spec (the request's, or a copy). */
+sync_status api_shift_run(const api_request *req, const sync_shift_spec *spec, api_shift_slot *s,
+                          sync_shift_trace *tr);
+
+/* A study's shift memory (arena): a point for each of n items, a slot for each worker. */
+bool api_shift_study_alloc(api_arena *a, const api_request *req, size_t n, size_t workers,
+                           api_shift_point **pts, api_shift_slot **slots);
+
+/*
+ * Solves the request's shift (validated) into p: at `position` (rad) when it is finite, else at
+ * the request's own; with a uniform distribution, every position of it and the worst one's
+ * figures (the highest bump, touching positions first) with the bump probability.
+ */
+void api_shift_point_solve(const api_request *req, api_shift_slot *s, double position,
+                           api_shift_point *p);
+/* ,"shift":{shift_time, sync_force_peak, second_bump_peak, bump_probability, outcome,
+ * second_bump_contact}: arrays shaped like a sweep's t_s (rows of n1 for two axes). */
+void api_encode_shift_points(api_buf *out, const api_shift_point *pts, size_t n0, size_t n1,
+                             size_t n_axes);
+/* A study of shifts: ,"shift_time", "sync_force_peak" and "second_bump_peak" (over the samples
+ * that touched a dog chamfer) summaries and ,"bump_probability" (scratch: n doubles). */
+void api_shift_study_report(api_buf *out, const api_shift_point *pts, size_t n, double *scratch);
+/* The nominal shift of a study into *p and its phase 3's t_s (NaN without one); 0, or the status
+ * of the refusal written to out (422 work or range, 503 memory). */
+int api_shift_nominal(api_arena *a, const api_request *req, api_buf *out, api_shift_point *p,
+                      double *t_s);
+/* ,"shift_time":[...],"second_bump_peak":[...]: each sample's, null without it. */
+void api_shift_study_samples(api_buf *out, const api_shift_point *pts, size_t n);
+/* The best design within the request's bounds and limits (api_optimize.c). */
+int api_optimize_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
 
 /* ---- POST /v1/gearbox (api_gearbox.c solves the rows, api_gearbox_answer.c writes them) ------ */
 

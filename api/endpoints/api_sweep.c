@@ -15,11 +15,16 @@ typedef enum {
     POINT_INVALID,
     POINT_OUT_OF_RANGE,
     POINT_TIME_BUDGET,
+    POINT_CLASH,       /* a shift: it clashed before synchronizing */
+    POINT_NOT_REACHED, /* a shift: the horizon came before its phase 3 */
     POINT_REASONS
 } point_reason;
 
+#define PLAN_REASONS (POINT_TIME_BUDGET + 1) /* the reasons a sweep of plans counts */
+
 static const char *const reason_codes[POINT_REASONS] = {
-    "ok", "no_root", "control_above_max", "work_limit", "invalid", "out_of_range", "time_budget"};
+    "ok",          "no_root", "control_above_max", "work_limit", "invalid", "out_of_range",
+    "time_budget", "clash",   "not_reached"};
 
 /* One point's explanation: where (index), and what made it invalid or refused. */
 typedef struct {
@@ -137,9 +142,34 @@ static bool force_negative(const api_request *req, double t_s, point_problems *p
     return true;
 }
 
-/* t_s of the request as it stands on worker w, or why not. */
+/* A shift's phase 3 t_s, or why it has none. */
+static point_reason shift_point(api_request *req, api_shift_slot *slot, api_shift_point *pt,
+                                double *t_s) {
+    api_shift_point_solve(req, slot, NAN, pt);
+    switch (pt->status) {
+        case SYNC_OK:
+            break;
+        case SYNC_ERR_CONTROL_ABOVE_MAX:
+            return POINT_CONTROL_ABOVE_MAX;
+        case SYNC_ERR_RANGE:
+            return POINT_OUT_OF_RANGE;
+        default:
+            return POINT_WORK_LIMIT; /* work or memory: no figure */
+    }
+    if (pt->has_sync) {
+        *t_s = pt->t_s;
+        return POINT_OK;
+    }
+    return pt->outcome == SYNC_SHIFT_CLASH                           ? POINT_CLASH
+           : pt->shift_time >= req->opt.horizon && !pt->reached_dogs ? POINT_NOT_REACHED
+                                                                     : POINT_NO_ROOT;
+}
+
+/* t_s of the request as it stands on worker w, or why not (a shift: its figures into *pt too,
+ * with the worker's shift memory slot). */
 static point_reason solve_point(api_study *s, api_study_worker *w, size_t i, size_t j,
-                                point_problems *pp, double *t_s) {
+                                point_problems *pp, double *t_s, api_shift_slot *slot,
+                                api_shift_point *pt) {
     api_request *req = w->req;
     bool valid = api_study_revalidate(s, w);
     if (!valid) {
@@ -148,6 +178,9 @@ static point_reason solve_point(api_study *s, api_study_worker *w, size_t i, siz
     api_study_item_done(w); /* the next point starts clean, and its problems cost nothing */
     if (!valid) {
         return POINT_INVALID;
+    }
+    if (req->shift != NULL) {
+        return shift_point(req, slot, pt, t_s);
     }
     double mean;
     sync_status st;
@@ -232,7 +265,7 @@ static void encode_grid(api_buf *out, const double *t_s, const unsigned char *re
 
 static void encode_sweep(api_buf *out, const sweep_axis *axes, size_t n_axes, const double *t_s,
                          const unsigned char *reason, const size_t counts[POINT_REASONS],
-                         const point_problems *pp) {
+                         const point_problems *pp, const api_shift_point *shift) {
     size_t n0 = axes[0].count, n1 = n_axes == 2 ? axes[1].count : 1;
     api_buf_puts(out, "{\"axes\":[");
     for (size_t a = 0; a < n_axes; a++) {
@@ -252,7 +285,7 @@ static void encode_sweep(api_buf *out, const sweep_axis *axes, size_t n_axes, co
     api_buf_puts(out, ",\"reasons\":");
     encode_grid(out, t_s, reason, n0, n1, n_axes, true);
     api_buf_puts(out, ",\"counts\":{");
-    for (int r = 0; r < POINT_REASONS; r++) {
+    for (int r = 0; r < (shift ? POINT_REASONS : PLAN_REASONS); r++) {
         api_buf_printf(out, "%s\"%s\":%zu", r ? "," : "", reason_codes[r], counts[r]);
     }
     api_buf_printf(out, "},\"no_root\":%zu,\"point_problems\":[", counts[POINT_NO_ROOT]);
@@ -275,6 +308,9 @@ static void encode_sweep(api_buf *out, const sweep_axis *axes, size_t n_axes, co
     if (pp->count > listed) {
         api_buf_printf(out, ",\"point_problems_omitted\":%zu", pp->count - listed);
     }
+    if (shift != NULL) {
+        api_encode_shift_points(out, shift, n0, n1, n_axes);
+    }
     api_buf_putc(out, '}');
 }
 
@@ -283,7 +319,9 @@ typedef struct {
     size_t n_axes, n1;
     double *t_s;
     unsigned char *reason;
-    point_problems *pp; /* per worker: its first max_problems point problems, in index order */
+    point_problems *pp;     /* per worker: its first max_problems point problems, in index order */
+    api_shift_point *shift; /* a sweep of shifts: each point's figures, else NULL */
+    api_shift_slot *slots;  /* and each worker's shift memory */
 } sweep_job;
 
 static void sweep_point(api_study *s, api_study_worker *w, size_t k, bool out_of_time) {
@@ -294,8 +332,14 @@ static void sweep_point(api_study *s, api_study_worker *w, size_t k, bool out_of
         *w->c->dec.watch[1].slot = job->axes[1].values[j];
     }
     point_problems *pp = w->data;
-    job->reason[k] =
-        out_of_time ? POINT_TIME_BUDGET : (unsigned char)solve_point(s, w, i, j, pp, &job->t_s[k]);
+    api_shift_point *pt = job->shift ? &job->shift[k] : NULL;
+    api_shift_slot *slot = job->slots ? &job->slots[w - s->workers] : NULL;
+    if (pt != NULL) {
+        *pt = (api_shift_point){.status = SYNC_ERR_INVALID};
+    }
+    job->reason[k] = out_of_time
+                         ? POINT_TIME_BUDGET
+                         : (unsigned char)solve_point(s, w, i, j, pp, &job->t_s[k], slot, pt);
 }
 
 static int by_index(const void *x, const void *y) {
@@ -303,10 +347,21 @@ static int by_index(const void *x, const void *y) {
     return p->i != q->i ? (p->i > q->i) - (p->i < q->i) : (p->j > q->j) - (p->j < q->j);
 }
 
-/* A sweep as CSV or SVG, from its points: 422 where the JSON would hold a non-finite t_s. */
+/* A one-axis sweep of shifts as CSV, SVG (the figure of its peaks and times) or both. */
+static api_render_status shift_sweep_form(api_buf *out, api_format fmt, const api_limits *lim,
+                                          const api_sweep_view *v, const api_shift_point *shift) {
+    if (fmt == API_FORMAT_BUNDLE) {
+        API_RENDER_BUNDLE(out, api_svg_shift_sweep(&part, v, shift), api_csv_sweep(&part, lim, v));
+    }
+    return fmt == API_FORMAT_SVG ? api_svg_shift_sweep(out, v, shift)
+                                 : api_render_sweep(out, fmt, lim, v);
+}
+
+/* A sweep as CSV or SVG, from its points: 422 where the JSON would hold a non-finite t_s (a
+ * one-axis sweep of shifts: the figure of its peaks and times). */
 static int render_sweep(const sweep_axis *axes, size_t n_axes, const double *t_s,
-                        const unsigned char *reason, api_request_ctx *c, api_format fmt,
-                        api_buf *out, size_t start) {
+                        const unsigned char *reason, const api_shift_point *shift,
+                        api_request_ctx *c, api_format fmt, api_buf *out, size_t start) {
     api_sweep_view v = {.n_axes = n_axes, .t_s = t_s, .reason = reason, .codes = reason_codes};
     size_t n = 1;
     for (size_t a = 0; a < n_axes; a++) {
@@ -323,8 +378,10 @@ static int render_sweep(const sweep_axis *axes, size_t n_axes, const double *t_s
             return 422;
         }
     }
-    return api_render_answer(api_render_sweep(out, fmt, c->lim, &v), out, start, c->lim,
-                             "writing its answer");
+    api_render_status st = shift != NULL && n_axes == 1
+                               ? shift_sweep_form(out, fmt, c->lim, &v, shift)
+                               : api_render_sweep(out, fmt, c->lim, &v);
+    return api_render_answer(st, out, start, c->lim, "writing its answer");
 }
 
 int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out) {
@@ -332,9 +389,9 @@ int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_format fmt,
     api_ctx_init(&c, lim, "");
     api_watch watch[2] = {{NULL, NULL}, {NULL, NULL}};
     c.dec.watch = watch;
-    static const char *const extra[] = {"sweep"};
+    static const char *const extra[] = {"sweep", "shift"};
     c.dec.extra = extra;
-    c.dec.n_extra = 1;
+    c.dec.n_extra = 2;
     sweep_axis axes[2];
     memset(axes, 0, sizeof axes);
     size_t n_axes = 0;
@@ -377,6 +434,9 @@ int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_format fmt,
         study.workers[w].data = wp;
         ready &= pp.cap == 0 || wp->list != NULL;
     }
+    if (ready && req.shift != NULL) { /* every point a whole shift */
+        ready = api_shift_study_alloc(&c.arena, &req, n, study.n_workers, &job.shift, &job.slots);
+    }
     if (!ready || job.pp == NULL) {
         api_study_end(&study);
         api_ctx_free(&c);
@@ -414,12 +474,12 @@ int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_format fmt,
     }
     size_t start = out->len;
     if (api_format_json(fmt)) {
-        encode_sweep(out, axes, n_axes, t_s, reason, counts, &pp);
+        encode_sweep(out, axes, n_axes, t_s, reason, counts, &pp, job.shift);
     }
     api_study_end(&study); /* the workers' point problems are encoded: their memory may go */
     int status = c.arena.failed ? 503 : 200;
     if (status == 200 && api_format_rendered(fmt)) {
-        status = render_sweep(axes, n_axes, t_s, reason, &c, fmt, out, start);
+        status = render_sweep(axes, n_axes, t_s, reason, job.shift, &c, fmt, out, start);
     }
     api_ctx_free(&c);
     return status;

@@ -7,8 +7,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define TOL_BINS 20
-
 typedef struct {
     const char *parameter;
     double minus, plus;
@@ -30,16 +28,23 @@ enum {
     FAIL_TIME_BUDGET,
     FAIL_SURFACE, /* the coupled model's: over the surface temperature limit */
     FAIL_SLIPS,   /* the coupled model's: the cone cannot hold after t_s */
+    FAIL_CLASH,   /* the failures of a shift (a study of shifts only) */
+    FAIL_NOT_ENGAGED,
+    FAIL_STALL,
+    FAIL_BUMP_HIGH,
     FAIL_KINDS
 };
+#define FAIL_PLAN_KINDS (FAIL_TIME_BUDGET + 1) /* those every study of plans counts */
 static const char *const fail_names[FAIL_KINDS] = {
-    "no_root",      "control_above_max",     "work_limit",          "invalid",
-    "out_of_range", "blocker_indexes_early", "energy_per_area",     "power_per_area",
-    "pressure",     "time_budget",           "surface_temperature", "cone_slips_after_sync"};
+    "no_root",      "control_above_max",     "work_limit",           "invalid",
+    "out_of_range", "blocker_indexes_early", "energy_per_area",      "power_per_area",
+    "pressure",     "time_budget",           "surface_temperature",  "cone_slips_after_sync",
+    "clash",        "not_engaged",           "tooth_on_tooth_stall", "second_bump_high"};
 
 typedef struct {
     tolerance tol[API_MAX_TOLERANCES];
     size_t m;
+    size_t dims; /* of the hypercube: m, and one more for a shift's uniform dog position */
     bool corners;
     size_t count;
     uint64_t seed;
@@ -139,26 +144,9 @@ static bool decode_study(api_request_ctx *c, const cJSON *root, study *s) {
                     api_decode_problem_at(d, "distribution", "must be uniform or normal");
                 }
             }
-            const char *why = NULL;
-            const cJSON *target = NULL;
-            if (!cJSON_IsString(f[0])) {
-                api_decode_problem_at(d, "parameter",
-                                      f[0] ? "must be a string (a JSON Pointer)" : "is required");
-            } else if (strncmp(f[0]->valuestring, "/tolerances", 11) == 0) {
-                api_decode_problem_at(d, "parameter", "cannot point into the tolerances");
-            } else if ((target = api_pointer_resolve(root, f[0]->valuestring, &why)) == NULL) {
-                api_decode_problem_at(d, "parameter", why);
-            } else if (!cJSON_IsNumber(target)) {
-                api_decode_problem_at(d, "parameter", "must point to a number of this request");
-            } else {
-                for (size_t k = 0; k < i; k++) {
-                    if (d->watch[k].node == target) {
-                        api_decode_problem_at(d, "parameter", "is already toleranced");
-                    }
-                }
-                tl->parameter = f[0]->valuestring;
-                d->watch[i].node = target;
-            }
+            tl->parameter =
+                api_study_bind(d, root, f[0], i, "/tolerances", "cannot point into the tolerances",
+                               "is already toleranced");
             ok = ok && d->problems->count == before;
         }
         api_path_pop(&d->path, saved);
@@ -166,44 +154,6 @@ static bool decode_study(api_request_ctx *c, const cJSON *root, study *s) {
     }
     d->n_watch = s->m;
     return ok;
-}
-
-/* A summary member: samples, statistics, percentiles and a histogram; null without samples. */
-static void summary(api_buf *out, const char *name, double *x, size_t n, api_arena *arena) {
-    api_buf_printf(out, ",\"%s\":", name);
-    if (n == 0) {
-        api_buf_puts(out, "null");
-        return;
-    }
-    sync_summary s;
-    sync_summarize(x, n, &s);
-    double edges[TOL_BINS + 1];
-    size_t counts[TOL_BINS];
-    sync_histogram(x, n, TOL_BINS, edges, counts);
-    (void)arena;
-    api_buf_printf(out, "{\"samples\":%zu", n);
-    api_buf_member_number(out, "min", s.min, true);
-    api_buf_member_number(out, "max", s.max, true);
-    api_buf_member_number(out, "mean", s.mean, true);
-    api_buf_member_number(out, "sd", s.sd, true);
-    api_buf_puts(out, ",\"percentiles\":{");
-    api_buf_member_number(out, "p1", s.p1, false);
-    api_buf_member_number(out, "p5", s.p5, true);
-    api_buf_member_number(out, "p50", s.p50, true);
-    api_buf_member_number(out, "p95", s.p95, true);
-    api_buf_member_number(out, "p99", s.p99, true);
-    api_buf_puts(out, "},\"histogram\":{\"edges\":[");
-    for (size_t b = 0; b <= TOL_BINS; b++) {
-        if (b) {
-            api_buf_putc(out, ',');
-        }
-        api_buf_number(out, edges[b]);
-    }
-    api_buf_puts(out, "],\"counts\":[");
-    for (size_t b = 0; b < TOL_BINS; b++) {
-        api_buf_printf(out, "%s%zu", b ? "," : "", counts[b]);
-    }
-    api_buf_puts(out, "]}}");
 }
 
 /* The nominal plan's gradient, as /v1/plan would key it, parsed for lookups. */
@@ -328,9 +278,11 @@ static sync_status coupled_sample(api_request *req, double *t_s, double *epa, do
 }
 
 /* Solves one sample as it stands on worker w; fills t_s (or NAN), the design figures and the
- * coupled model's peak surface temperature. */
+ * coupled model's peak surface temperature (a shift: its own figures into *pt, at `position`
+ * (rad) when that is finite, with slot). */
 static void solve_sample(api_study *run, api_study_worker *w, double *t_s, double *epa,
-                         double *safety, double *surface, bool fails[FAIL_KINDS]) {
+                         double *safety, double *surface, bool fails[FAIL_KINDS],
+                         api_shift_slot *slot, api_shift_point *pt, double position) {
     api_request *req = w->req;
     *t_s = *epa = *safety = *surface = NAN;
     bool valid = api_study_revalidate(run, w);
@@ -340,7 +292,15 @@ static void solve_sample(api_study *run, api_study_worker *w, double *t_s, doubl
         return;
     }
     sync_status st;
-    if (req->cp.coupled) {
+    if (req->shift != NULL) {
+        api_shift_point_solve(req, slot, position, pt);
+        st = pt->status;
+        *t_s = pt->status == SYNC_OK && pt->has_sync ? pt->t_s : (double)NAN;
+        fails[FAIL_CLASH] = st == SYNC_OK && pt->outcome == SYNC_SHIFT_CLASH;
+        fails[FAIL_NOT_ENGAGED] = st == SYNC_OK && pt->outcome != SYNC_SHIFT_ENGAGED;
+        fails[FAIL_STALL] = st == SYNC_OK && pt->stall;
+        fails[FAIL_BUMP_HIGH] = st == SYNC_OK && pt->bump_high;
+    } else if (req->cp.coupled) {
         st = coupled_sample(req, t_s, epa, safety, surface, fails);
         if (st == SYNC_ERR_NO_MEMORY) {
             w->c->arena.failed = true;
@@ -396,6 +356,9 @@ typedef struct {
     const double *u; /* the hypercube's unit coordinates, m per sample */
     double *ts, *epa, *safety, *surface;
     bool (*fails)[FAIL_KINDS]; /* per sample */
+    api_shift_point *pts;      /* a study of shifts: each sample's figures, else NULL */
+    api_shift_slot *slots;     /* and each worker's shift memory */
+    double pitch;              /* the dog pitch a sampled position spans, rad */
 } tol_job;
 
 /* Sample i's value of tolerance j. */
@@ -406,9 +369,10 @@ static double sample_value(const study *s, const double *u, size_t i, size_t j) 
     }
     if (t->normal) { /* centred on the interval, 3 sd = half its width */
         double mid = t->nominal + 0.5 * (t->plus - t->minus);
-        return mid + (t->minus + t->plus) / 6.0 * sync_truncated_normal_quantile(u[i * s->m + j]);
+        return mid +
+               (t->minus + t->plus) / 6.0 * sync_truncated_normal_quantile(u[i * s->dims + j]);
     }
-    return t->nominal - t->minus + u[i * s->m + j] * (t->minus + t->plus);
+    return t->nominal - t->minus + u[i * s->dims + j] * (t->minus + t->plus);
 }
 
 static void tol_sample(api_study *run, api_study_worker *w, size_t i, bool out_of_time) {
@@ -416,18 +380,27 @@ static void tol_sample(api_study *run, api_study_worker *w, size_t i, bool out_o
     for (size_t j = 0; j < job->s->m; j++) {
         *w->c->dec.watch[j].slot = sample_value(job->s, job->u, i, j);
     }
+    const study *s = job->s;
+    double position = s->dims > s->m ? job->u[i * s->dims + s->m] * job->pitch : (double)NAN;
+    api_shift_point *pt = job->pts ? &job->pts[i] : NULL;
+    if (pt != NULL) {
+        *pt = (api_shift_point){.status = SYNC_ERR_INVALID};
+    }
     if (out_of_time) {
         job->ts[i] = job->epa[i] = job->safety[i] = job->surface[i] = NAN;
         job->fails[i][FAIL_TIME_BUDGET] = true;
     } else {
         solve_sample(run, w, &job->ts[i], &job->epa[i], &job->safety[i], &job->surface[i],
-                     job->fails[i]);
+                     job->fails[i], job->slots ? &job->slots[w - run->workers] : NULL, pt,
+                     position);
     }
 }
 
-/* The study's figure or table: the samples' values, t_s and reasons. */
+/* The study's figure or table: the samples' values, t_s and reasons; a study of shifts drawn
+ * as the histogram of its second-bump peaks (scratch: n doubles). */
 static api_render_status render_study(api_buf *out, api_format fmt, const api_limits *lim,
-                                      const tol_job *job, api_arena *arena, size_t n) {
+                                      const tol_job *job, api_arena *arena, size_t n,
+                                      double *scratch) {
     const study *s = job->s;
     const char *params[API_MAX_TOLERANCES];
     size_t cells = n * s->m;
@@ -449,7 +422,24 @@ static api_render_status render_study(api_buf *out, api_format fmt, const api_li
                             .values = values,
                             .fails = &job->fails[0][0],
                             .reasons = fail_names};
-    return api_render_tolerance(out, fmt, lim, &v, TOL_BINS);
+    const api_shift_point *pts = job->pts;
+    if (pts == NULL || fmt == API_FORMAT_CSV) {
+        return api_render_tolerance(out, fmt, lim, &v, API_SUMMARY_BINS);
+    }
+    size_t reached = 0, touched = 0;
+    for (size_t i = 0; i < n; i++) {
+        bool dogs = pts[i].status == SYNC_OK && pts[i].reached_dogs;
+        bool contact = dogs && pts[i].contact;
+        reached += dogs;
+        touched += contact;
+        scratch[i] = contact ? pts[i].bump_peak : (double)NAN;
+    }
+    double share = reached ? (double)touched / (double)reached : (double)NAN;
+    if (fmt == API_FORMAT_BUNDLE) {
+        API_RENDER_BUNDLE(out, api_svg_shift_tolerance(&part, scratch, n, API_SUMMARY_BINS, share),
+                          api_csv_tolerance(&part, lim, &v));
+    }
+    return api_svg_shift_tolerance(out, scratch, n, API_SUMMARY_BINS, share);
 }
 
 int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out) {
@@ -458,9 +448,9 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_format 
     api_watch watch[API_MAX_TOLERANCES];
     memset(watch, 0, sizeof watch);
     c.dec.watch = watch;
-    static const char *const extra[] = {"tolerances", "method", "count", "seed"};
+    static const char *const extra[] = {"tolerances", "method", "count", "seed", "shift"};
     c.dec.extra = extra;
-    c.dec.n_extra = 4;
+    c.dec.n_extra = 5;
     study s;
     bool ok = decode_study(&c, root, &s);
     api_request req;
@@ -473,16 +463,31 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_format 
     if (!ok || !decoded || c.probs.count > 0) {
         return api_ctx_refuse(&c, out);
     }
-    /* the nominal plan: its t_s and the gradient of the linear estimate */
-    sync_plan nominal;
+    /* a study of shifts: the dog position, when distributed, one more dimension */
+    s.dims = s.m + (req.shift != NULL && req.shift->distribution ? 1 : 0);
+    if (s.dims > s.m && s.corners) {
+        api_problem_add(&c.probs, "/method",
+                        "corners cannot sample the dogs' uniform position: use latin_hypercube");
+        return api_ctx_refuse(&c, out);
+    }
+    /* the nominal plan: its t_s and the gradient of the linear estimate (a shift: the nominal
+     * shift, its phase 3's t_s, no linear estimate) */
+    sync_plan nominal = {.t_s = NAN};
     sync_coupled_plan cnominal;
-    double mean_net = 0.0, t_nominal = 0.0;
-    sync_status st;
-    if (req.cp.coupled) {
+    double mean_net = 0.0;
+    api_shift_point nominal_shift = {.status = SYNC_OK};
+    sync_status st = SYNC_OK;
+    if (req.shift != NULL) {
+        int refused = api_shift_nominal(&c.arena, &req, out, &nominal_shift, &nominal.t_s);
+        if (refused) {
+            api_ctx_free(&c);
+            return refused;
+        }
+    } else if (req.cp.coupled) {
         sync_coupled m = api_coupled_model(&req);
         sync_coupled_options o = {.horizon = req.opt.horizon};
         st = sync_coupled_solve(&m, &o, &cnominal, NULL);
-        t_nominal = cnominal.t_s;
+        nominal.t_s = cnominal.t_s;
         if (st == SYNC_ERR_NO_ROOT) {
             api_problem_no_lock(out, req.opt.horizon, (req.sys.gear_step - 1.0) * req.sys.omega,
                                 cnominal.slip_end);
@@ -500,7 +505,6 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_format 
         }
     } else {
         st = sync_plan_solve(&req.sys, &req.opt, &nominal, &mean_net);
-        t_nominal = nominal.t_s;
     }
     if (st != SYNC_OK) {
         if (st == SYNC_ERR_NO_ROOT) {
@@ -518,20 +522,27 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_format 
         api_ctx_free(&c);
         return 422;
     }
-    cJSON *grad = nominal_gradient(&req, &nominal, req.cp.coupled ? &cnominal : NULL);
+    cJSON *grad = req.shift != NULL
+                      ? NULL
+                      : nominal_gradient(&req, &nominal, req.cp.coupled ? &cnominal : NULL);
     for (size_t j = 0; j < s.m; j++) {
         s.tol[j].nominal = *watch[j].slot;
     }
     size_t n = s.count;
-    double *u = api_arena_alloc(&c.arena, n * s.m * sizeof *u);
+    double *u = api_arena_alloc(&c.arena, n * s.dims * sizeof *u);
     size_t *perm = api_arena_alloc(&c.arena, n * sizeof *perm);
     double *ts = api_arena_alloc(&c.arena, 4 * n * sizeof *ts);
     double *sorted = api_arena_alloc(&c.arena, n * sizeof *sorted);
     bool(*sample_fails)[FAIL_KINDS] = api_arena_alloc(&c.arena, n * sizeof *sample_fails);
     tol_job job = {.s = &s, .u = u, .ts = ts, .fails = sample_fails};
     api_study run = {.c = &c, .req = &req, .root = root, .n = n, .job = &job, .item = tol_sample};
-    if (u == NULL || perm == NULL || ts == NULL || sorted == NULL || sample_fails == NULL ||
-        !api_study_begin(&run, 16)) {
+    job.pitch = req.shift != NULL ? req.shift->spec.dog_pitch : 0.0;
+    bool ready = u != NULL && perm != NULL && ts != NULL && sorted != NULL &&
+                 sample_fails != NULL && api_study_begin(&run, 16);
+    if (ready && req.shift != NULL) { /* every sample a whole shift */
+        ready = api_shift_study_alloc(&c.arena, &req, n, run.n_workers, &job.pts, &job.slots);
+    }
+    if (!ready) {
         api_study_end(&run);
         cJSON_Delete(grad);
         api_ctx_free(&c);
@@ -544,7 +555,7 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_format 
     sync_rng rng;
     sync_rng_seed(&rng, s.seed);
     if (!s.corners) {
-        sync_latin_hypercube(&rng, n, s.m, u, perm);
+        sync_latin_hypercube(&rng, n, s.dims, u, perm);
     }
     api_study_run(&run, 4);
     api_study_end(&run);
@@ -566,8 +577,15 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_format 
         out = &aside;
     }
     api_answer_start start = api_answer_begin(out);
-    api_buf_puts(out, "{\"nominal\":{");
-    api_buf_member_number(out, "t_s", t_nominal, false);
+    api_buf_puts(out, "{\"nominal\":{\"t_s\":");
+    if (isnan(nominal.t_s)) { /* a nominal shift that did not synchronize */
+        api_buf_puts(out, "null");
+    } else {
+        api_buf_number(out, nominal.t_s);
+    }
+    if (req.shift != NULL) {
+        api_buf_member_number(out, "shift_time", nominal_shift.shift_time, true);
+    }
     api_buf_printf(out, "},\"method\":\"%s\",\"count\":%zu",
                    s.corners ? "corners" : "latin_hypercube", n);
     api_buf_printf(out, ",\"seed\":%llu", (unsigned long long)s.seed);
@@ -589,12 +607,19 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_format 
                 sorted[m++] = figs[k].x[i];
             }
         }
-        summary(out, figs[k].name, sorted, m, &c.arena);
+        api_encode_summary(out, figs[k].name, sorted, m);
     }
-    linear_estimate(out, &s, grad, t_nominal, req.cp.coupled);
+    if (req.shift != NULL) {
+        api_shift_study_report(out, job.pts, n, sorted);
+        api_buf_puts(out, ",\"linear\":null");
+    } else {
+        linear_estimate(out, &s, grad, nominal.t_s, req.cp.coupled);
+    }
     api_buf_printf(out, ",\"failures\":{\"samples\":%zu", failed);
     for (int k = 0; k < FAIL_KINDS; k++) {
-        if (k < FAIL_SURFACE || req.cp.coupled) { /* the coupled model's own failures */
+        bool coupled_kind = k == FAIL_SURFACE || k == FAIL_SLIPS;
+        if (k < FAIL_PLAN_KINDS || (coupled_kind && req.cp.coupled) ||
+            (k >= FAIL_CLASH && req.shift != NULL)) { /* the model's own failures */
             api_buf_printf(out, ",\"%s\":%zu", fail_names[k], fails[k]);
         }
     }
@@ -608,7 +633,7 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_format 
             api_problem_range(out, &c.arena, "", "a number of the answer");
             status = 422;
         } else if (status == 200) {
-            status = api_render_answer(render_study(out, fmt, lim, &job, &c.arena, n), out,
+            status = api_render_answer(render_study(out, fmt, lim, &job, &c.arena, n, sorted), out,
                                        out->len, lim, "writing its answer");
         }
         cJSON_Delete(grad);
@@ -626,13 +651,17 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_format 
             api_buf_number(out, ts[i]);
         }
     }
-    api_buf_puts(out, "]}}");
+    api_buf_putc(out, ']');
+    if (req.shift != NULL) {
+        api_shift_study_samples(out, job.pts, n);
+    }
+    api_buf_puts(out, "}}");
     cJSON_Delete(grad);
     int status =
         c.arena.failed ? 503 : api_answer_end(out, start, &c.arena, "", "a figure of the study");
     if (status == 200 && fmt == API_FORMAT_BUNDLE) {
-        status = api_render_answer(render_study(out, fmt, lim, &job, &c.arena, n), out, start.len,
-                                   lim, "writing its answer");
+        status = api_render_answer(render_study(out, fmt, lim, &job, &c.arena, n, sorted), out,
+                                   start.len, lim, "writing its answer");
     }
     api_ctx_free(&c);
     return status;

@@ -1,5 +1,5 @@
 /* api_svg.c - SVG figures of every answer, written here: axes, ticks, series, legend, heat map. */
-#include "api_svg_kit.h"
+#include "api_svg_parts.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -215,7 +215,7 @@ static void legend(api_buf *b, const panel *p, const char *const *names, const c
         e[i] = (api_legend_entry){names[i], colours[i], API_SWATCH_LINE};
     }
     double x = p->left + p->width + 14;
-    api_svg_legend(b, x, p->top, FIG_W - x - 6, e, n);
+    api_svg_legend_box(b, x, p->top, FIG_W - x - 6, e, n);
 }
 
 /* A figure h px high. */
@@ -527,7 +527,7 @@ static void pareto_svg(const sync_pareto *sp, size_t points, api_buf *b, api_are
                                     "#d62728", API_SWATCH_RING},
                                    {"weighted optimum", "#2ca02c", API_SWATCH_DOT},
                                    {"bound of U_F", "#d62728", API_SWATCH_DASH}};
-    double x = p.left + p.width + 14, h = api_svg_legend(b, x, p.top, FIG_W - x - 6, e, 4);
+    double x = p.left + p.width + 14, h = api_svg_legend_box(b, x, p.top, FIG_W - x - 6, e, 4);
     if (above > 0) { /* what the axes leave out, said */
         char note[256];
         snprintf(note, sizeof note,
@@ -591,7 +591,7 @@ static void tolerance_svg(const double *t_s, size_t n, size_t bins, api_buf *b, 
     const api_legend_entry keys[3] = {{"samples per bin", "#1f77b4", API_SWATCH_BAR},
                                       {"p50 (median)", "#000", API_SWATCH_DASH},
                                       {"p5, p95", "#8b0016", API_SWATCH_DASH}};
-    double x = p.left + p.width + 14, h = api_svg_legend(b, x, p.top, FIG_W - x - 6, keys, 3);
+    double x = p.left + p.width + 14, h = api_svg_legend_box(b, x, p.top, FIG_W - x - 6, keys, 3);
     char note[160];
     snprintf(note, sizeof note, "%zu of %zu samples synchronized; %zu failed (no t_s: see the CSV)",
              m, n, n - m);
@@ -650,7 +650,7 @@ static void batch_svg(const api_batch_row *rows, size_t n, api_buf *b, api_arena
     const api_legend_entry e[2] = {{"t_s of a solved plan", palette[0], API_SWATCH_DOT},
                                    {msg.data ? msg.data : "refused", "#b00020", API_SWATCH_CROSS}};
     double x = p.left + p.width + 14;
-    api_svg_legend(b, x, p.top, FIG_W - x - 6, e, 2);
+    api_svg_legend_box(b, x, p.top, FIG_W - x - 6, e, 2);
     b->failed |= msg.failed;
     api_buf_free(&msg);
     end(b);

@@ -1,5 +1,5 @@
 /* api_svg_plan_data.c - the columns a plan figure draws, from the plan (or resolved anew). */
-#include "api_svg_kit.h"
+#include "api_svg_parts.h"
 
 #include <math.h>
 

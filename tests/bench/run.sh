@@ -2,6 +2,7 @@
 # run.sh - `make bench`: the core and encoder figures and the SciPy peer, side by side in one run.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
+cd "$top"
 out=$(mktemp)
 echo "syncplan benchmark on $(nproc) cores, $(date -u +%Y-%m-%d)"
 large=$(mktemp -d)
@@ -24,3 +25,7 @@ awk -F'\t' '$1 == "coupled" && $2 ~ /the solve$/ { ours = $3 } $1 == "scipy" && 
                      " >= 100 x, <= 200 us: %.0f us)\n", "coupled", sp / ours, ours }' "$out"
 awk -F'\t' '$1 == "threads" && $2 == "large-gearbox.json" {
     printf "\ngearbox, 6 speeds, all 30 shifts at 3 oil temperatures (90 plans): %s ms on 1 thread, %s ms on 2 (target <= 20 ms), speed-up %s x\n", $3, $4, $5 }' "$out"
+echo "a whole shift (single-cone example, no trajectory; target <= 500 us), SciPy peer"
+echo "(tests/scipy/shift_model.py) / syncplan, same run:"
+awk -F'\t' '$1 == "shift" && $2 == "single cone" { us = $3 } $1 == "scipy" && $2 == "shift" { sp = $3 }
+    END { if (us > 0 && sp > 0) printf "  syncplan %.1f us, SciPy %.0f us: %.0f x\n", us, sp, sp / us }' "$out"

@@ -40,11 +40,20 @@ solve_example() {
         inverse) jq -e '(.scale >= 0) and (.t_s <= .target.t_s * (1 + 1e-9)) and (.plan.t_s == .t_s)
                        and (.reached_early|type == "boolean")' "$tmp/ans" >/dev/null ;;
         tolerance) jq -e '(.t_s.min <= .t_s.percentiles.p50) and (.t_s.percentiles.p50 <= .t_s.max)
-                       and ((.samples.t_s|length) == .count) and (.linear.parameters|length) >= 1
+                       and ((.samples.t_s|length) == .count)
+                       and (.linear == null or (.linear.parameters|length) >= 1)
                        and ((.t_s.histogram.counts|add) == .t_s.samples)' "$tmp/ans" >/dev/null ;;
         gearbox) jq -e '(.rows|length) == .counts.rows and (.rows|length) > 0 and (.speeds|length) > 1
                        and all(.rows[]; (.status == 200 and (.t_s > 0)) or (.status == 422 and (.error|has("type"))))
                        and (.worst.overall|has("t_s")) and (.warnings|type == "array")' "$tmp/ans" >/dev/null ;;
+        shift) jq -e '(.outcome | IN("engaged", "clash", "not_engaged")) and (.phases | length >= 1)
+                       and ([.phases[].phase] == [range(1; (.phases | length) + 1)])
+                       and (.shift_time == .phases[-1].end) and (.warnings|type == "array")
+                       and ((.outcome == "engaged") == (.phases[-1].x_end == .phases[-1].x_end and
+                            ([.warnings[].code] | index("not_engaged") | not)))' "$tmp/ans" >/dev/null ;;
+        optimize) jq -e '.feasible and (.objective.value <= .objective.before) and (.optimum|has("optimize")|not)
+                       and all(.constraints[]; .met) and (.runs_made == .runs)
+                       and ((.variables|length) == (.gradient|length))' "$tmp/ans" >/dev/null ;;
         *) echo "no shape check for endpoint $ep"; false ;;
     esac
 }
@@ -146,7 +155,7 @@ check "missing file: exit 2" missing_file
 check "--help exits 0" bash -c "'$bin' --help | grep -q 'syncplan solve'"
 # Each help is complete: every endpoint, --format, and every flag the server takes (those of the
 # README's configuration table, which routes.sh holds to the server's log of its settings).
-ENDPOINTS="plan pareto sweep batch inverse tolerance"
+ENDPOINTS="plan pareto sweep batch inverse tolerance gearbox optimize"
 help_names_every_endpoint() {
     local ep
     "$bin" --help >"$tmp/h1" && "$bin" solve --help >"$tmp/h2" && "$bin" serve --help >"$tmp/h3" || return 1
@@ -168,6 +177,37 @@ serve_help_has_every_flag() {
     done
 }
 check "serve --help and the README's configuration table list the same flags" serve_help_has_every_flag
+# Flags go before or after the endpoint and the file, as --flag VALUE or --flag=VALUE; -- ends them.
+flags_anywhere() {
+    local want
+    want=$("$bin" solve --format csv plan "$examples/plan.json") || return 1
+    cmp <(echo "$want") <("$bin" solve plan --format csv "$examples/plan.json") &&
+        cmp <(echo "$want") <("$bin" solve plan "$examples/plan.json" --format=csv) &&
+        cmp <(echo "$want") <("$bin" solve --peak-memory plan "$examples/plan.json" --format csv 2>/dev/null) &&
+        cmp <(echo "$want") <("$bin" solve plan --format csv -- "$examples/plan.json") &&
+        [ "$(head -c 1 <<<"$want")" != "{" ]
+}
+check "solve: flags before or after ENDPOINT and FILE, --flag=VALUE, --" flags_anywhere
+# --threads as documented: the same bytes on 1 and 2 threads; a bad value names the flag.
+solve_threads() {
+    cmp <("$bin" solve batch --threads 1 "$examples/batch.json") <("$bin" solve batch "$examples/batch.json" --threads=2) &&
+        ! "$bin" solve --threads lots plan "$examples/plan.json" >/dev/null 2>"$tmp/e" && grep -q -- "--threads" "$tmp/e" &&
+        "$bin" solve --help | grep -q -- "--threads N"
+}
+check "solve --threads N: accepted, same bytes, a bad value named" solve_threads
+check "solve: unknown flag, usage, exit 2" usage_exit solve --colour plan
+check "solve: --format without a value, exit 2" bash -c "'$bin' solve plan --format; [ \$? -eq 2 ]"
+# Every command's --help exits 0 and says what it does; health takes --port=PORT too.
+every_help() {
+    local c
+    for c in serve solve health; do
+        "$bin" $c --help >"$tmp/h" || { echo "$c --help: exit $?"; return 1; }
+        grep -q "^usage: syncplan $c" "$tmp/h" && [ "$(wc -l <"$tmp/h")" -ge 5 ] || { echo "$c --help is short"; return 1; }
+    done
+    "$bin" health --help | grep -q -- "--port" && "$bin" --help | grep -q "health --help"
+}
+check "serve, solve and health --help: exit 0, complete" every_help
+check "health --port=abc: usage, exit 2" usage_exit health --port=abc
 check "--version exits 0" bash -c "'$bin' --version | grep -Eq '^syncplan [0-9]+\.[0-9]+\.[0-9]+$'"
 
 suite_end cli

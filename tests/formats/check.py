@@ -18,7 +18,7 @@ BIN = sys.argv[1]
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 EX = os.path.join(TOP, "api", "examples")
 SVG = "{http://www.w3.org/2000/svg}"
-PREFIXES = ["pareto", "sweep", "batch", "inverse", "tolerance", "gearbox"]
+PREFIXES = ["pareto", "sweep", "batch", "inverse", "tolerance", "gearbox", "shift", "optimize"]
 # a gearbox row's text columns (names, kinds), which have no unit
 GEARBOX_TEXT = ("row", "from", "to", "kind", "synchronizer", "gear", "synchronized")
 GEARBOX_FIGURES = ["t_s", "friction_work", "energy_per_area", "power_per_area_peak", "pressure_max", "safety_min"]
@@ -125,7 +125,7 @@ def check_csv(f, ep, req, ans, text):
     ok(text.endswith("\r\n") or text == "", name + ": RFC 4180 CRLF line ends")
     rows = list(csv.reader(io.StringIO(text, newline="")))
     head, body = rows[0], rows[1:]
-    ok(all("(" in h or h in ("reason", "plan", "status", "sample", "problem_type", "point", "admissible") + GEARBOX_TEXT
+    ok(all("(" in h or h in ("reason", "plan", "status", "sample", "problem_type", "point", "admissible", "phase", "active") + GEARBOX_TEXT
            or h.startswith("/") for h in head),
        name + ": units in the column names " + repr(head))
     ok(all("N*m" not in h and "(1)" not in h for h in head), name + ": units spelt N\u00b7m and (-) " + repr(head))
@@ -176,8 +176,25 @@ def check_csv(f, ep, req, ans, text):
         ok(sum(1 for x in reasons if x) == fails["samples"] and
            all(sum(k in x for x in reasons) == v for k, v in fails.items() if k != "samples"),
            name + ": each sample's failure reasons add up to the JSON's failures")
+    elif ep == "optimize":
+        rows = [ans["objective"]] + ans["variables"] + ans["constraints"]
+        ok(len(body) == len(rows), name + ": a row for the objective, each variable and constraint")
+        ok(all(same(num(r[2]), x["value"]) for r, x in zip(body, rows)), name + ": the values are the JSON's")
     elif ep == "gearbox":
         check_gearbox_csv(name, head, body, ans)
+
+    elif ep == "shift":
+        tr = ans.get("trajectory")
+        cols = [tr["phase"], tr["t"], tr["x"], tr["v"], tr["force"]["sleeve"], tr["force"]["lever"],
+                tr["force"]["contact"], tr["speed"]["sleeve"], tr["speed"]["ring"], tr["speed"]["gear"],
+                tr["ring_angle"]] if tr else []
+        ok(len(body) == (len(tr["t"]) if tr else 0), name + ": one row per trajectory instant")
+        ok(all(same(num(r[j]), cols[j][i]) for i, r in enumerate(body) for j in range(11)),
+           name + ": every cell is the JSON's number")
+        link = req["actuation"].get("linkage", {})
+        rho = link.get("ratio", 1.0) * link.get("efficiency", 1.0)
+        ok(all(abs(num(r[5]) * rho - num(r[4])) <= 1e-12 * max(1.0, abs(num(r[4]))) for r in body),
+           name + ": the lever force is the sleeve's over ratio * efficiency")
 
 
 def check_gearbox_csv(name, head, body, ans):
@@ -237,6 +254,8 @@ def check_figure_text(name, ep, ans, plan, root):
     ticks where the axis counts, refused plans by index, clipped points noted."""
     svg_text = "".join(root.itertext())
     ok("N*m" not in svg_text and "(1)" not in svg_text, name + ": units spelt N\u00b7m, no (1)")
+    if ep in ("shift", "optimize") or "shift" in ans or "shift_time" in (ans.get("nominal") or {}):
+        return  # a figure of shifts or of an optimum: the kit's (api_svg_kit.c), legend in its plot
     fr = frames(root)
     for g in root.iter(SVG + "g"):
         if g.get("class") == "legend":
@@ -288,13 +307,25 @@ def check_svg(f, ep, ans, data):
     want = {"plan": ["speed sleeve", "speed ring", "speed gear", "M_s sleeve_ring"] + loads,
             "inverse": ["speed sleeve", "M_F control", "M_v vehicle", "M_d drag", "M_s sleeve_ring"],
             "pareto": ["front", "paper optimum", "weighted optimum"],
-            "tolerance": ["histogram"], "batch": ["t_s", "refused"]}
+            "tolerance": ["histogram"], "batch": ["t_s", "refused"], "optimize": ["variables", "constraints"],
+            "shift": ["phases", "force at the sleeve (actuator)", "contact force (mechanism)"]}
     if plan is not None and "actuation" in plan:
         want[ep] = want[ep] + ["slip power"]
         if plan["actuation"].get("blocking", {}).get("safety_min") is not None:
             want[ep] = want[ep] + ["blocking safety S = M_F/T_i", "S = 1: the sleeve clashes below"]
+    if ep == "shift":
+        want["shift"] += ["second bump over the position"] if "second_bump_distribution" in ans else \
+            ["speed sleeve", "speed ring", "speed gear"]
+        if ans.get("sync_force_peak", {}).get("force") is not None:
+            want["shift"].append("sync force peak")
+        if (ans.get("second_bump") or {}).get("contact"):
+            want["shift"].append("second bump peak")
+        if "trajectory" not in ans:
+            return
     if ep == "sweep":
         want["sweep"] = ["t_s"] if len(ans["axes"]) == 1 else ["t_s heat map"]
+        if "shift" in ans and len(ans["axes"]) == 1:
+            want["sweep"] = ["sync force peak", "second bump peak", "shift time"]
     check_figure_text(name, ep, ans, plan, root)
     if plan is not None and "trajectory" not in plan:
         if not coupled:  # samples 0: drawn anyway, from the plan resolved at the figure's instants
@@ -309,6 +340,10 @@ def check_svg(f, ep, ans, data):
     if plan is not None:
         plots, pts = series_points(root, "speed sleeve")
         xs, ys = plan["trajectory"]["t"], plan["trajectory"]["speed"]["sleeve"]
+    elif ep == "sweep" and len(ans["axes"]) == 1 and "shift" in ans:
+        plots, pts = series_points(root, "second bump peak")
+        pairs = [(x, y) for x, y in zip(ans["axes"][0]["values"], ans["shift"]["second_bump_peak"]) if y is not None]
+        xs, ys = [p[0] for p in pairs], [p[1] for p in pairs]
     elif ep == "sweep" and len(ans["axes"]) == 1:
         plots, pts = series_points(root, "t_s")
         pairs = [(x, y) for x, y in zip(ans["axes"][0]["values"], ans["t_s"]) if y is not None]
@@ -316,6 +351,11 @@ def check_svg(f, ep, ans, data):
     elif ep == "pareto":
         plots, pts = series_points(root, "front")
         xs, ys = ans["front"]["comfort"], ans["front"]["t_s"]
+    elif ep == "shift":  # the force-travel curve, the travel in mm
+        plots, pts = series_points(root, "contact force (mechanism)")
+        xs = [1e3 * x for x in ans["trajectory"]["x"]]
+        ys = ans["trajectory"]["force"]["contact"]
+        ok(all(w["code"] in data.decode() for w in ans["warnings"]), name + ": every warning shown")
     else:
         return
     plot = plots[0]

@@ -320,7 +320,9 @@ static void oracle_inverse(const cJSON *answer, const cJSON *request, const api_
 /* A 200 of /v1/tolerance: summaries ordered and counted, every sample inside its summary. */
 static void oracle_tolerance(const cJSON *answer) {
     static const char *const nullable[] = {"energy_per_area", "safety_min", "derivative", "share",
-                                           NULL};
+                                           /* a study of shifts */
+                                           "t_s", "linear", "shift_time", "sync_force_peak",
+                                           "second_bump_peak", "bump_probability", NULL};
     /* samples.t_s holds null for each failed sample; nothing else holds null */
     cJSON *copy = cJSON_Duplicate(answer, true);
     cJSON_DeleteItemFromObjectCaseSensitive(copy, "samples");
@@ -550,6 +552,7 @@ static void oracle_gearbox(const cJSON *answer, const cJSON *request, const api_
     cJSON_Delete(again);
 }
 
+#include "oracle_shift.h"
 /*
  * The CSV and SVG forms of a request answered 200 in JSON: 200 too (or 503), they end, they are
  * no larger than a bound of the JSON answer (a renderer that loops or grows without end is
@@ -643,6 +646,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
                 break;
             case API_GEARBOX:
                 oracle_gearbox(doc, request, &lim);
+                break;
+            case API_SHIFT:
+                oracle_shift(doc, request, &lim);
                 break;
         }
         cJSON_Delete(request);

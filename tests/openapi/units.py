@@ -39,8 +39,8 @@ def walk(s, path, site, profile, found):
 
 
 found = {}
-for req in ("PlanRequest", "ParetoRequest", "SweepRequest", "InverseRequest", "ToleranceRequest",
-            "BatchRequest"):
+for req in ("PlanRequest", "ParetoRequest", "SweepRequest", "InverseRequest", "ToleranceRequest", "ShiftRequest",
+            "OptimizeRequest", "BatchRequest"):
     walk(schemas[req], "", None, None, found)
 everywhere = dict(found)  # and a gearbox's members: each with its unit, not in the plan's table
 gearbox = {}
@@ -51,9 +51,10 @@ for path, units in sorted(everywhere.items()):
         failures.append(f"{path}: a number without its x-unit")
     if len(units) > 1:
         failures.append(f"{path}: two units {sorted(units, key=str)}")
-# the plan's members (a batch's plans are plans; sweep and tolerance members are the parameter's)
+# the plan's members (a batch's plans are plans; sweep, tolerance and optimize members are the
+# parameter's or the figure's)
 openapi = {p: next(iter(u)) for p, u in found.items()
-           if not p.startswith(("/plans/", "/sweep", "/tolerances")) and None not in u}
+           if not p.startswith(("/plans/", "/sweep", "/tolerances", "/optimize")) and None not in u}
 
 source = (top / "api/base/api_units.c").read_text(encoding="utf-8")
 macro = re.search(r"#define PROFILE_ROWS\(p, u\)(.*?)\n/\* clang-format on", source, re.S).group(1).replace("\\\n", " ")

@@ -1,6 +1,7 @@
-/* api_svg_kit.h - figure parts outside the plots: legends with swatches, warning banners, notes. */
-#ifndef API_SVG_KIT_H
-#define API_SVG_KIT_H
+/* api_svg_parts.h - figure parts outside the plots: legends with swatches, warning banners, notes.
+ */
+#ifndef API_SVG_PARTS_H
+#define API_SVG_PARTS_H
 
 #include "api_render.h"
 
@@ -21,8 +22,8 @@ typedef struct {
 
 /* A legend box at (x, y) px, w px wide, to be placed outside every plot: one row an entry (long
  * names wrap). Returns its height, px. */
-double api_svg_legend(api_buf *b, double x, double y, double w, const api_legend_entry *e,
-                      size_t n);
+double api_svg_legend_box(api_buf *b, double x, double y, double w, const api_legend_entry *e,
+                          size_t n);
 
 /* The height (px) of a warning banner w px wide for lines ("code: message\n" each, as
  * api_plan_warning_lines writes them); 0 for none. */
