@@ -183,7 +183,9 @@ api_render_status api_svg_shift_tolerance(api_buf *out, const double *peaks, siz
 typedef struct {
     double left, top, width, height;
     double xmin, xmax, ymin, ymax;
-    int clip; /* the id of its clipPath: series stay inside the frame */
+    int clip;                /* the id of its clipPath: series stay inside the frame */
+    bool x_counts, y_counts; /* an axis of whole numbers (plans, samples): integer ticks only
+                                (api_svg.c's axes) */
 } api_svg_panel;
 
 /* The plot area of a one-panel figure, width px wide, its ranges empty (api_svg_range widens). */

@@ -8,15 +8,10 @@
 #define FIG_W 800
 #define FIG_H 500
 
-/* A plot area: its pixels and the data range they show. */
-typedef struct {
-    double left, top, width, height;
-    double xmin, xmax, ymin, ymax;
-    int clip;                /* the id of its clipPath: series stay inside the frame */
-    bool x_counts, y_counts; /* an axis of whole numbers (plans, samples): integer ticks only */
-} panel;
+typedef api_svg_panel panel; /* with x_counts, y_counts for this file's axes */
 
-/* The plot area of a one-panel figure, width px wide, its ranges empty (range_of widens them). */
+/* The plot area of a one-panel figure, width px wide, its ranges empty (api_svg_range widens them).
+ */
 static panel plot_area(double width) {
     return (panel){.left = 80,
                    .top = 76, /* room above for three rows of marker labels */
@@ -26,43 +21,6 @@ static panel plot_area(double width) {
                    .xmax = -HUGE_VAL,
                    .ymin = HUGE_VAL,
                    .ymax = -HUGE_VAL};
-}
-
-/* Where u falls on a pixel span of size px_size for data in [lo, hi]: the middle when the range
- * is empty, and never beyond a million pixels (a finite coordinate even for 1e300 in 1e-300). */
-static double to_pixels(double u, double lo, double hi, double px_size) {
-    double f = (u - lo) / (hi - lo);
-    if (!(hi > lo) || !isfinite(f)) {
-        f = 0.5;
-    }
-    return fmin(1e6, fmax(-1e6, f * px_size));
-}
-static double px(const panel *p, double x) {
-    return p->left + to_pixels(x, p->xmin, p->xmax, p->width);
-}
-static double py(const panel *p, double y) {
-    return p->top + p->height - to_pixels(y, p->ymin, p->ymax, p->height);
-}
-
-/* A range with room around the data (and some width when the data is one value). */
-static void range_of(const double *v, size_t n, double *lo, double *hi) {
-    double a = HUGE_VAL, z = -HUGE_VAL;
-    for (size_t i = 0; i < n; i++) {
-        if (isfinite(v[i])) {
-            a = fmin(a, v[i]);
-            z = fmax(z, v[i]);
-        }
-    }
-    if (!(a <= z)) {
-        a = 0.0, z = 1.0;
-    }
-    if (z - a <= 1e-12 * fmax(fabs(a), fabs(z))) {
-        double d = a == 0.0 ? 1.0 : 0.1 * fabs(a);
-        a -= d, z += d;
-    }
-    double pad = 0.05 * (z - a);
-    *lo = fmin(*lo, a - pad);
-    *hi = fmax(*hi, z + pad);
 }
 
 /* A tick step of 1, 2 or 5 times a power of ten giving 4 to 10 ticks. */
@@ -124,7 +82,7 @@ static void axes(api_buf *b, const panel *p, const char *xlabel, const char *yla
     st = p->x_counts ? fmax(1.0, st) : st;
     size_t nt = ticks(p->xmin, p->xmax, p->x_counts, tv);
     for (size_t k = 0; k < nt; k++) {
-        double v = tv[k], x = px(p, v);
+        double v = tv[k], x = api_svg_px(p, v);
         tick_label(lab, sizeof lab, v, st);
         api_buf_printf(b,
                        "<line x1=\"%.3f\" y1=\"%.3f\" x2=\"%.3f\" y2=\"%.3f\" stroke=\"#ddd\"/>"
@@ -136,7 +94,7 @@ static void axes(api_buf *b, const panel *p, const char *xlabel, const char *yla
     st = p->y_counts ? fmax(1.0, st) : st;
     nt = ticks(p->ymin, p->ymax, p->y_counts, tv);
     for (size_t k = 0; k < nt; k++) {
-        double v = tv[k], y = py(p, v);
+        double v = tv[k], y = api_svg_py(p, v);
         tick_label(lab, sizeof lab, v, st);
         api_buf_printf(b,
                        "<line x1=\"%.3f\" y1=\"%.3f\" x2=\"%.3f\" y2=\"%.3f\" stroke=\"#ddd\"/>"
@@ -155,40 +113,6 @@ static void axes(api_buf *b, const panel *p, const char *xlabel, const char *yla
     api_buf_puts(b, "</text>\n</g>\n");
 }
 
-/* A series as a polyline (broken where a value is not finite), named for the legend and tests. */
-static void series(api_buf *b, const panel *p, const double *x, const double *y, size_t n,
-                   const char *name, const char *colour, bool dots) {
-    api_buf_printf(b, "<g class=\"series\" clip-path=\"url(#clip%d)\" data-series=\"", p->clip);
-    api_svg_text(b, name);
-    api_buf_puts(b, "\">");
-    bool open = false;
-    for (size_t i = 0; i < n; i++) {
-        if (!(isfinite(x[i]) && isfinite(y[i]))) {
-            if (open) {
-                api_buf_puts(b, "\"/>");
-                open = false;
-            }
-            continue;
-        }
-        if (!open) {
-            api_buf_printf(b, "<polyline fill=\"none\" stroke=\"%s\" stroke-width=\"2\" points=\"",
-                           colour);
-            open = true;
-        }
-        api_buf_printf(b, "%.3f,%.3f ", px(p, x[i]), py(p, y[i]));
-    }
-    if (open) {
-        api_buf_puts(b, "\"/>");
-    }
-    for (size_t i = 0; dots && i < n; i++) {
-        if (isfinite(x[i]) && isfinite(y[i])) {
-            api_buf_printf(b, "<circle cx=\"%.3f\" cy=\"%.3f\" r=\"2.5\" fill=\"%s\"/>",
-                           px(p, x[i]), py(p, y[i]), colour);
-        }
-    }
-    api_buf_puts(b, "</g>\n");
-}
-
 /* A dashed vertical marker at x with its label in row `row` (0 the lowest) above the frame. */
 static void vline(api_buf *b, const panel *p, double x, const char *colour, const char *label,
                   int row) {
@@ -200,8 +124,8 @@ static void vline(api_buf *b, const panel *p, double x, const char *colour, cons
                    "<g class=\"marker\"><line x1=\"%.3f\" y1=\"%.3f\" x2=\"%.3f\" y2=\"%.3f\" "
                    "stroke=\"%s\" stroke-dasharray=\"6 4\"/><text x=\"%.3f\" y=\"%.3f\" "
                    "fill=\"%s\" text-anchor=\"middle\">",
-                   px(p, x), p->top, px(p, x), p->top + p->height, colour, px(p, x),
-                   p->top - 6 - 16 * row, colour);
+                   api_svg_px(p, x), p->top, api_svg_px(p, x), p->top + p->height, colour,
+                   api_svg_px(p, x), p->top - 6 - 16 * row, colour);
     api_svg_text(b, label);
     api_buf_puts(b, "</text></g>\n");
 }
@@ -235,17 +159,6 @@ static void begin(api_buf *b, const char *title) {
     begin_sized(b, title, FIG_H);
 }
 
-static void end(api_buf *b) {
-    api_buf_puts(b, "</svg>\n");
-}
-
-/* n doubles of arena memory (NULL, and the arena failed, when it ran out). */
-static double *doubles(api_arena *a, size_t n) {
-    return api_arena_alloc(a, (n ? n : 1) * sizeof(double));
-}
-
-static const char *const palette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"};
-
 /* One panel of a plan figure: its series drawn, their legend right of it, t_s marked. */
 typedef struct {
     const char *ylabel;
@@ -258,14 +171,14 @@ typedef struct {
 static void plan_panel_draw(api_buf *b, panel *p, const plan_panel *pp, const double *t, size_t n,
                             double t_s, double target) {
     for (size_t i = 0; i < pp->n; i++) {
-        range_of(pp->y[i], n, &p->ymin, &p->ymax);
+        api_svg_range(pp->y[i], n, &p->ymin, &p->ymax);
     }
     if (pp->from_zero) {
         p->ymin = 0.0;
     }
     axes(b, p, "time t (s)", pp->ylabel);
     for (size_t i = 0; i < pp->n; i++) {
-        series(b, p, t, pp->y[i], n, pp->names[i], pp->colours[i], false);
+        api_svg_series(b, p, t, pp->y[i], n, pp->names[i], pp->colours[i], false);
     }
     char lab[64];
     snprintf(lab, sizeof lab, "t_s = %.6g s", t_s);
@@ -301,7 +214,7 @@ static api_render_status plan_svg(const api_plan_view *v, const api_limits *lim,
          3,
          {c.w[0], c.w[1], c.w[2]},
          {"speed sleeve", "speed ring", "speed gear"},
-         {palette[0], palette[1], palette[2]},
+         {api_svg_palette[0], api_svg_palette[1], api_svg_palette[2]},
          false},
         {"load torque (N\u00b7m)",
          3,
@@ -363,7 +276,7 @@ static api_render_status plan_svg(const api_plan_view *v, const api_limits *lim,
                    .clip = (int)k + 1};
         plan_panel_draw(b, &p, &pp[k], c.t, c.n, t_s, target);
     }
-    end(b);
+    api_svg_end(b);
     return API_RENDER_DONE;
 }
 
@@ -398,7 +311,7 @@ static void sweep_svg(const api_sweep_view *v, api_buf *b, api_arena *a) {
     const char *p0 = v->parameter[0];
     if (v->n_axes == 1) {
         begin(b, "Sweep: t_s against the parameter");
-        double *ts = doubles(a, n0);
+        double *ts = api_svg_doubles(a, n0);
         if (ts == NULL) {
             return;
         }
@@ -406,14 +319,14 @@ static void sweep_svg(const api_sweep_view *v, api_buf *b, api_arena *a) {
             ts[k] = v->reason[k] == 0 ? v->t_s[k] : (double)NAN;
         }
         panel p = plot_area(520);
-        range_of(v0, n0, &p.xmin, &p.xmax);
-        range_of(ts, n0, &p.ymin, &p.ymax);
+        api_svg_range(v0, n0, &p.xmin, &p.xmax);
+        api_svg_range(ts, n0, &p.ymin, &p.ymax);
         char x_name[API_UNIT_LABEL_BYTES];
         axes(b, &p, api_unit_label(p0, x_name, sizeof x_name), "t_s (s)");
-        series(b, &p, v0, ts, n0, "t_s", palette[0], true);
+        api_svg_series(b, &p, v0, ts, n0, "t_s", api_svg_palette[0], true);
         static const char *const names[1] = {"t_s (null points: no t_s)"};
-        legend(b, &p, names, palette, 1);
-        end(b);
+        legend(b, &p, names, api_svg_palette, 1);
+        api_svg_end(b);
         return;
     }
     begin(b, "Sweep: t_s over two parameters");
@@ -440,13 +353,13 @@ static void sweep_svg(const api_sweep_view *v, api_buf *b, api_arena *a) {
         double t = p.ymin;
         p.ymin = p.ymax, p.ymax = t;
     }
-    /* all values of an axis equal: cells of no width; give the axis the width range_of gives one
-     * value, so that each cell has a size and every coordinate a number */
+    /* all values of an axis equal: cells of no width; give the axis the width api_svg_range gives
+     * one value, so that each cell has a size and every coordinate a number */
     if (!(p.xmax > p.xmin)) {
-        range_of(v0, n0, &p.xmin, &p.xmax);
+        api_svg_range(v0, n0, &p.xmin, &p.xmax);
     }
     if (!(p.ymax > p.ymin)) {
-        range_of(v1, n1, &p.ymin, &p.ymax);
+        api_svg_range(v1, n1, &p.ymin, &p.ymax);
     }
     char x_name[API_UNIT_LABEL_BYTES], y_name[API_UNIT_LABEL_BYTES];
     axes(b, &p, api_unit_label(p0, x_name, sizeof x_name),
@@ -466,8 +379,10 @@ static void sweep_svg(const api_sweep_view *v, api_buf *b, api_arena *a) {
             api_buf_printf(b,
                            "<rect x=\"%.3f\" y=\"%.3f\" width=\"%.3f\" height=\"%.3f\" "
                            "fill=\"%s\"><title>%.6g s</title></rect>",
-                           fmin(px(&p, x0), px(&p, x1)), fmin(py(&p, y0), py(&p, y1)),
-                           fabs(px(&p, x1) - px(&p, x0)), fabs(py(&p, y1) - py(&p, y0)), colour,
+                           fmin(api_svg_px(&p, x0), api_svg_px(&p, x1)),
+                           fmin(api_svg_py(&p, y0), api_svg_py(&p, y1)),
+                           fabs(api_svg_px(&p, x1) - api_svg_px(&p, x0)),
+                           fabs(api_svg_py(&p, y1) - api_svg_py(&p, y0)), colour,
                            has ? v->t_s[k] : 0.0);
         }
     }
@@ -482,13 +397,13 @@ static void sweep_svg(const api_sweep_view *v, api_buf *b, api_arena *a) {
                    "<text x=\"740\" y=\"440\">%.4g s</text><text x=\"740\" y=\"60\">%.4g s</text>"
                    "<text x=\"705\" y=\"45\">t_s (grey: none)</text></g>\n",
                    lo, hi);
-    end(b);
+    api_svg_end(b);
 }
 
 static void pareto_svg(const sync_pareto *sp, size_t points, api_buf *b, api_arena *a) {
     begin(b, "Pareto front: synchronization time against comfort");
     size_t n = points;
-    double *q = doubles(a, n), *t = doubles(a, n);
+    double *q = api_svg_doubles(a, n), *t = api_svg_doubles(a, n);
     if (q == NULL || t == NULL) {
         return;
     }
@@ -501,17 +416,17 @@ static void pareto_svg(const sync_pareto *sp, size_t points, api_buf *b, api_are
     double oq = sp->optimum_comfort, ot = sp->optimum_t_s;
     panel p = plot_area(520);
     double xs[3] = {pq, oq, bound}, ys[2] = {pt, ot};
-    range_of(q, n, &p.xmin, &p.xmax);
-    range_of(xs, 3, &p.xmin, &p.xmax);
-    range_of(t, n, &p.ymin, &p.ymax);
-    range_of(ys, 2, &p.ymin, &p.ymax);
+    api_svg_range(q, n, &p.xmin, &p.xmax);
+    api_svg_range(xs, 3, &p.xmin, &p.xmax);
+    api_svg_range(t, n, &p.ymin, &p.ymax);
+    api_svg_range(ys, 2, &p.ymin, &p.ymax);
     p.ymax = fmin(p.ymax, 4.0 * ot); /* the front's long tail near the open end */
     size_t above = 0;
     for (size_t k = 0; k < n; k++) {
         above += t[k] > p.ymax;
     }
     axes(b, &p, "comfort Q_c (N\u00b7m)", "t_s (s)");
-    series(b, &p, q, t, n, "front", palette[0], false);
+    api_svg_series(b, &p, q, t, n, "front", api_svg_palette[0], false);
     vline(b, &p, bound, "#d62728", "bound of U_F", 0);
     bool ok = sp->paper_admissible;
     /* the optima as marks in the data, named in the legend outside it */
@@ -521,8 +436,8 @@ static void pareto_svg(const sync_pareto *sp, size_t points, api_buf *b, api_are
                    "stroke-width=\"2\"/></g>\n<g class=\"marker\" data-series=\"weighted "
                    "optimum\" clip-path=\"url(#clip0)\"><circle cx=\"%.3f\" cy=\"%.3f\" r=\"6\" "
                    "fill=\"#2ca02c\"/></g>\n",
-                   px(&p, pq), py(&p, pt), px(&p, oq), py(&p, ot));
-    const api_legend_entry e[4] = {{"front (t_s against Q_c)", palette[0], API_SWATCH_LINE},
+                   api_svg_px(&p, pq), api_svg_py(&p, pt), api_svg_px(&p, oq), api_svg_py(&p, ot));
+    const api_legend_entry e[4] = {{"front (t_s against Q_c)", api_svg_palette[0], API_SWATCH_LINE},
                                    {ok ? "paper optimum (36)" : "paper optimum (36): inadmissible",
                                     "#d62728", API_SWATCH_RING},
                                    {"weighted optimum", "#2ca02c", API_SWATCH_DOT},
@@ -536,13 +451,14 @@ static void pareto_svg(const sync_pareto *sp, size_t points, api_buf *b, api_are
                  above, n, p.ymax);
         api_svg_note(b, x, p.top + h + 10, FIG_W - x - 6, note);
     }
-    end(b);
+    api_svg_end(b);
 }
 
 static void tolerance_svg(const double *t_s, size_t n, size_t bins, api_buf *b, api_arena *a) {
     begin(b, "Tolerance study: distribution of t_s");
     /* the JSON's t_s summary: the samples that have one, sorted, and their histogram */
-    double *sorted = doubles(a, n), *e = doubles(a, bins + 1), *c = doubles(a, bins);
+    double *sorted = api_svg_doubles(a, n), *e = api_svg_doubles(a, bins + 1),
+           *c = api_svg_doubles(a, bins);
     size_t *counts = api_arena_alloc(a, (bins ? bins : 1) * sizeof *counts), m = 0;
     if (sorted == NULL || e == NULL || c == NULL || counts == NULL) {
         return;
@@ -555,7 +471,7 @@ static void tolerance_svg(const double *t_s, size_t n, size_t bins, api_buf *b, 
     if (m == 0) {
         api_buf_puts(b, "<text x=\"400\" y=\"250\" text-anchor=\"middle\">no sample "
                         "synchronized</text>\n");
-        end(b);
+        api_svg_end(b);
         return;
     }
     sync_summary s;
@@ -567,7 +483,7 @@ static void tolerance_svg(const double *t_s, size_t n, size_t bins, api_buf *b, 
     }
     panel p = plot_area(520);
     p.ymin = p.ymax = 0.0;
-    range_of(e, ne, &p.xmin, &p.xmax);
+    api_svg_range(e, ne, &p.xmin, &p.xmax);
     for (size_t i = 0; i < nc; i++) {
         p.ymax = fmax(p.ymax, c[i] * 1.1);
     }
@@ -581,8 +497,9 @@ static void tolerance_svg(const double *t_s, size_t n, size_t bins, api_buf *b, 
         api_buf_printf(b,
                        "<rect x=\"%.3f\" y=\"%.3f\" width=\"%.3f\" height=\"%.3f\" "
                        "fill=\"#1f77b4\" stroke=\"#fff\"/>",
-                       px(&p, e[i]), py(&p, c[i]), px(&p, e[i + 1]) - px(&p, e[i]),
-                       py(&p, 0) - py(&p, c[i]));
+                       api_svg_px(&p, e[i]), api_svg_py(&p, c[i]),
+                       api_svg_px(&p, e[i + 1]) - api_svg_px(&p, e[i]),
+                       api_svg_py(&p, 0) - api_svg_py(&p, c[i]));
     }
     api_buf_puts(b, "</g>\n");
     vline(b, &p, s.p5, "#8b0016", "p5", 0); /* rows apart: the three can lie close */
@@ -596,14 +513,14 @@ static void tolerance_svg(const double *t_s, size_t n, size_t bins, api_buf *b, 
     snprintf(note, sizeof note, "%zu of %zu samples synchronized; %zu failed (no t_s: see the CSV)",
              m, n, n - m);
     api_svg_note(b, x, p.top + h + 10, FIG_W - x - 6, note);
-    end(b);
+    api_svg_end(b);
 }
 
 static void batch_svg(const api_batch_row *rows, size_t n, api_buf *b, api_arena *a) {
     begin(b, "Batch: t_s of each plan");
-    double *ts = doubles(a, n);
+    double *ts = api_svg_doubles(a, n);
     if (ts == NULL) {
-        end(b);
+        api_svg_end(b);
         return;
     }
     size_t refused = 0;
@@ -616,7 +533,7 @@ static void batch_svg(const api_batch_row *rows, size_t n, api_buf *b, api_arena
     p.xmax = (double)n - 0.5;
     p.x_counts = true;
     p.ymin = 0.0;
-    range_of(ts, n, &p.ymin, &p.ymax);
+    api_svg_range(ts, n, &p.ymin, &p.ymax);
     p.ymin = 0.0;
     axes(b, &p, "plan (index in the batch)", "t_s (s)");
     /* each plan a point of its own: plans are not a series in time */
@@ -624,7 +541,7 @@ static void batch_svg(const api_batch_row *rows, size_t n, api_buf *b, api_arena
     for (size_t i = 0; i < n; i++) {
         if (isfinite(ts[i])) {
             api_buf_printf(b, "<circle cx=\"%.3f\" cy=\"%.3f\" r=\"4\" fill=\"%s\"/>",
-                           px(&p, (double)i), py(&p, ts[i]), palette[0]);
+                           api_svg_px(&p, (double)i), api_svg_py(&p, ts[i]), api_svg_palette[0]);
         }
     }
     api_buf_puts(b, "</g>\n<g class=\"series\" data-series=\"refused\">");
@@ -635,7 +552,7 @@ static void batch_svg(const api_batch_row *rows, size_t n, api_buf *b, api_arena
         if (rows[i].status == 200) {
             continue;
         }
-        double x = px(&p, (double)i), y = py(&p, 0.0) - 8;
+        double x = api_svg_px(&p, (double)i), y = api_svg_py(&p, 0.0) - 8;
         api_buf_printf(b,
                        "<path d=\"M%.3f %.3fl8 8m0 -8l-8 8\" stroke=\"#b00020\" "
                        "stroke-width=\"2\"><title>plan %zu: %d %s</title></path>",
@@ -647,21 +564,16 @@ static void batch_svg(const api_batch_row *rows, size_t n, api_buf *b, api_arena
         }
     }
     api_buf_puts(b, "</g>\n");
-    const api_legend_entry e[2] = {{"t_s of a solved plan", palette[0], API_SWATCH_DOT},
+    const api_legend_entry e[2] = {{"t_s of a solved plan", api_svg_palette[0], API_SWATCH_DOT},
                                    {msg.data ? msg.data : "refused", "#b00020", API_SWATCH_CROSS}};
     double x = p.left + p.width + 14;
     api_svg_legend_box(b, x, p.top, FIG_W - x - 6, e, 2);
     b->failed |= msg.failed;
     api_buf_free(&msg);
-    end(b);
+    api_svg_end(b);
 }
 
 /* The end of a figure: its arena freed, and how it went. */
-static api_render_status finished(api_arena *a, const api_buf *out) {
-    bool ok = !a->failed && !out->failed;
-    api_arena_free(a);
-    return ok ? API_RENDER_DONE : API_RENDER_NO_MEMORY;
-}
 
 api_render_status api_svg_plan(api_buf *out, const api_limits *lim, const api_plan_view *v) {
     api_arena a;
@@ -671,7 +583,7 @@ api_render_status api_svg_plan(api_buf *out, const api_limits *lim, const api_pl
         api_arena_free(&a);
         return st;
     }
-    return finished(&a, out);
+    return api_svg_finished(&a, out);
 }
 
 api_render_status api_svg_sweep(api_buf *out, const api_limits *lim, const api_sweep_view *v) {
@@ -679,26 +591,26 @@ api_render_status api_svg_sweep(api_buf *out, const api_limits *lim, const api_s
     api_arena_init(&a);
     sweep_svg(v, out, &a);
     (void)lim; /* one row of cells per first-axis value, at most max-sweep-points in all */
-    return finished(&a, out);
+    return api_svg_finished(&a, out);
 }
 
 api_render_status api_svg_pareto(api_buf *out, const sync_pareto *p, size_t points) {
     api_arena a;
     api_arena_init(&a);
     pareto_svg(p, points, out, &a);
-    return finished(&a, out);
+    return api_svg_finished(&a, out);
 }
 
 api_render_status api_svg_batch(api_buf *out, const api_batch_row *rows, size_t n) {
     api_arena a;
     api_arena_init(&a);
     batch_svg(rows, n, out, &a);
-    return finished(&a, out);
+    return api_svg_finished(&a, out);
 }
 
 api_render_status api_svg_tolerance(api_buf *out, const double *t_s, size_t n, size_t bins) {
     api_arena a;
     api_arena_init(&a);
     tolerance_svg(t_s, n, bins, out, &a);
-    return finished(&a, out);
+    return api_svg_finished(&a, out);
 }
