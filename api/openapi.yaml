@@ -276,6 +276,30 @@ paths:
         force-travel curve) and warnings (clash, second_bump_high, tooth_on_tooth_stall,
         not_engaged). With dog.position {"distribution": "uniform"}, the second bump over one
         pitch of the dog teeth's relative position. api/README.md has every equation.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/ShiftRequest'}
+      responses:
+        '200':
+          description: The shift, phase by phase
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Shift'}
+            text/csv:
+              schema: {type: string, description: 'RFC 4180 CSV: one row per trajectory instant (phase, t, x, v, the three forces, the three speeds, the ring angle)'}
+            image/svg+xml:
+              schema: {type: string, description: 'an 800 x 500 SVG: the force against the sleeve travel with the phases on it, and the speeds (or the second bump over the position)'}
+        '400': {$ref: '#/components/responses/MalformedJson'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '406': {$ref: '#/components/responses/NotAcceptable'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+        '408': {$ref: '#/components/responses/RequestTimeout'}
+        '501': {$ref: '#/components/responses/NotImplemented'}
+        '503': {$ref: '#/components/responses/Unavailable'}
   /v1/optimize:
     post:
       tags: [plans]
@@ -298,17 +322,6 @@ paths:
         required: true
         content:
           application/json:
-            schema: {$ref: '#/components/schemas/ShiftRequest'}
-      responses:
-        '200':
-          description: The shift, phase by phase
-          content:
-            application/json:
-              schema: {$ref: '#/components/schemas/Shift'}
-            text/csv:
-              schema: {type: string, description: 'RFC 4180 CSV: one row per trajectory instant (phase, t, x, v, the three forces, the three speeds, the ring angle)'}
-            image/svg+xml:
-              schema: {type: string, description: 'an 800 x 500 SVG: the force against the sleeve travel with the phases on it, and the speeds (or the second bump over the position)'}
             schema: {$ref: '#/components/schemas/OptimizeRequest'}
       responses:
         '200':
