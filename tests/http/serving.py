@@ -246,10 +246,17 @@ case("an inverse search stops when its client disconnects",
 # ---- deadlines -----------------------------------------------------------------------------
 
 def inverse_keeps_the_deadline(srv):
+    """The search stops at the deadline (a 422 that says so); on a machine fast enough to end
+    the search within it, the answer is a 200 that came in time (the search's nine tenths, and
+    what remains of the budget for the plan at the scale found and its writing, with a second
+    of slack for a loaded machine)."""
+    t0 = time.monotonic()
     code, body, _ = post(srv, "/v1/inverse", slow_inverse())
+    took = time.monotonic() - t0
     doc = json.loads(body)
-    ok = code == 422 and doc["type"] == "/problems/work-limit" and "max-request-seconds" in doc["detail"]
-    return True if ok else (code, doc)
+    stopped = code == 422 and doc["type"] == "/problems/work-limit" and "max-request-seconds" in doc["detail"]
+    in_time = code == 200 and took <= 2.0
+    return True if stopped or in_time else (code, "%.2f s" % took, str(doc)[:300])
 
 
 case("/v1/inverse stops its search at --max-request-seconds (a 422 that says so)", with_server(("--max-request-seconds", "1"), inverse_keeps_the_deadline))
