@@ -203,7 +203,13 @@ const before = await page.$eval("#figure", (f) => f.innerHTML);
 const t0 = await page.$eval('#headline dd[data-key="t_s"]', (e) => e.textContent);
 check("the slider follows a member", (await page.$eval("#slider-pointer", (e) => e.value)) === "/loads/vehicle/1/phase");
 await page.$eval("#slider", (e) => { e.value = "800"; e.dispatchEvent(new Event("input")); });
-await page.waitForFunction((prev) => document.querySelector("#figure").innerHTML !== prev, before, { timeout: 20000 });
+// the new answer is in: the figure changed (it is cleared at once when a solve starts), the
+// status is a status code again and the headline has its t_s
+await page.waitForFunction((prev) => document.querySelector("#figure").innerHTML !== prev &&
+                                     document.querySelector("#figure").innerHTML !== "" &&
+                                     /^\d{3}/.test(document.querySelector("#status").textContent) &&
+                                     document.querySelector('#headline dd[data-key="t_s"]') !== null,
+                            before, { timeout: 20000 });
 const t1 = await page.$eval('#headline dd[data-key="t_s"]', (e) => e.textContent);
 check("moving the slider redraws the figure and t_s", t0 !== t1, { t0, t1 });
 await page.focus("#slider");
