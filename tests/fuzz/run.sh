@@ -12,8 +12,12 @@ for ep in plan pareto sweep batch inverse tolerance gearbox shift; do
     cp "$top"/api/examples/*.json "$corpus"/ 2>/dev/null
     cp "$top"/tests/fuzz/regressions/* "$corpus"/ 2>/dev/null
     log="$top/build/fuzz/$ep.log"
+    # -timeout flags an input as hung: 60 s, as the sanitized -O1 build runs bounded work about
+    # 15 times slower than the release build (a coupled plan with its gradient, 2 solves per
+    # parameter, takes 1 s in build/syncplan and was flagged at 10 s; its solves are bounded by
+    # SYNC_COUPLED_MAX_STEPS, not yet by the request's deadline)
     "$top/build/fuzz/fuzz_$ep" -max_total_time="$secs" -dict="$top/tests/fuzz/syncplan.dict" \
-        -max_len=16384 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+        -max_len=16384 -timeout=60 -rss_limit_mb=2048 -print_final_stats=1 \
         -artifact_prefix="$top/build/fuzz/artifacts/$ep-" "$corpus" >"$log" 2>&1
     status=$?
     runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
