@@ -20,7 +20,10 @@ static int coupled_answer(api_request_ctx *c, api_request *req, const char *pref
     if (!api_format_json(fmt)) {
         api_buf aside;
         api_buf_init(&aside);
+        bool gradient = req->gradient; /* CSV and SVG carry no gradient: not computed for them */
+        req->gradient = false;
         api_encode_coupled(&aside, req, p, rows, shifts, design);
+        req->gradient = gradient;
         bool failed = aside.failed, finite = aside.nonfinite == 0;
         api_buf_free(&aside);
         if (failed) {
