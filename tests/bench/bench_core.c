@@ -174,21 +174,6 @@ static int threads_section(const char *dir) {
     return rc;
 }
 
-/* A file's bytes, NUL-terminated (the caller frees); NULL when it cannot be read. */
-static char *slurp(const char *path) {
-    FILE *f = fopen(path, "rb");
-    if (f == NULL) {
-        return NULL;
-    }
-    char *b = malloc(1 << 16);
-    size_t n = b ? fread(b, 1, (1 << 16) - 1, f) : 0;
-    fclose(f);
-    if (b != NULL) {
-        b[n] = '\0';
-    }
-    return b;
-}
-
 /* The coupled model's bench: the brass example (a 20-point mu(v, T) table, the thermal model),
  * the core's solve alone and the whole request with a 101-instant trajectory; then a 1000-sample
  * tolerance study of it on one thread and on two. */
@@ -301,6 +286,21 @@ static int optimize_section(void) {
                       "optimize, 4 variables, 12 runs (target <= 1000 ms on 2)");
 }
 
+/* A file's bytes, NUL-terminated (the caller frees); NULL when it cannot be read. */
+static char *slurp(const char *path) {
+    FILE *f = fopen(path, "rb");
+    if (f == NULL) {
+        return NULL;
+    }
+    char *b = malloc(1 << 16);
+    size_t n = b ? fread(b, 1, (1 << 16) - 1, f) : 0;
+    fclose(f);
+    if (b != NULL) {
+        b[n] = '\0';
+    }
+    return b;
+}
+
 /* One whole shift (the single-cone example: seven phases, CVODES between, the plan in phase 3):
  * the answer without trajectory (about the core alone), with its 21 rows per phase, and a
  * position of the second bump's distribution (72 positions over a pitch). */
@@ -342,232 +342,145 @@ static int shift_section(void) {
         free(body);
     }
     return 0;
-    /* The coupled model's bench: the brass example (a 20-point mu(v, T) table, the thermal model),
-     * the core's solve alone and the whole request with a 101-instant trajectory; then a
-     * 1000-sample tolerance study of it on one thread and on two. */
-    static const char coupled_plan[] =
-        "{\"dynamics\":\"coupled\",\"inertia\":{\"sleeve\":4.0,\"ring\":0.004,\"gear\":0.35},"
-        "\"speed\":{\"omega\":160.0,\"ring_ratio\":1.0,\"gear_step\":1.5},\"loads\":{\"vehicle\":"
-        "20.0,\"drag\":4.0},\"actuation\":{\"shift_force\":[{\"type\":\"table\",\"t\":[0,0.015,2],"
-        "\"value\":[0,2500,2500]}],\"cones\":{\"count\":1,\"mean_radius\":0.080,\"half_angle\":"
-        "0.1222,\"width\":0.015,\"friction\":{\"law\":\"table\",\"speed\":[0,1,2,4,8],"
-        "\"temperature\":[40,100,200,300],\"value\":[[0.118,0.114,0.104,0.090],[0.112,0.109,0.100,"
-        "0.087],[0.107,0.104,0.096,0.084],[0.101,0.099,0.092,0.081],[0.095,0.093,0.087,0.077]]}},"
-        "\"blocker\":{\"chamfer_angle\":1.0472,\"pitch_radius\":0.085,\"friction\":0.08},"
-        "\"thermal\":{\"oil\":80.0,\"ring\":{\"mass\":0.30,\"specific_heat\":380.0,\"effusivity\":"
-        "18850.0},\"gear\":{\"effusivity\":12880.0}}},\"samples\":%d%s}";
+}
 
-    static int coupled_section(void) {
-        char body[4096];
-        printf("coupled\tscenario\tus\n");
-        snprintf(body, sizeof body, coupled_plan, 0, "");
-        api_request_ctx c;
-        api_limits lim = api_limits_default();
-        api_ctx_init(&c, &lim, "");
-        api_request req;
-        cJSON *root = cJSON_Parse(body);
-        if (root == NULL || !api_decode_request(&c.dec, root, API_KIND_PLAN, &req)) {
-            fprintf(stderr, "coupled: the request does not decode\n");
-            return 1;
-        }
-        sync_coupled m = api_coupled_model(&req);
-        sync_coupled_options o = {.horizon = 60.0};
-        sync_coupled_plan p;
-        double us;
-        MEASURE(us, 200, {
-            sync_coupled_solve(&m, &o, &p, NULL);
+int main(int argc, char **argv) {
+    printf("solve\tscenario\tns_per_plan\tns_per_ts_only\n");
+    sync_options opt = {.split = SYNC_SPLIT_CONSTANT, .horizon = 60.0};
+    for (int kind = 0; kind < 3; kind++) {
+        scenario s;
+        build(&s, kind);
+        sync_plan p;
+        double full, ts_only, t;
+        long reps = kind == 0 ? 200000 : kind == 1 ? 2000 : 200;
+        MEASURE(full, reps, {
+            sync_plan_solve(&s.sys, &opt, &p, NULL);
             sink = p.t_s;
         });
-        printf("coupled\t20-point mu(v,T) table + temperature: the solve\t%.1f\n", us / 1000.0);
-        printf("coupled\tits integrator steps\t%ld\n", p.steps);
-        api_ctx_free(&c);
-        cJSON_Delete(root);
-        snprintf(body, sizeof body, coupled_plan, 101, "");
-        api_response r;
-        MEASURE(us, 200, {
-            api_handle(API_PLAN, body, strlen(body), NULL, &r);
-            sink = (double)r.body.len;
-            api_response_free(&r);
+        MEASURE(ts_only, reps * 5, {
+            sync_solve_time(&s.sys, 60.0, false, &t, NULL);
+            sink = t;
         });
-        printf("coupled\tthe same, decode + solve + 101 instants + encode\t%.1f\n", us / 1000.0);
-        /* 1000 samples: mean radius, oil temperature and the gear's inertia scattered */
-        snprintf(
-            body, sizeof body, coupled_plan, 0,
-            ",\"tolerances\":[{\"parameter\":\"/actuation/cones/mean_radius\",\"minus\":0.001,"
-            "\"plus\":0.001},{\"parameter\":\"/actuation/thermal/oil\",\"minus\":20,\"plus\":20},"
-            "{\"parameter\":\"/inertia/gear\",\"minus\":0.02,\"plus\":0.02}],\"count\":1000");
-        svc_pool pool;
-        svc_pool_start(&pool, 2);
-        api_limits one = api_limits_default(), two = one;
-        one.max_request_seconds = two.max_request_seconds = 0.0;
-        two.executor = &pool.executor;
-        double t1 = INFINITY, t2 = INFINITY;
-        bool same = true;
-        for (int round = 0; round < 3; round++) { /* alternate, so that both see the same load */
-            api_response a, b;
-            double t0 = now_ns();
-            api_handle(API_TOLERANCE, body, strlen(body), &one, &a);
-            t1 = fmin(t1, now_ns() - t0);
-            t0 = now_ns();
-            api_handle(API_TOLERANCE, body, strlen(body), &two, &b);
-            t2 = fmin(t2, now_ns() - t0);
-            if (a.status != 200) {
-                fprintf(stderr, "coupled tolerance: %d %.300s\n", a.status, a.body.data);
-            }
-            same &= a.status == 200 && b.status == 200 && a.body.len == b.body.len &&
-                    memcmp(a.body.data, b.body.data, a.body.len) == 0;
-            api_response_free(&a);
-            api_response_free(&b);
-        }
-        svc_pool_stop(&pool);
-        printf("threads\tcoupled tolerance, 1000 samples\t%.1f\t%.1f\t%.2f\t%s\n", t1 / 1e6,
-               t2 / 1e6, t1 / t2, same ? "yes" : "NO");
-        return same ? 0 : 1;
-    }
-
-    int main(int argc, char **argv) {
-        printf("solve\tscenario\tns_per_plan\tns_per_ts_only\n");
-        sync_options opt = {.split = SYNC_SPLIT_CONSTANT, .horizon = 60.0};
-        for (int kind = 0; kind < 3; kind++) {
-            scenario s;
-            build(&s, kind);
-            sync_plan p;
-            double full, ts_only, t;
-            long reps = kind == 0 ? 200000 : kind == 1 ? 2000 : 200;
-            MEASURE(full, reps, {
+        printf("solve\t%s\t%.0f\t%.0f\n", s.name, full, ts_only);
+        if (kind == 1) { /* the whole plan and its 101-instant trajectory, as /v1/plan computes */
+            double with_samples, t101[101], loads[9 * 101];
+            sync_combo c[8];
+            MEASURE(with_samples, reps, {
                 sync_plan_solve(&s.sys, &opt, &p, NULL);
-                sink = p.t_s;
-            });
-            MEASURE(ts_only, reps * 5, {
-                sync_solve_time(&s.sys, 60.0, false, &t, NULL);
-                sink = t;
-            });
-            printf("solve\t%s\t%.0f\t%.0f\n", s.name, full, ts_only);
-            if (kind ==
-                1) { /* the whole plan and its 101-instant trajectory, as /v1/plan computes */
-                double with_samples, t101[101], loads[9 * 101];
-                sync_combo c[8];
-                MEASURE(with_samples, reps, {
-                    sync_plan_solve(&s.sys, &opt, &p, NULL);
-                    for (int q = 0; q < 8; q++) {
-                        c[q] = sync_plan_combo(&p, (sync_quantity)q);
-                    }
-                    for (int i = 0; i < 101; i++) {
-                        t101[i] = p.t_s * (double)i / 100.0;
-                    }
-                    sync_loads_sample(&s.sys, t101, 101, loads);
-                    double acc = 0.0;
-                    for (int i = 0; i < 101; i++) {
-                        for (int q = 0; q < 8; q++) {
-                            acc += sync_combo_from_loads(&c[q], t101[i], loads + 9 * i);
-                        }
-                    }
-                    sink = acc;
-                });
-                printf("solve\t3-harmonic + 101 instants\t%.0f\t-\n", with_samples);
-            }
-            if (kind == 1) { /* a trajectory instant: the loads once, then the eight columns */
-                double per, t101[101], loads[9 * 101];
-                sync_combo c[8];
                 for (int q = 0; q < 8; q++) {
                     c[q] = sync_plan_combo(&p, (sync_quantity)q);
                 }
                 for (int i = 0; i < 101; i++) {
                     t101[i] = p.t_s * (double)i / 100.0;
                 }
-                MEASURE(per, 200, {
-                    double acc = 0.0;
-                    sync_loads_sample(&s.sys, t101, 101, loads);
-                    for (int i = 0; i < 101; i++) {
-                        for (int q = 0; q < 8; q++) {
-                            acc += sync_combo_from_loads(&c[q], t101[i], loads + 9 * i);
-                        }
+                sync_loads_sample(&s.sys, t101, 101, loads);
+                double acc = 0.0;
+                for (int i = 0; i < 101; i++) {
+                    for (int q = 0; q < 8; q++) {
+                        acc += sync_combo_from_loads(&c[q], t101[i], loads + 9 * i);
                     }
-                    sink = acc;
-                });
-                printf("sample\t3-harmonic\t%.0f\n", per / 101.0);
-            }
-            free(s.tt);
-            free(s.tv);
-            free(s.cum);
-        }
-        printf("encode\tsamples\tus_per_plan\tns_per_number\tbytes\n");
-        int sizes[2] = {101, 10000};
-        for (int i = 0; i < 2; i++) {
-            char *body = plan_json(sizes[i], 0);
-            api_response r;
-            size_t bytes = 0;
-            double us;
-            long reps = sizes[i] == 101 ? 2000 : 40;
-            MEASURE(us, reps, {
-                api_handle(API_PLAN, body, strlen(body), NULL, &r);
-                bytes = r.body.len;
-                api_response_free(&r);
-            });
-            /* numbers in a plan: 9 trajectory columns plus the scalars (about 30) */
-            double numbers = 9.0 * sizes[i] + 30.0;
-            printf("encode\t%d\t%.1f\t%.1f\t%zu\n", sizes[i], us / 1000.0, us / numbers, bytes);
-            free(body);
-        }
-        char buf[API_DOUBLE_MAX];
-        double per, x = 0.1234567890123;
-        MEASURE(per, 1000000, {
-            x = x * 1.0000001 + 1e-9;
-            sink = (double)api_format_double(x, buf);
-        });
-        printf("number\tformat\t%.1f\n", per);
-        MEASURE(per, 1000000, {
-            x = x * 1.0000001 + 1e-9;
-            sink = (double)snprintf(buf, sizeof buf, "%.17g", x);
-        });
-        printf("number\tsnprintf %%.17g\t%.1f\n", per);
-
-        /* a tolerance study's cost per sample: 2000 Latin hypercube samples of two members, with
-         * constant loads (eq. 20 per sample), a 3-harmonic vehicle load, and a design (cones and
-         * blocker: a whole plan and its thermal figures per sample) */
-        printf("tolerance\tscenario\tus_per_sample\n");
-        static const char *const tol[3][2] = {
-            {"constant", "\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60}"},
-            {"3-harmonic",
-             "\"loads\":{\"vehicle\":[5,{\"type\":\"harmonic\",\"amplitude\":8,\"angular_"
-             "frequency\":"
-             "150,\"phase\":0},{\"type\":\"harmonic\",\"amplitude\":3,\"angular_frequency\":410},{"
-             "\"type\":"
-             "\"harmonic\",\"amplitude\":2,\"angular_frequency\":900}],\"drag\":1,\"control\":60}"},
-            {"design",
-             "\"loads\":{\"vehicle\":5,\"drag\":1},\"actuation\":{\"shift_force\":400,\"cones\":{"
-             "\"count\":1,\"mean_radius\":0.04,\"half_angle\":0.1134,\"friction\":0.1,\"width\":"
-             "0.008},\"blocker\":{\"chamfer_angle\":1.0472,\"pitch_radius\":0.045,\"friction\":0.1}"
-             "}"}};
-        static const char *const tol_params[3] = {"/loads/control", "/loads/control",
-                                                  "/actuation/cones/friction"};
-        static const double tol_width[3] = {5.0, 5.0, 0.02};
-        for (int k = 0; k < 3; k++) {
-            char req[2048];
-            snprintf(req, sizeof req,
-                     "{\"inertia\":{\"sleeve\":0.05,\"ring\":0.001,\"gear\":0.01},\"speed\":{"
-                     "\"omega\":100,\"ring_ratio\":1.2,\"gear_step\":1.5},%s,\"samples\":0,"
-                     "\"tolerances\":[{\"parameter\":\"%s\",\"minus\":%g,\"plus\":%g},{"
-                     "\"parameter\":\"/inertia/sleeve\",\"minus\":0.002,\"plus\":0.002}],"
-                     "\"count\":2000,\"seed\":1}",
-                     tol[k][1], tol_params[k], tol_width[k], tol_width[k]);
-            double us = INFINITY; /* best of 5 studies */
-            for (int round = 0; round < 5; round++) {
-                double t0 = now_ns();
-                api_response r;
-                api_handle(API_TOLERANCE, req, strlen(req), NULL, &r);
-                us = fmin(us, (now_ns() - t0) / 1000.0 / 2000.0);
-                if (r.status != 200) {
-                    fprintf(stderr, "tolerance %s: status %d\n", tol[k][0], r.status);
-                    return 1;
                 }
-                api_response_free(&r);
+                sink = acc;
+            });
+            printf("solve\t3-harmonic + 101 instants\t%.0f\t-\n", with_samples);
+        }
+        if (kind == 1) { /* a trajectory instant: the loads once, then the eight columns */
+            double per, t101[101], loads[9 * 101];
+            sync_combo c[8];
+            for (int q = 0; q < 8; q++) {
+                c[q] = sync_plan_combo(&p, (sync_quantity)q);
             }
-            printf("tolerance\t%s\t%.2f\n", tol[k][0], us);
+            for (int i = 0; i < 101; i++) {
+                t101[i] = p.t_s * (double)i / 100.0;
+            }
+            MEASURE(per, 200, {
+                double acc = 0.0;
+                sync_loads_sample(&s.sys, t101, 101, loads);
+                for (int i = 0; i < 101; i++) {
+                    for (int q = 0; q < 8; q++) {
+                        acc += sync_combo_from_loads(&c[q], t101[i], loads + 9 * i);
+                    }
+                }
+                sink = acc;
+            });
+            printf("sample\t3-harmonic\t%.0f\n", per / 101.0);
         }
-        int rc = coupled_section() | optimize_section();
-        if (shift_section() != 0) {
-            rc = 1;
-        }
-        return (argc > 1 ? threads_section(argv[1]) : 0) | rc;
+        free(s.tt);
+        free(s.tv);
+        free(s.cum);
     }
+    printf("encode\tsamples\tus_per_plan\tns_per_number\tbytes\n");
+    int sizes[2] = {101, 10000};
+    for (int i = 0; i < 2; i++) {
+        char *body = plan_json(sizes[i], 0);
+        api_response r;
+        size_t bytes = 0;
+        double us;
+        long reps = sizes[i] == 101 ? 2000 : 40;
+        MEASURE(us, reps, {
+            api_handle(API_PLAN, body, strlen(body), NULL, &r);
+            bytes = r.body.len;
+            api_response_free(&r);
+        });
+        /* numbers in a plan: 9 trajectory columns plus the scalars (about 30) */
+        double numbers = 9.0 * sizes[i] + 30.0;
+        printf("encode\t%d\t%.1f\t%.1f\t%zu\n", sizes[i], us / 1000.0, us / numbers, bytes);
+        free(body);
+    }
+    char buf[API_DOUBLE_MAX];
+    double per, x = 0.1234567890123;
+    MEASURE(per, 1000000, {
+        x = x * 1.0000001 + 1e-9;
+        sink = (double)api_format_double(x, buf);
+    });
+    printf("number\tformat\t%.1f\n", per);
+    MEASURE(per, 1000000, {
+        x = x * 1.0000001 + 1e-9;
+        sink = (double)snprintf(buf, sizeof buf, "%.17g", x);
+    });
+    printf("number\tsnprintf %%.17g\t%.1f\n", per);
+
+    /* a tolerance study's cost per sample: 2000 Latin hypercube samples of two members, with
+     * constant loads (eq. 20 per sample), a 3-harmonic vehicle load, and a design (cones and
+     * blocker: a whole plan and its thermal figures per sample) */
+    printf("tolerance\tscenario\tus_per_sample\n");
+    static const char *const tol[3][2] = {
+        {"constant", "\"loads\":{\"vehicle\":5,\"drag\":1,\"control\":60}"},
+        {"3-harmonic",
+         "\"loads\":{\"vehicle\":[5,{\"type\":\"harmonic\",\"amplitude\":8,\"angular_frequency\":"
+         "150,\"phase\":0},{\"type\":\"harmonic\",\"amplitude\":3,\"angular_frequency\":410},{"
+         "\"type\":"
+         "\"harmonic\",\"amplitude\":2,\"angular_frequency\":900}],\"drag\":1,\"control\":60}"},
+        {"design",
+         "\"loads\":{\"vehicle\":5,\"drag\":1},\"actuation\":{\"shift_force\":400,\"cones\":{"
+         "\"count\":1,\"mean_radius\":0.04,\"half_angle\":0.1134,\"friction\":0.1,\"width\":"
+         "0.008},\"blocker\":{\"chamfer_angle\":1.0472,\"pitch_radius\":0.045,\"friction\":0.1}}"}};
+    static const char *const tol_params[3] = {"/loads/control", "/loads/control",
+                                              "/actuation/cones/friction"};
+    static const double tol_width[3] = {5.0, 5.0, 0.02};
+    for (int k = 0; k < 3; k++) {
+        char req[2048];
+        snprintf(req, sizeof req,
+                 "{\"inertia\":{\"sleeve\":0.05,\"ring\":0.001,\"gear\":0.01},\"speed\":{"
+                 "\"omega\":100,\"ring_ratio\":1.2,\"gear_step\":1.5},%s,\"samples\":0,"
+                 "\"tolerances\":[{\"parameter\":\"%s\",\"minus\":%g,\"plus\":%g},{"
+                 "\"parameter\":\"/inertia/sleeve\",\"minus\":0.002,\"plus\":0.002}],"
+                 "\"count\":2000,\"seed\":1}",
+                 tol[k][1], tol_params[k], tol_width[k], tol_width[k]);
+        double us = INFINITY; /* best of 5 studies */
+        for (int round = 0; round < 5; round++) {
+            double t0 = now_ns();
+            api_response r;
+            api_handle(API_TOLERANCE, req, strlen(req), NULL, &r);
+            us = fmin(us, (now_ns() - t0) / 1000.0 / 2000.0);
+            if (r.status != 200) {
+                fprintf(stderr, "tolerance %s: status %d\n", tol[k][0], r.status);
+                return 1;
+            }
+            api_response_free(&r);
+        }
+        printf("tolerance\t%s\t%.2f\n", tol[k][0], us);
+    }
+    int rc = coupled_section() | optimize_section() | shift_section();
+    return (argc > 1 ? threads_section(argv[1]) : 0) | rc;
+}
