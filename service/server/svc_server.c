@@ -359,14 +359,19 @@ int svc_serve_main(int argc, char **argv) {
         return fail_start(&srv, "cannot make the compute pool's locks", "-");
     }
 
+    /* connection threads: one listening thread, or a pool of --threads (libmicrohttpd warns
+     * when a pool of one is asked for, so then the option is left out) */
+    struct MHD_OptionItem conn_threads[] = {
+        {threads > 1 ? MHD_OPTION_THREAD_POOL_SIZE : MHD_OPTION_END, (intptr_t)threads, NULL},
+        {MHD_OPTION_END, 0, NULL}};
     struct MHD_Daemon *d = MHD_start_daemon(
         flags, (uint16_t)srv.cfg.port, NULL, NULL, svc_handle, &srv, MHD_OPTION_EXTERNAL_LOGGER,
-        mhd_logger, &srv, MHD_OPTION_SOCK_ADDR, (struct sockaddr *)&addr,
-        MHD_OPTION_THREAD_POOL_SIZE, threads, MHD_OPTION_CONNECTION_TIMEOUT, srv.cfg.timeout,
-        MHD_OPTION_CONNECTION_LIMIT, srv.cfg.max_connections, MHD_OPTION_PER_IP_CONNECTION_LIMIT,
-        srv.cfg.max_per_ip, MHD_OPTION_NOTIFY_COMPLETED, svc_completed, &srv,
-        MHD_OPTION_NOTIFY_CONNECTION, svc_conn_notify, &srv, MHD_OPTION_UNESCAPE_CALLBACK,
-        svc_unescape, &srv, MHD_OPTION_STRICT_FOR_CLIENT, 1, /* HTTP/1.1 without Host: 400 */
+        mhd_logger, &srv, MHD_OPTION_SOCK_ADDR, (struct sockaddr *)&addr, MHD_OPTION_ARRAY,
+        conn_threads, MHD_OPTION_CONNECTION_TIMEOUT, srv.cfg.timeout, MHD_OPTION_CONNECTION_LIMIT,
+        srv.cfg.max_connections, MHD_OPTION_PER_IP_CONNECTION_LIMIT, srv.cfg.max_per_ip,
+        MHD_OPTION_NOTIFY_COMPLETED, svc_completed, &srv, MHD_OPTION_NOTIFY_CONNECTION,
+        svc_conn_notify, &srv, MHD_OPTION_UNESCAPE_CALLBACK, svc_unescape, &srv,
+        MHD_OPTION_STRICT_FOR_CLIENT, 1, /* HTTP/1.1 without Host: 400 */
         MHD_OPTION_CONNECTION_MEMORY_LIMIT, (size_t)SVC_CONNECTION_MEMORY,
         /* the TLS files; without TLS the list ends here instead */
         tls_cert != NULL ? MHD_OPTION_HTTPS_MEM_CERT : MHD_OPTION_END, tls_cert,

@@ -29,9 +29,10 @@ H48 = [{"type": "harmonic", "amplitude": 1.0, "angular_frequency": 2000.0 + 37 *
 # about 2.5 ms a sample (t_s near 12 s under 48 fast harmonics): 10 s of work on one core
 STUDY = json.dumps(dict(BASE, loads={"vehicle": [5] + H48, "drag": 1, "control": 6.2}, samples=0, horizon=600,
                         tolerances=[{"parameter": "/loads/control", "minus": 0.05, "plus": 0.05}], count=4000)).encode()
-# 1000 plans of about 2 ms each
-BATCH = json.dumps({"plans": [dict(BASE, loads={"vehicle": [5] + H16, "drag": 1, "control": 6.8 + 0.0001 * i},
-                                   samples=11, horizon=600) for i in range(1000)]}).encode()
+H8 = H16[:8]
+# 1000 plans (the batch limit) in 0.83 MB (under the 1 MiB body limit), about 9 ms each
+BATCH = json.dumps({"plans": [dict(BASE, loads={"vehicle": [5] + H8, "drag": 1, "control": 6.8 + 0.0001 * i},
+                                   samples=11, horizon=600) for i in range(1000)]}, separators=(",", ":")).encode()
 
 
 def request(path, body):
@@ -105,10 +106,16 @@ class Load(threading.Thread):
 
     def run(self):
         s = self.srv.connect()
-        while not self.stopped.is_set():
-            s.sendall(request(self.path, self.body))
-            self.started_work.set()
-            read_response(s)
+        try:
+            while not self.stopped.is_set():
+                s.sendall(request(self.path, self.body))
+                self.started_work.set()
+                if not read_response(s).startswith(b"HTTP/1.1 200") and not self.stopped.is_set():
+                    print("the load %s was refused: the figures below do not measure it" % self.path.decode(),
+                          file=sys.stderr)
+                    break
+        except OSError:
+            pass  # the server stopped at the end of the scenario
         s.close()
 
 
@@ -157,9 +164,14 @@ def scenario(threads, name, setup):
         c0, w0 = srv.cpu_s(), time.monotonic()
         lat, failed = measure(srv, conns, WINDOW)
         cpu = (srv.cpu_s() - c0) / (time.monotonic() - w0)
+        # the server's own use of the cores under the load alone: the measuring client above
+        # takes part of a core itself on a 2-core machine
+        c0, w0 = srv.cpu_s(), time.monotonic()
+        time.sleep(2.0)
+        alone = (srv.cpu_s() - c0) / (time.monotonic() - w0)
         for l in loads:
             l.stopped.set()
-        return idle, lat, failed, cpu
+        return idle, lat, failed, cpu, alone
     finally:
         srv.stop()
 
@@ -190,15 +202,17 @@ SCENARIOS = [("a 10 s tolerance study", "study", 0.050), ("a large batch (1000 p
 
 print("Isolation: a small plan (3-harmonic, samples 0) from a second client, %g s per scenario, "
       "its two keep-alive connections opened first" % WINDOW)
-print("%-44s %7s | %9s %9s | %9s %9s %6s %6s | %8s  %s" % ("load", "threads", "idle p50", "idle p99", "p50", "p99",
-                                                       "plans", "failed", "CPU/wall", "target"))
+print("CPU/wall is the server's CPU time over wall time while the client measures; 'alone' is the same for")
+print("2 s of the load alone (the measuring client takes part of a core itself)")
+print("%-44s %7s | %9s %9s | %9s %9s %6s %6s | %8s %6s  %s" % ("load", "threads", "idle p50", "idle p99", "p50", "p99",
+                                                       "plans", "failed", "CPU/wall", "alone", "target"))
 for threads in (1, 2):
     for name, kind, target in SCENARIOS:
-        idle, lat, failed, cpu = scenario(threads, name, loads_of(kind))
+        idle, lat, failed, cpu, alone = scenario(threads, name, loads_of(kind))
         note = "p99 <= %g ms" % (target * 1000)
         if kind == "three":
-            note += ", CPU/wall >= 1.7 at 2 threads"
-        print("%-44s %7d | %7.2f ms %7.2f ms | %7.2f ms %7.2f ms %6d %6d | %8.2f  %s" % (
+            note += ", alone >= 1.7 at 2 threads"
+        print("%-44s %7d | %7.2f ms %7.2f ms | %7.2f ms %7.2f ms %6d %6d | %8.2f %6.2f  %s" % (
             name, threads, pct(idle, 50) * 1e3, pct(idle, 99) * 1e3, pct(lat, 50) * 1e3, pct(lat, 99) * 1e3,
-            len(lat), failed, cpu, note))
+            len(lat), failed, cpu, alone, note))
         sys.stdout.flush()
