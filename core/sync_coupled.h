@@ -56,7 +56,7 @@
  * few 1e-7 relative (3.4e-7 at most over 16 random cases), the heat within 7e-7 relative, the
  * peak surface temperature within 1e-4 K. The angles, the heat and the force's integral are
  * integrals of the flow over its accepted points (quintic Hermite pieces for the speeds from
- * their first and second derivatives, cubic for the temperatures; 5-point Gauss-Legendre), not
+ * their first and second derivatives, cubic for the temperatures; 3-point Gauss-Legendre), not
  * states of the integrator; a trajectory's instants are the same pieces.
  *
  * What is guaranteed about "first": t_s is the first zero of the slip s = w_3 - w_1 that the

@@ -11,19 +11,19 @@
  * Hermite interpolation: quintic for the speeds (values, rates and their rates, which the model
  * gives in closed form), cubic for the temperatures; it needs none of CVODE's interpolation calls
  * but at kinks. The heat, the loads' work, the force's integral and the angles are integrals of
- * functions of the flow, taken from these pieces by 5-point Gauss-Legendre quadrature (exact for
- * the speeds' quintics) rather than integrated as states whose tolerances would drive the step
- * size. Kinks of the right side lie on points (the integration begins again there), never inside
+ * functions of the flow, taken from these pieces by 3-point Gauss-Legendre quadrature (exact for
+ * the speeds' quintics, so for the angles; for the heat, a smooth function within a piece, its
+ * error is of the sixth order in the step, below 1e-12 relative at the integrator's steps: five
+ * points changed the brass example's heat by 2e-13 and cost two point evaluations more a step)
+ * rather than integrated as states whose tolerances would drive the step size. Kinks of the right side lie on points (the integration begins again there), never inside
  * a piece, and a kink's point is kept twice: with its left and its right derivatives.
  */
 
-static const double gl_x[5] = {
-    -0.906179845938663992797626878299393, -0.538469310105683091036314420700208, 0.0,
-    0.538469310105683091036314420700208, 0.906179845938663992797626878299393};
-static const double gl_w[5] = {
-    0.236926885056189087514264040719918, 0.478628670499366468041291514835638,
-    0.568888888888888888888888888888889, 0.478628670499366468041291514835638,
-    0.236926885056189087514264040719918};
+static const double gl_x[3] = {-0.774596669241483377035853079956480, 0.0,
+                               0.774596669241483377035853079956480};
+static const double gl_w[3] = {0.555555555555555555555555555555556,
+                               0.888888888888888888888888888888889,
+                               0.555555555555555555555555555555556};
 
 void sync_history_add(ode_history *h, const ode_ctx *c, double t, const double *y,
                       const ode_rates *r) {
@@ -124,7 +124,7 @@ static void integrate_piece(const ode_history *h, const ode_ctx *c, size_t k, do
     for (int q = 0; q < NQ; q++) {
         out[q] = 0.0;
     }
-    for (int j = 0; j < 5; j++) {
+    for (int j = 0; j < 3; j++) {
         double t = mid + half * gl_x[j], x[ODE_HISTORY_COMPONENTS];
         eval_piece(h, k, t, x);
         ode_point pt;

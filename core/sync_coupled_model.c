@@ -106,10 +106,18 @@ void sync_ode_point(const ode_ctx *c, double t, double w1, double w3, double ts,
         *pt = c->cache;
         return;
     }
-    pt->fa = c->scale * sync_profile_level(&c->force, 0, t, false);
+    if (c->cached && c->np == 0 && c->cache_at[0] == t) {
+        /* the loads and the force depend on t alone: CVODE's Newton iterations, the Jacobian and
+         * the root functions ask at one t for several states */
+        pt->fa = c->cache.fa;
+        pt->mv = c->cache.mv;
+        pt->md = c->cache.md;
+    } else {
+        pt->fa = c->scale * sync_profile_level(&c->force, 0, t, false);
+        pt->mv = sync_profile_level(&c->vehicle, 0, t, false);
+        pt->md = sync_profile_level(&c->drag, 0, t, false);
+    }
     pt->fplus = pt->fa > 0.0 ? pt->fa : 0.0;
-    pt->mv = sync_profile_level(&c->vehicle, 0, t, false);
-    pt->md = sync_profile_level(&c->drag, 0, t, false);
     pt->slip = w3 - w1;
     pt->ts = ts;
     pt->v = c->radius * fabs(pt->slip);

@@ -11,6 +11,10 @@
 typedef struct {
     ode_ctx *c;
     void **mem; /* where the CVODE memory is (set after the solver is made) */
+    /* B^-1 = 1/(1 - gamma d) and V_k = B^-1 u_k depend on gamma alone (d and u are the model's
+     * constants) while no parameter is perturbed: kept for the gamma they were made for */
+    bool have;
+    double gamma, inv[MAX_STATES], v1[MAX_STATES], v2[MAX_STATES];
 } solver_content;
 
 static SUNLinearSolver_Type solver_type(SUNLinearSolver s) {
@@ -46,17 +50,24 @@ static int solver_solve(SUNLinearSolver s, SUNMatrix a, N_Vector xv, N_Vector bv
     sync_ode_jacobian(c, t, N_VGetArrayPointer(yv), d, u1, a1, u2, a2);
     const double *b = N_VGetArrayPointer(bv);
     double *x = N_VGetArrayPointer(xv);
+    if (!sc->have || sc->gamma != gamma || c->np > 0) {
+        for (size_t k = 0; k < n; k++) {
+            sc->inv[k] = 1.0 / (1.0 - gamma * d[k]);
+            sc->v1[k] = sc->inv[k] * u1[k];
+            sc->v2[k] = sc->inv[k] * u2[k];
+        }
+        sc->have = c->np == 0;
+        sc->gamma = gamma;
+    }
+    const double *v1 = sc->v1, *v2 = sc->v2; /* V_1, V_2 */
     double c11 = 1.0, c12 = 0.0, c21 = 0.0, c22 = 1.0, r1 = 0.0, r2 = 0.0;
     for (size_t k = 0; k < n; k++) {
-        double inv = 1.0 / (1.0 - gamma * d[k]);
-        double y0 = inv * b[k], v1 = inv * u1[k], v2 = inv * u2[k];
+        double y0 = sc->inv[k] * b[k];
         x[k] = y0;
-        u1[k] = v1; /* V_1, V_2 in place */
-        u2[k] = v2;
-        c11 -= gamma * a1[k] * v1;
-        c12 -= gamma * a1[k] * v2;
-        c21 -= gamma * a2[k] * v1;
-        c22 -= gamma * a2[k] * v2;
+        c11 -= gamma * a1[k] * v1[k];
+        c12 -= gamma * a1[k] * v2[k];
+        c21 -= gamma * a2[k] * v1[k];
+        c22 -= gamma * a2[k] * v2[k];
         r1 += a1[k] * y0;
         r2 += a2[k] * y0;
     }
@@ -66,7 +77,7 @@ static int solver_solve(SUNLinearSolver s, SUNMatrix a, N_Vector xv, N_Vector bv
     }
     double s1 = (c22 * r1 - c12 * r2) / det, s2 = (c11 * r2 - c21 * r1) / det;
     for (size_t k = 0; k < n; k++) {
-        x[k] += gamma * (u1[k] * s1 + u2[k] * s2);
+        x[k] += gamma * (v1[k] * s1 + v2[k] * s2);
         if (!isfinite(x[k])) {
             return SUNLS_PACKAGE_FAIL_REC;
         }
@@ -91,7 +102,7 @@ SUNLinearSolver sync_ode_solver(SUNContext sunctx, ode_ctx *c, void **mem) {
         SUNLinSolFreeEmpty(s);
         return NULL;
     }
-    *sc = (solver_content){.c = c, .mem = mem};
+    *sc = (solver_content){.c = c, .mem = mem, .have = false};
     s->content = sc;
     s->ops->gettype = solver_type;
     s->ops->getid = solver_id;

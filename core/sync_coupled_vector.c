@@ -9,7 +9,10 @@
  * coupled solve's time. N_Vector is SUNDIALS's documented extension point: these are the same
  * operations on the same serial vectors (NV_CONTENT_S), each loop here at -O2; the serial
  * implementation keeps the rest (clone, destroy, the rare norms). Clones copy the table, so every
- * vector CVODE makes from ours uses them too.
+ * vector CVODE makes from ours uses them too. The element-wise loops take two elements a step,
+ * both read before either is written: exact for the in-place calls CVODE makes (z == x or y), and
+ * paired into SSE2 instructions by -O2 (it does not vectorise a plain loop that may alias). Sums
+ * keep their order, so every result is bit for bit the plain loop's.
  */
 
 static double *data(N_Vector v) {
@@ -23,7 +26,13 @@ static sunindextype length(N_Vector v) {
 static void linear_sum(realtype a, N_Vector x, realtype b, N_Vector y, N_Vector z) {
     const double *xd = data(x), *yd = data(y);
     double *zd = data(z);
-    for (sunindextype i = 0, n = length(x); i < n; i++) {
+    sunindextype i = 0, n = length(x);
+    for (; i + 1 < n; i += 2) {
+        double x0 = xd[i], x1 = xd[i + 1], y0 = yd[i], y1 = yd[i + 1];
+        zd[i] = a * x0 + b * y0;
+        zd[i + 1] = a * x1 + b * y1;
+    }
+    for (; i < n; i++) {
         zd[i] = a * xd[i] + b * yd[i];
     }
 }
@@ -38,7 +47,13 @@ static void constant(realtype c, N_Vector z) {
 static void product(N_Vector x, N_Vector y, N_Vector z) {
     const double *xd = data(x), *yd = data(y);
     double *zd = data(z);
-    for (sunindextype i = 0, n = length(x); i < n; i++) {
+    sunindextype i = 0, n = length(x);
+    for (; i + 1 < n; i += 2) {
+        double x0 = xd[i], x1 = xd[i + 1], y0 = yd[i], y1 = yd[i + 1];
+        zd[i] = x0 * y0;
+        zd[i + 1] = x1 * y1;
+    }
+    for (; i < n; i++) {
         zd[i] = xd[i] * yd[i];
     }
 }
@@ -46,7 +61,13 @@ static void product(N_Vector x, N_Vector y, N_Vector z) {
 static void quotient(N_Vector x, N_Vector y, N_Vector z) {
     const double *xd = data(x), *yd = data(y);
     double *zd = data(z);
-    for (sunindextype i = 0, n = length(x); i < n; i++) {
+    sunindextype i = 0, n = length(x);
+    for (; i + 1 < n; i += 2) {
+        double x0 = xd[i], x1 = xd[i + 1], y0 = yd[i], y1 = yd[i + 1];
+        zd[i] = x0 / y0;
+        zd[i + 1] = x1 / y1;
+    }
+    for (; i < n; i++) {
         zd[i] = xd[i] / yd[i];
     }
 }
@@ -54,7 +75,13 @@ static void quotient(N_Vector x, N_Vector y, N_Vector z) {
 static void scale(realtype c, N_Vector x, N_Vector z) {
     const double *xd = data(x);
     double *zd = data(z);
-    for (sunindextype i = 0, n = length(x); i < n; i++) {
+    sunindextype i = 0, n = length(x);
+    for (; i + 1 < n; i += 2) {
+        double x0 = xd[i], x1 = xd[i + 1];
+        zd[i] = c * x0;
+        zd[i + 1] = c * x1;
+    }
+    for (; i < n; i++) {
         zd[i] = c * xd[i];
     }
 }
@@ -70,7 +97,13 @@ static void absolute(N_Vector x, N_Vector z) {
 static void inverse(N_Vector x, N_Vector z) {
     const double *xd = data(x);
     double *zd = data(z);
-    for (sunindextype i = 0, n = length(x); i < n; i++) {
+    sunindextype i = 0, n = length(x);
+    for (; i + 1 < n; i += 2) {
+        double x0 = xd[i], x1 = xd[i + 1];
+        zd[i] = 1.0 / x0;
+        zd[i + 1] = 1.0 / x1;
+    }
+    for (; i < n; i++) {
         zd[i] = 1.0 / xd[i];
     }
 }
@@ -165,7 +198,18 @@ static booleantype inverse_test(N_Vector x, N_Vector z) {
 static int linear_combination(int nv, realtype *c, N_Vector *x, N_Vector z) {
     double *zd = data(z);
     sunindextype n = length(z);
-    for (sunindextype i = 0; i < n; i++) {
+    sunindextype i = 0;
+    for (; i + 1 < n; i += 2) {
+        double s0 = 0.0, s1 = 0.0;
+        for (int k = 0; k < nv; k++) {
+            const double *xk = data(x[k]);
+            s0 += c[k] * xk[i];
+            s1 += c[k] * xk[i + 1];
+        }
+        zd[i] = s0;
+        zd[i + 1] = s1;
+    }
+    for (; i < n; i++) {
         double s = 0.0;
         for (int k = 0; k < nv; k++) {
             s += c[k] * data(x[k])[i];
@@ -181,7 +225,13 @@ static int scale_add_multi(int nv, realtype *a, N_Vector x, N_Vector *y, N_Vecto
     for (int k = 0; k < nv; k++) {
         const double *yd = data(y[k]);
         double *zd = data(z[k]);
-        for (sunindextype i = 0; i < n; i++) {
+        sunindextype i = 0;
+        for (; i + 1 < n; i += 2) {
+            double x0 = xd[i], x1 = xd[i + 1], y0 = yd[i], y1 = yd[i + 1];
+            zd[i] = a[k] * x0 + y0;
+            zd[i + 1] = a[k] * x1 + y1;
+        }
+        for (; i < n; i++) {
             zd[i] = a[k] * xd[i] + yd[i];
         }
     }
