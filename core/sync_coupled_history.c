@@ -15,8 +15,9 @@
  * the speeds' quintics, so for the angles; for the heat, a smooth function within a piece, its
  * error is of the sixth order in the step, below 1e-12 relative at the integrator's steps: five
  * points changed the brass example's heat by 2e-13 and cost two point evaluations more a step)
- * rather than integrated as states whose tolerances would drive the step size. Kinks of the right side lie on points (the integration begins again there), never inside
- * a piece, and a kink's point is kept twice: with its left and its right derivatives.
+ * rather than integrated as states whose tolerances would drive the step size. Kinks of the right
+ * side lie on points (the integration begins again there), never inside a piece, and a kink's point
+ * is kept twice: with its left and its right derivatives.
  */
 
 static const double gl_x[3] = {-0.774596669241483377035853079956480, 0.0,
