@@ -181,24 +181,21 @@ int sync_ode_rhs(realtype t, N_Vector yv, N_Vector ydot, void *data) {
  * grad M_c / J_1 and -grad M_c / J_3, the temperatures' rows multiples of grad P, plus the
  * diagonal of the cooling and the kernel's rates.
  */
-void sync_ode_jacobian(const ode_ctx *c, double t, const double *y, double *d, double *u1,
-                       double *a1, double *u2, double *a2) {
+void sync_ode_gradient(const ode_ctx *c, double t, const double *y, ode_gradient *g) {
     ode_point pt;
     sync_ode_point(c, t, y[Y_W1], y[Y_W3], sync_ode_surface(c, y), &pt);
     double sg = pt.slip >= 0.0 ? 1.0 : -1.0;
-    double dmc_dw3 = pt.k * pt.mu.d_speed * c->radius * sg, dmc_dw1 = -dmc_dw3;
-    double dmc_dt = c->thermal ? pt.k * pt.mu.d_temperature : 0.0;
+    g->dmc_dw3 = pt.k * pt.mu.d_speed * c->radius * sg;
+    g->dmc_dw1 = -g->dmc_dw3;
+    g->dmc_dt = c->thermal ? pt.k * pt.mu.d_temperature : 0.0;
+    g->slip = pt.slip;
+    g->mc = pt.mc;
+}
+
+void sync_ode_jacobian_constant(const ode_ctx *c, double *d, double *u2) {
     for (size_t k = 0; k < c->iq; k++) {
-        d[k] = u1[k] = u2[k] = 0.0;
-        a1[k] = dmc_dt;
-        a2[k] = dmc_dt * pt.slip;
+        d[k] = u2[k] = 0.0;
     }
-    a1[Y_W1] = dmc_dw1;
-    a1[Y_W3] = dmc_dw3;
-    a2[Y_W1] = dmc_dw1 * pt.slip - pt.mc;
-    a2[Y_W3] = dmc_dw3 * pt.slip + pt.mc;
-    u1[Y_W1] = 1.0 / c->j1;
-    u1[Y_W3] = -1.0 / c->j3;
     if (c->thermal) {
         u2[Y_TB] = c->share / c->mc;
         d[Y_TB] = -c->ha / c->mc;

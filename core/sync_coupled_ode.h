@@ -109,10 +109,20 @@ typedef struct {
 /* The point and the time derivatives of T_s, mu and P along the flow at (t, y). */
 void sync_ode_rates(const ode_ctx *c, double t, const double *y, ode_rates *r);
 
-/* The structure of the Jacobian of the right side at (t, y): J = diag(d) + u1 a1^T + u2 a2^T
- * (u1, u2 fixed by the model; a1 = grad M_c, a2 = grad P), each c->ny long. */
-void sync_ode_jacobian(const ode_ctx *c, double t, const double *y, double *d, double *u1,
-                       double *a1, double *u2, double *a2);
+/* The Jacobian of the right side at (t, y) is J = diag(d) + u1 a1^T + u2 a2^T, each c->ny long:
+ * a1 = grad M_c, a2 = grad P = s grad M_c + M_c grad s; u1 = (1/J_1, -1/J_3) on the speeds, u2
+ * = (gamma/(m c), c_f w_j) on the temperatures; d = (0, 0, -h A_h/(m c), -lambda_j). grad M_c is
+ * (dM_c/dw_1, dM_c/dw_3) on the speeds and dM_c/dT_s on every temperature state (T_s is their
+ * sum): the numbers that vary, here. */
+typedef struct {
+    double dmc_dw1, dmc_dw3, dmc_dt; /* N*m s/rad, N*m s/rad, N*m/K */
+    double slip, mc;                 /* s (rad/s) and M_c (N*m) at the point */
+} ode_gradient;
+
+/* grad M_c, s and M_c at (t, y). */
+void sync_ode_gradient(const ode_ctx *c, double t, const double *y, ode_gradient *g);
+/* The Jacobian's constant parts: d and u2 (c->ny each). */
+void sync_ode_jacobian_constant(const ode_ctx *c, double *d, double *u2);
 
 /* CVODE's callbacks: the right side and the root functions. */
 int sync_ode_rhs(realtype t, N_Vector y, N_Vector ydot, void *data);

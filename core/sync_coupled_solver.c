@@ -11,10 +11,11 @@
 typedef struct {
     ode_ctx *c;
     void **mem; /* where the CVODE memory is (set after the solver is made) */
-    /* B^-1 = 1/(1 - gamma d) and V_k = B^-1 u_k depend on gamma alone (d and u are the model's
-     * constants) while no parameter is perturbed: kept for the gamma they were made for */
+    /* what depends on gamma alone while no parameter is perturbed (the diagonal and u_1, u_2 are
+     * the model's constants), kept for the gamma it was made for: B^-1, V_2 = B^-1 u_2 and the
+     * sum of V_2 (V_1 = u_1: the speeds' diagonal is 0) */
     bool have;
-    double gamma, inv[MAX_STATES], v1[MAX_STATES], v2[MAX_STATES];
+    double gamma, inv[MAX_STATES], v2[MAX_STATES], v2_sum;
 } solver_content;
 
 static SUNLinearSolver_Type solver_type(SUNLinearSolver s) {
@@ -27,10 +28,27 @@ static SUNLinearSolver_ID solver_id(SUNLinearSolver s) {
     return SUNLINEARSOLVER_CUSTOM;
 }
 
+/* B^-1, V_2 and its sum for gamma, from the constant parts of the Jacobian. */
+static void solver_prepare(solver_content *sc, const ode_ctx *c, double gamma) {
+    double d[MAX_STATES], u2[MAX_STATES];
+    sync_ode_jacobian_constant(c, d, u2);
+    sc->v2_sum = 0.0;
+    for (size_t k = 0; k < c->iq; k++) {
+        sc->inv[k] = 1.0 / (1.0 - gamma * d[k]);
+        sc->v2[k] = sc->inv[k] * u2[k];
+        sc->v2_sum += k >= Y_TB ? sc->v2[k] : 0.0;
+    }
+    sc->have = c->np == 0;
+    sc->gamma = gamma;
+}
+
 /*
  * (I - gamma J) x = b with J = D + u1 a1^T + u2 a2^T at the current iterate: with B = I - gamma D,
  * V_k = B^-1 u_k and C = I - gamma [a_i . V_k], x = B^-1 b + gamma (V_1 s_1 + V_2 s_2) where
- * C s = (a_1 . B^-1 b, a_2 . B^-1 b).
+ * C s = (a_1 . B^-1 b, a_2 . B^-1 b). The structure makes it a few operations a state: u_1 and
+ * D's speed entries live on the speeds alone (D is 0 there, so V_1 = u_1), u_2 on the
+ * temperatures alone, and past the speeds a_1 = dM_c/dT_s and a_2 = s dM_c/dT_s are one number
+ * each (T_s is the sum of the temperature states).
  */
 static int solver_solve(SUNLinearSolver s, SUNMatrix a, N_Vector xv, N_Vector bv, realtype tol) {
     (void)a;
@@ -45,39 +63,41 @@ static int solver_solve(SUNLinearSolver s, SUNMatrix a, N_Vector xv, N_Vector bv
         return SUNLS_MEM_FAIL;
     }
     sync_ode_unpack(c);
-    size_t n = c->iq;
-    double d[MAX_STATES], u1[MAX_STATES], a1[MAX_STATES], u2[MAX_STATES], a2[MAX_STATES];
-    sync_ode_jacobian(c, t, N_VGetArrayPointer(yv), d, u1, a1, u2, a2);
+    if (!sc->have || sc->gamma != gamma || c->np > 0) {
+        solver_prepare(sc, c, gamma);
+    }
+    ode_gradient g;
+    sync_ode_gradient(c, t, N_VGetArrayPointer(yv), &g);
     const double *b = N_VGetArrayPointer(bv);
     double *x = N_VGetArrayPointer(xv);
-    if (!sc->have || sc->gamma != gamma || c->np > 0) {
-        for (size_t k = 0; k < n; k++) {
-            sc->inv[k] = 1.0 / (1.0 - gamma * d[k]);
-            sc->v1[k] = sc->inv[k] * u1[k];
-            sc->v2[k] = sc->inv[k] * u2[k];
-        }
-        sc->have = c->np == 0;
-        sc->gamma = gamma;
+    size_t n = c->iq;
+    /* the speeds' rows: a_1 = (dM_c/dw_1, dM_c/dw_3), a_2 = grad P there */
+    double a1_1 = g.dmc_dw1, a1_3 = g.dmc_dw3;
+    double a2_1 = g.dmc_dw1 * g.slip - g.mc, a2_3 = g.dmc_dw3 * g.slip + g.mc;
+    double v1_1 = 1.0 / c->j1, v1_3 = -1.0 / c->j3;
+    double rest = 0.0; /* the sum of B^-1 b over the temperatures */
+    for (size_t k = Y_TB; k < n; k++) {
+        x[k] = sc->inv[k] * b[k];
+        rest += x[k];
     }
-    const double *v1 = sc->v1, *v2 = sc->v2; /* V_1, V_2 */
-    double c11 = 1.0, c12 = 0.0, c21 = 0.0, c22 = 1.0, r1 = 0.0, r2 = 0.0;
-    for (size_t k = 0; k < n; k++) {
-        double y0 = sc->inv[k] * b[k];
-        x[k] = y0;
-        c11 -= gamma * a1[k] * v1[k];
-        c12 -= gamma * a1[k] * v2[k];
-        c21 -= gamma * a2[k] * v1[k];
-        c22 -= gamma * a2[k] * v2[k];
-        r1 += a1[k] * y0;
-        r2 += a2[k] * y0;
-    }
+    double y1 = b[Y_W1], y3 = b[Y_W3];
+    double c11 = 1.0 - gamma * (a1_1 * v1_1 + a1_3 * v1_3);
+    double c12 = -gamma * g.dmc_dt * sc->v2_sum;
+    double c21 = -gamma * (a2_1 * v1_1 + a2_3 * v1_3);
+    double c22 = 1.0 - gamma * g.dmc_dt * g.slip * sc->v2_sum;
+    double r1 = a1_1 * y1 + a1_3 * y3 + g.dmc_dt * rest;
+    double r2 = a2_1 * y1 + a2_3 * y3 + g.dmc_dt * g.slip * rest;
     double det = c11 * c22 - c12 * c21;
     if (!(fabs(det) > 0.0) || !isfinite(det)) {
         return SUNLS_PACKAGE_FAIL_REC; /* CVODE retries with a smaller step */
     }
     double s1 = (c22 * r1 - c12 * r2) / det, s2 = (c11 * r2 - c21 * r1) / det;
+    x[Y_W1] = y1 + gamma * v1_1 * s1;
+    x[Y_W3] = y3 + gamma * v1_3 * s1;
+    for (size_t k = Y_TB; k < n; k++) {
+        x[k] += gamma * sc->v2[k] * s2;
+    }
     for (size_t k = 0; k < n; k++) {
-        x[k] += gamma * (v1[k] * s1 + v2[k] * s2);
         if (!isfinite(x[k])) {
             return SUNLS_PACKAGE_FAIL_REC;
         }
