@@ -11,8 +11,9 @@
  * implementation keeps the rest (clone, destroy, the rare norms). Clones copy the table, so every
  * vector CVODE makes from ours uses them too. The element-wise loops take two elements a step,
  * both read before either is written: exact for the in-place calls CVODE makes (z == x or y), and
- * paired into SSE2 instructions by -O2 (it does not vectorise a plain loop that may alias). Sums
- * keep their order, so every result is bit for bit the plain loop's.
+ * paired into SSE2 instructions by -O2 (it does not vectorise a plain loop that may alias): bit
+ * for bit the plain loop's results. The weighted sum of squares (every error norm) adds even and
+ * odd elements apart, two chains of additions instead of one: a different rounding, no less exact.
  */
 
 static double *data(N_Vector v) {
@@ -136,12 +137,18 @@ static realtype max_norm(N_Vector x) {
 
 static realtype weighted_square_sum(N_Vector x, N_Vector w) {
     const double *xd = data(x), *wd = data(w);
-    double s = 0.0;
-    for (sunindextype i = 0, n = length(x); i < n; i++) {
-        double p = xd[i] * wd[i];
-        s += p * p;
+    double s0 = 0.0, s1 = 0.0;
+    sunindextype i = 0, n = length(x);
+    for (; i + 1 < n; i += 2) {
+        double p0 = xd[i] * wd[i], p1 = xd[i + 1] * wd[i + 1];
+        s0 += p0 * p0;
+        s1 += p1 * p1;
     }
-    return s;
+    for (; i < n; i++) {
+        double p = xd[i] * wd[i];
+        s0 += p * p;
+    }
+    return s0 + s1;
 }
 
 static realtype wrms_norm(N_Vector x, N_Vector w) {

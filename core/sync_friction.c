@@ -63,6 +63,20 @@ static sync_mu table_eval(const sync_friction *f, double v, double T, double p) 
     }
     /* the corners of the cell: 2 per axis that has two points or more */
     size_t dv = nv > 1, dt = nt > 1, dp = np > 1;
+    if (!dp) { /* no pressure axis (the usual table): the same sums without its weight of 1 */
+        const double *row = f->value + it * nv + iv;
+        for (size_t b = 0; b <= dt; b++, row += nv) {
+            double wt = b ? ut : 1.0 - ut, gt = b ? ht : -ht;
+            for (size_t c = 0; c <= dv; c++) {
+                double wv = c ? uv : 1.0 - uv, gv = c ? hv : -hv;
+                double x = row[c];
+                r.mu += wt * wv * x;
+                r.d_speed += wt * gv * x;
+                r.d_temperature += gt * wv * x;
+            }
+        }
+        return r;
+    }
     for (size_t a = 0; a <= dp; a++) {
         double wp = a ? up : 1.0 - up, gp = a ? hp : -hp;
         for (size_t b = 0; b <= dt; b++) {
