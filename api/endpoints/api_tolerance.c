@@ -1,5 +1,5 @@
 /* api_tolerance.c - POST /v1/tolerance: t_s and the design checks under parameter scatter. */
-#include "api_endpoints.h"
+#include "api_tolerance.h"
 
 #include <cjson/cJSON.h>
 #include <math.h>
@@ -7,251 +7,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef struct {
-    const char *parameter;
-    double minus, plus;
-    bool normal;
-    double nominal;
-} tolerance;
-
-/* Why a sample fails; t_s may still exist (a design check failed). */
-enum {
-    FAIL_NO_ROOT,
-    FAIL_CONTROL_ABOVE_MAX,
-    FAIL_WORK_LIMIT,
-    FAIL_INVALID,
-    FAIL_OUT_OF_RANGE,
-    FAIL_BLOCKER,
-    FAIL_ENERGY,
-    FAIL_POWER,
-    FAIL_PRESSURE,
-    FAIL_TIME_BUDGET,
-    FAIL_SURFACE, /* the coupled model's: over the surface temperature limit */
-    FAIL_SLIPS,   /* the coupled model's: the cone cannot hold after t_s */
-    FAIL_CLASH,   /* the failures of a shift (a study of shifts only) */
-    FAIL_NOT_ENGAGED,
-    FAIL_STALL,
-    FAIL_BUMP_HIGH,
-    FAIL_KINDS
-};
-#define FAIL_PLAN_KINDS (FAIL_TIME_BUDGET + 1) /* those every study of plans counts */
-static const char *const fail_names[FAIL_KINDS] = {
-    "no_root",      "control_above_max",     "work_limit",           "invalid",
-    "out_of_range", "blocker_indexes_early", "energy_per_area",      "power_per_area",
-    "pressure",     "time_budget",           "surface_temperature",  "cone_slips_after_sync",
-    "clash",        "not_engaged",           "tooth_on_tooth_stall", "second_bump_high"};
-
-typedef struct {
-    tolerance tol[API_MAX_TOLERANCES];
-    size_t m;
-    size_t dims; /* of the hypercube: m, and one more for a shift's uniform dog position */
-    bool corners;
-    size_t count;
-    uint64_t seed;
-} study;
-
-static bool decode_study(api_request_ctx *c, const cJSON *root, study *s) {
-    api_decoder *d = &c->dec;
-    *s = (study){.count = 1000, .seed = 1};
-    const cJSON *tols = cJSON_GetObjectItemCaseSensitive(root, "tolerances");
-    const cJSON *method = cJSON_GetObjectItemCaseSensitive(root, "method");
-    const cJSON *count = cJSON_GetObjectItemCaseSensitive(root, "count");
-    const cJSON *seed = cJSON_GetObjectItemCaseSensitive(root, "seed");
-    bool ok = true;
-    if (method != NULL) {
-        if (cJSON_IsString(method) && strcmp(method->valuestring, "corners") == 0) {
-            s->corners = true;
-        } else if (!(cJSON_IsString(method) &&
-                     strcmp(method->valuestring, "latin_hypercube") == 0)) {
-            api_problem_add(d->problems, "/method", "must be latin_hypercube or corners");
-            ok = false;
-        }
-    }
-    if (count != NULL) {
-        double n = count->valuedouble;
-        if (s->corners) {
-            api_problem_add(d->problems, "/count",
-                            "must be left out with corners (all 2^m vertices are solved)");
-            ok = false;
-        } else if (!api_json_integral(count) || n < 1 ||
-                   n > (double)c->lim->max_tolerance_samples) {
-            api_problem_add(d->problems, "/count",
-                            "must be an integer from 1 to %zu (max-tolerance-samples)",
-                            c->lim->max_tolerance_samples);
-            ok = false;
-        } else {
-            s->count = (size_t)n;
-        }
-    }
-    if (seed != NULL) {
-        double x = seed->valuedouble;
-        if (!api_json_integral(seed) || x < 0 || x > 9007199254740992.0) {
-            api_problem_add(d->problems, "/seed", "must be an integer from 0 to 2^53");
-            ok = false;
-        } else {
-            s->seed = (uint64_t)x;
-        }
-    }
-    if (!cJSON_IsArray(tols) || cJSON_GetArraySize(tols) < 1 ||
-        cJSON_GetArraySize(tols) > API_MAX_TOLERANCES) {
-        api_problem_add(d->problems, "/tolerances",
-                        tols == NULL ? "is required (an array of 1 to " SYNC_LIMIT_TEXT(
-                                           API_MAX_TOLERANCES) " tolerances)"
-                                     : "must be an array of 1 to " SYNC_LIMIT_TEXT(
-                                           API_MAX_TOLERANCES) " tolerances");
-        return false;
-    }
-    s->m = (size_t)cJSON_GetArraySize(tols);
-    if (s->corners && s->m > API_MAX_CORNER_TOLERANCES) {
-        api_problem_add(
-            d->problems, "/method",
-            "corners takes at most " SYNC_LIMIT_TEXT(
-                API_MAX_CORNER_TOLERANCES) " parameters (2^" SYNC_LIMIT_TEXT(API_MAX_CORNER_TOLERANCES) " vertices); use latin_hypercube");
-        ok = false;
-    }
-    if (s->corners) {
-        s->count = (size_t)1 << s->m;
-        if (s->count > c->lim->max_tolerance_samples) {
-            api_problem_add(d->problems, "/tolerances",
-                            "has 2^%zu corners, more than %zu (max-tolerance-samples)", s->m,
-                            c->lim->max_tolerance_samples);
-            ok = false;
-        }
-    }
-    static const char *const names[] = {"parameter", "minus", "plus", "distribution"};
-    size_t i = 0;
-    const cJSON *t;
-    cJSON_ArrayForEach(t, tols) {
-        char base[32];
-        snprintf(base, sizeof base, "/tolerances/%zu", i);
-        size_t saved = d->path.len;
-        api_buf_puts(&d->path, base);
-        const cJSON *f[4];
-        tolerance *tl = &s->tol[i];
-        if (!api_decode_members(d, t, NULL, names, 4, f)) {
-            ok = false;
-        } else {
-            size_t before = d->problems->count;
-            api_decode_number(d, f[1], "minus", &tl->minus, true, 0.0);
-            api_decode_number(d, f[2], "plus", &tl->plus, true, 0.0);
-            if (d->problems->count == before && !(tl->minus >= 0 && tl->plus >= 0)) {
-                api_decode_problem_at(d, tl->minus < 0 ? "minus" : "plus", "must be at least 0");
-            }
-            if (f[3] != NULL) {
-                if (cJSON_IsString(f[3]) && strcmp(f[3]->valuestring, "normal") == 0) {
-                    tl->normal = true;
-                } else if (!(cJSON_IsString(f[3]) && strcmp(f[3]->valuestring, "uniform") == 0)) {
-                    api_decode_problem_at(d, "distribution", "must be uniform or normal");
-                }
-            }
-            tl->parameter =
-                api_study_bind(d, root, f[0], i, "/tolerances", "cannot point into the tolerances",
-                               "is already toleranced");
-            ok = ok && d->problems->count == before;
-        }
-        api_path_pop(&d->path, saved);
-        i++;
-    }
-    d->n_watch = s->m;
-    return ok;
-}
-
-/* The nominal plan's gradient, as /v1/plan would key it, parsed for lookups. */
-static cJSON *nominal_gradient(api_request *req, const sync_plan *plan,
-                               const sync_coupled_plan *coupled) {
-    api_buf b;
-    api_buf_init(&b);
-    bool was = req->gradient;
-    req->gradient = true;
-    size_t keep = req->samples;
-    req->samples = 0;
-    if (coupled != NULL) {
-        api_encode_coupled(&b, req, coupled, NULL, NULL, NULL);
-    } else {
-        api_encode_plan(&b, req, plan, NULL);
-    }
-    req->gradient = was;
-    req->samples = keep;
-    cJSON *doc = b.failed ? NULL : cJSON_ParseWithLength(b.data, b.len);
-    api_buf_free(&b);
-    cJSON *g = doc ? cJSON_DetachItemFromObjectCaseSensitive(doc, "gradient") : NULL;
-    cJSON_Delete(doc);
-    return g;
-}
-
-/* The standard deviation of a parameter's distribution. */
-static double tol_sd(const tolerance *t) {
-    double w = t->minus + t->plus;
-    return t->normal ? w / 6.0 * sync_truncated_normal_sd() : w / sqrt(12.0);
-}
-
-static void linear_estimate(api_buf *out, const study *s, const cJSON *g, double t_nom,
-                            bool coupled) {
-    double lo = t_nom, hi = t_nom, var = 0.0;
-    double der[API_MAX_TOLERANCES];
-    bool known[API_MAX_TOLERANCES], complete = g != NULL;
-    for (size_t j = 0; j < s->m; j++) {
-        const cJSON *d = g ? cJSON_GetObjectItemCaseSensitive(g, s->tol[j].parameter) : NULL;
-        /* t_s does not depend on the gear's inertia, the angles, the blocker, the limits or
-         * the cones' width (they change the design checks, not the synchronization) */
-        static const char *const none[] = {"/inertia/gear", "/angle0", "/actuation/blocker",
-                                           "/actuation/limits", "/actuation/cones/width"};
-        /* the coupled model's t_s depends on the gear and the width, not on the ring ratio, the
-         * blocker, the limits, the angles, or the sequence of shifts after the first */
-        static const char *const none_coupled[] = {
-            "/speed/ring_ratio", "/angle0", "/actuation/blocker", "/actuation/limits", "/repeat"};
-        const char *const *list = coupled ? none_coupled : none;
-        size_t nlist =
-            coupled ? sizeof none_coupled / sizeof none_coupled[0] : sizeof none / sizeof none[0];
-        bool independent = false;
-        for (size_t k = 0; k < nlist; k++) {
-            independent |= strncmp(s->tol[j].parameter, list[k], strlen(list[k])) == 0;
-        }
-        known[j] = cJSON_IsNumber(d) || independent;
-        der[j] = cJSON_IsNumber(d) ? d->valuedouble : 0.0;
-        if (!known[j]) {
-            complete = false;
-            continue;
-        }
-        double a = -der[j] * s->tol[j].minus, b = der[j] * s->tol[j].plus;
-        lo += fmin(a, b);
-        hi += fmax(a, b);
-        double sd = tol_sd(&s->tol[j]);
-        var += der[j] * der[j] * sd * sd;
-    }
-    api_buf_puts(out, ",\"linear\":{");
-    api_buf_member_number(out, "t_s", t_nom, false);
-    api_buf_puts(out, ",\"worst_case\":{");
-    api_buf_member_number(out, "min", lo, false);
-    api_buf_member_number(out, "max", hi, true);
-    api_buf_putc(out, '}');
-    api_buf_member_number(out, "sd", sqrt(var), true);
-    api_buf_printf(out, ",\"complete\":%s,\"parameters\":[", complete ? "true" : "false");
-    for (size_t j = 0; j < s->m; j++) {
-        double sd = tol_sd(&s->tol[j]);
-        api_buf_puts(out, j ? ",{\"parameter\":" : "{\"parameter\":");
-        api_buf_string(out, s->tol[j].parameter, strlen(s->tol[j].parameter));
-        api_buf_puts(out, ",\"derivative\":");
-        if (known[j]) {
-            api_buf_number(out, der[j]);
-        } else {
-            api_buf_puts(out, "null");
-        }
-        api_buf_member_number(out, "sd", sd, true);
-        api_buf_puts(out, ",\"share\":");
-        if (known[j] && var > 0.0) {
-            api_buf_number(out, der[j] * der[j] * sd * sd / var);
-        } else {
-            api_buf_puts(out, known[j] ? "0" : "null");
-        }
-        api_buf_putc(out, '}');
-    }
-    api_buf_puts(out, "]}");
-}
-
 /* A coupled sample: t_s, the design figures and the peak surface temperature. */
 static sync_status coupled_sample(api_request *req, double *t_s, double *epa, double *safety,
-                                  double *surface, bool fails[FAIL_KINDS]) {
+                                  double *surface, bool fails[API_TOL_FAIL_KINDS]) {
     sync_coupled m = api_coupled_model(req);
     sync_coupled_options o = {
         .horizon = req->opt.horizon, .repeat = req->cp.repeat, .interval = req->cp.interval};
@@ -268,12 +26,12 @@ static sync_status coupled_sample(api_request *req, double *t_s, double *epa, do
     *epa = d.has_area ? d.energy_per_area : (double)NAN;
     *safety = d.has_safety ? d.safety_min : (double)NAN;
     *surface = req->cp.has_thermal ? p.surface_peak_all : (double)NAN;
-    fails[FAIL_BLOCKER] = d.has_blocker && !d.blocks;
-    fails[FAIL_ENERGY] = !d.within_energy;
-    fails[FAIL_POWER] = !d.within_power;
-    fails[FAIL_PRESSURE] = !d.within_pressure;
-    fails[FAIL_SURFACE] = !d.within_surface;
-    fails[FAIL_SLIPS] = !p.holds_all;
+    fails[API_TOL_FAIL_BLOCKER] = d.has_blocker && !d.blocks;
+    fails[API_TOL_FAIL_ENERGY] = !d.within_energy;
+    fails[API_TOL_FAIL_POWER] = !d.within_power;
+    fails[API_TOL_FAIL_PRESSURE] = !d.within_pressure;
+    fails[API_TOL_FAIL_SURFACE] = !d.within_surface;
+    fails[API_TOL_FAIL_SLIPS] = !p.holds_all;
     return SYNC_OK;
 }
 
@@ -281,14 +39,14 @@ static sync_status coupled_sample(api_request *req, double *t_s, double *epa, do
  * coupled model's peak surface temperature (a shift: its own figures into *pt, at `position`
  * (rad) when that is finite, with slot). */
 static void solve_sample(api_study *run, api_study_worker *w, double *t_s, double *epa,
-                         double *safety, double *surface, bool fails[FAIL_KINDS],
+                         double *safety, double *surface, bool fails[API_TOL_FAIL_KINDS],
                          api_shift_slot *slot, api_shift_point *pt, double position) {
     api_request *req = w->req;
     *t_s = *epa = *safety = *surface = NAN;
     bool valid = api_study_revalidate(run, w);
     api_study_item_done(w);
     if (!valid) {
-        fails[FAIL_INVALID] = true;
+        fails[API_TOL_FAIL_INVALID] = true;
         return;
     }
     sync_status st;
@@ -296,10 +54,10 @@ static void solve_sample(api_study *run, api_study_worker *w, double *t_s, doubl
         api_shift_point_solve(req, slot, position, pt);
         st = pt->status;
         *t_s = pt->status == SYNC_OK && pt->has_sync ? pt->t_s : (double)NAN;
-        fails[FAIL_CLASH] = st == SYNC_OK && pt->outcome == SYNC_SHIFT_CLASH;
-        fails[FAIL_NOT_ENGAGED] = st == SYNC_OK && pt->outcome != SYNC_SHIFT_ENGAGED;
-        fails[FAIL_STALL] = st == SYNC_OK && pt->stall;
-        fails[FAIL_BUMP_HIGH] = st == SYNC_OK && pt->bump_high;
+        fails[API_TOL_FAIL_CLASH] = st == SYNC_OK && pt->outcome == SYNC_SHIFT_CLASH;
+        fails[API_TOL_FAIL_NOT_ENGAGED] = st == SYNC_OK && pt->outcome != SYNC_SHIFT_ENGAGED;
+        fails[API_TOL_FAIL_STALL] = st == SYNC_OK && pt->stall;
+        fails[API_TOL_FAIL_BUMP_HIGH] = st == SYNC_OK && pt->bump_high;
     } else if (req->cp.coupled) {
         st = coupled_sample(req, t_s, epa, safety, surface, fails);
         if (st == SYNC_ERR_NO_MEMORY) {
@@ -312,7 +70,7 @@ static void solve_sample(api_study *run, api_study_worker *w, double *t_s, doubl
         if (st == SYNC_OK) {
             sync_design d;
             if (sync_design_solve(&plan, &req->act.a, &d) != SYNC_OK) {
-                fails[FAIL_OUT_OF_RANGE] = true;
+                fails[API_TOL_FAIL_OUT_OF_RANGE] = true;
                 return;
             }
             *t_s = plan.t_s;
@@ -322,13 +80,13 @@ static void solve_sample(api_study *run, api_study_worker *w, double *t_s, doubl
             if (d.has_safety) {
                 *safety = d.safety_min;
             }
-            fails[FAIL_BLOCKER] = d.has_blocker && !d.blocks;
-            fails[FAIL_ENERGY] = !d.within_energy;
-            fails[FAIL_POWER] = !d.within_power;
-            fails[FAIL_PRESSURE] = !d.within_pressure;
+            fails[API_TOL_FAIL_BLOCKER] = d.has_blocker && !d.blocks;
+            fails[API_TOL_FAIL_ENERGY] = !d.within_energy;
+            fails[API_TOL_FAIL_POWER] = !d.within_power;
+            fails[API_TOL_FAIL_PRESSURE] = !d.within_pressure;
             if (d.warnings & SYNC_DESIGN_FORCE_NEGATIVE) { /* the cone cannot pull */
                 *t_s = *epa = *safety = NAN;
-                fails[FAIL_INVALID] = true;
+                fails[API_TOL_FAIL_INVALID] = true;
             }
         }
     } else {
@@ -344,26 +102,26 @@ static void solve_sample(api_study *run, api_study_worker *w, double *t_s, doubl
             *t_s = t;
         }
     }
-    fails[FAIL_NO_ROOT] = st == SYNC_ERR_NO_ROOT;
-    fails[FAIL_CONTROL_ABOVE_MAX] = st == SYNC_ERR_CONTROL_ABOVE_MAX;
-    fails[FAIL_WORK_LIMIT] = st == SYNC_ERR_WORK_LIMIT;
-    fails[FAIL_OUT_OF_RANGE] |= st == SYNC_ERR_RANGE;
-    fails[FAIL_INVALID] |= st == SYNC_ERR_INVALID;
+    fails[API_TOL_FAIL_NO_ROOT] = st == SYNC_ERR_NO_ROOT;
+    fails[API_TOL_FAIL_CONTROL_ABOVE_MAX] = st == SYNC_ERR_CONTROL_ABOVE_MAX;
+    fails[API_TOL_FAIL_WORK_LIMIT] = st == SYNC_ERR_WORK_LIMIT;
+    fails[API_TOL_FAIL_OUT_OF_RANGE] |= st == SYNC_ERR_RANGE;
+    fails[API_TOL_FAIL_INVALID] |= st == SYNC_ERR_INVALID;
 }
 
 typedef struct {
-    const study *s;
+    const api_tolerance_study *s;
     const double *u; /* the hypercube's unit coordinates, m per sample */
     double *ts, *epa, *safety, *surface;
-    bool (*fails)[FAIL_KINDS]; /* per sample */
-    api_shift_point *pts;      /* a study of shifts: each sample's figures, else NULL */
-    api_shift_slot *slots;     /* and each worker's shift memory */
-    double pitch;              /* the dog pitch a sampled position spans, rad */
+    bool (*fails)[API_TOL_FAIL_KINDS]; /* per sample */
+    api_shift_point *pts;              /* a study of shifts: each sample's figures, else NULL */
+    api_shift_slot *slots;             /* and each worker's shift memory */
+    double pitch;                      /* the dog pitch a sampled position spans, rad */
 } tol_job;
 
 /* Sample i's value of tolerance j. */
-static double sample_value(const study *s, const double *u, size_t i, size_t j) {
-    const tolerance *t = &s->tol[j];
+static double sample_value(const api_tolerance_study *s, const double *u, size_t i, size_t j) {
+    const api_tolerance *t = &s->tol[j];
     if (s->corners) {
         return (i >> j) & 1u ? t->nominal + t->plus : t->nominal - t->minus;
     }
@@ -380,7 +138,7 @@ static void tol_sample(api_study *run, api_study_worker *w, size_t i, bool out_o
     for (size_t j = 0; j < job->s->m; j++) {
         *w->c->dec.watch[j].slot = sample_value(job->s, job->u, i, j);
     }
-    const study *s = job->s;
+    const api_tolerance_study *s = job->s;
     double position = s->dims > s->m ? job->u[i * s->dims + s->m] * job->pitch : (double)NAN;
     api_shift_point *pt = job->pts ? &job->pts[i] : NULL;
     if (pt != NULL) {
@@ -388,7 +146,7 @@ static void tol_sample(api_study *run, api_study_worker *w, size_t i, bool out_o
     }
     if (out_of_time) {
         job->ts[i] = job->epa[i] = job->safety[i] = job->surface[i] = NAN;
-        job->fails[i][FAIL_TIME_BUDGET] = true;
+        job->fails[i][API_TOL_FAIL_TIME_BUDGET] = true;
     } else {
         solve_sample(run, w, &job->ts[i], &job->epa[i], &job->safety[i], &job->surface[i],
                      job->fails[i], job->slots ? &job->slots[w - run->workers] : NULL, pt,
@@ -401,7 +159,7 @@ static void tol_sample(api_study *run, api_study_worker *w, size_t i, bool out_o
 static api_render_status render_study(api_buf *out, api_format fmt, const api_limits *lim,
                                       const tol_job *job, api_arena *arena, size_t n,
                                       double *scratch) {
-    const study *s = job->s;
+    const api_tolerance_study *s = job->s;
     const char *params[API_MAX_TOLERANCES];
     size_t cells = n * s->m;
     double *values = api_arena_alloc(arena, (cells > 0 ? cells : 1) * sizeof *values);
@@ -417,11 +175,11 @@ static api_render_status render_study(api_buf *out, api_format fmt, const api_li
     api_tolerance_view v = {.t_s = job->ts,
                             .n = n,
                             .m = s->m,
-                            .kinds = FAIL_KINDS,
+                            .kinds = API_TOL_FAIL_KINDS,
                             .parameter = params,
                             .values = values,
                             .fails = &job->fails[0][0],
-                            .reasons = fail_names};
+                            .reasons = api_tolerance_fail_names};
     const api_shift_point *pts = job->pts;
     if (pts == NULL || fmt == API_FORMAT_CSV) {
         return api_render_tolerance(out, fmt, lim, &v, API_SUMMARY_BINS);
@@ -451,8 +209,8 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_format 
     static const char *const extra[] = {"tolerances", "method", "count", "seed", "shift"};
     c.dec.extra = extra;
     c.dec.n_extra = 5;
-    study s;
-    bool ok = decode_study(&c, root, &s);
+    api_tolerance_study s;
+    bool ok = api_tolerance_decode(&c, root, &s);
     api_request req;
     bool decoded = api_decode_request(&c.dec, root, API_KIND_PLAN, &req);
     char where[API_MAX_TOLERANCES][24];
@@ -522,9 +280,10 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_format 
         api_ctx_free(&c);
         return 422;
     }
-    cJSON *grad = req.shift != NULL
-                      ? NULL
-                      : nominal_gradient(&req, &nominal, req.cp.coupled ? &cnominal : NULL);
+    cJSON *grad =
+        req.shift != NULL
+            ? NULL
+            : api_tolerance_nominal_gradient(&req, &nominal, req.cp.coupled ? &cnominal : NULL);
     for (size_t j = 0; j < s.m; j++) {
         s.tol[j].nominal = *watch[j].slot;
     }
@@ -533,7 +292,7 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_format 
     size_t *perm = api_arena_alloc(&c.arena, n * sizeof *perm);
     double *ts = api_arena_alloc(&c.arena, 4 * n * sizeof *ts);
     double *sorted = api_arena_alloc(&c.arena, n * sizeof *sorted);
-    bool(*sample_fails)[FAIL_KINDS] = api_arena_alloc(&c.arena, n * sizeof *sample_fails);
+    bool(*sample_fails)[API_TOL_FAIL_KINDS] = api_arena_alloc(&c.arena, n * sizeof *sample_fails);
     tol_job job = {.s = &s, .u = u, .ts = ts, .fails = sample_fails};
     api_study run = {.c = &c, .req = &req, .root = root, .n = n, .job = &job, .item = tol_sample};
     job.pitch = req.shift != NULL ? req.shift->spec.dog_pitch : 0.0;
@@ -559,10 +318,10 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_format 
     }
     api_study_run(&run, 4);
     api_study_end(&run);
-    size_t fails[FAIL_KINDS] = {0}, failed = 0;
+    size_t fails[API_TOL_FAIL_KINDS] = {0}, failed = 0;
     for (size_t i = 0; i < n; i++) {
         bool any = false;
-        for (int k = 0; k < FAIL_KINDS; k++) {
+        for (int k = 0; k < API_TOL_FAIL_KINDS; k++) {
             fails[k] += sample_fails[i][k];
             any |= sample_fails[i][k];
         }
@@ -613,14 +372,14 @@ int api_tolerance_endpoint(const cJSON *root, const api_limits *lim, api_format 
         api_shift_study_report(out, job.pts, n, sorted);
         api_buf_puts(out, ",\"linear\":null");
     } else {
-        linear_estimate(out, &s, grad, nominal.t_s, req.cp.coupled);
+        api_tolerance_linear_estimate(out, &s, grad, nominal.t_s, req.cp.coupled);
     }
     api_buf_printf(out, ",\"failures\":{\"samples\":%zu", failed);
-    for (int k = 0; k < FAIL_KINDS; k++) {
-        bool coupled_kind = k == FAIL_SURFACE || k == FAIL_SLIPS;
-        if (k < FAIL_PLAN_KINDS || (coupled_kind && req.cp.coupled) ||
-            (k >= FAIL_CLASH && req.shift != NULL)) { /* the model's own failures */
-            api_buf_printf(out, ",\"%s\":%zu", fail_names[k], fails[k]);
+    for (int k = 0; k < API_TOL_FAIL_KINDS; k++) {
+        bool coupled_kind = k == API_TOL_FAIL_SURFACE || k == API_TOL_FAIL_SLIPS;
+        if (k < API_TOL_FAIL_PLAN_KINDS || (coupled_kind && req.cp.coupled) ||
+            (k >= API_TOL_FAIL_CLASH && req.shift != NULL)) { /* the model's own failures */
+            api_buf_printf(out, ",\"%s\":%zu", api_tolerance_fail_names[k], fails[k]);
         }
     }
     if (out == &aside) {
