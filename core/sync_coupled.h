@@ -369,15 +369,16 @@ sync_status sync_coupled_gradient(const sync_coupled *m, double horizon, double 
 
 /*
  * The least scale k of the shift force for which t_s(k) <= target (s), by bisection on that
- * predicate, each step a coupled solve with horizon = target. With has_cap, k_max = cap_force
- * (N) / max of the axial force over [0, target] bounds it (SYNC_ERR_TARGET_UNREACHABLE beyond;
- * t_s_at_max is then t_s at k_max within horizon, when it synchronizes). The
- * least k is found when t_s falls as k grows (the cone's torque grows with the force; a law whose
- * mu falls faster than 1/F with pressure or heat can break that, and then k is one scale at
- * which the predicate changes). Fills the fields of sync_inverse it shares with the paper's
- * model (scale, t_s, reached_early, has_max, scale_max, control_min for a negative force).
+ * predicate, each step a coupled solve over the horizon (s) asked of budget first (NULL: none;
+ * SYNC_ERR_STOPPED when it says stop, at most SYNC_COUPLED_MAX_TOTAL steps after it did). With
+ * has_cap, k_max = cap_force (N) / max of the axial force over [0, target] bounds it
+ * (SYNC_ERR_TARGET_UNREACHABLE beyond; t_s_at_max is then t_s at k_max within horizon, when it
+ * synchronizes). The least k is found when t_s falls as k grows (the cone's torque grows with the
+ * force; a law whose mu falls faster than 1/F with pressure or heat can break that, and then k is
+ * one scale at which the predicate changes). Fills the fields of sync_inverse it shares with the
+ * paper's model (scale, t_s, reached_early, has_max, scale_max, control_min for a negative force).
  */
 sync_status sync_coupled_inverse(const sync_coupled *m, double target, double horizon, bool has_cap,
-                                 double cap_force, sync_inverse *out);
+                                 double cap_force, const sync_budget *budget, sync_inverse *out);
 
 #endif

@@ -167,6 +167,9 @@ bool api_sweep_axes(api_request_ctx *c, const cJSON *root, const cJSON *sweep, s
 int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
 int api_batch_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
 int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
+/* An inverse search's sync_budget callback: true once the request's work deadline has passed or
+ * its client has gone (lim is the request's const api_limits *, as the budget's ctx). */
+bool api_inverse_stops(void *lim);
 /* The inverse problem of a decoded coupled request, answered in form fmt (api_inverse_coupled.c).
  */
 int api_inverse_coupled(api_request_ctx *c, api_request *req, double target, const api_limits *lim,

@@ -86,8 +86,7 @@ static void unreachable(api_buf *out, const sync_inverse *inv, double target) {
     api_buf_free(&extra);
 }
 
-/* The search's budget: the request's work deadline and its executor's checkpoints. */
-static bool search_stops(void *lim) {
+bool api_inverse_stops(void *lim) {
     return api_work_stop_requested(lim);
 }
 
@@ -127,7 +126,7 @@ int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_format fm
         has_cap = true;
     }
     sync_inverse inv;
-    sync_budget budget = {.stop = search_stops, .ctx = (void *)lim};
+    sync_budget budget = {.stop = api_inverse_stops, .ctx = (void *)lim};
     sync_status st =
         sync_inverse_solve_budget(&req.sys, target, req.opt.horizon, has_cap, cap, &budget, &inv);
     int status = 422;

@@ -39,7 +39,9 @@ int api_inverse_coupled(api_request_ctx *c, api_request *req, double target, con
                          : 0.0;
     sync_coupled m = api_coupled_model(req);
     sync_inverse inv;
-    sync_status st = sync_coupled_inverse(&m, target, req->opt.horizon, has_cap, cap, &inv);
+    sync_budget budget = {.stop = api_inverse_stops, .ctx = (void *)lim};
+    sync_status st =
+        sync_coupled_inverse(&m, target, req->opt.horizon, has_cap, cap, &budget, &inv);
     switch (st) {
         case SYNC_OK:
             break;
@@ -48,6 +50,9 @@ int api_inverse_coupled(api_request_ctx *c, api_request *req, double target, con
             return 422;
         case SYNC_ERR_WORK_LIMIT:
             api_problem_coupled_work_limit(out);
+            return 422;
+        case SYNC_ERR_STOPPED:
+            api_problem_deadline(out, lim, "searching for the least scale");
             return 422;
         case SYNC_ERR_NO_MEMORY:
             return 503;

@@ -49,6 +49,25 @@ def slow_inverse():
                            horizon=1e6, samples=0, target={"t_s": 200})).encode()
 
 
+def slow_coupled_inverse():
+    """A coupled-model inverse whose bisection takes about 5 CPU-s here (a mu(v, T) table, the
+    thermal model, 60 fast harmonics in the vehicle's load: every solve takes thousands of steps)."""
+    h = [{"type": "harmonic", "amplitude": 0.5, "angular_frequency": 600 + 37 * k, "phase": 0.1 * k}
+         for k in range(60)]
+    return json.dumps({
+        "dynamics": "coupled", "inertia": {"sleeve": 4.0, "ring": 0.004, "gear": 0.35},
+        "speed": {"omega": 160.0, "ring_ratio": 1.0, "gear_step": 1.5}, "loads": {"vehicle": [20.0] + h, "drag": 4.0},
+        "actuation": {"shift_force": [{"type": "table", "t": [0, 0.015, 60], "value": [0, 300, 300]}],
+                      "cones": {"count": 1, "mean_radius": 0.08, "half_angle": 0.1222, "width": 0.015,
+                                "friction": {"law": "table", "speed": [0, 1, 2, 4, 8], "temperature": [40, 100, 200, 300],
+                                             "value": [[0.118, 0.114, 0.104, 0.09], [0.112, 0.109, 0.1, 0.087],
+                                                       [0.107, 0.104, 0.096, 0.084], [0.101, 0.099, 0.092, 0.081],
+                                                       [0.095, 0.093, 0.087, 0.077]]}},
+                      "thermal": {"oil": 80.0, "ring": {"mass": 0.3, "specific_heat": 380.0, "effusivity": 18850.0},
+                                  "gear": {"effusivity": 12880.0}}},
+        "horizon": 5, "target": {"t_s": 1.0}}).encode()
+
+
 class Server:
     def __init__(self, *flags, log_file=None):
         self.log = tempfile.NamedTemporaryFile(prefix="serving-", suffix=".log", delete=False).name
@@ -260,6 +279,22 @@ def inverse_keeps_the_deadline(srv):
 
 
 case("/v1/inverse stops its search at --max-request-seconds (a 422 that says so)", with_server(("--max-request-seconds", "1"), inverse_keeps_the_deadline))
+
+
+def coupled_inverse_keeps_the_deadline(srv):
+    """The coupled model's bisection asks the budget before every solve: the same answer as the
+    paper model's search (a 422 that says so, or a 200 that came in time)."""
+    t0 = time.monotonic()
+    code, body, _ = post(srv, "/v1/inverse", slow_coupled_inverse())
+    took = time.monotonic() - t0
+    doc = json.loads(body)
+    stopped = code == 422 and doc["type"] == "/problems/work-limit" and "max-request-seconds" in doc["detail"]
+    in_time = code == 200 and took <= 2.0
+    return True if stopped or in_time else (code, "%.2f s" % took, str(doc)[:300])
+
+
+case("/v1/inverse with the coupled model stops its bisection at --max-request-seconds",
+     with_server(("--max-request-seconds", "1"), coupled_inverse_keeps_the_deadline))
 
 
 def renderers_keep_the_deadline():
