@@ -280,6 +280,18 @@ static void warnings(api_buf *b, const api_request *req, const sync_coupled_plan
         api_buf_warning(b, &first, "gradient_too_large",
                         "the coupled gradient takes at most 64 parameters (one sensitivity "
                         "system each); this request has more, so gradient is null");
+    } else if (gst == SYNC_ERR_TANGENT_ROOT) {
+        api_buf_warning(b, &first, "gradient_undefined",
+                        "the slip does not cross zero at t_s (it touches it), so t_s has no "
+                        "derivative there and gradient is null");
+    } else if (gst == SYNC_ERR_WORK_LIMIT) {
+        api_buf_warning(b, &first, "gradient_work_limit",
+                        "the sensitivities needed more integrator steps than the coupled "
+                        "model's limit (20000 a shift), so gradient is null; fewer varying "
+                        "load terms or a shorter horizon make it computable");
+    } else if (gst != SYNC_OK) {
+        api_buf_warning(b, &first, "gradient_not_computed",
+                        "the sensitivities of t_s could not be integrated, so gradient is null");
     }
     if (p->warnings & SYNC_COUPLED_WARN_SLIPS_AFTER) {
         msg.len = 0;
