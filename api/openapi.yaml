@@ -1628,7 +1628,8 @@ components:
                  over_limit, blocker_indexes_early, chamfer_self_locking, slip_reverses,
                  touch_lock_up, cone_slips_after_sync, friction_table_clamped,
                  temperature_factor_clamped, cone_open, flash_span_grown, gradient_too_large,
-                 gradient_undefined, gradient_work_limit, gradient_not_computed,
+                 gradient_undefined, gradient_work_limit, gradient_deadline,
+                 gradient_not_computed,
                  clash, second_bump_high, tooth_on_tooth_stall, not_engaged, presynchronized,
                  impacts_omitted]
         message: {type: string}

@@ -167,6 +167,9 @@ size_t sync_validate_thermal(const sync_thermal *th, sync_issue *out, size_t cap
  * control profile is not used); act the linkage, the cones' geometry (count, mean radius, half
  * angle, width: needed with a thermal model or a pressure axis) and the limits; shift_force the
  * shift force profile (N). thermal NULL: no temperatures (then mu must not depend on T).
+ * budget (NULL: none) is the caller's say over a long integration: it is asked every
+ * SYNC_COUPLED_BUDGET_STEPS integrator steps of every phase (sensitivities included), and when it
+ * says stop the phase ends with SYNC_ERR_STOPPED.
  */
 typedef struct {
     const sync_system *sys;
@@ -174,6 +177,7 @@ typedef struct {
     const sync_profile *shift_force;
     const sync_friction *friction;
     const sync_thermal *thermal;
+    const sync_budget *budget;
 } sync_coupled;
 
 /* What the coupled model adds to the paper's checks (sync_validate of sys with the shift force
@@ -260,7 +264,7 @@ typedef struct {
  * what the phase saw to *out, and when opt->trajectory is not NULL its rows. Errors:
  * SYNC_ERR_ARGUMENT, SYNC_ERR_INVALID (the model does not validate), SYNC_ERR_WORK_LIMIT (more
  * than SYNC_COUPLED_MAX_STEPS steps), SYNC_ERR_RANGE (the integrator failed: a state overflowed
- * or the step size underflowed), SYNC_ERR_NO_MEMORY.
+ * or the step size underflowed), SYNC_ERR_NO_MEMORY, SYNC_ERR_STOPPED (m->budget said stop).
  */
 sync_status sync_coupled_phase(const sync_coupled *m, double t0, const sync_coupled_state *s0,
                                double t_end, const sync_phase_options *opt, sync_coupled_state *s1,
@@ -369,8 +373,8 @@ sync_status sync_coupled_gradient(const sync_coupled *m, double horizon, double 
 
 /*
  * The least scale k of the shift force for which t_s(k) <= target (s), by bisection on that
- * predicate, each step a coupled solve over the horizon (s) asked of budget first (NULL: none;
- * SYNC_ERR_STOPPED when it says stop, at most SYNC_COUPLED_MAX_TOTAL steps after it did). With
+ * predicate, each step a coupled solve over the horizon (s); the model's budget is asked before
+ * each and within each (SYNC_ERR_STOPPED). With
  * has_cap, k_max = cap_force (N) / max of the axial force over [0, target] bounds it
  * (SYNC_ERR_TARGET_UNREACHABLE beyond; t_s_at_max is then t_s at k_max within horizon, when it
  * synchronizes). The least k is found when t_s falls as k grows (the cone's torque grows with the
@@ -379,6 +383,6 @@ sync_status sync_coupled_gradient(const sync_coupled *m, double horizon, double 
  * paper's model (scale, t_s, reached_early, has_max, scale_max, control_min for a negative force).
  */
 sync_status sync_coupled_inverse(const sync_coupled *m, double target, double horizon, bool has_cap,
-                                 double cap_force, const sync_budget *budget, sync_inverse *out);
+                                 double cap_force, sync_inverse *out);
 
 #endif

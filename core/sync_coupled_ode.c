@@ -379,6 +379,11 @@ sync_status sync_coupled_run(const sync_coupled *m, double t0, const sync_couple
                     st = SYNC_ERR_WORK_LIMIT;
                     break;
                 }
+                if (out->steps % SYNC_COUPLED_BUDGET_STEPS == 0 && m->budget != NULL &&
+                    m->budget->stop != NULL && m->budget->stop(m->budget->ctx)) {
+                    st = SYNC_ERR_STOPPED;
+                    break;
+                }
                 kink = flag == CV_TSTOP_RETURN; /* a knot of a table in t */
             }
             if (kink) { /* begin again from here; the point is kept with both sides' rates */

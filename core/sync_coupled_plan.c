@@ -375,10 +375,11 @@ sync_status sync_coupled_gradient(const sync_coupled *m, double horizon, double 
  * target, so that its t_s is the one a plan with that horizon finds: the integrator's path (and
  * so t_s, within its tolerance) depends on where it is told to stop. The budget (NULL: none) is
  * asked first: SYNC_ERR_STOPPED when it says stop. */
-static sync_status reaches(const sync_coupled *m, const sync_budget *budget, double k,
-                           double target, double horizon, bool *yes, double *t_s) {
+static sync_status reaches(const sync_coupled *m, double k, double target, double horizon,
+                           bool *yes, double *t_s) {
     *yes = false;
-    if (budget != NULL && budget->stop != NULL && budget->stop(budget->ctx)) {
+    const sync_budget *b = m->budget;
+    if (b != NULL && b->stop != NULL && b->stop(b->ctx)) {
         return SYNC_ERR_STOPPED;
     }
     sync_actuation a = *m->act;
@@ -393,7 +394,7 @@ static sync_status reaches(const sync_coupled *m, const sync_budget *budget, dou
 #define INVERSE_STEPS 200 /* bisection steps: far more than the ~60 that reach 4 ulps */
 
 sync_status sync_coupled_inverse(const sync_coupled *m, double target, double horizon, bool has_cap,
-                                 double cap_force, const sync_budget *budget, sync_inverse *out) {
+                                 double cap_force, sync_inverse *out) {
     if (m == NULL || out == NULL || !(target > 0.0 && target <= horizon) ||
         (has_cap && !(cap_force > 0.0))) {
         return SYNC_ERR_ARGUMENT;
@@ -404,11 +405,11 @@ sync_status sync_coupled_inverse(const sync_coupled *m, double target, double ho
     *out = (sync_inverse){0};
     double lo = 0.0, hi = 1.0, t_s = 0.0;
     bool yes;
-    sync_status st = reaches(m, budget, hi, target, horizon, &yes, &t_s);
+    sync_status st = reaches(m, hi, target, horizon, &yes, &t_s);
     for (int i = 0; st == SYNC_OK && !yes && i < 64; i++) { /* grow until it reaches */
         lo = hi;
         hi *= 2.0;
-        st = reaches(m, budget, hi, target, horizon, &yes, &t_s);
+        st = reaches(m, hi, target, horizon, &yes, &t_s);
     }
     if (st == SYNC_OK && !yes) {
         return SYNC_ERR_TARGET_UNREACHABLE;
@@ -418,18 +419,18 @@ sync_status sync_coupled_inverse(const sync_coupled *m, double target, double ho
         for (int i = 0; st == SYNC_OK && yes && i < 1100; i++) {
             hi = lo;
             lo *= 0.5;
-            st = reaches(m, budget, lo, target, horizon, &yes, &t_s);
+            st = reaches(m, lo, target, horizon, &yes, &t_s);
         }
     }
     for (int i = 0; st == SYNC_OK && i < INVERSE_STEPS && hi - lo > 2.0 * DBL_EPSILON * hi; i++) {
         double mid = hi / lo > 4.0 ? sqrt(lo * hi) : 0.5 * (lo + hi);
-        st = reaches(m, budget, mid, target, horizon, &yes, &t_s);
+        st = reaches(m, mid, target, horizon, &yes, &t_s);
         *(yes ? &hi : &lo) = mid;
     }
     if (st != SYNC_OK) {
         return st;
     }
-    st = reaches(m, budget, hi, target, horizon, &yes, &t_s);
+    st = reaches(m, hi, target, horizon, &yes, &t_s);
     if (st != SYNC_OK || !yes) {
         return st != SYNC_OK ? st : SYNC_ERR_RANGE;
     }
@@ -445,7 +446,7 @@ sync_status sync_coupled_inverse(const sync_coupled *m, double target, double ho
         if (out->scale > out->scale_max) {
             double tm;
             bool ok;
-            if (reaches(m, budget, out->scale_max, horizon, horizon, &ok, &tm) == SYNC_OK && ok) {
+            if (reaches(m, out->scale_max, horizon, horizon, &ok, &tm) == SYNC_OK && ok) {
                 out->has_t_s_at_max = true;
                 out->t_s_at_max = tm;
             }

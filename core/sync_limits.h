@@ -341,11 +341,12 @@ _Static_assert(SVC_DEFAULT_DRAIN_TIMEOUT + 5 < 35,
 #define SYNC_COUPLED_MAX_STEPS                                                                     \
     20000 /* integrator steps of one shift before SYNC_ERR_WORK_LIMIT                              \
            */
-#define SYNC_COUPLED_MAX_TOTAL   200000 /* integrator steps of all the shifts of one plan */
-#define SYNC_REPEAT_MAX          1000   /* shifts of one repeated sequence */
-#define SYNC_COUPLED_MAX_PARAMS  64     /* parameters of one coupled gradient */
-#define SYNC_FRICTION_MAX_AXIS   1000   /* points of one axis of a friction table */
-#define SYNC_FRICTION_MAX_VALUES 100000 /* values of one friction table (all its axes) */
+#define SYNC_COUPLED_MAX_TOTAL    200000 /* integrator steps of all the shifts of one plan */
+#define SYNC_REPEAT_MAX           1000   /* shifts of one repeated sequence */
+#define SYNC_COUPLED_MAX_PARAMS   64     /* parameters of one coupled gradient */
+#define SYNC_COUPLED_BUDGET_STEPS 64     /* integrator steps between two questions to the budget */
+#define SYNC_FRICTION_MAX_AXIS    1000   /* points of one axis of a friction table */
+#define SYNC_FRICTION_MAX_VALUES  100000 /* values of one friction table (all its axes) */
 
 /* ==== A gearbox (sync_gearbox.h, POST /v1/gearbox; fixed) =================================== */
 

@@ -284,6 +284,11 @@ static void warnings(api_buf *b, const api_request *req, const sync_coupled_plan
         api_buf_warning(b, &first, "gradient_undefined",
                         "the slip does not cross zero at t_s (it touches it), so t_s has no "
                         "derivative there and gradient is null");
+    } else if (gst == SYNC_ERR_STOPPED) {
+        api_buf_warning(b, &first, "gradient_deadline",
+                        "the request's time (max-request-seconds) ran out while the "
+                        "sensitivities of t_s were integrated, so gradient is null; ask for the "
+                        "plan without gradient, or with fewer varying load terms");
     } else if (gst == SYNC_ERR_WORK_LIMIT) {
         api_buf_warning(b, &first, "gradient_work_limit",
                         "the sensitivities needed more integrator steps than the coupled "

@@ -22,6 +22,10 @@ typedef struct {
     const api_limits *lim;
 } api_share;
 
+/* The request's sync_budget callback (api_share.c): true once its work deadline has passed or
+ * its client has gone; lim is the request's const api_limits *, given as the budget's ctx. */
+bool api_work_budget_stops(void *lim);
+
 void api_share_init(api_share *s, const api_limits *lim, size_t n, size_t chunk);
 /* The next chunk [*begin, *end); false when every item has been handed out. */
 bool api_share_claim(api_share *s, size_t *begin, size_t *end);
@@ -167,9 +171,6 @@ bool api_sweep_axes(api_request_ctx *c, const cJSON *root, const cJSON *sweep, s
 int api_sweep_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
 int api_batch_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
 int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
-/* An inverse search's sync_budget callback: true once the request's work deadline has passed or
- * its client has gone (lim is the request's const api_limits *, as the budget's ctx). */
-bool api_inverse_stops(void *lim);
 /* The inverse problem of a decoded coupled request, answered in form fmt (api_inverse_coupled.c).
  */
 int api_inverse_coupled(api_request_ctx *c, api_request *req, double target, const api_limits *lim,

@@ -86,10 +86,6 @@ static void unreachable(api_buf *out, const sync_inverse *inv, double target) {
     api_buf_free(&extra);
 }
 
-bool api_inverse_stops(void *lim) {
-    return api_work_stop_requested(lim);
-}
-
 int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out) {
     api_request_ctx c;
     api_ctx_init(&c, lim, "");
@@ -126,7 +122,7 @@ int api_inverse_endpoint(const cJSON *root, const api_limits *lim, api_format fm
         has_cap = true;
     }
     sync_inverse inv;
-    sync_budget budget = {.stop = api_inverse_stops, .ctx = (void *)lim};
+    sync_budget budget = {.stop = api_work_budget_stops, .ctx = (void *)lim};
     sync_status st =
         sync_inverse_solve_budget(&req.sys, target, req.opt.horizon, has_cap, cap, &budget, &inv);
     int status = 422;

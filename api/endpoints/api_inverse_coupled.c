@@ -37,11 +37,11 @@ int api_inverse_coupled(api_request_ctx *c, api_request *req, double target, con
     double cap = has_cap ? a->pressure_limit * sin(a->half_angle) * 2.0 * 3.14159265358979323846 *
                                a->mean_radius * a->width
                          : 0.0;
+    sync_budget budget = {.stop = api_work_budget_stops, .ctx = (void *)lim};
+    req->cp.budget = &budget; /* the search's solves and the plan at k* below */
     sync_coupled m = api_coupled_model(req);
     sync_inverse inv;
-    sync_budget budget = {.stop = api_inverse_stops, .ctx = (void *)lim};
-    sync_status st =
-        sync_coupled_inverse(&m, target, req->opt.horizon, has_cap, cap, &budget, &inv);
+    sync_status st = sync_coupled_inverse(&m, target, req->opt.horizon, has_cap, cap, &inv);
     switch (st) {
         case SYNC_OK:
             break;

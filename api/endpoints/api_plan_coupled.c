@@ -45,6 +45,13 @@ static int coupled_answer(api_request_ctx *c, api_request *req, const char *pref
 
 int api_plan_coupled(api_request_ctx *c, api_request *req, const char *prefix,
                      const api_limits *lim, api_format fmt, api_buf *out, double *t_s) {
+    /* the request's budget, asked within the integration and its gradient's (unless the caller
+     * has set one already) */
+    sync_budget budget = {.stop = api_work_budget_stops, .ctx = (void *)lim};
+    const sync_budget *callers = req->cp.budget;
+    if (callers == NULL) {
+        req->cp.budget = &budget;
+    }
     sync_coupled m = api_coupled_model(req);
     size_t n = req->samples, shifts_n = req->cp.repeat ? req->cp.repeat : 1;
     double *rows = n ? malloc(n * SYNC_COLUMNS * sizeof *rows) : NULL;
@@ -52,6 +59,7 @@ int api_plan_coupled(api_request_ctx *c, api_request *req, const char *prefix,
     if ((n && rows == NULL) || shifts == NULL) {
         free(rows);
         free(shifts);
+        req->cp.budget = callers;
         return 503;
     }
     sync_coupled_options o = {.horizon = req->opt.horizon,
@@ -81,6 +89,9 @@ int api_plan_coupled(api_request_ctx *c, api_request *req, const char *prefix,
         case SYNC_ERR_WORK_LIMIT:
             api_problem_coupled_work_limit(out);
             break;
+        case SYNC_ERR_STOPPED:
+            api_problem_deadline(out, lim, "integrating the coupled model");
+            break;
         case SYNC_ERR_NO_MEMORY:
             status = 503;
             break;
@@ -90,5 +101,6 @@ int api_plan_coupled(api_request_ctx *c, api_request *req, const char *prefix,
     }
     free(rows);
     free(shifts);
+    req->cp.budget = callers; /* the local budget ends here */
     return status;
 }

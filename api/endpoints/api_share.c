@@ -78,3 +78,7 @@ bool api_share_decode(const api_request_ctx *main, const cJSON *root, api_reques
     }
     return true;
 }
+
+bool api_work_budget_stops(void *lim) {
+    return api_work_stop_requested(lim);
+}

@@ -337,5 +337,6 @@ sync_coupled api_coupled_model(const api_request *req) {
                           .act = &req->act.a,
                           .shift_force = &req->act.force,
                           .friction = &req->cp.friction,
-                          .thermal = req->cp.has_thermal ? &req->cp.thermal : NULL};
+                          .thermal = req->cp.has_thermal ? &req->cp.thermal : NULL,
+                          .budget = req->cp.budget};
 }

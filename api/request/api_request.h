@@ -55,6 +55,9 @@ typedef struct {
     bool repeat_given;
     size_t repeat; /* shifts (1 without "repeat") */
     double interval;
+    /* not decoded: the request's time budget, set by the endpoint that runs the model (NULL:
+     * none) and handed to every coupled model api_coupled_model builds (sync_coupled.budget) */
+    const sync_budget *budget;
 } api_coupled;
 
 typedef struct {

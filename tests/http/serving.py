@@ -297,6 +297,29 @@ case("/v1/inverse with the coupled model stops its bisection at --max-request-se
      with_server(("--max-request-seconds", "1"), coupled_inverse_keeps_the_deadline))
 
 
+def coupled_gradient_keeps_the_deadline(srv):
+    """A coupled plan with its gradient (16 harmonics in the vehicle's load: 49 sensitivities, about
+    8 CPU-s here): the sensitivities stop at the deadline, and the plan is answered with a null
+    gradient that says why; or, on a machine fast enough, the whole gradient came in time."""
+    req = json.loads(slow_coupled_inverse())
+    del req["target"]
+    req["loads"]["vehicle"] = req["loads"]["vehicle"][:17]
+    req.update(horizon=1.2, gradient=True, samples=0)
+    req["actuation"]["shift_force"][0]["value"] = [0, 360, 360]
+    t0 = time.monotonic()
+    code, body, _ = post(srv, "/v1/plan", json.dumps(req).encode())
+    took = time.monotonic() - t0
+    doc = json.loads(body)
+    codes = [w["code"] for w in doc.get("warnings", [])]
+    stopped = code == 200 and doc.get("gradient") is None and "gradient_deadline" in codes
+    in_time = code == 200 and isinstance(doc.get("gradient"), dict) and took <= 2.0
+    return True if stopped or in_time else (code, "%.2f s" % took, str(doc)[:300])
+
+
+case("a coupled plan's gradient stops at --max-request-seconds: the plan kept, gradient null and why",
+     with_server(("--max-request-seconds", "1"), coupled_gradient_keeps_the_deadline))
+
+
 def renderers_keep_the_deadline():
     # the study runs its 9 tenths, then its CSV is written within the rest: 200 with time_budget
     srv = Server("--max-request-seconds", "1", "--threads", "1")

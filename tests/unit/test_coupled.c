@@ -47,7 +47,7 @@ static void fixture_init(fixture *f, double vehicle, double drag, double force, 
                            .ring_effusivity = 18850.0,
                            .has_share = true,
                            .share = 0.6};
-    f->m = (sync_coupled){&f->sys, &f->act, &f->force, &f->fr, thermal ? &f->th : NULL};
+    f->m = (sync_coupled){&f->sys, &f->act, &f->force, &f->fr, thermal ? &f->th : NULL, NULL};
 }
 
 static double j1_of(const fixture *f) {
@@ -425,6 +425,48 @@ a_negative_shift_force_is_refused_by_the_paper_s_model_and_opens_the_coupled_con
     cJSON_Delete(req);
 }
 
+/* The model's budget: asked within an integration (every SYNC_COUPLED_BUDGET_STEPS steps), so a
+ * solve, a gradient and an inverse all end with SYNC_ERR_STOPPED once it says stop, and a budget
+ * that never says stop changes nothing. */
+typedef struct {
+    int asked, stop_after;
+} counting_budget;
+
+static bool budget_says_stop(void *ctx) {
+    counting_budget *b = ctx;
+    return ++b->asked > b->stop_after;
+}
+
+static void a_budget_stops_the_integration_its_gradient_and_the_inverse(void **state) {
+    (void)state;
+    fixture f;
+    fixture_init(&f, 5.0, 1.0, 400.0, 0.1, true);
+    sync_coupled_options o = {.horizon = 60.0, .repeat = 50, .interval = 1.0};
+    sync_coupled_shift sh[50];
+    sync_coupled_plan free_run, p;
+    assert_int_equal(sync_coupled_solve(&f.m, &o, &free_run, sh), SYNC_OK);
+    assert_true(free_run.steps > 4 * SYNC_COUPLED_BUDGET_STEPS); /* asked several times */
+    counting_budget never = {.stop_after = 1 << 30};
+    sync_budget b = {.stop = budget_says_stop, .ctx = &never};
+    f.m.budget = &b;
+    assert_int_equal(sync_coupled_solve(&f.m, &o, &p, sh), SYNC_OK);
+    assert_true(never.asked > 0);
+    assert_true(p.t_s == free_run.t_s && p.steps == free_run.steps); /* the same integration */
+    counting_budget soon = {.stop_after = 2};
+    b.ctx = &soon;
+    assert_int_equal(sync_coupled_solve(&f.m, &o, &p, sh), SYNC_ERR_STOPPED);
+    assert_int_equal(soon.asked, 3);           /* no question after the one that said stop */
+    soon = (counting_budget){.stop_after = 0}; /* the first shift alone: stop at the first ask */
+    double *params[] = {&f.act.mean_radius};
+    double g;
+    assert_int_equal(sync_coupled_gradient(&f.m, 60.0, params, 1, &g), SYNC_ERR_STOPPED);
+    soon = (counting_budget){.stop_after = 0};
+    sync_inverse inv;
+    assert_int_equal(sync_coupled_inverse(&f.m, 0.5 * free_run.t_s, 60.0, false, 0.0, &inv),
+                     SYNC_ERR_STOPPED);
+    assert_int_equal(soon.asked, 1); /* asked before the first solve */
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(constant_mu_and_loads_give_the_closed_form_t_s_and_heat),
@@ -440,6 +482,7 @@ int main(void) {
         cmocka_unit_test(the_uniform_split_s_reversing_slip_never_makes_heat_negative),
         cmocka_unit_test(
             a_negative_shift_force_is_refused_by_the_paper_s_model_and_opens_the_coupled_cone),
+        cmocka_unit_test(a_budget_stops_the_integration_its_gradient_and_the_inverse),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
