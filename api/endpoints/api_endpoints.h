@@ -22,6 +22,10 @@ typedef struct {
     const api_limits *lim;
 } api_share;
 
+/* The request's sync_budget callback (api_share.c): true once its work deadline has passed or
+ * its client has gone; lim is the request's const api_limits *, given as the budget's ctx. */
+bool api_work_budget_stops(void *lim);
+
 void api_share_init(api_share *s, const api_limits *lim, size_t n, size_t chunk);
 /* The next chunk [*begin, *end); false when every item has been handed out. */
 bool api_share_claim(api_share *s, size_t *begin, size_t *end);

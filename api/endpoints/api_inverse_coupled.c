@@ -37,6 +37,8 @@ int api_inverse_coupled(api_request_ctx *c, api_request *req, double target, con
     double cap = has_cap ? a->pressure_limit * sin(a->half_angle) * 2.0 * 3.14159265358979323846 *
                                a->mean_radius * a->width
                          : 0.0;
+    sync_budget budget = {.stop = api_work_budget_stops, .ctx = (void *)lim};
+    req->cp.budget = &budget; /* the search's solves and the plan at k* below */
     sync_coupled m = api_coupled_model(req);
     sync_inverse inv;
     sync_status st = sync_coupled_inverse(&m, target, req->opt.horizon, has_cap, cap, &inv);
@@ -48,6 +50,9 @@ int api_inverse_coupled(api_request_ctx *c, api_request *req, double target, con
             return 422;
         case SYNC_ERR_WORK_LIMIT:
             api_problem_coupled_work_limit(out);
+            return 422;
+        case SYNC_ERR_STOPPED:
+            api_problem_deadline(out, lim, "searching for the least scale");
             return 422;
         case SYNC_ERR_NO_MEMORY:
             return 503;
