@@ -13,8 +13,9 @@
  * but at kinks. The heat, the loads' work, the force's integral and the angles are integrals of
  * functions of the flow, taken from these pieces by 3-point Gauss-Legendre quadrature (exact for
  * the speeds' quintics, so for the angles; for the heat, a smooth function within a piece, its
- * error is of the sixth order in the step, below 1e-12 relative at the integrator's steps: five
- * points changed the brass example's heat by 2e-13 and cost two point evaluations more a step)
+ * error is of the sixth order in the step, far below the integrator's tolerances at its steps:
+ * five points changed the brass example's heat by 2e-13 relative, measured, not a bound, and
+ * cost two point evaluations more a step)
  * rather than integrated as states whose tolerances would drive the step size. Kinks of the right
  * side lie on points (the integration begins again there), never inside a piece, and a kink's point
  * is kept twice: with its left and its right derivatives.
