@@ -20,6 +20,11 @@ static const struct {
     [SYNC_FIGURE_CONE_AREA] = {"cone_area", "m^2"},
     [SYNC_FIGURE_TORQUE_PER_NEWTON] = {"torque_per_newton", "m"},
     [SYNC_FIGURE_FORCE_SCALE] = {"force_scale", "1"},
+    [SYNC_FIGURE_SHIFT_TIME] = {"shift_time", "s"},
+    [SYNC_FIGURE_SYNC_FORCE_PEAK] = {"sync_force_peak", "N"},
+    [SYNC_FIGURE_SECOND_BUMP_PEAK] = {"second_bump_peak", "N"},
+    [SYNC_FIGURE_SECOND_BUMP_SHARE] = {"second_bump_share", "1"},
+    [SYNC_FIGURE_BUMP_PROBABILITY] = {"bump_probability", "1"},
 };
 
 _Static_assert(SYNC_FIGURE_COUNT <= SYNC_OPT_MAX_FIGURES, "an evaluator returns every figure");
@@ -67,5 +72,8 @@ sync_status sync_figures_of_design(double t_s, const sync_design *d, const sync_
     set(out, SYNC_FIGURE_CONE_AREA, d->has_area, d->area);
     set(out, SYNC_FIGURE_TORQUE_PER_NEWTON, true, d->torque_per_newton);
     set(out, SYNC_FIGURE_FORCE_SCALE, true, 1.0);
+    for (int f = SYNC_FIGURE_PLAN_COUNT; f < SYNC_FIGURE_COUNT; f++) {
+        set(out, (sync_figure)f, false, NAN); /* a whole shift's: its caller's */
+    }
     return SYNC_OK;
 }

@@ -118,8 +118,8 @@
 #define SYNC_OPT_MAX_VARIABLES   8
 #define SYNC_OPT_MAX_CONSTRAINTS 16
 #define SYNC_OPT_MAX_EVALUATIONS 300
-/* Figures one evaluator returns: the named figures of a plan, and room for the shift's. */
-#define SYNC_OPT_MAX_FIGURES 16
+/* Figures one evaluator returns: the named figures of a plan and of a whole shift, with room. */
+#define SYNC_OPT_MAX_FIGURES 24
 
 /* ==== The api: one request (defaults; `syncplan serve` flags change them, up to a ceiling) =====
  */

@@ -28,10 +28,15 @@ typedef enum {
     SYNC_FIGURE_CONE_AREA,           /* "cone_area": n 2 pi R_m b, m^2 */
     SYNC_FIGURE_TORQUE_PER_NEWTON,   /* "torque_per_newton": n mu R_m / sin(alpha), m */
     SYNC_FIGURE_FORCE_SCALE,         /* "force_scale": the inverse's scale of the force (1) */
-    SYNC_FIGURE_PLAN_COUNT
+    SYNC_FIGURE_PLAN_COUNT,
+    /* the whole shift's (/v1/shift; a shift that does not engage has no figures) */
+    SYNC_FIGURE_SHIFT_TIME = SYNC_FIGURE_PLAN_COUNT, /* "shift_time": neutral to engaged, s */
+    SYNC_FIGURE_SYNC_FORCE_PEAK,   /* "sync_force_peak": on the blocker in phase 3, N */
+    SYNC_FIGURE_SECOND_BUMP_PEAK,  /* "second_bump_peak": phase 6's contact force, N (0: none) */
+    SYNC_FIGURE_SECOND_BUMP_SHARE, /* "second_bump_share": its peak over the sync peak, 1 */
+    SYNC_FIGURE_BUMP_PROBABILITY,  /* "bump_probability": with a uniform dog position, 1 */
+    SYNC_FIGURE_COUNT
 } sync_figure;
-
-#define SYNC_FIGURE_COUNT SYNC_FIGURE_PLAN_COUNT
 
 /* Values of the figures of one design; has[f] false where the design has no such figure (no
  * width: no per-area figures; no blocker: no safety; not coupled: no surface temperature). */

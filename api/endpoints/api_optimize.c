@@ -83,7 +83,9 @@ static sync_status evaluate(void *ctx, const double *x, double *fig) {
         return SYNC_ERR_INVALID;
     }
     sync_figures f;
-    sync_status st = api_opt_figures(w->req, e->spec, e->calls++ == 0 ? NULL : e->budget, &f);
+    const sync_budget *b = e->calls++ == 0 ? NULL : e->budget;
+    sync_status st = w->req->shift != NULL ? api_opt_shift_figures(w->req, w->data, &f)
+                                           : api_opt_figures(w->req, e->spec, b, &f);
     if (st == SYNC_ERR_NO_MEMORY) {
         w->c->arena.failed = true;
     }
@@ -167,14 +169,17 @@ static bool best_run(const opt_job *job, size_t n, size_t *best) {
 }
 
 int api_optimize_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out) {
+    if (cJSON_GetObjectItemCaseSensitive(root, "synchronizers") != NULL) {
+        return api_optimize_gearbox(root, lim, fmt, out);
+    }
     api_request_ctx c;
     api_ctx_init(&c, lim, "");
     api_watch watch[SYNC_OPT_MAX_VARIABLES];
     memset(watch, 0, sizeof watch);
     c.dec.watch = watch;
-    static const char *const extra[] = {"optimize"};
+    static const char *const extra[] = {"optimize", "shift"};
     c.dec.extra = extra;
-    c.dec.n_extra = 1;
+    c.dec.n_extra = 2;
     api_opt_spec spec;
     bool ok = api_opt_decode(&c, root, &spec);
     api_request req;
@@ -210,7 +215,8 @@ int api_optimize_endpoint(const cJSON *root, const api_limits *lim, api_format f
     job.done = api_arena_alloc(&c.arena, n_runs * sizeof *job.done);
     api_study run = {
         .c = &c, .req = &req, .root = root, .n = n_runs, .job = &job, .item = opt_item};
-    if (job.runs == NULL || job.done == NULL || !api_study_begin(&run, 1)) {
+    if (job.runs == NULL || job.done == NULL || !api_study_begin(&run, 1) ||
+        !api_opt_shift_slots(&run)) {
         api_study_end(&run);
         api_ctx_free(&c);
         return 503;

@@ -54,6 +54,17 @@ bool api_opt_check(api_request_ctx *c, const api_request *req, api_opt_spec *s);
 sync_status api_opt_figures(api_request *req, const api_opt_spec *s, const sync_budget *budget,
                             sync_figures *out);
 
+/* A whole shift (api_optimize_shift.c): each worker's shift memory in its data (false: out of
+ * memory; nothing to do for a plan), and the figures of the request's shift as it stands
+ * (validated): phase 3's design figures and the shift's own. A shift that does not engage (a
+ * clash, a stall, the horizon first) has none: SYNC_ERR_INVALID. Errors: the shift's. */
+bool api_opt_shift_slots(api_study *run);
+sync_status api_opt_shift_figures(const api_request *req, api_shift_slot *slot,
+                                  sync_figures *out);
+/* POST /v1/optimize with a gearbox request (api_optimize_gearbox.c): the figures of every row,
+ * the worst binding. */
+int api_optimize_gearbox(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
+
 /* What the answer is made of (api_optimize_answer.c). */
 typedef struct {
     const api_opt_spec *spec;

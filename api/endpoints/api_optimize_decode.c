@@ -8,7 +8,8 @@
 #define FIGURE_NAMES                                                                               \
     "t_s, shift_force, energy_per_area, power_per_area, pressure, surface_temperature, "           \
     "blocking_safety, self_release, chamfer_margin, friction_work, cone_area, "                    \
-    "torque_per_newton or force_scale"
+    "torque_per_newton, force_scale (a plan's); shift_time, sync_force_peak, second_bump_peak, "   \
+    "second_bump_share or bump_probability (a shift's)"
 
 static bool decode_variable(api_request_ctx *c, const cJSON *root, const cJSON *v, size_t i,
                             api_opt_spec *s) {
@@ -225,6 +226,17 @@ static bool available(const api_request *req, sync_figure f, const char **why) {
             *why = "needs the coupled model with a thermal member (\"dynamics\": \"coupled\", "
                    "/actuation/thermal)";
             return req->cp.coupled && req->cp.has_thermal;
+        case SYNC_FIGURE_SHIFT_TIME:
+        case SYNC_FIGURE_SYNC_FORCE_PEAK:
+        case SYNC_FIGURE_SECOND_BUMP_PEAK:
+        case SYNC_FIGURE_SECOND_BUMP_SHARE:
+            *why = "is a figure of the whole shift: it needs the shift member (/shift, as "
+                   "/v1/shift takes it)";
+            return req->shift != NULL;
+        case SYNC_FIGURE_BUMP_PROBABILITY:
+            *why = "needs a shift with a uniform dog position (/shift/dog/position: "
+                   "{\"distribution\": \"uniform\"})";
+            return req->shift != NULL && req->shift->distribution;
         default:
             return true;
     }
@@ -273,6 +285,12 @@ bool api_opt_check(api_request_ctx *c, const api_request *req, api_opt_spec *s) 
     if (s->has_target && !(s->target > 0.0 && s->target <= req->opt.horizon)) {
         api_problem_add(p, "/optimize/objective/target/t_s",
                         "must be greater than 0 and at most the horizon (%g s)", req->opt.horizon);
+    }
+    if (s->has_target && req->shift != NULL) {
+        api_problem_add(p, "/optimize/objective/target",
+                        "is not available with a whole shift: its force is the actuator's; "
+                        "minimise its figures at the request's shift force (leave the target "
+                        "out)");
     }
     if (s->has_target && req->cp.coupled) {
         api_problem_add(p, "/optimize/objective/target",
