@@ -48,7 +48,7 @@ typedef struct {
     size_t starts, n_runs;
     gb_worker *workers;
     api_share share;
-    bool failed; /* a worker ran out of memory */
+    _Atomic bool failed; /* a worker ran out of memory */
 } gb_opt_job;
 
 typedef struct {
