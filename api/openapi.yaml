@@ -315,14 +315,17 @@ paths:
         actuation.limits. NLopt's SLSQP (default), MMA or COBYLA from seeded starts (the request's
         own values and a Latin hypercube), gradients by central finite differences of the
         figures; the runs are shared over the server's threads and bounded by the request's time
-        budget. The answer: the optimum request (ready for /v1/plan), the objective, every
+        budget. The request may be a plan, a whole shift (/v1/shift's request: its figures
+        shift_time, sync_force_peak, second_bump_peak, second_bump_share, bump_probability) or a
+        gearbox (/v1/gearbox's request: every figure its worst row's, so a constraint holds on
+        every shift). The answer: the optimum request (ready for its endpoint), the objective, every
         constraint with its value, bound, multiplier and activity, the gradients there, every
         run's result and which found the optimum.
       requestBody:
         required: true
         content:
           application/json:
-            schema: {$ref: '#/components/schemas/OptimizeRequest'}
+            schema: {$ref: '#/components/schemas/OptimizeAnyRequest'}
       responses:
         '200':
           description: The optimum, its figures, constraints and first-order conditions
@@ -1083,10 +1086,25 @@ components:
             method: {type: string, enum: [slsqp, mma, cobyla], default: slsqp}
             starts: {type: integer, minimum: 1, maximum: 64, default: 8, x-unit: '-'}
             seed: {type: integer, minimum: 0, maximum: 9007199254740992, default: 1, x-unit: '-'}
+        shift: {$ref: '#/components/schemas/ShiftMember'}
       unevaluatedProperties: false
+      description: 'A plan request, or with shift a /v1/shift request (its whole shift''s figures), plus optimize.'
+    OptimizeGearboxRequest:
+      allOf:
+        - {$ref: '#/components/schemas/GearboxFields'}
+      required: [shafts, gears, meshes, clutch, output, synchronizers, optimize]
+      properties:
+        optimize: {$ref: '#/components/schemas/OptimizeRequest/properties/optimize'}
+      unevaluatedProperties: false
+      description: 'A /v1/gearbox request plus optimize: variables point into it (/synchronizers/0/actuation/cones/mean_radius), every figure is the worst row''s, limits.t_s is a constraint; no target.'
+    OptimizeAnyRequest:
+      oneOf:
+        - {$ref: '#/components/schemas/OptimizeRequest'}
+        - {$ref: '#/components/schemas/OptimizeGearboxRequest'}
     FigureName:
       type: string
-      enum: [t_s, shift_force, energy_per_area, power_per_area, pressure, surface_temperature, blocking_safety, self_release, chamfer_margin, friction_work, cone_area, torque_per_newton, force_scale]
+      description: 'a plan''s figures, then a whole shift''s (shift_time on; with the shift member); a gearbox has t_s, friction_work, energy_per_area, power_per_area, pressure and blocking_safety, each its worst row''s'
+      enum: [t_s, shift_force, energy_per_area, power_per_area, pressure, surface_temperature, blocking_safety, self_release, chamfer_margin, friction_work, cone_area, torque_per_newton, force_scale, shift_time, sync_force_peak, second_bump_peak, second_bump_share, bump_probability]
     Figures:
       type: [object, 'null']
       description: 'every figure the design has, by name (null: the request''s own design has none: its inverse or plan failed)'
@@ -1108,7 +1126,7 @@ components:
             before: {type: [number, 'null'], description: 'the request''s own design'}
         feasible: {type: boolean, description: 'every constraint met (to 1e-7 of its bound); false: the least violating design found'}
         violation: {type: number, description: 'the largest violation relative to its bound (0 when feasible)'}
-        optimum: {type: object, description: 'the request with the best values written in and without optimize: ready for /v1/plan'}
+        optimum: {type: object, description: 'the request with the best values written in and without optimize: ready for /v1/plan, /v1/shift or /v1/gearbox, as the request was'}
         variables:
           type: array
           items:
@@ -2170,8 +2188,11 @@ components:
         ring_inertia: {type: number, exclusiveMinimum: 0, description: 'the blocker ring, kg*m^2 (else the synchronizer''s)', x-unit: 'kg·m²'}
         actuation: {$ref: '#/components/schemas/Actuation', description: 'this side''s design (else the synchronizer''s)'}
     GearboxRequest:
+      allOf:
+        - {$ref: '#/components/schemas/GearboxFields'}
+      unevaluatedProperties: false
+    GearboxFields:
       type: object
-      additionalProperties: false
       required: [shafts, gears, meshes, clutch, output, synchronizers]
       properties:
         shafts:

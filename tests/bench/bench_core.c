@@ -281,9 +281,24 @@ static const char optimize_body[] =
     "\"constraints\":[{\"figure\":\"self_release\",\"min\":0.015},{\"figure\":"
     "\"blocking_safety\",\"min\":1.2}],\"starts\":4,\"seed\":1}}";
 
+static char *slurp(const char *path);
+
+/* Then one synchronizer over its two shifts (api/examples/optimize-gearbox-s12.json: S1/2 of the
+ * layshaft box, 1 -> 2 and 2 -> 1 at three oil temperatures; shift force, cone radius, angle and
+ * width; 8 SLSQP runs, each point a whole /v1/gearbox answer). Target: <= 1 s on two threads. */
 static int optimize_section(void) {
-    return one_vs_two(API_OPTIMIZE, optimize_body,
-                      "optimize, 4 variables, 12 runs (target <= 1000 ms on 2)");
+    int rc = one_vs_two(API_OPTIMIZE, optimize_body,
+                        "optimize, 4 variables, 12 runs (target <= 1000 ms on 2)");
+    char *gearbox = slurp("api/examples/optimize-gearbox-s12.json");
+    if (gearbox == NULL) {
+        fprintf(stderr, "cannot read api/examples/optimize-gearbox-s12.json (run from the top)\n");
+        return 1;
+    }
+    rc |= one_vs_two(API_OPTIMIZE, gearbox,
+                     "optimize S1/2 over its 2 shifts x 3 oil temperatures, 4 variables, 8 runs "
+                     "(target <= 1000 ms on 2)");
+    free(gearbox);
+    return rc;
 }
 
 /* A file's bytes, NUL-terminated (the caller frees); NULL when it cannot be read. */

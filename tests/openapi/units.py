@@ -22,8 +22,11 @@ def walk(s, path, site, profile, found):
     the profile it stands in, for "{profile}"."""
     unit = s.get("x-unit", site)
     if "$ref" in s:
-        name = s["$ref"].rsplit("/", 1)[1]
-        walk(schemas[name], path, unit, unit if name == "Profile" else profile, found)
+        name, *inside = s["$ref"].split("/")[3:]  # a schema, or a member inside one
+        target = schemas[name]
+        for key in inside:
+            target = target[key]
+        walk(target, path, unit, unit if name == "Profile" and not inside else profile, found)
         return
     if unit is not None and "{profile}" in unit:
         unit = unit.replace("{profile}", profile or "?")
@@ -45,6 +48,7 @@ for req in ("PlanRequest", "ParetoRequest", "SweepRequest", "InverseRequest", "T
 everywhere = dict(found)  # and a gearbox's members: each with its unit, not in the plan's table
 gearbox = {}
 walk(schemas["GearboxRequest"], "", None, None, gearbox)
+walk(schemas["OptimizeGearboxRequest"], "", None, None, gearbox)
 everywhere.update({"gearbox:" + p: u for p, u in gearbox.items()})
 for path, units in sorted(everywhere.items()):
     if None in units or any("?" in u for u in units):

@@ -26,7 +26,7 @@ const responseSchema = { plan: "Plan", pareto: "Pareto", sweep: "Sweep", batch: 
 const requestSchema = { plan: "PlanRequest", pareto: "ParetoRequest", sweep: "SweepRequest",
                         batch: "BatchRequest", inverse: "InverseRequest", tolerance: "ToleranceRequest",
                         gearbox: "GearboxRequest", shift: "ShiftRequest",
-                        optimize: "OptimizeRequest" };
+                        optimize: "OptimizeAnyRequest" };
 
 let passed = 0, failed = 0;
 function check(label, name, value) {
