@@ -216,6 +216,12 @@
  */
 #define API_MAX_OPTIMIZE_STARTS 64
 #define API_MAX_OPTIMIZE_RUNS   256
+/*
+ * Linings one optimisation chooses among: each is an optimisation of its own (its starts and
+ * runs bounded as above), all within the request's one time budget. Protects: CPU time.
+ * Docs: api/README.md | linings of one optimisation
+ */
+#define API_MAX_OPTIMIZE_LININGS 8
 
 /* Components of one reflected inertia. Protects: decoding work (64 products). */
 #define API_MAX_COMPONENTS 64

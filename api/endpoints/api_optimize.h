@@ -65,6 +65,11 @@ sync_status api_opt_shift_figures(const api_request *req, api_shift_slot *slot,
  * the worst binding. */
 int api_optimize_gearbox(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
 
+/* A choice among named linings (api_optimize_lining.c): one optimisation per lining, the best
+ * answered with the choice. *handled false (nothing written) when the request has none. */
+int api_optimize_linings(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out,
+                         bool *handled);
+
 /* What the answer is made of (api_optimize_answer.c). */
 typedef struct {
     const api_opt_spec *spec;
