@@ -1053,12 +1053,28 @@ components:
               items:
                 type: object
                 additionalProperties: false
-                required: [parameter, min, max]
+                required: [parameter]
+                oneOf:
+                  - {required: [min, max]}
+                  - {required: [linings], not: {anyOf: [{required: [min]}, {required: [max]}, {required: [integer]}]}}
                 properties:
-                  parameter: {type: string, description: 'a JSON Pointer to a number of this request'}
+                  parameter: {type: string, description: 'a JSON Pointer to a number of this request; for a lining variable, to an actuation with cones (/actuation, /synchronizers/0/actuation)'}
                   min: {type: number, x-unit: '{parameter}'}
                   max: {type: number, x-unit: '{parameter}'}
                   integer: {type: boolean, default: false, description: 'every integer in [min, max] is tried (the cone count)'}
+                  linings:
+                    type: array
+                    minItems: 1
+                    maxItems: 8
+                    description: 'a choice among named linings (one lining variable a request, with at least one other variable): each optimised in turn with its friction at parameter/cones/friction and its limits over parameter/limits; the best feasible wins'
+                    items:
+                      type: object
+                      additionalProperties: false
+                      required: [name, friction]
+                      properties:
+                        name: {type: string, minLength: 1, maxLength: 64}
+                        friction: {$ref: '#/components/schemas/Actuation/properties/cones/properties/friction'}
+                        limits: {$ref: '#/components/schemas/Actuation/properties/limits'}
             objective:
               type: object
               additionalProperties: false
@@ -1125,6 +1141,30 @@ components:
             value: {type: number}
             before: {type: [number, 'null'], description: 'the request''s own design'}
         feasible: {type: boolean, description: 'every constraint met (to 1e-7 of its bound); false: the least violating design found'}
+        lining:
+          type: object
+          additionalProperties: false
+          required: [name, index, parameter]
+          description: 'with a lining variable: the lining that won (the rest of the answer is its optimisation)'
+          properties:
+            name: {type: string}
+            index: {type: integer}
+            parameter: {type: string}
+        linings:
+          type: array
+          description: 'with a lining variable: each lining''s optimisation'
+          items:
+            type: object
+            additionalProperties: false
+            required: [name, status, solved, feasible, objective, violation, evaluations]
+            properties:
+              name: {type: string}
+              status: {type: integer, description: '200, or 422: no design of the box solved, or the time budget ended first'}
+              solved: {type: boolean}
+              feasible: {type: boolean}
+              objective: {type: [number, 'null']}
+              violation: {type: [number, 'null']}
+              evaluations: {type: [number, 'null']}
         violation: {type: number, description: 'the largest violation relative to its bound (0 when feasible)'}
         optimum: {type: object, description: 'the request with the best values written in and without optimize: ready for /v1/plan, /v1/shift or /v1/gearbox, as the request was'}
         variables:

@@ -176,15 +176,21 @@ static void own_pointer(const lining_choice *ch, size_t k, const char *ptr, char
     }
 }
 
-/* Lining k's refusal, its problems at the client's pointers, into c's problems. */
+/* Lining k's refusal, its problems at the client's pointers, into c's problems; after the first
+ * refused lining only those of the lining itself (the rest would repeat the first's). */
 static void take_problems(api_request_ctx *c, const lining_choice *ch, size_t k,
-                          const cJSON *doc) {
+                          const cJSON *doc, bool first) {
+    char own[64];
+    snprintf(own, sizeof own, "/optimize/variables/%zu/linings/%zu", ch->at, k);
     const cJSON *e;
     cJSON_ArrayForEach(e, cJSON_GetObjectItemCaseSensitive(doc, "errors")) {
         const cJSON *ptr = cJSON_GetObjectItemCaseSensitive(e, "pointer");
         const cJSON *detail = cJSON_GetObjectItemCaseSensitive(e, "detail");
         char at[256];
         own_pointer(ch, k, cJSON_IsString(ptr) ? ptr->valuestring : "", at, sizeof at);
+        if (!first && strncmp(at, own, strlen(own)) != 0) {
+            continue;
+        }
         api_problem_add(&c->probs, at, "%s", cJSON_IsString(detail) ? detail->valuestring : "");
     }
 }
@@ -296,7 +302,8 @@ int api_optimize_linings(const cJSON *root, const api_limits *lim, api_format fm
                    !(cJSON_IsString(cJSON_GetObjectItemCaseSensitive(r->answer, "type")) &&
                      strstr(cJSON_GetObjectItemCaseSensitive(r->answer, "type")->valuestring,
                             "work-limit") != NULL)) {
-            take_problems(&c, &ch, k, r->answer); /* the lining or the request is refused */
+            /* the lining or the request is refused */
+            take_problems(&c, &ch, k, r->answer, c.probs.count == 0);
         }
     }
     if (status == 200 && c.probs.count > 0) {
