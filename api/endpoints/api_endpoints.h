@@ -213,7 +213,7 @@ int api_shift_nominal(api_arena *a, const api_request *req, api_buf *out, api_sh
                       double *t_s);
 /* ,"shift_time":[...],"second_bump_peak":[...]: each sample's, null without it. */
 void api_shift_study_samples(api_buf *out, const api_shift_point *pts, size_t n);
-/* The best design within the request's bounds and limits (api_optimize.c). */
+/* The best design within the request's bounds and limits (api_optimize_lining.c). */
 int api_optimize_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
 
 /* ---- POST /v1/gearbox (api_gearbox.c solves the rows, api_gearbox_answer.c writes them) ------ */

@@ -168,12 +168,7 @@ static bool best_run(const opt_job *job, size_t n, size_t *best) {
     return any;
 }
 
-int api_optimize_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out) {
-    bool handled;
-    int chosen = api_optimize_linings(root, lim, fmt, out, &handled);
-    if (handled) {
-        return chosen;
-    }
+int api_optimize_request(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out) {
     if (cJSON_GetObjectItemCaseSensitive(root, "synchronizers") != NULL) {
         return api_optimize_gearbox(root, lim, fmt, out);
     }

@@ -59,16 +59,14 @@ sync_status api_opt_figures(api_request *req, const api_opt_spec *s, const sync_
  * (validated): phase 3's design figures and the shift's own. A shift that does not engage (a
  * clash, a stall, the horizon first) has none: SYNC_ERR_INVALID. Errors: the shift's. */
 bool api_opt_shift_slots(api_study *run);
-sync_status api_opt_shift_figures(const api_request *req, api_shift_slot *slot,
-                                  sync_figures *out);
+sync_status api_opt_shift_figures(const api_request *req, api_shift_slot *slot, sync_figures *out);
 /* POST /v1/optimize with a gearbox request (api_optimize_gearbox.c): the figures of every row,
  * the worst binding. */
 int api_optimize_gearbox(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
 
-/* A choice among named linings (api_optimize_lining.c): one optimisation per lining, the best
- * answered with the choice. *handled false (nothing written) when the request has none. */
-int api_optimize_linings(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out,
-                         bool *handled);
+/* One optimisation of a plan, shift or gearbox request without a choice of lining
+ * (api_optimize.c); what api_optimize_endpoint (api_optimize_lining.c) answers for one lining. */
+int api_optimize_request(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
 
 /* What the answer is made of (api_optimize_answer.c). */
 typedef struct {

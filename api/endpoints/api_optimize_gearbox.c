@@ -225,9 +225,10 @@ static bool add_t_s_limit(api_request_ctx *c, const cJSON *root, api_opt_spec *s
                             SYNC_OPT_MAX_CONSTRAINTS) " constraints");
         return false;
     }
-    s->con[s->m++] = (api_opt_constraint){
-        .figure = SYNC_FIGURE_T_S, .sense = SYNC_OPT_AT_MOST, .bound = limit,
-        .given_at = "/limits/t_s"};
+    s->con[s->m++] = (api_opt_constraint){.figure = SYNC_FIGURE_T_S,
+                                          .sense = SYNC_OPT_AT_MOST,
+                                          .bound = limit,
+                                          .given_at = "/limits/t_s"};
     return true;
 }
 

@@ -15,7 +15,7 @@
  */
 
 typedef struct {
-    size_t at;            /* the lining variable's index in optimize/variables */
+    size_t at;             /* the lining variable's index in optimize/variables */
     const char *actuation; /* its pointer */
     const cJSON *linings;
     size_t n;
@@ -44,10 +44,11 @@ static bool find_choice(api_problems *p, const cJSON *root, lining_choice *ch) {
         *ch = (lining_choice){.at = i, .linings = l};
         const cJSON *par = cJSON_GetObjectItemCaseSensitive(v, "parameter");
         const char *why = NULL;
-        const cJSON *act = cJSON_IsString(par) ? api_pointer_resolve(root, par->valuestring, &why)
-                                               : NULL;
+        const cJSON *act =
+            cJSON_IsString(par) ? api_pointer_resolve(root, par->valuestring, &why) : NULL;
         snprintf(ptr, sizeof ptr, "/optimize/variables/%zu/parameter", i);
-        if (!cJSON_IsObject(act) || !cJSON_IsObject(cJSON_GetObjectItemCaseSensitive(act, "cones"))) {
+        if (!cJSON_IsObject(act) ||
+            !cJSON_IsObject(cJSON_GetObjectItemCaseSensitive(act, "cones"))) {
             api_problem_add(p, ptr,
                             "must point to an actuation with cones (\"/actuation\", "
                             "\"/synchronizers/0/actuation\"): the linings go into it");
@@ -57,7 +58,8 @@ static bool find_choice(api_problems *p, const cJSON *root, lining_choice *ch) {
         for (const cJSON *m = v->child; m != NULL; m = m->next) {
             if (strcmp(m->string, "parameter") != 0 && strcmp(m->string, "linings") != 0) {
                 snprintf(ptr, sizeof ptr, "/optimize/variables/%zu/%s", i, m->string);
-                api_problem_add(p, ptr, "is not a member of a lining variable (parameter, linings)");
+                api_problem_add(p, ptr,
+                                "is not a member of a lining variable (parameter, linings)");
             }
         }
         int count = cJSON_GetArraySize(l);
@@ -83,8 +85,9 @@ static bool find_choice(api_problems *p, const cJSON *root, lining_choice *ch) {
             for (const cJSON *m = x->child; m != NULL; m = m->next) {
                 if (strcmp(m->string, "name") && strcmp(m->string, "friction") &&
                     strcmp(m->string, "limits")) {
-                    api_problem_add(p, ptr, "has %s, which is not a member of a lining (name, "
-                                            "friction, limits)",
+                    api_problem_add(p, ptr,
+                                    "has %s, which is not a member of a lining (name, "
+                                    "friction, limits)",
                                     m->string);
                 }
             }
@@ -99,7 +102,8 @@ static bool find_choice(api_problems *p, const cJSON *root, lining_choice *ch) {
                 }
             }
             if (cJSON_GetObjectItemCaseSensitive(x, "friction") == NULL) {
-                api_problem_add(p, ptr, "needs its friction (a number or a law, as cones.friction)");
+                api_problem_add(p, ptr,
+                                "needs its friction (a number or a law, as cones.friction)");
             }
             const cJSON *lim = cJSON_GetObjectItemCaseSensitive(x, "limits");
             if (lim != NULL && !cJSON_IsObject(lim)) {
@@ -138,8 +142,8 @@ static cJSON *with_lining(const cJSON *root, const lining_choice *ch, size_t k) 
                                ? cJSON_ReplaceItemInObjectCaseSensitive(own, m->string, v)
                                : cJSON_AddItemToObject(own, m->string, v));
     }
-    cJSON *vars = cJSON_GetObjectItemCaseSensitive(cJSON_GetObjectItemCaseSensitive(copy, "optimize"),
-                                                   "variables");
+    cJSON *vars = cJSON_GetObjectItemCaseSensitive(
+        cJSON_GetObjectItemCaseSensitive(copy, "optimize"), "variables");
     cJSON_DeleteItemFromArray(vars, (int)ch->at);
     if (!ok) {
         cJSON_Delete(copy);
@@ -178,8 +182,8 @@ static void own_pointer(const lining_choice *ch, size_t k, const char *ptr, char
 
 /* Lining k's refusal, its problems at the client's pointers, into c's problems; after the first
  * refused lining only those of the lining itself (the rest would repeat the first's). */
-static void take_problems(api_request_ctx *c, const lining_choice *ch, size_t k,
-                          const cJSON *doc, bool first) {
+static void take_problems(api_request_ctx *c, const lining_choice *ch, size_t k, const cJSON *doc,
+                          bool first) {
     char own[64];
     snprintf(own, sizeof own, "/optimize/variables/%zu/linings/%zu", ch->at, k);
     const cJSON *e;
@@ -220,8 +224,8 @@ static double num(const cJSON *d, const char *pointer) {
 /* The answer's lining members, after the winner's own: which won, and what each gave. */
 static void lining_members(api_buf *out, const lining_choice *ch, const lining_result *res,
                            size_t best) {
-    const cJSON *won = cJSON_GetObjectItemCaseSensitive(cJSON_GetArrayItem(ch->linings, (int)best),
-                                                        "name");
+    const cJSON *won =
+        cJSON_GetObjectItemCaseSensitive(cJSON_GetArrayItem(ch->linings, (int)best), "name");
     api_buf_puts(out, ",\"lining\":{\"name\":");
     api_buf_string(out, won->valuestring, strlen(won->valuestring));
     api_buf_printf(out, ",\"index\":%zu,\"parameter\":", best);
@@ -251,19 +255,16 @@ static void lining_members(api_buf *out, const lining_choice *ch, const lining_r
     api_buf_puts(out, "]}");
 }
 
-int api_optimize_linings(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out,
-                         bool *handled) {
+int api_optimize_endpoint(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out) {
     api_request_ctx c;
     api_ctx_init(&c, lim, "");
     lining_choice ch = {0};
-    *handled = true;
     if (!find_choice(&c.probs, root, &ch)) {
         return api_ctx_refuse(&c, out);
     }
-    if (ch.linings == NULL) {
-        *handled = false;
+    if (ch.linings == NULL) { /* one optimisation */
         api_ctx_free(&c);
-        return 0;
+        return api_optimize_request(root, lim, fmt, out);
     }
     /* every lining's optimisation within the one budget of the request */
     api_limits shared = *lim;
@@ -282,7 +283,7 @@ int api_optimize_linings(const cJSON *root, const api_limits *lim, api_format fm
         cJSON *req = with_lining(root, &ch, k);
         sub.len = 0;
         sub.nonfinite = 0;
-        r->status = req ? api_optimize_endpoint(req, &shared, API_FORMAT_JSON, &sub) : 503;
+        r->status = req ? api_optimize_request(req, &shared, API_FORMAT_JSON, &sub) : 503;
         cJSON_Delete(req);
         r->answer = r->status != 503 && !sub.failed ? api_json_parse(sub.data, sub.len) : NULL;
         if (r->answer == NULL || r->status == 503) {
@@ -322,7 +323,7 @@ int api_optimize_linings(const cJSON *root, const api_limits *lim, api_format fm
             status = out->failed ? 503 : 200;
         } else if (status == 200) { /* CSV, SVG: the winner's own, solved again in that form */
             cJSON *req = with_lining(root, &ch, best);
-            status = req ? api_optimize_endpoint(req, &shared, fmt, out) : 503;
+            status = req ? api_optimize_request(req, &shared, fmt, out) : 503;
             cJSON_Delete(req);
         }
         api_ctx_free(&c);

@@ -23,8 +23,7 @@ static void set(sync_figures *out, sync_figure f, bool has, double v) {
     out->value[f] = out->has[f] ? v : (double)NAN;
 }
 
-sync_status api_opt_shift_figures(const api_request *req, api_shift_slot *slot,
-                                  sync_figures *out) {
+sync_status api_opt_shift_figures(const api_request *req, api_shift_slot *slot, sync_figures *out) {
     api_shift_point pt;
     api_shift_point_solve(req, slot, (double)NAN, &pt);
     if (pt.status != SYNC_OK) {

@@ -59,8 +59,8 @@ static void the_best_lining_wins_by_the_closed_form(void **state) {
          * limit in the second case */
         assert_true(cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(
             cJSON_GetArrayItem(cJSON_GetObjectItemCaseSensitive(d, "linings"), 0), "feasible")));
-        assert_close(test_num(d, "linings.0.objective"), mf * sin(alpha) / (n * mu[0] * R * LINKAGE),
-                     1e-9);
+        assert_close(test_num(d, "linings.0.objective"),
+                     mf * sin(alpha) / (n * mu[0] * R * LINKAGE), 1e-9);
         const cJSON *carbon = cJSON_GetArrayItem(cJSON_GetObjectItemCaseSensitive(d, "linings"), 1);
         assert_true(cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(carbon, "feasible")) == (k == 0));
         /* the optimum carries the winner's law and, for carbon, its limit */

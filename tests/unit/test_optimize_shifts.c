@@ -62,8 +62,7 @@ static cJSON *two_shifts(void) {
     cJSON *g = read_example("gearbox-layshaft.json");
     cJSON *shifts = cJSON_Parse("[{\"from\":\"1\",\"to\":\"2\"},{\"from\":\"2\",\"to\":\"1\"}]");
     cJSON_ReplaceItemInObjectCaseSensitive(g, "shifts", shifts);
-    cJSON_ReplaceItemInObjectCaseSensitive(at(g, "/oil"), "temperatures",
-                                           cJSON_Parse("[-20]"));
+    cJSON_ReplaceItemInObjectCaseSensitive(at(g, "/oil"), "temperatures", cJSON_Parse("[-20]"));
     return g;
 }
 
@@ -287,8 +286,9 @@ static void bad_problems_are_refused_at_their_pointers(void **state) {
          "\"second_bump_peak\",\"max\":100}]}",
          "/optimize/constraints/0/figure"},
         /* a shift without a distribution has no bump probability, and takes no target */
-        {"shift-triple-cone.json", "{\"objective\":{\"minimize\":\"bump_probability\"},"
-                                   "\"variables\":[%s]}",
+        {"shift-triple-cone.json",
+         "{\"objective\":{\"minimize\":\"bump_probability\"},"
+         "\"variables\":[%s]}",
          "/optimize/objective/minimize"},
         {"shift-triple-cone.json",
          "{\"objective\":{\"minimize\":\"shift_force\",\"target\":{\"t_s\":0.1}},"
@@ -299,7 +299,8 @@ static void bad_problems_are_refused_at_their_pointers(void **state) {
          "\"min\":1,\"max\":2}]}",
          "/optimize/variables/0/parameter"},
         /* a gearbox: only its rows' figures, no target, pointers into it */
-        {"gearbox-layshaft.json", "{\"objective\":{\"minimize\":\"shift_time\"},\"variables\":[%s]}",
+        {"gearbox-layshaft.json",
+         "{\"objective\":{\"minimize\":\"shift_time\"},\"variables\":[%s]}",
          "/optimize/objective/minimize"},
         {"gearbox-layshaft.json",
          "{\"objective\":{\"minimize\":\"t_s\"},\"variables\":[%s],\"constraints\":[{\"figure\":"
@@ -331,8 +332,7 @@ static void bad_problems_are_refused_at_their_pointers(void **state) {
     cJSON *g = read_example("gearbox-layshaft.json");
     cJSON_SetNumberValue(at(g, "/synchronizers/0/ring_inertia"), -1.0);
     char opt[512];
-    snprintf(opt, sizeof opt, "{\"objective\":{\"minimize\":\"t_s\"},\"variables\":[%s]}",
-             gr);
+    snprintf(opt, sizeof opt, "{\"objective\":{\"minimize\":\"t_s\"},\"variables\":[%s]}", gr);
     cJSON_AddItemToObject(g, "optimize", cJSON_Parse(opt));
     char *body = cJSON_PrintUnformatted(g);
     test_expect_problem(API_OPTIMIZE, body, "/synchronizers/0/ring_inertia", 99);
