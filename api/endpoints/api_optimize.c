@@ -113,18 +113,23 @@ typedef struct {
     size_t starts;
 } opt_job;
 
-static sync_opt_problem problem_of(const opt_job *job, opt_eval *e, const sync_budget *b) {
-    const api_opt_spec *s = job->spec;
+sync_opt_problem api_opt_problem(const api_opt_spec *s, const sync_opt_variable *var,
+                                 const sync_opt_constraint *con, sync_opt_eval_fn eval, void *ctx,
+                                 const sync_budget *b) {
     return (sync_opt_problem){.n = s->n,
-                              .var = job->var,
+                              .var = var,
                               .n_figures = SYNC_FIGURE_COUNT,
                               .objective = (size_t)s->objective,
                               .m = s->m,
-                              .con = job->con,
-                              .eval = evaluate,
-                              .ctx = e,
+                              .con = con,
+                              .eval = eval,
+                              .ctx = ctx,
                               .method = s->method,
                               .budget = b};
+}
+
+static sync_opt_problem problem_of(const opt_job *job, opt_eval *e, const sync_budget *b) {
+    return api_opt_problem(job->spec, job->var, job->con, evaluate, e, b);
 }
 
 static void opt_item(api_study *run, api_study_worker *w, size_t k, bool out_of_time) {
@@ -145,17 +150,39 @@ static void opt_item(api_study *run, api_study_worker *w, size_t k, bool out_of_
     job->done[k] = st == SYNC_OK || st == SYNC_ERR_STOPPED;
 }
 
-/* The best run: feasible and least objective, else least violating; k of runs; false if none
- * found a point with figures. */
-static bool best_run(const opt_job *job, size_t n, size_t *best) {
+size_t api_opt_runs(api_request_ctx *c, api_opt_spec *spec, const double *nominal,
+                    sync_opt_variable *var, sync_opt_constraint *con, size_t *combos) {
+    for (size_t j = 0; j < spec->n; j++) {
+        spec->var[j].nominal = nominal[j];
+        var[j] = (sync_opt_variable){spec->var[j].lower, spec->var[j].upper, spec->var[j].integer};
+    }
+    for (size_t i = 0; i < spec->m; i++) {
+        con[i] = (sync_opt_constraint){(size_t)spec->con[i].figure, spec->con[i].sense,
+                                       spec->con[i].bound};
+    }
+    sync_opt_problem shape = api_opt_problem(spec, var, con, NULL, NULL, NULL);
+    *combos = sync_opt_combinations(&shape, API_MAX_OPTIMIZE_RUNS);
+    size_t n_runs = *combos * spec->starts;
+    if (*combos == 0 || n_runs > API_MAX_OPTIMIZE_RUNS) {
+        api_problem_add(
+            &c->probs, "/optimize/starts",
+            "times the integer variables' combinations must be at most " SYNC_LIMIT_TEXT(
+                API_MAX_OPTIMIZE_RUNS) " local runs");
+        return 0;
+    }
+    return n_runs;
+}
+
+bool api_opt_best_run(const api_opt_spec *s, const sync_opt_run *runs, const bool *done, size_t n,
+                      size_t *best) {
     bool any = false;
-    size_t objective = (size_t)job->spec->objective;
+    size_t objective = (size_t)s->objective;
     for (size_t k = 0; k < n; k++) {
-        const sync_opt_run *r = &job->runs[k];
-        if (!job->done[k] || !r->found) {
+        const sync_opt_run *r = &runs[k];
+        if (!done[k] || !r->found) {
             continue;
         }
-        const sync_opt_run *b = any ? &job->runs[*best] : NULL;
+        const sync_opt_run *b = any ? &runs[*best] : NULL;
         bool better =
             b == NULL || (r->feasible && !b->feasible) ||
             (r->feasible && b->feasible && r->figures[objective] < b->figures[objective]) ||
@@ -194,21 +221,10 @@ int api_optimize_request(const cJSON *root, const api_limits *lim, api_format fm
     }
     opt_job job = {.spec = &spec, .starts = spec.starts};
     for (size_t j = 0; j < spec.n; j++) {
-        spec.var[j].nominal = job.nominal[j] = *watch[j].slot;
-        job.var[j] = (sync_opt_variable){spec.var[j].lower, spec.var[j].upper, spec.var[j].integer};
+        job.nominal[j] = *watch[j].slot;
     }
-    for (size_t i = 0; i < spec.m; i++) {
-        job.con[i] =
-            (sync_opt_constraint){(size_t)spec.con[i].figure, spec.con[i].sense, spec.con[i].bound};
-    }
-    sync_opt_problem shape = problem_of(&job, NULL, NULL);
-    size_t combos = sync_opt_combinations(&shape, API_MAX_OPTIMIZE_RUNS);
-    size_t n_runs = combos * spec.starts;
-    if (combos == 0 || n_runs > API_MAX_OPTIMIZE_RUNS) {
-        api_problem_add(
-            &c.probs, "/optimize/starts",
-            "times the integer variables' combinations must be at most " SYNC_LIMIT_TEXT(
-                API_MAX_OPTIMIZE_RUNS) " local runs");
+    size_t combos, n_runs = api_opt_runs(&c, &spec, job.nominal, job.var, job.con, &combos);
+    if (n_runs == 0) {
         return api_ctx_refuse(&c, out);
     }
     job.runs = api_arena_alloc(&c.arena, n_runs * sizeof *job.runs);
@@ -229,7 +245,7 @@ int api_optimize_request(const cJSON *root, const api_limits *lim, api_format fm
     bool has_before = evaluate(&e0, job.nominal, before) == SYNC_OK;
     api_study_run(&run, 1);
     size_t best = 0;
-    bool found = best_run(&job, n_runs, &best);
+    bool found = api_opt_best_run(&spec, job.runs, job.done, n_runs, &best);
     api_opt_answer ans = {.spec = &spec,
                           .job_runs = job.runs,
                           .job_done = job.done,

@@ -64,6 +64,20 @@ sync_status api_opt_shift_figures(const api_request *req, api_shift_slot *slot, 
  * the worst binding. */
 int api_optimize_gearbox(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
 
+/* The core's problem of spec over var and con, figures by eval(ctx, ...), budget b. */
+sync_opt_problem api_opt_problem(const api_opt_spec *s, const sync_opt_variable *var,
+                                 const sync_opt_constraint *con, sync_opt_eval_fn eval, void *ctx,
+                                 const sync_budget *b);
+/* The core's variables and constraints of spec into var and con (each variable's nominal value
+ * from nominal) and the local runs they take: starts times the integer variables'
+ * combinations (*combos); 0, a problem at /optimize/starts added, when over
+ * API_MAX_OPTIMIZE_RUNS. */
+size_t api_opt_runs(api_request_ctx *c, api_opt_spec *spec, const double *nominal,
+                    sync_opt_variable *var, sync_opt_constraint *con, size_t *combos);
+/* The best of runs[0 .. n) that were made (done) and found a point: feasible with the least
+ * objective, else the least violating; false when none. */
+bool api_opt_best_run(const api_opt_spec *s, const sync_opt_run *runs, const bool *done, size_t n,
+                      size_t *best);
 /* One optimisation of a plan, shift or gearbox request without a choice of lining
  * (api_optimize.c); what api_optimize_endpoint (api_optimize_lining.c) answers for one lining. */
 int api_optimize_request(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);

@@ -116,17 +116,7 @@ static bool share_stops(void *share) {
 }
 
 static sync_opt_problem problem_of(gb_opt_job *job, gb_eval *e, const sync_budget *b) {
-    const api_opt_spec *s = job->spec;
-    return (sync_opt_problem){.n = s->n,
-                              .var = job->var,
-                              .n_figures = SYNC_FIGURE_COUNT,
-                              .objective = (size_t)s->objective,
-                              .m = s->m,
-                              .con = job->con,
-                              .eval = evaluate,
-                              .ctx = e,
-                              .method = s->method,
-                              .budget = b};
+    return api_opt_problem(job->spec, job->var, job->con, evaluate, e, b);
 }
 
 static void work(void *ctx, size_t index) {
@@ -232,25 +222,6 @@ static bool add_t_s_limit(api_request_ctx *c, const cJSON *root, api_opt_spec *s
     return true;
 }
 
-static bool best_run(const gb_opt_job *job, size_t *best) {
-    bool any = false;
-    size_t obj = (size_t)job->spec->objective;
-    for (size_t k = 0; k < job->n_runs; k++) {
-        const sync_opt_run *r = &job->runs[k];
-        if (!job->done[k] || !r->found) {
-            continue;
-        }
-        const sync_opt_run *b = any ? &job->runs[*best] : NULL;
-        if (b == NULL || (r->feasible && !b->feasible) ||
-            (r->feasible && b->feasible && r->figures[obj] < b->figures[obj]) ||
-            (!r->feasible && !b->feasible && r->violation < b->violation)) {
-            *best = k;
-            any = true;
-        }
-    }
-    return any;
-}
-
 /* The runs over the workers, then the answer; the job's workers initialized. */
 static int optimise(api_request_ctx *c, gb_opt_job *job, const cJSON *root, const double *before,
                     size_t combos, api_format fmt, api_buf *out) {
@@ -280,7 +251,7 @@ static int optimise(api_request_ctx *c, gb_opt_job *job, const cJSON *root, cons
         }
         if (job->failed) {
             status = 503;
-        } else if (!best_run(job, &best)) {
+        } else if (!api_opt_best_run(job->spec, job->runs, job->done, job->n_runs, &best)) {
             if (runs_made == job->n_runs) {
                 api_problem_add(&c->probs, "/optimize/variables",
                                 "no design within the bounds could be solved: every point of "
@@ -331,21 +302,11 @@ int api_optimize_gearbox(const cJSON *root, const api_limits *lim, api_format fm
     }
     gb_opt_job job = {.spec = &spec, .starts = spec.starts};
     for (size_t j = 0; j < spec.n; j++) {
-        spec.var[j].nominal = job.nominal[j] = watch[j].node->valuedouble;
-        job.var[j] = (sync_opt_variable){spec.var[j].lower, spec.var[j].upper, spec.var[j].integer};
+        job.nominal[j] = watch[j].node->valuedouble;
     }
-    for (size_t i = 0; i < spec.m; i++) {
-        job.con[i] =
-            (sync_opt_constraint){(size_t)spec.con[i].figure, spec.con[i].sense, spec.con[i].bound};
-    }
-    sync_opt_problem shape = problem_of(&job, NULL, NULL);
-    size_t combos = sync_opt_combinations(&shape, API_MAX_OPTIMIZE_RUNS);
-    job.n_runs = combos * spec.starts;
-    if (combos == 0 || job.n_runs > API_MAX_OPTIMIZE_RUNS) {
-        api_problem_add(
-            &c.probs, "/optimize/starts",
-            "times the integer variables' combinations must be at most " SYNC_LIMIT_TEXT(
-                API_MAX_OPTIMIZE_RUNS) " local runs");
+    size_t combos;
+    job.n_runs = api_opt_runs(&c, &spec, job.nominal, job.var, job.con, &combos);
+    if (job.n_runs == 0) {
         return api_ctx_refuse(&c, out);
     }
     /* the request's own gearbox first: refused as /v1/gearbox refuses it, else the figures
