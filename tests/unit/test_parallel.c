@@ -287,11 +287,50 @@ static void the_budget_holds_on_every_thread(void **state) {
     svc_pool_stop(&pool);
 }
 
+/* Optimisations shared out (a gearbox's runs, each worker answering /v1/gearbox on its own copy;
+ * a plan's under a lining choice): the bytes of the serial answer on every executor. */
+static void optimisations_shared_out(void **state) {
+    (void)state;
+    const char *files[2] = {"api/examples/optimize-gearbox-s12.json",
+                            "api/examples/optimize-linings.json"};
+    api_limits serial = api_limits_default();
+    serial.max_request_seconds = 0.0;
+    api_executor reverse = {.run = backwards, .workers = 5};
+    for (int f = 0; f < 2; f++) {
+        char *body = test_read_file(files[f], NULL);
+        api_response ref;
+        answer(API_OPTIMIZE, body, &serial, &ref);
+        for (int p = 0; p < 2; p++) {
+            svc_pool pool;
+            api_limits lim = serial;
+            if (p == 0) {
+                assert_true(svc_pool_start(&pool, 2));
+                lim.executor = &pool.executor;
+            } else {
+                lim.executor = &reverse;
+            }
+            api_response r;
+            answer(API_OPTIMIZE, body, &lim, &r);
+            if (r.body.len != ref.body.len || memcmp(r.body.data, ref.body.data, r.body.len)) {
+                print_error("%s with executor %d differs from the serial answer\n", files[f], p);
+                fail();
+            }
+            api_response_free(&r);
+            if (p == 0) {
+                svc_pool_stop(&pool);
+            }
+        }
+        api_response_free(&ref);
+        free(body);
+    }
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(shared_out_answers_are_byte_identical),
         cmocka_unit_test(the_budget_holds_on_every_thread),
         cmocka_unit_test(shifts_shared_out),
+        cmocka_unit_test(optimisations_shared_out),
     };
     return cmocka_run_group_tests_name("parallel", tests, NULL, NULL);
 }
