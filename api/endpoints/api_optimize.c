@@ -196,9 +196,6 @@ bool api_opt_best_run(const api_opt_spec *s, const sync_opt_run *runs, const boo
 }
 
 int api_optimize_request(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out) {
-    if (cJSON_GetObjectItemCaseSensitive(root, "synchronizers") != NULL) {
-        return api_optimize_gearbox(root, lim, fmt, out);
-    }
     api_request_ctx c;
     api_ctx_init(&c, lim, "");
     api_watch watch[SYNC_OPT_MAX_VARIABLES];

@@ -78,8 +78,9 @@ size_t api_opt_runs(api_request_ctx *c, api_opt_spec *spec, const double *nomina
  * objective, else the least violating; false when none. */
 bool api_opt_best_run(const api_opt_spec *s, const sync_opt_run *runs, const bool *done, size_t n,
                       size_t *best);
-/* One optimisation of a plan, shift or gearbox request without a choice of lining
- * (api_optimize.c); what api_optimize_endpoint (api_optimize_lining.c) answers for one lining. */
+/* One optimisation of a plan or shift request without a choice of lining (api_optimize.c); what
+ * api_optimize_endpoint (api_optimize_lining.c) answers for one lining (a gearbox's:
+ * api_optimize_gearbox). */
 int api_optimize_request(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out);
 
 /* What the answer is made of (api_optimize_answer.c). */

@@ -21,6 +21,13 @@ typedef struct {
     size_t n;
 } lining_choice;
 
+/* One optimisation: a gearbox's, or a plan's or shift's. */
+static int optimize_one(const cJSON *root, const api_limits *lim, api_format fmt, api_buf *out) {
+    return cJSON_GetObjectItemCaseSensitive(root, "synchronizers") != NULL
+               ? api_optimize_gearbox(root, lim, fmt, out)
+               : api_optimize_request(root, lim, fmt, out);
+}
+
 /* The lining variable of the request, if any; problems at their pointers (false: refused). */
 static bool find_choice(api_problems *p, const cJSON *root, lining_choice *ch) {
     const cJSON *vars = cJSON_GetObjectItemCaseSensitive(
@@ -264,7 +271,7 @@ int api_optimize_endpoint(const cJSON *root, const api_limits *lim, api_format f
     }
     if (ch.linings == NULL) { /* one optimisation */
         api_ctx_free(&c);
-        return api_optimize_request(root, lim, fmt, out);
+        return optimize_one(root, lim, fmt, out);
     }
     /* every lining's optimisation within the one budget of the request */
     api_limits shared = *lim;
@@ -283,7 +290,7 @@ int api_optimize_endpoint(const cJSON *root, const api_limits *lim, api_format f
         cJSON *req = with_lining(root, &ch, k);
         sub.len = 0;
         sub.nonfinite = 0;
-        r->status = req ? api_optimize_request(req, &shared, API_FORMAT_JSON, &sub) : 503;
+        r->status = req ? optimize_one(req, &shared, API_FORMAT_JSON, &sub) : 503;
         cJSON_Delete(req);
         r->answer = r->status != 503 && !sub.failed ? api_json_parse(sub.data, sub.len) : NULL;
         if (r->answer == NULL || r->status == 503) {
@@ -323,7 +330,7 @@ int api_optimize_endpoint(const cJSON *root, const api_limits *lim, api_format f
             status = out->failed ? 503 : 200;
         } else if (status == 200) { /* CSV, SVG: the winner's own, solved again in that form */
             cJSON *req = with_lining(root, &ch, best);
-            status = req ? api_optimize_request(req, &shared, fmt, out) : 503;
+            status = req ? optimize_one(req, &shared, fmt, out) : 503;
             cJSON_Delete(req);
         }
         api_ctx_free(&c);
