@@ -282,8 +282,9 @@ int api_optimize_endpoint(const cJSON *root, const api_limits *lim, api_format f
     memset(res, 0, sizeof res);
     int status = 200;
     size_t best = SIZE_MAX;
-    api_buf sub;
+    api_buf sub, won; /* each lining's answer; the best one's JSON text */
     api_buf_init(&sub);
+    api_buf_init(&won);
     for (size_t k = 0; k < ch.n && status == 200; k++) {
         lining_result *r = &res[k];
         r->objective = r->violation = r->evaluations = NAN;
@@ -305,6 +306,8 @@ int api_optimize_endpoint(const cJSON *root, const api_limits *lim, api_format f
                 (r->feasible && b->feasible && r->objective < b->objective) ||
                 (!r->feasible && !b->feasible && r->violation < b->violation)) {
                 best = k;
+                won.len = 0;
+                api_buf_put(&won, sub.data, sub.len);
             }
         } else if (!none_solved(r->answer) &&
                    !(cJSON_IsString(cJSON_GetObjectItemCaseSensitive(r->answer, "type")) &&
@@ -323,15 +326,25 @@ int api_optimize_endpoint(const cJSON *root, const api_limits *lim, api_format f
         status = api_ctx_refuse(&c, out);
     } else {
         if (status == 200 && fmt == API_FORMAT_JSON) { /* the winner's answer, then the linings */
-            sub.len = 0;
-            api_json_write(&sub, res[best].answer);
-            api_buf_put(out, sub.data, sub.len - 1);
+            api_buf_put(out, won.data, won.len - 1);
             lining_members(out, &ch, res, best);
-            status = out->failed ? 503 : 200;
+            status = out->failed || won.failed ? 503 : 200;
         } else if (status == 200) { /* CSV, SVG: the winner's own, solved again in that form */
             cJSON *req = with_lining(root, &ch, best);
-            status = req ? optimize_one(req, &shared, fmt, out) : 503;
+            sub.len = 0;
+            status = req ? optimize_one(req, &shared, fmt, &sub) : 503;
             cJSON_Delete(req);
+            /* a bundle: its JSON answer (the winner's, as above) with the linings, then the rest */
+            bool json = status == 200 && api_format_json(fmt) && sub.len >= won.len &&
+                        won.len > 0 && memcmp(sub.data, won.data, won.len) == 0;
+            if (json) {
+                api_buf_put(out, won.data, won.len - 1);
+                lining_members(out, &ch, res, best);
+                api_buf_put(out, sub.data + won.len, sub.len - won.len);
+            } else {
+                api_buf_put(out, sub.data, sub.len);
+            }
+            status = out->failed || sub.failed ? 503 : status;
         }
         api_ctx_free(&c);
     }
@@ -339,5 +352,6 @@ int api_optimize_endpoint(const cJSON *root, const api_limits *lim, api_format f
         cJSON_Delete(res[k].answer);
     }
     api_buf_free(&sub);
+    api_buf_free(&won);
     return status;
 }
