@@ -22,5 +22,6 @@
 #include "sync_coupled.h"
 #include "sync_shift.h"
 #include "sync_optimize.h"
+#include "sync_optimize_front.h"
 
 #endif

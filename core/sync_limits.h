@@ -216,6 +216,11 @@
  */
 #define API_MAX_OPTIMIZE_STARTS 64
 #define API_MAX_OPTIMIZE_RUNS   256
+/* Points of one Pareto front of two objectives (its levels; each level a local run per
+ * combination, counted with the ends' runs under API_MAX_OPTIMIZE_RUNS). Protects: CPU time and
+ * the answer's size (about 1 kB a point). Cost: a run's state (about 3 kB) a point.
+ * Docs: api/README.md | points of one Pareto front of two objectives */
+#define API_MAX_OPTIMIZE_FRONT_POINTS 64
 
 /* Components of one reflected inertia. Protects: decoding work (64 products). */
 #define API_MAX_COMPONENTS 64

@@ -63,13 +63,7 @@ sync_status api_opt_figures(api_request *req, const api_opt_spec *s, const sync_
 
 /* ---- The evaluator of the core's optimiser: a worker's own request ------------------------- */
 
-typedef struct {
-    api_study *run;
-    api_study_worker *w;
-    const api_opt_spec *spec;
-    const sync_budget *budget; /* for every evaluation but the first: each run makes progress */
-    size_t calls;
-} opt_eval;
+typedef api_opt_eval opt_eval;
 
 static sync_status evaluate(void *ctx, const double *x, double *fig) {
     opt_eval *e = ctx;
@@ -91,6 +85,10 @@ static sync_status evaluate(void *ctx, const double *x, double *fig) {
         fig[k] = f.has[k] ? f.value[k] : (double)NAN;
     }
     return st;
+}
+
+sync_status api_opt_evaluate(void *ctx, const double *x, double *fig) {
+    return evaluate(ctx, x, fig);
 }
 
 static bool share_stops(void *share) {
@@ -198,6 +196,13 @@ int api_optimize_endpoint(const cJSON *root, const api_limits *lim, api_format f
     }
     sync_opt_problem shape = problem_of(&job, NULL, NULL);
     size_t combos = sync_opt_combinations(&shape, API_MAX_OPTIMIZE_RUNS);
+    if (spec.has_second) { /* two objectives: the Pareto front */
+        api_opt_shape front = {.combos = combos};
+        memcpy(front.var, job.var, sizeof front.var);
+        memcpy(front.con, job.con, sizeof front.con);
+        memcpy(front.nominal, job.nominal, sizeof front.nominal);
+        return api_opt_front(&c, &req, root, &spec, &front, fmt, out);
+    }
     size_t n_runs = combos * spec.starts;
     if (combos == 0 || n_runs > API_MAX_OPTIMIZE_RUNS) {
         api_problem_add(

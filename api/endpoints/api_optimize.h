@@ -4,6 +4,12 @@
 
 #include "api_endpoints.h"
 
+/* Every figure by name, for the problems that list them. */
+#define API_OPT_FIGURE_NAMES                                                                       \
+    "t_s, shift_force, energy_per_area, power_per_area, pressure, surface_temperature, "           \
+    "blocking_safety, self_release, chamfer_margin, friction_work, cone_area, "                    \
+    "torque_per_newton or force_scale"
+
 /* A variable: a number of the request by JSON Pointer, its bounds, integer or not. */
 typedef struct {
     const char *parameter;
@@ -29,6 +35,9 @@ typedef struct {
     api_opt_variable var[SYNC_OPT_MAX_VARIABLES];
     size_t n;
     sync_figure objective;
+    bool has_second; /* two objectives: the Pareto front of objective and second */
+    sync_figure second;
+    size_t points;   /* the front's levels */
     bool has_target; /* the design is first scaled by the inverse to reach t_s = target */
     double target;
     api_opt_constraint con[SYNC_OPT_MAX_CONSTRAINTS];
@@ -53,6 +62,38 @@ bool api_opt_check(api_request_ctx *c, const api_request *req, api_opt_spec *s);
  * figures; or the coupled model's. Errors: the solver's. */
 sync_status api_opt_figures(api_request *req, const api_opt_spec *s, const sync_budget *budget,
                             sync_figures *out);
+
+/* The evaluator of the core's optimiser on a worker's own request (api_optimize.c). */
+typedef struct {
+    api_study *run;
+    api_study_worker *w;
+    const api_opt_spec *spec;
+    const sync_budget *budget; /* for every evaluation but the first: each run makes progress */
+    size_t calls;
+} api_opt_eval;
+
+/* ctx an api_opt_eval: the request's variables set to x, revalidated, its figures into fig
+ * (SYNC_FIGURE_COUNT, NaN where the design has none). Errors: SYNC_ERR_INVALID for a design
+ * the decoder refuses, the solver's. */
+sync_status api_opt_evaluate(void *ctx, const double *x, double *fig);
+
+/* Two objectives (api_optimize_front.c): "minimize": [a, b] at the current path (the objective)
+ * with its "points" (NULL: the default); problems at their pointers. */
+void api_opt_decode_front(api_decoder *d, const cJSON *minimize, const cJSON *points,
+                          api_opt_spec *s);
+
+/* The problem's variables and constraints as the core takes them, and the request's values. */
+typedef struct {
+    sync_opt_variable var[SYNC_OPT_MAX_VARIABLES];
+    sync_opt_constraint con[SYNC_OPT_MAX_CONSTRAINTS];
+    double nominal[SYNC_OPT_MAX_VARIABLES];
+    size_t combos; /* of the integer variables */
+} api_opt_shape;
+
+/* POST /v1/optimize with two objectives: the Pareto front (api_optimize_front.c). Takes c (its
+ * request req decoded and checked) and frees it; returns the status as the endpoint does. */
+int api_opt_front(api_request_ctx *c, api_request *req, const cJSON *root, const api_opt_spec *spec,
+                  const api_opt_shape *shape, api_format fmt, api_buf *out);
 
 /* What the answer is made of (api_optimize_answer.c). */
 typedef struct {

@@ -5,10 +5,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#define FIGURE_NAMES                                                                               \
-    "t_s, shift_force, energy_per_area, power_per_area, pressure, surface_temperature, "           \
-    "blocking_safety, self_release, chamfer_margin, friction_work, cone_area, "                    \
-    "torque_per_newton or force_scale"
+#define FIGURE_NAMES API_OPT_FIGURE_NAMES
 
 static bool decode_variable(api_request_ctx *c, const cJSON *root, const cJSON *v, size_t i,
                             api_opt_spec *s) {
@@ -45,8 +42,8 @@ static bool decode_variable(api_request_ctx *c, const cJSON *root, const cJSON *
 
 static bool decode_objective(api_request_ctx *c, const cJSON *o, api_opt_spec *s) {
     api_decoder *d = &c->dec;
-    static const char *const names[] = {"minimize", "target"};
-    const cJSON *f[2];
+    static const char *const names[] = {"minimize", "target", "points"};
+    const cJSON *f[3];
     size_t saved = d->path.len, before = d->problems->count;
     if (o == NULL) {
         api_problem_add(d->problems, "/optimize/objective",
@@ -54,12 +51,17 @@ static bool decode_objective(api_request_ctx *c, const cJSON *o, api_opt_spec *s
         return false;
     }
     api_buf_puts(&d->path, "/optimize");
-    if (api_decode_members(d, o, "objective", names, 2, f)) {
+    if (api_decode_members(d, o, "objective", names, 3, f)) {
         api_path_push_key(&d->path, "objective");
-        if (!cJSON_IsString(f[0]) || !sync_figure_parse(f[0]->valuestring, &s->objective)) {
+        if (cJSON_IsArray(f[0])) {
+            api_opt_decode_front(d, f[0], f[2], s);
+        } else if (!cJSON_IsString(f[0]) || !sync_figure_parse(f[0]->valuestring, &s->objective)) {
             api_decode_problem_at(d, "minimize",
                                   f[0] ? "must be one of " FIGURE_NAMES
+                                         " or an array of two of them (a Pareto front)"
                                        : "is required (a figure: " FIGURE_NAMES ")");
+        } else if (f[2] != NULL) {
+            api_decode_problem_at(d, "points", "is for two objectives (a Pareto front) only");
         }
         if (f[1] != NULL) {
             static const char *const tnames[] = {"t_s"};
@@ -73,13 +75,16 @@ static bool decode_objective(api_request_ctx *c, const cJSON *o, api_opt_spec *s
     }
     api_path_pop(&d->path, saved);
     bool ok = d->problems->count == before;
-    if (ok && s->objective == SYNC_FIGURE_SHIFT_FORCE && !s->has_target) {
+    bool force = s->objective == SYNC_FIGURE_SHIFT_FORCE ||
+                 (s->has_second && s->second == SYNC_FIGURE_SHIFT_FORCE);
+    bool time = s->objective == SYNC_FIGURE_T_S || (s->has_second && s->second == SYNC_FIGURE_T_S);
+    if (ok && force && !s->has_target) {
         api_problem_add(d->problems, "/optimize/objective/target",
                         "is required with shift_force: the least shift force for a target t_s "
                         "({\"t_s\": s}); without one the force is the request's own");
         ok = false;
     }
-    if (ok && s->objective == SYNC_FIGURE_T_S && s->has_target) {
+    if (ok && time && s->has_target) {
         api_problem_add(d->problems, "/optimize/objective/target",
                         "must be left out with t_s: the least t_s is sought at the request's "
                         "shift force");
