@@ -285,9 +285,15 @@ bool api_opt_check(api_request_ctx *c, const api_request *req, api_opt_spec *s) 
                         "the request's shift force (leave the target out)");
     }
     const char *why = "";
-    if (!available(req, s->objective, &why)) {
-        api_problem_add(p, "/optimize/objective/minimize", "%s %s", sync_figure_name(s->objective),
-                        why);
+    for (int o = 0; o < (s->has_second ? 2 : 1); o++) { /* a front's at minimize/0 and /1 */
+        sync_figure f = o == 0 ? s->objective : s->second;
+        if (!available(req, f, &why)) {
+            api_problem_add(p,
+                            s->has_second ? (o ? "/optimize/objective/minimize/1"
+                                               : "/optimize/objective/minimize/0")
+                                          : "/optimize/objective/minimize",
+                            "%s %s", sync_figure_name(f), why);
+        }
     }
     for (size_t i = 0; i < s->m; i++) {
         if (!available(req, s->con[i].figure, &why)) {

@@ -63,7 +63,7 @@ typedef struct {
     const api_opt_spec *spec;
     const api_opt_shape *shape;
     api_opt_front_result *res;
-    bool chains; /* phase 2 */
+    bool chains;     /* phase 2 */
     double deadline; /* phase 1's: phase 2 keeps the request's one budget */
 } front_job;
 
@@ -203,33 +203,43 @@ static bool level_point(const api_opt_front_result *res, size_t k, size_t *which
     return any;
 }
 
-/* The front from the chains: a point per level, the infeasible left out when any is feasible,
- * then the dominated and repeated ones. */
+/* The front from the candidates: the first end, a point per level, the second end (each end
+ * at the level it meets: the first's and the last); the infeasible left out when any is
+ * feasible, then the dominated and repeated ones (the earlier of a repeat kept). */
 static void assemble(api_opt_front_result *res) {
-    const double *figs[API_MAX_OPTIMIZE_FRONT_POINTS];
-    bool keep[API_MAX_OPTIMIZE_FRONT_POINTS];
-    size_t at[API_MAX_OPTIMIZE_FRONT_POINTS], n = 0;
-    bool any_feasible = false;
+    enum { MAX = API_MAX_OPTIMIZE_FRONT_POINTS + 2 };
+    const double *figs[MAX];
+    const sync_opt_run *cand[MAX];
+    double level[MAX];
+    bool keep[MAX];
+    size_t n = 0;
+    cand[n] = &res->end_point[0];
+    level[n++] = res->levels[0];
     for (size_t k = 0; k < res->points; k++) {
         size_t which = 0;
         if (!level_point(res, k, &which)) {
             res->not_solved++;
             continue;
         }
-        at[n] = which;
-        figs[n] = res->chain[which].figures;
-        any_feasible |= res->chain[which].feasible;
-        n++;
+        cand[n] = &res->chain[which];
+        level[n++] = res->levels[k];
+    }
+    cand[n] = &res->end_point[1];
+    level[n++] = res->levels[res->points - 1];
+    bool any_feasible = false;
+    for (size_t k = 0; k < n; k++) {
+        figs[k] = cand[k]->figures;
+        any_feasible |= cand[k]->feasible;
     }
     for (size_t k = 0; k < n; k++) {
-        keep[k] = !any_feasible || res->chain[at[k]].feasible;
+        keep[k] = !any_feasible || cand[k]->feasible;
         res->infeasible += !keep[k];
     }
     res->dominated = sync_opt_front_filter(figs, n, res->first, res->second, keep);
     for (size_t k = 0; k < n; k++) {
         if (keep[k]) {
-            res->front[res->n_front] = at[k];
-            res->level_of[res->n_front++] = at[k] % res->points;
+            res->front[res->n_front] = cand[k];
+            res->front_level[res->n_front++] = level[k];
         }
     }
     res->feasible = any_feasible;
@@ -276,6 +286,12 @@ int api_opt_front(api_request_ctx *c, api_request *req, const cJSON *root, const
     res.has_before = api_opt_evaluate(&e0, shape->nominal, res.before) == SYNC_OK;
     api_study_run(&run, 1);
     job.deadline = run.share.deadline;
+    for (size_t o = 0; o < 2; o++) { /* each objective's first run makes progress, as every run */
+        size_t k = o * combos * spec->starts;
+        if (!res.end_done[k]) {
+            front_item(&run, &run.workers[0], k, false);
+        }
+    }
     bool ok = best_end(&res, 0, SIZE_MAX, &res.end[0]) && best_end(&res, 1, SIZE_MAX, &res.end[1]);
     for (size_t k = 0; k < ends; k++) {
         res.runs_made += res.end_done[k];

@@ -126,8 +126,8 @@ static void write_json(api_buf *out, const api_opt_spec *s, const api_opt_front_
     }
     api_buf_printf(out, ",\"points\":%zu},\"front\":[", res->points);
     for (size_t k = 0; k < res->n_front; k++) {
-        const sync_opt_run *r = &res->chain[res->front[k]];
-        double level = res->levels[res->level_of[k]];
+        const sync_opt_run *r = res->front[k];
+        double level = res->front_level[k];
         uint32_t act = active_of(s, r->figures, res->second, level);
         api_buf_puts(out, k ? ",{" : "{");
         point_members(out, s, res, r, act);
@@ -218,10 +218,10 @@ static void view_of(const api_opt_spec *s, const api_opt_front_result *res, cons
         v->con[i] = s->con[i].given_at;
     }
     for (size_t k = 0; k < res->n_front; k++) {
-        const sync_opt_run *r = &res->chain[res->front[k]];
+        const sync_opt_run *r = res->front[k];
         v->f[k][0] = r->figures[res->first];
         v->f[k][1] = r->figures[res->second];
-        v->level[k] = res->levels[res->level_of[k]];
+        v->level[k] = res->front_level[k];
         v->feasible[k] = r->feasible;
         memcpy(v->x[k], r->x, s->n * sizeof r->x[0]);
         v->active[k] = active_of(s, r->figures, res->second, v->level[k]);

@@ -18,9 +18,9 @@ typedef struct {
     const char *var[SYNC_OPT_MAX_VARIABLES]; /* pointers */
     double x[API_FRONT_MAX_POINTS][SYNC_OPT_MAX_VARIABLES];
     size_t m;
-    const char *con[SYNC_OPT_MAX_CONSTRAINTS];         /* given_at pointers */
-    uint32_t active[API_FRONT_MAX_POINTS];             /* bit i: constraint i; bit m: the level */
-    double end[2][2];                                  /* end o's two objectives */
+    const char *con[SYNC_OPT_MAX_CONSTRAINTS]; /* given_at pointers */
+    uint32_t active[API_FRONT_MAX_POINTS];     /* bit i: constraint i; bit m: the level */
+    double end[2][2];                          /* end o's two objectives */
     bool has_before;
     double before[2];
     const char *warnings; /* may be "" */

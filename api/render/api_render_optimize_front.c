@@ -72,26 +72,18 @@ static api_render_status csv(api_buf *b, const api_front_view *v) {
     return b->failed ? API_RENDER_NO_MEMORY : API_RENDER_DONE;
 }
 
-/* A mark at (x, y) in data: a square (an end), a ring (the request's design). */
+/* A mark at (x, y) in data: a dot (an end), a ring (the request's design). */
 static void mark(api_buf *b, const api_svg_panel *p, double x, double y, const char *series,
-                 const char *colour, bool square) {
+                 const char *colour, bool dot) {
     if (!(isfinite(x) && isfinite(y))) {
         return;
     }
     api_buf_puts(b, "<g class=\"marker\" clip-path=\"url(#clip0)\" data-series=\"");
     api_svg_text(b, series);
-    double px = api_svg_px(p, x), py = api_svg_py(p, y);
-    if (square) {
-        api_buf_printf(b,
-                       "\"><rect x=\"%.3f\" y=\"%.3f\" width=\"12\" height=\"12\" fill=\"none\" "
-                       "stroke=\"%s\" stroke-width=\"2.5\"/></g>\n",
-                       px - 6, py - 6, colour);
-    } else {
-        api_buf_printf(b,
-                       "\"><circle cx=\"%.3f\" cy=\"%.3f\" r=\"6\" fill=\"none\" stroke=\"%s\" "
-                       "stroke-width=\"2\"/></g>\n",
-                       px, py, colour);
-    }
+    api_buf_printf(b,
+                   "\"><circle cx=\"%.3f\" cy=\"%.3f\" r=\"6\" fill=\"%s\" stroke=\"%s\" "
+                   "stroke-width=\"2\"/></g>\n",
+                   api_svg_px(p, x), api_svg_py(p, y), dot ? colour : "none", colour);
 }
 
 static api_render_status svg(api_buf *b, const api_front_view *v) {
@@ -134,8 +126,8 @@ static api_render_status svg(api_buf *b, const api_front_view *v) {
         mark(b, &p, v->before[0], v->before[1], "the request's design", "#333", false);
     }
     api_legend_entry e[4] = {{"front", api_svg_palette[0], API_SWATCH_LINE},
-                             {end_name[0], api_svg_palette[1], API_SWATCH_RING},
-                             {end_name[1], api_svg_palette[2], API_SWATCH_RING},
+                             {end_name[0], api_svg_palette[1], API_SWATCH_DOT},
+                             {end_name[1], api_svg_palette[2], API_SWATCH_DOT},
                              {"the request's design", "#333", API_SWATCH_RING}};
     double x = p.left + p.width + 14;
     double h = api_svg_legend_box(b, x, p.top, API_SVG_W - x - 6, e, v->has_before ? 4 : 3);
