@@ -317,7 +317,10 @@ paths:
         figures; the runs are shared over the server's threads and bounded by the request's time
         budget. The answer: the optimum request (ready for /v1/plan), the objective, every
         constraint with its value, bound, multiplier and activity, the gradients there, every
-        run's result and which found the optimum.
+        run's result and which found the optimum. With two objectives (minimize: [a, b]) the
+        Pareto front by the epsilon-constraint method: each end by multi-start, then a chain of
+        local runs (the first objective least with the second at most each level, each run
+        warm-started from its neighbour), dominated points removed and counted.
       requestBody:
         required: true
         content:
@@ -330,9 +333,9 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/Optimize'}
             text/csv:
-              schema: {type: string, description: 'RFC 4180 CSV: a row for the objective, each variable and each constraint'}
+              schema: {type: string, description: 'RFC 4180 CSV: a row for the objective, each variable and each constraint; for two objectives a row per front point'}
             image/svg+xml:
-              schema: {type: string, description: 'an 800 x 500 SVG figure: each variable''s place in its bounds and each constraint''s use of its bound, before and after'}
+              schema: {type: string, description: 'an 800 x 500 SVG figure: each variable''s place in its bounds and each constraint''s use of its bound, before and after; for two objectives the front over both, its ends and the request''s design marked'}
         '400': {$ref: '#/components/responses/MalformedJson'}
         '401': {$ref: '#/components/responses/Unauthorized'}
         '406': {$ref: '#/components/responses/NotAcceptable'}
@@ -1061,7 +1064,12 @@ components:
               additionalProperties: false
               required: [minimize]
               properties:
-                minimize: {$ref: '#/components/schemas/FigureName'}
+                minimize:
+                  description: 'a figure; or two (a Pareto front of the two by the epsilon-constraint method)'
+                  oneOf:
+                    - {$ref: '#/components/schemas/FigureName'}
+                    - {type: array, minItems: 2, maxItems: 2, items: {$ref: '#/components/schemas/FigureName'}}
+                points: {type: integer, minimum: 2, maximum: 64, default: 11, x-unit: '-', description: 'levels of the front (two objectives only)'}
                 target:
                   type: object
                   additionalProperties: false
@@ -1092,6 +1100,98 @@ components:
       description: 'every figure the design has, by name (null: the request''s own design has none: its inverse or plan failed)'
       additionalProperties: {type: number}
     Optimize:
+      description: 'the optimum of one objective, or the Pareto front of two'
+      oneOf:
+        - {$ref: '#/components/schemas/OptimizeOptimum'}
+        - {$ref: '#/components/schemas/OptimizeFront'}
+    FrontPoint:
+      type: object
+      additionalProperties: false
+      required: [objectives, variables, feasible, violation, active]
+      properties:
+        objectives: {type: array, minItems: 2, maxItems: 2, items: {type: number}, description: 'the two objectives, in their units, as objective.minimize orders them'}
+        variables: {type: array, items: {type: number}, description: 'the design: each variable''s value, as optimize.variables orders them'}
+        feasible: {type: boolean, description: 'every constraint met (to 1e-7 of its bound)'}
+        violation: {type: number}
+        active: {type: array, items: {type: string}, description: 'the given_at pointers of the constraints on their bounds (to 1e-5)'}
+        level: {type: number, description: 'the bound on the second objective this point was solved under'}
+        level_active: {type: boolean, description: 'the second objective on its level'}
+        minimize: {$ref: '#/components/schemas/FigureName'}
+        run: {type: integer, description: 'an end: the multi-start run it was polished from'}
+    OptimizeFront:
+      type: object
+      additionalProperties: false
+      required: [objective, front, count, removed, ends, before, variables, constraints, feasible, complete, method, seed, starts, combinations, runs, runs_made, evaluations, warnings]
+      properties:
+        objective:
+          type: object
+          additionalProperties: false
+          required: [minimize, units, points]
+          properties:
+            minimize: {type: array, minItems: 2, maxItems: 2, items: {$ref: '#/components/schemas/FigureName'}}
+            units: {type: array, minItems: 2, maxItems: 2, items: {type: string}}
+            target: {type: object, properties: {t_s: {type: number}}}
+            points: {type: integer}
+        front:
+          type: array
+          description: 'the non-dominated points, the second objective falling (from the first''s end to the second''s)'
+          items: {$ref: '#/components/schemas/FrontPoint'}
+        count: {type: integer, description: 'points of the front'}
+        removed:
+          type: object
+          additionalProperties: false
+          required: [dominated, infeasible, not_solved]
+          description: 'of the candidates (a point per level and the two ends): dominated or repeated, infeasible (when some are feasible), levels without a point'
+          properties:
+            dominated: {type: integer}
+            infeasible: {type: integer}
+            not_solved: {type: integer}
+        ends:
+          type: array
+          minItems: 2
+          maxItems: 2
+          description: 'each objective''s least (multi-start), polished: the other objective least at it'
+          items: {$ref: '#/components/schemas/FrontPoint'}
+        before:
+          type: [object, 'null']
+          description: 'the request''s own design (null: it has no figures)'
+          properties:
+            objectives: {type: array, items: {type: number}}
+            variables: {type: array, items: {type: number}}
+        variables:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [parameter, min, max, integer]
+            properties:
+              parameter: {type: string}
+              min: {type: number}
+              max: {type: number}
+              integer: {type: boolean}
+        constraints:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [figure, unit, given_at]
+            properties:
+              figure: {$ref: '#/components/schemas/FigureName'}
+              unit: {type: string}
+              given_at: {type: string}
+              min: {type: number}
+              max: {type: number}
+        feasible: {type: boolean, description: 'the front''s points meet every constraint (false: no design found does; the least violating are listed)'}
+        complete: {type: boolean, description: 'false: the time budget cut the runs short (warning front_incomplete)'}
+        method: {type: string, enum: [slsqp, mma, cobyla]}
+        seed: {type: integer}
+        starts: {type: integer}
+        combinations: {type: integer}
+        runs: {type: integer, description: '2 x starts x combinations (the ends) + points x combinations (the chains)'}
+        runs_made: {type: integer}
+        evaluations: {type: integer}
+        warnings: {type: array, items: {$ref: '#/components/schemas/Warning'}, description: 'front_incomplete, no_feasible_design, objectives_agree'}
+    OptimizeOptimum:
       type: object
       additionalProperties: false
       required: [objective, feasible, violation, optimum, variables, constraints, gradient, stationarity, figures, figures_before, method, seed, starts, combinations, runs, runs_made, complete, evaluations, best, run_results]
@@ -1629,7 +1729,7 @@ components:
                  touch_lock_up, cone_slips_after_sync, friction_table_clamped,
                  temperature_factor_clamped, cone_open, flash_span_grown, gradient_too_large,
                  clash, second_bump_high, tooth_on_tooth_stall, not_engaged, presynchronized,
-                 impacts_omitted]
+                 impacts_omitted, front_incomplete, no_feasible_design, objectives_agree]
         message: {type: string}
     Plan:
       description: The paper's model's plan, or (with dynamics coupled) the coupled model's

@@ -87,10 +87,6 @@ static sync_status evaluate(void *ctx, const double *x, double *fig) {
     return st;
 }
 
-sync_status api_opt_evaluate(void *ctx, const double *x, double *fig) {
-    return evaluate(ctx, x, fig);
-}
-
 static bool share_stops(void *share) {
     return api_share_out_of_time(share, 1);
 }
@@ -197,7 +193,7 @@ int api_optimize_endpoint(const cJSON *root, const api_limits *lim, api_format f
     sync_opt_problem shape = problem_of(&job, NULL, NULL);
     size_t combos = sync_opt_combinations(&shape, API_MAX_OPTIMIZE_RUNS);
     if (spec.has_second) { /* two objectives: the Pareto front */
-        api_opt_shape front = {.combos = combos};
+        api_opt_shape front = {.combos = combos, .eval = evaluate};
         memcpy(front.var, job.var, sizeof front.var);
         memcpy(front.con, job.con, sizeof front.con);
         memcpy(front.nominal, job.nominal, sizeof front.nominal);

@@ -72,13 +72,8 @@ typedef struct {
     size_t calls;
 } api_opt_eval;
 
-/* ctx an api_opt_eval: the request's variables set to x, revalidated, its figures into fig
- * (SYNC_FIGURE_COUNT, NaN where the design has none). Errors: SYNC_ERR_INVALID for a design
- * the decoder refuses, the solver's. */
-sync_status api_opt_evaluate(void *ctx, const double *x, double *fig);
-
-/* Two objectives (api_optimize_front.c): "minimize": [a, b] at the current path (the objective)
- * with its "points" (NULL: the default); problems at their pointers. */
+/* Two objectives (api_optimize_front_decode.c): "minimize": [a, b] at the current path (the
+ * objective) with its "points" (NULL: the default); problems at their pointers. */
 void api_opt_decode_front(api_decoder *d, const cJSON *minimize, const cJSON *points,
                           api_opt_spec *s);
 
@@ -88,6 +83,10 @@ typedef struct {
     sync_opt_constraint con[SYNC_OPT_MAX_CONSTRAINTS];
     double nominal[SYNC_OPT_MAX_VARIABLES];
     size_t combos; /* of the integer variables */
+    /* the evaluator (ctx an api_opt_eval): the request's variables set to x, revalidated, its
+     * figures into fig (NaN where the design has none); SYNC_ERR_INVALID for a design the
+     * decoder refuses, else the solver's errors */
+    sync_opt_eval_fn eval;
 } api_opt_shape;
 
 /* POST /v1/optimize with two objectives: the Pareto front (api_optimize_front.c). Takes c (its

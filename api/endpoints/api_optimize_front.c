@@ -5,58 +5,6 @@
 #include <stdio.h>
 #include <string.h>
 
-#define DEFAULT_POINTS 11
-
-void api_opt_decode_front(api_decoder *d, const cJSON *minimize, const cJSON *points,
-                          api_opt_spec *s) {
-    static const char *const at[2] = {"/optimize/objective/minimize/0",
-                                      "/optimize/objective/minimize/1"};
-    if (cJSON_GetArraySize(minimize) != 2) {
-        api_problem_add(d->problems, "/optimize/objective/minimize",
-                        "must be one figure or an array of exactly two (a Pareto front), not %d",
-                        cJSON_GetArraySize(minimize));
-        return;
-    }
-    sync_figure f[2] = {SYNC_FIGURE_T_S, SYNC_FIGURE_T_S};
-    bool ok = true;
-    for (int k = 0; k < 2; k++) {
-        const cJSON *n = cJSON_GetArrayItem(minimize, k);
-        if (!cJSON_IsString(n) || !sync_figure_parse(n->valuestring, &f[k])) {
-            api_problem_add(d->problems, at[k], "must be one of " API_OPT_FIGURE_NAMES);
-            ok = false;
-        }
-    }
-    if (ok && f[0] == f[1]) {
-        api_problem_add(d->problems, at[1], "must differ from the first objective");
-        ok = false;
-    }
-    bool force = f[0] == SYNC_FIGURE_SHIFT_FORCE || f[1] == SYNC_FIGURE_SHIFT_FORCE;
-    bool time = f[0] == SYNC_FIGURE_T_S || f[1] == SYNC_FIGURE_T_S;
-    if (ok && force && time) {
-        api_problem_add(d->problems, "/optimize/objective/minimize",
-                        "cannot pair shift_force and t_s: the least force is sought for a target "
-                        "t_s, the least t_s at the request's own force");
-        ok = false;
-    }
-    s->points = DEFAULT_POINTS;
-    if (points != NULL) {
-        if (!api_json_integral(points) || points->valuedouble < 2 ||
-            points->valuedouble > API_MAX_OPTIMIZE_FRONT_POINTS) {
-            api_problem_add(
-                d->problems, "/optimize/objective/points",
-                "must be an integer from 2 to " SYNC_LIMIT_TEXT(API_MAX_OPTIMIZE_FRONT_POINTS));
-            ok = false;
-        } else {
-            s->points = (size_t)points->valuedouble;
-        }
-    }
-    if (ok) {
-        s->objective = f[0];
-        s->second = f[1];
-        s->has_second = true;
-    }
-}
-
 /* ---- The runs: the ends' multi-start (phase 1), then one chain per combination (phase 2) ---- */
 
 typedef struct {
@@ -91,7 +39,7 @@ static sync_opt_problem problem(const front_job *job, size_t objective, api_opt_
                               .objective = objective,
                               .m = s->m,
                               .con = job->shape->con,
-                              .eval = api_opt_evaluate,
+                              .eval = job->shape->eval,
                               .ctx = e,
                               .method = s->method,
                               .budget = b};
@@ -145,7 +93,10 @@ static void front_item(api_study *run, api_study_worker *w, size_t k, bool out_o
         sync_opt_problem p = problem(job, res->first, &e, &b);
         double x0[SYNC_OPT_MAX_VARIABLES];
         size_t best = 0;
-        if (best_end(res, 0, k, &best)) {
+        size_t per = res->combos * res->starts;
+        if (res->end[0] % per / res->starts == k) { /* the polished end's own combination */
+            memcpy(x0, res->end_point[0].x, sizeof x0);
+        } else if (best_end(res, 0, k, &best)) {
             memcpy(x0, res->ends[best].x, sizeof x0);
         } else {
             sync_opt_start(&p, job->shape->nominal, job->spec->seed, res->starts, k, 0, x0);
@@ -283,7 +234,7 @@ int api_opt_front(api_request_ctx *c, api_request *req, const cJSON *root, const
     /* the request's own design first, on worker 0 */
     sync_budget whole = {.stop = request_stops, .ctx = (void *)lim};
     api_opt_eval e0 = {.run = &run, .w = &run.workers[0], .spec = spec, .budget = &whole};
-    res.has_before = api_opt_evaluate(&e0, shape->nominal, res.before) == SYNC_OK;
+    res.has_before = shape->eval(&e0, shape->nominal, res.before) == SYNC_OK;
     api_study_run(&run, 1);
     job.deadline = run.share.deadline;
     for (size_t o = 0; o < 2; o++) { /* each objective's first run makes progress, as every run */

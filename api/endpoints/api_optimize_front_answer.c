@@ -1,6 +1,5 @@
 /* api_optimize_front_answer.c - a Pareto front's answer: its points, ends, counts and warnings. */
 #include "api_optimize_front.h"
-#include "../render/api_render_front.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -79,7 +78,7 @@ static void warning_lines(api_buf *w, const api_opt_spec *s, const api_opt_front
         api_buf_puts(w, "no_feasible_design: no design found meets every constraint: the points "
                         "are the least violating ones\n");
     }
-    if (res->n_front == 1) {
+    if (res->n_front == 1 && res->runs_made == res->runs) {
         api_buf_printf(w,
                        "objectives_agree: one design is best in both %s and %s within the "
                        "bounds: the front is a single point\n",

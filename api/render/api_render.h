@@ -244,6 +244,33 @@ typedef struct {
 api_render_status api_render_optimize(api_buf *out, api_format fmt, const api_limits *lim,
                                       const api_optimize_view *v);
 
+/* A front: its points (the first objective, the second, the level of the second each was
+ * solved at), the variables' values, the constraints active at each; the two ends, the
+ * request's own design, and the answer's warnings ("code: message\n" lines). */
+typedef struct {
+    const char *name[2], *unit[2];
+    size_t n;
+    double f[API_MAX_OPTIMIZE_FRONT_POINTS][2], level[API_MAX_OPTIMIZE_FRONT_POINTS];
+    bool feasible[API_MAX_OPTIMIZE_FRONT_POINTS];
+    size_t n_var;
+    const char *var[SYNC_OPT_MAX_VARIABLES]; /* pointers */
+    double x[API_MAX_OPTIMIZE_FRONT_POINTS][SYNC_OPT_MAX_VARIABLES];
+    size_t m;
+    const char *con[SYNC_OPT_MAX_CONSTRAINTS];      /* given_at pointers */
+    uint32_t active[API_MAX_OPTIMIZE_FRONT_POINTS]; /* bit i: constraint i; bit m: the level */
+    double end[2][2];                               /* end o's two objectives */
+    bool has_before;
+    double before[2];
+    const char *warnings; /* may be "" */
+} api_front_view;
+
+/* CSV: a row per front point (point, both objectives and the level in their units, feasible,
+ * each variable under its pointer and unit, the active constraints); SVG: the front over the
+ * two objectives, its ends and the request's design marked, the warnings above
+ * (api_render_optimize_front.c). */
+api_render_status api_render_front(api_buf *out, api_format fmt, const api_limits *lim,
+                                   const api_front_view *v);
+
 /* A bundle's figure then table, after its JSON answer in out: svg_call and csv_call write to
  * `part` (a buffer this macro declares); each is appended as a JSON string member ,"svg":"…" and
  * ,"csv":"…" by api_render_bundle_part, which frees part. Returns from the calling function. */

@@ -1,5 +1,5 @@
 /* api_render_optimize_front.c - a Pareto front of two objectives as CSV rows and as a figure. */
-#include "api_render_front.h"
+#include "api_render.h"
 #include "api_svg_parts.h"
 
 #include <math.h>
@@ -88,8 +88,8 @@ static void mark(api_buf *b, const api_svg_panel *p, double x, double y, const c
 
 static api_render_status svg(api_buf *b, const api_front_view *v) {
     char title[200], u[2][32], label[2][160];
-    snprintf(title, sizeof title, "Pareto front: %s against %s (%zu points)", v->name[1],
-             v->name[0], v->n);
+    snprintf(title, sizeof title, "Pareto front: %s against %s (%zu point%s)", v->name[1],
+             v->name[0], v->n, v->n == 1 ? "" : "s");
     api_svg_begin(b, title);
     for (int o = 0; o < 2; o++) {
         snprintf(label[o], sizeof label[o], "%s (%s)", v->name[o],
@@ -100,10 +100,11 @@ static api_render_status svg(api_buf *b, const api_front_view *v) {
     if (warn_h > 0) {
         api_svg_warnings(b, 10, 34, API_SVG_W - 20, v->warnings);
     }
-    api_svg_panel p = api_svg_plot_area(API_SVG_W - 80 - right - 20);
+    api_svg_panel p = api_svg_plot_area(API_SVG_W - 110 - right - 20);
+    p.left = 110; /* room for tick labels of small figures (0.0036 m²) beside the axis title */
     p.top += warn_h;
     p.height = fmax(120.0, p.height - warn_h);
-    double xs[API_FRONT_MAX_POINTS + 3], ys[API_FRONT_MAX_POINTS + 3];
+    double xs[API_MAX_OPTIMIZE_FRONT_POINTS + 3], ys[API_MAX_OPTIMIZE_FRONT_POINTS + 3];
     for (size_t k = 0; k < v->n; k++) {
         xs[k] = v->f[k][0];
         ys[k] = v->f[k][1];
@@ -114,7 +115,13 @@ static api_render_status svg(api_buf *b, const api_front_view *v) {
     api_svg_range(ex, 3, &p.xmin, &p.xmax);
     api_svg_range(ys, v->n, &p.ymin, &p.ymax);
     api_svg_range(ey, 3, &p.ymin, &p.ymax);
-    api_svg_axes(b, &p, label[0], label[1]);
+    api_svg_axes(b, &p, label[0], ""); /* the y title further out: long tick labels */
+    api_buf_printf(b,
+                   "<text class=\"axis-title\" transform=\"translate(%.3f,%.3f) rotate(-90)\" "
+                   "text-anchor=\"middle\">",
+                   p.left - 72, p.top + p.height / 2);
+    api_svg_text(b, label[1]);
+    api_buf_puts(b, "</text>\n");
     api_svg_series(b, &p, xs, ys, v->n, "front", api_svg_palette[0], true);
     char end_name[2][120];
     for (int o = 0; o < 2; o++) {

@@ -51,9 +51,12 @@ solve_example() {
                        and (.shift_time == .phases[-1].end) and (.warnings|type == "array")
                        and ((.outcome == "engaged") == (.phases[-1].x_end == .phases[-1].x_end and
                             ([.warnings[].code] | index("not_engaged") | not)))' "$tmp/ans" >/dev/null ;;
-        optimize) jq -e '.feasible and (.objective.value <= .objective.before) and (.optimum|has("optimize")|not)
+        optimize) jq -e 'if has("front") then .feasible and .complete and (.count == (.front|length))
+                       and (.count >= 2) and ([.front[].objectives[1]] == ([.front[].objectives[1]]|sort|reverse))
+                       and ([.front[].objectives[0]] == ([.front[].objectives[0]]|sort))
+                       else .feasible and (.objective.value <= .objective.before) and (.optimum|has("optimize")|not)
                        and all(.constraints[]; .met) and (.runs_made == .runs)
-                       and ((.variables|length) == (.gradient|length))' "$tmp/ans" >/dev/null ;;
+                       and ((.variables|length) == (.gradient|length)) end' "$tmp/ans" >/dev/null ;;
         *) echo "no shape check for endpoint $ep"; false ;;
     esac
 }

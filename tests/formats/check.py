@@ -125,7 +125,7 @@ def check_csv(f, ep, req, ans, text):
     ok(text.endswith("\r\n") or text == "", name + ": RFC 4180 CRLF line ends")
     rows = list(csv.reader(io.StringIO(text, newline="")))
     head, body = rows[0], rows[1:]
-    ok(all("(" in h or h in ("reason", "plan", "status", "sample", "problem_type", "point", "admissible", "phase", "active") + GEARBOX_TEXT
+    ok(all("(" in h or h in ("reason", "plan", "status", "sample", "problem_type", "point", "admissible", "phase", "active", "feasible") + GEARBOX_TEXT
            or h.startswith("/") for h in head),
        name + ": units in the column names " + repr(head))
     ok(all("N*m" not in h and "(1)" not in h for h in head), name + ": units spelt N\u00b7m and (-) " + repr(head))
@@ -176,6 +176,11 @@ def check_csv(f, ep, req, ans, text):
         ok(sum(1 for x in reasons if x) == fails["samples"] and
            all(sum(k in x for x in reasons) == v for k, v in fails.items() if k != "samples"),
            name + ": each sample's failure reasons add up to the JSON's failures")
+    elif ep == "optimize" and "front" in ans:  # a Pareto front: a row per point, the JSON's numbers
+        ok(len(body) == len(ans["front"]), name + ": a row per front point")
+        ok(all(same(num(r[1]), p["objectives"][0]) and same(num(r[2]), p["objectives"][1]) and
+               all(same(num(r[5 + j]), x) for j, x in enumerate(p["variables"]))
+               for r, p in zip(body, ans["front"])), name + ": the front's numbers are the JSON's")
     elif ep == "optimize":
         rows = [ans["objective"]] + ans["variables"] + ans["constraints"]
         ok(len(body) == len(rows), name + ": a row for the objective, each variable and constraint")
@@ -322,6 +327,16 @@ def check_svg(f, ep, ans, data):
             want["shift"].append("second bump peak")
         if "trajectory" not in ans:
             return
+    if ep == "optimize" and "front" in ans:  # the front, its ends, the request's design, warnings
+        want["optimize"] = ["front"] + ["end: least " + f for f in ans["objective"]["minimize"]]
+        want["optimize"] += ["the request's design"] if ans["before"] is not None else []
+        codes = {g.get("data-code") for g in root.iter(SVG + "g") if g.get("class") == "warning"}
+        ok(codes == {w["code"] for w in ans["warnings"]}, name + ": every warning drawn %r" % codes)
+        units = [f + " (" + ("-" if u == "1" else u.replace("^2", "\u00b2")) + ")"
+                 for f, u in zip(ans["objective"]["minimize"], ans["objective"]["units"])]
+        text = "".join(root.itertext())
+        ok(all(u in text for u in units), name + ": axes with units %r" % units)
+        ok(len(series_points(root, "front")[1] or []) == len(ans["front"]), name + ": every front point drawn")
     if ep == "sweep":
         want["sweep"] = ["t_s"] if len(ans["axes"]) == 1 else ["t_s heat map"]
         if "shift" in ans and len(ans["axes"]) == 1:

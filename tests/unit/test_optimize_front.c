@@ -194,8 +194,8 @@ static void a_brute_force_grid_never_beats_the_front(void **state) {
         nondominated++;
         for (int q = 0; q < n; q++) {
             const cJSON *p = cJSON_GetArrayItem(front, q);
-            assert_false(dominates(gf[g], ga[g], at(p, "objectives", 0), at(p, "objectives", 1),
-                                   1e-7));
+            assert_false(
+                dominates(gf[g], ga[g], at(p, "objectives", 0), at(p, "objectives", 1), 1e-7));
         }
     }
     assert_true(nondominated >= 3); /* the grid has a front of its own to compare */
@@ -225,9 +225,10 @@ static void the_csv_and_figure_show_the_front(void **state) {
     char *csv = NULL, *svg = NULL;
     front_answer(9, false, API_FORMAT_CSV, &csv);
     front_answer(9, false, API_FORMAT_SVG, &svg);
-    const char *head = "point,shift_force (N),cone_area (m\u00b2),level_cone_area (m\u00b2),feasible,"
-                       "/actuation/cones/mean_radius (m),/actuation/cones/width (m),"
-                       "/actuation/cones/half_angle (rad),active\r\n";
+    const char *head =
+        "point,shift_force (N),cone_area (m\u00b2),level_cone_area (m\u00b2),feasible,"
+        "/actuation/cones/mean_radius (m),/actuation/cones/width (m),"
+        "/actuation/cones/half_angle (rad),active\r\n";
     assert_memory_equal(csv, head, strlen(head));
     const cJSON *front = cJSON_GetObjectItemCaseSensitive(d, "front");
     int rows = 0;
