@@ -174,15 +174,16 @@ container-test: $(B)/syncplan
 # libFuzzer harnesses (clang), one per endpoint, over decode -> solve -> encode.
 FUZZ_CC    = clang
 FUZZ_FLAGS = $(CSTD) $(CPPFLAGS) $(CHECKS) -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
-FUZZ_EPS   = plan pareto sweep batch inverse tolerance gearbox shift
+FUZZ_EPS   = plan pareto sweep batch inverse tolerance gearbox shift optimize
 FUZZ_SRC   = $(CORE_SRC) $(API_SRC)
 ep_enum    = API_$(shell echo $1 | tr a-z A-Z)
 FUZZ_ORACLE = tests/fuzz/render_oracle.c
-$(B)/fuzz/fuzz_%: tests/fuzz/fuzz_api.c tests/fuzz/oracle_shift.h $(FUZZ_ORACLE) tests/fuzz/render_oracle.h $(FUZZ_SRC) $(HEADERS) | test-deps
+FUZZ_HEADERS = $(wildcard tests/fuzz/oracle_*.h) tests/fuzz/render_oracle.h
+$(B)/fuzz/fuzz_%: tests/fuzz/fuzz_api.c $(FUZZ_HEADERS) $(FUZZ_ORACLE) $(FUZZ_SRC) $(HEADERS) | test-deps
 	@mkdir -p $(dir $@)
 	$(FUZZ_CC) $(FUZZ_FLAGS) -DFUZZ_ENDPOINT=$(call ep_enum,$*) -o $@ $< $(FUZZ_ORACLE) $(FUZZ_SRC) $(LIBS)
 # the same harness without libFuzzer, to replay files under ASan+UBSan in make test
-$(B)/fuzz/replay_%: tests/fuzz/fuzz_api.c tests/fuzz/oracle_shift.h tests/fuzz/replay.c $(FUZZ_ORACLE) tests/fuzz/render_oracle.h $(FUZZ_SRC) $(HEADERS) | test-deps
+$(B)/fuzz/replay_%: tests/fuzz/fuzz_api.c $(FUZZ_HEADERS) tests/fuzz/replay.c $(FUZZ_ORACLE) $(FUZZ_SRC) $(HEADERS) | test-deps
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTD) $(CPPFLAGS) $(CHECKS) -g -O1 $(SAN) -DFUZZ_ENDPOINT=$(call ep_enum,$*) -o $@ tests/fuzz/fuzz_api.c \
 	    tests/fuzz/replay.c $(FUZZ_ORACLE) $(FUZZ_SRC) $(LIBS)

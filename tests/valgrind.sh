@@ -29,10 +29,16 @@ run() { # endpoint file [format]
     fi
 }
 for f in "$top"/api/examples/*.json; do
-    run "$(endpoint_of "$f")" "$f"
+    ep=$(endpoint_of "$f")
+    if [ "$ep" = optimize ]; then # one start and (a front) three levels: the same code, ~1/8 the work
+        jq '.optimize.starts = 1 | if (.optimize.objective.minimize | type) == "array"
+            then .optimize.objective.points = 3 else . end' "$f" >"$out/$(basename "$f")"
+        f=$out/$(basename "$f")
+    fi
+    run "$ep" "$f"
 done
 for f in "$top"/tests/fuzz/regressions/*; do
-    for ep in plan pareto sweep batch inverse tolerance gearbox shift; do
+    for ep in plan pareto sweep batch inverse tolerance gearbox shift optimize; do
         run "$ep" "$f"
     done
     run "$(endpoint_of "$f")" "$f" csv

@@ -1,16 +1,18 @@
 #!/usr/bin/env bash
 # run.sh - `make fuzz`: runs each endpoint's libFuzzer harness for FUZZ_SECONDS, seeded from
-# api/examples and the regressions; a crash or leak fails, and its input is left in build/fuzz.
+# api/examples, the regressions and tests/fuzz/seeds/ENDPOINT; a crash or leak fails, and its
+# input is left in build/fuzz.
 set -u
 top=$(cd "$(dirname "$0")/../.." && pwd)
 secs=${FUZZ_SECONDS:-60}
 rc=0
 total=0
-for ep in plan pareto sweep batch inverse tolerance gearbox shift; do
+for ep in plan pareto sweep batch inverse tolerance gearbox shift optimize; do
     corpus="$top/build/fuzz/corpus-$ep"
     mkdir -p "$corpus" "$top/build/fuzz/artifacts"
     cp "$top"/api/examples/*.json "$corpus"/ 2>/dev/null
     cp "$top"/tests/fuzz/regressions/* "$corpus"/ 2>/dev/null
+    cp "$top"/tests/fuzz/seeds/"$ep"/* "$corpus"/ 2>/dev/null # the endpoint's own small seeds
     log="$top/build/fuzz/$ep.log"
     # -timeout flags an input as hung: 60 s, as the sanitized -O1 build runs bounded work about
     # 15 times slower than the release build (a coupled plan with its gradient, 2 solves per
