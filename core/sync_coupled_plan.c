@@ -371,12 +371,17 @@ sync_status sync_coupled_gradient(const sync_coupled *m, double horizon, double 
 
 /* ---- The inverse problem --------------------------------------------------------------------- */
 
-/* Whether the model with its force scaled by k locks by the target. */
 /* Whether the force scaled by k locks up by the target. It integrates up to the horizon, not the
  * target, so that its t_s is the one a plan with that horizon finds: the integrator's path (and
- * so t_s, within its tolerance) depends on where it is told to stop. */
+ * so t_s, within its tolerance) depends on where it is told to stop. The budget (NULL: none) is
+ * asked first: SYNC_ERR_STOPPED when it says stop. */
 static sync_status reaches(const sync_coupled *m, double k, double target, double horizon,
                            bool *yes, double *t_s) {
+    *yes = false;
+    const sync_budget *b = m->budget;
+    if (b != NULL && b->stop != NULL && b->stop(b->ctx)) {
+        return SYNC_ERR_STOPPED;
+    }
     sync_actuation a = *m->act;
     a.ratio *= k;
     sync_coupled mk = *m;
