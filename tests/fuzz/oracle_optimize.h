@@ -1,20 +1,12 @@
 /* oracle_optimize.h - what a 200 of /v1/optimize must mean, for the fuzz harness (fuzz_api.c). */
-
-static double opt_num(const cJSON *o, const char *k) {
-    const cJSON *v = cJSON_GetObjectItemCaseSensitive(o, k);
-    if (!cJSON_IsNumber(v)) {
-        fprintf(stderr, "oracle: optimize: %s is not a number\n", k);
-        abort();
-    }
-    return v->valuedouble;
-}
+/* (num and member: oracle_gearbox.h's, included before this) */
 
 /* Every value of a design (an array in variables' order) inside its variable's bounds. */
 static void opt_in_bounds(const cJSON *values, const cJSON *vars) {
     const cJSON *x, *v = vars ? vars->child : NULL;
     cJSON_ArrayForEach(x, values) {
-        if (v == NULL || !cJSON_IsNumber(x) || x->valuedouble < opt_num(v, "min") ||
-            x->valuedouble > opt_num(v, "max")) {
+        if (v == NULL || !cJSON_IsNumber(x) || x->valuedouble < num(v, "min") ||
+            x->valuedouble > num(v, "max")) {
             fail_oracle("optimize: a design outside its variables' bounds",
                         cJSON_IsNumber(x) ? x->valuedouble : 0, 0);
         }
@@ -39,8 +31,8 @@ static void oracle_front(const cJSON *answer) {
     no_stray_null(answer, nullable, false, false);
     const cJSON *front = cJSON_GetObjectItemCaseSensitive(answer, "front");
     const cJSON *vars = cJSON_GetObjectItemCaseSensitive(answer, "variables"), *p, *q;
-    if ((double)cJSON_GetArraySize(front) != opt_num(answer, "count")) {
-        fail_oracle("optimize: count is not the front's points", opt_num(answer, "count"), 0);
+    if ((double)cJSON_GetArraySize(front) != num(answer, "count")) {
+        fail_oracle("optimize: count is not the front's points", num(answer, "count"), 0);
     }
     cJSON_ArrayForEach(p, front) {
         opt_in_bounds(cJSON_GetObjectItemCaseSensitive(p, "variables"), vars);
@@ -57,10 +49,10 @@ static void oracle_front(const cJSON *answer) {
         opt_in_bounds(cJSON_GetObjectItemCaseSensitive(p, "variables"), vars);
     }
     bool complete = cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(answer, "complete"));
-    if (opt_num(answer, "runs_made") > opt_num(answer, "runs") ||
-        complete != (opt_num(answer, "runs_made") == opt_num(answer, "runs"))) {
-        fail_oracle("optimize: runs_made and complete disagree", opt_num(answer, "runs_made"),
-                    opt_num(answer, "runs"));
+    if (num(answer, "runs_made") > num(answer, "runs") ||
+        complete != (num(answer, "runs_made") == num(answer, "runs"))) {
+        fail_oracle("optimize: runs_made and complete disagree", num(answer, "runs_made"),
+                    num(answer, "runs"));
     }
 }
 
@@ -70,15 +62,15 @@ static void oracle_optimize(const cJSON *answer) {
         oracle_front(answer);
         return;
     }
-    static const char *const nullable[] = {"before",     "at_bound",     "gradient",
-                                           "multiplier", "stationarity", "bound_multiplier",
+    static const char *const nullable[] = {"before",     "at_bound",       "gradient",
+                                           "multiplier", "stationarity",   "bound_multiplier",
                                            "value",      "figures_before", NULL};
     no_stray_null(answer, nullable, true, false);
     const cJSON *v, *k;
     cJSON_ArrayForEach(v, cJSON_GetObjectItemCaseSensitive(answer, "variables")) {
-        double x = opt_num(v, "value");
-        if (x < opt_num(v, "min") || x > opt_num(v, "max")) {
-            fail_oracle("optimize: the optimum outside its bounds", x, opt_num(v, "min"));
+        double x = num(v, "value");
+        if (x < num(v, "min") || x > num(v, "max")) {
+            fail_oracle("optimize: the optimum outside its bounds", x, num(v, "min"));
         }
     }
     bool feasible = cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(answer, "feasible"));
@@ -87,9 +79,9 @@ static void oracle_optimize(const cJSON *answer) {
             fail_oracle("optimize: feasible with a constraint not met", 0, 0);
         }
     }
-    if (feasible != (opt_num(answer, "violation") == 0.0) ||
-        opt_num(answer, "runs_made") > opt_num(answer, "runs")) {
+    if (feasible != (num(answer, "violation") == 0.0) ||
+        num(answer, "runs_made") > num(answer, "runs")) {
         fail_oracle("optimize: feasible and violation, or the runs, disagree",
-                    opt_num(answer, "violation"), opt_num(answer, "runs_made"));
+                    num(answer, "violation"), num(answer, "runs_made"));
     }
 }
