@@ -63,13 +63,7 @@ sync_status api_opt_figures(api_request *req, const api_opt_spec *s, const sync_
 
 /* ---- The evaluator of the core's optimiser: a worker's own request ------------------------- */
 
-typedef struct {
-    api_study *run;
-    api_study_worker *w;
-    const api_opt_spec *spec;
-    const sync_budget *budget; /* for every evaluation but the first: each run makes progress */
-    size_t calls;
-} opt_eval;
+typedef api_opt_eval opt_eval;
 
 static sync_status evaluate(void *ctx, const double *x, double *fig) {
     opt_eval *e = ctx;
@@ -221,6 +215,13 @@ int api_optimize_request(const cJSON *root, const api_limits *lim, api_format fm
         job.nominal[j] = *watch[j].slot;
     }
     size_t combos, n_runs = api_opt_runs(&c, &spec, job.nominal, job.var, job.con, &combos);
+    if (n_runs > 0 && spec.has_second) { /* two objectives: the Pareto front */
+        api_opt_shape front = {.combos = combos, .eval = evaluate};
+        memcpy(front.var, job.var, sizeof front.var);
+        memcpy(front.con, job.con, sizeof front.con);
+        memcpy(front.nominal, job.nominal, sizeof front.nominal);
+        return api_opt_front(&c, &req, root, &spec, &front, fmt, out);
+    }
     if (n_runs == 0) {
         return api_ctx_refuse(&c, out);
     }

@@ -300,6 +300,12 @@ int api_optimize_gearbox(const cJSON *root, const api_limits *lim, api_format fm
         !add_t_s_limit(&c, root, &spec)) {
         return api_ctx_refuse(&c, out);
     }
+    if (spec.has_second) {
+        api_problem_add(&c.probs, "/optimize/objective/minimize",
+                        "must be one figure for a gearbox (its worst shift's): a Pareto front of "
+                        "two objectives takes a plan or a shift request");
+        return api_ctx_refuse(&c, out);
+    }
     gb_opt_job job = {.spec = &spec, .starts = spec.starts};
     for (size_t j = 0; j < spec.n; j++) {
         job.nominal[j] = watch[j].node->valuedouble;

@@ -273,6 +273,14 @@ int api_optimize_endpoint(const cJSON *root, const api_limits *lim, api_format f
         api_ctx_free(&c);
         return optimize_one(root, lim, fmt, out);
     }
+    const cJSON *objective = cJSON_GetObjectItemCaseSensitive(
+        cJSON_GetObjectItemCaseSensitive(root, "optimize"), "objective");
+    if (cJSON_IsArray(cJSON_GetObjectItemCaseSensitive(objective, "minimize"))) {
+        api_problem_add(&c.probs, "/optimize/objective/minimize",
+                        "must be one figure with a choice among linings: a Pareto front of two "
+                        "objectives is drawn for one lining (send one request per lining)");
+        return api_ctx_refuse(&c, out);
+    }
     /* every lining's optimisation within the one budget of the request */
     api_limits shared = *lim;
     if (shared.deadline <= 0.0 && shared.max_request_seconds > 0.0) {
