@@ -10,7 +10,14 @@ SAN       = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-fra
 # The promises (core/sync_assert.h) are checked in every build that tests: build/san, build/chk
 # (the unit tests), the fuzz, replay and ThreadSanitizer builds. build/syncplan has none.
 CHECKS    = -DSYNC_CHECKS=1
-LIBS      = -lcjson -lsundials_cvodes -lnlopt -lm
+# CVODES: headers unpacked from Debian's libsundials-dev .deb into build/ by tests/deps.sh (make
+# run never installs that package: it pulls in PETSc, MPI and valgrind; README "Dependencies"),
+# the runtime library linked by its soname (libsundials_cvodes.so is -dev's link). Where
+# $(SUNDIALS) is absent (NO_DEPS=1 with libsundials-dev installed, as in the image's build
+# stage), the system's headers are found instead.
+SUNDIALS  = $(B)/sundials
+CPPFLAGS += -isystem $(SUNDIALS)/usr/include
+LIBS      = -lcjson -l:libsundials_cvodes.so.6 -lnlopt -lm
 SVC_LIBS  = -lmicrohttpd -lpthread
 B         = build
 
@@ -47,9 +54,9 @@ all: $(B)/syncplan
 # NO_DEPS=1 skips the package check (the container build installs its own). deps: what building
 # and serving need (make run); test-deps: that and every suite's tools (make test and each suite).
 deps:
-	@[ -n "$(NO_DEPS)" ] || tests/deps.sh build
+	@[ -n "$(NO_DEPS)" ] || tests/deps.sh build $(SUNDIALS)
 test-deps:
-	@[ -n "$(NO_DEPS)" ] || tests/deps.sh test
+	@[ -n "$(NO_DEPS)" ] || tests/deps.sh test $(SUNDIALS)
 TEST_TARGETS = test numbers layers limits unit unit-tsan unit-san cli cli-san http http-san load scale \
                k8s fuzz-build fuzz-replay valgrind browser clients figures-check scipy openapi \
                format-check bytes bench bench-http bench-promises bench-isolation deps-check \
@@ -228,7 +235,7 @@ test:
 	@tests/run-all.sh
 # make run installs no test tool: tests/deps.sh's lists, and what apt would install on a fresh machine
 deps-check:
-	@tests/deps/check.sh
+	@SUNDIALS=$(SUNDIALS) tests/deps/check.sh
 
 # every example of BASE answered by this build byte for byte as BASE's build answers it
 BASE ?= main

@@ -10,8 +10,9 @@ tmp=$TEST_TMP
 "$deps" --list build >"$tmp/build" && "$deps" --list test >"$tmp/test" || { echo "deps: cannot list"; exit 1; }
 echo "make run installs (tests/deps.sh build): $(tr '\n' ' ' <"$tmp/build")"
 echo "make test adds (tests/deps.sh test): $(tr '\n' ' ' <"$tmp/test")"
-# The tools of the suites, by name, whichever list they were moved to; and the test list itself.
-tools='^(chromium.*|valgrind.*|clang.*|libclang.*|nginx.*|wrk|podman.*|libcmocka.*|python3-(scipy|numpy|matplotlib|requests)|nodejs|npm|jq|curl|prometheus|openssl|libxml2-utils|gettext-base|man-db|runc|debootstrap)$'
+# The tools of the suites, by name, whichever list they were moved to (libsundials-dev: it brings
+# valgrind); and the test list itself.
+tools='^(libsundials-dev|chromium.*|valgrind.*|clang.*|libclang.*|nginx.*|wrk|podman.*|libcmocka.*|python3-(scipy|numpy|matplotlib|requests)|nodejs|npm|jq|curl|prometheus|openssl|libxml2-utils|gettext-base|man-db|runc|debootstrap)$'
 no_test_tool() {
     local found
     found=$({ grep -E "$tools" "$1"; grep -Fxf "$tmp/test" "$1"; } | sort -u)
@@ -42,18 +43,32 @@ if [ ! -s "$tmp/closure" ]; then
 fi
 grep -E "$tools" "$tmp/closure" | sort -u >"$tmp/found"
 echo "a fresh Debian 12's make run: $(wc -l <"$tmp/closure") packages; test tools among them: $(tr '\n' ' ' <"$tmp/found")"
-# Debian's libsundials-dev (the only package with CVODES's headers) depends on petsc-dev, whose
-# libpetsc-real3.18-dev depends on valgrind-mpi: those come with the headers, not with the tests.
-# Anything else found fails; so does valgrind arriving without libsundials-dev.
-without_sundials() { simulate $(grep -vx libsundials-dev "$tmp/build") | grep -E "$tools"; }
-only_through_sundials() {
-    local extra
-    extra=$(grep -vxE 'valgrind|valgrind-mpi' "$tmp/found")
-    [ -z "$extra" ] || { echo "a fresh make run installs test tools: $extra"; return 1; }
-    [ ! -s "$tmp/found" ] || {
-        [ -z "$(without_sundials)" ] && echo "  (valgrind, valgrind-mpi: through libsundials-dev -> petsc-dev -> libpetsc-real3.18-dev)"
-    }
+# No exception: CVODES's headers come from libsundials-dev's .deb unpacked into build/, not from
+# that package, whose petsc-dev pulls in MPI, gfortran and (libpetsc-real3.18-dev) valgrind.
+no_tool_in_closure() {
+    [ ! -s "$tmp/found" ] || { echo "a fresh make run installs test tools: $(tr '\n' ' ' <"$tmp/found")"; return 1; }
 }
-check "a fresh install of the run list pulls in no test tool but libsundials-dev's" only_through_sundials
+check "a fresh install of the run list pulls in no test tool" no_tool_in_closure
+# The build takes those headers from build/sundials (gcc -M of the Makefile's own compile line
+# for every core file that includes CVODES), links the runtime library by its soname (no -dev
+# link), and the headers are those of the installed library's version.
+top=$(cd "$here/../.." && pwd)
+sundials=${SUNDIALS:-build/sundials} # the Makefile's, relative to the top
+headers_from_build() {
+    local f obj cmd deps bad=0
+    for f in $(grep -l '#include <\(cvodes\|nvector\|sundials\|sunlinsol\|sunmatrix\)/' "$top"/core/*.c); do
+        f=${f#"$top"/}; obj=build/${f%.c}.o
+        cmd=$(make -s -C "$top" -n -B NO_DEPS=1 "$obj" | grep -F -- " -c $f -o $obj") || { echo "no compile line for $f"; return 1; }
+        deps=$(cd "$top" && eval "${cmd% -o *}" -M -MT x 2>&1 | tr ' \\' '\n\n' | grep -E '/(cvodes|nvector|sundials|sunlinsol|sunmatrix|sunnonlinsol)/')
+        grep -q "^$sundials/usr/include/" <<<"$deps" || { echo "$f: no header from $sundials"; bad=1; }
+        ! grep -v "^$sundials/usr/include/" <<<"$deps" | grep . || { echo "$f: SUNDIALS headers from outside $sundials"; bad=1; }
+    done
+    return $bad
+}
+check "CVODES's headers from $sundials (libsundials-dev's .deb), none from the system" headers_from_build
+check "the headers' version is the installed libsundials-cvodes6's" bash -c \
+    "[ \"\$(cat '$top/$sundials/version')\" = \"\$(dpkg-query -W -f='\${Version}' libsundials-cvodes6)\" ]"
+links_by_soname() { make -s -C "$top" -n -B NO_DEPS=1 build/syncplan | grep -- '-o build/syncplan ' | grep -q -- ' -l:libsundials_cvodes.so.6 '; }
+check "build/syncplan links libsundials_cvodes.so.6 by its soname" links_by_soname
 cat "$TEST_TMP/out" 2>/dev/null | grep -v '^$' || true
 suite_end deps
