@@ -44,7 +44,7 @@ CHK_API_OBJ  = $(API_SRC:%.c=$(B)/chk/%.o)
 PY = /usr/bin/python3
 FUZZ_SECONDS ?= 60
 
-.PHONY: fuzz fuzz-build fuzz-replay valgrind browser clients figures figures-check bytes
+.PHONY: fuzz fuzz-build fuzz-replay valgrind browser clients figures figures-check bytes docs docs-page-check
 .PHONY: all deps test-deps deps-check docs-check install uninstall install-check run test layers limits numbers unit unit-tsan unit-san cli cli-san http http-san scale k8s scipy openapi format \
         format-check container-test bench bench-http bench-promises bench-isolation load clean
 .DEFAULT_GOAL := all
@@ -60,7 +60,7 @@ test-deps:
 TEST_TARGETS = test numbers layers limits unit unit-tsan unit-san cli cli-san http http-san load scale \
                k8s fuzz-build fuzz-replay valgrind browser clients figures-check scipy openapi \
                format-check bytes bench bench-http bench-promises bench-isolation deps-check \
-               install-check docs-check
+               install-check docs-check docs docs-page-check
 $(TEST_TARGETS): | test-deps
 
 $(B)/%.o: %.c $(HEADERS) | deps
@@ -77,11 +77,12 @@ $(B)/chk/%.o: %.c $(HEADERS) | deps
 	$(CC) $(CSTD) $(WARN) $(CPPFLAGS) $(CHECKS) $(CFLAGS) -c $< -o $@
 
 # /openapi.yaml is served from the binary: the document as a C array.
-# and the playground page with the examples it offers
-$(B)/gen/svc_openapi.c: api/openapi.yaml service/server/playground.html $(wildcard api/examples/*.json) service/server/gen_embed.py | deps
+# and the playground page with the examples it offers, and the API reference (api/docs.html)
+$(B)/gen/svc_openapi.c: api/openapi.yaml service/server/playground.html api/docs.html $(wildcard api/examples/*.json) service/server/gen_embed.py | deps
 	@mkdir -p $(dir $@)
 	python3 service/server/gen_embed.py svc_openapi_yaml api/openapi.yaml \
-	    svc_playground_html service/server/playground.html svc_examples_json api/examples > $@
+	    svc_playground_html service/server/playground.html svc_examples_json api/examples \
+	    svc_docs_html api/docs.html > $@
 $(B)/gen/svc_openapi.o: $(B)/gen/svc_openapi.c service/server/svc_server.h
 	$(CC) $(CSTD) $(CPPFLAGS) -O2 -c $< -o $@
 
@@ -133,6 +134,12 @@ uninstall:
 	rm -f "$(DESTDIR)$(PREFIX)/bin/syncplan" "$(DESTDIR)$(PREFIX)/share/man/man1/syncplan.1"
 install-check: $(B)/syncplan
 	@tests/install/check.sh
+# GET /docs: api/docs.html, Redoc's page of api/openapi.yaml, committed so that building needs no
+# npm; make docs writes it again (npm: tests/openapi/package.json), docs-page-check compares.
+docs:
+	@tests/openapi/docs.sh
+docs-page-check:
+	@tests/openapi/docs.sh --check
 # Every `$ command` of README.md and api/README.md, run; its output as printed there, byte for byte.
 docs-check: $(B)/syncplan
 	@$(PY) tests/docs/examples.py $(B)/syncplan

@@ -9,7 +9,7 @@ info:
     M_v and the control torque M_F act on the sleeve, the drag M_d on the gear. syncplan solves
     eq. (17) of the paper for the synchronization time t_s and returns the internal torques at
     the sleeve_ring and ring_gear interfaces, trajectories, sensitivities, Pareto-optimal
-    controls and sweeps. SI units throughout: kg*m^2, rad/s, rad, N*m, s, J, W.
+    controls and sweeps. SI units throughout: kg·m², rad/s, rad, N·m, s, J, W.
 
     Every request's work is bounded: samples, batch size, sweep points and table points have
     server limits (defaults below), and the t_s search gives up after 20000 steps with a 422
@@ -526,6 +526,23 @@ paths:
           description: The OpenAPI document built into the server
           content:
             application/yaml:
+              schema: {type: string}
+  /docs:
+    get:
+      security: []
+      tags: [operations]
+      operationId: docs
+      summary: This document rendered for a reader (the API reference)
+      description: |
+        `api/docs.html`: this document rendered by Redoc (`@redocly/cli build-docs`, pinned in
+        `tests/openapi/package.json`) into one page with its scripts and styles inline, built into
+        the server; nothing is loaded from elsewhere. `make docs` writes it, `make docs-check`
+        checks it current against this document.
+      responses:
+        '200':
+          description: The page
+          content:
+            text/html:
               schema: {type: string}
 components:
   parameters:

@@ -28,6 +28,7 @@ suite "the floors: no include points up, no circle of files" make -s layers
 suite "the limits: one header, and the documents say its values" make -s limits
 suite "number printing: Ryu's tables current, digits = Python's repr" make -s numbers
 suite "the README's figures are current (make figures)" make -s figures-check
+suite "GET /docs's page is current against api/openapi.yaml (make docs)" make -s docs-page-check
 suite "unit tests" make -s -j"$jobs" unit
 suite "unit tests under ASan+UBSan" make -s -j"$jobs" unit-san
 suite "the thread pool under ThreadSanitizer" make -s unit-tsan

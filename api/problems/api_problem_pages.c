@@ -16,7 +16,8 @@ static const problem_page pages[] = {
      "horizon above 1e6 s, an impulse that under- or overflows). <code>errors</code> lists every "
      "problem found, each with the JSON Pointer of the member it is about.",
      "Correct each member that an <code>errors[].pointer</code> names, as its "
-     "<code>detail</code> says; the others are fine. api/README.md gives every member's range."},
+     "<code>detail</code> says; the others are fine. The API reference, <a "
+     "href=\"/docs\">/docs</a>, gives every member's range and unit."},
     {"malformed-json", "Malformed JSON", 400,
      "The body is not exactly one JSON object (RFC 8259): a syntax error, invalid UTF-8, a byte "
      "order mark, trailing bytes after the object, or a value that is not an object. "
@@ -58,7 +59,8 @@ static const problem_page pages[] = {
      "itself.",
      "Try again, or ask for less (fewer samples, a smaller sweep or batch)."},
     {"not-found", "Not found", 404, "No resource has this path.",
-     "See <a href=\"/openapi.yaml\">/openapi.yaml</a> for every path syncplan serves."},
+     "See the API reference, <a href=\"/docs\">/docs</a> (or <a "
+     "href=\"/openapi.yaml\">/openapi.yaml</a>), for every path syncplan serves."},
     {"method-not-allowed", "Method not allowed", 405,
      "The path exists but not for this method; the <code>Allow</code> header lists the methods "
      "it takes.",
@@ -78,7 +80,8 @@ static const problem_page pages[] = {
      "Add the header <code>Content-Type: application/json</code>."},
     {"unauthorized", "Unauthorized", 401,
      "This server requires a bearer token (--token-file) on every path but the open ones (the "
-     "probes, /metrics, /openapi.yaml, the playground, /examples.json and these pages), and the "
+     "probes, /metrics, /openapi.yaml, /docs, the playground, /examples.json and these pages), "
+     "and the "
      "request had none or a wrong one.",
      "Send <code>Authorization: Bearer &lt;token&gt;</code> with the token the operator gave "
      "you."},

@@ -79,7 +79,10 @@ static void solve_help(void) {
            "  optimize   the best design within bounds and limits (NLopt, multi-start)\n"
            "Flags, before or after ENDPOINT and FILE (FLAG VALUE and FLAG=VALUE both work; --\n"
            "ends them):\n"
-           "  --format json|csv|svg  the answer as JSON (default), RFC 4180 CSV or an SVG figure\n"
+           "  --format json|csv|svg|bundle\n"
+           "                         the answer as JSON (default), RFC 4180 CSV, an SVG figure,\n"
+           "                         or all three from one solve as ?format=bundle answers:\n"
+           "                         {\"answer\": JSON, \"svg\": string, \"csv\": string}\n"
            "                         (problem documents stay JSON)\n"
            "  --threads N            threads that share out sweeps, batches and studies\n"
            "                         (default SYNCPLAN_THREADS, else 0 = one per core)\n"
@@ -110,7 +113,7 @@ static const char *flag_value(const char *name, int argc, char **argv, int *a) {
 
 int svc_solve_main(int argc, char **argv) {
     const char *usage =
-        "usage: syncplan solve [--format json|csv|svg] [--threads N] "
+        "usage: syncplan solve [--format json|csv|svg|bundle] [--threads N] "
         "plan|pareto|sweep|batch|inverse|tolerance|gearbox|shift|optimize [FILE]  (see --help)";
     api_format fmt = API_FORMAT_JSON;
     bool report_peak = false, flags_done = false;
@@ -136,7 +139,7 @@ int svc_solve_main(int argc, char **argv) {
                 return 2;
             }
             if (!api_format_parse(v, &fmt)) {
-                fprintf(stderr, "syncplan solve: unknown format '%s' (json, csv or svg)\n%s\n", v,
+                fprintf(stderr, "syncplan solve: unknown format '%s' (json, csv, svg or bundle)\n%s\n", v,
                         usage);
                 return 2;
             }

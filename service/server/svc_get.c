@@ -1,4 +1,4 @@
-/* svc_get.c - the GET routes' answers: probes, metrics, OpenAPI, problem pages, playground. */
+/* svc_get.c - the GET answers: probes, metrics, OpenAPI, its docs, problem pages, playground. */
 #include "svc_server.h"
 
 #include <stdint.h>
@@ -59,6 +59,9 @@ enum MHD_Result svc_answer_get(svc_server *srv, struct MHD_Connection *conn, svc
         case SVC_ROUTE_PLAYGROUND:
             return svc_send_static(srv, conn, rq, "text/html; charset=utf-8", svc_playground_html,
                                    svc_playground_html_len, svc_playground_html_etag, false);
+        case SVC_ROUTE_DOCS:
+            return svc_send_static(srv, conn, rq, "text/html; charset=utf-8", svc_docs_html,
+                                   svc_docs_html_len, svc_docs_html_etag, false);
         case SVC_ROUTE_EXAMPLES:
             return svc_send_static(srv, conn, rq, "application/json", svc_examples_json,
                                    svc_examples_json_len, svc_examples_json_etag, false);

@@ -41,7 +41,7 @@ const char *svc_route_name(svc_route r) {
         "/v1/plan",       "/v1/pareto",  "/v1/sweep",     "/v1/batch",    "/v1/inverse",
         "/v1/tolerance",  "/v1/gearbox", "/v1/shift",     "/v1/optimize", "/healthz",
         "/readyz",        "/metrics",    "/openapi.yaml", "/problems/*",  "/",
-        "/examples.json", "unmatched"};
+        "/examples.json", "/docs",       "unmatched"};
     return names[r];
 }
 

@@ -24,7 +24,8 @@ svc_route svc_route_of(const char *url, api_endpoint *ep) {
                   {"/metrics", SVC_ROUTE_METRICS, API_PLAN},
                   {"/openapi.yaml", SVC_ROUTE_OPENAPI, API_PLAN},
                   {"/", SVC_ROUTE_PLAYGROUND, API_PLAN},
-                  {"/examples.json", SVC_ROUTE_EXAMPLES, API_PLAN}};
+                  {"/examples.json", SVC_ROUTE_EXAMPLES, API_PLAN},
+                  {"/docs", SVC_ROUTE_DOCS, API_PLAN}};
     for (size_t i = 0; i < sizeof routes / sizeof routes[0]; i++) {
         if (strcmp(url, routes[i].path) == 0) {
             *ep = routes[i].ep;
@@ -52,5 +53,5 @@ bool svc_is_open_route(svc_route r) {
 
 bool svc_is_static_route(svc_route r) {
     return r == SVC_ROUTE_OPENAPI || r == SVC_ROUTE_PROBLEM || r == SVC_ROUTE_PLAYGROUND ||
-           r == SVC_ROUTE_EXAMPLES;
+           r == SVC_ROUTE_EXAMPLES || r == SVC_ROUTE_DOCS;
 }

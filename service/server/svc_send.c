@@ -49,6 +49,8 @@ static void common_headers(const svc_server *srv, const svc_request *rq, int sta
     bool page = svc_is_static_route(rq->route) && (status == 200 || status == 304);
     if (rq->route == SVC_ROUTE_PLAYGROUND && page) {
         MHD_add_response_header(resp, "Content-Security-Policy", svc_playground_csp);
+    } else if (rq->route == SVC_ROUTE_DOCS && page) {
+        MHD_add_response_header(resp, "Content-Security-Policy", svc_docs_csp);
     } else if (rq->route == SVC_ROUTE_PROBLEM && page) {
         MHD_add_response_header(resp, "Content-Security-Policy",
                                 "default-src 'none'; style-src 'unsafe-inline'; "

@@ -25,6 +25,7 @@ typedef enum {
     SVC_ROUTE_PROBLEM,    /* GET /problems/<type>: the page of a problem type */
     SVC_ROUTE_PLAYGROUND, /* GET /: the playground */
     SVC_ROUTE_EXAMPLES,   /* GET /examples.json */
+    SVC_ROUTE_DOCS,       /* GET /docs: the API reference, api/docs.html */
     SVC_ROUTE_UNMATCHED,
     SVC_ROUTE_COUNT
 } svc_route;
@@ -87,6 +88,10 @@ extern const char svc_playground_csp[];
 extern const char svc_examples_json[];
 extern const size_t svc_examples_json_len;
 extern const char svc_examples_json_etag[];
+extern const char svc_docs_html[];
+extern const size_t svc_docs_html_len;
+extern const char svc_docs_html_etag[];
+extern const char svc_docs_csp[];
 
 /* Bytes received (or four times as many sent) after which freed memory is returned to the OS. */
 #define SVC_TRIM_AFTER (256u * 1024u)

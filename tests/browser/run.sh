@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# run.sh - the playground and the figures in a real browser: Debian's chromium, headless, driven
+# run.sh - the playground, the figures and /docs in a real browser: Debian's chromium, headless, driven
 # by npm playwright-core (pinned in package.json, installed under build/browser; it downloads no
 # browser). Screenshots go to build/browser/. Fails when chromium or the module is missing.
 set -u
@@ -29,6 +29,7 @@ curl -s "$BASE/examples.json" >"$top/build/browser/examples.json"
 NODE_PATH="$modules/node_modules" node "$here/playground.mjs" "$BASE" "http://127.0.0.1:$AUTH_PORT" "$token" \
     "$top/build/browser/shots" "$BIN" "$top"
 rc=$?
+NODE_PATH="$modules/node_modules" node "$here/docs.mjs" "$BASE" "$top/build/browser/shots" "$top" || rc=1
 kill "$AUTH_PID" 2>/dev/null
 wait "$AUTH_PID" 2>/dev/null
 stop_server

@@ -159,7 +159,8 @@ ENDPOINTS="plan pareto sweep batch inverse tolerance gearbox optimize"
 help_names_every_endpoint() {
     local ep
     "$bin" --help >"$tmp/h1" && "$bin" solve --help >"$tmp/h2" && "$bin" serve --help >"$tmp/h3" || return 1
-    grep -q -- "--format json|csv|svg" "$tmp/h1" && grep -q -- "--format" "$tmp/h2" || { echo "no --format"; return 1; }
+    grep -q -- "--format json|csv|svg|bundle" "$tmp/h1" && grep -q -- "--format json|csv|svg|bundle" "$tmp/h2" ||
+        { echo "no --format json|csv|svg|bundle"; return 1; }
     for ep in $ENDPOINTS; do
         grep -qw "$ep" "$tmp/h2" || { echo "solve --help: no $ep"; return 1; }
         grep -q "/v1/$ep" "$tmp/h3" || { echo "serve --help: no /v1/$ep"; return 1; }
@@ -196,6 +197,33 @@ solve_threads() {
 }
 check "solve --threads N: accepted, same bytes, a bad value named" solve_threads
 check "solve: unknown flag, usage, exit 2" usage_exit solve --colour plan
+# --format bundle: the server's ?format=bundle answer byte for byte, every example and a refusal
+bundle_as_served() {
+    local pid port f ep rc=0
+    "$bin" serve --port 0 >"$tmp/serve.out" 2>"$tmp/serve.log" &
+    pid=$!
+    port=$(listening_port "$tmp/serve.out" "$pid") && wait_ready "http://127.0.0.1:$port" ||
+        { kill "$pid" 2>/dev/null; echo "the server did not start"; return 1; }
+    printf '{"inertia":{}}' >"$tmp/bad.json"
+    for f in "$examples"/*.json "$tmp/bad.json"; do
+        ep=$(endpoint_of "$f")
+        [ "$f" = "$tmp/bad.json" ] && ep=plan
+        curl -s -o "$tmp/served" -H 'Content-Type: application/json' --data-binary @"$f" \
+            "http://127.0.0.1:$port/v1/$ep?format=bundle"
+        "$bin" solve --format bundle "$ep" "$f" >"$tmp/solved"
+        [ $? -eq "$([ "$f" = "$tmp/bad.json" ] && echo 1 || echo 0)" ] || { echo "$(basename "$f"): exit status"; rc=1; break; }
+        cmp -s "$tmp/served" "$tmp/solved" || { echo "$(basename "$f"): solve's bundle differs from the server's"; rc=1; break; }
+        # and it is the bundle: the three forms solve gives one by one
+        [ "$f" = "$tmp/bad.json" ] || { jq -j .svg "$tmp/solved" | cmp -s - <("$bin" solve --format svg "$ep" "$f") &&
+            jq -j .csv "$tmp/solved" | cmp -s - <("$bin" solve --format csv "$ep" "$f"); } ||
+            { echo "$(basename "$f"): the bundle's svg or csv is not solve's"; rc=1; break; }
+    done
+    grep -q '"status":422' "$tmp/solved" || { echo "the refusal is not its problem document"; rc=1; }
+    kill "$pid" 2>/dev/null
+    wait "$pid" 2>/dev/null
+    return $rc
+}
+check "solve --format bundle: the server's ?format=bundle bytes, every example, and a refusal" bundle_as_served
 check "solve: --format without a value, exit 2" bash -c "'$bin' solve plan --format; [ \$? -eq 2 ]"
 # Every command's --help exits 0 and says what it does; health takes --port=PORT too.
 every_help() {

@@ -45,10 +45,10 @@ open_probes() {
 }
 check "probes, /metrics and /openapi.yaml stay open" open_probes
 open_pages() { # and the pages a browser needs to reach the playground at all
-    [ "$(code "$BASE/")" = 200 ] && [ "$(code "$BASE/examples.json")" = 200 ] &&
+    [ "$(code "$BASE/")" = 200 ] && [ "$(code "$BASE/examples.json")" = 200 ] && [ "$(code "$BASE/docs")" = 200 ] &&
         [ "$(code "$BASE/problems/unauthorized")" = 200 ]
 }
-check "the playground, /examples.json and the problem pages stay open (the README's list)" open_pages
+check "the playground, /examples.json, /docs and the problem pages stay open (the README's list)" open_pages
 unknown_is_401() { # no route can be listed without the token: known or not, 401
     for p in /v2/plan /nope /v1/plans /problems/nonsense /.env; do
         [ "$(code "$BASE$p")" = 401 ] || { echo "$p: $(cat "$TMP/b")"; return 1; }

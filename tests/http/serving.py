@@ -541,14 +541,14 @@ case("%00 in the query: 400 (never the SVG)",
 
 def headers_everywhere(srv):
     answers = {p: srv.get(p) for p in ["/healthz", "/readyz", "/metrics", "/openapi.yaml", "/",
-                                       "/examples.json", "/problems/invalid-request", "/nope"]}
+                                       "/examples.json", "/docs", "/problems/invalid-request", "/nope"]}
     answers["POST /v1/plan"] = post(srv, "/v1/plan", PLAN)
     answers["POST /v1/plan 422"] = post(srv, "/v1/plan", b"{}")
     answers["POST /v1/plan?format=svg"] = post(srv, "/v1/plan?format=svg", PLAN)
     for name, (code, _, h) in answers.items():
         if h.get("x-content-type-options") != "nosniff":
             return "%s: no nosniff" % name
-        static = name in ("/openapi.yaml", "/", "/examples.json", "/problems/invalid-request")
+        static = name in ("/openapi.yaml", "/", "/examples.json", "/docs", "/problems/invalid-request")
         if static:
             etag = h.get("etag", "")
             again = srv.get(name, b"If-None-Match: " + etag.encode() + b"\r\n")
@@ -563,6 +563,13 @@ def headers_everywhere(srv):
     m = re.search(r"script-src ([^;]*)", csp)
     if not m or not re.fullmatch(r"'sha256-[A-Za-z0-9+/=]+'", m.group(1).strip()):
         return "the playground's script-src: %r" % csp
+    # the API reference: its inline scripts pinned by hash, nothing from anywhere else
+    csp = answers["/docs"][2].get("content-security-policy", "")
+    m = re.search(r"script-src ([^;]*)", csp)
+    if (not csp.startswith("default-src 'none';") or not m or
+            not re.fullmatch(r"('sha256-[A-Za-z0-9+/=]+' ?)+", m.group(1).strip()) or
+            re.search(r"https?:|\*|'self'", csp)):
+        return "the reference's CSP: %r" % csp
     return True
 
 
@@ -604,7 +611,7 @@ case("with a token: exactly the README's open routes answer without it, all else
 def metrics_count_every_route(srv):
     text = srv.get("/metrics")[1].decode()
     routes = ["/v1/plan", "/v1/pareto", "/v1/sweep", "/v1/batch", "/v1/inverse", "/v1/tolerance", "/v1/gearbox", "/v1/optimize", "/healthz",
-              "/readyz", "/metrics", "/openapi.yaml", "/problems/*", "/", "/examples.json"]
+              "/readyz", "/metrics", "/openapi.yaml", "/problems/*", "/", "/examples.json", "/docs"]
     for r in routes:  # a fresh server shows every route, at 0
         if 'syncplan_requests_total{route="%s",status="200"}' % r not in text:
             return "no 200 line for %s" % r
