@@ -1,4 +1,4 @@
-/* api_svg.c - SVG figures of every answer, written here: axes, ticks, series, legend, heat map. */
+/* api_svg.c - SVG figures of plans, sweeps, Pareto fronts, tolerance studies and batches. */
 #include "api_svg_parts.h"
 
 #include <math.h>
@@ -21,96 +21,6 @@ static panel plot_area(double width) {
                    .xmax = -HUGE_VAL,
                    .ymin = HUGE_VAL,
                    .ymax = -HUGE_VAL};
-}
-
-/* A tick step of 1, 2 or 5 times a power of ten giving 4 to 10 ticks. */
-static double tick_step(double lo, double hi) {
-    double raw = (hi - lo) / 6.0, p = pow(10.0, floor(log10(raw))), f = raw / p;
-    return (f < 1.5 ? 1.0 : f < 3.5 ? 2.0 : f < 7.5 ? 5.0 : 10.0) * p;
-}
-
-#define TICKS_MAX 16 /* tick_step gives at most 10; the rest is room for rounding */
-
-/*
- * The ticks of [lo, hi] at round numbers, written to v[0 .. return): tick k is first + k step,
- * computed from k (so that a step below the values' ulp, as on an axis from 1e16 to 1e16 + 4,
- * cannot stall a loop), repeats dropped.
- */
-static size_t ticks(double lo, double hi, bool counts, double v[TICKS_MAX]) {
-    double st = tick_step(lo, hi);
-    st = counts ? fmax(1.0, st) : st; /* 1, 2, 5 ... times a power of ten: whole from 1 up */
-    double first = ceil(lo / st) * st;
-    if (!(isfinite(st) && st > 0.0 && isfinite(first))) {
-        return 0;
-    }
-    size_t n = 0;
-    for (int k = 0; k < TICKS_MAX; k++) {
-        double t = first + k * st;
-        if (t > hi + 1e-9 * st) {
-            break;
-        }
-        if (n == 0 || t > v[n - 1]) {
-            v[n++] = t;
-        }
-    }
-    SYNC_ASSERT(n <= TICKS_MAX); /* bounded: the loop counts ticks, not values */
-    return n;
-}
-
-static void tick_label(char *out, size_t n, double v, double step) {
-    if (fabs(v) < step * 1e-9) {
-        v = 0.0;
-    }
-    snprintf(out, n, "%.*g", (int)fmax(1.0, 1.0 + ceil(log10(fmax(fabs(v), step) / step))) + 1, v);
-}
-
-/* The frame, ticks at round numbers with labels, axis titles; the panel's mapping as data-*. */
-static void axes(api_buf *b, const panel *p, const char *xlabel, const char *ylabel) {
-    api_buf_printf(b,
-                   "<g class=\"plot\" data-left=\"%.3f\" data-top=\"%.3f\" data-width=\"%.3f\" "
-                   "data-height=\"%.3f\" data-x-min=\"%.17g\" data-x-max=\"%.17g\" "
-                   "data-y-min=\"%.17g\" data-y-max=\"%.17g\">\n",
-                   p->left, p->top, p->width, p->height, p->xmin, p->xmax, p->ymin, p->ymax);
-    api_buf_printf(b,
-                   "<rect x=\"%.3f\" y=\"%.3f\" width=\"%.3f\" height=\"%.3f\" fill=\"#fff\" "
-                   "stroke=\"#444\"/>\n<clipPath id=\"clip%d\"><rect x=\"%.3f\" y=\"%.3f\" "
-                   "width=\"%.3f\" height=\"%.3f\"/></clipPath>\n",
-                   p->left, p->top, p->width, p->height, p->clip, p->left, p->top, p->width,
-                   p->height);
-    char lab[48];
-    double tv[TICKS_MAX], st = tick_step(p->xmin, p->xmax);
-    st = p->x_counts ? fmax(1.0, st) : st;
-    size_t nt = ticks(p->xmin, p->xmax, p->x_counts, tv);
-    for (size_t k = 0; k < nt; k++) {
-        double v = tv[k], x = api_svg_px(p, v);
-        tick_label(lab, sizeof lab, v, st);
-        api_buf_printf(b,
-                       "<line x1=\"%.3f\" y1=\"%.3f\" x2=\"%.3f\" y2=\"%.3f\" stroke=\"#ddd\"/>"
-                       "<text class=\"tick-x\" x=\"%.3f\" y=\"%.3f\" text-anchor=\"middle\">%s"
-                       "</text>\n",
-                       x, p->top, x, p->top + p->height, x, p->top + p->height + 15, lab);
-    }
-    st = tick_step(p->ymin, p->ymax);
-    st = p->y_counts ? fmax(1.0, st) : st;
-    nt = ticks(p->ymin, p->ymax, p->y_counts, tv);
-    for (size_t k = 0; k < nt; k++) {
-        double v = tv[k], y = api_svg_py(p, v);
-        tick_label(lab, sizeof lab, v, st);
-        api_buf_printf(b,
-                       "<line x1=\"%.3f\" y1=\"%.3f\" x2=\"%.3f\" y2=\"%.3f\" stroke=\"#ddd\"/>"
-                       "<text class=\"tick-y\" x=\"%.3f\" y=\"%.3f\" text-anchor=\"end\">%s"
-                       "</text>\n",
-                       p->left, y, p->left + p->width, y, p->left - 6, y + 4, lab);
-    }
-    api_buf_printf(b, "<text x=\"%.3f\" y=\"%.3f\" text-anchor=\"middle\">", p->left + p->width / 2,
-                   p->top + p->height + 33);
-    api_svg_text(b, xlabel);
-    api_buf_printf(b,
-                   "</text><text transform=\"translate(%.3f,%.3f) rotate(-90)\" "
-                   "text-anchor=\"middle\">",
-                   p->left - 52, p->top + p->height / 2);
-    api_svg_text(b, ylabel);
-    api_buf_puts(b, "</text>\n</g>\n");
 }
 
 /* A dashed vertical marker at x with its label in row `row` (0 the lowest) above the frame. */
@@ -176,7 +86,7 @@ static void plan_panel_draw(api_buf *b, panel *p, const plan_panel *pp, const do
     if (pp->from_zero) {
         p->ymin = 0.0;
     }
-    axes(b, p, "time t (s)", pp->ylabel);
+    api_svg_axes(b, p, "time t (s)", pp->ylabel);
     for (size_t i = 0; i < pp->n; i++) {
         api_svg_series(b, p, t, pp->y[i], n, pp->names[i], pp->colours[i], false);
     }
@@ -322,7 +232,7 @@ static void sweep_svg(const api_sweep_view *v, api_buf *b, api_arena *a) {
         api_svg_range(v0, n0, &p.xmin, &p.xmax);
         api_svg_range(ts, n0, &p.ymin, &p.ymax);
         char x_name[API_UNIT_LABEL_BYTES];
-        axes(b, &p, api_unit_label(p0, x_name, sizeof x_name), "t_s (s)");
+        api_svg_axes(b, &p, api_unit_label(p0, x_name, sizeof x_name), "t_s (s)");
         api_svg_series(b, &p, v0, ts, n0, "t_s", api_svg_palette[0], true);
         static const char *const names[1] = {"t_s (null points: no t_s)"};
         legend(b, &p, names, api_svg_palette, 1);
@@ -362,8 +272,8 @@ static void sweep_svg(const api_sweep_view *v, api_buf *b, api_arena *a) {
         api_svg_range(v1, n1, &p.ymin, &p.ymax);
     }
     char x_name[API_UNIT_LABEL_BYTES], y_name[API_UNIT_LABEL_BYTES];
-    axes(b, &p, api_unit_label(p0, x_name, sizeof x_name),
-         api_unit_label(v->parameter[1], y_name, sizeof y_name));
+    api_svg_axes(b, &p, api_unit_label(p0, x_name, sizeof x_name),
+                 api_unit_label(v->parameter[1], y_name, sizeof y_name));
     api_buf_puts(b, "<g class=\"series\" data-series=\"t_s heat map\">");
     for (size_t i = 0; i < n0; i++) {
         for (size_t j = 0; j < n1; j++) {
@@ -425,7 +335,7 @@ static void pareto_svg(const sync_pareto *sp, size_t points, api_buf *b, api_are
     for (size_t k = 0; k < n; k++) {
         above += t[k] > p.ymax;
     }
-    axes(b, &p, "comfort Q_c (N\u00b7m)", "t_s (s)");
+    api_svg_axes(b, &p, "comfort Q_c (N\u00b7m)", "t_s (s)");
     api_svg_series(b, &p, q, t, n, "front", api_svg_palette[0], false);
     vline(b, &p, bound, "#d62728", "bound of U_F", 0);
     bool ok = sp->paper_admissible;
@@ -491,7 +401,7 @@ static void tolerance_svg(const double *t_s, size_t n, size_t bins, api_buf *b, 
         p.ymax = 1;
     }
     p.y_counts = true;
-    axes(b, &p, "t_s (s)", "samples per bin");
+    api_svg_axes(b, &p, "t_s (s)", "samples per bin");
     api_buf_puts(b, "<g class=\"series\" data-series=\"histogram\">");
     for (size_t i = 0; i < nc && i + 1 < ne; i++) {
         api_buf_printf(b,
@@ -535,7 +445,7 @@ static void batch_svg(const api_batch_row *rows, size_t n, api_buf *b, api_arena
     p.ymin = 0.0;
     api_svg_range(ts, n, &p.ymin, &p.ymax);
     p.ymin = 0.0;
-    axes(b, &p, "plan (index in the batch)", "t_s (s)");
+    api_svg_axes(b, &p, "plan (index in the batch)", "t_s (s)");
     /* each plan a point of its own: plans are not a series in time */
     api_buf_puts(b, "<g class=\"series\" clip-path=\"url(#clip0)\" data-series=\"t_s\">");
     for (size_t i = 0; i < n; i++) {

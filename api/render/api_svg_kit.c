@@ -66,10 +66,12 @@ static double tick_step(double lo, double hi) {
 /*
  * The ticks of [lo, hi] at round numbers, written to v[0 .. return): tick k is first + k step,
  * computed from k (so that a step below the values' ulp, as on an axis from 1e16 to 1e16 + 4,
- * cannot stall a loop), repeats dropped.
+ * cannot stall a loop), repeats dropped; counts: an axis of whole numbers, a step of at least 1.
  */
-static size_t ticks(double lo, double hi, double v[TICKS_MAX]) {
-    double st = tick_step(lo, hi), first = ceil(lo / st) * st;
+static size_t ticks(double lo, double hi, bool counts, double v[TICKS_MAX]) {
+    double st = tick_step(lo, hi);
+    st = counts ? fmax(1.0, st) : st; /* 1, 2, 5 ... times a power of ten: whole from 1 up */
+    double first = ceil(lo / st) * st;
     if (!(isfinite(st) && st > 0.0 && isfinite(first))) {
         return 0;
     }
@@ -108,8 +110,8 @@ static void tick_label(char *out, size_t n, double v, double step) {
     snprintf(out, n, "%.*g", (int)fmin(digits, 17.0), v);
 }
 
-/* The frame, ticks at round numbers with labels, axis titles; the api_svg_panel's mapping as
- * data-*. */
+/* The frame, ticks at round numbers with labels (class tick-x, tick-y; whole numbers only on an
+ * axis of counts), axis titles; the api_svg_panel's mapping as data-*. */
 void api_svg_axes(api_buf *b, const api_svg_panel *p, const char *xlabel, const char *ylabel) {
     api_buf_printf(b,
                    "<g class=\"plot\" data-left=\"%.3f\" data-top=\"%.3f\" data-width=\"%.3f\" "
@@ -124,23 +126,27 @@ void api_svg_axes(api_buf *b, const api_svg_panel *p, const char *xlabel, const 
                    p->height);
     char lab[48];
     double tv[TICKS_MAX], st = tick_step(p->xmin, p->xmax);
-    size_t nt = ticks(p->xmin, p->xmax, tv);
+    st = p->x_counts ? fmax(1.0, st) : st;
+    size_t nt = ticks(p->xmin, p->xmax, p->x_counts, tv);
     for (size_t k = 0; k < nt; k++) {
         double v = tv[k], x = api_svg_px(p, v);
         tick_label(lab, sizeof lab, v, st);
         api_buf_printf(b,
                        "<line x1=\"%.3f\" y1=\"%.3f\" x2=\"%.3f\" y2=\"%.3f\" stroke=\"#ddd\"/>"
-                       "<text x=\"%.3f\" y=\"%.3f\" text-anchor=\"middle\">%s</text>\n",
+                       "<text class=\"tick-x\" x=\"%.3f\" y=\"%.3f\" text-anchor=\"middle\">%s"
+                       "</text>\n",
                        x, p->top, x, p->top + p->height, x, p->top + p->height + 15, lab);
     }
     st = tick_step(p->ymin, p->ymax);
-    nt = ticks(p->ymin, p->ymax, tv);
+    st = p->y_counts ? fmax(1.0, st) : st;
+    nt = ticks(p->ymin, p->ymax, p->y_counts, tv);
     for (size_t k = 0; k < nt; k++) {
         double v = tv[k], y = api_svg_py(p, v);
         tick_label(lab, sizeof lab, v, st);
         api_buf_printf(b,
                        "<line x1=\"%.3f\" y1=\"%.3f\" x2=\"%.3f\" y2=\"%.3f\" stroke=\"#ddd\"/>"
-                       "<text x=\"%.3f\" y=\"%.3f\" text-anchor=\"end\">%s</text>\n",
+                       "<text class=\"tick-y\" x=\"%.3f\" y=\"%.3f\" text-anchor=\"end\">%s"
+                       "</text>\n",
                        p->left, y, p->left + p->width, y, p->left - 6, y + 4, lab);
     }
     api_buf_printf(b, "<text x=\"%.3f\" y=\"%.3f\" text-anchor=\"middle\">", p->left + p->width / 2,

@@ -139,7 +139,8 @@ int svc_solve_main(int argc, char **argv) {
                 return 2;
             }
             if (!api_format_parse(v, &fmt)) {
-                fprintf(stderr, "syncplan solve: unknown format '%s' (json, csv, svg or bundle)\n%s\n", v,
+                fprintf(stderr,
+                        "syncplan solve: unknown format '%s' (json, csv, svg or bundle)\n%s\n", v,
                         usage);
                 return 2;
             }
