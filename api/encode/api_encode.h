@@ -69,6 +69,10 @@ enum {
  * gives it, the trajectory (tr may be NULL), the distribution (may be NULL), warnings. */
 void api_encode_shift(api_buf *b, const api_request *req, const sync_shift_result *r,
                       const sync_shift_trace *tr, const api_bump_distribution *dist);
+/* A shift's warnings, each as api_buf_warning writes it (b->plain: "code: message" lines, for
+ * a figure), in the answer's order; *first as api_buf_warning keeps it. */
+void api_shift_warnings(api_buf *b, bool *first, const api_request *req,
+                        const sync_shift_result *r);
 /* ---- A plan's trajectory, by rows: the same doubles for JSON, CSV and SVG ------------------- */
 
 #define API_TRAJECTORY_COLUMNS 9  /* t, three angles, three speeds, the two internal torques */

@@ -156,11 +156,11 @@ static void distribution(api_buf *b, const api_bump_distribution *d) {
     free(peaks);
 }
 
-static void warnings(api_buf *b, const api_request *req, const sync_shift_result *r) {
-    bool first = true;
+void api_shift_warnings(api_buf *b, bool *first_, const api_request *req,
+                        const sync_shift_result *r) {
+    bool first = *first_;
     api_buf m;
     api_buf_init(&m);
-    api_buf_puts(b, ",\"warnings\":[");
     if (r->warnings & SYNC_SHIFT_WARN_CLASH) {
         if (r->clash_cause == SYNC_CLASH_SAFETY) {
             api_buf_puts(&m, "the ring indexed early: the blocking safety M_F/T_i is ");
@@ -223,6 +223,13 @@ static void warnings(api_buf *b, const api_request *req, const sync_shift_result
         b->failed = true;
     }
     api_buf_free(&m);
+    *first_ = first;
+}
+
+static void warnings(api_buf *b, const api_request *req, const sync_shift_result *r) {
+    bool first = true;
+    api_buf_puts(b, ",\"warnings\":[");
+    api_shift_warnings(b, &first, req, r);
     api_buf_putc(b, ']');
 }
 

@@ -202,22 +202,26 @@ void api_svg_axes(api_buf *b, const api_svg_panel *p, const char *xlabel, const 
 /* A polyline series (broken at non-finite values) in a g with data-series = name. */
 void api_svg_series(api_buf *b, const api_svg_panel *p, const double *x, const double *y, size_t n,
                     const char *name, const char *colour, bool dots);
-/* A dashed vertical marker with its label in row `row` (0 the lowest) of the frame's foot. */
+/* A dashed vertical marker with its label in row `row` (0 the nearest) above the frame. */
 void api_svg_vline(api_buf *b, const api_svg_panel *p, double x, const char *colour,
                    const char *label, int row);
-/* A legend in the panel's top right. */
-void api_svg_legend(api_buf *b, const api_svg_panel *p, const char *const *names,
-                    const char *const *colours, size_t n);
-/* The document's start with its title, and its end. */
+/* The document's start with its title (API_SVG_H, or h px high), and its end. */
 void api_svg_begin(api_buf *b, const char *title);
+void api_svg_begin_sized(api_buf *b, const char *title, double h);
 void api_svg_end(api_buf *b);
 /* n doubles of arena memory (NULL, and the arena failed, when it ran out). */
 double *api_svg_doubles(api_arena *a, size_t n);
+/* What a histogram says: its title and x axis, what it writes when no sample has a value, how
+ * the samples with and without one are named ("m of n samples HAVE; n - m LACK"), and a note
+ * (NULL: none) under its legend. */
+typedef struct {
+    const char *title, *xlabel, *empty, *have, *lack, *note;
+} api_svg_histogram_text;
 /* A histogram of the non-NaN values of x[0 .. n) in `bins` bins, as a tolerance summary bins
- * them, with p5, p50 and p95 marked; `empty` said when there is none, `note` (may be NULL)
- * written in the frame. */
+ * them, with p5, p50 and p95 marked above the frame, its legend and notes right of it, whole
+ * counts on its axis (api_svg.c). */
 void api_svg_histogram(api_buf *b, api_arena *a, const double *x, size_t n, size_t bins,
-                       const char *title, const char *xlabel, const char *empty, const char *note);
+                       const api_svg_histogram_text *txt);
 /* The end of a figure drawn with arena a: DONE, or NO_MEMORY when a or out failed. */
 api_render_status api_svg_finished(api_arena *a, const api_buf *out);
 /* Five colours the figures share. */

@@ -1,5 +1,5 @@
 /* api_render_shift.c - a shift's force-travel curve with its phases (SVG), and its rows (CSV). */
-#include "api_render.h"
+#include "api_svg_parts.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -56,18 +56,6 @@ static const char *const phase_short[SYNC_PHASES] = {"1 free travel", "2 presync
                                                      "4 unblocking",  "5 free fly", "6 second bump",
                                                      "7 engagement"};
 
-/* The warning codes of a shift in the JSON's order, for the figure's foot. */
-static const struct {
-    unsigned bit;
-    const char *code;
-} warning_codes[] = {{SYNC_SHIFT_WARN_CLASH, "clash"},
-                     {SYNC_SHIFT_WARN_BUMP_HIGH, "second_bump_high"},
-                     {SYNC_SHIFT_WARN_STALL, "tooth_on_tooth_stall"},
-                     {SYNC_SHIFT_WARN_SELF_LOCKING, "chamfer_self_locking"},
-                     {SYNC_SHIFT_WARN_NOT_ENGAGED, "not_engaged"},
-                     {SYNC_SHIFT_WARN_PRESYNCED, "presynchronized"},
-                     {SYNC_SHIFT_WARN_IMPACTS_OMITTED, "impacts_omitted"}};
-
 /* Bands of the phases along the travel (mm), numbered, alternately shaded; phase 3 (which
  * stands at one position) a line. */
 static void phase_bands(api_buf *b, const api_svg_panel *p, const sync_shift_result *r) {
@@ -116,18 +104,42 @@ static void legend_row(api_buf *b, double x, double y, const char *const *names,
     api_buf_puts(b, "</g>\n");
 }
 
-/* A marked point with its label (a peak). */
+/* A marked point (a peak): a ring on the data; its label is in the row above the plot. */
 static void mark(api_buf *b, const api_svg_panel *p, double x, double y, const char *colour,
-                 const char *label, const char *series, bool left) {
-    double cx = api_svg_px(p, x), cy = api_svg_py(p, y);
+                 const char *series) {
     api_buf_printf(b,
                    "<g class=\"marker\" data-series=\"%s\"><circle cx=\"%.3f\" cy=\"%.3f\" r=\"5\" "
-                   "fill=\"none\" stroke=\"%s\" stroke-width=\"2\"/><text x=\"%.3f\" y=\"%.3f\" "
-                   "fill=\"%s\" text-anchor=\"%s\">",
-                   series, cx, cy, colour, cx + (left ? -9 : 9), cy + (left ? 16 : -6), colour,
-                   left ? "end" : "start");
-    api_svg_text(b, label);
-    api_buf_puts(b, "</text></g>\n");
+                   "fill=\"none\" stroke=\"%s\" stroke-width=\"2\"/></g>\n",
+                   series, api_svg_px(p, x), api_svg_py(p, y), colour);
+}
+
+/* The labels of the marks, in one row at (x, y) outside the plots: each with its symbol (a
+ * ring for a point, a dash for a line) in its colour. */
+typedef struct {
+    char text[96];
+    const char *colour;
+    bool ring;
+} mark_label;
+static void mark_labels(api_buf *b, double x, double y, const mark_label *e, size_t n) {
+    api_buf_puts(b, "<g class=\"legend\" data-role=\"marks\">");
+    for (size_t i = 0; i < n; i++) {
+        if (e[i].ring) {
+            api_buf_printf(b,
+                           "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"5\" fill=\"none\" stroke=\"%s\" "
+                           "stroke-width=\"2\"/>",
+                           x + 6, y - 4, e[i].colour);
+        } else {
+            api_buf_printf(b,
+                           "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" "
+                           "stroke-width=\"2\" stroke-dasharray=\"6 4\"/>",
+                           x, y - 4, x + 14, y - 4, e[i].colour);
+        }
+        api_buf_printf(b, "<text x=\"%.1f\" y=\"%.1f\" fill=\"%s\">", x + 20, y, e[i].colour);
+        api_svg_text(b, e[i].text);
+        api_buf_puts(b, "</text>");
+        x += 20 + 7.0 * (double)strlen(e[i].text) + 24;
+    }
+    api_buf_puts(b, "</g>\n");
 }
 
 /* The lower panel: the three speeds over time, the phases' starts marked. */
@@ -152,7 +164,7 @@ static void speeds_panel(api_buf *b, api_svg_panel *p, const sync_shift_trace *t
             api_svg_vline(b, p, r->phase[marked[i]].t0, "#777", lab, 0);
         }
     }
-    legend_row(b, p->left, p->top - 8, names, api_svg_palette, 3);
+    legend_row(b, p->left, p->top - 22, names, api_svg_palette, 3); /* above the marks' row */
 }
 
 /* The bump probability of a distribution: the touching share of the positions that reached the
@@ -189,50 +201,77 @@ static void distribution_panel(api_buf *b, api_svg_panel *p, const api_bump_dist
     snprintf(lab, sizeof lab, "bump probability %.3g", isnan(prob) ? 0.0 : prob);
     const char *names[1] = {lab};
     const char *colours[1] = {api_svg_palette[1]};
-    legend_row(b, p->left, p->top - 8, names, colours, 1);
+    legend_row(b, p->left, p->top - 22, names, colours, 1);
 }
 
 static const char *outcome_name(sync_shift_outcome o) {
     return o == SYNC_SHIFT_ENGAGED ? "engaged" : o == SYNC_SHIFT_CLASH ? "clash" : "not_engaged";
 }
 
-/* The upper panel's markers: the peaks and where a clash stops the shift. */
-static void peaks_and_clash(api_buf *b, const api_svg_panel *top, const sync_shift_result *r) {
-    char lab[96];
+/* The upper panel's marks: the peaks (rings) and where a clash stops the shift (a dashed line),
+ * their labels in e[0 .. return). */
+static size_t peaks_and_clash(api_buf *b, const api_svg_panel *top, const sync_shift_result *r,
+                              mark_label e[3]) {
+    size_t n = 0;
     if (r->has_plan) {
-        snprintf(lab, sizeof lab, "sync peak %.4g N", r->sync_peak);
-        mark(b, top, 1e3 * r->phase[SYNC_PHASE_BLOCKING].x0, r->sync_peak, "#000", lab,
-             "sync force peak", true);
+        e[n] = (mark_label){.colour = "#000", .ring = true};
+        snprintf(e[n++].text, sizeof e[0].text, "sync peak %.4g N", r->sync_peak);
+        mark(b, top, 1e3 * r->phase[SYNC_PHASE_BLOCKING].x0, r->sync_peak, "#000",
+             "sync force peak");
     }
     if (r->phase[SYNC_PHASE_SECOND_BUMP].reached && r->bump_contact) {
-        snprintf(lab, sizeof lab, "second bump %.4g N", r->bump_peak);
-        mark(b, top, 1e3 * r->phase[SYNC_PHASE_SECOND_BUMP].peak_x, r->bump_peak, "#d62728", lab,
-             "second bump peak", false);
+        e[n] = (mark_label){.colour = "#d62728", .ring = true};
+        snprintf(e[n++].text, sizeof e[0].text, "second bump %.4g N", r->bump_peak);
+        mark(b, top, 1e3 * r->phase[SYNC_PHASE_SECOND_BUMP].peak_x, r->bump_peak, "#d62728",
+             "second bump peak");
     }
     if (r->outcome == SYNC_SHIFT_CLASH) {
         const sync_shift_phase_result *q = r->phase[SYNC_PHASE_BLOCKING].reached
                                                ? &r->phase[SYNC_PHASE_BLOCKING]
                                                : &r->phase[SYNC_PHASE_PRESYNC];
+        double x = api_svg_px(top, 1e3 * q->x1);
         api_buf_printf(b,
-                       "<g class=\"marker\" data-series=\"clash\"><text x=\"%.3f\" y=\"%.3f\" "
-                       "fill=\"#d62728\" font-weight=\"bold\">clash (%s): the shift stops "
-                       "here</text></g>\n",
-                       api_svg_px(top, 1e3 * q->x1) + 8, top->top + top->height / 2,
-                       r->clash_cause == SYNC_CLASH_SAFETY ? "blocking safety below 1"
-                                                           : "ring not indexed");
+                       "<g class=\"marker\" data-series=\"clash\"><line x1=\"%.3f\" y1=\"%.3f\" "
+                       "x2=\"%.3f\" y2=\"%.3f\" stroke=\"#b00020\" stroke-width=\"2\" "
+                       "stroke-dasharray=\"6 4\"/></g>\n",
+                       x, top->top, x, top->top + top->height);
+        e[n] = (mark_label){.colour = "#b00020", .ring = false};
+        snprintf(e[n++].text, sizeof e[0].text, "clash (%s): the shift stops here",
+                 r->clash_cause == SYNC_CLASH_SAFETY ? "blocking safety below 1"
+                                                     : "ring not indexed");
     }
+    return n;
 }
 
+/*
+ * The shift: its warnings on top, coloured by severity as every figure's; the force against the
+ * travel over the phases' bands, the marks' labels and the legend above it; the phases' names;
+ * the speeds (or the second bump over the dogs' position) below. No label inside a plot.
+ */
 static void shift_svg(api_buf *b, const api_shift_view *v, api_arena *a) {
     const sync_shift_result *r = v->r;
     const sync_shift_trace *tr = v->tr;
     char title[128];
     snprintf(title, sizeof title, "Shift: force against sleeve travel (%s, %.4g s)",
              outcome_name(r->outcome), r->shift_time);
-    api_svg_begin(b, title);
-    if (tr == NULL || tr->n == 0) {
-        api_buf_puts(b, "<text x=\"400\" y=\"250\" text-anchor=\"middle\">no trajectory: ask for "
-                        "shift.samples to see the force against the travel</text>\n");
+    api_buf warn;
+    api_buf_init(&warn);
+    warn.plain = true;
+    bool first = true;
+    api_shift_warnings(&warn, &first, v->req, r);
+    double wh = api_svg_warnings_height(warn.data, API_SVG_W - 40);
+    double head = 34 + (wh > 0 ? wh + 4 : 0); /* where the plots' rows begin */
+    bool drawn = tr != NULL && tr->n > 0;
+    double dy = head - 34 + (drawn ? 34 : 0); /* the warnings and the marks' row push all down */
+    api_svg_begin_sized(b, title, API_SVG_H + dy + (drawn ? 16 : 0));
+    api_svg_warnings(b, 20, 34, API_SVG_W - 40, warn.data);
+    b->failed |= warn.failed;
+    api_buf_free(&warn);
+    if (!drawn) {
+        api_buf_printf(b,
+                       "<text x=\"400\" y=\"%.1f\" text-anchor=\"middle\">no trajectory: ask "
+                       "for shift.samples to see the force against the travel</text>\n",
+                       250 + dy);
         api_svg_end(b);
         return;
     }
@@ -247,7 +286,7 @@ static void shift_svg(api_buf *b, const api_shift_view *v, api_arena *a) {
         lowest = fmin(lowest, fmin(tr->contact[i], tr->force[i]));
     }
     api_svg_panel top = {.left = 80,
-                         .top = 50,
+                         .top = 50 + dy,
                          .width = 690,
                          .height = 220,
                          .clip = 1,
@@ -269,32 +308,21 @@ static void shift_svg(api_buf *b, const api_shift_view *v, api_arena *a) {
                    false);
     api_svg_series(b, &top, x, tr->contact, n, "contact force (mechanism)", api_svg_palette[1],
                    false);
-    peaks_and_clash(b, &top, r);
+    mark_label marks[3];
+    size_t nm = peaks_and_clash(b, &top, r, marks);
+    mark_labels(b, top.left, top.top - 26, marks, nm);
     static const char *const names[2] = {"force at the sleeve (actuator)",
                                          "contact force (mechanism: detent, chamfers)"};
     legend_row(b, top.left, top.top - 8, names, api_svg_palette, 2);
-    /* the phases' names and the warnings, between the panels */
-    api_buf_printf(b, "<text x=\"80\" y=\"%.1f\" font-size=\"11\" fill=\"#555\">", 320.0);
+    /* the phases' names, between the panels */
+    api_buf_printf(b, "<text x=\"80\" y=\"%.1f\" font-size=\"11\" fill=\"#555\">", 320.0 + dy);
     for (int i = 0; i < SYNC_PHASES; i++) {
         api_buf_puts(b, i ? "  \xc2\xb7  " : "");
         api_svg_text(b, phase_short[i]);
     }
     api_buf_puts(b, "</text>\n");
-    int row = 0;
-    for (size_t k = 0; k < sizeof warning_codes / sizeof warning_codes[0]; k++) {
-        if (!(r->warnings & warning_codes[k].bit)) {
-            continue;
-        }
-        api_buf_printf(b,
-                       "<text class=\"warning\" x=\"%.1f\" y=\"%.1f\" font-size=\"12\" "
-                       "fill=\"#d62728\" text-anchor=\"end\">warning: ",
-                       770.0 - 150.0 * row, 335.0);
-        api_svg_text(b, warning_codes[k].code);
-        api_buf_puts(b, "</text>\n");
-        row++;
-    }
     api_svg_panel bot = {.left = 80,
-                         .top = 362,
+                         .top = 378 + dy, /* its legend a row above its marks' labels */
                          .width = 690,
                          .height = 88,
                          .xmin = HUGE_VAL,
@@ -412,9 +440,13 @@ api_render_status api_svg_shift_tolerance(api_buf *out, const double *peaks, siz
              "bump probability %.3g: the share of the shifts reaching the dogs that touched a "
              "chamfer",
              bump_probability);
-    api_svg_histogram(out, &a, peaks, n, bins,
-                      "Tolerance study of shifts: distribution of the second bump",
-                      "second bump peak (N)", "no sample touched a dog chamfer",
-                      isnan(bump_probability) ? NULL : note);
+    const api_svg_histogram_text txt = {
+        "Tolerance study of shifts: distribution of the second bump",
+        "second bump peak (N)",
+        "no sample touched a dog chamfer",
+        "touched a dog chamfer",
+        "did not (no second bump)",
+        isnan(bump_probability) ? NULL : note};
+    api_svg_histogram(out, &a, peaks, n, bins, &txt);
     return api_svg_finished(&a, out);
 }

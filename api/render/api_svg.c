@@ -6,7 +6,6 @@
 #include <string.h>
 
 #define FIG_W 800
-#define FIG_H 500
 
 typedef api_svg_panel panel; /* with x_counts, y_counts for this file's axes */
 
@@ -23,23 +22,6 @@ static panel plot_area(double width) {
                    .ymax = -HUGE_VAL};
 }
 
-/* A dashed vertical marker at x with its label in row `row` (0 the lowest) above the frame. */
-static void vline(api_buf *b, const panel *p, double x, const char *colour, const char *label,
-                  int row) {
-    if (!(x >= p->xmin && x <= p->xmax)) {
-        return;
-    }
-    /* the label above the frame (row 0 the nearest), clear of the data */
-    api_buf_printf(b,
-                   "<g class=\"marker\"><line x1=\"%.3f\" y1=\"%.3f\" x2=\"%.3f\" y2=\"%.3f\" "
-                   "stroke=\"%s\" stroke-dasharray=\"6 4\"/><text x=\"%.3f\" y=\"%.3f\" "
-                   "fill=\"%s\" text-anchor=\"middle\">",
-                   api_svg_px(p, x), p->top, api_svg_px(p, x), p->top + p->height, colour,
-                   api_svg_px(p, x), p->top - 6 - 16 * row, colour);
-    api_svg_text(b, label);
-    api_buf_puts(b, "</text></g>\n");
-}
-
 /* A legend right of the panel, outside its data: name and colour of each series (lines). */
 static void legend(api_buf *b, const panel *p, const char *const *names, const char *const *colours,
                    size_t n) {
@@ -50,23 +32,6 @@ static void legend(api_buf *b, const panel *p, const char *const *names, const c
     }
     double x = p->left + p->width + 14;
     api_svg_legend_box(b, x, p->top, FIG_W - x - 6, e, n);
-}
-
-/* A figure h px high. */
-static void begin_sized(api_buf *b, const char *title, double h) {
-    api_buf_printf(
-        b,
-        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/"
-        "svg\" width=\"%d\" height=\"%d\" viewBox=\"0 0 %d %d\" font-family=\"sans-serif\" "
-        "font-size=\"12\">\n<rect width=\"100%%\" height=\"100%%\" fill=\"#fafafa\"/>\n"
-        "<text x=\"%d\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">",
-        FIG_W, (int)h, FIG_W, (int)h, FIG_W / 2);
-    api_svg_text(b, title);
-    api_buf_puts(b, "</text>\n");
-}
-
-static void begin(api_buf *b, const char *title) {
-    begin_sized(b, title, FIG_H);
 }
 
 /* One panel of a plan figure: its series drawn, their legend right of it, t_s marked. */
@@ -92,10 +57,10 @@ static void plan_panel_draw(api_buf *b, panel *p, const plan_panel *pp, const do
     }
     char lab[64];
     snprintf(lab, sizeof lab, "t_s = %.6g s", t_s);
-    vline(b, p, t_s, "#000", lab, 0);
+    api_svg_vline(b, p, t_s, "#000", lab, 0);
     if (target > 0) {
         snprintf(lab, sizeof lab, "target %.6g s", target);
-        vline(b, p, target, "#b35900", lab, 1);
+        api_svg_vline(b, p, target, "#b35900", lab, 1);
     }
     legend(b, p, pp->names, pp->colours, pp->n);
 }
@@ -154,10 +119,10 @@ static api_render_status plan_svg(const api_plan_view *v, const api_limits *lim,
     double wh = api_svg_warnings_height(warn.data, FIG_W - 40);
     double top = 36 + wh + (c.resolved || c.n == 0 ? 20 : 0);
     double height = top + (double)panels * (PLAN_PANEL_H + PLAN_PANEL_GAP) + (c.n ? 0 : 20);
-    begin_sized(b,
-                v->plan == NULL ? "Synchronization (coupled model): speeds and torques"
-                                : "Synchronization: speeds and torques",
-                height);
+    api_svg_begin_sized(b,
+                        v->plan == NULL ? "Synchronization (coupled model): speeds and torques"
+                                        : "Synchronization: speeds and torques",
+                        height);
     api_svg_warnings(b, 20, 34, FIG_W - 40, warn.data);
     b->failed |= warn.failed;
     api_buf_free(&warn);
@@ -220,7 +185,7 @@ static void sweep_svg(const api_sweep_view *v, api_buf *b, api_arena *a) {
     const double *v0 = v->values[0];
     const char *p0 = v->parameter[0];
     if (v->n_axes == 1) {
-        begin(b, "Sweep: t_s against the parameter");
+        api_svg_begin(b, "Sweep: t_s against the parameter");
         double *ts = api_svg_doubles(a, n0);
         if (ts == NULL) {
             return;
@@ -239,7 +204,7 @@ static void sweep_svg(const api_sweep_view *v, api_buf *b, api_arena *a) {
         api_svg_end(b);
         return;
     }
-    begin(b, "Sweep: t_s over two parameters");
+    api_svg_begin(b, "Sweep: t_s over two parameters");
     const double *v1 = v->values[1];
     panel p = plot_area(600);
     double lo = HUGE_VAL, hi = -HUGE_VAL;
@@ -311,7 +276,7 @@ static void sweep_svg(const api_sweep_view *v, api_buf *b, api_arena *a) {
 }
 
 static void pareto_svg(const sync_pareto *sp, size_t points, api_buf *b, api_arena *a) {
-    begin(b, "Pareto front: synchronization time against comfort");
+    api_svg_begin(b, "Pareto front: synchronization time against comfort");
     size_t n = points;
     double *q = api_svg_doubles(a, n), *t = api_svg_doubles(a, n);
     if (q == NULL || t == NULL) {
@@ -337,7 +302,7 @@ static void pareto_svg(const sync_pareto *sp, size_t points, api_buf *b, api_are
     }
     api_svg_axes(b, &p, "comfort Q_c (N\u00b7m)", "t_s (s)");
     api_svg_series(b, &p, q, t, n, "front", api_svg_palette[0], false);
-    vline(b, &p, bound, "#d62728", "bound of U_F", 0);
+    api_svg_vline(b, &p, bound, "#d62728", "bound of U_F", 0);
     bool ok = sp->paper_admissible;
     /* the optima as marks in the data, named in the legend outside it */
     api_buf_printf(b,
@@ -364,9 +329,10 @@ static void pareto_svg(const sync_pareto *sp, size_t points, api_buf *b, api_are
     api_svg_end(b);
 }
 
-static void tolerance_svg(const double *t_s, size_t n, size_t bins, api_buf *b, api_arena *a) {
-    begin(b, "Tolerance study: distribution of t_s");
-    /* the JSON's t_s summary: the samples that have one, sorted, and their histogram */
+void api_svg_histogram(api_buf *b, api_arena *a, const double *x, size_t n, size_t bins,
+                       const api_svg_histogram_text *txt) {
+    api_svg_begin(b, txt->title);
+    /* as the JSON's summary: the samples that have a value, sorted, and their histogram */
     double *sorted = api_svg_doubles(a, n), *e = api_svg_doubles(a, bins + 1),
            *c = api_svg_doubles(a, bins);
     size_t *counts = api_arena_alloc(a, (bins ? bins : 1) * sizeof *counts), m = 0;
@@ -374,13 +340,14 @@ static void tolerance_svg(const double *t_s, size_t n, size_t bins, api_buf *b, 
         return;
     }
     for (size_t i = 0; i < n; i++) {
-        if (!isnan(t_s[i])) {
-            sorted[m++] = t_s[i];
+        if (!isnan(x[i])) {
+            sorted[m++] = x[i];
         }
     }
     if (m == 0) {
-        api_buf_puts(b, "<text x=\"400\" y=\"250\" text-anchor=\"middle\">no sample "
-                        "synchronized</text>\n");
+        api_buf_puts(b, "<text x=\"400\" y=\"250\" text-anchor=\"middle\">");
+        api_svg_text(b, txt->empty);
+        api_buf_puts(b, "</text>\n");
         api_svg_end(b);
         return;
     }
@@ -401,7 +368,7 @@ static void tolerance_svg(const double *t_s, size_t n, size_t bins, api_buf *b, 
         p.ymax = 1;
     }
     p.y_counts = true;
-    api_svg_axes(b, &p, "t_s (s)", "samples per bin");
+    api_svg_axes(b, &p, txt->xlabel, "samples per bin");
     api_buf_puts(b, "<g class=\"series\" data-series=\"histogram\">");
     for (size_t i = 0; i < nc && i + 1 < ne; i++) {
         api_buf_printf(b,
@@ -412,22 +379,25 @@ static void tolerance_svg(const double *t_s, size_t n, size_t bins, api_buf *b, 
                        api_svg_py(&p, 0) - api_svg_py(&p, c[i]));
     }
     api_buf_puts(b, "</g>\n");
-    vline(b, &p, s.p5, "#8b0016", "p5", 0); /* rows apart: the three can lie close */
-    vline(b, &p, s.p50, "#000", "p50", 1);
-    vline(b, &p, s.p95, "#8b0016", "p95", 2);
+    api_svg_vline(b, &p, s.p5, "#8b0016", "p5", 0); /* rows apart: the three can lie close */
+    api_svg_vline(b, &p, s.p50, "#000", "p50", 1);
+    api_svg_vline(b, &p, s.p95, "#8b0016", "p95", 2);
     const api_legend_entry keys[3] = {{"samples per bin", "#1f77b4", API_SWATCH_BAR},
                                       {"p50 (median)", "#000", API_SWATCH_DASH},
                                       {"p5, p95", "#8b0016", API_SWATCH_DASH}};
-    double x = p.left + p.width + 14, h = api_svg_legend_box(b, x, p.top, FIG_W - x - 6, keys, 3);
-    char note[160];
-    snprintf(note, sizeof note, "%zu of %zu samples synchronized; %zu failed (no t_s: see the CSV)",
-             m, n, n - m);
-    api_svg_note(b, x, p.top + h + 10, FIG_W - x - 6, note);
+    double lx = p.left + p.width + 14,
+           h = api_svg_legend_box(b, lx, p.top, FIG_W - lx - 6, keys, 3);
+    char note[200];
+    snprintf(note, sizeof note, "%zu of %zu samples %s; %zu %s", m, n, txt->have, n - m, txt->lack);
+    h += 10 + api_svg_note(b, lx, p.top + h + 10, FIG_W - lx - 6, note);
+    if (txt->note != NULL) {
+        api_svg_note(b, lx, p.top + h + 10, FIG_W - lx - 6, txt->note);
+    }
     api_svg_end(b);
 }
 
 static void batch_svg(const api_batch_row *rows, size_t n, api_buf *b, api_arena *a) {
-    begin(b, "Batch: t_s of each plan");
+    api_svg_begin(b, "Batch: t_s of each plan");
     double *ts = api_svg_doubles(a, n);
     if (ts == NULL) {
         api_svg_end(b);
@@ -521,6 +491,9 @@ api_render_status api_svg_batch(api_buf *out, const api_batch_row *rows, size_t 
 api_render_status api_svg_tolerance(api_buf *out, const double *t_s, size_t n, size_t bins) {
     api_arena a;
     api_arena_init(&a);
-    tolerance_svg(t_s, n, bins, out, &a);
+    const api_svg_histogram_text txt = {
+        "Tolerance study: distribution of t_s", "t_s (s)", "no sample synchronized", "synchronized",
+        "failed (no t_s: see the CSV)",         NULL};
+    api_svg_histogram(out, &a, t_s, n, bins, &txt);
     return api_svg_finished(&a, out);
 }

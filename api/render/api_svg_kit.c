@@ -194,53 +194,37 @@ void api_svg_series(api_buf *b, const api_svg_panel *p, const double *x, const d
     api_buf_puts(b, "</g>\n");
 }
 
-/* A dashed vertical marker at x with its label in row `row` (0 the lowest) of the frame's foot. */
+/* A dashed vertical marker at x with its label in row `row` (0 the nearest) above the frame, clear
+ * of the data. */
 void api_svg_vline(api_buf *b, const api_svg_panel *p, double x, const char *colour,
                    const char *label, int row) {
     if (!(x >= p->xmin && x <= p->xmax)) {
         return;
     }
-    /* the label left of the line, low in the frame, clear of the legend in the top right */
     api_buf_printf(b,
                    "<g class=\"marker\"><line x1=\"%.3f\" y1=\"%.3f\" x2=\"%.3f\" y2=\"%.3f\" "
                    "stroke=\"%s\" stroke-dasharray=\"6 4\"/><text x=\"%.3f\" y=\"%.3f\" "
-                   "fill=\"%s\" text-anchor=\"end\">",
+                   "fill=\"%s\" text-anchor=\"middle\">",
                    api_svg_px(p, x), p->top, api_svg_px(p, x), p->top + p->height, colour,
-                   api_svg_px(p, x) - 4, p->top + p->height - 8 - 16 * row, colour);
+                   api_svg_px(p, x), p->top - 6 - 16 * row, colour);
     api_svg_text(b, label);
     api_buf_puts(b, "</text></g>\n");
 }
 
-/* A legend in the api_svg_panel's top right: name and colour of each series. */
-void api_svg_legend(api_buf *b, const api_svg_panel *p, const char *const *names,
-                    const char *const *colours, size_t n) {
-    double x = p->left + p->width - 190, y = p->top + 8;
-    api_buf_printf(b,
-                   "<g class=\"legend\"><rect x=\"%.1f\" y=\"%.1f\" width=\"182\" height=\"%zu\" "
-                   "fill=\"#fff\" fill-opacity=\"0.85\" stroke=\"#bbb\"/>",
-                   x, y, 8 + 18 * n);
-    for (size_t i = 0; i < n; i++) {
-        api_buf_printf(b,
-                       "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" "
-                       "stroke-width=\"3\"/><text x=\"%.1f\" y=\"%.1f\">",
-                       x + 8, y + 14 + 18 * (double)i, x + 30, y + 14 + 18 * (double)i, colours[i],
-                       x + 36, y + 18 + 18 * (double)i);
-        api_svg_text(b, names[i]);
-        api_buf_puts(b, "</text>");
-    }
-    api_buf_puts(b, "</g>\n");
-}
-
-void api_svg_begin(api_buf *b, const char *title) {
+void api_svg_begin_sized(api_buf *b, const char *title, double h) {
     api_buf_printf(
         b,
         "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/"
         "svg\" width=\"%d\" height=\"%d\" viewBox=\"0 0 %d %d\" font-family=\"sans-serif\" "
         "font-size=\"12\">\n<rect width=\"100%%\" height=\"100%%\" fill=\"#fafafa\"/>\n"
         "<text x=\"%d\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">",
-        API_SVG_W, API_SVG_H, API_SVG_W, API_SVG_H, API_SVG_W / 2);
+        API_SVG_W, (int)h, API_SVG_W, (int)h, API_SVG_W / 2);
     api_svg_text(b, title);
     api_buf_puts(b, "</text>\n");
+}
+
+void api_svg_begin(api_buf *b, const char *title) {
+    api_svg_begin_sized(b, title, API_SVG_H);
 }
 
 void api_svg_end(api_buf *b) {
@@ -259,67 +243,4 @@ api_render_status api_svg_finished(api_arena *a, const api_buf *out) {
     bool ok = !a->failed && !out->failed;
     api_arena_free(a);
     return ok ? API_RENDER_DONE : API_RENDER_NO_MEMORY;
-}
-
-void api_svg_histogram(api_buf *b, api_arena *a, const double *x, size_t n, size_t bins,
-                       const char *title, const char *xlabel, const char *empty, const char *note) {
-    api_svg_begin(b, title);
-    /* as the JSON's summary: the samples that have a value, sorted, and their histogram */
-    double *sorted = api_svg_doubles(a, n), *e = api_svg_doubles(a, bins + 1),
-           *c = api_svg_doubles(a, bins);
-    size_t *counts = api_arena_alloc(a, (bins ? bins : 1) * sizeof *counts), m = 0;
-    if (sorted == NULL || e == NULL || c == NULL || counts == NULL) {
-        return;
-    }
-    for (size_t i = 0; i < n; i++) {
-        if (!isnan(x[i])) {
-            sorted[m++] = x[i];
-        }
-    }
-    if (m == 0) {
-        api_buf_puts(b, "<text x=\"400\" y=\"250\" text-anchor=\"middle\">");
-        api_svg_text(b, empty);
-        api_buf_puts(b, "</text>\n");
-        api_svg_end(b);
-        return;
-    }
-    sync_summary s;
-    sync_summarize(sorted, m, &s);
-    sync_histogram(sorted, m, bins, e, counts);
-    size_t ne = bins + 1, nc = bins;
-    for (size_t i = 0; i < nc; i++) {
-        c[i] = (double)counts[i];
-    }
-    api_svg_panel p = api_svg_plot_area(690);
-    p.ymin = p.ymax = 0.0;
-    api_svg_range(e, ne, &p.xmin, &p.xmax);
-    for (size_t i = 0; i < nc; i++) {
-        p.ymax = fmax(p.ymax, c[i] * 1.1);
-    }
-    if (p.ymax <= 0) {
-        p.ymax = 1;
-    }
-    api_svg_axes(b, &p, xlabel, "samples");
-    api_buf_puts(b, "<g class=\"series\" data-series=\"histogram\">");
-    for (size_t i = 0; i < nc && i + 1 < ne; i++) {
-        api_buf_printf(b,
-                       "<rect x=\"%.3f\" y=\"%.3f\" width=\"%.3f\" height=\"%.3f\" "
-                       "fill=\"#1f77b4\" stroke=\"#fff\"/>",
-                       api_svg_px(&p, e[i]), api_svg_py(&p, c[i]),
-                       api_svg_px(&p, e[i + 1]) - api_svg_px(&p, e[i]),
-                       api_svg_py(&p, 0) - api_svg_py(&p, c[i]));
-    }
-    api_buf_puts(b, "</g>\n");
-    api_svg_vline(b, &p, s.p5, "#d62728", "p5", 0);
-    api_svg_vline(b, &p, s.p50, "#000", "p50", 0);
-    api_svg_vline(b, &p, s.p95, "#d62728", "p95", 0);
-    if (note != NULL) {
-        api_buf_printf(b, "<text class=\"note\" x=\"%.1f\" y=\"%.1f\" font-size=\"11\">", p.left,
-                       p.top - 8); /* above the frame, clear of the legend */
-        api_svg_text(b, note);
-        api_buf_puts(b, "</text>\n");
-    }
-    static const char *const names[1] = {"samples per bin"};
-    api_svg_legend(b, &p, names, api_svg_palette, 1);
-    api_svg_end(b);
 }

@@ -121,10 +121,13 @@ double api_svg_legend_box(api_buf *b, double x, double y, double w, const api_le
     return h;
 }
 
-/* Whether a warning code says the design fails (the sleeve clashes, a limit is crossed). */
+/* Whether a warning code says the design fails (the sleeve clashes, a limit is crossed, a shift
+ * does not engage). */
 static bool severe(const char *code, size_t n) {
-    static const char *const fails[] = {"blocker_indexes_early", "over_limit",
-                                        "chamfer_self_locking", "slip_reverses"};
+    static const char *const fails[] = {
+        "blocker_indexes_early", "over_limit", "chamfer_self_locking",
+        "slip_reverses",         "clash",      "not_engaged",
+        "tooth_on_tooth_stall"};
     for (size_t i = 0; i < sizeof fails / sizeof fails[0]; i++) {
         if (strlen(fails[i]) == n && memcmp(code, fails[i], n) == 0) {
             return true;

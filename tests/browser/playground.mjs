@@ -144,10 +144,10 @@ for (const [k, name] of names.entries()) {
   if (["design-blocker-indexes-early.json", "design-over-energy-limit.json"].includes(name)) {
     check(`${name}: its failing design is a red banner`, banner.some((b) => b.severity === "error" && b.visible), banner);
   }
-  /* the figures of shifts and of an optimum are the kit's (api_svg_kit.c): labels in their plots */
-  const kit = ep === "shift" || ep === "optimize" || "shift" in examples[name];
+  /* every figure kind, the kit's shifts and optimum included (the optimum's bars have no plot frame) */
   const lap = await overlaps(labelPage, (await lastBundle).svg || "");
-  check(`${name}: no legend or label box over the data region or another label`, kit || (lap.found.length === 0 && lap.frames + lap.labels > 0), lap);
+  check(`${name}: no legend or label box over the data region or another label`,
+        lap.found.length === 0 && (lap.frames + lap.labels > 0 || ep === "optimize"), lap);
   if (ep === "gearbox") {
     const { shown, title } = await page.$eval('#headline dd[data-key="t_s"]', (e) => ({ shown: e.textContent, title: e.title }));
     const want = String(api.worst.overall.t_s.value);

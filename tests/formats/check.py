@@ -254,15 +254,20 @@ def check_figure_text(name, ep, ans, plan, root):
     ticks where the axis counts, refused plans by index, clipped points noted."""
     svg_text = "".join(root.itertext())
     ok("N*m" not in svg_text and "(1)" not in svg_text, name + ": units spelt N\u00b7m, no (1)")
-    if ep in ("shift", "optimize") or "shift" in ans or "shift_time" in (ans.get("nominal") or {}):
-        return  # a figure of shifts or of an optimum: the kit's (api_svg_kit.c), legend in its plot
     fr = frames(root)
     for g in root.iter(SVG + "g"):
         if g.get("class") == "legend":
             r = g.find(SVG + "rect")
-            x, y, w = float(r.get("x")), float(r.get("y")), float(r.get("width"))
-            ok(all(x >= f[2] or x + w <= f[0] or y >= f[3] for f in fr), name + ": legend outside the data")
-    warns = (plan or {}).get("warnings", []) if ep in ("plan", "inverse") else []
+            if r is not None:  # a boxed legend: its box
+                x, y, w = float(r.get("x")), float(r.get("y")), float(r.get("width"))
+                ok(all(x >= f[2] or x + w <= f[0] or y >= f[3] for f in fr), name + ": legend outside the data")
+            else:  # a row of entries (the kit's): each text's box, 12 px high above its baseline
+                for t in g.iter(SVG + "text"):
+                    x, y = float(t.get("x")), float(t.get("y"))
+                    ok(all(x >= f[2] or y <= f[1] or y - 12 >= f[3] for f in fr),
+                       name + ": legend entry %r outside the data" % t.text)
+    warns = (plan or {}).get("warnings", []) if ep in ("plan", "inverse") else \
+        ans.get("warnings", []) if ep == "shift" else []
     drawn = {g.get("data-code"): g for g in root.iter(SVG + "g") if g.get("class") == "warning"}
     for w in warns:
         g = drawn.get(w["code"])
@@ -298,7 +303,7 @@ def check_svg(f, ep, ans, data):
         ok(root.get("width") == "800" and int(root.get("height")) >= 150, name + ": 800 wide")
         check_gearbox_svg(name, root, ans)
         return
-    tall = ep in ("plan", "inverse")  # a plan's figure grows with its panels and warnings
+    tall = ep in ("plan", "inverse", "shift")  # a plan's or shift's figure grows with its warnings
     ok(root.get("width") == "800" and (tall or root.get("height") == "500"), name + ": 800 x 500")
     ok(b"<script" not in data and b"@import" not in data and b"href=\"http" not in data, name + ": nothing external")
     plan = ans.get("plan", ans) if ep in ("plan", "inverse") else None
