@@ -50,17 +50,20 @@ check("the document has paths and summaries to look for", paths.length >= 15 && 
       [paths.length, summaries.length]);
 const missingSummaries = summaries.filter((s) => !ops.some((m) => m.text.includes(s)));
 check("the menu lists every operation by its summary", missingSummaries.length === 0, missingSummaries);
-// every operation's own view, opened from the menu as a reader does, shows its method and path
-const shown = new Set();
+// every operation's own view (its menu entry's link) shows its method and path; a view is read
+// once its heading is the entry's summary (Redoc re-renders the menu meanwhile: no clicks)
+const shown = new Set(), unopened = [];
 for (const op of ops) {
-  const link = page.locator(`.menu-content a[href="${op.href}"]`).first();
-  if (await link.isVisible()) await link.click(); else await page.evaluate((h) => { location.hash = h; }, op.href);
-  await page.waitForFunction((h) => location.hash === h, op.href, { timeout: 5000 }).catch(() => {});
-  await page.waitForTimeout(150);
+  await page.evaluate((h) => { location.hash = h; }, op.href);
+  const opened = await page.waitForFunction((t) => [...document.querySelectorAll("h1, h2")]
+    .some((h) => h.textContent.trim() && t.startsWith(h.textContent.trim())), op.text, { timeout: 10000 })
+    .then(() => true, () => false);
+  if (!opened) unopened.push(op.href);
   const view = await page.evaluate(() => document.body.innerText);
   for (const p of paths) if (view.includes(p) && new RegExp(`(GET|POST)\\s*${p.replace(/[{}]/g, "\\$&")}(\\s|$)`).test(view)) shown.add(p);
   if (op.href === "#/plans/plan") await page.screenshot({ path: path.join(shots, "docs-plan.png") });
 }
+check("every operation's view opens with its summary as heading", unopened.length === 0, unopened);
 const missingPaths = paths.filter((p) => !shown.has(p));
 check("every path of api/openapi.yaml is shown with its method in its operation's view", missingPaths.length === 0, missingPaths);
 check("the document's title", (await page.title()).includes("syncplan"), await page.title());
