@@ -1,4 +1,4 @@
-/* api_svg.c - SVG figures of every answer, written here: axes, ticks, series, legend, heat map. */
+/* api_svg.c - SVG figures of plans, sweeps, Pareto fronts, tolerance studies and batches. */
 #include "api_svg_parts.h"
 
 #include <math.h>
@@ -6,7 +6,6 @@
 #include <string.h>
 
 #define FIG_W 800
-#define FIG_H 500
 
 typedef api_svg_panel panel; /* with x_counts, y_counts for this file's axes */
 
@@ -23,113 +22,6 @@ static panel plot_area(double width) {
                    .ymax = -HUGE_VAL};
 }
 
-/* A tick step of 1, 2 or 5 times a power of ten giving 4 to 10 ticks. */
-static double tick_step(double lo, double hi) {
-    double raw = (hi - lo) / 6.0, p = pow(10.0, floor(log10(raw))), f = raw / p;
-    return (f < 1.5 ? 1.0 : f < 3.5 ? 2.0 : f < 7.5 ? 5.0 : 10.0) * p;
-}
-
-#define TICKS_MAX 16 /* tick_step gives at most 10; the rest is room for rounding */
-
-/*
- * The ticks of [lo, hi] at round numbers, written to v[0 .. return): tick k is first + k step,
- * computed from k (so that a step below the values' ulp, as on an axis from 1e16 to 1e16 + 4,
- * cannot stall a loop), repeats dropped.
- */
-static size_t ticks(double lo, double hi, bool counts, double v[TICKS_MAX]) {
-    double st = tick_step(lo, hi);
-    st = counts ? fmax(1.0, st) : st; /* 1, 2, 5 ... times a power of ten: whole from 1 up */
-    double first = ceil(lo / st) * st;
-    if (!(isfinite(st) && st > 0.0 && isfinite(first))) {
-        return 0;
-    }
-    size_t n = 0;
-    for (int k = 0; k < TICKS_MAX; k++) {
-        double t = first + k * st;
-        if (t > hi + 1e-9 * st) {
-            break;
-        }
-        if (n == 0 || t > v[n - 1]) {
-            v[n++] = t;
-        }
-    }
-    SYNC_ASSERT(n <= TICKS_MAX); /* bounded: the loop counts ticks, not values */
-    return n;
-}
-
-static void tick_label(char *out, size_t n, double v, double step) {
-    if (fabs(v) < step * 1e-9) {
-        v = 0.0;
-    }
-    snprintf(out, n, "%.*g", (int)fmax(1.0, 1.0 + ceil(log10(fmax(fabs(v), step) / step))) + 1, v);
-}
-
-/* The frame, ticks at round numbers with labels, axis titles; the panel's mapping as data-*. */
-static void axes(api_buf *b, const panel *p, const char *xlabel, const char *ylabel) {
-    api_buf_printf(b,
-                   "<g class=\"plot\" data-left=\"%.3f\" data-top=\"%.3f\" data-width=\"%.3f\" "
-                   "data-height=\"%.3f\" data-x-min=\"%.17g\" data-x-max=\"%.17g\" "
-                   "data-y-min=\"%.17g\" data-y-max=\"%.17g\">\n",
-                   p->left, p->top, p->width, p->height, p->xmin, p->xmax, p->ymin, p->ymax);
-    api_buf_printf(b,
-                   "<rect x=\"%.3f\" y=\"%.3f\" width=\"%.3f\" height=\"%.3f\" fill=\"#fff\" "
-                   "stroke=\"#444\"/>\n<clipPath id=\"clip%d\"><rect x=\"%.3f\" y=\"%.3f\" "
-                   "width=\"%.3f\" height=\"%.3f\"/></clipPath>\n",
-                   p->left, p->top, p->width, p->height, p->clip, p->left, p->top, p->width,
-                   p->height);
-    char lab[48];
-    double tv[TICKS_MAX], st = tick_step(p->xmin, p->xmax);
-    st = p->x_counts ? fmax(1.0, st) : st;
-    size_t nt = ticks(p->xmin, p->xmax, p->x_counts, tv);
-    for (size_t k = 0; k < nt; k++) {
-        double v = tv[k], x = api_svg_px(p, v);
-        tick_label(lab, sizeof lab, v, st);
-        api_buf_printf(b,
-                       "<line x1=\"%.3f\" y1=\"%.3f\" x2=\"%.3f\" y2=\"%.3f\" stroke=\"#ddd\"/>"
-                       "<text class=\"tick-x\" x=\"%.3f\" y=\"%.3f\" text-anchor=\"middle\">%s"
-                       "</text>\n",
-                       x, p->top, x, p->top + p->height, x, p->top + p->height + 15, lab);
-    }
-    st = tick_step(p->ymin, p->ymax);
-    st = p->y_counts ? fmax(1.0, st) : st;
-    nt = ticks(p->ymin, p->ymax, p->y_counts, tv);
-    for (size_t k = 0; k < nt; k++) {
-        double v = tv[k], y = api_svg_py(p, v);
-        tick_label(lab, sizeof lab, v, st);
-        api_buf_printf(b,
-                       "<line x1=\"%.3f\" y1=\"%.3f\" x2=\"%.3f\" y2=\"%.3f\" stroke=\"#ddd\"/>"
-                       "<text class=\"tick-y\" x=\"%.3f\" y=\"%.3f\" text-anchor=\"end\">%s"
-                       "</text>\n",
-                       p->left, y, p->left + p->width, y, p->left - 6, y + 4, lab);
-    }
-    api_buf_printf(b, "<text x=\"%.3f\" y=\"%.3f\" text-anchor=\"middle\">", p->left + p->width / 2,
-                   p->top + p->height + 33);
-    api_svg_text(b, xlabel);
-    api_buf_printf(b,
-                   "</text><text transform=\"translate(%.3f,%.3f) rotate(-90)\" "
-                   "text-anchor=\"middle\">",
-                   p->left - 52, p->top + p->height / 2);
-    api_svg_text(b, ylabel);
-    api_buf_puts(b, "</text>\n</g>\n");
-}
-
-/* A dashed vertical marker at x with its label in row `row` (0 the lowest) above the frame. */
-static void vline(api_buf *b, const panel *p, double x, const char *colour, const char *label,
-                  int row) {
-    if (!(x >= p->xmin && x <= p->xmax)) {
-        return;
-    }
-    /* the label above the frame (row 0 the nearest), clear of the data */
-    api_buf_printf(b,
-                   "<g class=\"marker\"><line x1=\"%.3f\" y1=\"%.3f\" x2=\"%.3f\" y2=\"%.3f\" "
-                   "stroke=\"%s\" stroke-dasharray=\"6 4\"/><text x=\"%.3f\" y=\"%.3f\" "
-                   "fill=\"%s\" text-anchor=\"middle\">",
-                   api_svg_px(p, x), p->top, api_svg_px(p, x), p->top + p->height, colour,
-                   api_svg_px(p, x), p->top - 6 - 16 * row, colour);
-    api_svg_text(b, label);
-    api_buf_puts(b, "</text></g>\n");
-}
-
 /* A legend right of the panel, outside its data: name and colour of each series (lines). */
 static void legend(api_buf *b, const panel *p, const char *const *names, const char *const *colours,
                    size_t n) {
@@ -140,23 +32,6 @@ static void legend(api_buf *b, const panel *p, const char *const *names, const c
     }
     double x = p->left + p->width + 14;
     api_svg_legend_box(b, x, p->top, FIG_W - x - 6, e, n);
-}
-
-/* A figure h px high. */
-static void begin_sized(api_buf *b, const char *title, double h) {
-    api_buf_printf(
-        b,
-        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/"
-        "svg\" width=\"%d\" height=\"%d\" viewBox=\"0 0 %d %d\" font-family=\"sans-serif\" "
-        "font-size=\"12\">\n<rect width=\"100%%\" height=\"100%%\" fill=\"#fafafa\"/>\n"
-        "<text x=\"%d\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">",
-        FIG_W, (int)h, FIG_W, (int)h, FIG_W / 2);
-    api_svg_text(b, title);
-    api_buf_puts(b, "</text>\n");
-}
-
-static void begin(api_buf *b, const char *title) {
-    begin_sized(b, title, FIG_H);
 }
 
 /* One panel of a plan figure: its series drawn, their legend right of it, t_s marked. */
@@ -176,16 +51,16 @@ static void plan_panel_draw(api_buf *b, panel *p, const plan_panel *pp, const do
     if (pp->from_zero) {
         p->ymin = 0.0;
     }
-    axes(b, p, "time t (s)", pp->ylabel);
+    api_svg_axes(b, p, "time t (s)", pp->ylabel);
     for (size_t i = 0; i < pp->n; i++) {
         api_svg_series(b, p, t, pp->y[i], n, pp->names[i], pp->colours[i], false);
     }
     char lab[64];
     snprintf(lab, sizeof lab, "t_s = %.6g s", t_s);
-    vline(b, p, t_s, "#000", lab, 0);
+    api_svg_vline(b, p, t_s, "#000", lab, 0);
     if (target > 0) {
         snprintf(lab, sizeof lab, "target %.6g s", target);
-        vline(b, p, target, "#b35900", lab, 1);
+        api_svg_vline(b, p, target, "#b35900", lab, 1);
     }
     legend(b, p, pp->names, pp->colours, pp->n);
 }
@@ -244,10 +119,10 @@ static api_render_status plan_svg(const api_plan_view *v, const api_limits *lim,
     double wh = api_svg_warnings_height(warn.data, FIG_W - 40);
     double top = 36 + wh + (c.resolved || c.n == 0 ? 20 : 0);
     double height = top + (double)panels * (PLAN_PANEL_H + PLAN_PANEL_GAP) + (c.n ? 0 : 20);
-    begin_sized(b,
-                v->plan == NULL ? "Synchronization (coupled model): speeds and torques"
-                                : "Synchronization: speeds and torques",
-                height);
+    api_svg_begin_sized(b,
+                        v->plan == NULL ? "Synchronization (coupled model): speeds and torques"
+                                        : "Synchronization: speeds and torques",
+                        height);
     api_svg_warnings(b, 20, 34, FIG_W - 40, warn.data);
     b->failed |= warn.failed;
     api_buf_free(&warn);
@@ -310,7 +185,7 @@ static void sweep_svg(const api_sweep_view *v, api_buf *b, api_arena *a) {
     const double *v0 = v->values[0];
     const char *p0 = v->parameter[0];
     if (v->n_axes == 1) {
-        begin(b, "Sweep: t_s against the parameter");
+        api_svg_begin(b, "Sweep: t_s against the parameter");
         double *ts = api_svg_doubles(a, n0);
         if (ts == NULL) {
             return;
@@ -322,14 +197,14 @@ static void sweep_svg(const api_sweep_view *v, api_buf *b, api_arena *a) {
         api_svg_range(v0, n0, &p.xmin, &p.xmax);
         api_svg_range(ts, n0, &p.ymin, &p.ymax);
         char x_name[API_UNIT_LABEL_BYTES];
-        axes(b, &p, api_unit_label(p0, x_name, sizeof x_name), "t_s (s)");
+        api_svg_axes(b, &p, api_unit_label(p0, x_name, sizeof x_name), "t_s (s)");
         api_svg_series(b, &p, v0, ts, n0, "t_s", api_svg_palette[0], true);
         static const char *const names[1] = {"t_s (null points: no t_s)"};
         legend(b, &p, names, api_svg_palette, 1);
         api_svg_end(b);
         return;
     }
-    begin(b, "Sweep: t_s over two parameters");
+    api_svg_begin(b, "Sweep: t_s over two parameters");
     const double *v1 = v->values[1];
     panel p = plot_area(600);
     double lo = HUGE_VAL, hi = -HUGE_VAL;
@@ -362,8 +237,8 @@ static void sweep_svg(const api_sweep_view *v, api_buf *b, api_arena *a) {
         api_svg_range(v1, n1, &p.ymin, &p.ymax);
     }
     char x_name[API_UNIT_LABEL_BYTES], y_name[API_UNIT_LABEL_BYTES];
-    axes(b, &p, api_unit_label(p0, x_name, sizeof x_name),
-         api_unit_label(v->parameter[1], y_name, sizeof y_name));
+    api_svg_axes(b, &p, api_unit_label(p0, x_name, sizeof x_name),
+                 api_unit_label(v->parameter[1], y_name, sizeof y_name));
     api_buf_puts(b, "<g class=\"series\" data-series=\"t_s heat map\">");
     for (size_t i = 0; i < n0; i++) {
         for (size_t j = 0; j < n1; j++) {
@@ -401,7 +276,7 @@ static void sweep_svg(const api_sweep_view *v, api_buf *b, api_arena *a) {
 }
 
 static void pareto_svg(const sync_pareto *sp, size_t points, api_buf *b, api_arena *a) {
-    begin(b, "Pareto front: synchronization time against comfort");
+    api_svg_begin(b, "Pareto front: synchronization time against comfort");
     size_t n = points;
     double *q = api_svg_doubles(a, n), *t = api_svg_doubles(a, n);
     if (q == NULL || t == NULL) {
@@ -425,9 +300,9 @@ static void pareto_svg(const sync_pareto *sp, size_t points, api_buf *b, api_are
     for (size_t k = 0; k < n; k++) {
         above += t[k] > p.ymax;
     }
-    axes(b, &p, "comfort Q_c (N\u00b7m)", "t_s (s)");
+    api_svg_axes(b, &p, "comfort Q_c (N\u00b7m)", "t_s (s)");
     api_svg_series(b, &p, q, t, n, "front", api_svg_palette[0], false);
-    vline(b, &p, bound, "#d62728", "bound of U_F", 0);
+    api_svg_vline(b, &p, bound, "#d62728", "bound of U_F", 0);
     bool ok = sp->paper_admissible;
     /* the optima as marks in the data, named in the legend outside it */
     api_buf_printf(b,
@@ -454,9 +329,10 @@ static void pareto_svg(const sync_pareto *sp, size_t points, api_buf *b, api_are
     api_svg_end(b);
 }
 
-static void tolerance_svg(const double *t_s, size_t n, size_t bins, api_buf *b, api_arena *a) {
-    begin(b, "Tolerance study: distribution of t_s");
-    /* the JSON's t_s summary: the samples that have one, sorted, and their histogram */
+void api_svg_histogram(api_buf *b, api_arena *a, const double *x, size_t n, size_t bins,
+                       const api_svg_histogram_text *txt) {
+    api_svg_begin(b, txt->title);
+    /* as the JSON's summary: the samples that have a value, sorted, and their histogram */
     double *sorted = api_svg_doubles(a, n), *e = api_svg_doubles(a, bins + 1),
            *c = api_svg_doubles(a, bins);
     size_t *counts = api_arena_alloc(a, (bins ? bins : 1) * sizeof *counts), m = 0;
@@ -464,13 +340,14 @@ static void tolerance_svg(const double *t_s, size_t n, size_t bins, api_buf *b, 
         return;
     }
     for (size_t i = 0; i < n; i++) {
-        if (!isnan(t_s[i])) {
-            sorted[m++] = t_s[i];
+        if (!isnan(x[i])) {
+            sorted[m++] = x[i];
         }
     }
     if (m == 0) {
-        api_buf_puts(b, "<text x=\"400\" y=\"250\" text-anchor=\"middle\">no sample "
-                        "synchronized</text>\n");
+        api_buf_puts(b, "<text x=\"400\" y=\"250\" text-anchor=\"middle\">");
+        api_svg_text(b, txt->empty);
+        api_buf_puts(b, "</text>\n");
         api_svg_end(b);
         return;
     }
@@ -491,7 +368,7 @@ static void tolerance_svg(const double *t_s, size_t n, size_t bins, api_buf *b, 
         p.ymax = 1;
     }
     p.y_counts = true;
-    axes(b, &p, "t_s (s)", "samples per bin");
+    api_svg_axes(b, &p, txt->xlabel, "samples per bin");
     api_buf_puts(b, "<g class=\"series\" data-series=\"histogram\">");
     for (size_t i = 0; i < nc && i + 1 < ne; i++) {
         api_buf_printf(b,
@@ -502,22 +379,25 @@ static void tolerance_svg(const double *t_s, size_t n, size_t bins, api_buf *b, 
                        api_svg_py(&p, 0) - api_svg_py(&p, c[i]));
     }
     api_buf_puts(b, "</g>\n");
-    vline(b, &p, s.p5, "#8b0016", "p5", 0); /* rows apart: the three can lie close */
-    vline(b, &p, s.p50, "#000", "p50", 1);
-    vline(b, &p, s.p95, "#8b0016", "p95", 2);
+    api_svg_vline(b, &p, s.p5, "#8b0016", "p5", 0); /* rows apart: the three can lie close */
+    api_svg_vline(b, &p, s.p50, "#000", "p50", 1);
+    api_svg_vline(b, &p, s.p95, "#8b0016", "p95", 2);
     const api_legend_entry keys[3] = {{"samples per bin", "#1f77b4", API_SWATCH_BAR},
                                       {"p50 (median)", "#000", API_SWATCH_DASH},
                                       {"p5, p95", "#8b0016", API_SWATCH_DASH}};
-    double x = p.left + p.width + 14, h = api_svg_legend_box(b, x, p.top, FIG_W - x - 6, keys, 3);
-    char note[160];
-    snprintf(note, sizeof note, "%zu of %zu samples synchronized; %zu failed (no t_s: see the CSV)",
-             m, n, n - m);
-    api_svg_note(b, x, p.top + h + 10, FIG_W - x - 6, note);
+    double lx = p.left + p.width + 14,
+           h = api_svg_legend_box(b, lx, p.top, FIG_W - lx - 6, keys, 3);
+    char note[200];
+    snprintf(note, sizeof note, "%zu of %zu samples %s; %zu %s", m, n, txt->have, n - m, txt->lack);
+    h += 10 + api_svg_note(b, lx, p.top + h + 10, FIG_W - lx - 6, note);
+    if (txt->note != NULL) {
+        api_svg_note(b, lx, p.top + h + 10, FIG_W - lx - 6, txt->note);
+    }
     api_svg_end(b);
 }
 
 static void batch_svg(const api_batch_row *rows, size_t n, api_buf *b, api_arena *a) {
-    begin(b, "Batch: t_s of each plan");
+    api_svg_begin(b, "Batch: t_s of each plan");
     double *ts = api_svg_doubles(a, n);
     if (ts == NULL) {
         api_svg_end(b);
@@ -535,7 +415,7 @@ static void batch_svg(const api_batch_row *rows, size_t n, api_buf *b, api_arena
     p.ymin = 0.0;
     api_svg_range(ts, n, &p.ymin, &p.ymax);
     p.ymin = 0.0;
-    axes(b, &p, "plan (index in the batch)", "t_s (s)");
+    api_svg_axes(b, &p, "plan (index in the batch)", "t_s (s)");
     /* each plan a point of its own: plans are not a series in time */
     api_buf_puts(b, "<g class=\"series\" clip-path=\"url(#clip0)\" data-series=\"t_s\">");
     for (size_t i = 0; i < n; i++) {
@@ -611,6 +491,9 @@ api_render_status api_svg_batch(api_buf *out, const api_batch_row *rows, size_t 
 api_render_status api_svg_tolerance(api_buf *out, const double *t_s, size_t n, size_t bins) {
     api_arena a;
     api_arena_init(&a);
-    tolerance_svg(t_s, n, bins, out, &a);
+    const api_svg_histogram_text txt = {
+        "Tolerance study: distribution of t_s", "t_s (s)", "no sample synchronized", "synchronized",
+        "failed (no t_s: see the CSV)",         NULL};
+    api_svg_histogram(out, &a, t_s, n, bins, &txt);
     return api_svg_finished(&a, out);
 }
