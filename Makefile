@@ -108,11 +108,11 @@ $(B)/san/syncplan: $(SAN_SVC_OBJ) $(B)/san/libsyncapi.a $(B)/san/libsynccore.a
 WRAP_test_request_memory = -Wl,--wrap=malloc,--wrap=free,--wrap=calloc,--wrap=realloc
 
 # Unit tests link the service's thread pool too (test_parallel shares requests out over it).
-$(B)/tests/%: tests/unit/%.c $(UNIT_HELPER) tests/unit/helpers.h $(B)/chk/service/base/svc_pool.o $(B)/chk/libsyncapi.a $(B)/chk/libsynccore.a | test-deps
+$(B)/tests/%: tests/unit/%.c $(UNIT_HELPER) $(wildcard tests/unit/*.h) $(B)/chk/service/base/svc_pool.o $(B)/chk/libsyncapi.a $(B)/chk/libsynccore.a | test-deps
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTD) $(WARN) -Wno-missing-prototypes $(CPPFLAGS) $(CHECKS) $(CFLAGS) -o $@ $< $(UNIT_HELPER) \
 	    $(B)/chk/service/base/svc_pool.o $(B)/chk/libsyncapi.a $(B)/chk/libsynccore.a -lcmocka $(LIBS) -lpthread $(WRAP_$*)
-$(B)/san/tests/%: tests/unit/%.c $(UNIT_HELPER) tests/unit/helpers.h $(B)/san/service/base/svc_pool.o $(B)/san/libsyncapi.a $(B)/san/libsynccore.a | test-deps
+$(B)/san/tests/%: tests/unit/%.c $(UNIT_HELPER) $(wildcard tests/unit/*.h) $(B)/san/service/base/svc_pool.o $(B)/san/libsyncapi.a $(B)/san/libsynccore.a | test-deps
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTD) $(WARN) -Wno-missing-prototypes $(CPPFLAGS) $(CHECKS) -O1 -g $(SAN) -o $@ $< $(UNIT_HELPER) \
 	    $(B)/san/service/base/svc_pool.o $(B)/san/libsyncapi.a $(B)/san/libsynccore.a -lcmocka $(LIBS) -lpthread $(WRAP_$*)

@@ -264,37 +264,28 @@ case("an inverse search stops when its client disconnects",
 
 # ---- deadlines -----------------------------------------------------------------------------
 
-def inverse_keeps_the_deadline(srv):
-    """The search stops at the deadline (a 422 that says so); on a machine fast enough to end
-    the search within it, the answer is a 200 that came in time (the search's nine tenths, and
-    what remains of the budget for the plan at the scale found and its writing, with a second
-    of slack for a loaded machine)."""
-    t0 = time.monotonic()
-    code, body, _ = post(srv, "/v1/inverse", slow_inverse())
-    took = time.monotonic() - t0
-    doc = json.loads(body)
-    stopped = code == 422 and doc["type"] == "/problems/work-limit" and "max-request-seconds" in doc["detail"]
-    in_time = code == 200 and took <= 2.0
-    return True if stopped or in_time else (code, "%.2f s" % took, str(doc)[:300])
+def search_keeps_the_deadline(body):
+    """An inverse search stops at the deadline (a 422 that says so); on a machine fast enough to
+    end the search within it, the answer is a 200 that came in time (the search's nine tenths,
+    and what remains of the budget for the plan at the scale found and its writing, with a
+    second of slack for a loaded machine)."""
+    def check(srv):
+        t0 = time.monotonic()
+        code, answer, _ = post(srv, "/v1/inverse", body)
+        took = time.monotonic() - t0
+        doc = json.loads(answer)
+        stopped = code == 422 and doc["type"] == "/problems/work-limit" and "max-request-seconds" in doc["detail"]
+        in_time = code == 200 and took <= 2.0
+        return True if stopped or in_time else (code, "%.2f s" % took, str(doc)[:300])
+    return check
 
 
-case("/v1/inverse stops its search at --max-request-seconds (a 422 that says so)", with_server(("--max-request-seconds", "1"), inverse_keeps_the_deadline))
+case("/v1/inverse stops its search at --max-request-seconds (a 422 that says so)", with_server(("--max-request-seconds", "1"), search_keeps_the_deadline(slow_inverse())))
 
 
-def coupled_inverse_keeps_the_deadline(srv):
-    """The coupled model's bisection asks the budget before every solve: the same answer as the
-    paper model's search (a 422 that says so, or a 200 that came in time)."""
-    t0 = time.monotonic()
-    code, body, _ = post(srv, "/v1/inverse", slow_coupled_inverse())
-    took = time.monotonic() - t0
-    doc = json.loads(body)
-    stopped = code == 422 and doc["type"] == "/problems/work-limit" and "max-request-seconds" in doc["detail"]
-    in_time = code == 200 and took <= 2.0
-    return True if stopped or in_time else (code, "%.2f s" % took, str(doc)[:300])
-
-
+# the coupled model's bisection asks the budget before and within every solve: the same answers
 case("/v1/inverse with the coupled model stops its bisection at --max-request-seconds",
-     with_server(("--max-request-seconds", "1"), coupled_inverse_keeps_the_deadline))
+     with_server(("--max-request-seconds", "1"), search_keeps_the_deadline(slow_coupled_inverse())))
 
 
 def coupled_gradient_keeps_the_deadline(srv):

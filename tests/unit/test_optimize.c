@@ -1,5 +1,6 @@
 /* test_optimize.c - /v1/optimize against closed forms derived here, a brute-force grid and KKT. */
 #include "helpers.h"
+#include "optimize_fixture.h"
 
 #include <cjson/cJSON.h>
 #include <math.h>
@@ -15,13 +16,6 @@
  * and the least M_F for a target T is L + impulse / T. The cones' contact pressure is the axial
  * force over sin(alpha) 2 pi R b, their area n 2 pi R b.
  */
-#define SYS_JSON                                                                                   \
-    "\"inertia\":{\"sleeve\":0.05,\"ring\":0.001,\"gear\":0.01},"                                  \
-    "\"speed\":{\"omega\":100,\"ring_ratio\":1.2,\"gear_step\":1.5},"                              \
-    "\"loads\":{\"vehicle\":5,\"drag\":1},\"samples\":0"
-#define IMPULSE (100.0 * (0.05 * (1.5 - 1.0) + 0.001 * (1.5 - 1.2)))
-#define LOAD    6.0
-#define LINKAGE (1.5 * 0.92)
 
 static cJSON *optimize(const char *body, int *st) {
     return test_ask(API_OPTIMIZE, body, st);

@@ -1,5 +1,6 @@
 /* test_optimize_front.c - /v1/optimize's Pareto front against its closed form and a brute grid. */
 #include "helpers.h"
+#include "optimize_fixture.h"
 
 #include <cjson/cJSON.h>
 #include <math.h>
@@ -23,13 +24,6 @@
  * least force at R_hi; between them b = b_lo and F A = M_F sin(a_lo) 2 pi b_lo / (mu linkage):
  * the front is that hyperbola for R in [R_p, R_hi].
  */
-#define SYS_JSON                                                                                   \
-    "\"inertia\":{\"sleeve\":0.05,\"ring\":0.001,\"gear\":0.01},"                                  \
-    "\"speed\":{\"omega\":100,\"ring_ratio\":1.2,\"gear_step\":1.5},"                              \
-    "\"loads\":{\"vehicle\":5,\"drag\":1},\"samples\":0"
-#define IMPULSE (100.0 * (0.05 * (1.5 - 1.0) + 0.001 * (1.5 - 1.2)))
-#define LOAD    6.0
-#define LINKAGE (1.5 * 0.92)
 
 static const double T = 0.2, N = 3.0, MU = 0.09, R_LO = 0.03, R_HI = 0.05, B_LO = 0.004,
                     B_HI = 0.01, A_LO = 0.1, A_HI = 0.2, R_P = 0.04;

@@ -1,5 +1,6 @@
 /* test_optimize_linings.c - /v1/optimize's choice among named linings against closed forms here. */
 #include "helpers.h"
+#include "optimize_fixture.h"
 
 #include <cjson/cJSON.h>
 #include <math.h>
@@ -15,13 +16,6 @@
  * own), "carbon" (mu 0.12, a pressure limit): carbon wins when its limit allows p at R = 0.05,
  * and loses to brass (its designs all over the limit) when it does not.
  */
-#define SYS_JSON                                                                                   \
-    "\"inertia\":{\"sleeve\":0.05,\"ring\":0.001,\"gear\":0.01},"                                  \
-    "\"speed\":{\"omega\":100,\"ring_ratio\":1.2,\"gear_step\":1.5},"                              \
-    "\"loads\":{\"vehicle\":5,\"drag\":1},\"samples\":0"
-#define IMPULSE (100.0 * (0.05 * (1.5 - 1.0) + 0.001 * (1.5 - 1.2)))
-#define LOAD    6.0
-#define LINKAGE (1.5 * 0.92)
 
 static void the_best_lining_wins_by_the_closed_form(void **state) {
     (void)state;
