@@ -9,5 +9,8 @@ for suite in routes cors shutdown auth openapi formats startup; do
 done
 /usr/bin/python3 "$here/hostile.py" "$bin" || rc=1
 # the serving layer's own promises; against an external server there is nothing to start
-[ -n "${SYNCPLAN_URL:-}" ] || /usr/bin/python3 "$here/serving.py" "$bin" || rc=1
+if [ -z "${SYNCPLAN_URL:-}" ]; then
+    /usr/bin/python3 "$here/serving.py" "$bin" || rc=1
+    /usr/bin/python3 "$here/serving_wire.py" "$bin" || rc=1
+fi
 exit $rc
